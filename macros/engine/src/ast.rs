@@ -1,0 +1,253 @@
+//! The syntax tree of the model language, as parsed (names unresolved, units converted).
+
+use crate::units::Dim;
+use proc_macro2::{Span, TokenStream};
+use quote::ToTokens;
+use syn::Ident;
+
+/// A source range: the first and last token of a construct. Errors underline all of it.
+#[derive(Clone, Copy, Debug)]
+pub struct Loc {
+    /// First token.
+    pub start: Span,
+    /// Last token.
+    pub end: Span,
+}
+
+impl Loc {
+    /// A range of one token.
+    pub fn at(span: Span) -> Loc {
+        Loc {
+            start: span,
+            end: span,
+        }
+    }
+    /// From the start of `self` to the end of `other`.
+    pub fn to(self, other: Loc) -> Loc {
+        Loc {
+            start: self.start,
+            end: other.end,
+        }
+    }
+    /// The range of an identifier.
+    pub fn of(ident: &Ident) -> Loc {
+        Loc::at(ident.span())
+    }
+}
+
+impl ToTokens for Loc {
+    fn to_tokens(&self, tokens: &mut TokenStream) {
+        // Two placeholder tokens carrying the two spans: syn's `Error::new_spanned` reads the
+        // first and last span of what it is given.
+        tokens.extend([
+            proc_macro2::TokenTree::Ident(Ident::new("start", self.start)),
+            proc_macro2::TokenTree::Ident(Ident::new("end", self.end)),
+        ]);
+    }
+}
+
+/// A number with its unit, converted to SI.
+#[derive(Clone, Debug)]
+pub struct Quantity {
+    /// The value in SI units.
+    pub si: f64,
+    /// Its dimension.
+    pub dim: Dim,
+    /// Where it was written.
+    pub loc: Loc,
+}
+
+/// Binary operators.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    /// +
+    Add,
+    /// -
+    Sub,
+    /// *
+    Mul,
+    /// /
+    Div,
+}
+
+/// An expression as written.
+#[derive(Clone, Debug)]
+pub enum Expr {
+    /// A pure number, such as the 2 of `l1/2`.
+    Number(f64, Loc),
+    /// A number with a unit, such as `5 cm`.
+    Quantity(Quantity),
+    /// A name: parameter, coordinate or built-in constant.
+    Name(Ident),
+    /// `body.x`, `body.z`, `body.angle`, `support.x`, `support.z`.
+    Field(Ident, Ident),
+    /// -a
+    Neg(Box<Expr>, Loc),
+    /// a op b
+    Binary(BinOp, Box<Expr>, Box<Expr>, Loc),
+    /// a^n
+    Pow(Box<Expr>, i32, Loc),
+    /// f(args)
+    Call(Ident, Vec<Expr>, Loc),
+}
+
+impl Expr {
+    /// The range the expression covers.
+    pub fn loc(&self) -> Loc {
+        match self {
+            Expr::Number(_, l) => *l,
+            Expr::Quantity(q) => q.loc,
+            Expr::Name(i) => Loc::of(i),
+            Expr::Field(a, b) => Loc::of(a).to(Loc::of(b)),
+            Expr::Neg(_, l) | Expr::Binary(_, _, _, l) | Expr::Pow(_, _, l) | Expr::Call(_, _, l) => {
+                *l
+            }
+        }
+    }
+}
+
+/// `name = 10 kg;`
+#[derive(Clone, Debug)]
+pub struct Assign {
+    /// The name.
+    pub name: Ident,
+    /// The value.
+    pub value: Quantity,
+}
+
+/// The kind a coordinate is declared with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CoordKindAst {
+    /// A translation (m).
+    Length,
+    /// A rotation (rad).
+    Angle,
+}
+
+/// One coordinate declaration.
+#[derive(Clone, Debug)]
+pub struct CoordDecl {
+    /// Its name.
+    pub name: Ident,
+    /// Its kind.
+    pub kind: CoordKindAst,
+}
+
+/// Where a body is placed.
+#[derive(Clone, Debug)]
+pub struct Placement {
+    /// x of the centre of mass.
+    pub x: Expr,
+    /// z of the centre of mass.
+    pub z: Expr,
+    /// Orientation, for rigid bodies (zero if absent).
+    pub angle: Option<Expr>,
+}
+
+/// A body: a point mass or a planar rigid body.
+#[derive(Clone, Debug)]
+pub struct BodyDecl {
+    /// Its name.
+    pub name: Ident,
+    /// Mass expression.
+    pub mass: Expr,
+    /// Rotational inertia about the centre of mass (rigid bodies only).
+    pub inertia: Option<Expr>,
+    /// Its placement, unless a joint places it.
+    pub at: Option<Placement>,
+    /// The whole declaration.
+    pub loc: Loc,
+}
+
+/// The kind of a joint.
+#[derive(Clone, Debug)]
+pub enum JointKind {
+    /// A revolute joint on an angle coordinate.
+    Pin {
+        /// Whether the coordinate is the child's absolute angle (else relative to the parent).
+        absolute: bool,
+    },
+    /// A prismatic joint on a length coordinate, along a direction in the parent's frame.
+    Slider {
+        /// Direction (pure numbers, normalized by the engine).
+        along: (Expr, Expr),
+    },
+}
+
+/// A joint: places a child body relative to its parent.
+#[derive(Clone, Debug)]
+pub struct JointDecl {
+    /// Joint name.
+    pub name: Ident,
+    /// Pin or slider.
+    pub kind: JointKind,
+    /// The joint's coordinate.
+    pub coord: Ident,
+    /// Parent body (or support).
+    pub parent: Ident,
+    /// Joint point in the parent's frame (origin if absent).
+    pub at: Option<(Expr, Expr)>,
+    /// Child body.
+    pub child: Ident,
+    /// The child's centre of mass in the child's frame (at the joint if absent).
+    pub centre: Option<(Expr, Expr)>,
+    /// The whole declaration.
+    pub loc: Loc,
+}
+
+/// A linear spring or damper on a stretch expression.
+#[derive(Clone, Debug)]
+pub struct ElementDecl {
+    /// Element name (also its constant's parameter name when `constant` is absent).
+    pub name: Ident,
+    /// The stretch.
+    pub stretch: Expr,
+    /// The constant, if not the parameter named like the element.
+    pub constant: Option<Expr>,
+}
+
+/// Gravity: magnitude and direction.
+#[derive(Clone, Debug)]
+pub struct GravityDecl {
+    /// Magnitude.
+    pub value: Quantity,
+    /// Axis: 'x' or 'z'.
+    pub axis: char,
+    /// +1 or -1.
+    pub sign: f64,
+    /// The whole statement.
+    pub loc: Loc,
+}
+
+/// A whole model declaration.
+#[derive(Clone, Debug)]
+pub struct ModelAst {
+    /// Doc comment text (the model's description).
+    pub doc: String,
+    /// `#[name = "..."]`, the model's public name.
+    pub public_name: Option<(String, Loc)>,
+    /// Visibility of the generated items.
+    pub vis: syn::Visibility,
+    /// The type name.
+    pub ident: Ident,
+    /// `parameters { ... }`
+    pub parameters: Vec<Assign>,
+    /// `gravity ...;`
+    pub gravity: Vec<GravityDecl>,
+    /// `coordinates { ... }`
+    pub coordinates: Vec<CoordDecl>,
+    /// `supports { ... }`
+    pub supports: Vec<Ident>,
+    /// `bodies { ... }`
+    pub bodies: Vec<BodyDecl>,
+    /// `joints { ... }`
+    pub joints: Vec<JointDecl>,
+    /// `springs { ... }`
+    pub springs: Vec<ElementDecl>,
+    /// `dampers { ... }`
+    pub dampers: Vec<ElementDecl>,
+    /// `operating_point { ... }`
+    pub operating_point: Vec<Assign>,
+    /// `allow free_modes;`
+    pub allow_free_modes: bool,
+}

@@ -1,0 +1,329 @@
+//! Emission: the Rust items of a checked model.
+//!
+//! For a model `Name`: the unit type `Name` with its constants (matrices computed at compile
+//! time), the parameter struct `NameParams` whose `Default` is the literal values, the
+//! generic energy functions (an `Energies` implementation printed from the same graph the
+//! compiler interpreted), and the runtime's `Model` trait. Generated code names its
+//! dependencies only through `::humanvib`, so a user crate needs that one dependency.
+
+use crate::eval::eval_constants;
+use crate::linearize::Linearization;
+use crate::model::{CoordinateKind, Model};
+use crate::tape::{NodeId, Op};
+use nalgebra::DMatrix;
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+fn f64_lit(v: f64) -> TokenStream {
+    if v.is_nan() {
+        quote!(f64::NAN)
+    } else if v == f64::INFINITY {
+        quote!(f64::INFINITY)
+    } else if v == f64::NEG_INFINITY {
+        quote!(f64::NEG_INFINITY)
+    } else {
+        let l = Literal::f64_suffixed(v);
+        quote!(#l)
+    }
+}
+
+fn matrix(m: &DMatrix<f64>) -> TokenStream {
+    let (r, c) = (m.nrows(), m.ncols());
+    let cols = (0..c).map(|j| {
+        let entries = (0..r).map(|i| f64_lit(m[(i, j)]));
+        quote!([#(#entries),*])
+    });
+    quote! {
+        ::humanvib::__private::nalgebra::SMatrix::<f64, #r, #c>::from_array_storage(
+            ::humanvib::__private::nalgebra::ArrayStorage::<f64, #r, #c>([#(#cols),*])
+        )
+    }
+}
+
+/// Straight-line code computing `roots` from the graph; returns (statements, root exprs).
+fn code(model: &Model, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
+    let tape = &model.tape;
+    let need = tape.needed(roots);
+    let v = |n: NodeId| format_ident!("v{}", n);
+    let varying = |n: NodeId| tape.deps(n).varying();
+    let mut stmts = TokenStream::new();
+    for (i, op) in tape.ops().iter().enumerate() {
+        if !need[i] {
+            continue;
+        }
+        let me = v(i as NodeId);
+        let bin = |a: NodeId, b: NodeId, sym: TokenStream| -> TokenStream {
+            let (va, vb) = (v(a), v(b));
+            match (varying(a), varying(b)) {
+                (false, false) => quote!(#va #sym #vb),
+                (true, false) => quote!(#va.clone() #sym #vb),
+                (true, true) => quote!(#va.clone() #sym &#vb),
+                (false, true) => quote!(D::from(#va) #sym &#vb),
+            }
+        };
+        let e = match *op {
+            Op::Const(bits) => f64_lit(f64::from_bits(bits)),
+            Op::Param(p) => {
+                let f = Ident::new(&model.params[p as usize].id.name, Span::call_site());
+                quote!(self.#f)
+            }
+            Op::Coord(k) => {
+                let k = k as usize;
+                quote!(q[#k].clone())
+            }
+            Op::Rate(k) => {
+                let k = k as usize;
+                quote!(qd[#k].clone())
+            }
+            Op::Support(k) => {
+                let k = k as usize;
+                quote!(u[#k].clone())
+            }
+            Op::SupportRate(k) => {
+                let k = k as usize;
+                quote!(ud[#k].clone())
+            }
+            Op::Add(a, b) => bin(a, b, quote!(+)),
+            Op::Sub(a, b) => bin(a, b, quote!(-)),
+            Op::Mul(a, b) => bin(a, b, quote!(*)),
+            Op::Div(a, b) => bin(a, b, quote!(/)),
+            Op::Neg(a) => {
+                let va = v(a);
+                if varying(a) {
+                    quote!(-#va.clone())
+                } else {
+                    quote!(-#va)
+                }
+            }
+            Op::Sin(a) => {
+                let va = v(a);
+                quote!(#va.sin())
+            }
+            Op::Cos(a) => {
+                let va = v(a);
+                quote!(#va.cos())
+            }
+            Op::Tan(a) => {
+                let va = v(a);
+                quote!(#va.tan())
+            }
+            Op::Sqrt(a) => {
+                let va = v(a);
+                quote!(#va.sqrt())
+            }
+            Op::Powi(a, n) => {
+                let va = v(a);
+                quote!(#va.powi(#n))
+            }
+        };
+        let ty = if varying(i as NodeId) {
+            quote!(D)
+        } else {
+            quote!(f64)
+        };
+        stmts.extend(quote!(let #me: #ty = #e;));
+    }
+    let outs = roots
+        .iter()
+        .map(|&r| {
+            let vr = v(r);
+            if varying(r) {
+                quote!(#vr.clone())
+            } else {
+                quote!(D::from(#vr))
+            }
+        })
+        .collect();
+    (stmts, outs)
+}
+
+/// The items of a model that passed every check.
+pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenStream {
+    let ty = Ident::new(&model.type_name, Span::call_site());
+    let params_ty = format_ident!("{}Params", model.type_name);
+    let n = model.dof();
+    let s = model.support_vars();
+    let name = &model.name;
+    let description = &model.description;
+    let coord_names: Vec<&str> = model.coords.iter().map(|c| c.id.name.as_str()).collect();
+    let kinds = model.coords.iter().map(|c| match c.kind {
+        CoordinateKind::Length => quote!(::humanvib::CoordinateKind::Length),
+        CoordinateKind::Angle => quote!(::humanvib::CoordinateKind::Angle),
+    });
+    let supports: Vec<&str> = model.supports.iter().map(|s| s.name.as_str()).collect();
+    let ns = supports.len();
+    let springs: Vec<&str> = model.springs.iter().map(|s| s.id.name.as_str()).collect();
+    let nk = springs.len();
+    let q0 = model.q0.iter().map(|v| f64_lit(*v));
+    let allow_free = model.allow_free_modes;
+
+    let mass = matrix(&lin.mass);
+    let stiffness = matrix(&lin.stiffness);
+    let damping = matrix(&lin.damping);
+    let smass = matrix(&lin.support_mass);
+    let sstiff = matrix(&lin.support_stiffness);
+    let sdamp = matrix(&lin.support_damping);
+    let gradient = matrix(&DMatrix::from_column_slice(n, 1, lin.gradient.as_slice()));
+    let forces = lin.spring_forces.iter().map(|v| f64_lit(*v));
+
+    let fields = model.params.iter().map(|p| {
+        let f = Ident::new(&p.id.name, Span::call_site());
+        let doc = format!("`{}`, in {} (SI).", p.id.name, p.unit);
+        quote!(#[doc = #doc] pub #f: f64,)
+    });
+    let defaults = model.params.iter().map(|p| {
+        let f = Ident::new(&p.id.name, Span::call_site());
+        let v = f64_lit(p.si);
+        quote!(#f: #v,)
+    });
+
+    let (t_stmts, t_out) = code(model, &[model.kinetic]);
+    let (d_stmts, d_out) = code(model, &[model.dissipation]);
+    let (g_stmts, g_out) = code(model, &[model.gravity_potential]);
+    let stretch_roots: Vec<NodeId> = model.springs.iter().map(|e| e.stretch).collect();
+    let (s_stmts, s_out) = code(model, &stretch_roots);
+    let const_roots: Vec<NodeId> = model.springs.iter().map(|e| e.constant).collect();
+    let (k_stmts, _) = code(model, &const_roots);
+    let k_out = const_roots.iter().map(|r| format_ident!("v{}", r));
+    let (t_out, d_out, g_out) = (&t_out[0], &d_out[0], &g_out[0]);
+    // Check the constants evaluate (they do: resolve checked them finite and positive).
+    debug_assert!(
+        eval_constants(&model.tape, &model.params.iter().map(|p| p.si).collect::<Vec<_>>(), &const_roots)
+            .iter()
+            .all(|v| v.is_finite())
+    );
+
+    let type_doc = if description.is_empty() {
+        format!("The model `{name}`.")
+    } else {
+        description.clone()
+    };
+    let params_doc = format!(
+        "Parameters of [`{}`], in SI units; `Default` holds the values the model was written with.",
+        model.type_name
+    );
+    let p = quote!(::humanvib::__private);
+    quote! {
+        #[doc = #type_doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis struct #ty;
+
+        #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+        impl #ty {
+            /// The model's public name.
+            pub const NAME: &'static str = #name;
+            /// What the model is.
+            pub const DESCRIPTION: &'static str = #description;
+            /// Number of generalized coordinates.
+            pub const DOF: usize = #n;
+            /// Coordinate names, in matrix order.
+            pub const COORDINATES: [&'static str; #n] = [#(#coord_names),*];
+            /// Coordinate kinds, in matrix order.
+            pub const COORDINATE_KINDS: [::humanvib::CoordinateKind; #n] = [#(#kinds),*];
+            /// Support names; each has two displacement variables, x then z.
+            pub const SUPPORTS: [&'static str; #ns] = [#(#supports),*];
+            /// Spring names.
+            pub const SPRINGS: [&'static str; #nk] = [#(#springs),*];
+            /// The operating point, SI.
+            pub const OPERATING_POINT: [f64; #n] = [#(#q0),*];
+            /// Mass matrix M = d2T/dq' dq' at the operating point (kg, kg*m, kg*m^2).
+            pub const MASS: #p::nalgebra::SMatrix<f64, #n, #n> = #mass;
+            /// Stiffness matrix K = d2V/dq dq at the operating point (N/m, N, N*m/rad).
+            pub const STIFFNESS: #p::nalgebra::SMatrix<f64, #n, #n> = #stiffness;
+            /// Damping matrix C = d2D/dq' dq' of the model's dampers.
+            pub const DAMPING: #p::nalgebra::SMatrix<f64, #n, #n> = #damping;
+            /// d2T/dq' du': how support accelerations drive the coordinates.
+            pub const SUPPORT_MASS: #p::nalgebra::SMatrix<f64, #n, #s> = #smass;
+            /// d2V/dq du: how support displacements drive the coordinates.
+            pub const SUPPORT_STIFFNESS: #p::nalgebra::SMatrix<f64, #n, #s> = #sstiff;
+            /// d2D/dq' du': how support velocities drive the coordinates.
+            pub const SUPPORT_DAMPING: #p::nalgebra::SMatrix<f64, #n, #s> = #sdamp;
+            /// dV/dq at the operating point (zero: the checks proved it an equilibrium).
+            pub const GRADIENT: #p::nalgebra::SMatrix<f64, #n, 1> = #gradient;
+            /// The static force each spring carries at the operating point (N or N*m).
+            pub const SPRING_FORCES: [f64; #nk] = [#(#forces),*];
+            /// What the runtime needs to know of the model.
+            pub const INFO: ::humanvib::ModelInfo = ::humanvib::ModelInfo {
+                name: #name,
+                description: #description,
+                coordinates: &Self::COORDINATES,
+                kinds: &Self::COORDINATE_KINDS,
+                supports: &Self::SUPPORTS,
+                springs: &Self::SPRINGS,
+                operating_point: &Self::OPERATING_POINT,
+                allow_free_modes: #allow_free,
+            };
+        }
+
+        #[doc = #params_doc]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #vis struct #params_ty {
+            #(#fields)*
+        }
+
+        #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+        impl ::core::default::Default for #params_ty {
+            fn default() -> Self {
+                Self { #(#defaults)* }
+            }
+        }
+
+        impl #params_ty {
+            /// Linearizes the model with these parameter values, through the generated energy
+            /// functions, and checks the result as the compiler checked the literal values.
+            pub fn linearize(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {
+                #p::linearize_checked(self, &#ty::INFO)
+            }
+        }
+
+        #[allow(
+            unused_variables, clippy::excessive_precision, clippy::unreadable_literal,
+            clippy::let_and_return, clippy::redundant_clone, clippy::neg_multiply,
+            clippy::double_neg, clippy::identity_op, clippy::unnecessary_cast
+        )]
+        impl #p::Energies for #params_ty {
+            fn kinetic<D: #p::num_dual::DualNum<Primitive = f64>>(&self, s: &#p::State<'_, D>) -> D {
+                let (q, qd, u, ud) = (s.q, s.qd, s.u, s.ud);
+                #t_stmts
+                #t_out
+            }
+            fn dissipation<D: #p::num_dual::DualNum<Primitive = f64>>(&self, s: &#p::State<'_, D>) -> D {
+                let (q, qd, u, ud) = (s.q, s.qd, s.u, s.ud);
+                #d_stmts
+                #d_out
+            }
+            fn gravity<D: #p::num_dual::DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> D {
+                #g_stmts
+                #g_out
+            }
+            fn stretches<D: #p::num_dual::DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> ::std::vec::Vec<D> {
+                #s_stmts
+                ::std::vec![#(#s_out),*]
+            }
+            fn spring_constants(&self) -> ::std::vec::Vec<f64> {
+                #k_stmts
+                ::std::vec![#(#k_out),*]
+            }
+        }
+
+        impl ::humanvib::Model for #ty {
+            fn info(&self) -> &'static ::humanvib::ModelInfo {
+                &#ty::INFO
+            }
+            fn linear_system(&self) -> ::humanvib::LinearSystem {
+                ::humanvib::LinearSystem::from_constants(
+                    &#ty::INFO,
+                    #ty::MASS.as_slice(),
+                    #ty::STIFFNESS.as_slice(),
+                    #ty::DAMPING.as_slice(),
+                    #ty::SUPPORT_MASS.as_slice(),
+                    #ty::SUPPORT_STIFFNESS.as_slice(),
+                    #ty::SUPPORT_DAMPING.as_slice(),
+                )
+            }
+            fn linearize_default(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {
+                <#params_ty as ::core::default::Default>::default().linearize()
+            }
+        }
+    }
+}

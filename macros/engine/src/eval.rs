@@ -1,0 +1,134 @@
+//! The interpreter of a [`Tape`], generic over the number type.
+//!
+//! Nodes that depend only on parameters are computed as plain `f64`; only the nodes that vary
+//! with the state carry dual numbers. That keeps the dual arithmetic (whose cost grows with
+//! the square of the number of variables) to the part of the graph that needs it.
+
+use crate::tape::{NodeId, Op, Tape};
+use num_dual::DualNum;
+
+/// A node's value: a plain number or a dual number.
+#[derive(Clone, Debug)]
+pub enum Val<D> {
+    /// Depends on parameters only.
+    C(f64),
+    /// Varies with the state.
+    V(D),
+}
+
+impl<D: DualNum<Primitive = f64>> Val<D> {
+    /// The value as the dual type.
+    pub fn into_dual(self) -> D {
+        match self {
+            Val::C(c) => D::from(c),
+            Val::V(d) => d,
+        }
+    }
+
+    /// The real part.
+    pub fn re(&self) -> f64 {
+        match self {
+            Val::C(c) => *c,
+            Val::V(d) => d.re(),
+        }
+    }
+}
+
+/// The state the tape is evaluated at: coordinates, their rates, support displacements and
+/// their rates.
+pub struct State<'a, D> {
+    /// Generalized coordinates.
+    pub q: &'a [D],
+    /// Their rates.
+    pub qd: &'a [D],
+    /// Support displacements (x, z per support).
+    pub u: &'a [D],
+    /// Their rates.
+    pub ud: &'a [D],
+}
+
+/// Evaluates the nodes marked in `need` (see [`Tape::needed`]); the others are `None`.
+pub fn eval<D: DualNum<Primitive = f64>>(
+    tape: &Tape,
+    need: &[bool],
+    params: &[f64],
+    s: &State<'_, D>,
+) -> Vec<Option<Val<D>>> {
+    let mut vals: Vec<Option<Val<D>>> = Vec::with_capacity(tape.len());
+    for (i, op) in tape.ops().iter().enumerate() {
+        if !need[i] {
+            vals.push(None);
+            continue;
+        }
+        let v = |n: NodeId| vals[n as usize].as_ref().expect("operand evaluated first");
+        let out = match *op {
+            Op::Const(bits) => Val::C(f64::from_bits(bits)),
+            Op::Param(p) => Val::C(params[p as usize]),
+            Op::Coord(k) => Val::V(s.q[k as usize].clone()),
+            Op::Rate(k) => Val::V(s.qd[k as usize].clone()),
+            Op::Support(k) => Val::V(s.u[k as usize].clone()),
+            Op::SupportRate(k) => Val::V(s.ud[k as usize].clone()),
+            Op::Add(a, b) => match (v(a), v(b)) {
+                (Val::C(x), Val::C(y)) => Val::C(x + y),
+                (Val::V(x), Val::C(y)) | (Val::C(y), Val::V(x)) => Val::V(x.clone() + *y),
+                (Val::V(x), Val::V(y)) => Val::V(x.clone() + y),
+            },
+            Op::Sub(a, b) => match (v(a), v(b)) {
+                (Val::C(x), Val::C(y)) => Val::C(x - y),
+                (Val::V(x), Val::C(y)) => Val::V(x.clone() - *y),
+                (Val::C(x), Val::V(y)) => Val::V(-y.clone() + *x),
+                (Val::V(x), Val::V(y)) => Val::V(x.clone() - y),
+            },
+            Op::Mul(a, b) => match (v(a), v(b)) {
+                (Val::C(x), Val::C(y)) => Val::C(x * y),
+                (Val::V(x), Val::C(y)) | (Val::C(y), Val::V(x)) => Val::V(x.clone() * *y),
+                (Val::V(x), Val::V(y)) => Val::V(x.clone() * y),
+            },
+            Op::Div(a, b) => match (v(a), v(b)) {
+                (Val::C(x), Val::C(y)) => Val::C(x / y),
+                (Val::V(x), Val::C(y)) => Val::V(x.clone() / *y),
+                (Val::C(x), Val::V(y)) => Val::V(y.recip() * *x),
+                (Val::V(x), Val::V(y)) => Val::V(x.clone() / y),
+            },
+            Op::Neg(a) => match v(a) {
+                Val::C(x) => Val::C(-x),
+                Val::V(x) => Val::V(-x.clone()),
+            },
+            Op::Sin(a) => unary(v(a), f64::sin, |d| d.sin()),
+            Op::Cos(a) => unary(v(a), f64::cos, |d| d.cos()),
+            Op::Tan(a) => unary(v(a), f64::tan, |d| d.tan()),
+            Op::Sqrt(a) => unary(v(a), f64::sqrt, |d| d.sqrt()),
+            Op::Powi(a, n) => unary(v(a), |x| x.powi(n), |d| d.powi(n)),
+        };
+        vals.push(Some(out));
+    }
+    vals
+}
+
+fn unary<D: DualNum<Primitive = f64>>(
+    v: &Val<D>,
+    f: impl Fn(f64) -> f64,
+    g: impl Fn(&D) -> D,
+) -> Val<D> {
+    match v {
+        Val::C(x) => Val::C(f(*x)),
+        Val::V(d) => Val::V(g(d)),
+    }
+}
+
+/// Evaluates nodes that depend on parameters only (masses, spring constants) as numbers.
+pub fn eval_constants(tape: &Tape, params: &[f64], roots: &[NodeId]) -> Vec<f64> {
+    let need = tape.needed(roots);
+    let empty: [f64; 0] = [];
+    let s = State {
+        q: &empty,
+        qd: &empty,
+        u: &empty,
+        ud: &empty,
+    };
+    let vals = eval::<f64>(tape, &need, params, &s);
+    roots
+        .iter()
+        .map(|&r| vals[r as usize].as_ref().map_or(f64::NAN, Val::re))
+        .collect()
+}

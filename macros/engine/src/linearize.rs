@@ -1,0 +1,261 @@
+//! Linearization at the operating point with dual numbers.
+//!
+//! M = d2T/dq' dq', C = d2D/dq' dq' and K = d2V/dq dq are Hessians computed exactly (to
+//! rounding) by second-order dual numbers; the support-coupling blocks are the mixed
+//! Hessians with respect to the support displacements and their rates.
+//!
+//! Static loads. The coordinates are measured from the operating point, and the springs carry
+//! the static load there: each spring holds the force it takes on when the model, built
+//! unstressed at the operating point, settles under gravity (the linear static deflection).
+//! Gravity is therefore balanced wherever springs can balance it, and what is left over is a
+//! generalized force that no spring resists: the operating point is then not an equilibrium.
+//! A preloaded spring whose stretch is a nonlinear function of the coordinates adds the
+//! geometric stiffness `force * d2s/dq2`.
+
+use crate::eval::{Val, State, eval};
+use crate::model::Model;
+use crate::tape::NodeId;
+use nalgebra::{DMatrix, DVector, Dyn, U1};
+use num_dual::{Derivative, Dual2DVec64, DualNum};
+
+/// The energies of a model, generic over the number type. Implemented by the interpreter
+/// ([`TapeEnergies`]) at compile time and by the code `human_model!` generates, at run time.
+pub trait Energies {
+    /// Kinetic energy T(q, q', u, u').
+    fn kinetic<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D;
+    /// Dissipation function D(q', u'; q) = sum 1/2 c s'^2.
+    fn dissipation<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D;
+    /// Potential energy of gravity V_g(q, u).
+    fn gravity<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> D;
+    /// The springs' stretches s_i(q, u).
+    fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D>;
+    /// The springs' constants, SI.
+    fn spring_constants(&self) -> Vec<f64>;
+}
+
+/// Sizes and operating point of a model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Layout {
+    /// Number of generalized coordinates.
+    pub dof: usize,
+    /// Number of support displacement variables (x and z per support).
+    pub support_vars: usize,
+    /// The operating point, SI.
+    pub q0: Vec<f64>,
+}
+
+/// The linearized model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Linearization {
+    /// Mass matrix M (n x n).
+    pub mass: DMatrix<f64>,
+    /// Stiffness matrix K (n x n), including gravity's and the preloads' geometric stiffness.
+    pub stiffness: DMatrix<f64>,
+    /// Damping matrix C (n x n) of the model's dampers.
+    pub damping: DMatrix<f64>,
+    /// d2T/dq' du' (n x s): support accelerations drive the coordinates through it.
+    pub support_mass: DMatrix<f64>,
+    /// d2V/dq du (n x s).
+    pub support_stiffness: DMatrix<f64>,
+    /// d2D/dq' du' (n x s).
+    pub support_damping: DMatrix<f64>,
+    /// d2T/du' du' (s x s).
+    pub support_mass_uu: DMatrix<f64>,
+    /// d2V/du du (s x s).
+    pub support_stiffness_uu: DMatrix<f64>,
+    /// d2D/du' du' (s x s).
+    pub support_damping_uu: DMatrix<f64>,
+    /// dV/dq at the operating point, springs' static forces included: zero at an equilibrium.
+    pub gradient: DVector<f64>,
+    /// Gravity's generalized force -dV_g/dq at the operating point.
+    pub gravity_force: DVector<f64>,
+    /// The static force in each spring (N, or N*m for a torsional spring), positive in tension.
+    pub spring_forces: Vec<f64>,
+    /// ds_i/dq for every spring (one row per spring).
+    pub stretch_gradients: DMatrix<f64>,
+}
+
+/// Dual-number variables seeded for a Hessian with respect to all of `x`.
+fn seed(x: &[f64]) -> Vec<Dual2DVec64> {
+    let n = x.len();
+    x.iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            let mut d = Dual2DVec64::from_re(v);
+            d.v1 = Derivative::derivative_generic(U1, Dyn(n), i);
+            d
+        })
+        .collect()
+}
+
+/// Value, gradient and Hessian of a seeded result.
+fn parts(d: Dual2DVec64, n: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
+    (
+        d.re,
+        d.v1.unwrap_generic(U1, Dyn(n)).transpose(),
+        d.v2.unwrap_generic(Dyn(n), Dyn(n)),
+    )
+}
+
+fn consts(v: &[f64]) -> Vec<Dual2DVec64> {
+    v.iter().map(|&x| Dual2DVec64::from_re(x)).collect()
+}
+
+/// Linearizes `e` at the operating point of `layout`.
+pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
+    let n = layout.dof;
+    let s = layout.support_vars;
+    let w = n + s;
+    let zeros_w = vec![0.0; w];
+
+    // Rates: T and D are quadratic in (q', u'), so their Hessians there are exact everywhere.
+    let rates = seed(&zeros_w);
+    let q0 = consts(&layout.q0);
+    let u0 = consts(&vec![0.0; s]);
+    let st = State {
+        q: &q0,
+        qd: &rates[..n],
+        u: &u0,
+        ud: &rates[n..],
+    };
+    let (_, _, ht) = parts(e.kinetic(&st), w);
+    let (_, _, hd) = parts(e.dissipation(&st), w);
+
+    // Positions.
+    let mut x0 = layout.q0.clone();
+    x0.extend(std::iter::repeat_n(0.0, s));
+    let pos = seed(&x0);
+    let (qv, uv) = pos.split_at(n);
+    let (_, grad_g, hess_g) = parts(e.gravity(qv, uv), w);
+    let k = e.spring_constants();
+    let stretches: Vec<_> = e
+        .stretches(qv, uv)
+        .into_iter()
+        .map(|d| parts(d, w))
+        .collect();
+
+    // Static preloads: solve K_s dq = -dV_g/dq in the least-squares sense.
+    let mut ks = DMatrix::zeros(n, n);
+    let mut stretch_gradients = DMatrix::zeros(stretches.len(), n);
+    for (i, (_, g, _)) in stretches.iter().enumerate() {
+        let gq = g.rows(0, n);
+        ks += k[i] * &gq * gq.transpose();
+        stretch_gradients.row_mut(i).copy_from(&gq.transpose());
+    }
+    let gq = grad_g.rows(0, n).into_owned();
+    let dq = least_squares_psd(&ks, &(-&gq));
+    let gradient = &gq + &ks * &dq;
+
+    let mut kfull = hess_g;
+    let mut spring_forces = Vec::with_capacity(stretches.len());
+    for (i, (_, g, h)) in stretches.iter().enumerate() {
+        let elong = g.rows(0, n).dot(&dq);
+        kfull += k[i] * (g * g.transpose() + elong * h);
+        spring_forces.push(k[i] * elong);
+    }
+    let sym = |m: DMatrix<f64>| (&m + m.transpose()) * 0.5;
+    let (ht, hd, kfull) = (sym(ht), sym(hd), sym(kfull));
+    let blk = |m: &DMatrix<f64>, r0: usize, c0: usize, r: usize, c: usize| {
+        m.view((r0, c0), (r, c)).into_owned()
+    };
+    Linearization {
+        mass: blk(&ht, 0, 0, n, n),
+        stiffness: blk(&kfull, 0, 0, n, n),
+        damping: blk(&hd, 0, 0, n, n),
+        support_mass: blk(&ht, 0, n, n, s),
+        support_stiffness: blk(&kfull, 0, n, n, s),
+        support_damping: blk(&hd, 0, n, n, s),
+        support_mass_uu: blk(&ht, n, n, s, s),
+        support_stiffness_uu: blk(&kfull, n, n, s, s),
+        support_damping_uu: blk(&hd, n, n, s, s),
+        gradient,
+        gravity_force: -gq,
+        spring_forces,
+        stretch_gradients,
+    }
+}
+
+/// x minimizing |A x - b| for symmetric positive semi-definite A, with the smallest norm.
+fn least_squares_psd(a: &DMatrix<f64>, b: &DVector<f64>) -> DVector<f64> {
+    let n = a.nrows();
+    if n == 0 || b.iter().all(|v| *v == 0.0) {
+        return DVector::zeros(n);
+    }
+    // Jacobi-like iteration on a small symmetric matrix converges; cap it anyway.
+    let Some(eig) = nalgebra::SymmetricEigen::try_new(a.clone(), 1e-15, 10_000) else {
+        return DVector::zeros(n);
+    };
+    let scale = eig.eigenvalues.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut x = DVector::zeros(n);
+    for (i, &l) in eig.eigenvalues.iter().enumerate() {
+        if l > 1e-12 * scale && l > 0.0 {
+            let v = eig.eigenvectors.column(i);
+            x += v * (v.dot(b) / l);
+        }
+    }
+    x
+}
+
+/// The interpreter's view of a resolved model: its tape evaluated with given parameters.
+pub struct TapeEnergies<'a> {
+    /// The model.
+    pub model: &'a Model,
+    /// Parameter values, SI, in declaration order.
+    pub params: Vec<f64>,
+}
+
+impl<'a> TapeEnergies<'a> {
+    /// With the model's literal parameter values.
+    pub fn new(model: &'a Model) -> TapeEnergies<'a> {
+        TapeEnergies {
+            model,
+            params: model.params.iter().map(|p| p.si).collect(),
+        }
+    }
+
+    fn run<D: DualNum<Primitive = f64>>(&self, roots: &[NodeId], s: &State<'_, D>) -> Vec<D> {
+        let need = self.model.tape.needed(roots);
+        let vals = eval(&self.model.tape, &need, &self.params, s);
+        roots
+            .iter()
+            .map(|&r| vals[r as usize].clone().map_or(D::from(0.0), Val::into_dual))
+            .collect()
+    }
+
+    /// The model's layout.
+    pub fn layout(&self) -> Layout {
+        Layout {
+            dof: self.model.dof(),
+            support_vars: self.model.support_vars(),
+            q0: self.model.q0.clone(),
+        }
+    }
+}
+
+impl Energies for TapeEnergies<'_> {
+    fn kinetic<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D {
+        self.run(&[self.model.kinetic], s).remove(0)
+    }
+
+    fn dissipation<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D {
+        self.run(&[self.model.dissipation], s).remove(0)
+    }
+
+    fn gravity<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> D {
+        let none: Vec<D> = Vec::new();
+        let s = State { q, qd: &none, u, ud: &none };
+        self.run(&[self.model.gravity_potential], &s).remove(0)
+    }
+
+    fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
+        let none: Vec<D> = Vec::new();
+        let s = State { q, qd: &none, u, ud: &none };
+        let roots: Vec<NodeId> = self.model.springs.iter().map(|e| e.stretch).collect();
+        self.run(&roots, &s)
+    }
+
+    fn spring_constants(&self) -> Vec<f64> {
+        let roots: Vec<NodeId> = self.model.springs.iter().map(|e| e.constant).collect();
+        crate::eval::eval_constants(&self.model.tape, &self.params, &roots)
+    }
+}

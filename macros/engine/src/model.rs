@@ -1,0 +1,166 @@
+//! The resolved model: names bound, units in SI, every expression a node of one [`Tape`].
+
+use crate::ast::Loc;
+use crate::tape::{NodeId, Tape};
+use crate::units::Dim;
+
+/// The kind of a generalized coordinate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CoordinateKind {
+    /// A translation, in metres.
+    Length,
+    /// A rotation, in radians.
+    Angle,
+}
+
+impl CoordinateKind {
+    /// Its dimension.
+    pub fn dim(self) -> Dim {
+        match self {
+            CoordinateKind::Length => Dim::LENGTH,
+            CoordinateKind::Angle => Dim::ANGLE,
+        }
+    }
+    /// `"length"` or `"angle"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CoordinateKind::Length => "length",
+            CoordinateKind::Angle => "angle",
+        }
+    }
+    /// The SI unit of the coordinate (`m` or `rad`).
+    pub fn unit(self) -> &'static str {
+        match self {
+            CoordinateKind::Length => "m",
+            CoordinateKind::Angle => "rad",
+        }
+    }
+    /// The SI unit of a generalized force on the coordinate (`N` or `N*m`).
+    pub fn force_unit(self) -> &'static str {
+        match self {
+            CoordinateKind::Length => "N",
+            CoordinateKind::Angle => "N*m",
+        }
+    }
+}
+
+/// A named value with its location.
+#[derive(Clone, Debug)]
+pub struct Named {
+    /// Its name.
+    pub name: String,
+    /// Where it was declared.
+    pub loc: Loc,
+}
+
+/// A parameter.
+#[derive(Clone, Debug)]
+pub struct Param {
+    /// Name and place.
+    pub id: Named,
+    /// Value in SI.
+    pub si: f64,
+    /// Dimension.
+    pub dim: Dim,
+    /// The SI unit written for reports (`kg`, `N/m`, ...).
+    pub unit: String,
+}
+
+/// A generalized coordinate.
+#[derive(Clone, Debug)]
+pub struct Coord {
+    /// Name and place.
+    pub id: Named,
+    /// Length or angle.
+    pub kind: CoordinateKind,
+}
+
+/// A body's mass properties and placement.
+#[derive(Clone, Debug)]
+pub struct Body {
+    /// Name and place.
+    pub id: Named,
+    /// Mass (parameters only).
+    pub mass: NodeId,
+    /// Rotational inertia about the centre of mass, if rigid.
+    pub inertia: Option<NodeId>,
+    /// x of the centre of mass.
+    pub x: NodeId,
+    /// z of the centre of mass.
+    pub z: NodeId,
+    /// Orientation.
+    pub angle: NodeId,
+}
+
+/// A linear spring or damper.
+#[derive(Clone, Debug)]
+pub struct Element {
+    /// Name and place.
+    pub id: Named,
+    /// Its constant (parameters only), SI.
+    pub constant: NodeId,
+    /// The stretch, a length or an angle.
+    pub stretch: NodeId,
+    /// The stretch's dimension.
+    pub dim: Dim,
+}
+
+/// A resolved model, ready to linearize.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// Public name (`thesis-9dof`).
+    pub name: String,
+    /// Rust type name.
+    pub type_name: String,
+    /// Description (the doc comment).
+    pub description: String,
+    /// Parameters in declaration order.
+    pub params: Vec<Param>,
+    /// Generalized coordinates in matrix order.
+    pub coords: Vec<Coord>,
+    /// Supports; each has two displacement variables, x then z.
+    pub supports: Vec<Named>,
+    /// Bodies.
+    pub bodies: Vec<Body>,
+    /// Springs.
+    pub springs: Vec<Element>,
+    /// Dampers.
+    pub dampers: Vec<Element>,
+    /// Gravity vector (x, z) in m/s^2, if declared.
+    pub gravity: Option<(f64, f64)>,
+    /// The operating point, SI.
+    pub q0: Vec<f64>,
+    /// Whether zero-stiffness modes are accepted.
+    pub allow_free_modes: bool,
+    /// The expression graph.
+    pub tape: Tape,
+    /// Kinetic energy T(q, q', u, u').
+    pub kinetic: NodeId,
+    /// Potential energy of gravity V_g(q, u).
+    pub gravity_potential: NodeId,
+    /// Dissipation function D = sum 1/2 c s'^2 of the dampers.
+    pub dissipation: NodeId,
+    /// For each coordinate, where its kinematics are written: the joint it drives, else its
+    /// declaration.
+    pub motion_locs: Vec<Loc>,
+    /// The whole model declaration's location.
+    pub loc: Loc,
+}
+
+impl Model {
+    /// Number of generalized coordinates.
+    pub fn dof(&self) -> usize {
+        self.coords.len()
+    }
+    /// Number of support displacement variables (two per support).
+    pub fn support_vars(&self) -> usize {
+        2 * self.supports.len()
+    }
+    /// Names of the support displacement variables: `seat.x`, `seat.z`, ...
+    pub fn support_var_names(&self) -> Vec<String> {
+        self.supports
+            .iter()
+            .flat_map(|s| [format!("{}.x", s.name), format!("{}.z", s.name)])
+            .collect()
+    }
+}

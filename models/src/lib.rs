@@ -1,0 +1,23 @@
+//! # humanvib-models
+//!
+//! Human-body vibration models, written with `human_model!`: the source thesis's seated
+//! models, with their printed parameters.
+
+pub mod thesis;
+
+use humanvib::Model;
+
+/// Every built-in model, by its public name.
+pub fn builtin() -> Vec<&'static dyn Model> {
+    vec![&thesis::Thesis9Dof, &thesis::Thesis11Dof]
+}
+
+/// A built-in model by name.
+pub fn find(name: &str) -> Option<&'static dyn Model> {
+    builtin().into_iter().find(|m| m.info().name == name)
+}
+
+/// The names of the built-in models.
+pub fn names() -> Vec<&'static str> {
+    builtin().into_iter().map(|m| m.info().name).collect()
+}

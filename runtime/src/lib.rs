@@ -1,0 +1,49 @@
+//! # humanvib
+//!
+//! Vibration of the human body, from a model written once. A model is declared with
+//! [`human_model!`]: bodies, coordinates, joints, springs, supports and gravity, with units.
+//! The macro derives the model's energies, linearizes them with dual numbers at compile time,
+//! checks the result (a model that is wrong does not compile) and emits the mass and
+//! stiffness matrices as constants. This crate solves them: natural frequencies and mode
+//! shapes ([`modal`]).
+//!
+//! ```
+//! use humanvib::{human_model, Model};
+//!
+//! human_model! {
+//!     /// A mass on a spring, standing on the floor.
+//!     pub model Bouncer {
+//!         parameters { m = 70 kg; k = 35 kN/m; }
+//!         gravity 9.81 m/s^2 along -z;
+//!         coordinates { z }
+//!         supports { floor }
+//!         bodies { body: point(m) at (0 m, z); }
+//!         springs { k: body.z - floor.z; }
+//!     }
+//! }
+//!
+//! let modes = Bouncer.linear_system().modes().unwrap();
+//! let f = (35_000.0f64 / 70.0).sqrt() / (2.0 * std::f64::consts::PI);
+//! assert!((modes.frequencies_hz()[0] - f).abs() < 1e-9 * f);
+//! ```
+
+// Generated code names this crate `::humanvib`; inside the crate that name is `self`.
+extern crate self as humanvib;
+
+pub mod modal;
+mod system;
+
+pub use humanvib_engine::CoordinateKind;
+pub use humanvib_engine::checks::Diagnostic;
+pub use humanvib_engine::{Energies, State};
+pub use humanvib_macros::human_model;
+pub use system::{LinearSystem, Model, ModelError, ModelInfo};
+
+/// What generated code needs; not part of the public API.
+#[doc(hidden)]
+pub mod __private {
+    pub use crate::system::linearize_checked;
+    pub use humanvib_engine::{Energies, State};
+    pub use nalgebra;
+    pub use num_dual;
+}
