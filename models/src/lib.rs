@@ -1,7 +1,8 @@
 //! # humanvib-models
 //!
 //! Human-body vibration models, written with `human_model!`: the source thesis's seated
-//! models, with their printed parameters.
+//! models, with their printed parameters, as one family of variants (arms lumped or as a
+//! double pendulum, with or without backrest).
 
 pub mod thesis;
 
@@ -9,7 +10,7 @@ use humanvib::Model;
 
 /// Every built-in model, by its public name.
 pub fn builtin() -> Vec<&'static dyn Model> {
-    vec![&thesis::Thesis9Dof, &thesis::Thesis11Dof]
+    thesis::Seated::variants().to_vec()
 }
 
 /// A built-in model by name.

@@ -219,6 +219,54 @@ pub struct GravityDecl {
     pub loc: Loc,
 }
 
+/// `if OPTION == VALUE` (or `!=`): a condition on a model option.
+#[derive(Clone, Debug)]
+pub struct Guard {
+    /// The option.
+    pub option: Ident,
+    /// The value compared with.
+    pub value: Ident,
+    /// `==` (true) or `!=` (false).
+    pub equal: bool,
+}
+
+/// An item that is part of the model only in the variants where all its guards hold.
+#[derive(Clone, Debug)]
+pub struct Guarded<T> {
+    /// Conditions, all of which must hold.
+    pub when: Vec<Guard>,
+    /// The item.
+    pub item: T,
+}
+
+/// The items of a guarded list that are active (callers pass a selected model, whose
+/// guards all hold).
+pub fn items<T>(v: &[Guarded<T>]) -> impl Iterator<Item = &T> {
+    v.iter().map(|g| &g.item)
+}
+
+/// `options { arms: lumped | pendulum; }`
+#[derive(Clone, Debug)]
+pub struct OptionDecl {
+    /// The option's name.
+    pub name: Ident,
+    /// Its values, the first being listed first in generated names.
+    pub values: Vec<Ident>,
+}
+
+/// `variants { #[name = "..."] TypeName(arms = lumped, backrest = with); }`
+#[derive(Clone, Debug)]
+pub struct VariantDecl {
+    /// Doc comment text.
+    pub doc: String,
+    /// `#[name = "..."]`.
+    pub public_name: Option<(String, Loc)>,
+    /// The variant's type name.
+    pub ident: Ident,
+    /// Option values it selects.
+    pub choices: Vec<(Ident, Ident)>,
+}
+
 /// A whole model declaration.
 #[derive(Clone, Debug)]
 pub struct ModelAst {
@@ -231,23 +279,27 @@ pub struct ModelAst {
     /// The type name.
     pub ident: Ident,
     /// `parameters { ... }`
-    pub parameters: Vec<Assign>,
+    pub parameters: Vec<Guarded<Assign>>,
     /// `gravity ...;`
     pub gravity: Vec<GravityDecl>,
     /// `coordinates { ... }`
-    pub coordinates: Vec<CoordDecl>,
+    pub coordinates: Vec<Guarded<CoordDecl>>,
     /// `supports { ... }`
-    pub supports: Vec<Ident>,
+    pub supports: Vec<Guarded<Ident>>,
     /// `bodies { ... }`
-    pub bodies: Vec<BodyDecl>,
+    pub bodies: Vec<Guarded<BodyDecl>>,
     /// `joints { ... }`
-    pub joints: Vec<JointDecl>,
+    pub joints: Vec<Guarded<JointDecl>>,
     /// `springs { ... }`
-    pub springs: Vec<ElementDecl>,
+    pub springs: Vec<Guarded<ElementDecl>>,
     /// `dampers { ... }`
-    pub dampers: Vec<ElementDecl>,
+    pub dampers: Vec<Guarded<ElementDecl>>,
     /// `operating_point { ... }`
-    pub operating_point: Vec<Assign>,
+    pub operating_point: Vec<Guarded<Assign>>,
     /// `allow free_modes;`
     pub allow_free_modes: bool,
+    /// `options { ... }`
+    pub options: Vec<OptionDecl>,
+    /// `variants { ... }`
+    pub variants: Vec<VariantDecl>,
 }

@@ -137,6 +137,38 @@ fn code(model: &Model, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
     (stmts, outs)
 }
 
+/// The items of every variant of a declaration, and for a family, the family's type.
+pub fn emit_family(f: &crate::Family) -> TokenStream {
+    let mut out = TokenStream::new();
+    for m in &f.members {
+        out.extend(emit(&m.model, &m.vis, &m.linearization));
+    }
+    if f.has_options {
+        let ty = &f.ident;
+        let vis = &f.vis;
+        let members = f.members.iter().map(|m| Ident::new(&m.model.type_name, Span::call_site()));
+        let count = f.members.len();
+        let doc = if f.doc.is_empty() {
+            format!("The family of models `{ty}`: its variants are each their own type.")
+        } else {
+            f.doc.clone()
+        };
+        out.extend(quote! {
+            #[doc = #doc]
+            #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+            #vis struct #ty;
+
+            impl #ty {
+                /// Every variant of the family, one per type.
+                pub fn variants() -> [&'static dyn ::humanvib::Model; #count] {
+                    [#(&#members),*]
+                }
+            }
+        });
+    }
+    out
+}
+
 /// The items of a model that passed every check.
 pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenStream {
     let ty = Ident::new(&model.type_name, Span::call_site());

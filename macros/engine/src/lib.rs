@@ -10,6 +10,7 @@ pub mod ast;
 pub mod checks;
 pub mod emit;
 pub mod eval;
+pub mod family;
 pub mod linearize;
 pub mod model;
 pub mod parse;
@@ -22,6 +23,8 @@ pub use linearize::{Energies, Layout, Linearization, linearize};
 pub use model::CoordinateKind;
 
 use proc_macro2::TokenStream;
+use resolve::{Problem, to_syn};
+use std::collections::HashMap;
 
 /// A model that passed every check: its resolved form and its linearization.
 #[derive(Clone, Debug)]
@@ -34,11 +37,24 @@ pub struct Compiled {
     pub vis: syn::Visibility,
 }
 
-/// Parses, resolves, linearizes and checks a model. All errors found are returned at once,
-/// each spanning its culprit.
-pub fn compile(tokens: TokenStream) -> Result<Compiled, syn::Error> {
-    let ast = parse::parse_model(tokens)?;
-    let model = resolve::resolve(&ast)?;
+/// Every variant of a declaration (one, for a declaration without options).
+#[derive(Clone, Debug)]
+pub struct Family {
+    /// The declaration's type name.
+    pub ident: syn::Ident,
+    /// Its doc text.
+    pub doc: String,
+    /// Visibility.
+    pub vis: syn::Visibility,
+    /// Whether it declares options (then it is a family of variant types).
+    pub has_options: bool,
+    /// The variants, each its own type.
+    pub members: Vec<Compiled>,
+}
+
+/// Resolves, linearizes and checks one selected model.
+pub fn compile_model(ast: &ast::ModelAst) -> Result<(model::Model, Linearization), Vec<Problem>> {
+    let model = resolve::resolve(ast)?;
     let energies = linearize::TapeEnergies::new(&model);
     let lin = linearize(&energies, &energies.layout());
     let coords: Vec<&str> = model.coords.iter().map(|c| c.id.name.as_str()).collect();
@@ -50,34 +66,117 @@ pub fn compile(tokens: TokenStream) -> Result<Compiled, syn::Error> {
         springs: &springs,
         allow_free_modes: model.allow_free_modes,
     };
-    let mut err: Option<syn::Error> = None;
-    for d in checks::check(&lin, &names) {
-        let loc = match d.culprit {
-            checks::Culprit::Model => model.loc,
-            checks::Culprit::Coordinate(i) => model.coords[i].id.loc,
-            checks::Culprit::Kinematics(i) => model.motion_locs[i],
-            checks::Culprit::Spring(i) => model.springs[i].id.loc,
-        };
-        let e = resolve::error(loc, &d.message, d.help.as_deref());
-        match &mut err {
-            Some(all) => all.combine(e),
-            None => err = Some(e),
+    let problems: Vec<Problem> = checks::check(&lin, &names)
+        .into_iter()
+        .map(|d| {
+            let loc = match d.culprit {
+                checks::Culprit::Model => model.loc,
+                checks::Culprit::Coordinate(i) => model.coords[i].id.loc,
+                checks::Culprit::Kinematics(i) => model.motion_locs[i],
+                checks::Culprit::Spring(i) => model.springs[i].id.loc,
+            };
+            Problem::new(loc, &d.message, d.help.as_deref())
+        })
+        .collect();
+    if problems.is_empty() {
+        Ok((model, lin))
+    } else {
+        Err(problems)
+    }
+}
+
+/// Parses a declaration and compiles every variant. All errors of all variants are returned
+/// at once, each spanning its culprit; one that shows in some variants only says which.
+pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
+    let ast = parse::parse_model(tokens)?;
+    let combos = family::combinations(&ast).map_err(|p| to_syn(&p))?;
+    let mut members = Vec::new();
+    let mut order: Vec<String> = Vec::new();
+    let mut found: HashMap<String, (Problem, Vec<usize>)> = HashMap::new();
+    for (ci, c) in combos.iter().enumerate() {
+        let selected = family::select(&ast, &c.choices);
+        match compile_model(&selected) {
+            Ok((model, lin)) => {
+                for (ty, public, desc) in &c.names {
+                    let mut m = model.clone();
+                    m.type_name = ty.to_string();
+                    m.name = public.clone();
+                    m.description = desc.clone();
+                    members.push(Compiled {
+                        model: m,
+                        linearization: lin.clone(),
+                        vis: ast.vis.clone(),
+                    });
+                }
+            }
+            Err(ps) => {
+                for p in ps {
+                    let k = p.key();
+                    match found.get_mut(&k) {
+                        Some((_, cs)) => cs.push(ci),
+                        None => {
+                            order.push(k.clone());
+                            found.insert(k, (p, vec![ci]));
+                        }
+                    }
+                }
+            }
         }
     }
-    match err {
-        Some(e) => Err(e),
-        None => Ok(Compiled {
-            model,
-            linearization: lin,
-            vis: ast.vis,
-        }),
+    if !order.is_empty() {
+        let problems: Vec<Problem> = order
+            .iter()
+            .map(|k| {
+                let (p, cs) = &found[k];
+                let mut p = p.clone();
+                if cs.len() < combos.len() {
+                    let which = cs
+                        .iter()
+                        .map(|&ci| {
+                            let c = &combos[ci];
+                            let sel = c
+                                .choices
+                                .iter()
+                                .map(|(o, v)| format!("{o} = {v}"))
+                                .collect::<Vec<_>>()
+                                .join(", ");
+                            format!("`{}` ({sel})", c.names[0].0)
+                        })
+                        .collect::<Vec<_>>()
+                        .join(", ");
+                    p.message = format!("{}\n\n= note: in variant {which}", p.message);
+                }
+                p
+            })
+            .collect();
+        return Err(to_syn(&problems));
+    }
+    Ok(Family {
+        ident: ast.ident.clone(),
+        doc: ast.doc.clone(),
+        vis: ast.vis.clone(),
+        has_options: !ast.options.is_empty(),
+        members,
+    })
+}
+
+/// Parses, resolves, linearizes and checks a declaration without options.
+pub fn compile(tokens: TokenStream) -> Result<Compiled, syn::Error> {
+    let mut f = compile_family(tokens)?;
+    if f.members.len() == 1 && !f.has_options {
+        Ok(f.members.remove(0))
+    } else {
+        Err(syn::Error::new(
+            f.ident.span(),
+            "this declaration has options: compile it with `compile_family`",
+        ))
     }
 }
 
 /// The whole macro: model tokens in, generated items (or compile errors) out.
 pub fn expand(tokens: TokenStream) -> TokenStream {
-    match compile(tokens) {
-        Ok(c) => emit::emit(&c.model, &c.vis, &c.linearization),
+    match compile_family(tokens) {
+        Ok(f) => emit::emit_family(&f),
         Err(e) => e.to_compile_error(),
     }
 }

@@ -8,7 +8,7 @@ use crate::ast::*;
 use crate::units::{self, Dim};
 use proc_macro2::{Delimiter, TokenStream, TokenTree};
 use syn::parse::{ParseStream, Parser};
-use syn::{Ident, LitFloat, LitInt, LitStr, Token};
+use syn::{Ident, LitFloat, LitInt, Token};
 
 mod kw {
     syn::custom_keyword!(model);
@@ -39,6 +39,8 @@ mod kw {
     syn::custom_keyword!(relative);
     syn::custom_keyword!(stiffness);
     syn::custom_keyword!(damping);
+    syn::custom_keyword!(options);
+    syn::custom_keyword!(variants);
 }
 
 /// Collects errors; combines them into one `syn::Error` at the end.
@@ -62,12 +64,11 @@ pub fn parse_model(tokens: TokenStream) -> syn::Result<ModelAst> {
     Parser::parse2(model_decl, tokens)
 }
 
-fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
-    let attrs = input.call(syn::Attribute::parse_outer)?;
+/// The doc text and `#[name = "..."]` of a model or variant.
+fn doc_and_name(attrs: &[syn::Attribute]) -> syn::Result<(String, Option<(String, Loc)>)> {
     let mut doc = Vec::new();
     let mut public_name = None;
-    let mut errs = Errors::default();
-    for a in &attrs {
+    for a in attrs {
         if a.path().is_ident("doc") {
             if let syn::Meta::NameValue(nv) = &a.meta
                 && let syn::Expr::Lit(syn::ExprLit {
@@ -78,32 +79,33 @@ fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
                 doc.push(s.value().trim().to_string());
             }
         } else if a.path().is_ident("name") {
-            let r = (|| -> syn::Result<(String, Loc)> {
-                let nv = a.meta.require_name_value()?;
-                let lit: LitStr = match &nv.value {
-                    syn::Expr::Lit(syn::ExprLit {
-                        lit: syn::Lit::Str(s),
-                        ..
-                    }) => s.clone(),
-                    other => {
-                        return Err(syn::Error::new_spanned(
-                            other,
-                            "the model's name is a string, e.g. #[name = \"seated-9dof\"]",
-                        ));
-                    }
-                };
-                Ok((lit.value(), Loc::at(lit.span())))
-            })();
-            if let Some(n) = errs.take(r) {
-                public_name = Some(n);
+            let nv = a.meta.require_name_value()?;
+            match &nv.value {
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(s),
+                    ..
+                }) => public_name = Some((s.value(), Loc::at(s.span()))),
+                other => {
+                    return Err(syn::Error::new_spanned(
+                        other,
+                        "the name is a string, e.g. #[name = \"seated-9dof\"]",
+                    ));
+                }
             }
         } else {
-            errs.push(syn::Error::new_spanned(
+            return Err(syn::Error::new_spanned(
                 a,
-                "unknown attribute: a model takes doc comments and #[name = \"...\"]",
+                "unknown attribute: a model or variant takes doc comments and #[name = \"...\"]",
             ));
         }
     }
+    Ok((doc.join("\n"), public_name))
+}
+
+fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
+    let attrs = input.call(syn::Attribute::parse_outer)?;
+    let mut errs = Errors::default();
+    let (doc, public_name) = errs.take(doc_and_name(&attrs)).unwrap_or_default();
     let vis: syn::Visibility = input.parse()?;
     input
         .parse::<kw::model>()
@@ -115,7 +117,7 @@ fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
         errs.push(input.error("one model per `human_model!`; nothing may follow its `}`"));
     }
     let mut m = ModelAst {
-        doc: doc.join("\n"),
+        doc,
         public_name,
         vis,
         ident,
@@ -129,6 +131,8 @@ fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
         dampers: vec![],
         operating_point: vec![],
         allow_free_modes: false,
+        options: vec![],
+        variants: vec![],
     };
     sections(&body, &mut m, &mut errs);
     match errs.0 {
@@ -137,7 +141,7 @@ fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
     }
 }
 
-const SECTIONS: &str = "parameters, gravity, coordinates, supports, bodies, joints, springs, dampers, operating_point, allow";
+const SECTIONS: &str = "options, variants, parameters, gravity, coordinates, supports, bodies, joints, springs, dampers, operating_point, allow";
 
 fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Errors) {
     while !input.is_empty() {
@@ -145,72 +149,51 @@ fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Errors) {
             let la = input.lookahead1();
             if la.peek(kw::parameters) {
                 input.parse::<kw::parameters>()?;
-                for s in block(input, errs)? {
-                    if let Some(a) = errs.take(Parser::parse2(assign, s)) {
-                        m.parameters.push(a);
-                    }
-                }
+                stmts(input, ';', errs, &mut m.parameters, assign)?;
             } else if la.peek(kw::operating_point) {
                 input.parse::<kw::operating_point>()?;
-                for s in block(input, errs)? {
-                    if let Some(a) = errs.take(Parser::parse2(assign, s)) {
-                        m.operating_point.push(a);
-                    }
-                }
+                stmts(input, ';', errs, &mut m.operating_point, assign)?;
             } else if la.peek(kw::gravity) {
                 let g = gravity(input)?;
                 m.gravity.push(g);
             } else if la.peek(kw::allow) {
                 input.parse::<kw::allow>()?;
-                input.parse::<kw::free_modes>().map_err(|e| {
-                    syn::Error::new(e.span(), "expected `allow free_modes;`")
-                })?;
+                input
+                    .parse::<kw::free_modes>()
+                    .map_err(|e| syn::Error::new(e.span(), "expected `allow free_modes;`"))?;
                 input.parse::<Token![;]>()?;
                 m.allow_free_modes = true;
             } else if la.peek(kw::coordinates) {
                 input.parse::<kw::coordinates>()?;
-                for s in list(input, errs)? {
-                    if let Some(c) = errs.take(Parser::parse2(coord_decl, s)) {
-                        m.coordinates.push(c);
-                    }
-                }
+                stmts(input, ',', errs, &mut m.coordinates, coord_decl)?;
             } else if la.peek(kw::supports) {
                 input.parse::<kw::supports>()?;
-                for s in list(input, errs)? {
-                    if let Some(c) = errs.take(Parser::parse2(lone_ident, s)) {
-                        m.supports.push(c);
-                    }
-                }
+                stmts(input, ',', errs, &mut m.supports, lone_ident)?;
             } else if la.peek(kw::bodies) {
                 input.parse::<kw::bodies>()?;
-                for s in block(input, errs)? {
-                    if let Some(b) = errs.take(Parser::parse2(body_decl, s)) {
-                        m.bodies.push(b);
-                    }
-                }
+                stmts(input, ';', errs, &mut m.bodies, body_decl)?;
             } else if la.peek(kw::joints) {
                 input.parse::<kw::joints>()?;
-                for s in block(input, errs)? {
-                    if let Some(j) = errs.take(Parser::parse2(joint_decl, s)) {
-                        m.joints.push(j);
-                    }
-                }
+                stmts(input, ';', errs, &mut m.joints, joint_decl)?;
             } else if la.peek(kw::springs) {
                 input.parse::<kw::springs>()?;
-                for s in block(input, errs)? {
-                    if let Some(e) = errs.take(Parser::parse2(|i: ParseStream| element(i, true), s))
-                    {
-                        m.springs.push(e);
-                    }
-                }
+                stmts(input, ';', errs, &mut m.springs, |i: ParseStream| element(i, true))?;
             } else if la.peek(kw::dampers) {
                 input.parse::<kw::dampers>()?;
-                for s in block(input, errs)? {
-                    if let Some(e) =
-                        errs.take(Parser::parse2(|i: ParseStream| element(i, false), s))
-                    {
-                        m.dampers.push(e);
-                    }
+                stmts(input, ';', errs, &mut m.dampers, |i: ParseStream| element(i, false))?;
+            } else if la.peek(kw::options) {
+                input.parse::<kw::options>()?;
+                let mut v = Vec::new();
+                stmts(input, ';', errs, &mut v, option_decl)?;
+                for g in v {
+                    m.options.push(g.item);
+                }
+            } else if la.peek(kw::variants) {
+                input.parse::<kw::variants>()?;
+                let mut v = Vec::new();
+                stmts(input, ';', errs, &mut v, variant_decl)?;
+                for g in v {
+                    m.variants.push(g.item);
                 }
             } else {
                 let e = la.error();
@@ -243,56 +226,200 @@ fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Errors) {
     }
 }
 
-/// A braced block split into statements at top-level `;`.
-fn block(input: ParseStream, errs: &mut Errors) -> syn::Result<Vec<TokenStream>> {
-    split(input, ';', errs)
-}
-
-/// A braced block split into items at top-level `,` (or `;`).
-fn list(input: ParseStream, errs: &mut Errors) -> syn::Result<Vec<TokenStream>> {
-    split(input, ',', errs)
-}
-
-fn split(input: ParseStream, sep: char, errs: &mut Errors) -> syn::Result<Vec<TokenStream>> {
-    let group: proc_macro2::Group = input.parse().map_err(|e| {
-        syn::Error::new(e.span(), "expected `{ ... }` after the section's name")
-    })?;
+/// A braced section body: its statements (or list items), each parsed by `f`, with the
+/// guards of the `if` blocks they stand in.
+fn stmts<T>(
+    input: ParseStream,
+    sep: char,
+    errs: &mut Errors,
+    out: &mut Vec<Guarded<T>>,
+    f: impl Fn(ParseStream) -> syn::Result<T> + Copy,
+) -> syn::Result<()> {
+    let group: proc_macro2::Group = input
+        .parse()
+        .map_err(|e| syn::Error::new(e.span(), "expected `{ ... }` after the section's name"))?;
     if group.delimiter() != Delimiter::Brace {
         return Err(syn::Error::new(
             group.span(),
             "a section's body is written in braces `{ ... }`",
         ));
     }
-    let mut out = Vec::new();
-    let mut cur = TokenStream::new();
-    let mut last_sep = None;
-    for tt in group.stream() {
-        let is_sep = matches!(&tt, TokenTree::Punct(p) if p.as_char() == sep || p.as_char() == ';');
-        if is_sep {
-            if cur.is_empty() {
-                if sep == ';' {
-                    errs.push(syn::Error::new(tt.span(), "empty statement: stray `;`"));
-                }
-            } else {
-                out.push(std::mem::take(&mut cur));
-            }
-            last_sep = Some(tt.span());
+    guarded_stmts(group.stream(), sep, &[], errs, out, f);
+    Ok(())
+}
+
+enum Else {
+    Block(TokenStream),
+    If(TokenStream),
+}
+
+struct IfStmt {
+    guard: Guard,
+    then: TokenStream,
+    els: Option<Else>,
+}
+
+fn if_stmt(input: ParseStream) -> syn::Result<IfStmt> {
+    input.parse::<Token![if]>()?;
+    let option: Ident = input
+        .parse()
+        .map_err(|e| syn::Error::new(e.span(), "expected `if OPTION == VALUE { ... }`"))?;
+    let equal = if input.peek(Token![==]) {
+        input.parse::<Token![==]>()?;
+        true
+    } else if input.peek(Token![!=]) {
+        input.parse::<Token![!=]>()?;
+        false
+    } else {
+        return Err(input.error("expected `==` or `!=`: a condition is `if OPTION == VALUE`"));
+    };
+    let value: Ident = input.parse()?;
+    let body: proc_macro2::Group = input.parse()?;
+    if body.delimiter() != Delimiter::Brace {
+        return Err(syn::Error::new(body.span(), "expected `{ ... }` after the condition"));
+    }
+    let els = if input.peek(Token![else]) {
+        input.parse::<Token![else]>()?;
+        if input.peek(Token![if]) {
+            Some(Else::If(input.parse()?))
         } else {
-            cur.extend([tt]);
+            let g: proc_macro2::Group = input.parse()?;
+            if g.delimiter() != Delimiter::Brace {
+                return Err(syn::Error::new(g.span(), "expected `{ ... }` after `else`"));
+            }
+            Some(Else::Block(g.stream()))
+        }
+    } else {
+        None
+    };
+    if !input.is_empty() {
+        return Err(input.error("unexpected tokens after the `if` block"));
+    }
+    Ok(IfStmt {
+        guard: Guard {
+            option,
+            value,
+            equal,
+        },
+        then: body.stream(),
+        els,
+    })
+}
+
+fn guarded_stmts<T>(
+    ts: TokenStream,
+    sep: char,
+    when: &[Guard],
+    errs: &mut Errors,
+    out: &mut Vec<Guarded<T>>,
+    f: impl Fn(ParseStream) -> syn::Result<T> + Copy,
+) {
+    for s in split(ts, sep, errs) {
+        let starts_with_if = matches!(s.clone().into_iter().next(), Some(TokenTree::Ident(i)) if i == "if");
+        if starts_with_if {
+            let Some(st) = errs.take(Parser::parse2(if_stmt, s)) else {
+                continue;
+            };
+            let mut w = when.to_vec();
+            w.push(st.guard.clone());
+            guarded_stmts(st.then, sep, &w, errs, out, f);
+            if let Some(e) = st.els {
+                let mut w = when.to_vec();
+                w.push(Guard {
+                    equal: !st.guard.equal,
+                    ..st.guard
+                });
+                match e {
+                    Else::Block(ts) | Else::If(ts) => guarded_stmts(ts, sep, &w, errs, out, f),
+                }
+            }
+        } else if let Some(item) = errs.take(Parser::parse2(f, s)) {
+            out.push(Guarded {
+                when: when.to_vec(),
+                item,
+            });
+        }
+    }
+}
+
+/// Splits tokens into statements at top-level `sep` (and `;`). An `if` block ends its
+/// statement at its closing brace, unless `else` follows.
+fn split(ts: TokenStream, sep: char, errs: &mut Errors) -> Vec<TokenStream> {
+    let tts: Vec<TokenTree> = ts.into_iter().collect();
+    let mut out = Vec::new();
+    let mut cur: Vec<TokenTree> = Vec::new();
+    for (i, tt) in tts.iter().enumerate() {
+        let is_sep = matches!(tt, TokenTree::Punct(p) if p.as_char() == sep || p.as_char() == ';');
+        if is_sep {
+            if !cur.is_empty() {
+                out.push(cur.drain(..).collect());
+            }
+            continue;
+        }
+        cur.push(tt.clone());
+        let in_if = matches!(cur.first(), Some(TokenTree::Ident(id)) if id == "if");
+        let is_block = matches!(tt, TokenTree::Group(g) if g.delimiter() == Delimiter::Brace);
+        let else_follows = matches!(tts.get(i + 1), Some(TokenTree::Ident(id)) if id == "else");
+        if in_if && is_block && !else_follows {
+            out.push(cur.drain(..).collect());
         }
     }
     if !cur.is_empty() {
         if sep == ';' {
-            let span = cur.clone().into_iter().last().map(|t| t.span());
+            let span = cur.last().map(|t| t.span());
             errs.push(syn::Error::new(
-                span.unwrap_or(group.span_close()),
+                span.unwrap_or_else(proc_macro2::Span::call_site),
                 "expected `;` at the end of this statement",
             ));
         }
-        out.push(cur);
+        out.push(cur.into_iter().collect());
     }
-    let _ = last_sep;
-    Ok(out)
+    out
+}
+
+fn option_decl(input: ParseStream) -> syn::Result<OptionDecl> {
+    let name: Ident = input.parse()?;
+    input
+        .parse::<Token![:]>()
+        .map_err(|e| syn::Error::new(e.span(), "an option is `name: value1 | value2`"))?;
+    let mut values = vec![input.parse::<Ident>()?];
+    while input.peek(Token![|]) {
+        input.parse::<Token![|]>()?;
+        values.push(input.parse()?);
+    }
+    if !input.is_empty() {
+        return Err(input.error("an option is `name: value1 | value2 | ...`"));
+    }
+    Ok(OptionDecl { name, values })
+}
+
+fn variant_decl(input: ParseStream) -> syn::Result<VariantDecl> {
+    let attrs = input.call(syn::Attribute::parse_outer)?;
+    let (doc, public_name) = doc_and_name(&attrs)?;
+    let ident: Ident = input.parse()?;
+    let c;
+    syn::parenthesized!(c in input);
+    let mut choices = Vec::new();
+    while !c.is_empty() {
+        let o: Ident = c.parse()?;
+        c.parse::<Token![=]>()
+            .map_err(|e| syn::Error::new(e.span(), "a variant selects `option = value`"))?;
+        let v: Ident = c.parse()?;
+        choices.push((o, v));
+        if c.is_empty() {
+            break;
+        }
+        c.parse::<Token![,]>()?;
+    }
+    if !input.is_empty() {
+        return Err(input.error("a variant is `Name(option = value, ...)`"));
+    }
+    Ok(VariantDecl {
+        doc,
+        public_name,
+        ident,
+        choices,
+    })
 }
 
 fn lone_ident(input: ParseStream) -> syn::Result<Ident> {

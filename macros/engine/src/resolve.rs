@@ -62,7 +62,7 @@ enum Scope {
 
 struct Resolver {
     tape: Tape,
-    errors: Option<syn::Error>,
+    errors: Vec<Problem>,
     names: HashMap<String, (Sym, Loc)>,
     params: Vec<Param>,
     coords: Vec<Coord>,
@@ -72,22 +72,47 @@ struct Resolver {
     gravity: Option<(f64, f64, f64)>,
 }
 
-/// An error message with a help line, as the compiler shows it.
-pub fn error(loc: Loc, message: impl AsRef<str>, help: Option<&str>) -> syn::Error {
-    let text = match help {
-        Some(h) => format!("{}\n\n= help: {h}", message.as_ref()),
-        None => message.as_ref().to_string(),
-    };
-    syn::Error::new_spanned(loc, text)
+/// A mistake in a model: where, and the message (with its help line) the compiler shows.
+#[derive(Clone, Debug)]
+pub struct Problem {
+    /// The culprit's source range.
+    pub loc: Loc,
+    /// The message, help included.
+    pub message: String,
+}
+
+impl Problem {
+    /// A problem with an optional help line.
+    pub fn new(loc: Loc, message: impl AsRef<str>, help: Option<&str>) -> Problem {
+        let message = match help {
+            Some(h) => format!("{}\n\n= help: {h}", message.as_ref()),
+            None => message.as_ref().to_string(),
+        };
+        Problem { loc, message }
+    }
+
+    /// A key telling two reports of the same mistake apart from different mistakes.
+    pub fn key(&self) -> String {
+        format!("{:?}|{:?}|{}", self.loc.start, self.loc.end, self.message)
+    }
+}
+
+/// All problems as one compiler error (each keeps its own span).
+pub fn to_syn(problems: &[Problem]) -> syn::Error {
+    let mut all: Option<syn::Error> = None;
+    for p in problems {
+        let e = syn::Error::new_spanned(p.loc, &p.message);
+        match &mut all {
+            Some(a) => a.combine(e),
+            None => all = Some(e),
+        }
+    }
+    all.unwrap_or_else(|| syn::Error::new(proc_macro2::Span::call_site(), "invalid model"))
 }
 
 impl Resolver {
     fn err(&mut self, loc: Loc, message: impl AsRef<str>, help: Option<&str>) {
-        let e = error(loc, message, help);
-        match &mut self.errors {
-            Some(all) => all.combine(e),
-            None => self.errors = Some(e),
-        }
+        self.errors.push(Problem::new(loc, message, help));
     }
 
     fn declare(&mut self, ident: &syn::Ident, sym: Sym) -> bool {
@@ -419,20 +444,29 @@ impl Resolver {
 }
 
 /// Resolves a parsed model. All errors found are returned together.
-pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
+pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
     let mut r = Resolver {
         tape: Tape::new(),
-        errors: None,
+        errors: Vec::new(),
         names: HashMap::new(),
         params: vec![],
         coords: vec![],
-        frames: vec![None; ast.bodies.len()],
+        frames: vec![],
         used_params: vec![],
         used_coords: vec![],
         gravity: None,
     };
     let model_loc = Loc::of(&ast.ident);
+    let parameters: Vec<&Assign> = items(&ast.parameters).collect();
+    let coordinates: Vec<&CoordDecl> = items(&ast.coordinates).collect();
+    let supports_decl: Vec<&syn::Ident> = items(&ast.supports).collect();
+    let bodies: Vec<&BodyDecl> = items(&ast.bodies).collect();
+    let joints: Vec<&JointDecl> = items(&ast.joints).collect();
+    let springs_decl: Vec<&ElementDecl> = items(&ast.springs).collect();
+    let dampers_decl: Vec<&ElementDecl> = items(&ast.dampers).collect();
+    let operating_point: Vec<&Assign> = items(&ast.operating_point).collect();
 
+    r.frames = vec![None; bodies.len()];
     // Gravity first: `g` may appear in expressions.
     for (i, g) in ast.gravity.iter().enumerate() {
         if i > 0 {
@@ -458,7 +492,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
         }
     }
 
-    for p in &ast.parameters {
+    for p in parameters.iter().copied() {
         let i = r.params.len();
         if r.declare(&p.name, Sym::Param(i)) {
             r.params.push(Param {
@@ -473,7 +507,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
             r.used_params.push(false);
         }
     }
-    for c in &ast.coordinates {
+    for c in coordinates.iter().copied() {
         let i = r.coords.len();
         if r.declare(&c.name, Sym::Coord(i)) {
             r.coords.push(Coord {
@@ -489,7 +523,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
             r.used_coords.push(false);
         }
     }
-    if ast.coordinates.is_empty() {
+    if coordinates.is_empty() {
         r.err(
             model_loc,
             "the model has no coordinates",
@@ -497,7 +531,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
         );
     }
     let mut supports = Vec::new();
-    for s in &ast.supports {
+    for s in &supports_decl {
         if r.declare(s, Sym::Support(supports.len())) {
             supports.push(Named {
                 name: s.to_string(),
@@ -505,19 +539,19 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
             });
         }
     }
-    let mut body_index = vec![usize::MAX; ast.bodies.len()];
-    for (i, b) in ast.bodies.iter().enumerate() {
+    let mut body_index = vec![usize::MAX; bodies.len()];
+    for (i, b) in bodies.iter().enumerate() {
         if r.declare(&b.name, Sym::Body(i)) {
             body_index[i] = i;
         }
     }
-    if ast.bodies.is_empty() {
+    if bodies.is_empty() {
         r.err(model_loc, "the model has no bodies", Some("declare them: `bodies { head: point(m5) at (0 m, z5); }`"));
     }
 
     // Masses and placements of the bodies placed directly.
-    let mut masses: Vec<Option<(NodeId, Option<NodeId>)>> = vec![None; ast.bodies.len()];
-    for (i, b) in ast.bodies.iter().enumerate() {
+    let mut masses: Vec<Option<(NodeId, Option<NodeId>)>> = vec![None; bodies.len()];
+    for (i, b) in bodies.iter().enumerate() {
         let m = r.positive(&b.mass, Dim::MASS, &format!("the mass of `{}`", b.name));
         let inertia = match &b.inertia {
             Some(e) => r
@@ -557,8 +591,8 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
     }
 
     // Joints place their children, parents first.
-    let mut child_of: Vec<Option<usize>> = vec![None; ast.bodies.len()];
-    for (j, jd) in ast.joints.iter().enumerate() {
+    let mut child_of: Vec<Option<usize>> = vec![None; bodies.len()];
+    for (j, jd) in joints.iter().enumerate() {
         let child = match r.lookup(&jd.child) {
             Some(Sym::Body(c)) => c,
             Some(s) => {
@@ -587,7 +621,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
             r.err(Loc::of(&jd.child), format!("`{}` cannot hang from itself", jd.child), None);
             continue;
         }
-        if ast.bodies[child].at.is_some() {
+        if bodies[child].at.is_some() {
             r.err(
                 Loc::of(&jd.child),
                 format!("`{}` is placed twice: by `at` in `bodies` and by joint `{}`", jd.child, jd.name),
@@ -598,7 +632,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
         if let Some(prev) = child_of[child] {
             r.err(
                 Loc::of(&jd.child),
-                format!("`{}` already hangs from joint `{}`: a body has one parent", jd.child, ast.joints[prev].name),
+                format!("`{}` already hangs from joint `{}`: a body has one parent", jd.child, joints[prev].name),
                 None,
             );
             continue;
@@ -610,12 +644,12 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
     let mut progress = true;
     while progress {
         progress = false;
-        for c in 0..ast.bodies.len() {
+        for c in 0..bodies.len() {
             let Some(j) = child_of[c] else { continue };
             if placed[c] {
                 continue;
             }
-            let jd = &ast.joints[j];
+            let jd = &joints[j];
             let parent_frame = match r.lookup(&jd.parent) {
                 Some(Sym::Support(s)) => {
                     let x = r.tape.leaf(Op::Support((2 * s) as u32));
@@ -639,14 +673,14 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
             }
         }
     }
-    for (c, b) in ast.bodies.iter().enumerate() {
+    for (c, b) in bodies.iter().enumerate() {
         if placed[c] || body_index[c] == usize::MAX {
             continue;
         }
         match child_of[c] {
             Some(j) => r.err(
-                Loc::of(&ast.joints[j].child),
-                format!("joint `{}` is part of a cycle: `{}` hangs, through its parents, from itself", ast.joints[j].name, b.name),
+                Loc::of(&joints[j].child),
+                format!("joint `{}` is part of a cycle: `{}` hangs, through its parents, from itself", joints[j].name, b.name),
                 Some("joints form a tree rooted at bodies placed with `at` or at supports"),
             ),
             None => r.err(
@@ -658,10 +692,10 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
     }
 
     // The energies.
-    let mut bodies = Vec::new();
+    let mut out_bodies = Vec::new();
     let mut kinetic = r.tape.num(0.0);
     let mut vg = r.tape.num(0.0);
-    for (i, b) in ast.bodies.iter().enumerate() {
+    for (i, b) in bodies.iter().enumerate() {
         let (Some(f), Some((m, inertia))) = (r.frames[i], masses[i]) else {
             continue;
         };
@@ -693,7 +727,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
             let e = r.tape.mul(m, s);
             vg = r.tape.add(vg, e);
         }
-        bodies.push(Body {
+        out_bodies.push(Body {
             id: Named { name: b.name.to_string(), loc: b.loc },
             mass: m,
             inertia,
@@ -703,8 +737,8 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
         });
     }
 
-    let springs = elements(&mut r, &ast.springs, true);
-    let dampers = elements(&mut r, &ast.dampers, false);
+    let springs = elements(&mut r, &springs_decl, true);
+    let dampers = elements(&mut r, &dampers_decl, false);
     let mut dissipation = r.tape.num(0.0);
     for d in &dampers {
         let rate = r.tape.rate(d.stretch);
@@ -718,7 +752,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
     // The operating point.
     let mut q0 = vec![0.0; r.coords.len()];
     let mut set = vec![false; r.coords.len()];
-    for a in &ast.operating_point {
+    for a in operating_point.iter().copied() {
         match r.lookup(&a.name) {
             Some(Sym::Coord(i)) => {
                 let want = r.coords[i].kind.dim();
@@ -763,11 +797,11 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
         }
     }
 
-    if let Some(e) = r.errors {
-        return Err(e);
+    if !r.errors.is_empty() {
+        return Err(r.errors);
     }
     let mut motion_locs: Vec<Loc> = r.coords.iter().map(|c| c.id.loc).collect();
-    for jd in &ast.joints {
+    for jd in joints.iter().copied() {
         if let Some((Sym::Coord(i), _)) = r.names.get(&jd.coord.to_string()) {
             motion_locs[*i] = jd.loc;
         }
@@ -783,7 +817,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, syn::Error> {
         params: r.params,
         coords: r.coords,
         supports,
-        bodies,
+        bodies: out_bodies,
         springs,
         dampers,
         gravity: r.gravity.map(|(_, gx, gz)| (gx, gz)),
@@ -870,7 +904,7 @@ fn place(r: &mut Resolver, jd: &JointDecl, pf: Frame) -> Option<Frame> {
     Some(Frame { ox, oz, phi, cx, cz })
 }
 
-fn elements(r: &mut Resolver, decls: &[ElementDecl], spring: bool) -> Vec<Element> {
+fn elements(r: &mut Resolver, decls: &[&ElementDecl], spring: bool) -> Vec<Element> {
     let kind = if spring { "spring" } else { "damper" };
     let mut out = Vec::new();
     let mut seen: HashMap<String, Loc> = HashMap::new();

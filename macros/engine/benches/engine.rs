@@ -1,0 +1,189 @@
+//! Compile-time cost of the model compiler: the thesis's 11-DOF model and a planar N-link
+//! pendulum chain, whole (`compile`) and stage by stage.
+//!
+//! Run with `cargo bench -p humanvib-engine --bench engine`. Results and targets are in
+//! `docs/performance.md`.
+
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
+use humanvib_engine::linearize::TapeEnergies;
+use humanvib_engine::model::Model;
+use humanvib_engine::{CoordinateKind, Linearization, checks, compile, linearize, parse, resolve};
+use proc_macro2::TokenStream;
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::time::Duration;
+
+/// The thesis's 11-DOF multibody seated model with backrest (models/src/thesis.rs, as one
+/// flat model: what `human_model!` hands to `compile`).
+const THESIS_11DOF: &str = r#"
+    /// The thesis's 11-DOF multibody seated model with backrest (chapter 4).
+    #[name = "thesis-11dof"]
+    pub model Thesis11Dof {
+        parameters {
+            m1 = 18.13 kg;  m2 = 8.06 kg;  m3 = 9.70 kg;  m4 = 10.395 kg;  m5 = 2.80 kg;
+            m6 = 2.092 kg;  m7 = 2.276 kg;
+            l1 = 31.2 cm;   l2 = 38.9 cm;
+            k1v = 209.86 kN/m;   k1h = 146.91 kN/m;
+            k2v = 2140.37 kN/m;  k2h = 1599.42 kN/m;
+            k21 = 327.28 kN/m;   k32 = 578.66 kN/m;   k42 = 714.77 kN/m;
+            k43 = 456.04 kN/m;   k34 = 1306.99 kN/m;  k54 = 261.90 kN/m;
+            k4v = 793.07 kN/m;   k4h = 2642.92 kN/m;
+        }
+        gravity 9.81 m/s^2 along -z;
+        coordinates { z1, x1, z2, x2, z3, x3, z4, x4, z5, th1: angle, th2: angle }
+        supports { seat, backrest, floor }
+        bodies {
+            legs: point(m1) at (x1, z1);
+            pelvis: point(m2) at (x2, z2);
+            central_torso: point(m3) at (x3, z3);
+            upper_torso: point(m4) at (x4, z4);
+            head: point(m5) at (0 m, z5);
+            upper_arms: point(m6);
+            lower_arms: point(m7);
+        }
+        joints {
+            shoulder: pin(th1, absolute) from upper_torso to upper_arms, centre (0 m, -l1 / 2);
+            elbow: pin(th2, absolute) from upper_arms at (0 m, -l1) to lower_arms, centre (0 m, -l2 / 2);
+        }
+        springs {
+            k1v: legs.z - floor.z;
+            k1h: legs.x - floor.x;
+            k2v: pelvis.z - seat.z;
+            k2h: pelvis.x - seat.x;
+            k21: pelvis.x - legs.x;
+            k32: central_torso.z - pelvis.z;
+            k42: upper_torso.z - pelvis.z;
+            k43: upper_torso.z - central_torso.z;
+            k34: central_torso.x - upper_torso.x;
+            k54: head.z - upper_torso.z;
+            k4v: upper_torso.z - backrest.z;
+            k4h: upper_torso.x - backrest.x;
+        }
+    }
+"#;
+
+/// A planar chain of `n` rigid links hanging from the support `pivot` by pins with relative
+/// angles, a torsional spring on each joint angle, and gravity along -z.
+fn chain_model(n: usize) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "/// A planar chain of {n} links hanging from a pivot.");
+    let _ = writeln!(s, "pub model Chain{n} {{");
+    s.push_str("    parameters {\n        l = 0.5 m;\n");
+    for i in 1..=n {
+        let _ = writeln!(s, "        m{i} = 1.5 kg;  k{i} = 40 N*m/rad;");
+    }
+    s.push_str("    }\n    gravity 9.81 m/s^2 along -z;\n    coordinates { ");
+    let coords: Vec<String> = (1..=n).map(|i| format!("th{i}: angle")).collect();
+    s.push_str(&coords.join(", "));
+    s.push_str(" }\n    supports { pivot }\n    bodies {\n");
+    for i in 1..=n {
+        let _ = writeln!(s, "        link{i}: rigid(m{i}, m{i} * l^2 / 12);");
+    }
+    s.push_str("    }\n    joints {\n");
+    for i in 1..=n {
+        if i == 1 {
+            let _ = writeln!(
+                s,
+                "        j1: pin(th1) from pivot to link1, centre (0 m, -l / 2);"
+            );
+        } else {
+            let _ = writeln!(
+                s,
+                "        j{i}: pin(th{i}) from link{} at (0 m, -l) to link{i}, centre (0 m, -l / 2);",
+                i - 1
+            );
+        }
+    }
+    s.push_str("    }\n    springs {\n");
+    for i in 1..=n {
+        let _ = writeln!(s, "        k{i}: th{i};");
+    }
+    s.push_str("    }\n}\n");
+    s
+}
+
+fn tokens(text: &str) -> TokenStream {
+    text.parse().expect("the model text tokenizes")
+}
+
+/// Runs the checks as `compile` does (names borrowed from the model).
+fn run_checks(model: &Model, lin: &Linearization) -> Vec<checks::Diagnostic> {
+    let coords: Vec<&str> = model.coords.iter().map(|c| c.id.name.as_str()).collect();
+    let kinds: Vec<CoordinateKind> = model.coords.iter().map(|c| c.kind).collect();
+    let springs: Vec<&str> = model.springs.iter().map(|s| s.id.name.as_str()).collect();
+    let names = checks::Names {
+        coordinates: &coords,
+        kinds: &kinds,
+        springs: &springs,
+        allow_free_modes: model.allow_free_modes,
+    };
+    checks::check(lin, &names)
+}
+
+/// `compile` and each of its stages on one model.
+fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream) {
+    let ast = parse::parse_model(toks.clone()).expect("the model parses");
+    let model = resolve::resolve(&ast).expect("the model resolves");
+    let energies = TapeEnergies::new(&model);
+    let layout = energies.layout();
+    let lin = linearize(&energies, &layout);
+    assert!(run_checks(&model, &lin).is_empty(), "the model passes the checks");
+    compile(toks.clone()).expect("the model compiles");
+
+    let mut g = c.benchmark_group(group);
+    g.warm_up_time(Duration::from_millis(500));
+    g.measurement_time(Duration::from_secs(2));
+    g.sample_size(20);
+    g.bench_function(BenchmarkId::new("compile", id), |b| {
+        b.iter_batched(
+            || toks.clone(),
+            |t| compile(black_box(t)),
+            BatchSize::SmallInput,
+        )
+    });
+    g.bench_function(BenchmarkId::new("parse", id), |b| {
+        b.iter_batched(
+            || toks.clone(),
+            |t| parse::parse_model(black_box(t)),
+            BatchSize::SmallInput,
+        )
+    });
+    g.bench_function(BenchmarkId::new("resolve", id), |b| {
+        b.iter(|| resolve::resolve(black_box(&ast)))
+    });
+    g.bench_function(BenchmarkId::new("linearize", id), |b| {
+        b.iter(|| {
+            let e = TapeEnergies::new(black_box(&model));
+            linearize(&e, &e.layout())
+        })
+    });
+    g.bench_function(BenchmarkId::new("check", id), |b| {
+        b.iter(|| run_checks(black_box(&model), black_box(&lin)))
+    });
+    g.finish();
+}
+
+fn thesis(c: &mut Criterion) {
+    let text = THESIS_11DOF;
+    let toks = tokens(text);
+    stages(c, "thesis11", "11dof", &toks);
+    let mut g = c.benchmark_group("thesis11");
+    g.warm_up_time(Duration::from_millis(500));
+    g.measurement_time(Duration::from_secs(2));
+    g.bench_function("tokenize/11dof", |b| {
+        b.iter(|| black_box(text).parse::<TokenStream>())
+    });
+    g.finish();
+}
+
+fn chain(c: &mut Criterion) {
+    for n in [10, 12, 50, 100] {
+        let toks = tokens(&chain_model(n));
+        let model = compile(toks.clone()).expect("the chain compiles");
+        assert_eq!(model.model.dof(), n);
+        stages(c, "chain", &n.to_string(), &toks);
+    }
+}
+
+criterion_group!(benches, thesis, chain);
+criterion_main!(benches);

@@ -1,0 +1,270 @@
+//! Model families: options, variants, and the selection of one variant's items.
+//!
+//! A declaration with `options` stands for every combination of their values. Each
+//! combination is selected (its guarded items kept where every guard holds), then resolved,
+//! linearized and checked on its own, so a mistake that shows in one variant only is still
+//! found. Combinations named in `variants` get those names (several names may share one
+//! combination); the others are named after their values.
+
+use crate::ast::*;
+use crate::resolve::Problem;
+use std::collections::HashMap;
+use syn::Ident;
+
+/// One combination of option values and the types that stand for it.
+#[derive(Clone, Debug)]
+pub struct Combination {
+    /// (option, value) pairs in option order.
+    pub choices: Vec<(String, String)>,
+    /// The variant types of this combination: (type name, public name, description).
+    pub names: Vec<(Ident, String, String)>,
+}
+
+fn camel(s: &str) -> String {
+    s.split('_')
+        .map(|w| {
+            let mut c = w.chars();
+            match c.next() {
+                Some(f) => f.to_uppercase().chain(c).collect::<String>(),
+                None => String::new(),
+            }
+        })
+        .collect()
+}
+
+/// Checks the options, the guards and the variants, and lists every combination.
+pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
+    let mut errs = Vec::new();
+    let mut options: Vec<(String, Vec<String>)> = Vec::new();
+    for o in &ast.options {
+        let name = o.name.to_string();
+        if options.iter().any(|(n, _)| *n == name) {
+            errs.push(Problem::new(Loc::of(&o.name), format!("option `{name}` is declared twice"), None));
+            continue;
+        }
+        let mut values: Vec<String> = Vec::new();
+        for v in &o.values {
+            let vs = v.to_string();
+            if values.contains(&vs) {
+                errs.push(Problem::new(Loc::of(v), format!("option `{name}` lists `{vs}` twice"), None));
+            } else {
+                values.push(vs);
+            }
+        }
+        options.push((name, values));
+    }
+    if ast.options.is_empty() && !ast.variants.is_empty() {
+        errs.push(Problem::new(
+            Loc::of(&ast.variants[0].ident),
+            "`variants` name combinations of options, but the model declares no `options`",
+            Some("declare them: `options { arms: lumped | pendulum; }`"),
+        ));
+    }
+
+    // Every guard names a declared option and one of its values.
+    let check_guard = |g: &Guard, errs: &mut Vec<Problem>| {
+        let on = g.option.to_string();
+        match options.iter().find(|(n, _)| *n == on) {
+            None => errs.push(Problem::new(
+                Loc::of(&g.option),
+                format!("unknown option `{on}`"),
+                Some("conditions test the options declared in `options { ... }`"),
+            )),
+            Some((_, vals)) if !vals.contains(&g.value.to_string()) => errs.push(Problem::new(
+                Loc::of(&g.value),
+                format!("option `{on}` has no value `{}`; its values are {}", g.value, vals.join(", ")),
+                None,
+            )),
+            _ => {}
+        }
+    };
+    let guards = ast
+        .parameters
+        .iter()
+        .map(|g| &g.when)
+        .chain(ast.coordinates.iter().map(|g| &g.when))
+        .chain(ast.supports.iter().map(|g| &g.when))
+        .chain(ast.bodies.iter().map(|g| &g.when))
+        .chain(ast.joints.iter().map(|g| &g.when))
+        .chain(ast.springs.iter().map(|g| &g.when))
+        .chain(ast.dampers.iter().map(|g| &g.when))
+        .chain(ast.operating_point.iter().map(|g| &g.when));
+    for when in guards {
+        for g in when {
+            check_guard(g, &mut errs);
+        }
+    }
+
+    let mut combos: Vec<Vec<(String, String)>> = vec![vec![]];
+    for (name, values) in &options {
+        combos = combos
+            .into_iter()
+            .flat_map(|c| {
+                values.iter().map(move |v| {
+                    let mut c = c.clone();
+                    c.push((name.clone(), v.clone()));
+                    c
+                })
+            })
+            .collect();
+    }
+    let mut out: Vec<Combination> = combos
+        .into_iter()
+        .map(|choices| Combination {
+            choices,
+            names: vec![],
+        })
+        .collect();
+
+    let mut type_names: HashMap<String, Loc> = HashMap::new();
+    type_names.insert(ast.ident.to_string(), Loc::of(&ast.ident));
+    for v in &ast.variants {
+        let tn = v.ident.to_string();
+        if let Some(prev) = type_names.get(&tn).copied() {
+            errs.push(Problem::new(Loc::of(&v.ident), format!("the type name `{tn}` is used twice"), None));
+            errs.push(Problem::new(prev, format!("`{tn}` first used here"), None));
+            continue;
+        }
+        type_names.insert(tn.clone(), Loc::of(&v.ident));
+        let mut chosen: Vec<Option<String>> = vec![None; options.len()];
+        let mut ok = true;
+        for (o, val) in &v.choices {
+            let on = o.to_string();
+            match options.iter().position(|(n, _)| *n == on) {
+                None => {
+                    errs.push(Problem::new(Loc::of(o), format!("unknown option `{on}`"), None));
+                    ok = false;
+                }
+                Some(i) => {
+                    if !options[i].1.contains(&val.to_string()) {
+                        errs.push(Problem::new(
+                            Loc::of(val),
+                            format!("option `{on}` has no value `{val}`; its values are {}", options[i].1.join(", ")),
+                            None,
+                        ));
+                        ok = false;
+                    } else if chosen[i].is_some() {
+                        errs.push(Problem::new(Loc::of(o), format!("option `{on}` is chosen twice"), None));
+                        ok = false;
+                    } else {
+                        chosen[i] = Some(val.to_string());
+                    }
+                }
+            }
+        }
+        let missing: Vec<&str> = options
+            .iter()
+            .zip(&chosen)
+            .filter(|(_, c)| c.is_none())
+            .map(|((n, _), _)| n.as_str())
+            .collect();
+        if ok && !missing.is_empty() {
+            errs.push(Problem::new(
+                Loc::of(&v.ident),
+                format!("variant `{tn}` does not choose {}", missing.join(", ")),
+                Some("a variant gives a value to every option"),
+            ));
+            ok = false;
+        }
+        if !ok {
+            continue;
+        }
+        let chosen: Vec<String> = chosen.into_iter().map(|c| c.expect("checked")).collect();
+        if let Some(c) = out
+            .iter_mut()
+            .find(|c| c.choices.iter().map(|(_, v)| v).eq(chosen.iter()))
+        {
+            let public = v
+                .public_name
+                .as_ref()
+                .map_or_else(|| crate::resolve::kebab(&tn), |(n, _)| n.clone());
+            let desc = if v.doc.is_empty() { describe(ast, &c.choices) } else { v.doc.clone() };
+            c.names.push((v.ident.clone(), public, desc));
+        }
+    }
+    // Combinations no variant names are named after their values.
+    let base = ast
+        .public_name
+        .as_ref()
+        .map_or_else(|| crate::resolve::kebab(&ast.ident.to_string()), |(n, _)| n.clone());
+    for c in &mut out {
+        if c.names.is_empty() {
+            let tn = format!(
+                "{}{}",
+                ast.ident,
+                c.choices.iter().map(|(_, v)| camel(v)).collect::<String>()
+            );
+            let public = std::iter::once(base.clone())
+                .chain(c.choices.iter().map(|(_, v)| v.replace('_', "-")))
+                .collect::<Vec<_>>()
+                .join("-");
+            if let Some(prev) = type_names.get(&tn).copied() {
+                errs.push(Problem::new(
+                    prev,
+                    format!("`{tn}` is also the generated name of an unnamed combination"),
+                    Some("name that combination in `variants`, or choose another type name"),
+                ));
+            }
+            let desc = describe(ast, &c.choices);
+            c.names.push((Ident::new(&tn, ast.ident.span()), public, desc));
+        }
+    }
+    if errs.is_empty() { Ok(out) } else { Err(errs) }
+}
+
+fn describe(ast: &ModelAst, choices: &[(String, String)]) -> String {
+    if choices.is_empty() {
+        return ast.doc.clone();
+    }
+    let sel = choices
+        .iter()
+        .map(|(o, v)| format!("{o} = {v}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    if ast.doc.is_empty() {
+        format!("Variant {sel}.")
+    } else {
+        format!("{}\nVariant: {sel}.", ast.doc)
+    }
+}
+
+fn holds(when: &[Guard], choices: &[(String, String)]) -> bool {
+    when.iter().all(|g| {
+        let on = g.option.to_string();
+        let val = g.value.to_string();
+        let chosen = choices.iter().find(|(o, _)| *o == on).map(|(_, v)| v);
+        (chosen == Some(&val)) == g.equal
+    })
+}
+
+fn keep<T: Clone>(v: &[Guarded<T>], choices: &[(String, String)]) -> Vec<Guarded<T>> {
+    v.iter()
+        .filter(|g| holds(&g.when, choices))
+        .map(|g| Guarded {
+            when: vec![],
+            item: g.item.clone(),
+        })
+        .collect()
+}
+
+/// The model of one combination: its active items only.
+pub fn select(ast: &ModelAst, choices: &[(String, String)]) -> ModelAst {
+    ModelAst {
+        doc: ast.doc.clone(),
+        public_name: ast.public_name.clone(),
+        vis: ast.vis.clone(),
+        ident: ast.ident.clone(),
+        parameters: keep(&ast.parameters, choices),
+        gravity: ast.gravity.clone(),
+        coordinates: keep(&ast.coordinates, choices),
+        supports: keep(&ast.supports, choices),
+        bodies: keep(&ast.bodies, choices),
+        joints: keep(&ast.joints, choices),
+        springs: keep(&ast.springs, choices),
+        dampers: keep(&ast.dampers, choices),
+        operating_point: keep(&ast.operating_point, choices),
+        allow_free_modes: ast.allow_free_modes,
+        options: vec![],
+        variants: vec![],
+    }
+}
