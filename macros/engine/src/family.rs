@@ -20,6 +20,9 @@ pub struct Combination {
     pub names: Vec<(Ident, String, String)>,
 }
 
+/// The most combinations of options one declaration may have (each is compiled).
+pub const MAX_COMBINATIONS: usize = 256;
+
 fn camel(s: &str) -> String {
     s.split('_')
         .map(|w| {
@@ -95,6 +98,15 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
         }
     }
 
+    let count: usize = options.iter().map(|(_, v)| v.len().max(1)).fold(1usize, |a, b| a.saturating_mul(b));
+    if count > MAX_COMBINATIONS {
+        errs.push(Problem::new(
+            Loc::of(&ast.ident),
+            format!("the options make {count} combinations; at most {MAX_COMBINATIONS} are compiled"),
+            Some("split the family into several declarations"),
+        ));
+        return Err(errs);
+    }
     let mut combos: Vec<Vec<(String, String)>> = vec![vec![]];
     for (name, values) in &options {
         combos = combos
@@ -188,7 +200,10 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
         .as_ref()
         .map_or_else(|| crate::resolve::kebab(&ast.ident.to_string()), |(n, _)| n.clone());
     for c in &mut out {
-        if c.names.is_empty() {
+        if c.names.is_empty() && c.choices.is_empty() {
+            // A declaration without options is its one model.
+            c.names.push((ast.ident.clone(), base.clone(), ast.doc.clone()));
+        } else if c.names.is_empty() {
             let tn = format!(
                 "{}{}",
                 ast.ident,

@@ -160,6 +160,45 @@ pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
     })
 }
 
+/// A mistake in a model read from text, with its position.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TextError {
+    /// Line, counting from 1.
+    pub line: usize,
+    /// Column, counting from 1.
+    pub column: usize,
+    /// The message.
+    pub message: String,
+}
+
+/// Compiles a model (or family) written as text, as in a model file. Every error is returned,
+/// in source order, with its line and column.
+pub fn compile_text(text: &str) -> Result<Family, Vec<TextError>> {
+    let tokens: TokenStream = text.parse().map_err(|e: proc_macro2::LexError| {
+        let s = e.span().start();
+        vec![TextError {
+            line: s.line,
+            column: s.column + 1,
+            message: format!("cannot read the model's tokens: {e}"),
+        }]
+    })?;
+    compile_family(tokens).map_err(|e| {
+        let mut v: Vec<TextError> = e
+            .into_iter()
+            .map(|e| {
+                let s = e.span().start();
+                TextError {
+                    line: s.line,
+                    column: s.column + 1,
+                    message: e.to_string(),
+                }
+            })
+            .collect();
+        v.sort_by_key(|e| (e.line, e.column));
+        v
+    })
+}
+
 /// Parses, resolves, linearizes and checks a declaration without options.
 pub fn compile(tokens: TokenStream) -> Result<Compiled, syn::Error> {
     let mut f = compile_family(tokens)?;

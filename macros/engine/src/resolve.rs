@@ -9,7 +9,7 @@
 use crate::ast::*;
 use crate::model::*;
 use crate::tape::{NodeId, Op, Tape};
-use crate::units::{self, Dim};
+use crate::units::Dim;
 use std::collections::HashMap;
 
 /// What a name stands for.
@@ -36,8 +36,6 @@ impl Sym {
 pub const BUILTINS: &[&str] = &["g", "pi"];
 /// Functions of expressions.
 pub const FUNCTIONS: &[&str] = &["sin", "cos", "tan", "sqrt"];
-/// Words with a meaning in the language that cannot name things.
-const RESERVED: &[&str] = &["x", "z", "angle"];
 
 /// A frame attached to a body: origin, orientation, centre of mass.
 #[derive(Clone, Copy, Debug)]
@@ -118,12 +116,8 @@ impl Resolver {
     fn declare(&mut self, ident: &syn::Ident, sym: Sym) -> bool {
         let name = ident.to_string();
         let loc = Loc::of(ident);
-        if units::is_unit_symbol(&name) {
-            self.err(
-                loc,
-                format!("`{name}` is a unit symbol and cannot name {}", sym.what()),
-                Some("choose another name, e.g. `m_body` instead of `m`"),
-            );
+        if name.starts_with("r#") {
+            self.err(loc, format!("`{name}`: raw identifiers cannot name {}", sym.what()), None);
             return false;
         }
         if BUILTINS.contains(&name.as_str()) || FUNCTIONS.contains(&name.as_str()) {
@@ -131,14 +125,6 @@ impl Resolver {
                 loc,
                 format!("`{name}` is built into the language and cannot name {}", sym.what()),
                 Some("`g` is the gravity declared with `gravity`, `pi` is 3.14159..., sin, cos, tan and sqrt are functions; choose another name"),
-            );
-            return false;
-        }
-        if RESERVED.contains(&name.as_str()) {
-            self.err(
-                loc,
-                format!("`{name}` is reserved (it names a body's field) and cannot name {}", sym.what()),
-                Some("choose another name"),
             );
             return false;
         }
@@ -376,7 +362,7 @@ impl Resolver {
             .names
             .keys()
             .map(|k| (edit_distance(k, name), k))
-            .filter(|(d, k)| *d <= 2.max(k.len() / 3))
+            .filter(|(d, k)| *d <= 1.max(k.len().min(name.len()) / 3) && *d < name.len())
             .min();
         best.map(|(_, k)| format!("did you mean `{k}`?"))
     }
@@ -494,6 +480,23 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
 
     for p in parameters.iter().copied() {
         let i = r.params.len();
+        let d = p.value.dim;
+        let must_be_positive = [
+            Dim::MASS,
+            Dim::LENGTH,
+            Dim::INERTIA,
+            Dim::STIFFNESS,
+            Dim::TORSIONAL_STIFFNESS,
+            Dim::DAMPING,
+            Dim::TORSIONAL_DAMPING,
+        ];
+        if must_be_positive.contains(&d) && !(p.value.si > 0.0) {
+            r.err(
+                p.value.loc,
+                format!("parameter `{}` is in {d}, which must be positive, but it is {}", p.name, p.value.si),
+                Some("masses, lengths, inertias and spring and damper constants are positive; write a signed offset as `-d` where it is used, and remove an element whose constant would be zero"),
+            );
+        }
         if r.declare(&p.name, Sym::Param(i)) {
             r.params.push(Param {
                 id: Named {
@@ -777,9 +780,11 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         }
     }
 
-    // Declared but never used: a sign of a typo or of a forgotten element.
+    // Declared but never used: a sign of a typo or of a forgotten element (reported only
+    // when all else resolved, since an earlier error can hide a use).
+    let clean = r.errors.is_empty();
     for (i, p) in r.params.clone().iter().enumerate() {
-        if !r.used_params[i] {
+        if clean && !r.used_params[i] {
             r.err(
                 p.id.loc,
                 format!("parameter `{}` is never used", p.id.name),
@@ -788,7 +793,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         }
     }
     for (i, c) in r.coords.clone().iter().enumerate() {
-        if !r.used_coords[i] {
+        if clean && !r.used_coords[i] {
             r.err(
                 c.id.loc,
                 format!("coordinate `{}` is never used", c.id.name),

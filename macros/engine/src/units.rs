@@ -74,7 +74,7 @@ impl Dim {
 
     /// An integer power.
     pub fn powi(self, n: i32) -> Dim {
-        let p = |e: i8| (e as i32 * n).clamp(i8::MIN as i32, i8::MAX as i32) as i8;
+        let p = |e: i8| (e as i64 * n as i64).clamp(i8::MIN as i64, i8::MAX as i64) as i8;
         Dim::new(p(self.mass), p(self.length), p(self.time), p(self.angle))
     }
 

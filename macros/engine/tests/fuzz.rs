@@ -1,0 +1,191 @@
+//! The engine never panics: random and mutated model texts give `Ok` or `Err`.
+//!
+//! Mutations start from valid models (a family with options, a pendulum, a one-mass model),
+//! so that most cases get past the tokenizer and the parser and exercise name resolution,
+//! units, kinematics, linearization and the checks with broken or extreme input.
+
+use humanvib_engine::compile_text;
+use proptest::prelude::*;
+
+const SEEDS: &[&str] = &[
+    r#"
+    /// One mass.
+    pub model One {
+        parameters { m = 70 kg; k = 35 kN/m; c = 1 kN*s/m; }
+        gravity 9.81 m/s^2 along -z;
+        coordinates { z }
+        supports { seat }
+        bodies { body: point(m) at (0 m, z); }
+        springs { k: body.z - seat.z; }
+        dampers { c: body.z - seat.z; }
+    }"#,
+    r#"
+    pub model Arm {
+        options { arms: down | up; }
+        parameters { m = 2 kg; l = 30 cm; M = 10 kg; k = 1 kN/m; kt = 5 N*m/rad; I = 0.01 kg*m^2; }
+        gravity 9.81 m/s^2 along -z;
+        coordinates { x, z, th: angle, ph: angle }
+        supports { seat }
+        bodies {
+            torso: point(M) at (x, z);
+            arm: rigid(m, I);
+            hand: point(m);
+        }
+        joints {
+            if arms == down {
+                shoulder: pin(th) from torso at (0 m, 0.1 m) to arm, centre (0 m, -l / 2);
+            } else {
+                shoulder: pin(th) from torso to arm, centre (0 m, l / 2);
+            }
+            wrist: pin(ph, absolute) from arm at (0 m, -l) to hand, centre (0 m, -l / 4);
+        }
+        springs {
+            k: torso.z - seat.z;
+            kx: torso.x - seat.x, stiffness k * 2;
+            kt: th - ph;
+            kth: th, stiffness 500 N*m/rad;
+            ks: sqrt((hand.x - seat.x)^2 + (hand.z - seat.z)^2), stiffness k;
+        }
+        operating_point { th = 0 deg; }
+        allow free_modes;
+    }"#,
+    r#"
+    pub model Slide {
+        parameters { m = 1 kg; k = 100 N/m; d = 5 cm; }
+        coordinates { s, a: angle }
+        supports { floor }
+        bodies { cart: rigid(m, m * d^2) at (s * cos(a), s * sin(a)), angle a; bob: point(m); }
+        joints { rail: slider(s) from floor at (d, 0 m) along (1, 1) to bob, centre (0 m, -d); }
+        springs { k: cart.x - floor.x; kb: bob.z - floor.z, stiffness k; ka: cart.angle, stiffness k * d^2 / 1 rad; }
+    }"#,
+];
+
+const VOCAB: &[&str] = &[
+    "(", ")", "{", "}", ";", ",", ":", "=", "+", "-", "*", "/", "^", ".", "|", "==", "!=", "if",
+    "else", "0", "1", "2", "-1", "1e308", "1e-308", "0.0", "3.5", "kg", "m", "cm", "N/m", "rad",
+    "deg", "s", "N", "sin", "cos", "tan", "sqrt", "pi", "g", "x", "z", "angle", "point", "rigid",
+    "at", "pin", "slider", "from", "to", "centre", "along", "absolute", "stiffness", "damping",
+    "parameters", "coordinates", "bodies", "joints", "springs", "dampers", "supports", "gravity",
+    "options", "variants", "operating_point", "allow", "free_modes", "m", "k", "th", "body",
+    "seat", "torso", "arm", "hand", "r#type", "self", "'a'", "\"s\"", "#", "[", "]", "@",
+];
+
+#[derive(Clone, Debug)]
+enum Mutation {
+    Delete(usize, usize),
+    Insert(usize, usize),
+    Duplicate(usize, usize),
+    Swap(usize, usize),
+    Number(usize, f64),
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    prop_oneof![
+        (any::<usize>(), 1..4usize).prop_map(|(a, n)| Mutation::Delete(a, n)),
+        (any::<usize>(), any::<usize>()).prop_map(|(a, v)| Mutation::Insert(a, v)),
+        (any::<usize>(), 1..8usize).prop_map(|(a, n)| Mutation::Duplicate(a, n)),
+        (any::<usize>(), any::<usize>()).prop_map(|(a, b)| Mutation::Swap(a, b)),
+        (
+            any::<usize>(),
+            prop_oneof![
+                Just(0.0),
+                Just(-1.0),
+                Just(1e308),
+                Just(1e-300),
+                -1e6..1e6f64
+            ]
+        )
+            .prop_map(|(a, v)| Mutation::Number(a, v)),
+    ]
+}
+
+/// Splits a text into crude tokens (words, numbers, punctuation) so that mutations keep it
+/// close to the language.
+fn words(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    for ch in text.chars() {
+        if ch.is_alphanumeric() || ch == '_' || ch == '.' {
+            cur.push(ch);
+        } else {
+            if !cur.is_empty() {
+                out.push(std::mem::take(&mut cur));
+            }
+            if !ch.is_whitespace() {
+                out.push(ch.to_string());
+            }
+        }
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out
+}
+
+fn apply(mut w: Vec<String>, muts: &[Mutation]) -> String {
+    for m in muts {
+        let n = w.len().max(1);
+        match *m {
+            Mutation::Delete(a, k) => {
+                let a = a % n;
+                let b = (a + k).min(w.len());
+                w.drain(a.min(w.len())..b);
+            }
+            Mutation::Insert(a, v) => w.insert(a % (w.len() + 1), VOCAB[v % VOCAB.len()].into()),
+            Mutation::Duplicate(a, k) => {
+                let a = a % n;
+                let b = (a + k).min(w.len());
+                let piece: Vec<String> = w[a.min(w.len())..b].to_vec();
+                for (i, p) in piece.into_iter().enumerate() {
+                    w.insert(b + i, p);
+                }
+            }
+            Mutation::Swap(a, b) => {
+                if !w.is_empty() {
+                    let (a, b) = (a % w.len(), b % w.len());
+                    w.swap(a, b);
+                }
+            }
+            Mutation::Number(a, v) => {
+                let nums: Vec<usize> = (0..w.len())
+                    .filter(|&i| w[i].chars().next().is_some_and(|c| c.is_ascii_digit()))
+                    .collect();
+                if !nums.is_empty() {
+                    w[nums[a % nums.len()]] = format!("{v:?}");
+                }
+            }
+        }
+    }
+    w.join(" ")
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 9_000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_models_never_panic(seed in 0..SEEDS.len(), muts in prop::collection::vec(mutation(), 1..6)) {
+        let text = apply(words(SEEDS[seed]), &muts);
+        let _ = compile_text(&text);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 1_500, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_token_soup_never_panics(toks in prop::collection::vec(0..VOCAB.len(), 0..80)) {
+        let text = toks.iter().map(|&i| VOCAB[i]).collect::<Vec<_>>().join(" ");
+        let _ = compile_text(&text);
+        let wrapped = format!("model M {{ {text} }}");
+        let _ = compile_text(&wrapped);
+    }
+}
+
+#[test]
+fn the_seeds_are_valid_models() {
+    for s in SEEDS {
+        if let Err(e) = compile_text(s) {
+            panic!("seed does not compile: {e:?}");
+        }
+    }
+}
