@@ -110,5 +110,11 @@ human_model! {
                 k8h: central_torso.x - pelvis.x;
             }
         }
+        outputs {
+            head_z: head.z;
+            pelvis_z: pelvis.z;
+            upper_torso_x: upper_torso.x;
+            upper_torso_z: upper_torso.z;
+        }
     }
 }

@@ -15,12 +15,17 @@ use std::fmt;
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
-/// Eigenvalues with `|λ| <= ZERO_RELATIVE * max |λ|` are zero-frequency
+/// Eigenvalues with `|λ| <= ZERO_RELATIVE * max |λ|` may be zero-frequency
 /// (free, rigid-body) modes. A dense symmetric solver's eigenvalues carry an
 /// absolute error of a few `ε ‖A‖₂` (`ε` = 2.2e-16, `‖A‖₂ = max |λ|`), so this
-/// leaves a margin of about 10⁶ over round-off while any eigenvalue below it
-/// has no reliable sign.
+/// leaves a margin of about 10⁶ over round-off.
 const ZERO_RELATIVE: f64 = 1e-9;
+
+/// Inside that band, a mode's eigenvalue still counts as non-zero when its
+/// Rayleigh quotient exceeds this multiple of its error bound (the residual
+/// in the `M⁻¹` norm plus the round-off of `φᵀKφ`): after refinement, soft
+/// modes of models with stiffness ratios beyond 10⁹ are resolved, not zeroed.
+const CERTIFY_FACTOR: f64 = 100.0;
 
 /// Refinement runs only when some mode's residual is above this.
 const REFINE_ABOVE: f64 = 1e-12;
@@ -44,10 +49,10 @@ pub struct Mode {
     /// The same vector scaled so that its entry of largest magnitude (the
     /// lowest index among ties) is exactly `+1`.
     pub unit_shape: DVector<f64>,
-    /// The relative residual `‖Kφ - λMφ‖ / max(‖Kφ‖, max(|λ|, λ₀)‖Mφ‖)`
-    /// (2-norms), 0 when the denominator is 0. `λ₀` is the zero-frequency
-    /// threshold, `1e-9 · max |λ|`; it only matters for a zero-frequency mode,
-    /// whose residual would otherwise be a ratio of two round-off errors.
+    /// The relative residual `‖Kφ - λMφ‖ / max(‖Kφ‖, |λ| ‖Mφ‖)` (2-norms),
+    /// 0 when the denominator is 0. For a zero-frequency mode `|λ|` is
+    /// replaced by the zero threshold `1e-9 · max |λ|`, since its residual
+    /// would otherwise be a ratio of two round-off errors.
     pub residual: f64,
 }
 
@@ -291,10 +296,11 @@ impl std::error::Error for ModalError {}
 ///
 /// `mass` must be symmetric positive definite and `stiffness` symmetric
 /// positive semi-definite, both n×n with finite entries (SI units give
-/// eigenvalues in rad²/s²). Eigenvalues within round-off of zero
-/// (`|λ| <= 1e-9 · max |λ|`) are free (rigid-body) modes of frequency
-/// exactly 0; a clearly negative one is [`ModalError::Unstable`]. Never
-/// panics: bad input gives a [`ModalError`].
+/// eigenvalues in rad²/s²). An eigenvalue within round-off of zero (inside
+/// `|λ| <= 1e-9 · max |λ|` and not resolved from 0 by its error bound) is a
+/// free (rigid-body) mode of frequency exactly 0; a negative one beyond
+/// round-off is [`ModalError::Unstable`]. Never panics: bad input gives a
+/// [`ModalError`].
 ///
 /// # Example
 ///
@@ -359,10 +365,7 @@ pub fn solve_with(
     order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
     let lambda_max = eigen.eigenvalues.amax();
     let zero_tol = ZERO_RELATIVE * lambda_max;
-    if let Some(mode) = order
-        .iter()
-        .position(|&i| eigen.eigenvalues[i] < -zero_tol)
-    {
+    if let Some(mode) = order.iter().position(|&i| eigen.eigenvalues[i] < -zero_tol) {
         return Err(ModalError::Unstable {
             mode,
             eigenvalue: eigen.eigenvalues[order[mode]],
@@ -370,21 +373,30 @@ pub fn solve_with(
     }
 
     let y = DMatrix::from_fn(n, n, |r, c| eigen.eigenvectors[(r, order[c])]);
-    let mut x = l.tr_solve_lower_triangular(&y).ok_or(ModalError::Overflow)?;
+    let mut x = l
+        .tr_solve_lower_triangular(&y)
+        .ok_or(ModalError::Overflow)?;
     mass_normalize_columns(&m, &mut x);
     if !all_finite(&x) {
         return Err(ModalError::Overflow);
     }
 
-    let mut state = State::new(&k, &m, x, zero_tol);
+    let problem = Problem {
+        k_abs: k.abs(),
+        k,
+        m,
+        l,
+        zero_tol,
+    };
+    let mut state = State::new(&problem, x);
     for _ in 0..options.refinement_steps {
         if state.worst <= REFINE_ABOVE {
             break;
         }
-        let Some(refined) = newton_step(&k, &m, &state.x, options.max_iterations) else {
+        let Some(refined) = newton_step(&problem, &state.x, options.max_iterations) else {
             break;
         };
-        let candidate = State::new(&k, &m, refined, zero_tol);
+        let candidate = State::new(&problem, refined);
         let orthonormal_bound = state.orthonormality.max(ORTHONORMAL_OK);
         if candidate.worst < state.worst && candidate.orthonormality <= orthonormal_bound {
             state = candidate;
@@ -393,7 +405,19 @@ pub fn solve_with(
         }
     }
 
-    build_modes(state, zero_tol)
+    build_modes(state)
+}
+
+/// The symmetrized problem and what the refinement loop reuses.
+struct Problem {
+    k: DMatrix<f64>,
+    m: DMatrix<f64>,
+    /// Cholesky factor of `m`.
+    l: DMatrix<f64>,
+    /// `|k|` entrywise, for round-off bounds.
+    k_abs: DMatrix<f64>,
+    /// Eigenvalues of at most this magnitude may be zero-frequency modes.
+    zero_tol: f64,
 }
 
 /// A candidate set of shapes (columns of `x`, M-normalized) with their
@@ -407,40 +431,66 @@ struct State {
 }
 
 impl State {
-    fn new(k: &DMatrix<f64>, m: &DMatrix<f64>, x: DMatrix<f64>, zero_tol: f64) -> Self {
+    fn new(problem: &Problem, x: DMatrix<f64>) -> Self {
+        let Problem {
+            k,
+            m,
+            l,
+            k_abs,
+            zero_tol,
+        } = problem;
+        let zero_tol = *zero_tol;
+        let n = x.ncols();
         let kx = k * &x;
         let mx = m * &x;
-        let n = x.ncols();
         let mut eigenvalues = Vec::with_capacity(n);
         let mut residuals = Vec::with_capacity(n);
         for j in 0..n {
-            let phi = x.column(j);
-            // Rayleigh quotient: more accurate than the eigen-solver's value
-            // for graded matrices, and exact to second order in the shape.
-            let rq = phi.dot(&kx.column(j)) / phi.dot(&mx.column(j));
-            let lambda = if rq.abs() <= zero_tol { 0.0 } else { rq };
-            let kp = kx.column(j);
-            let mp = mx.column(j);
-            let numerator = norm2(&(kp - mp * lambda));
-            let denominator = norm2(&kp).max(lambda.abs().max(zero_tol) * norm2(&mp));
+            let (phi, kp, mp) = (x.column(j), kx.column(j), mx.column(j));
+            // Rayleigh quotient: exact to second order in the shape's error,
+            // so better than the eigen-solver's value once shapes are refined.
+            let rq = phi.dot(&kp) / phi.dot(&mp);
+            let r = kp - mp * rq;
+            // Zero within round-off: inside the coarse band and not resolved
+            // from 0 by the error bound ‖r‖ in the M⁻¹ norm (φᵀMφ = 1) plus
+            // the round-off of φᵀKφ (which also covers round-off in K).
+            let zero = rq.abs() <= zero_tol && {
+                let error_bound = l
+                    .solve_lower_triangular(&r)
+                    .map_or(f64::INFINITY, |scaled| norm2(&scaled));
+                let rounding = n as f64 * f64::EPSILON * phi.abs().dot(&(k_abs * phi.abs()));
+                rq.abs() <= CERTIFY_FACTOR * (error_bound + rounding)
+            };
+            let lambda = if zero { 0.0 } else { rq };
+            let floor = if zero { zero_tol } else { 0.0 };
+            let kp_norm = norm2(&kp);
+            let numerator = if zero { kp_norm } else { norm2(&r) };
+            let denominator = kp_norm.max(lambda.abs().max(floor) * norm2(&mp));
             let residual = if denominator > 0.0 {
                 numerator / denominator
             } else {
-                // ‖Kφ‖ = 0 and λ = 0: φ is exactly a zero-frequency mode.
+                // Kφ = 0 and λ = 0: exactly a zero-frequency mode.
                 0.0
             };
             eigenvalues.push(lambda);
             residuals.push(residual);
         }
         // NaN (from overflow) must never look like a small residual.
-        let worst = residuals.iter().fold(0.0_f64, |w, &r| {
-            if r.is_nan() { f64::INFINITY } else { w.max(r) }
-        });
+        let worst =
+            residuals.iter().fold(
+                0.0_f64,
+                |w, &r| {
+                    if r.is_nan() { f64::INFINITY } else { w.max(r) }
+                },
+            );
         let gram = x.transpose() * &mx;
         let orthonormality = (0..n)
             .flat_map(|i| (0..n).map(move |j| (i, j)))
             .map(|(i, j)| (gram[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs())
-            .fold(0.0_f64, |w, d| if d.is_nan() { f64::INFINITY } else { w.max(d) });
+            .fold(
+                0.0_f64,
+                |w, d| if d.is_nan() { f64::INFINITY } else { w.max(d) },
+            );
         Self {
             x,
             eigenvalues,
@@ -451,14 +501,15 @@ impl State {
     }
 }
 
-fn build_modes(state: State, zero_tol: f64) -> Result<Modes, ModalError> {
+fn build_modes(state: State) -> Result<Modes, ModalError> {
     let n = state.eigenvalues.len();
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&i, &j| state.eigenvalues[i].total_cmp(&state.eigenvalues[j]));
     let mut modes = Vec::with_capacity(n);
     for (position, &j) in order.iter().enumerate() {
         let eigenvalue = state.eigenvalues[j];
-        if eigenvalue < -zero_tol {
+        // Zero modes are exactly 0 here: what remains negative is certified.
+        if eigenvalue < 0.0 {
             return Err(ModalError::Unstable {
                 mode: position,
                 eigenvalue,
@@ -506,12 +557,8 @@ fn largest_entry(v: &DVector<f64>) -> usize {
 /// One Newton step on `ΦᵀKΦ = Λ`, `ΦᵀMΦ = I` (Ogita & Aishima, 2018, in
 /// the generalized form), then Rayleigh–Ritz within groups of eigenvalues
 /// too close for the step to separate. `None` if the small eigen-solves fail.
-fn newton_step(
-    k: &DMatrix<f64>,
-    m: &DMatrix<f64>,
-    x: &DMatrix<f64>,
-    max_iterations: usize,
-) -> Option<DMatrix<f64>> {
+fn newton_step(problem: &Problem, x: &DMatrix<f64>, max_iterations: usize) -> Option<DMatrix<f64>> {
+    let (k, m) = (&problem.k, &problem.m);
     let n = x.ncols();
     let s = symmetric_part(&(x.transpose() * (k * x)));
     let r = DMatrix::identity(n, n) - symmetric_part(&(x.transpose() * (m * x)));
@@ -574,13 +621,20 @@ fn mass_normalize_columns(m: &DMatrix<f64>, x: &mut DMatrix<f64>) {
 /// Euclidean norm without overflow for entries beyond 1e154.
 fn norm2<S>(v: &nalgebra::Matrix<f64, nalgebra::Dyn, nalgebra::U1, S>) -> f64
 where
-    S: nalgebra::Storage<f64, nalgebra::Dyn, nalgebra::U1>,
+    S: nalgebra::RawStorage<f64, nalgebra::Dyn, nalgebra::U1>,
 {
-    let scale = v.amax();
-    if scale == 0.0 || !scale.is_finite() {
+    if v.iter().any(|x| x.is_nan()) {
+        return f64::NAN;
+    }
+    let scale = v.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    if scale == 0.0 || scale.is_infinite() {
         return scale;
     }
-    (v / scale).norm() * scale
+    v.iter()
+        .map(|x| (x / scale) * (x / scale))
+        .sum::<f64>()
+        .sqrt()
+        * scale
 }
 
 fn symmetric_part(a: &DMatrix<f64>) -> DMatrix<f64> {

@@ -1,7 +1,7 @@
 //! The linear system of a model and the trait every model implements.
 
-use crate::modal::{self, ModalError, Modes};
 use crate::CoordinateKind;
+use crate::modal::{self, ModalError, Modes};
 use humanvib_engine::checks::{self, Diagnostic, Names};
 use humanvib_engine::{Energies, Layout, Linearization};
 use nalgebra::DMatrix;
@@ -22,6 +22,8 @@ pub struct ModelInfo {
     pub supports: &'static [&'static str],
     /// Spring names.
     pub springs: &'static [&'static str],
+    /// Output names.
+    pub outputs: &'static [&'static str],
     /// The operating point, SI.
     pub operating_point: &'static [f64],
     /// Whether zero-stiffness modes are accepted.
@@ -68,29 +70,44 @@ pub struct LinearSystem {
     pub support_stiffness: DMatrix<f64>,
     /// Support-velocity coupling Cu (n x 2s).
     pub support_damping: DMatrix<f64>,
+    /// d2T/du' du' (2s x 2s): inertia that moves rigidly with the supports.
+    pub support_mass_uu: DMatrix<f64>,
+    /// d2V/du du (2s x 2s).
+    pub support_stiffness_uu: DMatrix<f64>,
+    /// d2D/du' du' (2s x 2s).
+    pub support_damping_uu: DMatrix<f64>,
+    /// Outputs y = Yq q + Yu u: Yq (one row per output, n columns).
+    pub output_coordinates: DMatrix<f64>,
+    /// Yu (one row per output, 2s columns).
+    pub output_supports: DMatrix<f64>,
 }
 
 impl LinearSystem {
-    /// Builds a system from column-major slices (as generated constants hold them).
+    /// Builds a system from column-major slices (as generated constants hold them), in the
+    /// order M, K, C, Mu, Ku, Cu, Muu, Kuu, Cuu.
     pub fn from_constants(
         info: &'static ModelInfo,
-        mass: &[f64],
-        stiffness: &[f64],
-        damping: &[f64],
-        support_mass: &[f64],
-        support_stiffness: &[f64],
-        support_damping: &[f64],
+        blocks: [&[f64]; 9],
+        output_coordinates: &[f64],
+        output_supports: &[f64],
     ) -> LinearSystem {
+        let no = info.outputs.len();
         let n = info.dof();
         let s = info.support_vars();
+        let m = |r: usize, c: usize, v: &[f64]| DMatrix::from_column_slice(r, c, v);
         LinearSystem {
             info: *info,
-            mass: DMatrix::from_column_slice(n, n, mass),
-            stiffness: DMatrix::from_column_slice(n, n, stiffness),
-            damping: DMatrix::from_column_slice(n, n, damping),
-            support_mass: DMatrix::from_column_slice(n, s, support_mass),
-            support_stiffness: DMatrix::from_column_slice(n, s, support_stiffness),
-            support_damping: DMatrix::from_column_slice(n, s, support_damping),
+            mass: m(n, n, blocks[0]),
+            stiffness: m(n, n, blocks[1]),
+            damping: m(n, n, blocks[2]),
+            support_mass: m(n, s, blocks[3]),
+            support_stiffness: m(n, s, blocks[4]),
+            support_damping: m(n, s, blocks[5]),
+            support_mass_uu: m(s, s, blocks[6]),
+            support_stiffness_uu: m(s, s, blocks[7]),
+            support_damping_uu: m(s, s, blocks[8]),
+            output_coordinates: m(no, n, output_coordinates),
+            output_supports: m(no, s, output_supports),
         }
     }
 
@@ -103,12 +120,27 @@ impl LinearSystem {
             support_mass: l.support_mass,
             support_stiffness: l.support_stiffness,
             support_damping: l.support_damping,
+            support_mass_uu: l.support_mass_uu,
+            support_stiffness_uu: l.support_stiffness_uu,
+            support_damping_uu: l.support_damping_uu,
+            output_coordinates: l.output_coordinates,
+            output_supports: l.output_supports,
         }
     }
 
     /// Number of generalized coordinates.
     pub fn dof(&self) -> usize {
         self.mass.nrows()
+    }
+
+    /// The index of an output by name.
+    pub fn output(&self, name: &str) -> Option<usize> {
+        self.info.outputs.iter().position(|o| *o == name)
+    }
+
+    /// The index of a support by name (its variables are `2 i` (x) and `2 i + 1` (z)).
+    pub fn support(&self, name: &str) -> Option<usize> {
+        self.info.supports.iter().position(|o| *o == name)
     }
 
     /// Natural frequencies and mode shapes of the undamped system.

@@ -133,10 +133,12 @@ fn diagonal_system_gives_sorted_k_over_m_and_unit_vectors() {
             let want = if i == coordinate { 1.0 } else { 0.0 };
             assert!((v - want).abs() < 1e-12, "mode {mode}: {unit}");
         }
-        assert!(relative_error(
-            modes.modes[mode].shape[coordinate],
-            1.0 / masses[coordinate].sqrt()
-        ) < 1e-14);
+        assert!(
+            relative_error(
+                modes.modes[mode].shape[coordinate],
+                1.0 / masses[coordinate].sqrt()
+            ) < 1e-14
+        );
     }
     // The repeated eigenvalue: two M-orthonormal shapes spanning coordinates 1 and 3.
     for mode in &modes.modes[1..3] {
@@ -279,7 +281,10 @@ fn asymmetric_matrices_name_matrix_and_worst_entry() {
         }
     ));
     let message = error.to_string();
-    assert!(message.contains("mass matrix") && message.contains("(1, 2)"), "{message}");
+    assert!(
+        message.contains("mass matrix") && message.contains("(1, 2)"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -366,7 +371,12 @@ fn extreme_magnitudes_give_errors_or_finite_modes() {
     let huge = matrix(2, &[1e300, 0.0, 0.0, 1e300]);
     let tiny = matrix(2, &[1e-300, 0.0, 0.0, 1e-300]);
     let chain = matrix(2, &[2e300, -1e300, -1e300, 1e300]);
-    for (mass, stiffness) in [(&tiny, &chain), (&huge, &tiny), (&tiny, &huge), (&chain, &chain)] {
+    for (mass, stiffness) in [
+        (&tiny, &chain),
+        (&huge, &tiny),
+        (&tiny, &huge),
+        (&chain, &chain),
+    ] {
         match solve(mass, stiffness) {
             Ok(modes) => {
                 for mode in &modes.modes {
@@ -442,11 +452,21 @@ fn errors_have_user_facing_messages() {
 
 /// 11 coordinates: 9 translations with springs of 1e5..4e6 N/m and masses
 /// 0.1..20 kg, 2 rotations with 10 N·m/rad springs and inertias 0.27 and
-/// 0.09, and a lever spring coupling translation 8 with rotation 9.
+/// 0.09, and lever springs and an inertia coupling between stiff
+/// translations and soft rotations. Without refinement, the low modes'
+/// residuals are about 4e-10 here (nalgebra 0.35).
 fn badly_scaled_system() -> (DMatrix<f64>, DMatrix<f64>) {
-    let masses = [18.13, 18.13, 8.06, 8.06, 9.70, 9.70, 14.76, 0.1, 2.80, 0.27, 0.09];
+    let masses = [
+        18.13, 18.13, 8.06, 8.06, 9.70, 9.70, 14.76, 0.1, 2.80, 0.27, 0.09,
+    ];
     let mut mass = DMatrix::from_diagonal(&DVector::from_row_slice(&masses));
-    for (i, j, c) in [(0, 2, 0.4), (1, 3, 0.4), (4, 6, 0.2), (9, 10, 0.01)] {
+    for (i, j, c) in [
+        (0, 2, 0.4),
+        (1, 3, 0.4),
+        (4, 6, 0.2),
+        (7, 10, 0.02),
+        (9, 10, 0.01),
+    ] {
         mass[(i, j)] = c;
         mass[(j, i)] = c;
     }
@@ -463,6 +483,8 @@ fn badly_scaled_system() -> (DMatrix<f64>, DMatrix<f64>) {
     spring(&mut stiffness, 2.0e5, 8, Some((7, 1.0)));
     // Lever: 1e6 N/m acting on u8 - 3 mm · θ9 (9 N·m/rad, cross -3000).
     spring(&mut stiffness, 1.0e6, 8, Some((9, 3.0e-3)));
+    // 4e6 N/m on u7 - 1.5 mm · θ10 (9 N·m/rad, cross -6000).
+    spring(&mut stiffness, 4.0e6, 7, Some((10, 1.5e-3)));
     spring(&mut stiffness, 10.0, 9, None);
     spring(&mut stiffness, 8.0, 10, Some((9, 1.0)));
     (mass, stiffness)
@@ -476,7 +498,11 @@ fn badly_scaled_system_has_small_residuals_and_orthonormal_modes() {
     for (j, mode) in modes.modes.iter().enumerate() {
         let independent = residual(&mass, &stiffness, mode.eigenvalue, &mode.shape);
         assert!(independent < 1e-10, "mode {j}: residual {independent:e}");
-        assert!(mode.residual < 1e-10, "mode {j}: reported {:e}", mode.residual);
+        assert!(
+            mode.residual < 1e-10,
+            "mode {j}: reported {:e}",
+            mode.residual
+        );
         assert!(mode.eigenvalue > 0.0);
     }
     assert!(modes.max_residual() < 1e-10);
@@ -506,17 +532,13 @@ fn repeated_frequencies_in_a_badly_scaled_system_stay_orthonormal() {
         spring(&mut stiffness, 12.0, base + 1, None);
     }
     let modes = solve(&mass, &stiffness).unwrap();
-    // Closed form of one copy: 2×2 quadratic as in the chain test.
-    let (k11, k12, k22) = (2.0e6, -2.0e6 * 2.0e-3, 2.0e6 * 4.0e-6 + 12.0);
-    let (m1, m2) = (0.2, 0.09);
-    let b = k11 * m2 + k22 * m1;
-    let det = k11 * k22 - k12 * k12;
-    let root = (b * b - 4.0 * m1 * m2 * det).sqrt();
-    // The low root via det / high root avoids cancellation.
-    let high = (b + root) / (2.0 * m1 * m2);
-    let low = det / (m1 * m2 * high);
+    // Closed form of one copy: the 2×2 quadratic, as in the chain test.
+    let (low, high) = two_dof_roots(2.0e6, -2.0e6 * 2.0e-3, 2.0e6 * 4.0e-6 + 12.0, 0.2, 0.09);
     for (j, want) in [low, low, high, high].into_iter().enumerate() {
-        assert!(relative_error(modes.modes[j].eigenvalue, want) < 1e-11, "mode {j}");
+        assert!(
+            relative_error(modes.modes[j].eigenvalue, want) < 1e-11,
+            "mode {j}"
+        );
         assert!(modes.modes[j].residual < 1e-10);
     }
     assert!(orthonormality_error(&mass, &modes) < 1e-10);
@@ -539,7 +561,13 @@ fn refinement_can_be_disabled() {
 
 /// `n×n` matrices from flat random entries: SPD mass `C Cᵀ + diag(m)` and
 /// symmetric positive definite stiffness `B Bᵀ + diag(k)`.
-fn random_system(n: usize, c: &[f64], m: &[f64], b: &[f64], k: &[f64]) -> (DMatrix<f64>, DMatrix<f64>) {
+fn random_system(
+    n: usize,
+    c: &[f64],
+    m: &[f64],
+    b: &[f64],
+    k: &[f64],
+) -> (DMatrix<f64>, DMatrix<f64>) {
     let c = DMatrix::from_row_slice(n, n, &c[..n * n]);
     let b = DMatrix::from_row_slice(n, n, &b[..n * n]);
     let mass = &c * c.transpose() + DMatrix::from_diagonal(&DVector::from_row_slice(&m[..n]));
@@ -583,4 +611,53 @@ proptest! {
         let sum: f64 = modes.modes.iter().map(|m| m.eigenvalue).sum();
         prop_assert!(relative_error(sum, trace) < 1e-9, "Σλ {} vs trace {}", sum, trace);
     }
+}
+
+/// Lowest eigenvalue of `[[k11, k12], [k12, k22]] φ = λ diag(m1, m2) φ`
+/// as det / (m1 m2 λ_high), which avoids the quadratic formula's
+/// cancellation for widely separated roots.
+fn two_dof_roots(k11: f64, k12: f64, k22: f64, m1: f64, m2: f64) -> (f64, f64) {
+    let b = k11 * m2 + k22 * m1;
+    let det = k11 * k22 - k12 * k12;
+    let high = (b + (b * b - 4.0 * m1 * m2 * det).sqrt()) / (2.0 * m1 * m2);
+    (det / (m1 * m2 * high), high)
+}
+
+#[test]
+fn very_soft_mode_beside_a_very_stiff_one_is_resolved_not_zeroed() {
+    // λ_low / λ_high ≈ 1e-12, far inside the 1e-9 round-off band: the
+    // refined eigenvalue is certified by its error bound, so it stays.
+    let (k, r, soft, m1, m2) = (1.0e10, 1.0e-3, 0.05, 0.1, 0.1);
+    let (k11, k12, k22) = (k, -k * r, k * r * r + soft);
+    let mass = matrix(2, &[m1, 0.0, 0.0, m2]);
+    let stiffness = matrix(2, &[k11, k12, k12, k22]);
+    let modes = solve(&mass, &stiffness).unwrap();
+    let (low, high) = two_dof_roots(k11, k12, k22, m1, m2);
+    assert!(
+        relative_error(modes.modes[0].eigenvalue, low) < 1e-6,
+        "{:e} vs {low:e}",
+        modes.modes[0].eigenvalue
+    );
+    assert!(relative_error(modes.modes[1].eigenvalue, high) < 1e-12);
+    assert!(modes.modes[0].frequency_hz > 0.0);
+}
+
+#[test]
+fn badly_scaled_free_system_has_an_exact_zero() {
+    // u0 -1e6 N/m- u1 -lever 1e6 N/m, 3 mm- θ2, nothing to ground: the
+    // shape u0 = u1 = 3 mm · θ2 costs no energy.
+    let mut stiffness = DMatrix::zeros(3, 3);
+    spring(&mut stiffness, 1.0e6, 0, Some((1, 1.0)));
+    spring(&mut stiffness, 1.0e6, 1, Some((2, 3.0e-3)));
+    let mass = DMatrix::from_diagonal(&DVector::from_row_slice(&[0.1, 20.0, 0.09]));
+    let modes = solve(&mass, &stiffness).unwrap();
+    let rigid = &modes.modes[0];
+    assert_eq!(rigid.frequency_hz, 0.0);
+    let expected = [1.0, 1.0, 1.0 / 3.0e-3];
+    let peak = expected[2];
+    for (u, e) in rigid.unit_shape.iter().zip(expected) {
+        assert!((u - e / peak).abs() < 1e-9, "{}", rigid.unit_shape);
+    }
+    assert!(modes.modes[1].eigenvalue > 0.0);
+    assert!(orthonormality_error(&mass, &modes) < 1e-10);
 }

@@ -127,7 +127,10 @@ fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream) {
     let energies = TapeEnergies::new(&model);
     let layout = energies.layout();
     let lin = linearize(&energies, &layout);
-    assert!(run_checks(&model, &lin).is_empty(), "the model passes the checks");
+    assert!(
+        run_checks(&model, &lin).is_empty(),
+        "the model passes the checks"
+    );
     compile(toks.clone()).expect("the model compiles");
 
     let mut g = c.benchmark_group(group);

@@ -99,9 +99,10 @@ impl Expr {
             Expr::Quantity(q) => q.loc,
             Expr::Name(i) => Loc::of(i),
             Expr::Field(a, b) => Loc::of(a).to(Loc::of(b)),
-            Expr::Neg(_, l) | Expr::Binary(_, _, _, l) | Expr::Pow(_, _, l) | Expr::Call(_, _, l) => {
-                *l
-            }
+            Expr::Neg(_, l)
+            | Expr::Binary(_, _, _, l)
+            | Expr::Pow(_, _, l)
+            | Expr::Call(_, _, l) => *l,
         }
     }
 }
@@ -206,6 +207,15 @@ pub struct ElementDecl {
     pub constant: Option<Expr>,
 }
 
+/// `name: EXPR;` in `outputs`: a response quantity (a length or an angle).
+#[derive(Clone, Debug)]
+pub struct OutputDecl {
+    /// Its name.
+    pub name: Ident,
+    /// What it measures.
+    pub expr: Expr,
+}
+
 /// Gravity: magnitude and direction.
 #[derive(Clone, Debug)]
 pub struct GravityDecl {
@@ -296,6 +306,8 @@ pub struct ModelAst {
     pub dampers: Vec<Guarded<ElementDecl>>,
     /// `operating_point { ... }`
     pub operating_point: Vec<Guarded<Assign>>,
+    /// `outputs { ... }`: named response quantities.
+    pub outputs: Vec<Guarded<OutputDecl>>,
     /// `allow free_modes;`
     pub allow_free_modes: bool,
     /// `options { ... }`

@@ -155,11 +155,16 @@ pub fn check(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
                     .enumerate()
                     .min_by(|a, b| a.1.total_cmp(b.1))
                     .expect("n > 0");
-                dominant(&e.eigenvectors.column(k).into_owned(), &DMatrix::identity(n, n), names)
+                dominant(
+                    &e.eigenvectors.column(k).into_owned(),
+                    &DMatrix::identity(n, n),
+                    names,
+                )
             })
             .unwrap_or_default();
         out.push(diag(
-            dom.first().map_or(Culprit::Model, |&i| Culprit::Coordinate(i)),
+            dom.first()
+                .map_or(Culprit::Model, |&i| Culprit::Coordinate(i)),
             format!(
                 "the mass matrix is not positive definite: a combination of {} moves no mass",
                 list(&dom, names)

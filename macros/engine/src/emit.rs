@@ -146,7 +146,10 @@ pub fn emit_family(f: &crate::Family) -> TokenStream {
     if f.has_options {
         let ty = &f.ident;
         let vis = &f.vis;
-        let members = f.members.iter().map(|m| Ident::new(&m.model.type_name, Span::call_site()));
+        let members = f
+            .members
+            .iter()
+            .map(|m| Ident::new(&m.model.type_name, Span::call_site()));
         let count = f.members.len();
         let doc = if f.doc.is_empty() {
             format!("The family of models `{ty}`: its variants are each their own type.")
@@ -195,6 +198,9 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
     let smass = matrix(&lin.support_mass);
     let sstiff = matrix(&lin.support_stiffness);
     let sdamp = matrix(&lin.support_damping);
+    let smass_uu = matrix(&lin.support_mass_uu);
+    let sstiff_uu = matrix(&lin.support_stiffness_uu);
+    let sdamp_uu = matrix(&lin.support_damping_uu);
     let gradient = matrix(&DMatrix::from_column_slice(n, 1, lin.gradient.as_slice()));
     let forces = lin.spring_forces.iter().map(|v| f64_lit(*v));
 
@@ -216,13 +222,23 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
     let (s_stmts, s_out) = code(model, &stretch_roots);
     let const_roots: Vec<NodeId> = model.springs.iter().map(|e| e.constant).collect();
     let (k_stmts, _) = code(model, &const_roots);
+    let output_roots: Vec<NodeId> = model.outputs.iter().map(|o| o.node).collect();
+    let (o_stmts, o_out) = code(model, &output_roots);
+    let output_names: Vec<&str> = model.outputs.iter().map(|o| o.id.name.as_str()).collect();
+    let no = output_names.len();
+    let out_q = matrix(&lin.output_coordinates);
+    let out_u = matrix(&lin.output_supports);
     let k_out = const_roots.iter().map(|r| format_ident!("v{}", r));
     let (t_out, d_out, g_out) = (&t_out[0], &d_out[0], &g_out[0]);
     // Check the constants evaluate (they do: resolve checked them finite and positive).
     debug_assert!(
-        eval_constants(&model.tape, &model.params.iter().map(|p| p.si).collect::<Vec<_>>(), &const_roots)
-            .iter()
-            .all(|v| v.is_finite())
+        eval_constants(
+            &model.tape,
+            &model.params.iter().map(|p| p.si).collect::<Vec<_>>(),
+            &const_roots
+        )
+        .iter()
+        .all(|v| v.is_finite())
     );
 
     let type_doc = if description.is_empty() {
@@ -256,6 +272,12 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
             pub const SUPPORTS: [&'static str; #ns] = [#(#supports),*];
             /// Spring names.
             pub const SPRINGS: [&'static str; #nk] = [#(#springs),*];
+            /// Output names.
+            pub const OUTPUTS: [&'static str; #no] = [#(#output_names),*];
+            /// dy/dq: each output's linear dependence on the coordinates (one row per output).
+            pub const OUTPUT_COORDINATES: #p::nalgebra::SMatrix<f64, #no, #n> = #out_q;
+            /// dy/du: each output's linear dependence on the support displacements.
+            pub const OUTPUT_SUPPORTS: #p::nalgebra::SMatrix<f64, #no, #s> = #out_u;
             /// The operating point, SI.
             pub const OPERATING_POINT: [f64; #n] = [#(#q0),*];
             /// Mass matrix M = d2T/dq' dq' at the operating point (kg, kg*m, kg*m^2).
@@ -270,6 +292,12 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
             pub const SUPPORT_STIFFNESS: #p::nalgebra::SMatrix<f64, #n, #s> = #sstiff;
             /// d2D/dq' du': how support velocities drive the coordinates.
             pub const SUPPORT_DAMPING: #p::nalgebra::SMatrix<f64, #n, #s> = #sdamp;
+            /// d2T/du' du': inertia moving rigidly with the supports.
+            pub const SUPPORT_MASS_UU: #p::nalgebra::SMatrix<f64, #s, #s> = #smass_uu;
+            /// d2V/du du.
+            pub const SUPPORT_STIFFNESS_UU: #p::nalgebra::SMatrix<f64, #s, #s> = #sstiff_uu;
+            /// d2D/du' du'.
+            pub const SUPPORT_DAMPING_UU: #p::nalgebra::SMatrix<f64, #s, #s> = #sdamp_uu;
             /// dV/dq at the operating point (zero: the checks proved it an equilibrium).
             pub const GRADIENT: #p::nalgebra::SMatrix<f64, #n, 1> = #gradient;
             /// The static force each spring carries at the operating point (N or N*m).
@@ -282,6 +310,7 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
                 kinds: &Self::COORDINATE_KINDS,
                 supports: &Self::SUPPORTS,
                 springs: &Self::SPRINGS,
+                outputs: &Self::OUTPUTS,
                 operating_point: &Self::OPERATING_POINT,
                 allow_free_modes: #allow_free,
             };
@@ -332,6 +361,10 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
                 #s_stmts
                 ::std::vec![#(#s_out),*]
             }
+            fn outputs<D: #p::num_dual::DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> ::std::vec::Vec<D> {
+                #o_stmts
+                ::std::vec![#(#o_out),*]
+            }
             fn spring_constants(&self) -> ::std::vec::Vec<f64> {
                 #k_stmts
                 ::std::vec![#(#k_out),*]
@@ -345,12 +378,19 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
             fn linear_system(&self) -> ::humanvib::LinearSystem {
                 ::humanvib::LinearSystem::from_constants(
                     &#ty::INFO,
-                    #ty::MASS.as_slice(),
-                    #ty::STIFFNESS.as_slice(),
-                    #ty::DAMPING.as_slice(),
-                    #ty::SUPPORT_MASS.as_slice(),
-                    #ty::SUPPORT_STIFFNESS.as_slice(),
-                    #ty::SUPPORT_DAMPING.as_slice(),
+                    [
+                        #ty::MASS.as_slice(),
+                        #ty::STIFFNESS.as_slice(),
+                        #ty::DAMPING.as_slice(),
+                        #ty::SUPPORT_MASS.as_slice(),
+                        #ty::SUPPORT_STIFFNESS.as_slice(),
+                        #ty::SUPPORT_DAMPING.as_slice(),
+                        #ty::SUPPORT_MASS_UU.as_slice(),
+                        #ty::SUPPORT_STIFFNESS_UU.as_slice(),
+                        #ty::SUPPORT_DAMPING_UU.as_slice(),
+                    ],
+                    #ty::OUTPUT_COORDINATES.as_slice(),
+                    #ty::OUTPUT_SUPPORTS.as_slice(),
                 )
             }
             fn linearize_default(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {

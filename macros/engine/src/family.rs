@@ -42,14 +42,22 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
     for o in &ast.options {
         let name = o.name.to_string();
         if options.iter().any(|(n, _)| *n == name) {
-            errs.push(Problem::new(Loc::of(&o.name), format!("option `{name}` is declared twice"), None));
+            errs.push(Problem::new(
+                Loc::of(&o.name),
+                format!("option `{name}` is declared twice"),
+                None,
+            ));
             continue;
         }
         let mut values: Vec<String> = Vec::new();
         for v in &o.values {
             let vs = v.to_string();
             if values.contains(&vs) {
-                errs.push(Problem::new(Loc::of(v), format!("option `{name}` lists `{vs}` twice"), None));
+                errs.push(Problem::new(
+                    Loc::of(v),
+                    format!("option `{name}` lists `{vs}` twice"),
+                    None,
+                ));
             } else {
                 values.push(vs);
             }
@@ -75,7 +83,11 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
             )),
             Some((_, vals)) if !vals.contains(&g.value.to_string()) => errs.push(Problem::new(
                 Loc::of(&g.value),
-                format!("option `{on}` has no value `{}`; its values are {}", g.value, vals.join(", ")),
+                format!(
+                    "option `{on}` has no value `{}`; its values are {}",
+                    g.value,
+                    vals.join(", ")
+                ),
                 None,
             )),
             _ => {}
@@ -91,18 +103,24 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
         .chain(ast.joints.iter().map(|g| &g.when))
         .chain(ast.springs.iter().map(|g| &g.when))
         .chain(ast.dampers.iter().map(|g| &g.when))
-        .chain(ast.operating_point.iter().map(|g| &g.when));
+        .chain(ast.operating_point.iter().map(|g| &g.when))
+        .chain(ast.outputs.iter().map(|g| &g.when));
     for when in guards {
         for g in when {
             check_guard(g, &mut errs);
         }
     }
 
-    let count: usize = options.iter().map(|(_, v)| v.len().max(1)).fold(1usize, |a, b| a.saturating_mul(b));
+    let count: usize = options
+        .iter()
+        .map(|(_, v)| v.len().max(1))
+        .fold(1usize, |a, b| a.saturating_mul(b));
     if count > MAX_COMBINATIONS {
         errs.push(Problem::new(
             Loc::of(&ast.ident),
-            format!("the options make {count} combinations; at most {MAX_COMBINATIONS} are compiled"),
+            format!(
+                "the options make {count} combinations; at most {MAX_COMBINATIONS} are compiled"
+            ),
             Some("split the family into several declarations"),
         ));
         return Err(errs);
@@ -133,7 +151,11 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
     for v in &ast.variants {
         let tn = v.ident.to_string();
         if let Some(prev) = type_names.get(&tn).copied() {
-            errs.push(Problem::new(Loc::of(&v.ident), format!("the type name `{tn}` is used twice"), None));
+            errs.push(Problem::new(
+                Loc::of(&v.ident),
+                format!("the type name `{tn}` is used twice"),
+                None,
+            ));
             errs.push(Problem::new(prev, format!("`{tn}` first used here"), None));
             continue;
         }
@@ -144,19 +166,30 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
             let on = o.to_string();
             match options.iter().position(|(n, _)| *n == on) {
                 None => {
-                    errs.push(Problem::new(Loc::of(o), format!("unknown option `{on}`"), None));
+                    errs.push(Problem::new(
+                        Loc::of(o),
+                        format!("unknown option `{on}`"),
+                        None,
+                    ));
                     ok = false;
                 }
                 Some(i) => {
                     if !options[i].1.contains(&val.to_string()) {
                         errs.push(Problem::new(
                             Loc::of(val),
-                            format!("option `{on}` has no value `{val}`; its values are {}", options[i].1.join(", ")),
+                            format!(
+                                "option `{on}` has no value `{val}`; its values are {}",
+                                options[i].1.join(", ")
+                            ),
                             None,
                         ));
                         ok = false;
                     } else if chosen[i].is_some() {
-                        errs.push(Problem::new(Loc::of(o), format!("option `{on}` is chosen twice"), None));
+                        errs.push(Problem::new(
+                            Loc::of(o),
+                            format!("option `{on}` is chosen twice"),
+                            None,
+                        ));
                         ok = false;
                     } else {
                         chosen[i] = Some(val.to_string());
@@ -190,19 +223,24 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
                 .public_name
                 .as_ref()
                 .map_or_else(|| crate::resolve::kebab(&tn), |(n, _)| n.clone());
-            let desc = if v.doc.is_empty() { describe(ast, &c.choices) } else { v.doc.clone() };
+            let desc = if v.doc.is_empty() {
+                describe(ast, &c.choices)
+            } else {
+                v.doc.clone()
+            };
             c.names.push((v.ident.clone(), public, desc));
         }
     }
     // Combinations no variant names are named after their values.
-    let base = ast
-        .public_name
-        .as_ref()
-        .map_or_else(|| crate::resolve::kebab(&ast.ident.to_string()), |(n, _)| n.clone());
+    let base = ast.public_name.as_ref().map_or_else(
+        || crate::resolve::kebab(&ast.ident.to_string()),
+        |(n, _)| n.clone(),
+    );
     for c in &mut out {
         if c.names.is_empty() && c.choices.is_empty() {
             // A declaration without options is its one model.
-            c.names.push((ast.ident.clone(), base.clone(), ast.doc.clone()));
+            c.names
+                .push((ast.ident.clone(), base.clone(), ast.doc.clone()));
         } else if c.names.is_empty() {
             let tn = format!(
                 "{}{}",
@@ -221,7 +259,8 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
                 ));
             }
             let desc = describe(ast, &c.choices);
-            c.names.push((Ident::new(&tn, ast.ident.span()), public, desc));
+            c.names
+                .push((Ident::new(&tn, ast.ident.span()), public, desc));
         }
     }
     if errs.is_empty() { Ok(out) } else { Err(errs) }
@@ -278,6 +317,7 @@ pub fn select(ast: &ModelAst, choices: &[(String, String)]) -> ModelAst {
         springs: keep(&ast.springs, choices),
         dampers: keep(&ast.dampers, choices),
         operating_point: keep(&ast.operating_point, choices),
+        outputs: keep(&ast.outputs, choices),
         allow_free_modes: ast.allow_free_modes,
         options: vec![],
         variants: vec![],

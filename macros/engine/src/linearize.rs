@@ -12,7 +12,7 @@
 //! A preloaded spring whose stretch is a nonlinear function of the coordinates adds the
 //! geometric stiffness `force * d2s/dq2`.
 
-use crate::eval::{Val, State, eval};
+use crate::eval::{State, Val, eval};
 use crate::model::Model;
 use crate::tape::NodeId;
 use nalgebra::{DMatrix, DVector, Dyn, U1};
@@ -31,6 +31,8 @@ pub trait Energies {
     fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D>;
     /// The springs' constants, SI.
     fn spring_constants(&self) -> Vec<f64>;
+    /// The outputs y_i(q, u).
+    fn outputs<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D>;
 }
 
 /// Sizes and operating point of a model.
@@ -73,6 +75,10 @@ pub struct Linearization {
     pub spring_forces: Vec<f64>,
     /// ds_i/dq for every spring (one row per spring).
     pub stretch_gradients: DMatrix<f64>,
+    /// dy/dq of the outputs (one row per output).
+    pub output_coordinates: DMatrix<f64>,
+    /// dy/du of the outputs (one row per output).
+    pub output_supports: DMatrix<f64>,
 }
 
 /// Dual-number variables seeded for a Hessian with respect to all of `x`.
@@ -139,7 +145,7 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
     let mut stretch_gradients = DMatrix::zeros(stretches.len(), n);
     for (i, (_, g, _)) in stretches.iter().enumerate() {
         let gq = g.rows(0, n);
-        ks += k[i] * &gq * gq.transpose();
+        ks += k[i] * gq * gq.transpose();
         stretch_gradients.row_mut(i).copy_from(&gq.transpose());
     }
     let gq = grad_g.rows(0, n).into_owned();
@@ -152,6 +158,18 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
         let elong = g.rows(0, n).dot(&dq);
         kfull += k[i] * (g * g.transpose() + elong * h);
         spring_forces.push(k[i] * elong);
+    }
+    let outs = e.outputs(qv, uv);
+    let mut output_coordinates = DMatrix::zeros(outs.len(), n);
+    let mut output_supports = DMatrix::zeros(outs.len(), s);
+    for (i, o) in outs.into_iter().enumerate() {
+        let (_, g, _) = parts(o, w);
+        for j in 0..n {
+            output_coordinates[(i, j)] = g[j];
+        }
+        for j in 0..s {
+            output_supports[(i, j)] = g[n + j];
+        }
     }
     let sym = |m: DMatrix<f64>| (&m + m.transpose()) * 0.5;
     let (ht, hd, kfull) = (sym(ht), sym(hd), sym(kfull));
@@ -172,6 +190,8 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
         gravity_force: -gq,
         spring_forces,
         stretch_gradients,
+        output_coordinates,
+        output_supports,
     }
 }
 
@@ -218,7 +238,11 @@ impl<'a> TapeEnergies<'a> {
         let vals = eval(&self.model.tape, &need, &self.params, s);
         roots
             .iter()
-            .map(|&r| vals[r as usize].clone().map_or(D::from(0.0), Val::into_dual))
+            .map(|&r| {
+                vals[r as usize]
+                    .clone()
+                    .map_or(D::from(0.0), Val::into_dual)
+            })
             .collect()
     }
 
@@ -243,13 +267,23 @@ impl Energies for TapeEnergies<'_> {
 
     fn gravity<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> D {
         let none: Vec<D> = Vec::new();
-        let s = State { q, qd: &none, u, ud: &none };
+        let s = State {
+            q,
+            qd: &none,
+            u,
+            ud: &none,
+        };
         self.run(&[self.model.gravity_potential], &s).remove(0)
     }
 
     fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
         let none: Vec<D> = Vec::new();
-        let s = State { q, qd: &none, u, ud: &none };
+        let s = State {
+            q,
+            qd: &none,
+            u,
+            ud: &none,
+        };
         let roots: Vec<NodeId> = self.model.springs.iter().map(|e| e.stretch).collect();
         self.run(&roots, &s)
     }
@@ -257,5 +291,17 @@ impl Energies for TapeEnergies<'_> {
     fn spring_constants(&self) -> Vec<f64> {
         let roots: Vec<NodeId> = self.model.springs.iter().map(|e| e.constant).collect();
         crate::eval::eval_constants(&self.model.tape, &self.params, &roots)
+    }
+
+    fn outputs<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
+        let none: Vec<D> = Vec::new();
+        let s = State {
+            q,
+            qd: &none,
+            u,
+            ud: &none,
+        };
+        let roots: Vec<NodeId> = self.model.outputs.iter().map(|o| o.node).collect();
+        self.run(&roots, &s)
     }
 }

@@ -105,6 +105,17 @@ pub struct Element {
     pub dim: Dim,
 }
 
+/// A named response quantity.
+#[derive(Clone, Debug)]
+pub struct Output {
+    /// Name and place.
+    pub id: Named,
+    /// Its expression.
+    pub node: NodeId,
+    /// Length or angle.
+    pub kind: CoordinateKind,
+}
+
 /// A resolved model, ready to linearize.
 #[derive(Clone, Debug)]
 pub struct Model {
@@ -126,6 +137,8 @@ pub struct Model {
     pub springs: Vec<Element>,
     /// Dampers.
     pub dampers: Vec<Element>,
+    /// Outputs: named response quantities (lengths or angles).
+    pub outputs: Vec<Output>,
     /// Gravity vector (x, z) in m/s^2, if declared.
     pub gravity: Option<(f64, f64)>,
     /// The operating point, SI.

@@ -40,6 +40,7 @@ mod kw {
     syn::custom_keyword!(stiffness);
     syn::custom_keyword!(damping);
     syn::custom_keyword!(options);
+    syn::custom_keyword!(outputs);
     syn::custom_keyword!(variants);
 }
 
@@ -133,6 +134,7 @@ fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
         allow_free_modes: false,
         options: vec![],
         variants: vec![],
+        outputs: vec![],
     };
     sections(&body, &mut m, &mut errs);
     match errs.0 {
@@ -141,7 +143,7 @@ fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
     }
 }
 
-const SECTIONS: &str = "options, variants, parameters, gravity, coordinates, supports, bodies, joints, springs, dampers, operating_point, allow";
+const SECTIONS: &str = "options, variants, parameters, gravity, coordinates, supports, bodies, joints, springs, dampers, outputs, operating_point, allow";
 
 fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Errors) {
     while !input.is_empty() {
@@ -177,10 +179,17 @@ fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Errors) {
                 stmts(input, ';', errs, &mut m.joints, joint_decl)?;
             } else if la.peek(kw::springs) {
                 input.parse::<kw::springs>()?;
-                stmts(input, ';', errs, &mut m.springs, |i: ParseStream| element(i, true))?;
+                stmts(input, ';', errs, &mut m.springs, |i: ParseStream| {
+                    element(i, true)
+                })?;
             } else if la.peek(kw::dampers) {
                 input.parse::<kw::dampers>()?;
-                stmts(input, ';', errs, &mut m.dampers, |i: ParseStream| element(i, false))?;
+                stmts(input, ';', errs, &mut m.dampers, |i: ParseStream| {
+                    element(i, false)
+                })?;
+            } else if la.peek(kw::outputs) {
+                input.parse::<kw::outputs>()?;
+                stmts(input, ';', errs, &mut m.outputs, output_decl)?;
             } else if la.peek(kw::options) {
                 input.parse::<kw::options>()?;
                 let mut v = Vec::new();
@@ -276,7 +285,10 @@ fn if_stmt(input: ParseStream) -> syn::Result<IfStmt> {
     let value: Ident = input.parse()?;
     let body: proc_macro2::Group = input.parse()?;
     if body.delimiter() != Delimiter::Brace {
-        return Err(syn::Error::new(body.span(), "expected `{ ... }` after the condition"));
+        return Err(syn::Error::new(
+            body.span(),
+            "expected `{ ... }` after the condition",
+        ));
     }
     let els = if input.peek(Token![else]) {
         input.parse::<Token![else]>()?;
@@ -315,7 +327,8 @@ fn guarded_stmts<T>(
     f: impl Fn(ParseStream) -> syn::Result<T> + Copy,
 ) {
     for s in split(ts, sep, errs) {
-        let starts_with_if = matches!(s.clone().into_iter().next(), Some(TokenTree::Ident(i)) if i == "if");
+        let starts_with_if =
+            matches!(s.clone().into_iter().next(), Some(TokenTree::Ident(i)) if i == "if");
         if starts_with_if {
             let Some(st) = errs.take(Parser::parse2(if_stmt, s)) else {
                 continue;
@@ -375,6 +388,21 @@ fn split(ts: TokenStream, sep: char, errs: &mut Errors) -> Vec<TokenStream> {
         out.push(cur.into_iter().collect());
     }
     out
+}
+
+fn output_decl(input: ParseStream) -> syn::Result<OutputDecl> {
+    let name: Ident = input.parse()?;
+    input.parse::<Token![:]>().map_err(|e| {
+        syn::Error::new(
+            e.span(),
+            "an output is `name: EXPR;`, e.g. `head_z: head.z;`",
+        )
+    })?;
+    let expr = expr(input)?;
+    if !input.is_empty() {
+        return Err(input.error("unexpected tokens after the output's expression"));
+    }
+    Ok(OutputDecl { name, expr })
 }
 
 fn option_decl(input: ParseStream) -> syn::Result<OptionDecl> {
@@ -492,17 +520,26 @@ fn number(input: ParseStream) -> syn::Result<(f64, Loc)> {
     if input.peek(LitFloat) {
         let l: LitFloat = input.parse()?;
         if !l.suffix().is_empty() {
-            return Err(syn::Error::new(l.span(), "write the number without a type suffix"));
+            return Err(syn::Error::new(
+                l.span(),
+                "write the number without a type suffix",
+            ));
         }
         let v: f64 = l.base10_parse()?;
         if !v.is_finite() {
-            return Err(syn::Error::new(l.span(), "this number is too large to be finite"));
+            return Err(syn::Error::new(
+                l.span(),
+                "this number is too large to be finite",
+            ));
         }
         Ok((v, Loc::at(l.span())))
     } else if input.peek(LitInt) {
         let l: LitInt = input.parse()?;
         if !l.suffix().is_empty() {
-            return Err(syn::Error::new(l.span(), "write the number without a type suffix"));
+            return Err(syn::Error::new(
+                l.span(),
+                "write the number without a type suffix",
+            ));
         }
         let v: f64 = l
             .base10_digits()
@@ -516,7 +553,10 @@ fn number(input: ParseStream) -> syn::Result<(f64, Loc)> {
 
 /// A unit after a number: `kN/m`, `kg*m^2`, `m/s^2`. `None` if no unit symbol follows.
 fn unit(input: ParseStream) -> syn::Result<Option<(f64, Dim, Loc)>> {
-    let first_is_unit = input.fork().parse::<Ident>().is_ok_and(|i| units::is_unit_symbol(&i.to_string()));
+    let first_is_unit = input
+        .fork()
+        .parse::<Ident>()
+        .is_ok_and(|i| units::is_unit_symbol(&i.to_string()));
     if !first_is_unit {
         return Ok(None);
     }
@@ -529,7 +569,10 @@ fn unit(input: ParseStream) -> syn::Result<Option<(f64, Dim, Loc)>> {
         let sym = units::lookup(&id.to_string()).ok_or_else(|| {
             syn::Error::new(
                 id.span(),
-                format!("unknown unit `{id}` (known units: {})", units::symbol_list()),
+                format!(
+                    "unknown unit `{id}` (known units: {})",
+                    units::symbol_list()
+                ),
             )
         })?;
         let mut end = Loc::of(&id);
@@ -548,7 +591,7 @@ fn unit(input: ParseStream) -> syn::Result<Option<(f64, Dim, Loc)>> {
             pow = -pow;
         }
         factor *= sym.factor.powi(pow);
-        dim = dim.mul(sym.dim.powi(pow));
+        dim = dim.times(sym.dim.powi(pow));
         loc = Some(match loc {
             Some(l) => l.to(end),
             None => Loc::of(&id).to(end),
@@ -556,7 +599,8 @@ fn unit(input: ParseStream) -> syn::Result<Option<(f64, Dim, Loc)>> {
         let next_is_unit = |f: ParseStream| {
             let f = f.fork();
             (f.parse::<Token![*]>().is_ok() || f.parse::<Token![/]>().is_ok())
-                && f.parse::<Ident>().is_ok_and(|i| units::is_unit_symbol(&i.to_string()))
+                && f.parse::<Ident>()
+                    .is_ok_and(|i| units::is_unit_symbol(&i.to_string()))
         };
         if !next_is_unit(input) {
             break;
@@ -745,7 +789,10 @@ fn joint_decl(input: ParseStream) -> syn::Result<JointDecl> {
             input.parse::<kw::centre>()?;
         } else {
             input.parse::<kw::center>().map_err(|e| {
-                syn::Error::new(e.span(), "expected `centre (x, z)` (the child's centre of mass)")
+                syn::Error::new(
+                    e.span(),
+                    "expected `centre (x, z)` (the child's centre of mass)",
+                )
             })?;
         }
         Some(paren_pair(input)?)

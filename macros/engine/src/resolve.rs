@@ -117,7 +117,11 @@ impl Resolver {
         let name = ident.to_string();
         let loc = Loc::of(ident);
         if name.starts_with("r#") {
-            self.err(loc, format!("`{name}`: raw identifiers cannot name {}", sym.what()), None);
+            self.err(
+                loc,
+                format!("`{name}`: raw identifiers cannot name {}", sym.what()),
+                None,
+            );
             return false;
         }
         if BUILTINS.contains(&name.as_str()) || FUNCTIONS.contains(&name.as_str()) {
@@ -156,7 +160,11 @@ impl Resolver {
                 match self.lookup(id) {
                     Some(Sym::Param(i)) => {
                         self.used_params[i] = true;
-                        Some((self.tape.leaf(Op::Param(i as u32)), self.params[i].dim, false))
+                        Some((
+                            self.tape.leaf(Op::Param(i as u32)),
+                            self.params[i].dim,
+                            false,
+                        ))
                     }
                     Some(Sym::Coord(i)) => {
                         if scope == Scope::Constant {
@@ -177,12 +185,17 @@ impl Resolver {
                     Some(s @ (Sym::Support(_) | Sym::Body(_))) => {
                         self.err(
                             Loc::of(id),
-                            format!("`{name}` is {}; use its position: `{name}.x` or `{name}.z`", s.what()),
+                            format!(
+                                "`{name}` is {}; use its position: `{name}.x` or `{name}.z`",
+                                s.what()
+                            ),
                             None,
                         );
                         None
                     }
-                    None if name == "pi" => Some((self.tape.num(std::f64::consts::PI), Dim::NONE, false)),
+                    None if name == "pi" => {
+                        Some((self.tape.num(std::f64::consts::PI), Dim::NONE, false))
+                    }
                     None if name == "g" => match self.gravity {
                         Some((g, _, _)) => Some((self.tape.num(g), Dim::ACCELERATION, false)),
                         None => {
@@ -196,7 +209,11 @@ impl Resolver {
                     },
                     None => {
                         let help = self.suggest(&name);
-                        self.err(Loc::of(id), format!("unknown name `{name}`"), help.as_deref());
+                        self.err(
+                            Loc::of(id),
+                            format!("unknown name `{name}`"),
+                            help.as_deref(),
+                        );
                         None
                     }
                 }
@@ -232,13 +249,13 @@ impl Resolver {
                         };
                         Some((n, d, lz && rz))
                     }
-                    BinOp::Mul => Some((self.tape.mul(ln, rn), ld.mul(rd), lz || rz)),
+                    BinOp::Mul => Some((self.tape.mul(ln, rn), ld.times(rd), lz || rz)),
                     BinOp::Div => {
                         if self.tape.constant(rn) == Some(0.0) {
                             self.err(b.loc(), "division by zero", None);
                             return None;
                         }
-                        Some((self.tape.div(ln, rn), ld.div(rd), lz))
+                        Some((self.tape.div(ln, rn), ld.per(rd), lz))
                     }
                 }
             }
@@ -257,7 +274,11 @@ impl Resolver {
                     return None;
                 }
                 if args.len() != 1 {
-                    self.err(*loc, format!("`{fname}` takes one argument, not {}", args.len()), None);
+                    self.err(
+                        *loc,
+                        format!("`{fname}` takes one argument, not {}", args.len()),
+                        None,
+                    );
                     return None;
                 }
                 let (an, ad, _) = self.lower(&args[0], scope)?;
@@ -294,7 +315,12 @@ impl Resolver {
         }
     }
 
-    fn field(&mut self, base: &syn::Ident, field: &syn::Ident, scope: Scope) -> Option<(NodeId, Dim, bool)> {
+    fn field(
+        &mut self,
+        base: &syn::Ident,
+        field: &syn::Ident,
+        scope: Scope,
+    ) -> Option<(NodeId, Dim, bool)> {
         let f = field.to_string();
         let loc = Loc::of(base).to(Loc::of(field));
         match self.lookup(base) {
@@ -315,7 +341,11 @@ impl Resolver {
                         return None;
                     }
                 };
-                Some((self.tape.leaf(Op::Support((2 * s + k) as u32)), Dim::LENGTH, false))
+                Some((
+                    self.tape.leaf(Op::Support((2 * s + k) as u32)),
+                    Dim::LENGTH,
+                    false,
+                ))
             }
             Some(Sym::Body(b)) => {
                 if scope != Scope::Element {
@@ -351,7 +381,11 @@ impl Resolver {
             }
             None => {
                 let help = self.suggest(&base.to_string());
-                self.err(Loc::of(base), format!("unknown name `{base}`"), help.as_deref());
+                self.err(
+                    Loc::of(base),
+                    format!("unknown name `{base}`"),
+                    help.as_deref(),
+                );
                 None
             }
         }
@@ -414,7 +448,12 @@ impl Resolver {
         (x, z)
     }
 
-    fn pair(&mut self, p: &Option<(Expr, Expr)>, scope: Scope, what: &str) -> Option<(NodeId, NodeId)> {
+    fn pair(
+        &mut self,
+        p: &Option<(Expr, Expr)>,
+        scope: Scope,
+        what: &str,
+    ) -> Option<(NodeId, NodeId)> {
         match p {
             None => {
                 let z = self.tape.num(0.0);
@@ -451,6 +490,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
     let springs_decl: Vec<&ElementDecl> = items(&ast.springs).collect();
     let dampers_decl: Vec<&ElementDecl> = items(&ast.dampers).collect();
     let operating_point: Vec<&Assign> = items(&ast.operating_point).collect();
+    let output_decls: Vec<&OutputDecl> = items(&ast.outputs).collect();
 
     r.frames = vec![None; bodies.len()];
     // Gravity first: `g` may appear in expressions.
@@ -462,7 +502,10 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         if g.value.dim != Dim::ACCELERATION {
             r.err(
                 g.value.loc,
-                format!("gravity is an acceleration in m/s^2, but this is in {}", g.value.dim),
+                format!(
+                    "gravity is an acceleration in m/s^2, but this is in {}",
+                    g.value.dim
+                ),
                 None,
             );
         } else if !(g.value.si.is_finite() && g.value.si > 0.0) {
@@ -490,7 +533,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
             Dim::DAMPING,
             Dim::TORSIONAL_DAMPING,
         ];
-        if must_be_positive.contains(&d) && !(p.value.si > 0.0) {
+        if must_be_positive.contains(&d) && (p.value.si.is_nan() || p.value.si <= 0.0) {
             r.err(
                 p.value.loc,
                 format!("parameter `{}` is in {d}, which must be positive, but it is {}", p.name, p.value.si),
@@ -549,7 +592,11 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         }
     }
     if bodies.is_empty() {
-        r.err(model_loc, "the model has no bodies", Some("declare them: `bodies { head: point(m5) at (0 m, z5); }`"));
+        r.err(
+            model_loc,
+            "the model has no bodies",
+            Some("declare them: `bodies { head: point(m5) at (0 m, z5); }`"),
+        );
     }
 
     // Masses and placements of the bodies placed directly.
@@ -558,7 +605,11 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         let m = r.positive(&b.mass, Dim::MASS, &format!("the mass of `{}`", b.name));
         let inertia = match &b.inertia {
             Some(e) => r
-                .positive(e, Dim::INERTIA, &format!("the rotational inertia of `{}`", b.name))
+                .positive(
+                    e,
+                    Dim::INERTIA,
+                    &format!("the rotational inertia of `{}`", b.name),
+                )
                 .map(Some),
             None => Some(None),
         };
@@ -599,35 +650,66 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         let child = match r.lookup(&jd.child) {
             Some(Sym::Body(c)) => c,
             Some(s) => {
-                r.err(Loc::of(&jd.child), format!("a joint's child is a body, but `{}` is {}", jd.child, s.what()), None);
+                r.err(
+                    Loc::of(&jd.child),
+                    format!(
+                        "a joint's child is a body, but `{}` is {}",
+                        jd.child,
+                        s.what()
+                    ),
+                    None,
+                );
                 continue;
             }
             None => {
                 let help = r.suggest(&jd.child.to_string());
-                r.err(Loc::of(&jd.child), format!("unknown body `{}`", jd.child), help.as_deref());
+                r.err(
+                    Loc::of(&jd.child),
+                    format!("unknown body `{}`", jd.child),
+                    help.as_deref(),
+                );
                 continue;
             }
         };
         match r.lookup(&jd.parent) {
             Some(Sym::Body(_) | Sym::Support(_)) => {}
             Some(s) => {
-                r.err(Loc::of(&jd.parent), format!("a joint's parent is a body or a support, but `{}` is {}", jd.parent, s.what()), None);
+                r.err(
+                    Loc::of(&jd.parent),
+                    format!(
+                        "a joint's parent is a body or a support, but `{}` is {}",
+                        jd.parent,
+                        s.what()
+                    ),
+                    None,
+                );
                 continue;
             }
             None => {
                 let help = r.suggest(&jd.parent.to_string());
-                r.err(Loc::of(&jd.parent), format!("unknown parent `{}`", jd.parent), help.as_deref());
+                r.err(
+                    Loc::of(&jd.parent),
+                    format!("unknown parent `{}`", jd.parent),
+                    help.as_deref(),
+                );
                 continue;
             }
         }
         if jd.parent == jd.child {
-            r.err(Loc::of(&jd.child), format!("`{}` cannot hang from itself", jd.child), None);
+            r.err(
+                Loc::of(&jd.child),
+                format!("`{}` cannot hang from itself", jd.child),
+                None,
+            );
             continue;
         }
         if bodies[child].at.is_some() {
             r.err(
                 Loc::of(&jd.child),
-                format!("`{}` is placed twice: by `at` in `bodies` and by joint `{}`", jd.child, jd.name),
+                format!(
+                    "`{}` is placed twice: by `at` in `bodies` and by joint `{}`",
+                    jd.child, jd.name
+                ),
                 Some("a body is placed either by `at (x, z)` or by one joint"),
             );
             continue;
@@ -635,7 +717,10 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         if let Some(prev) = child_of[child] {
             r.err(
                 Loc::of(&jd.child),
-                format!("`{}` already hangs from joint `{}`: a body has one parent", jd.child, joints[prev].name),
+                format!(
+                    "`{}` already hangs from joint `{}`: a body has one parent",
+                    jd.child, joints[prev].name
+                ),
                 None,
             );
             continue;
@@ -658,7 +743,13 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
                     let x = r.tape.leaf(Op::Support((2 * s) as u32));
                     let z = r.tape.leaf(Op::Support((2 * s + 1) as u32));
                     let zero = r.tape.num(0.0);
-                    Some(Frame { ox: x, oz: z, phi: zero, cx: x, cz: z })
+                    Some(Frame {
+                        ox: x,
+                        oz: z,
+                        phi: zero,
+                        cx: x,
+                        cz: z,
+                    })
                 }
                 Some(Sym::Body(p)) => {
                     if !placed[p] {
@@ -683,7 +774,10 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         match child_of[c] {
             Some(j) => r.err(
                 Loc::of(&joints[j].child),
-                format!("joint `{}` is part of a cycle: `{}` hangs, through its parents, from itself", joints[j].name, b.name),
+                format!(
+                    "joint `{}` is part of a cycle: `{}` hangs, through its parents, from itself",
+                    joints[j].name, b.name
+                ),
                 Some("joints form a tree rooted at bodies placed with `at` or at supports"),
             ),
             None => r.err(
@@ -731,7 +825,10 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
             vg = r.tape.add(vg, e);
         }
         out_bodies.push(Body {
-            id: Named { name: b.name.to_string(), loc: b.loc },
+            id: Named {
+                name: b.name.to_string(),
+                loc: b.loc,
+            },
             mass: m,
             inertia,
             x: f.cx,
@@ -752,6 +849,38 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         dissipation = r.tape.add(dissipation, term);
     }
 
+    let mut outputs: Vec<Output> = Vec::new();
+    for o in output_decls.iter().copied() {
+        let name = o.name.to_string();
+        if outputs.iter().any(|x| x.id.name == name) {
+            r.err(Loc::of(&o.name), format!("duplicate output `{name}`"), None);
+            continue;
+        }
+        let Some((node, d, _)) = r.lower(&o.expr, Scope::Element) else {
+            continue;
+        };
+        let kind = if d == Dim::LENGTH {
+            CoordinateKind::Length
+        } else if d == Dim::ANGLE {
+            CoordinateKind::Angle
+        } else {
+            r.err(
+                o.expr.loc(),
+                format!("an output is a length or an angle, but this is in {d}"),
+                None,
+            );
+            continue;
+        };
+        outputs.push(Output {
+            id: Named {
+                name,
+                loc: Loc::of(&o.name),
+            },
+            node,
+            kind,
+        });
+    }
+
     // The operating point.
     let mut q0 = vec![0.0; r.coords.len()];
     let mut set = vec![false; r.coords.len()];
@@ -762,20 +891,45 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
                 if a.value.dim != want {
                     r.err(
                         a.value.loc,
-                        format!("`{}` is {} coordinate, so its value is in {want}, not {}", a.name, if want == Dim::ANGLE { "an angle" } else { "a length" }, a.value.dim),
+                        format!(
+                            "`{}` is {} coordinate, so its value is in {want}, not {}",
+                            a.name,
+                            if want == Dim::ANGLE {
+                                "an angle"
+                            } else {
+                                "a length"
+                            },
+                            a.value.dim
+                        ),
                         None,
                     );
                 } else if set[i] {
-                    r.err(Loc::of(&a.name), format!("`{}` is given twice", a.name), None);
+                    r.err(
+                        Loc::of(&a.name),
+                        format!("`{}` is given twice", a.name),
+                        None,
+                    );
                 } else {
                     q0[i] = a.value.si;
                     set[i] = true;
                 }
             }
-            Some(s) => r.err(Loc::of(&a.name), format!("the operating point gives coordinates, but `{}` is {}", a.name, s.what()), None),
+            Some(s) => r.err(
+                Loc::of(&a.name),
+                format!(
+                    "the operating point gives coordinates, but `{}` is {}",
+                    a.name,
+                    s.what()
+                ),
+                None,
+            ),
             None => {
                 let help = r.suggest(&a.name.to_string());
-                r.err(Loc::of(&a.name), format!("unknown coordinate `{}`", a.name), help.as_deref());
+                r.err(
+                    Loc::of(&a.name),
+                    format!("unknown coordinate `{}`", a.name),
+                    help.as_deref(),
+                );
             }
         }
     }
@@ -825,6 +979,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         bodies: out_bodies,
         springs,
         dampers,
+        outputs,
         gravity: r.gravity.map(|(_, gx, gz)| (gx, gz)),
         q0,
         allow_free_modes: ast.allow_free_modes,
@@ -843,12 +998,24 @@ fn place(r: &mut Resolver, jd: &JointDecl, pf: Frame) -> Option<Frame> {
     let coord = match r.lookup(&jd.coord) {
         Some(Sym::Coord(i)) => i,
         Some(s) => {
-            r.err(Loc::of(&jd.coord), format!("a joint moves along a coordinate, but `{}` is {}", jd.coord, s.what()), None);
+            r.err(
+                Loc::of(&jd.coord),
+                format!(
+                    "a joint moves along a coordinate, but `{}` is {}",
+                    jd.coord,
+                    s.what()
+                ),
+                None,
+            );
             return None;
         }
         None => {
             let help = r.suggest(&jd.coord.to_string());
-            r.err(Loc::of(&jd.coord), format!("unknown coordinate `{}`", jd.coord), help.as_deref());
+            r.err(
+                Loc::of(&jd.coord),
+                format!("unknown coordinate `{}`", jd.coord),
+                help.as_deref(),
+            );
             return None;
         }
     };
@@ -860,7 +1027,10 @@ fn place(r: &mut Resolver, jd: &JointDecl, pf: Frame) -> Option<Frame> {
             if kind != CoordinateKind::Angle {
                 r.err(
                     Loc::of(&jd.coord),
-                    format!("a pin turns through an angle, but `{}` is a length coordinate", jd.coord),
+                    format!(
+                        "a pin turns through an angle, but `{}` is a length coordinate",
+                        jd.coord
+                    ),
                     Some("declare it `name: angle` in `coordinates`"),
                 );
                 return None;
@@ -875,7 +1045,10 @@ fn place(r: &mut Resolver, jd: &JointDecl, pf: Frame) -> Option<Frame> {
             if kind != CoordinateKind::Length {
                 r.err(
                     Loc::of(&jd.coord),
-                    format!("a slider moves through a length, but `{}` is an angle coordinate", jd.coord),
+                    format!(
+                        "a slider moves through a length, but `{}` is an angle coordinate",
+                        jd.coord
+                    ),
                     None,
                 );
                 return None;
@@ -889,8 +1062,12 @@ fn place(r: &mut Resolver, jd: &JointDecl, pf: Frame) -> Option<Frame> {
                 let s = r.tape.add(a, b);
                 r.tape.sqrt(s)
             };
-            if !(r.constant_value(n) > 0.0) {
-                r.err(along.0.loc().to(along.1.loc()), "a slider's direction cannot be (0, 0)", None);
+            if r.constant_value(n).is_nan() || r.constant_value(n) <= 0.0 {
+                r.err(
+                    along.0.loc().to(along.1.loc()),
+                    "a slider's direction cannot be (0, 0)",
+                    None,
+                );
                 return None;
             }
             let ux = r.tape.div(dx, n);
@@ -906,7 +1083,13 @@ fn place(r: &mut Resolver, jd: &JointDecl, pf: Frame) -> Option<Frame> {
     let (rx, rz) = r.rotate(phi, cxl, czl);
     let cx = r.tape.add(ox, rx);
     let cz = r.tape.add(oz, rz);
-    Some(Frame { ox, oz, phi, cx, cz })
+    Some(Frame {
+        ox,
+        oz,
+        phi,
+        cx,
+        cz,
+    })
 }
 
 fn elements(r: &mut Resolver, decls: &[&ElementDecl], spring: bool) -> Vec<Element> {
@@ -921,7 +1104,9 @@ fn elements(r: &mut Resolver, decls: &[&ElementDecl], spring: bool) -> Vec<Eleme
             continue;
         }
         seen.insert(name.clone(), Loc::of(&e.name));
-        let Some((s, sd, _)) = r.lower(&e.stretch, Scope::Element) else { continue };
+        let Some((s, sd, _)) = r.lower(&e.stretch, Scope::Element) else {
+            continue;
+        };
         if sd != Dim::LENGTH && sd != Dim::ANGLE {
             r.err(
                 e.stretch.loc(),
@@ -930,11 +1115,21 @@ fn elements(r: &mut Resolver, decls: &[&ElementDecl], spring: bool) -> Vec<Eleme
             );
             continue;
         }
-        let want = if spring { sd.spring_constant() } else { sd.damper_constant() };
-        let on = if sd == Dim::ANGLE { "an angle" } else { "a length" };
+        let want = if spring {
+            sd.spring_constant()
+        } else {
+            sd.damper_constant()
+        };
+        let on = if sd == Dim::ANGLE {
+            "an angle"
+        } else {
+            "a length"
+        };
         let constant = match &e.constant {
             Some(c) => {
-                let Some((n, d, _)) = r.lower(c, Scope::Constant) else { continue };
+                let Some((n, d, _)) = r.lower(c, Scope::Constant) else {
+                    continue;
+                };
                 if d != want {
                     r.err(
                         c.loc(),
@@ -980,7 +1175,10 @@ fn elements(r: &mut Resolver, decls: &[&ElementDecl], spring: bool) -> Vec<Eleme
             continue;
         }
         out.push(Element {
-            id: Named { name, loc: Loc::of(&e.name).to(e.stretch.loc()) },
+            id: Named {
+                name,
+                loc: Loc::of(&e.name).to(e.stretch.loc()),
+            },
             constant,
             stretch: s,
             dim: sd,

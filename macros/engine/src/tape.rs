@@ -7,6 +7,8 @@
 //! evaluated by the interpreter at compile time and printed as straight-line Rust code for run
 //! time, so both paths compute the same numbers in the same order.
 
+#![allow(clippy::redundant_guards)] // float guards read better than float patterns
+
 use std::collections::HashMap;
 
 /// Index of a node in a [`Tape`].

@@ -58,7 +58,7 @@ impl Dim {
     }
 
     /// The product of two dimensions.
-    pub fn mul(self, o: Dim) -> Dim {
+    pub fn times(self, o: Dim) -> Dim {
         Dim::new(
             self.mass.saturating_add(o.mass),
             self.length.saturating_add(o.length),
@@ -68,8 +68,8 @@ impl Dim {
     }
 
     /// The quotient of two dimensions.
-    pub fn div(self, o: Dim) -> Dim {
-        self.mul(o.powi(-1))
+    pub fn per(self, o: Dim) -> Dim {
+        self.times(o.powi(-1))
     }
 
     /// An integer power.
@@ -93,7 +93,7 @@ impl Dim {
     /// (N for a length, N*m for an angle).
     pub fn generalized_force(self) -> Dim {
         // Energy per unit of the coordinate; the radian of a torque is dropped by convention.
-        let energy_per = Dim::TORQUE.div(self);
+        let energy_per = Dim::TORQUE.per(self);
         if self == Dim::ANGLE {
             Dim::TORQUE
         } else {
@@ -106,13 +106,13 @@ impl Dim {
         if self == Dim::ANGLE {
             Dim::TORSIONAL_STIFFNESS
         } else {
-            Dim::TORQUE.div(self.powi(2))
+            Dim::TORQUE.per(self.powi(2))
         }
     }
 
     /// The unit of a linear damping constant acting on a stretch of this dimension.
     pub fn damper_constant(self) -> Dim {
-        self.spring_constant().mul(Dim::TIME)
+        self.spring_constant().times(Dim::TIME)
     }
 }
 
@@ -240,10 +240,10 @@ mod tests {
 
     #[test]
     fn products_and_names() {
-        let n_per_m = Dim::FORCE.div(Dim::LENGTH);
+        let n_per_m = Dim::FORCE.per(Dim::LENGTH);
         assert_eq!(n_per_m, Dim::STIFFNESS);
         assert_eq!(n_per_m.to_string(), "N/m");
-        assert_eq!(Dim::TORQUE.div(Dim::ANGLE).to_string(), "N*m/rad");
+        assert_eq!(Dim::TORQUE.per(Dim::ANGLE).to_string(), "N*m/rad");
         assert_eq!(Dim::new(0, 3, -1, 0).to_string(), "m^3/s");
         assert_eq!(Dim::LENGTH.spring_constant(), Dim::STIFFNESS);
         assert_eq!(Dim::ANGLE.spring_constant(), Dim::TORSIONAL_STIFFNESS);
