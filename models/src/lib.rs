@@ -4,13 +4,16 @@
 //! models, with their printed parameters, as one family of variants (arms lumped or as a
 //! double pendulum, with or without backrest).
 
+pub mod literature;
 pub mod thesis;
 
 use humanvib::Model;
 
 /// Every built-in model, by its public name.
 pub fn builtin() -> Vec<&'static dyn Model> {
-    thesis::Seated::variants().to_vec()
+    let mut all = thesis::Seated::variants().to_vec();
+    all.push(&literature::FairleyGriffin1989);
+    all
 }
 
 /// A built-in model by name.

@@ -13,6 +13,13 @@
 //! torso, with Table 3.4's central-to-lower-torso horizontal joint stiffness
 //! K8h = 996.42 kN/m between x3 and x2: the same joint whose vertical stiffness K8v is the
 //! model's k32.
+//!
+//! Damping. The thesis's models are undamped (its chapter 7 asks for damping). The `damped`
+//! variants add a damper beside every spring with c = beta k (stiffness-proportional, hence
+//! classical damping): beta = 2 zeta / omega_1 = 3.7186 ms gives zeta = 0.2 at the
+//! fundamental vertical mode (17.12 Hz) and zeta_i = 0.2 f_i / 17.12 Hz at the others. The
+//! arms' pendulum modes have no spring and stay undamped. This is an assumption of ours, not
+//! a measured property: use the run-time damping options for other choices.
 
 use humanvib::human_model;
 
@@ -24,31 +31,46 @@ human_model! {
         options {
             arms: lumped | pendulum;
             backrest: with | without;
+            damping: undamped | damped;
         }
         variants {
             /// The thesis's 9-DOF lumped seated model with backrest (chapter 3): the arms
             /// lumped into the upper torso, printed parameters.
             #[name = "thesis-9dof"]
-            Thesis9Dof(arms = lumped, backrest = with);
+            Thesis9Dof(arms = lumped, backrest = with, damping = undamped);
             /// The thesis's 11-DOF multibody seated model with backrest (chapter 4): the
             /// upper torso alone, both arms hanging from it as a double pendulum (shoulder
             /// angle th1, elbow angle th2, both measured from the vertical).
             #[name = "thesis-11dof"]
-            Thesis11Dof(arms = pendulum, backrest = with);
+            Thesis11Dof(arms = pendulum, backrest = with, damping = undamped);
             /// Seated, arms lumped into the upper torso, back on a backrest (= thesis-9dof).
             #[name = "seated-lumped-backrest"]
-            SeatedLumpedBackrest(arms = lumped, backrest = with);
+            SeatedLumpedBackrest(arms = lumped, backrest = with, damping = undamped);
             /// Seated, arms as a double pendulum, back on a backrest (= thesis-11dof).
             #[name = "seated-pendulum-backrest"]
-            SeatedPendulumBackrest(arms = pendulum, backrest = with);
+            SeatedPendulumBackrest(arms = pendulum, backrest = with, damping = undamped);
             /// Seated erect without backrest, arms lumped into the upper torso; the torso's
             /// fore-and-aft chain closed through the lower torso (K8h, Table 3.4).
             #[name = "seated-lumped-free"]
-            SeatedLumpedFree(arms = lumped, backrest = without);
+            SeatedLumpedFree(arms = lumped, backrest = without, damping = undamped);
             /// Seated erect without backrest, arms as a double pendulum; the torso's
             /// fore-and-aft chain closed through the lower torso (K8h, Table 3.4).
             #[name = "seated-pendulum-free"]
-            SeatedPendulumFree(arms = pendulum, backrest = without);
+            SeatedPendulumFree(arms = pendulum, backrest = without, damping = undamped);
+            /// thesis-9dof with a damper beside every spring (stiffness-proportional, 20 %
+            /// of critical damping at the fundamental vertical mode, 17.12 Hz).
+            #[name = "seated-lumped-backrest-damped"]
+            SeatedLumpedBackrestDamped(arms = lumped, backrest = with, damping = damped);
+            /// thesis-11dof with a damper beside every spring (stiffness-proportional, 20 %
+            /// of critical damping at the fundamental vertical mode, 17.12 Hz).
+            #[name = "seated-pendulum-backrest-damped"]
+            SeatedPendulumBackrestDamped(arms = pendulum, backrest = with, damping = damped);
+            /// seated-lumped-free with a damper beside every spring.
+            #[name = "seated-lumped-free-damped"]
+            SeatedLumpedFreeDamped(arms = lumped, backrest = without, damping = damped);
+            /// seated-pendulum-free with a damper beside every spring.
+            #[name = "seated-pendulum-free-damped"]
+            SeatedPendulumFreeDamped(arms = pendulum, backrest = without, damping = damped);
         }
         parameters {
             m1 = 18.13 kg;  m2 = 8.06 kg;  m3 = 9.70 kg;  m5 = 2.80 kg;
@@ -68,6 +90,8 @@ human_model! {
             } else {
                 k8h = 996.42 kN/m;
             }
+            // c = beta k with beta = 2 zeta / omega: zeta = 0.2 at 17.12 Hz.
+            if damping == damped { beta = 3.7186 ms; }
         }
         gravity 9.81 m/s^2 along -z;
         coordinates {
@@ -108,6 +132,26 @@ human_model! {
                 k4h: upper_torso.x - backrest.x;
             } else {
                 k8h: central_torso.x - pelvis.x;
+            }
+        }
+        dampers {
+            if damping == damped {
+                c1v: legs.z - floor.z, damping beta * k1v;
+                c1h: legs.x - floor.x, damping beta * k1h;
+                c2v: pelvis.z - seat.z, damping beta * k2v;
+                c2h: pelvis.x - seat.x, damping beta * k2h;
+                c21: pelvis.x - legs.x, damping beta * k21;
+                c32: central_torso.z - pelvis.z, damping beta * k32;
+                c42: upper_torso.z - pelvis.z, damping beta * k42;
+                c43: upper_torso.z - central_torso.z, damping beta * k43;
+                c34: central_torso.x - upper_torso.x, damping beta * k34;
+                c54: head.z - upper_torso.z, damping beta * k54;
+                if backrest == with {
+                    c4v: upper_torso.z - backrest.z, damping beta * k4v;
+                    c4h: upper_torso.x - backrest.x, damping beta * k4h;
+                } else {
+                    c8h: central_torso.x - pelvis.x, damping beta * k8h;
+                }
             }
         }
         outputs {

@@ -16,8 +16,9 @@ use syn::Ident;
 pub struct Combination {
     /// (option, value) pairs in option order.
     pub choices: Vec<(String, String)>,
-    /// The variant types of this combination: (type name, public name, description).
-    pub names: Vec<(Ident, String, String)>,
+    /// The variant types of this combination: (type name, public name, description, rank),
+    /// the rank being the variant's place in `variants` (unnamed combinations come last).
+    pub names: Vec<(Ident, String, String, usize)>,
 }
 
 /// The most combinations of options one declaration may have (each is compiled).
@@ -148,7 +149,7 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
 
     let mut type_names: HashMap<String, Loc> = HashMap::new();
     type_names.insert(ast.ident.to_string(), Loc::of(&ast.ident));
-    for v in &ast.variants {
+    for (rank, v) in ast.variants.iter().enumerate() {
         let tn = v.ident.to_string();
         if let Some(prev) = type_names.get(&tn).copied() {
             errs.push(Problem::new(
@@ -228,7 +229,7 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
             } else {
                 v.doc.clone()
             };
-            c.names.push((v.ident.clone(), public, desc));
+            c.names.push((v.ident.clone(), public, desc, rank));
         }
     }
     // Combinations no variant names are named after their values.
@@ -236,11 +237,12 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
         || crate::resolve::kebab(&ast.ident.to_string()),
         |(n, _)| n.clone(),
     );
-    for c in &mut out {
+    let unnamed_rank = ast.variants.len();
+    for (ci, c) in out.iter_mut().enumerate() {
         if c.names.is_empty() && c.choices.is_empty() {
             // A declaration without options is its one model.
             c.names
-                .push((ast.ident.clone(), base.clone(), ast.doc.clone()));
+                .push((ast.ident.clone(), base.clone(), ast.doc.clone(), 0));
         } else if c.names.is_empty() {
             let tn = format!(
                 "{}{}",
@@ -259,8 +261,12 @@ pub fn combinations(ast: &ModelAst) -> Result<Vec<Combination>, Vec<Problem>> {
                 ));
             }
             let desc = describe(ast, &c.choices);
-            c.names
-                .push((Ident::new(&tn, ast.ident.span()), public, desc));
+            c.names.push((
+                Ident::new(&tn, ast.ident.span()),
+                public,
+                desc,
+                unnamed_rank + ci,
+            ));
         }
     }
     if errs.is_empty() { Ok(out) } else { Err(errs) }

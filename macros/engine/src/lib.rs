@@ -90,23 +90,26 @@ pub fn compile_model(ast: &ast::ModelAst) -> Result<(model::Model, Linearization
 pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
     let ast = parse::parse_model(tokens)?;
     let combos = family::combinations(&ast).map_err(|p| to_syn(&p))?;
-    let mut members = Vec::new();
+    let mut members: Vec<(usize, Compiled)> = Vec::new();
     let mut order: Vec<String> = Vec::new();
     let mut found: HashMap<String, (Problem, Vec<usize>)> = HashMap::new();
     for (ci, c) in combos.iter().enumerate() {
         let selected = family::select(&ast, &c.choices);
         match compile_model(&selected) {
             Ok((model, lin)) => {
-                for (ty, public, desc) in &c.names {
+                for (ty, public, desc, rank) in &c.names {
                     let mut m = model.clone();
                     m.type_name = ty.to_string();
                     m.name = public.clone();
                     m.description = desc.clone();
-                    members.push(Compiled {
-                        model: m,
-                        linearization: lin.clone(),
-                        vis: ast.vis.clone(),
-                    });
+                    members.push((
+                        *rank,
+                        Compiled {
+                            model: m,
+                            linearization: lin.clone(),
+                            vis: ast.vis.clone(),
+                        },
+                    ));
                 }
             }
             Err(ps) => {
@@ -156,7 +159,10 @@ pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
         doc: ast.doc.clone(),
         vis: ast.vis.clone(),
         has_options: !ast.options.is_empty(),
-        members,
+        members: {
+            members.sort_by_key(|(rank, _)| *rank);
+            members.into_iter().map(|(_, m)| m).collect()
+        },
     })
 }
 

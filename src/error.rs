@@ -1,0 +1,128 @@
+//! What can go wrong in a command, and the exit status it gives.
+
+use std::fmt;
+use std::io::{self, Write};
+
+use humanvib::modal::ModalError;
+
+/// A failed command.
+#[derive(Debug)]
+pub enum CliError {
+    /// No built-in model has this name.
+    UnknownModel {
+        /// The name asked for.
+        name: String,
+        /// The names of the built-in models.
+        known: Vec<&'static str>,
+    },
+    /// The modes of a model could not be computed.
+    Modal {
+        /// The model's name.
+        model: &'static str,
+        /// Why.
+        source: ModalError,
+    },
+    /// Writing the output failed.
+    Io(io::Error),
+    /// Several failures, e.g. of several models in one summary.
+    Several(Vec<CliError>),
+}
+
+impl CliError {
+    /// The process exit status: 2 for a bad name or a failed analysis, 1 for output errors.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::UnknownModel { .. } | CliError::Modal { .. } => 2,
+            CliError::Io(_) => 1,
+            CliError::Several(errors) => errors.iter().map(CliError::exit_code).max().unwrap_or(1),
+        }
+    }
+
+    /// Whether this is only a closed output pipe (the reader has gone: not worth a message).
+    pub fn is_broken_pipe(&self) -> bool {
+        match self {
+            CliError::Io(e) => e.kind() == io::ErrorKind::BrokenPipe,
+            CliError::Several(errors) => errors.iter().all(CliError::is_broken_pipe),
+            _ => false,
+        }
+    }
+
+    /// Writes `error: ...` lines, one per failure. Errors writing to `err` are ignored:
+    /// there is nowhere left to report them.
+    pub fn report(&self, err: &mut dyn Write) {
+        match self {
+            CliError::Several(errors) => errors.iter().for_each(|e| e.report(err)),
+            e => {
+                let _ = writeln!(err, "error: {e}");
+            }
+        }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CliError::UnknownModel { name, known } => write!(
+                f,
+                "unknown model `{name}`; the built-in models are: {}",
+                known.join(", ")
+            ),
+            CliError::Modal { model, source } => {
+                write!(f, "cannot compute the modes of `{model}`: {source}")
+            }
+            CliError::Io(e) => write!(f, "cannot write the output: {e}"),
+            CliError::Several(errors) => {
+                let lines: Vec<String> = errors.iter().map(ToString::to_string).collect();
+                f.write_str(&lines.join("\n"))
+            }
+        }
+    }
+}
+
+impl std::error::Error for CliError {}
+
+impl From<io::Error> for CliError {
+    fn from(e: io::Error) -> Self {
+        CliError::Io(e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unknown_model_names_the_name_and_the_known_ones() {
+        let e = CliError::UnknownModel {
+            name: "nobody".into(),
+            known: vec!["a", "b"],
+        };
+        assert_eq!(e.exit_code(), 2);
+        let text = e.to_string();
+        assert!(text.contains("`nobody`") && text.contains("a, b"), "{text}");
+    }
+
+    #[test]
+    fn several_takes_the_worst_status_and_reports_each() {
+        let e = CliError::Several(vec![
+            CliError::Io(io::Error::other("disk full")),
+            CliError::Modal {
+                model: "m",
+                source: ModalError::Empty,
+            },
+        ]);
+        assert_eq!(e.exit_code(), 2);
+        assert!(!e.is_broken_pipe());
+        let mut err = Vec::new();
+        e.report(&mut err);
+        let err = String::from_utf8(err).expect("utf-8");
+        assert_eq!(err.lines().count(), 2, "{err}");
+        assert!(err.lines().all(|l| l.starts_with("error: ")), "{err}");
+    }
+
+    #[test]
+    fn broken_pipe_is_recognized() {
+        let e = CliError::Io(io::Error::from(io::ErrorKind::BrokenPipe));
+        assert!(e.is_broken_pipe());
+    }
+}

@@ -1,0 +1,140 @@
+//! The text report of one model: heading, description, coordinates, natural frequencies
+//! and the mode-shape table.
+
+use std::io::Write;
+
+use humanvib::modal::{ModalError, Modes};
+use humanvib::{Model, ModelInfo};
+
+use crate::error::CliError;
+use crate::table::mode_table;
+use crate::text::{WIDTH, fixed3, wrap_items, wrap_text};
+
+/// Indentation of the lines under a section title.
+const INDENT: &str = "  ";
+
+/// Writes the whole report of `model`. The heading and coordinates are written even when
+/// the modes cannot be computed; then the error is returned.
+pub fn write_model(out: &mut dyn Write, model: &dyn Model) -> Result<(), CliError> {
+    write_report(out, model.info(), model.linear_system().modes())
+}
+
+/// Writes the report of a model described by `info` with the outcome of its modal analysis.
+fn write_report(
+    out: &mut dyn Write,
+    info: &ModelInfo,
+    modes: Result<Modes, ModalError>,
+) -> Result<(), CliError> {
+    write_heading(out, info)?;
+    write_coordinates(out, info)?;
+    let modes = modes.map_err(|source| CliError::Modal {
+        model: info.name,
+        source,
+    })?;
+    write_modes(out, info, &modes)
+}
+
+/// The name with the number of coordinates, underlined, then the description.
+fn write_heading(out: &mut dyn Write, info: &ModelInfo) -> Result<(), CliError> {
+    let heading = format!("{} ({} coordinates)", info.name, info.dof());
+    writeln!(out, "{heading}")?;
+    writeln!(out, "{}", "=".repeat(heading.chars().count()))?;
+    for line in wrap_text(info.description, "", WIDTH) {
+        writeln!(out, "{line}")?;
+    }
+    Ok(())
+}
+
+/// One line per coordinate: number, name, kind and SI unit.
+fn write_coordinates(out: &mut dyn Write, info: &ModelInfo) -> Result<(), CliError> {
+    writeln!(out)?;
+    writeln!(out, "Coordinates:")?;
+    let name_width = info.coordinates.iter().map(|c| c.len()).max().unwrap_or(0);
+    let number_width = info.dof().to_string().len();
+    for (i, name) in info.coordinates.iter().enumerate() {
+        let (kind, unit) = kind_and_unit(info, i);
+        writeln!(
+            out,
+            "{INDENT}{:>number_width$}  {name:<name_width$}  {kind:<6}  {unit}",
+            i + 1
+        )?;
+    }
+    Ok(())
+}
+
+/// The natural frequencies, then the table of unit-max mode shapes.
+fn write_modes(out: &mut dyn Write, info: &ModelInfo, modes: &Modes) -> Result<(), CliError> {
+    writeln!(out)?;
+    writeln!(out, "Natural frequencies (Hz):")?;
+    let frequencies: Vec<String> = modes.frequencies_hz().into_iter().map(fixed3).collect();
+    for line in wrap_items(&frequencies, INDENT, "  ", WIDTH) {
+        writeln!(out, "{line}")?;
+    }
+    writeln!(out)?;
+    writeln!(
+        out,
+        "Mode shapes (each mode scaled so that its largest entry is +1):"
+    )?;
+    let labels: Vec<String> = (0..info.dof())
+        .map(|i| format!("{} [{}]", info.coordinates[i], kind_and_unit(info, i).1))
+        .collect();
+    for line in mode_table(&labels, modes, INDENT, WIDTH) {
+        writeln!(out, "{line}")?;
+    }
+    Ok(())
+}
+
+/// The kind (`length`, `angle`) and SI unit (`m`, `rad`) of coordinate `i`, `?` if unknown.
+fn kind_and_unit(info: &ModelInfo, i: usize) -> (&'static str, &'static str) {
+    info.kinds
+        .get(i)
+        .map_or(("?", "?"), |k| (k.as_str(), k.unit()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use humanvib::modal::solve;
+    use nalgebra::DMatrix;
+
+    #[test]
+    fn a_modal_failure_keeps_the_heading_and_names_the_model() {
+        let model = humanvib_models::builtin()[0];
+        let info = ModelInfo {
+            name: "massless",
+            description: "A test model\nwith no mass.",
+            ..*model.info()
+        };
+        let n = info.dof();
+        let failed = solve(&DMatrix::zeros(n, n), &DMatrix::identity(n, n));
+        let mut out = Vec::new();
+        let err = write_report(&mut out, &info, failed).expect_err("no mass");
+        assert!(
+            matches!(
+                err,
+                CliError::Modal {
+                    model: "massless",
+                    ..
+                }
+            ),
+            "{err:?}"
+        );
+        assert_eq!(err.exit_code(), 2);
+        let text = String::from_utf8(out).expect("utf-8");
+        let heading = format!("massless ({n} coordinates)\n");
+        assert!(text.starts_with(&heading), "{text}");
+        assert!(text.contains("A test model with no mass."), "{text}");
+        assert!(text.contains(info.coordinates[0]), "{text}");
+        assert!(!text.contains("Natural frequencies"), "{text}");
+    }
+
+    #[test]
+    fn every_builtin_report_fits_the_width() {
+        for model in humanvib_models::builtin() {
+            let mut out = Vec::new();
+            write_model(&mut out, model).expect("the built-in models solve");
+            let text = String::from_utf8(out).expect("utf-8");
+            assert!(text.lines().all(|l| l.chars().count() <= WIDTH), "{text}");
+        }
+    }
+}
