@@ -1,0 +1,83 @@
+//! Run-time cost of the thesis's 11-DOF model: its modal solution from the compile-time
+//! matrices, and its re-linearization through the generated energy code.
+//!
+//! Run with `cargo bench -p humanvib-models --bench runtime`. Results and targets are in
+//! `docs/performance.md`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use humanvib::Model;
+use humanvib::modal::{SolveOptions, solve, solve_with};
+use humanvib_models::thesis::{Thesis11Dof, Thesis11DofParams};
+use nalgebra::{DMatrix, SymmetricEigen};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn matrices() -> (DMatrix<f64>, DMatrix<f64>) {
+    let m = DMatrix::from_column_slice(11, 11, Thesis11Dof::MASS.as_slice());
+    let k = DMatrix::from_column_slice(11, 11, Thesis11Dof::STIFFNESS.as_slice());
+    (m, k)
+}
+
+fn modal(c: &mut Criterion) {
+    let (mass, stiffness) = matrices();
+    let sys = Thesis11Dof.linear_system();
+    assert_eq!(sys.mass, mass);
+    assert_eq!(solve(&mass, &stiffness).expect("solvable").len(), 11);
+
+    // The symmetric eigenproblem alone (A = L^-1 K L^-T), the floor under `solve`.
+    let l = mass.clone().cholesky().expect("M is positive definite").l();
+    let lk = l.solve_lower_triangular(&stiffness).expect("L is regular");
+    let a = l
+        .solve_lower_triangular(&lk.transpose())
+        .expect("L is regular");
+    let a = (&a + a.transpose()) * 0.5;
+
+    let mut g = c.benchmark_group("thesis11");
+    g.warm_up_time(Duration::from_millis(500));
+    g.measurement_time(Duration::from_secs(2));
+    g.bench_function("modal_solve", |b| {
+        b.iter(|| solve(black_box(&mass), black_box(&stiffness)))
+    });
+    let plain = SolveOptions {
+        refinement_steps: 0,
+        ..SolveOptions::default()
+    };
+    g.bench_function("modal_solve_no_refinement", |b| {
+        b.iter(|| solve_with(black_box(&mass), black_box(&stiffness), &plain))
+    });
+    g.bench_function("symmetric_eigen_only", |b| {
+        b.iter(|| SymmetricEigen::new(black_box(&a).clone()))
+    });
+    g.bench_function("linear_system_modes", |b| {
+        b.iter(|| black_box(&Thesis11Dof).linear_system().modes())
+    });
+    g.finish();
+}
+
+fn relinearize(c: &mut Criterion) {
+    let params = Thesis11DofParams::default();
+    let sys = params
+        .linearize()
+        .expect("the default parameters are sound");
+    let built = Thesis11Dof.linear_system();
+    assert!((&sys.mass - &built.mass).amax() <= 1e-9 * built.mass.amax());
+    assert!((&sys.stiffness - &built.stiffness).amax() <= 1e-9 * built.stiffness.amax());
+
+    let mut g = c.benchmark_group("thesis11");
+    g.warm_up_time(Duration::from_millis(500));
+    g.measurement_time(Duration::from_secs(2));
+    g.bench_function("relinearize", |b| {
+        b.iter(|| black_box(Thesis11DofParams::default()).linearize())
+    });
+    g.bench_function("relinearize_and_modes", |b| {
+        b.iter(|| {
+            black_box(Thesis11DofParams::default())
+                .linearize()
+                .map(|s| s.modes())
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, modal, relinearize);
+criterion_main!(benches);
