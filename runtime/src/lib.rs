@@ -42,7 +42,7 @@ pub use system::{LinearSystem, Model, ModelError, ModelInfo};
 /// What generated code needs; not part of the public API.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::system::linearize_checked;
+    pub use crate::system::{check_parameters, linearize_checked};
     pub use humanvib_engine::{Energies, State};
     pub use nalgebra;
     pub use num_dual;

@@ -170,6 +170,23 @@ impl fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
+/// Checks parameter values before a run-time linearization; called by generated code.
+#[doc(hidden)]
+pub fn check_parameters(
+    info: &'static ModelInfo,
+    values: &[(&'static str, f64, bool)],
+) -> Result<(), ModelError> {
+    let diagnostics = checks::check_parameters(values);
+    if diagnostics.is_empty() {
+        Ok(())
+    } else {
+        Err(ModelError {
+            model: info.name,
+            diagnostics,
+        })
+    }
+}
+
 /// Linearizes generated energies and checks them; called by generated code.
 #[doc(hidden)]
 pub fn linearize_checked<E: Energies>(

@@ -19,6 +19,8 @@ pub enum Culprit {
     Kinematics(usize),
     /// A spring, by index.
     Spring(usize),
+    /// A parameter, by index.
+    Parameter(usize),
 }
 
 /// A finding of the checks.
@@ -96,6 +98,26 @@ fn list(idx: &[usize], names: &Names<'_>) -> String {
         .join(", ")
 }
 
+/// Checks parameter values given at run time: (name, value, whether it must be positive).
+pub fn check_parameters(values: &[(&str, f64, bool)]) -> Vec<Diagnostic> {
+    values
+        .iter()
+        .enumerate()
+        .filter(|(_, (_, v, positive))| !v.is_finite() || (*positive && *v <= 0.0))
+        .map(|(i, (name, v, positive))| {
+            diag(
+                Culprit::Parameter(i),
+                if *positive {
+                    format!("parameter `{name}` must be finite and positive, but it is {v}")
+                } else {
+                    format!("parameter `{name}` must be finite, but it is {v}")
+                },
+                "",
+            )
+        })
+        .collect()
+}
+
 /// Runs every check; an empty result means the model is sound.
 pub fn check(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
     let mut out = Vec::new();
@@ -144,24 +166,34 @@ pub fn check(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
             ));
         }
     }
-    let chol = nalgebra::Cholesky::new(lin.mass.clone());
+    // Positive definite to a relative tolerance: a Cholesky that succeeds on a matrix that
+    // is singular but for rounding would hide a combination of coordinates without mass.
+    let mass_eig = nalgebra::SymmetricEigen::try_new(lin.mass.clone(), 1e-14, 10_000);
+    let min_eig = mass_eig.as_ref().and_then(|e| {
+        e.eigenvalues
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .map(|(k, v)| (k, *v))
+    });
+    let singular = match min_eig {
+        Some((_, v)) => v <= 1e-10 * mass_scale,
+        None => true,
+    };
+    let chol = if singular {
+        None
+    } else {
+        nalgebra::Cholesky::new(lin.mass.clone())
+    };
     if inertia_ok && chol.is_none() {
-        let eig = nalgebra::SymmetricEigen::try_new(lin.mass.clone(), 1e-14, 10_000);
-        let dom = eig
-            .map(|e| {
-                let (k, _) = e
-                    .eigenvalues
-                    .iter()
-                    .enumerate()
-                    .min_by(|a, b| a.1.total_cmp(b.1))
-                    .expect("n > 0");
-                dominant(
-                    &e.eigenvectors.column(k).into_owned(),
-                    &DMatrix::identity(n, n),
-                    names,
-                )
-            })
-            .unwrap_or_default();
+        let dom = match (&mass_eig, min_eig) {
+            (Some(e), Some((k, _))) => dominant(
+                &e.eigenvectors.column(k).into_owned(),
+                &DMatrix::identity(n, n),
+                names,
+            ),
+            _ => vec![],
+        };
         out.push(diag(
             dom.first()
                 .map_or(Culprit::Model, |&i| Culprit::Coordinate(i)),
@@ -191,7 +223,7 @@ pub fn check(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
                     kind.force_unit(),
                     names.coordinates[i]
                 ),
-                "a hanging body rests below its pivot: check the signs of the kinematics, set the operating point where the forces balance, or add a spring",
+                "add a spring that carries this load, or move the operating point to where the forces balance (a pendulum hangs straight down: check the signs of its kinematics)",
             ));
         }
     }

@@ -52,12 +52,15 @@ fn code(model: &Model, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
             continue;
         }
         let me = v(i as NodeId);
-        let bin = |a: NodeId, b: NodeId, sym: TokenStream| -> TokenStream {
+        // Mirrors the interpreter (eval.rs) operation for operation, so that both give the
+        // same bits: a commutative op with a constant left operand puts it on the right.
+        let bin = |a: NodeId, b: NodeId, sym: TokenStream, commutes: bool| -> TokenStream {
             let (va, vb) = (v(a), v(b));
             match (varying(a), varying(b)) {
                 (false, false) => quote!(#va #sym #vb),
                 (true, false) => quote!(#va.clone() #sym #vb),
                 (true, true) => quote!(#va.clone() #sym &#vb),
+                (false, true) if commutes => quote!(#vb.clone() #sym #va),
                 (false, true) => quote!(D::from(#va) #sym &#vb),
             }
         };
@@ -83,10 +86,10 @@ fn code(model: &Model, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
                 let k = k as usize;
                 quote!(ud[#k].clone())
             }
-            Op::Add(a, b) => bin(a, b, quote!(+)),
-            Op::Sub(a, b) => bin(a, b, quote!(-)),
-            Op::Mul(a, b) => bin(a, b, quote!(*)),
-            Op::Div(a, b) => bin(a, b, quote!(/)),
+            Op::Add(a, b) => bin(a, b, quote!(+), true),
+            Op::Sub(a, b) => bin(a, b, quote!(-), false),
+            Op::Mul(a, b) => bin(a, b, quote!(*), true),
+            Op::Div(a, b) => bin(a, b, quote!(/), false),
             Op::Neg(a) => {
                 let va = v(a);
                 if varying(a) {
@@ -215,6 +218,12 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
         quote!(#f: #v,)
     });
 
+    let param_checks = model.params.iter().map(|p| {
+        let f = Ident::new(&p.id.name, Span::call_site());
+        let name = &p.id.name;
+        let positive = crate::resolve::must_be_positive(p.dim);
+        quote!((#name, self.#f, #positive))
+    });
     let (t_stmts, t_out) = code(model, &[model.kinetic]);
     let (d_stmts, d_out) = code(model, &[model.dissipation]);
     let (g_stmts, g_out) = code(model, &[model.gravity_potential]);
@@ -333,6 +342,7 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
             /// Linearizes the model with these parameter values, through the generated energy
             /// functions, and checks the result as the compiler checked the literal values.
             pub fn linearize(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {
+                #p::check_parameters(&#ty::INFO, &[#(#param_checks),*])?;
                 #p::linearize_checked(self, &#ty::INFO)
             }
         }

@@ -76,7 +76,7 @@ pub fn eval<D: DualNum<Primitive = f64>>(
             Op::Sub(a, b) => match (v(a), v(b)) {
                 (Val::C(x), Val::C(y)) => Val::C(x - y),
                 (Val::V(x), Val::C(y)) => Val::V(x.clone() - *y),
-                (Val::C(x), Val::V(y)) => Val::V(-y.clone() + *x),
+                (Val::C(x), Val::V(y)) => Val::V(D::from(*x) - y),
                 (Val::V(x), Val::V(y)) => Val::V(x.clone() - y),
             },
             Op::Mul(a, b) => match (v(a), v(b)) {
@@ -87,7 +87,7 @@ pub fn eval<D: DualNum<Primitive = f64>>(
             Op::Div(a, b) => match (v(a), v(b)) {
                 (Val::C(x), Val::C(y)) => Val::C(x / y),
                 (Val::V(x), Val::C(y)) => Val::V(x.clone() / *y),
-                (Val::C(x), Val::V(y)) => Val::V(y.recip() * *x),
+                (Val::C(x), Val::V(y)) => Val::V(D::from(*x) / y),
                 (Val::V(x), Val::V(y)) => Val::V(x.clone() / y),
             },
             Op::Neg(a) => match v(a) {

@@ -74,6 +74,7 @@ pub fn compile_model(ast: &ast::ModelAst) -> Result<(model::Model, Linearization
                 checks::Culprit::Coordinate(i) => model.coords[i].id.loc,
                 checks::Culprit::Kinematics(i) => model.motion_locs[i],
                 checks::Culprit::Spring(i) => model.springs[i].id.loc,
+                checks::Culprit::Parameter(i) => model.params[i].id.loc,
             };
             Problem::new(loc, &d.message, d.help.as_deref())
         })

@@ -553,6 +553,23 @@ fn number(input: ParseStream) -> syn::Result<(f64, Loc)> {
 
 /// A unit after a number: `kN/m`, `kg*m^2`, `m/s^2`. `None` if no unit symbol follows.
 fn unit(input: ParseStream) -> syn::Result<Option<(f64, Dim, Loc)>> {
+    if input.peek(Token![%]) {
+        let p: Token![%] = input.parse()?;
+        return Ok(Some((units::PERCENT.factor, units::PERCENT.dim, Loc::at(p.span))));
+    }
+    // A name right after a number is never valid (there is no implicit product): it is a
+    // misspelt unit, or a missing `*`.
+    if let Ok(id) = input.fork().parse::<Ident>()
+        && !units::is_unit_symbol(&id.to_string())
+    {
+        return Err(syn::Error::new(
+            id.span(),
+            format!(
+                "unknown unit `{id}` (known units: {}); to multiply a number by `{id}`, write `* {id}`",
+                units::symbol_list()
+            ),
+        ));
+    }
     let first_is_unit = input
         .fork()
         .parse::<Ident>()
@@ -716,13 +733,16 @@ fn body_decl(input: ParseStream) -> syn::Result<BodyDecl> {
             "unexpected tokens: a body is `name: point(m) at (x, z);` or `name: rigid(m, I) at (x, z), angle a;`",
         ));
     }
-    let end = input.span();
+    let end = match &at {
+        Some(p) => p.angle.as_ref().unwrap_or(&p.z).loc(),
+        None => inertia.as_ref().unwrap_or(&mass).loc(),
+    };
     Ok(BodyDecl {
         name,
         mass,
         inertia,
         at,
-        loc: start.to(Loc::at(end)),
+        loc: start.to(end),
     })
 }
 
@@ -802,9 +822,9 @@ fn joint_decl(input: ParseStream) -> syn::Result<JointDecl> {
     if !input.is_empty() {
         return Err(input.error("unexpected tokens after the joint"));
     }
-    let end = input.span();
+    let end = centre.as_ref().map_or(Loc::of(&child), |(_, z)| z.loc());
     Ok(JointDecl {
-        loc: Loc::of(&name).to(Loc::at(end)),
+        loc: Loc::of(&name).to(end),
         name,
         kind,
         coord,

@@ -428,7 +428,7 @@ impl Resolver {
             self.err(
                 e.loc(),
                 format!("{what} must be finite and positive, but it is {v} {want}"),
-                Some("an element with a zero constant does nothing: remove it instead"),
+                None,
             );
             return None;
         }
@@ -466,6 +466,21 @@ impl Resolver {
             }
         }
     }
+}
+
+/// Whether a parameter of this dimension must be positive: masses, lengths, inertias and
+/// spring and damper constants.
+pub fn must_be_positive(d: Dim) -> bool {
+    [
+        Dim::MASS,
+        Dim::LENGTH,
+        Dim::INERTIA,
+        Dim::STIFFNESS,
+        Dim::TORSIONAL_STIFFNESS,
+        Dim::DAMPING,
+        Dim::TORSIONAL_DAMPING,
+    ]
+    .contains(&d)
 }
 
 /// Resolves a parsed model. All errors found are returned together.
@@ -524,16 +539,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
     for p in parameters.iter().copied() {
         let i = r.params.len();
         let d = p.value.dim;
-        let must_be_positive = [
-            Dim::MASS,
-            Dim::LENGTH,
-            Dim::INERTIA,
-            Dim::STIFFNESS,
-            Dim::TORSIONAL_STIFFNESS,
-            Dim::DAMPING,
-            Dim::TORSIONAL_DAMPING,
-        ];
-        if must_be_positive.contains(&d) && (p.value.si.is_nan() || p.value.si <= 0.0) {
+        if must_be_positive(d) && (p.value.si.is_nan() || p.value.si <= 0.0) {
             r.err(
                 p.value.loc,
                 format!("parameter `{}` is in {d}, which must be positive, but it is {}", p.name, p.value.si),
@@ -645,6 +651,16 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
     }
 
     // Joints place their children, parents first.
+    let mut joint_names: HashMap<String, Loc> = HashMap::new();
+    for jd in joints.iter().copied() {
+        let n = jd.name.to_string();
+        if let Some(prev) = joint_names.get(&n).copied() {
+            r.err(Loc::of(&jd.name), format!("duplicate joint `{n}`"), None);
+            r.err(prev, format!("`{n}` first declared here"), None);
+        } else {
+            joint_names.insert(n, Loc::of(&jd.name));
+        }
+    }
     let mut child_of: Vec<Option<usize>> = vec![None; bodies.len()];
     for (j, jd) in joints.iter().enumerate() {
         let child = match r.lookup(&jd.child) {
@@ -780,6 +796,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
                 ),
                 Some("joints form a tree rooted at bodies placed with `at` or at supports"),
             ),
+            None if b.at.is_some() => {} // its `at` had an error, reported already
             None => r.err(
                 Loc::of(&b.name),
                 format!("body `{}` has no placement", b.name),
@@ -1166,7 +1183,8 @@ fn elements(r: &mut Resolver, decls: &[&ElementDecl], spring: bool) -> Vec<Eleme
             },
         };
         let v = r.constant_value(constant);
-        if !(v.is_finite() && v > 0.0) {
+        // A bare parameter's value was checked where it was declared.
+        if e.constant.is_some() && !(v.is_finite() && v > 0.0) {
             r.err(
                 Loc::of(&e.name),
                 format!("the constant of {kind} `{name}` must be finite and positive, but it is {v} {want}"),

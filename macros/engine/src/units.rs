@@ -198,7 +198,6 @@ const fn u(symbol: &'static str, factor: f64, dim: Dim) -> UnitSymbol {
 /// Every unit symbol the language knows.
 pub const UNITS: &[UnitSymbol] = &[
     u("kg", 1.0, Dim::MASS),
-    u("g", 1e-3, Dim::MASS),
     u("m", 1.0, Dim::LENGTH),
     u("cm", 1e-2, Dim::LENGTH),
     u("mm", 1e-3, Dim::LENGTH),
@@ -215,6 +214,9 @@ pub const UNITS: &[UnitSymbol] = &[
     u("deg", std::f64::consts::PI / 180.0, Dim::ANGLE),
 ];
 
+/// Percent: a pure number in hundredths (written after a number, `20 %`).
+pub const PERCENT: UnitSymbol = u("%", 0.01, Dim::NONE);
+
 /// Looks a unit symbol up.
 pub fn lookup(symbol: &str) -> Option<UnitSymbol> {
     UNITS.iter().copied().find(|u| u.symbol == symbol)
@@ -230,6 +232,7 @@ pub fn symbol_list() -> String {
     UNITS
         .iter()
         .map(|u| u.symbol)
+        .chain(["% (a pure number)"])
         .collect::<Vec<_>>()
         .join(", ")
 }
