@@ -219,10 +219,82 @@ pub fn compile(tokens: TokenStream) -> Result<Compiled, syn::Error> {
     }
 }
 
-/// The whole macro: model tokens in, generated items (or compile errors) out.
+/// The whole macro: model tokens in, generated items (or compile errors) out. The input is
+/// either a model declaration or `file = "path"`, a model file relative to the invoking
+/// crate's manifest directory.
 pub fn expand(tokens: TokenStream) -> TokenStream {
+    if let Ok(path) = syn::parse2::<FileArg>(tokens.clone()) {
+        return expand_file(&path.0);
+    }
     match compile_family(tokens) {
         Ok(f) => emit::emit_family(&f),
         Err(e) => e.to_compile_error(),
+    }
+}
+
+/// `file = "path"`
+struct FileArg(syn::LitStr);
+
+impl syn::parse::Parse for FileArg {
+    fn parse(input: syn::parse::ParseStream) -> syn::Result<Self> {
+        let kw: syn::Ident = input.parse()?;
+        if kw != "file" {
+            return Err(syn::Error::new(kw.span(), "expected `file`"));
+        }
+        input.parse::<syn::Token![=]>()?;
+        let lit: syn::LitStr = input.parse()?;
+        if !input.is_empty() {
+            return Err(input.error("expected only `file = \"path\"`"));
+        }
+        Ok(FileArg(lit))
+    }
+}
+
+/// A model read from a file at compile time: the same text a model file holds at run time.
+fn expand_file(lit: &syn::LitStr) -> TokenStream {
+    let rel = lit.value();
+    let base = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
+    let path = std::path::Path::new(&base).join(&rel);
+    let text = match std::fs::read_to_string(&path) {
+        Ok(t) => t,
+        Err(e) => {
+            return syn::Error::new(lit.span(), format!("cannot read model file `{rel}`: {e}"))
+                .to_compile_error();
+        }
+    };
+    // Check with proc-macro2's own tokenizer, whose spans know lines and columns, so that a
+    // mistake in the file is reported as file:line:column.
+    proc_macro2::fallback::force();
+    let checked = compile_text(&text).map(|_| ());
+    proc_macro2::fallback::unforce();
+    if let Err(errors) = checked {
+        let mut all: Option<syn::Error> = None;
+        for e in errors {
+            let err = syn::Error::new(
+                lit.span(),
+                format!("{rel}:{}:{}: {}", e.line, e.column, e.message),
+            );
+            match &mut all {
+                Some(a) => a.combine(err),
+                None => all = Some(err),
+            }
+        }
+        return all.map(|e| e.to_compile_error()).unwrap_or_default();
+    }
+    let tokens: TokenStream = match text.parse() {
+        Ok(t) => t,
+        Err(e) => {
+            return syn::Error::new(lit.span(), format!("{rel}: {e}")).to_compile_error();
+        }
+    };
+    let items = match compile_family(tokens) {
+        Ok(f) => emit::emit_family(&f),
+        Err(e) => return e.to_compile_error(),
+    };
+    // Rebuild when the file changes.
+    let abs = path.canonicalize().unwrap_or(path).display().to_string();
+    quote::quote! {
+        const _: &[u8] = include_bytes!(#abs);
+        #items
     }
 }

@@ -1,0 +1,264 @@
+//! The generated 9-DOF lumped model against the thesis's printed matrices (section 3.8).
+//!
+//! Every expected value is typed from the thesis's text (the printed mass and stiffness
+//! matrices of section 3.8, the springs of Table 3.6) or from the re-computed natural
+//! frequencies of the reading notes, never copied from the program's output.
+
+use humanvib::Model;
+use humanvib::modal::solve;
+use humanvib_models::thesis::Thesis9Dof;
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+
+const N: usize = 9;
+
+/// Coordinate order of the printed matrices.
+const COORDS: [&str; N] = ["z1", "x1", "z2", "x2", "z3", "x3", "z4", "x4", "z5"];
+
+/// The stiffness matrix printed in section 3.8 (`k=[...]`), N/m, row by row.
+#[rustfmt::skip]
+const PRINTED_K: [[f64; N]; N] = [
+    [209860.0,       0.0,        0.0,       0.0,        0.0,        0.0,        0.0,        0.0,       0.0],
+    [     0.0,  474190.0,        0.0, -327280.0,        0.0,        0.0,        0.0,        0.0,       0.0],
+    [     0.0,       0.0,  3433800.0,       0.0,  -578660.0,        0.0,  -714770.0,        0.0,       0.0],
+    [     0.0, -327280.0,        0.0, 1926700.0,        0.0,        0.0,        0.0,        0.0,       0.0],
+    [     0.0,       0.0,  -578660.0,       0.0,  1034700.0,        0.0,  -456040.0,        0.0,       0.0],
+    [     0.0,       0.0,        0.0,       0.0,        0.0,  1306990.0,        0.0, -1306990.0,       0.0],
+    [     0.0,       0.0,  -714770.0,       0.0,  -456040.0,        0.0,  2225780.0,        0.0, -261900.0],
+    [     0.0,       0.0,        0.0,       0.0,        0.0, -1306990.0,        0.0,  3949910.0,       0.0],
+    [     0.0,       0.0,        0.0,       0.0,        0.0,        0.0,  -261900.0,        0.0,  261900.0],
+];
+
+/// The diagonal of the mass matrix printed in section 3.8 (`m=[...]`), kg.
+const PRINTED_M_DIAGONAL: [f64; N] = [18.13, 18.13, 8.06, 8.06, 9.70, 9.70, 14.76, 14.76, 2.80];
+
+/// Natural frequencies of the printed matrices, Hz (re-computed, see the reading notes).
+const FREQUENCIES_HZ: [f64; N] = [
+    17.123, 24.014, 35.260, 43.098, 48.701, 68.294, 78.364, 91.292, 106.786,
+];
+
+/// Table 3.6, kN/m.
+mod table_3_6 {
+    pub const K34: f64 = 1306.99;
+    pub const K2H: f64 = 1599.42;
+    pub const K21: f64 = 327.28;
+    pub const K1H: f64 = 146.91;
+    pub const K54: f64 = 261.90;
+    pub const K43: f64 = 456.04;
+    pub const K32: f64 = 578.66;
+    pub const K42: f64 = 714.77;
+    pub const K2V: f64 = 2140.37;
+    pub const K1V: f64 = 209.86;
+    pub const K4H: f64 = 2642.92;
+    pub const K4V: f64 = 793.07;
+}
+
+fn idx(name: &str) -> usize {
+    COORDS.iter().position(|c| *c == name).unwrap()
+}
+
+fn printed_k() -> DMatrix<f64> {
+    DMatrix::from_fn(N, N, |i, j| PRINTED_K[i][j])
+}
+
+fn printed_m() -> DMatrix<f64> {
+    DMatrix::from_fn(
+        N,
+        N,
+        |i, j| if i == j { PRINTED_M_DIAGONAL[i] } else { 0.0 },
+    )
+}
+
+#[test]
+fn coordinates_are_in_the_printed_order() {
+    assert_eq!(Thesis9Dof::COORDINATES, COORDS);
+}
+
+#[test]
+fn stiffness_equals_the_printed_matrix() {
+    let k = Thesis9Dof::STIFFNESS;
+    for i in 0..N {
+        for j in 0..N {
+            let (got, want) = (k[(i, j)], PRINTED_K[i][j]);
+            assert!(
+                (got - want).abs() <= 1.0,
+                "K[{}, {}] = {got} N/m, printed {want} N/m",
+                COORDS[i],
+                COORDS[j]
+            );
+        }
+    }
+}
+
+#[test]
+fn mass_equals_the_printed_diagonal() {
+    let m = Thesis9Dof::MASS;
+    for i in 0..N {
+        for j in 0..N {
+            if i == j {
+                let want = PRINTED_M_DIAGONAL[i];
+                assert!(
+                    (m[(i, i)] - want).abs() <= 1e-12 * want,
+                    "M[{0}, {0}] = {1} kg, printed {want} kg",
+                    COORDS[i],
+                    m[(i, i)]
+                );
+            } else {
+                assert_eq!(
+                    m[(i, j)],
+                    0.0,
+                    "M[{}, {}] must be zero",
+                    COORDS[i],
+                    COORDS[j]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn natural_frequencies_and_residuals() {
+    let sys = Thesis9Dof.linear_system();
+    let modes = solve(&sys.mass, &sys.stiffness).unwrap();
+    let f = modes.frequencies_hz();
+    assert_eq!(f.len(), N);
+    for (k, (got, want)) in f.iter().zip(FREQUENCIES_HZ).enumerate() {
+        assert!(
+            (got - want).abs() <= 1e-4 * want,
+            "mode {k}: {got} Hz, expected {want} Hz (0.01 %)"
+        );
+    }
+    for (k, mode) in modes.modes.iter().enumerate() {
+        assert!(
+            mode.residual < 1e-10,
+            "mode {k}: residual {}",
+            mode.residual
+        );
+        // The residual again, from the definition, with the constants themselves.
+        let phi: &DVector<f64> = &mode.shape;
+        let kphi = &sys.stiffness * phi;
+        let mphi = &sys.mass * phi;
+        let r = (&kphi - &mphi * mode.eigenvalue).norm()
+            / kphi.norm().max(mode.eigenvalue * mphi.norm());
+        assert!(r < 1e-10, "mode {k}: recomputed residual {r}");
+        let omega = 2.0 * std::f64::consts::PI * mode.frequency_hz;
+        assert!((omega * omega - mode.eigenvalue).abs() <= 1e-12 * mode.eigenvalue);
+    }
+}
+
+/// The frequency list itself, from the printed (typed-in) matrices and a solver written here
+/// (Cholesky, then a symmetric eigen-solution): the list is that of the thesis's matrices.
+#[test]
+fn frequency_list_belongs_to_the_printed_matrices() {
+    let l = printed_m().cholesky().unwrap().l();
+    let linv = l.clone().try_inverse().unwrap();
+    let a = &linv * printed_k() * linv.transpose();
+    let a = (&a + a.transpose()) * 0.5;
+    let eig = SymmetricEigen::try_new(a, 1e-15, 10_000).unwrap();
+    let mut f: Vec<f64> = eig
+        .eigenvalues
+        .iter()
+        .map(|l| l.sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
+    f.sort_by(f64::total_cmp);
+    for (got, want) in f.iter().zip(FREQUENCIES_HZ) {
+        assert!((got - want).abs() <= 1e-4 * want, "{got} Hz vs {want} Hz");
+    }
+}
+
+/// Every diagonal entry is the sum of the Table 3.6 springs touching that coordinate, and
+/// every off-diagonal entry is minus the spring joining the two coordinates.
+#[test]
+fn entries_are_the_table_3_6_springs() {
+    use table_3_6::*;
+    let kn = 1000.0;
+    let touching: [(&str, &[f64]); N] = [
+        ("z1", &[K1V]),
+        ("x1", &[K1H, K21]),
+        ("z2", &[K2V, K32, K42]),
+        ("x2", &[K2H, K21]),
+        ("z3", &[K32, K43]),
+        ("x3", &[K34]),
+        ("z4", &[K42, K43, K4V, K54]),
+        ("x4", &[K34, K4H]),
+        ("z5", &[K54]),
+    ];
+    let k = Thesis9Dof::STIFFNESS;
+    for (name, springs) in touching {
+        let i = idx(name);
+        let want: f64 = springs.iter().sum::<f64>() * kn;
+        assert!(
+            (k[(i, i)] - want).abs() <= 1e-9 * want,
+            "K[{name}, {name}] = {}, springs sum to {want}",
+            k[(i, i)]
+        );
+    }
+    // e.g. the thesis-notes example: K[z4, z4] = k42 + k43 + k4v + k54 = 2 225 780 N/m.
+    assert!((k[(idx("z4"), idx("z4"))] - 2_225_780.0).abs() <= 1e-6);
+    let couplings = [
+        ("x1", "x2", K21),
+        ("z2", "z3", K32),
+        ("z2", "z4", K42),
+        ("z3", "z4", K43),
+        ("x3", "x4", K34),
+        ("z4", "z5", K54),
+    ];
+    for i in 0..N {
+        for j in 0..N {
+            if i == j {
+                continue;
+            }
+            let want = couplings
+                .iter()
+                .find(|(a, b, _)| (idx(a), idx(b)) == (i, j) || (idx(a), idx(b)) == (j, i))
+                .map_or(0.0, |c| -c.2 * kn);
+            assert!(
+                (k[(i, j)] - want).abs() <= 1e-9 * want.abs().max(1.0),
+                "K[{}, {}] = {}, expected {want}",
+                COORDS[i],
+                COORDS[j],
+                k[(i, j)]
+            );
+        }
+    }
+}
+
+/// The model is an equilibrium at the operating point (the springs carry gravity), and the
+/// generated gradient says so.
+#[test]
+fn operating_point_is_an_equilibrium() {
+    assert_eq!(Thesis9Dof::OPERATING_POINT, [0.0; N]);
+    let scale = 54.0 * 9.81;
+    for i in 0..N {
+        assert!(
+            Thesis9Dof::GRADIENT[i].abs() <= 1e-9 * scale,
+            "dV/d{} = {}",
+            COORDS[i],
+            Thesis9Dof::GRADIENT[i]
+        );
+    }
+}
+
+/// The springs to the floor, the seat and the backrest carry the whole weight, in compression;
+/// the horizontal springs carry nothing.
+#[test]
+fn static_spring_forces_carry_the_weight() {
+    let weight = (18.13 + 8.06 + 9.70 + 14.76 + 2.80) * 9.81;
+    let force = |name: &str| {
+        let i = Thesis9Dof::SPRINGS.iter().position(|s| *s == name).unwrap();
+        Thesis9Dof::SPRING_FORCES[i]
+    };
+    let supported = force("k1v") + force("k2v") + force("k4v");
+    assert!(
+        (supported + weight).abs() <= 1e-9 * weight,
+        "support springs carry {supported} N, weight {weight} N"
+    );
+    for name in ["k1h", "k2h", "k21", "k34", "k4h"] {
+        assert!(
+            force(name).abs() <= 1e-9 * weight,
+            "{name}: {} N",
+            force(name)
+        );
+    }
+    // The head hangs on k54 alone: it carries the head's weight.
+    assert!((force("k54") + 2.80 * 9.81).abs() <= 1e-9 * weight);
+}

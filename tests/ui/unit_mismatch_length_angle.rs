@@ -1,0 +1,15 @@
+use humanvib::human_model;
+
+// A length plus an angle in a spring's stretch.
+human_model! {
+    model Bouncer {
+        parameters { m1 = 70 kg; k = 35 kN/m; }
+        gravity 9.81 m/s^2 along -z;
+        coordinates { z1, th1: angle }
+        supports { floor }
+        bodies { body: point(m1) at (0 m, z1); }
+        springs { k: body.z + th1 - floor.z; }
+    }
+}
+
+fn main() {}
