@@ -22,6 +22,15 @@ pub enum CliError {
         /// Why.
         source: ModalError,
     },
+    /// A model file was refused.
+    ModelFile(humanvib::model_file::LoadError),
+    /// A model file declares several variants and none was chosen.
+    ChooseVariant {
+        /// The file.
+        path: String,
+        /// Its variants.
+        variants: Vec<&'static str>,
+    },
     /// Writing the output failed.
     Io(io::Error),
     /// Several failures, e.g. of several models in one summary.
@@ -32,7 +41,10 @@ impl CliError {
     /// The process exit status: 2 for a bad name or a failed analysis, 1 for output errors.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::UnknownModel { .. } | CliError::Modal { .. } => 2,
+            CliError::UnknownModel { .. }
+            | CliError::Modal { .. }
+            | CliError::ModelFile(_)
+            | CliError::ChooseVariant { .. } => 2,
             CliError::Io(_) => 1,
             CliError::Several(errors) => errors.iter().map(CliError::exit_code).max().unwrap_or(1),
         }
@@ -70,6 +82,12 @@ impl fmt::Display for CliError {
             CliError::Modal { model, source } => {
                 write!(f, "cannot compute the modes of `{model}`: {source}")
             }
+            CliError::ModelFile(e) => write!(f, "{e}"),
+            CliError::ChooseVariant { path, variants } => write!(
+                f,
+                "`{path}` declares several models; choose one as `{path}:NAME`, NAME one of: {}",
+                variants.join(", ")
+            ),
             CliError::Io(e) => write!(f, "cannot write the output: {e}"),
             CliError::Several(errors) => {
                 let lines: Vec<String> = errors.iter().map(ToString::to_string).collect();

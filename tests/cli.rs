@@ -385,3 +385,43 @@ fn help_describes_every_option() {
     assert!(list.contains("--json"), "{list}");
     assert!(ok(&["summary", "--help"]).contains("--help"));
 }
+
+#[test]
+fn a_model_file_runs_like_a_builtin_model() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/models/fairley-griffin-1989.hvm");
+    let v = json(&["modes", path, "--json"]);
+    assert_eq!(v["model"], "fairley-griffin-1989");
+    // One mass on k = m (2 pi 5 Hz)^2: 5 Hz by construction.
+    assert_close(numbers(&v["frequencies_hz"])[0], 5.0, 1e-9, "f1");
+}
+
+#[test]
+fn a_family_file_needs_a_variant_and_takes_one() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/models/thesis-seated.hvm");
+    let o = humanvib(&["modes", path]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("thesis-9dof"), "{}", stderr(&o));
+    let v = json(&["modes", &format!("{path}:thesis-9dof"), "--json"]);
+    // 0.01 % of the eigenvalue of the thesis's printed matrices.
+    assert_close(numbers(&v["frequencies_hz"])[0], 17.123, 17.123e-4, "f1");
+}
+
+#[test]
+fn a_broken_model_file_exits_2_with_position_line_and_caret() {
+    let dir = std::env::temp_dir().join(format!("humanvib-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join("broken.hvm");
+    std::fs::write(&path, "pub model M {\n    parameters { m = 70 kgs; }\n}\n").expect("write");
+    let p = path.display().to_string();
+    let o = humanvib(&["modes", &p, "--json"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).is_empty(), "nothing is written on error");
+    let e = stderr(&o);
+    assert!(e.contains(&format!("{p}:2:25: unknown unit `kgs`")), "{e}");
+    assert!(e.contains("parameters { m = 70 kgs; }") && e.contains('^'), "{e}");
+    let missing = dir.join("missing.hvm").display().to_string();
+    let o = humanvib(&["modes", &missing]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("cannot read the file"), "{}", stderr(&o));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -31,6 +31,7 @@
 extern crate self as humanvib;
 
 pub mod modal;
+pub mod model_file;
 mod system;
 
 pub use humanvib_engine::CoordinateKind;

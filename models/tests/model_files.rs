@@ -1,0 +1,55 @@
+//! The model files in `examples/models/` and the built-in models compiled from them by the
+//! macro are one source of truth: the run-time loader gives the same matrices, bit for bit.
+
+use humanvib::Model;
+use humanvib::model_file::load_file;
+
+fn files() -> Vec<String> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/models");
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .expect("examples/models exists")
+        .map(|e| e.expect("entry").path().display().to_string())
+        .filter(|p| p.ends_with(".hvm"))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_builtin_model_equals_its_model_file() {
+    let mut loaded = Vec::new();
+    for f in files() {
+        loaded.extend(load_file(&f).unwrap_or_else(|e| panic!("{e}")));
+    }
+    for b in humanvib_models::builtin() {
+        let name = b.info().name;
+        let f = loaded
+            .iter()
+            .find(|m| m.info().name == name)
+            .unwrap_or_else(|| panic!("built-in `{name}` is in no model file"));
+        assert_eq!(b.linear_system(), f.linear_system(), "{name}");
+    }
+}
+
+#[test]
+fn at_least_two_example_files_one_of_them_not_from_the_thesis() {
+    let fs = files();
+    assert!(fs.len() >= 2);
+    let names: Vec<&'static str> = fs
+        .iter()
+        .flat_map(|f| load_file(f).expect("loads"))
+        .map(|m| m.info().name)
+        .collect();
+    assert!(names.contains(&"thesis-9dof"));
+    assert!(names.contains(&"fairley-griffin-1989"));
+}
+
+#[test]
+fn a_broken_file_names_line_and_column() {
+    let text = "pub model M {\n    parameters { m = 70 kg; }\n    coordinates { z }\n    bodies { b: point(m) at (0 m, zz); }\n}\n";
+    let e = humanvib::model_file::load_text("m.hvm", text).unwrap_err();
+    let shown = e.to_string();
+    // `zz` is on line 4, column 35 (1-based: four spaces, then `bodies { b: point(m) at (0 m, `).
+    assert!(shown.starts_with("m.hvm:4:35: unknown name `zz`"), "{shown}");
+    assert!(shown.contains("bodies { b: point(m) at (0 m, zz); }"), "{shown}");
+}
