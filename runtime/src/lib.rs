@@ -30,8 +30,11 @@
 // Generated code names this crate `::humanvib`; inside the crate that name is `self`.
 extern crate self as humanvib;
 
+pub mod iso2631;
 pub mod modal;
 pub mod model_file;
+pub mod response;
+pub mod state_space;
 mod system;
 
 pub use humanvib_engine::CoordinateKind;
