@@ -4,6 +4,7 @@
 //! models, with their printed parameters, as one family of variants (arms lumped or as a
 //! double pendulum, with or without backrest).
 
+pub mod anthropometry;
 pub mod literature;
 pub mod thesis;
 

@@ -205,6 +205,20 @@ pub fn check(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
         ));
     }
 
+    // Damping: dissipation is never negative.
+    if lin.damping.amax() > 0.0
+        && let Some(e) = nalgebra::SymmetricEigen::try_new(lin.damping.clone(), 1e-14, 10_000)
+    {
+        let scale = e.eigenvalues.amax();
+        if e.eigenvalues.iter().any(|&l| l < -1e-9 * scale) {
+            out.push(diag(
+                Culprit::Model,
+                "the damping matrix is not positive semi-definite: some motion would gain energy from the dampers".into(),
+                "every damper's constant must be positive",
+            ));
+        }
+    }
+
     // Equilibrium: what gravity does that no spring balances.
     let gscale = lin
         .gravity_force

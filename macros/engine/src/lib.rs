@@ -117,7 +117,11 @@ pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
                 for p in ps {
                     let k = p.key();
                     match found.get_mut(&k) {
-                        Some((_, cs)) => cs.push(ci),
+                        Some((_, cs)) => {
+                            if !cs.contains(&ci) {
+                                cs.push(ci);
+                            }
+                        }
                         None => {
                             order.push(k.clone());
                             found.insert(k, (p, vec![ci]));

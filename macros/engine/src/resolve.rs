@@ -348,6 +348,10 @@ impl Resolver {
                 ))
             }
             Some(Sym::Body(b)) => {
+                if scope == Scope::Constant {
+                    self.err(loc, "a body's position is not a constant", Some("masses, inertias, constants, joint points and centres use parameters and numbers only"));
+                    return None;
+                }
                 if scope != Scope::Element {
                     self.err(
                         loc,
@@ -423,6 +427,11 @@ impl Resolver {
     /// A mass, inertia or spring constant: parameters only, finite and positive.
     fn positive(&mut self, e: &Expr, want: Dim, what: &str) -> Option<NodeId> {
         let n = self.expect(e, Scope::Constant, want, what)?;
+        if let Expr::Name(id) = e
+            && matches!(self.lookup(id), Some(Sym::Param(_)))
+        {
+            return Some(n); // its value was checked where it was declared
+        }
         let v = self.constant_value(n);
         if !(v.is_finite() && v > 0.0) {
             self.err(
@@ -662,6 +671,8 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
         }
     }
     let mut child_of: Vec<Option<usize>> = vec![None; bodies.len()];
+    // Children of joints that had an error: their placement failed, reported already.
+    let mut joint_failed: Vec<bool> = vec![false; bodies.len()];
     for (j, jd) in joints.iter().enumerate() {
         let child = match r.lookup(&jd.child) {
             Some(Sym::Body(c)) => c,
@@ -687,6 +698,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
                 continue;
             }
         };
+        joint_failed[child] = true;
         match r.lookup(&jd.parent) {
             Some(Sym::Body(_) | Sym::Support(_)) => {}
             Some(s) => {
@@ -730,6 +742,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
             );
             continue;
         }
+        joint_failed[child] = false;
         if let Some(prev) = child_of[child] {
             r.err(
                 Loc::of(&jd.child),
@@ -796,7 +809,7 @@ pub fn resolve(ast: &ModelAst) -> Result<Model, Vec<Problem>> {
                 ),
                 Some("joints form a tree rooted at bodies placed with `at` or at supports"),
             ),
-            None if b.at.is_some() => {} // its `at` had an error, reported already
+            None if b.at.is_some() || joint_failed[c] => {} // its error is reported already
             None => r.err(
                 Loc::of(&b.name),
                 format!("body `{}` has no placement", b.name),

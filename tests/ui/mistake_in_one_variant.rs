@@ -1,0 +1,21 @@
+use humanvib::human_model;
+
+// The gel cushion's constant is given in N*m/rad: only the variant with `cushion = gel`
+// is wrong, and the error says so.
+human_model! {
+    model Cushion {
+        options { cushion: foam | gel; }
+        variants { SeatFoam(cushion = foam); SeatGel(cushion = gel); }
+        parameters {
+            m1 = 55 kg;
+            if cushion == foam { k_seat = 60 kN/m; } else { k_seat = 40 kN*m/rad; }
+        }
+        gravity 9.81 m/s^2 along -z;
+        coordinates { z1 }
+        supports { seat }
+        bodies { body: point(m1) at (0 m, z1); }
+        springs { k_seat: body.z - seat.z; }
+    }
+}
+
+fn main() {}
