@@ -1,13 +1,29 @@
 //! The command line: subcommands and their options (clap derive).
+//!
+//! Subcommand names, option names and the JSON keys documented here are an interface that
+//! other people's scripts rely on: options and keys may be added, never renamed.
 
-use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
+use humanvib::iso2631::Weighting;
+use humanvib::response::{Axis, Damping, Sine};
+use humanvib_models::anthropometry::{SeatedVariant, Truncation};
 
 /// Long description shown by `humanvib --help`.
 const LONG_ABOUT: &str = "\
-Natural frequencies, mode shapes and matrices of human-body vibration models.
+Natural frequencies, mode shapes, matrices, frequency and time responses of human-body \
+vibration models, ISO 2631-1 weightings, and the thesis's anthropometric chain.
 
-Without a subcommand, humanvib prints the summary of every built-in model (the same as \
-`humanvib summary`).";
+Without a subcommand, humanvib writes the HTML report into `humanvib-report/` (the same as \
+`humanvib report`); `humanvib summary` prints every built-in model's modes as text.
+
+NAME is a built-in model (`humanvib list`) or a model file `FILE.hvm`, or \
+`FILE.hvm:VARIANT` for one variant of a file that declares several.
+
+Exit status: 0 on success, 2 for a usage error, an unknown model, a bad option value, a \
+failed analysis or an output path that cannot be written, 1 for an error writing standard \
+output.";
 
 /// Long help of `modes --json`: the JSON interface, key by key.
 const MODES_JSON_HELP: &str = "\
@@ -27,10 +43,64 @@ mass_normalized_shapes (the modes scaled so that phi^T M phi = 1);
 residuals (each mode's relative residual).
 SI units: kg, kg*m, kg*m^2 in M; N/m, N/rad, N*m/rad in K.";
 
+/// Long help of `frf --json`.
+const FRF_JSON_HELP: &str = "\
+Print exactly one JSON object instead of the table. Keys:
+  model         the model's name
+  input         the moving supports' names (an array)
+  axis          \"x\" or \"z\"
+  output        the output's name (null for apparent-mass and impedance)
+  quantity      transmissibility, apparent-mass or impedance
+  damping       the --damping value
+  unit          the unit of magnitude: 1, kg or N*s/m
+  frequency_hz  the frequencies (an array)
+  magnitude     |H| at each frequency
+  phase_deg     arg H in degrees, in (-180, 180]; positive is a lead
+Extra keys: label, method (modal or direct).";
+
+/// Long help of `time --json`.
+const TIME_JSON_HELP: &str = "\
+Print exactly one JSON object instead of the table. Keys: model, input (array), axis,
+output, damping, signal, duration_s, time_step_s, settle_s, time_s, input_m_s2,
+displacement_m, acceleration_m_s2 (arrays, one entry per time), rms (input_m_s2,
+displacement_m, acceleration_m_s2: from settle_s on), and evaluation (null without
+--weighting; else weighting, a_w_m_s2, mtvv_m_s2, vdv_m_s175, peak_m_s2, crest_factor,
+comfort_reactions) of the output's acceleration from settle_s on.";
+
+/// Long help of `matrices --format`.
+const MATRICES_FORMAT_HELP: &str = "\
+The export format:
+  json    one object: model, coordinates, coordinate_units, support_variables,
+          support_variable_units, mass, stiffness, damping, support_mass,
+          support_stiffness, support_damping (arrays of rows, SI units), and
+          support_mass_uu, support_stiffness_uu, support_damping_uu (the
+          supports' own blocks, support variables x support variables)
+  csv     one labelled block per matrix: a line `# NAME (ROWS x COLS)`, a header
+          row `row,COL1,COL2,...`, then one line per row; blocks separated by an
+          empty line
+  matlab  a runnable .m script assigning M, K, C, Mu, Ku, Cu, Muu, Kuu, Cuu (and
+          the names) with
+          17 significant digits (%.17g), then [V, D] = eig(K, M);
+          f = sqrt(diag(D)) / (2*pi), printing f
+  npy     a directory (--out DIR, required; created if missing, its parent must
+          exist) of NumPy .npy files (format 1.0, little-endian float64, C order):
+          mass.npy, stiffness.npy, damping.npy, support_mass.npy,
+          support_stiffness.npy, support_damping.npy, support_mass_uu.npy,
+          support_stiffness_uu.npy, support_damping_uu.npy, plus coordinates.txt and
+          support_variables.txt (one name per line)
+Rows are coordinates; the support matrices' columns are the support variables
+(SUPPORT.x, SUPPORT.z for each support, in order). SI units.";
+
+/// The directory `humanvib report` writes to by default.
+pub const DEFAULT_REPORT_DIR: &str = "humanvib-report";
+
 /// Natural frequencies, mode shapes and matrices of human-body vibration models.
 #[derive(Debug, Parser)]
 #[command(name = "humanvib", version, long_about = LONG_ABOUT)]
 pub struct Cli {
+    /// Print no progress bars and no summary lines
+    #[arg(long, short = 'q', global = true)]
+    pub quiet: bool,
     /// The subcommand; `None` runs the default, see [`Cli::command_or_default`].
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -45,13 +115,17 @@ impl Cli {
 
 /// What `humanvib` does without a subcommand. The one place that decides it.
 pub fn default_command() -> Command {
-    Command::Summary
+    Command::Report(ReportArgs {
+        out: PathBuf::from(DEFAULT_REPORT_DIR),
+    })
 }
 
 /// A subcommand of `humanvib`.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Every built-in model: coordinates, natural frequencies and mode shapes (the default)
+    /// Write the HTML report of every built-in model into a directory (the default)
+    Report(ReportArgs),
+    /// Every built-in model: coordinates, natural frequencies and mode shapes, as text
     ///
     /// For each built-in model: its name and description, its coordinates (name, kind, SI
     /// unit), its natural frequencies in Hz and its mode shapes as a table (rows are
@@ -62,6 +136,33 @@ pub enum Command {
     Modes(ModesArgs),
     /// The built-in models: name, number of coordinates and description, one per line
     List(ListArgs),
+    /// Frequency response under support motion: transmissibility, apparent mass, impedance
+    #[command(after_help = known_models_help())]
+    Frf(FrfArgs),
+    /// Time response to a sine or a recorded support acceleration (Newmark), with r.m.s.
+    /// values and the ISO 2631-1 evaluation
+    #[command(after_help = known_models_help())]
+    Time(TimeArgs),
+    /// ISO 2631-1 frequency weighting (Wk, Wd, Wc, We, Wj, Wf) at given frequencies
+    Weighting(WeightingArgs),
+    /// Export a model's matrices (M, K, C and the support couplings) as JSON, CSV, MATLAB
+    /// or NumPy
+    #[command(after_help = known_models_help())]
+    Matrices(MatricesArgs),
+    /// The thesis's anthropometric chain for one subject: every intermediate table and
+    /// every seated model's natural frequencies
+    Anthropometry(AnthropometryArgs),
+    /// Natural frequencies of a sampled population of subjects: mean, standard deviation,
+    /// 5th and 95th percentiles per mode
+    Population(PopulationArgs),
+}
+
+/// Options of `humanvib report`.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// The directory to write the report into (created if missing)
+    #[arg(long, value_name = "DIR", default_value = DEFAULT_REPORT_DIR)]
+    pub out: PathBuf,
 }
 
 /// Options of `humanvib modes`.
@@ -85,6 +186,381 @@ pub struct ListArgs {
     pub json: bool,
 }
 
+/// The quantity of `humanvib frf`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum QuantityArg {
+    /// The output's acceleration over the support acceleration (1)
+    Transmissibility,
+    /// The moving supports' total force over their acceleration (kg)
+    ApparentMass,
+    /// The moving supports' total force over their velocity (N*s/m)
+    Impedance,
+}
+
+impl QuantityArg {
+    /// The command-line spelling, also the JSON `quantity`.
+    pub fn name(self) -> &'static str {
+        match self {
+            QuantityArg::Transmissibility => "transmissibility",
+            QuantityArg::ApparentMass => "apparent-mass",
+            QuantityArg::Impedance => "impedance",
+        }
+    }
+}
+
+/// The frequency spacing of `humanvib frf`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum GridArg {
+    /// Logarithmically spaced
+    Log,
+    /// Equally spaced
+    Linear,
+}
+
+/// A direction of support motion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum AxisArg {
+    /// Horizontal, fore-and-aft
+    X,
+    /// Vertical
+    Z,
+}
+
+impl From<AxisArg> for Axis {
+    fn from(a: AxisArg) -> Axis {
+        match a {
+            AxisArg::X => Axis::X,
+            AxisArg::Z => Axis::Z,
+        }
+    }
+}
+
+/// A `--damping` value: the text as given and the runtime's choice it means.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DampingArg {
+    /// The text given, e.g. `modal:0.2`.
+    pub text: String,
+    /// What it means.
+    pub damping: Damping,
+}
+
+/// Parses `--damping`: `none` is the model's own dampers (none in the thesis's models),
+/// `rayleigh:ALPHA,BETA` and `modal:ZETA` (or one ratio per mode, `modal:Z1,Z2,...`)
+/// replace them.
+pub fn parse_damping(text: &str) -> Result<DampingArg, String> {
+    let trimmed = text.trim();
+    let damping = if trimmed.eq_ignore_ascii_case("none") || trimmed.eq_ignore_ascii_case("model") {
+        // The runtime's `Damping::None` zeroes the model's own dampers too; `none` here
+        // means "nothing added to the model".
+        Damping::Model
+    } else {
+        match trimmed.parse::<Damping>() {
+            Ok(Damping::None) | Err(_) => {
+                return Err(
+                    "expected `none` (the model's own dampers), `rayleigh:ALPHA,BETA` or \
+                     `modal:ZETA`"
+                        .to_string(),
+                );
+            }
+            Ok(d) => d,
+        }
+    };
+    Ok(DampingArg {
+        text: trimmed.to_string(),
+        damping,
+    })
+}
+
+/// Parses `--points`: at least 2, at most 10^7.
+fn parse_points(text: &str) -> Result<usize, String> {
+    let n: usize = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a whole number"))?;
+    if (2..=10_000_000).contains(&n) {
+        Ok(n)
+    } else {
+        Err(format!("a grid needs 2 to 10000000 points, not {n}"))
+    }
+}
+
+/// Parses a finite number.
+fn parse_finite(text: &str) -> Result<f64, String> {
+    let x: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("`{text}` is not finite"))
+    }
+}
+
+/// Parses `--sine F,A[,PHASE]`: frequency (Hz, > 0), amplitude (m/s^2), phase (degrees).
+fn parse_sine(text: &str) -> Result<Sine, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if !(2..=3).contains(&parts.len()) {
+        return Err("expected F,A (frequency in Hz, amplitude in m/s^2), or F,A,PHASE".into());
+    }
+    let f = parse_finite(parts[0])?;
+    if f <= 0.0 {
+        return Err(format!("the frequency must be > 0 Hz, not {f}"));
+    }
+    let a = parse_finite(parts[1])?;
+    let phase = parts.get(2).map_or(Ok(0.0), |p| parse_finite(p))?;
+    Ok(Sine {
+        frequency_hz: f,
+        amplitude: a,
+        phase_deg: phase,
+    })
+}
+
+/// Parses a weighting symbol (`Wk`, `wk` or `k`).
+fn parse_weighting(text: &str) -> Result<Weighting, String> {
+    text.parse::<Weighting>()
+        .map_err(|_| "expected one of Wk, Wd, Wc, We, Wj, Wf".to_string())
+}
+
+/// Parses a seated variant's name.
+fn parse_variant(text: &str) -> Result<SeatedVariant, String> {
+    text.parse::<SeatedVariant>().map_err(|e| e.to_string())
+}
+
+/// Parses a truncation choice.
+fn parse_truncation(text: &str) -> Result<Truncation, String> {
+    match text.trim().to_ascii_lowercase().as_str() {
+        "printed" => Ok(Truncation::Printed),
+        "exact" => Ok(Truncation::Exact),
+        _ => Err("expected `printed` (I = 3.66) or `exact` (I = ln 39)".into()),
+    }
+}
+
+/// Parses `--subjects`: 1 to 10^7.
+fn parse_subjects(text: &str) -> Result<usize, String> {
+    let n: usize = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a whole number"))?;
+    if (1..=10_000_000).contains(&n) {
+        Ok(n)
+    } else {
+        Err(format!("expected 1 to 10000000 subjects, not {n}"))
+    }
+}
+
+/// Parses a coefficient of variation in [0, 1).
+fn parse_cv(text: &str) -> Result<f64, String> {
+    let cv = parse_finite(text)?;
+    if (0.0..1.0).contains(&cv) {
+        Ok(cv)
+    } else {
+        Err(format!(
+            "a coefficient of variation must be in [0, 1), not {cv}"
+        ))
+    }
+}
+
+/// Options of `humanvib frf`.
+#[derive(Debug, Args)]
+pub struct FrfArgs {
+    /// The model's name or model file
+    #[arg(value_name = "NAME")]
+    pub name: String,
+    /// The moving supports, moving together (e.g. `seat` or `seat,floor`)
+    #[arg(
+        long,
+        value_name = "SUPPORT[,SUPPORT...]",
+        value_delimiter = ',',
+        required = true
+    )]
+    pub input: Vec<String>,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// The output (e.g. `head_z`); required for transmissibility, ignored otherwise
+    #[arg(long, value_name = "OUTPUT")]
+    pub output: Option<String>,
+    /// Lowest frequency, Hz
+    #[arg(long, value_name = "F0", default_value = "0.5", value_parser = parse_finite)]
+    pub from: f64,
+    /// Highest frequency, Hz
+    #[arg(long, value_name = "F1", default_value = "80", value_parser = parse_finite)]
+    pub to: f64,
+    /// Number of frequencies (2 or more)
+    #[arg(long, value_name = "N", default_value = "200", value_parser = parse_points)]
+    pub points: usize,
+    /// Damping: `none` (the model's own dampers only; the thesis's models have none),
+    /// `rayleigh:ALPHA,BETA` (C = ALPHA M + BETA K) or `modal:ZETA` (every mode)
+    #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping)]
+    pub damping: DampingArg,
+    /// The quantity
+    #[arg(long, value_enum, default_value = "transmissibility")]
+    pub quantity: QuantityArg,
+    /// The frequency spacing
+    #[arg(long, value_enum, default_value = "log")]
+    pub grid: GridArg,
+    /// Print one JSON object (model, input, output, quantity, frequency_hz, magnitude,
+    /// phase_deg, axis, damping, unit) instead of the table
+    #[arg(long, long_help = FRF_JSON_HELP, conflicts_with = "csv")]
+    pub json: bool,
+    /// Print CSV with the header `frequency_hz,magnitude,phase_deg` instead of the table
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// Options of `humanvib time`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("signal").required(true).args(["sine", "record"])))]
+pub struct TimeArgs {
+    /// The model's name or model file
+    #[arg(value_name = "NAME")]
+    pub name: String,
+    /// The moving supports, moving together (e.g. `seat` or `seat,floor`)
+    #[arg(
+        long,
+        value_name = "SUPPORT[,SUPPORT...]",
+        value_delimiter = ',',
+        required = true
+    )]
+    pub input: Vec<String>,
+    /// The output (e.g. `head_z`)
+    #[arg(long, value_name = "OUTPUT")]
+    pub output: String,
+    /// A sine support acceleration: frequency in Hz and amplitude in m/s^2, optionally a
+    /// phase in degrees (F,A,PHASE)
+    #[arg(long, value_name = "F,A", value_parser = parse_sine)]
+    pub sine: Option<Sine>,
+    /// A recorded support acceleration: a CSV file of two columns, time in s and
+    /// acceleration in m/s^2 (one header line allowed; `#` starts a comment)
+    #[arg(long, value_name = "FILE.csv")]
+    pub record: Option<PathBuf>,
+    /// Simulated time, s
+    #[arg(long, value_name = "T", value_parser = parse_finite)]
+    pub duration: f64,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// Damping: `none` (the model's own dampers only), `rayleigh:ALPHA,BETA` or
+    /// `modal:ZETA`
+    #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping)]
+    pub damping: DampingArg,
+    /// The r.m.s. values and the evaluation use the response from this time on, s
+    #[arg(long, value_name = "S", default_value = "0", value_parser = parse_finite)]
+    pub settle: f64,
+    /// Time step, s [default: automatic: 1/20 of the shortest natural period, 1/100 of the
+    /// sine's period or the record's sampling interval, whichever is smallest, and at most
+    /// 0.5 ms with --weighting]
+    #[arg(long, value_name = "DT", value_parser = parse_finite)]
+    pub dt: Option<f64>,
+    /// Evaluate the output's acceleration with this ISO 2631-1 weighting (a_w, MTVV, VDV,
+    /// comfort reactions)
+    #[arg(long, value_name = "W", value_parser = parse_weighting)]
+    pub weighting: Option<Weighting>,
+    /// Print one JSON object instead of the summary and table
+    #[arg(long, long_help = TIME_JSON_HELP, conflicts_with = "csv")]
+    pub json: bool,
+    /// Print CSV with the header
+    /// `time_s,input_m_s2,displacement_m,acceleration_m_s2`
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// Options of `humanvib weighting`.
+#[derive(Debug, Args)]
+pub struct WeightingArgs {
+    /// The weighting: Wk, Wd, Wc, We, Wj or Wf
+    #[arg(value_name = "NAME", value_parser = parse_weighting)]
+    pub name: Weighting,
+    /// The frequencies, Hz (comma-separated, each >= 0)
+    #[arg(long, value_name = "F1,F2,...", value_delimiter = ',', required = true,
+          value_parser = parse_finite)]
+    pub at: Vec<f64>,
+    /// Print one JSON object (weighting, frequency_hz, magnitude, phase_deg) instead of
+    /// the table
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The export format of `humanvib matrices`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MatrixFormat {
+    /// One JSON object
+    Json,
+    /// Labelled CSV blocks
+    Csv,
+    /// A runnable MATLAB/Octave script
+    Matlab,
+    /// A directory of NumPy .npy files (needs --out DIR)
+    Npy,
+}
+
+/// Options of `humanvib matrices`.
+#[derive(Debug, Args)]
+pub struct MatricesArgs {
+    /// The model's name or model file
+    #[arg(value_name = "NAME")]
+    pub name: String,
+    /// The export format
+    #[arg(long, value_enum, default_value = "json", long_help = MATRICES_FORMAT_HELP)]
+    pub format: MatrixFormat,
+    /// Write to this file (a directory for npy) instead of standard output
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+/// Which subject: a preset or a dimension file.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("subject").args(["preset", "file"])))]
+pub struct SubjectArgs {
+    /// A preset subject
+    #[arg(long, value_name = "NAME", default_value = "indian-male-50")]
+    pub preset: String,
+    /// A dimension file (TOML, dimensions L1 ... L33 in cm; see docs/anthropometry.md)
+    #[arg(long, value_name = "DIMS.toml")]
+    pub file: Option<PathBuf>,
+    /// The truncation integral I: `printed` (3.66, as the thesis) or `exact` (ln 39)
+    #[arg(long, value_name = "I", default_value = "printed", value_parser = parse_truncation)]
+    pub truncation: Truncation,
+}
+
+/// Options of `humanvib anthropometry`.
+#[derive(Debug, Args)]
+pub struct AnthropometryArgs {
+    /// The subject.
+    #[command(flatten)]
+    pub subject: SubjectArgs,
+    /// Print one JSON object (subject, constants, segments, joint_springs, model_springs,
+    /// model_masses, arm_lengths_m, models) instead of the tables
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Options of `humanvib population`.
+#[derive(Debug, Args)]
+pub struct PopulationArgs {
+    /// Number of subjects
+    #[arg(long, value_name = "N", default_value = "1000", value_parser = parse_subjects)]
+    pub subjects: usize,
+    /// Seed of the sampling (the same seed gives the same subjects)
+    #[arg(long, value_name = "S", default_value = "0")]
+    pub seed: u64,
+    /// The seated model
+    #[arg(long, value_name = "NAME", default_value = "thesis-11dof", value_parser = parse_variant)]
+    pub model: SeatedVariant,
+    /// Coefficient of variation of every dimension (normal, independent)
+    #[arg(long, value_name = "CV", default_value = "0.05", value_parser = parse_cv)]
+    pub cv: f64,
+    /// The subject the population spreads around.
+    #[command(flatten)]
+    pub subject: SubjectArgs,
+    /// Print one JSON object (model, base, subjects, seed, spread_cv, truncation,
+    /// succeeded, failed, failures, modes with mode, count, mean_hz, std_dev_hz, p5_hz,
+    /// p95_hz, min_hz, max_hz) instead of the table
+    #[arg(long)]
+    pub json: bool,
+}
+
 /// The help line naming the built-in models.
 fn known_models_help() -> String {
     format!("Built-in models: {}", humanvib_models::names().join(", "))
@@ -101,8 +577,27 @@ mod tests {
     }
 
     #[test]
-    fn no_subcommand_means_summary() {
+    fn no_subcommand_means_report() {
         let cli = Cli::try_parse_from(["humanvib"]).expect("no arguments parse");
-        assert!(matches!(cli.command_or_default(), Command::Summary));
+        match cli.command_or_default() {
+            Command::Report(args) => assert_eq!(args.out, PathBuf::from(DEFAULT_REPORT_DIR)),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn none_damping_keeps_the_model_dampers() {
+        assert_eq!(parse_damping("none").unwrap().damping, Damping::Model);
+        assert_eq!(
+            parse_damping("modal:0.2").unwrap().damping,
+            Damping::Modal(0.2)
+        );
+        assert!(parse_damping("foo").is_err());
+    }
+
+    #[test]
+    fn points_need_two() {
+        assert!(parse_points("1").is_err());
+        assert_eq!(parse_points("2"), Ok(2));
     }
 }

@@ -1,6 +1,7 @@
 //! The subcommands: each writes its output to `out` and returns what went wrong.
 
-use std::io::Write;
+use std::io::{IsTerminal, Write};
+use std::path::Path;
 
 use humanvib::Model;
 
@@ -9,13 +10,57 @@ use crate::error::CliError;
 use crate::json::{ListEntry, ModesJson};
 use crate::list::write_list;
 use crate::report::write_model;
+use crate::{
+    cmd_anthropometry, cmd_frf, cmd_matrices, cmd_population, cmd_report, cmd_time, cmd_weighting,
+};
+
+/// What every subcommand may consult besides its own options.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Options {
+    /// `--quiet`: no progress bars, no summary lines.
+    pub quiet: bool,
+    /// Whether text output may carry ANSI colours (standard output is a terminal and
+    /// `NO_COLOR` is not set).
+    pub color: bool,
+    /// Whether progress bars may be drawn (standard error is a terminal, not `--quiet`).
+    pub progress: bool,
+}
+
+impl Options {
+    /// The options of this process: `quiet` as given, colours and progress bars only on
+    /// terminals.
+    pub fn detect(quiet: bool) -> Self {
+        let no_color = std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty());
+        Options {
+            quiet,
+            color: !no_color && std::io::stdout().is_terminal(),
+            progress: !quiet && std::io::stderr().is_terminal(),
+        }
+    }
+
+    /// `text` in bold when colours are on.
+    pub fn bold(&self, text: &str) -> String {
+        if self.color {
+            format!("\x1b[1m{text}\x1b[0m")
+        } else {
+            text.to_string()
+        }
+    }
+}
 
 /// Runs `command`, writing its output to `out`.
-pub fn run(command: Command, out: &mut dyn Write) -> Result<(), CliError> {
+pub fn run(command: Command, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     match command {
+        Command::Report(args) => cmd_report::run(&args, options, out),
         Command::Summary => summary(out),
         Command::Modes(args) => modes(&args, out),
         Command::List(args) => list(&args, out),
+        Command::Frf(args) => cmd_frf::run(&args, options, out),
+        Command::Time(args) => cmd_time::run(&args, options, out),
+        Command::Weighting(args) => cmd_weighting::run(&args, options, out),
+        Command::Matrices(args) => cmd_matrices::run(&args, out),
+        Command::Anthropometry(args) => cmd_anthropometry::run(&args, out),
+        Command::Population(args) => cmd_population::run(&args, options, out),
     }
 }
 
@@ -107,10 +152,43 @@ pub fn lookup(name: &str) -> Result<&'static dyn Model, CliError> {
 }
 
 /// `value` as pretty-printed JSON and a newline.
-fn write_json<T: serde::Serialize>(out: &mut dyn Write, value: &T) -> Result<(), CliError> {
+pub fn write_json<T: serde::Serialize>(out: &mut dyn Write, value: &T) -> Result<(), CliError> {
     // Serializing these plain structs to a string cannot fail (non-finite numbers become
     // `null`); output errors come from the write alone.
     let text = serde_json::to_string_pretty(value).map_err(std::io::Error::from)?;
     writeln!(out, "{text}")?;
     Ok(())
+}
+
+/// `value` as pretty-printed JSON and a newline, in memory.
+pub fn json_text<T: serde::Serialize>(value: &T) -> String {
+    // As in `write_json`: these plain structs always serialize.
+    let mut text = serde_json::to_string_pretty(value).unwrap_or_default();
+    text.push('\n');
+    text
+}
+
+/// Writes `content` to the file `path` (created or truncated; its directory must exist),
+/// or to `out` when there is no path. A file that cannot be written is an error naming it.
+pub fn emit(out: &mut dyn Write, path: Option<&Path>, content: &[u8]) -> Result<(), CliError> {
+    match path {
+        None => Ok(out.write_all(content)?),
+        Some(path) => std::fs::write(path, content).map_err(|source| CliError::Write {
+            path: path.to_path_buf(),
+            source,
+        }),
+    }
+}
+
+/// The runtime's error of a response of `model`, as the command's error.
+pub fn response_error(
+    model: &'static str,
+) -> impl Fn(humanvib::response::ResponseError) -> CliError {
+    move |source| CliError::Response { model, source }
+}
+
+/// `x` as the shortest text that reads back as the same `f64` (exponent form for very
+/// large and very small magnitudes).
+pub fn exact(x: f64) -> String {
+    format!("{x:?}")
 }

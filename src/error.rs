@@ -2,8 +2,11 @@
 
 use std::fmt;
 use std::io::{self, Write};
+use std::path::PathBuf;
 
+use humanvib::iso2631::WeightingError;
 use humanvib::modal::ModalError;
+use humanvib::response::{RecordError, ResponseError};
 
 /// A failed command.
 #[derive(Debug)]
@@ -31,6 +34,42 @@ pub enum CliError {
         /// Its variants.
         variants: Vec<&'static str>,
     },
+    /// A response could not be computed (an unknown support or output, a bad grid, ...).
+    Response {
+        /// The model's name.
+        model: &'static str,
+        /// Why.
+        source: ResponseError,
+    },
+    /// A weighting or an evaluation could not be computed.
+    Weighting(WeightingError),
+    /// A record file was refused.
+    Record(RecordError),
+    /// An option value that clap cannot check alone, e.g. a missing `--output`.
+    Usage(String),
+    /// A file could not be read.
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: io::Error,
+    },
+    /// A file or directory given with `--out` could not be written.
+    Write {
+        /// The path.
+        path: PathBuf,
+        /// Why.
+        source: io::Error,
+    },
+    /// An input file was read but refused; the message names the place.
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
+    /// A computation of the anthropometric chain or the report failed.
+    Failed(String),
     /// Writing the output failed.
     Io(io::Error),
     /// Several failures, e.g. of several models in one summary.
@@ -44,7 +83,15 @@ impl CliError {
             CliError::UnknownModel { .. }
             | CliError::Modal { .. }
             | CliError::ModelFile(_)
-            | CliError::ChooseVariant { .. } => 2,
+            | CliError::ChooseVariant { .. }
+            | CliError::Response { .. }
+            | CliError::Weighting(_)
+            | CliError::Record(_)
+            | CliError::Usage(_)
+            | CliError::Read { .. }
+            | CliError::Write { .. }
+            | CliError::Invalid { .. }
+            | CliError::Failed(_) => 2,
             CliError::Io(_) => 1,
             CliError::Several(errors) => errors.iter().map(CliError::exit_code).max().unwrap_or(1),
         }
@@ -88,6 +135,18 @@ impl fmt::Display for CliError {
                 "`{path}` declares several models; choose one as `{path}:NAME`, NAME one of: {}",
                 variants.join(", ")
             ),
+            CliError::Response { model, source } => write!(f, "`{model}`: {source}"),
+            CliError::Weighting(e) => write!(f, "{e}"),
+            CliError::Record(e) => write!(f, "{e}"),
+            CliError::Usage(message) => f.write_str(message),
+            CliError::Read { path, source } => {
+                write!(f, "cannot read `{}`: {source}", path.display())
+            }
+            CliError::Write { path, source } => {
+                write!(f, "cannot write `{}`: {source}", path.display())
+            }
+            CliError::Invalid { path, message } => write!(f, "{}: {message}", path.display()),
+            CliError::Failed(message) => f.write_str(message),
             CliError::Io(e) => write!(f, "cannot write the output: {e}"),
             CliError::Several(errors) => {
                 let lines: Vec<String> = errors.iter().map(ToString::to_string).collect();
@@ -136,6 +195,16 @@ mod tests {
         let err = String::from_utf8(err).expect("utf-8");
         assert_eq!(err.lines().count(), 2, "{err}");
         assert!(err.lines().all(|l| l.starts_with("error: ")), "{err}");
+    }
+
+    #[test]
+    fn an_unwritable_path_exits_2_naming_it() {
+        let e = CliError::Write {
+            path: PathBuf::from("/nonexistent/dir/x.json"),
+            source: io::Error::from(io::ErrorKind::NotFound),
+        };
+        assert_eq!(e.exit_code(), 2);
+        assert!(e.to_string().contains("`/nonexistent/dir/x.json`"), "{e}");
     }
 
     #[test]

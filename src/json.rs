@@ -1,4 +1,4 @@
-//! The JSON output of `modes --json` and `list --json`.
+//! The JSON output of `modes --json`, `list --json` and `matrices --format json`.
 //!
 //! The key names are an interface that scripts rely on: keys may be added, never renamed.
 
@@ -89,8 +89,74 @@ impl ListEntry {
     }
 }
 
+/// A model's matrices (`humanvib matrices NAME --format json`).
+#[derive(Debug, Serialize)]
+pub struct MatricesJson {
+    /// The model's name.
+    pub model: &'static str,
+    /// Coordinate names, in matrix order (the rows of every matrix).
+    pub coordinates: &'static [&'static str],
+    /// SI unit (`m` or `rad`), per coordinate.
+    pub coordinate_units: Vec<&'static str>,
+    /// Support variable names, `SUPPORT.x`, `SUPPORT.z` per support (the columns of the
+    /// support matrices).
+    pub support_variables: Vec<String>,
+    /// SI unit of each support variable (`m`).
+    pub support_variable_units: Vec<&'static str>,
+    /// M, row-major.
+    pub mass: Vec<Vec<f64>>,
+    /// K, row-major.
+    pub stiffness: Vec<Vec<f64>>,
+    /// C (the model's own dampers), row-major.
+    pub damping: Vec<Vec<f64>>,
+    /// Mu: support-acceleration coupling, row-major.
+    pub support_mass: Vec<Vec<f64>>,
+    /// Ku: support-displacement coupling, row-major.
+    pub support_stiffness: Vec<Vec<f64>>,
+    /// Cu: support-velocity coupling, row-major.
+    pub support_damping: Vec<Vec<f64>>,
+    /// Muu: inertia moving rigidly with the supports (support variables squared).
+    pub support_mass_uu: Vec<Vec<f64>>,
+    /// Kuu: support-support stiffness.
+    pub support_stiffness_uu: Vec<Vec<f64>>,
+    /// Cuu: support-support damping.
+    pub support_damping_uu: Vec<Vec<f64>>,
+}
+
+impl MatricesJson {
+    /// The matrices of `system`.
+    pub fn new(system: &LinearSystem) -> Self {
+        let info = &system.info;
+        MatricesJson {
+            model: info.name,
+            coordinates: info.coordinates,
+            coordinate_units: info.kinds.iter().map(|k| k.unit()).collect(),
+            support_variables: support_variables(info),
+            support_variable_units: vec!["m"; info.support_vars()],
+            mass: row_major(&system.mass),
+            stiffness: row_major(&system.stiffness),
+            damping: row_major(&system.damping),
+            support_mass: row_major(&system.support_mass),
+            support_stiffness: row_major(&system.support_stiffness),
+            support_damping: row_major(&system.support_damping),
+            support_mass_uu: row_major(&system.support_mass_uu),
+            support_stiffness_uu: row_major(&system.support_stiffness_uu),
+            support_damping_uu: row_major(&system.support_damping_uu),
+        }
+    }
+}
+
+/// `SUPPORT.x`, `SUPPORT.z` for each support, in the order of the support matrices'
+/// columns.
+pub fn support_variables(info: &ModelInfo) -> Vec<String> {
+    info.supports
+        .iter()
+        .flat_map(|s| [format!("{s}.x"), format!("{s}.z")])
+        .collect()
+}
+
 /// The rows of `m`, each as an array.
-fn row_major(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+pub fn row_major(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
     m.row_iter().map(|r| r.iter().copied().collect()).collect()
 }
 

@@ -271,8 +271,8 @@ fn summary_frequencies(text: &str, name: &str) -> Vec<String> {
 }
 
 #[test]
-fn no_arguments_summarize_every_model() {
-    let text = ok(&[]);
+fn summary_summarizes_every_model() {
+    let text = ok(&["summary"]);
     let f9 = summary_frequencies(&text, "thesis-9dof");
     let f11 = summary_frequencies(&text, "thesis-11dof");
     assert_eq!(f9.len(), 9, "{f9:?}");
@@ -292,8 +292,33 @@ fn no_arguments_summarize_every_model() {
 }
 
 #[test]
-fn summary_is_the_no_argument_output() {
-    assert_eq!(ok(&["summary"]), ok(&[]));
+fn no_arguments_write_the_report_and_print_its_path_last() {
+    let dir = std::env::temp_dir().join(format!("humanvib-cli-report-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .current_dir(&dir)
+        .output()
+        .expect("the binary runs");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let last = text.lines().last().expect("a path");
+    assert!(last.starts_with("humanvib-report"), "{text}");
+    let html = std::fs::read_to_string(dir.join(last)).expect("the report exists");
+    assert!(html.to_ascii_lowercase().contains("<html"), "{html}");
+    // --quiet keeps only the path.
+    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .current_dir(&dir)
+        .args(["--quiet", "report", "--out", "q"])
+        .output()
+        .expect("the binary runs");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert_eq!(text.lines().count(), 1, "{text}");
+    assert!(
+        text.starts_with('q') && dir.join(text.trim_end()).is_file(),
+        "{text}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -371,7 +396,21 @@ fn usage_errors_exit_2() {
 #[test]
 fn help_describes_every_option() {
     let top = ok(&["--help"]);
-    for needle in ["summary", "modes", "list", "--help", "--version"] {
+    for needle in [
+        "summary",
+        "modes",
+        "list",
+        "report",
+        "frf",
+        "time",
+        "weighting",
+        "matrices",
+        "anthropometry",
+        "population",
+        "--quiet",
+        "--help",
+        "--version",
+    ] {
         assert!(top.contains(needle), "`{needle}` not in {top}");
     }
     let modes = ok(&["modes", "--help"]);
@@ -388,7 +427,10 @@ fn help_describes_every_option() {
 
 #[test]
 fn a_model_file_runs_like_a_builtin_model() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/models/fairley-griffin-1989.hvm");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/models/fairley-griffin-1989.hvm"
+    );
     let v = json(&["modes", path, "--json"]);
     assert_eq!(v["model"], "fairley-griffin-1989");
     // One mass on k = m (2 pi 5 Hz)^2: 5 Hz by construction.
@@ -397,7 +439,10 @@ fn a_model_file_runs_like_a_builtin_model() {
 
 #[test]
 fn a_family_file_needs_a_variant_and_takes_one() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/models/thesis-seated.hvm");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/models/thesis-seated.hvm"
+    );
     let o = humanvib(&["modes", path]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("thesis-9dof"), "{}", stderr(&o));
@@ -418,10 +463,17 @@ fn a_broken_model_file_exits_2_with_position_line_and_caret() {
     assert!(stdout(&o).is_empty(), "nothing is written on error");
     let e = stderr(&o);
     assert!(e.contains(&format!("{p}:2:25: unknown unit `kgs`")), "{e}");
-    assert!(e.contains("parameters { m = 70 kgs; }") && e.contains('^'), "{e}");
+    assert!(
+        e.contains("parameters { m = 70 kgs; }") && e.contains('^'),
+        "{e}"
+    );
     let missing = dir.join("missing.hvm").display().to_string();
     let o = humanvib(&["modes", &missing]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("cannot read the file"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("cannot read the file"),
+        "{}",
+        stderr(&o)
+    );
     std::fs::remove_dir_all(&dir).ok();
 }

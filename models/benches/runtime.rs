@@ -33,8 +33,8 @@ fn modal(c: &mut Criterion) {
     let a = (&a + a.transpose()) * 0.5;
 
     let mut g = c.benchmark_group("thesis11");
-    g.warm_up_time(Duration::from_millis(500));
-    g.measurement_time(Duration::from_secs(2));
+    g.warm_up_time(Duration::from_millis(300));
+    g.measurement_time(Duration::from_millis(1500));
     g.bench_function("modal_solve", |b| {
         b.iter(|| solve(black_box(&mass), black_box(&stiffness)))
     });
@@ -64,8 +64,8 @@ fn relinearize(c: &mut Criterion) {
     assert!((&sys.stiffness - &built.stiffness).amax() <= 1e-9 * built.stiffness.amax());
 
     let mut g = c.benchmark_group("thesis11");
-    g.warm_up_time(Duration::from_millis(500));
-    g.measurement_time(Duration::from_secs(2));
+    g.warm_up_time(Duration::from_millis(300));
+    g.measurement_time(Duration::from_millis(1500));
     g.bench_function("relinearize", |b| {
         b.iter(|| black_box(Thesis11DofParams::default()).linearize())
     });
@@ -79,5 +79,9 @@ fn relinearize(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, modal, relinearize);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = modal, relinearize
+}
 criterion_main!(benches);

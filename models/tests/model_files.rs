@@ -50,6 +50,12 @@ fn a_broken_file_names_line_and_column() {
     let e = humanvib::model_file::load_text("m.hvm", text).unwrap_err();
     let shown = e.to_string();
     // `zz` is on line 4, column 35 (1-based: four spaces, then `bodies { b: point(m) at (0 m, `).
-    assert!(shown.starts_with("m.hvm:4:35: unknown name `zz`"), "{shown}");
-    assert!(shown.contains("bodies { b: point(m) at (0 m, zz); }"), "{shown}");
+    assert!(
+        shown.starts_with("m.hvm:4:35: unknown name `zz`"),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("bodies { b: point(m) at (0 m, zz); }"),
+        "{shown}"
+    );
 }

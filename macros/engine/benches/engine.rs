@@ -4,7 +4,11 @@
 //! Run with `cargo bench -p humanvib-engine --bench engine`. Results and targets are in
 //! `docs/performance.md`.
 
-use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{
+    BatchSize, BenchmarkGroup, BenchmarkId, Criterion, SamplingMode, criterion_group,
+    criterion_main,
+};
 use humanvib_engine::linearize::TapeEnergies;
 use humanvib_engine::model::Model;
 use humanvib_engine::{CoordinateKind, Linearization, checks, compile, linearize, parse, resolve};
@@ -120,8 +124,21 @@ fn run_checks(model: &Model, lin: &Linearization) -> Vec<checks::Diagnostic> {
     checks::check(lin, &names)
 }
 
+/// Short runs, so that the whole bench takes a few minutes; `slow` (tens of ms per
+/// iteration) samples flat, with fewer samples.
+fn configure(g: &mut BenchmarkGroup<'_, WallTime>, slow: bool) {
+    g.warm_up_time(Duration::from_millis(300));
+    g.measurement_time(Duration::from_millis(1500));
+    if slow {
+        g.sample_size(10);
+        g.sampling_mode(SamplingMode::Flat);
+    } else {
+        g.sample_size(30);
+    }
+}
+
 /// `compile` and each of its stages on one model.
-fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream) {
+fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream, slow: bool) {
     let ast = parse::parse_model(toks.clone()).expect("the model parses");
     let model = resolve::resolve(&ast).expect("the model resolves");
     let energies = TapeEnergies::new(&model);
@@ -134,9 +151,7 @@ fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream) {
     compile(toks.clone()).expect("the model compiles");
 
     let mut g = c.benchmark_group(group);
-    g.warm_up_time(Duration::from_millis(500));
-    g.measurement_time(Duration::from_secs(2));
-    g.sample_size(20);
+    configure(&mut g, slow);
     g.bench_function(BenchmarkId::new("compile", id), |b| {
         b.iter_batched(
             || toks.clone(),
@@ -169,10 +184,9 @@ fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream) {
 fn thesis(c: &mut Criterion) {
     let text = THESIS_11DOF;
     let toks = tokens(text);
-    stages(c, "thesis11", "11dof", &toks);
+    stages(c, "thesis11", "11dof", &toks, false);
     let mut g = c.benchmark_group("thesis11");
-    g.warm_up_time(Duration::from_millis(500));
-    g.measurement_time(Duration::from_secs(2));
+    configure(&mut g, false);
     g.bench_function("tokenize/11dof", |b| {
         b.iter(|| black_box(text).parse::<TokenStream>())
     });
@@ -184,9 +198,13 @@ fn chain(c: &mut Criterion) {
         let toks = tokens(&chain_model(n));
         let model = compile(toks.clone()).expect("the chain compiles");
         assert_eq!(model.model.dof(), n);
-        stages(c, "chain", &n.to_string(), &toks);
+        stages(c, "chain", &n.to_string(), &toks, n >= 50);
     }
 }
 
-criterion_group!(benches, thesis, chain);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = thesis, chain
+}
 criterion_main!(benches);

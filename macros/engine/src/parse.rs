@@ -555,7 +555,11 @@ fn number(input: ParseStream) -> syn::Result<(f64, Loc)> {
 fn unit(input: ParseStream) -> syn::Result<Option<(f64, Dim, Loc)>> {
     if input.peek(Token![%]) {
         let p: Token![%] = input.parse()?;
-        return Ok(Some((units::PERCENT.factor, units::PERCENT.dim, Loc::at(p.span))));
+        return Ok(Some((
+            units::PERCENT.factor,
+            units::PERCENT.dim,
+            Loc::at(p.span),
+        )));
     }
     // A name right after a number is never valid (there is no implicit product): it is a
     // misspelt unit, or a missing `*`.

@@ -1,0 +1,143 @@
+//! `humanvib frf NAME --input SUPPORTS ...`: frequency responses under support motion.
+
+use std::io::Write;
+
+use humanvib::response::{
+    DampedSystem, Excitation, FrequencyGrid, FrequencyResponse, Input, Method, Quantity,
+};
+use serde::Serialize;
+
+use crate::args::{FrfArgs, GridArg, QuantityArg};
+use crate::commands::{Options, exact, lookup, response_error, write_json};
+use crate::error::CliError;
+
+/// The JSON of `humanvib frf --json`. Keys are an interface: add, never rename.
+#[derive(Debug, Serialize)]
+struct FrfJson<'a> {
+    model: &'static str,
+    input: &'a [String],
+    axis: &'static str,
+    output: Option<&'a str>,
+    quantity: &'static str,
+    damping: &'a str,
+    unit: &'static str,
+    label: &'a str,
+    method: String,
+    frequency_hz: &'a [f64],
+    magnitude: Vec<f64>,
+    phase_deg: Vec<f64>,
+}
+
+/// Computes the response and prints it as a table, JSON or CSV.
+pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
+    let model = lookup(&args.name)?;
+    let name = model.info().name;
+    let quantity = match args.quantity {
+        QuantityArg::Transmissibility => {
+            let output = args.output.as_ref().ok_or_else(|| {
+                CliError::Usage(format!(
+                    "--output is required for the transmissibility; the outputs of `{name}` \
+                     are: {}",
+                    model.info().outputs.join(", ")
+                ))
+            })?;
+            Quantity::Transmissibility {
+                output: output.into(),
+            }
+        }
+        QuantityArg::ApparentMass => Quantity::ApparentMass,
+        QuantityArg::Impedance => Quantity::Impedance,
+    };
+    let err = response_error(name);
+    let grid = match args.grid {
+        GridArg::Log => FrequencyGrid::log(args.from, args.to, args.points),
+        GridArg::Linear => FrequencyGrid::linear(args.from, args.to, args.points),
+    }
+    .map_err(&err)?;
+    let system =
+        DampedSystem::new(&model.linear_system(), args.damping.damping.clone()).map_err(&err)?;
+    let input = Input::Support(Excitation::new(&args.input, args.axis.into()));
+    let response = system
+        .frequency_response(&input, &quantity, &grid, Method::Auto)
+        .map_err(&err)?;
+    let output = match args.quantity {
+        QuantityArg::Transmissibility => args.output.as_deref(),
+        _ => None,
+    };
+    let json = FrfJson {
+        model: name,
+        input: &args.input,
+        axis: args.axis_name(),
+        output,
+        quantity: args.quantity.name(),
+        damping: &args.damping.text,
+        unit: response.unit,
+        label: &response.label,
+        method: response.method.to_string(),
+        frequency_hz: &response.frequency_hz,
+        magnitude: response.magnitude(),
+        phase_deg: response.phase_deg(),
+    };
+    if args.json {
+        write_json(out, &json)
+    } else if args.csv {
+        write_csv(out, &json)
+    } else {
+        write_table(out, options, &json, &response)
+    }
+}
+
+impl FrfArgs {
+    /// `x` or `z`.
+    fn axis_name(&self) -> &'static str {
+        humanvib::response::Axis::from(self.axis).name()
+    }
+}
+
+/// `frequency_hz,magnitude,phase_deg`, then one line per frequency, every number exact.
+fn write_csv(out: &mut dyn Write, json: &FrfJson) -> Result<(), CliError> {
+    writeln!(out, "frequency_hz,magnitude,phase_deg")?;
+    for i in 0..json.frequency_hz.len() {
+        writeln!(
+            out,
+            "{},{},{}",
+            exact(json.frequency_hz[i]),
+            exact(json.magnitude[i]),
+            exact(json.phase_deg[i])
+        )?;
+    }
+    Ok(())
+}
+
+/// A heading naming what was computed, then aligned columns.
+fn write_table(
+    out: &mut dyn Write,
+    options: &Options,
+    json: &FrfJson,
+    response: &FrequencyResponse,
+) -> Result<(), CliError> {
+    writeln!(
+        out,
+        "{} of {}: {} (damping {}, {} method)",
+        json.quantity, json.model, response.label, json.damping, json.method
+    )?;
+    let unit = if json.unit == "1" { "-" } else { json.unit };
+    writeln!(
+        out,
+        "{}",
+        options.bold(&format!(
+            "{:>14}  {:>14}  {:>10}",
+            "frequency_hz",
+            format!("magnitude [{unit}]"),
+            "phase_deg"
+        ))
+    )?;
+    for i in 0..json.frequency_hz.len() {
+        writeln!(
+            out,
+            "{:>14.4}  {:>14.6}  {:>10.2}",
+            json.frequency_hz[i], json.magnitude[i], json.phase_deg[i]
+        )?;
+    }
+    Ok(())
+}

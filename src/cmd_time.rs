@@ -1,0 +1,296 @@
+//! `humanvib time NAME --input SUPPORTS --output OUTPUT (--sine F,A | --record FILE)`: time
+//! responses, r.m.s. values and the ISO 2631-1 evaluation.
+
+use std::io::Write;
+
+use humanvib::iso2631::{Evaluation, comfort_reactions, evaluate};
+use humanvib::response::{
+    DampedSystem, Excitation, Record, Signal, TimeInput, TimeOptions, TimeResponse,
+};
+use serde::Serialize;
+
+use crate::args::TimeArgs;
+use crate::commands::{Options, exact, lookup, response_error, write_json};
+use crate::error::CliError;
+
+/// The longest time step with `--weighting` (2 kHz: the digital weighting within about 1 %
+/// up to 80 Hz).
+const WEIGHTING_TIME_STEP: f64 = 5e-4;
+
+/// The signal, in the JSON.
+#[derive(Debug, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+enum SignalJson {
+    Sine {
+        frequency_hz: f64,
+        amplitude_m_s2: f64,
+        phase_deg: f64,
+    },
+    Record {
+        path: String,
+        samples: usize,
+    },
+}
+
+/// R.m.s. values from `settle_s` on.
+#[derive(Debug, Serialize)]
+struct RmsJson {
+    input_m_s2: f64,
+    displacement_m: f64,
+    acceleration_m_s2: f64,
+}
+
+/// The ISO 2631-1 evaluation of the output's acceleration.
+#[derive(Debug, Serialize)]
+struct EvaluationJson {
+    weighting: &'static str,
+    duration_s: f64,
+    a_w_m_s2: f64,
+    mtvv_m_s2: f64,
+    vdv_m_s175: f64,
+    peak_m_s2: f64,
+    crest_factor: f64,
+    comfort_reactions: Vec<&'static str>,
+}
+
+/// The JSON of `humanvib time --json`.
+#[derive(Debug, Serialize)]
+struct TimeJson<'a> {
+    model: &'static str,
+    input: &'a [String],
+    axis: &'static str,
+    output: &'a str,
+    damping: &'a str,
+    signal: SignalJson,
+    duration_s: f64,
+    time_step_s: f64,
+    settle_s: f64,
+    time_s: &'a [f64],
+    input_m_s2: &'a [f64],
+    displacement_m: &'a [f64],
+    acceleration_m_s2: &'a [f64],
+    rms: RmsJson,
+    evaluation: Option<EvaluationJson>,
+}
+
+/// Integrates the response and prints it.
+pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
+    let model = lookup(&args.name)?;
+    let name = model.info().name;
+    let err = response_error(name);
+    let (signal, signal_json) = match (&args.sine, &args.record) {
+        (Some(sine), _) => (
+            Signal::Sine(*sine),
+            SignalJson::Sine {
+                frequency_hz: sine.frequency_hz,
+                amplitude_m_s2: sine.amplitude,
+                phase_deg: sine.phase_deg,
+            },
+        ),
+        (None, Some(path)) => {
+            let record = Record::from_csv_path(path).map_err(|e| match e {
+                humanvib::response::RecordError::Io { .. } => CliError::Record(e),
+                e => CliError::Invalid {
+                    path: path.clone(),
+                    message: e.to_string(),
+                },
+            })?;
+            let samples = record.len();
+            (
+                Signal::Record(record),
+                SignalJson::Record {
+                    path: path.display().to_string(),
+                    samples,
+                },
+            )
+        }
+        (None, None) => {
+            return Err(CliError::Usage(
+                "give the support acceleration: --sine F,A or --record FILE.csv".into(),
+            ));
+        }
+    };
+    let system =
+        DampedSystem::new(&model.linear_system(), args.damping.damping.clone()).map_err(&err)?;
+    let input = TimeInput::Support {
+        excitation: Excitation::new(&args.input, args.axis.into()),
+        acceleration: signal,
+    };
+    let outputs = [args.output.as_str().into()];
+    let mut time_options = TimeOptions {
+        duration: args.duration,
+        time_step: args.dt,
+        settle: args.settle,
+    };
+    let mut response = system
+        .time_response(&input, &outputs, &time_options)
+        .map_err(&err)?;
+    if args.weighting.is_some() && args.dt.is_none() && response.time_step > WEIGHTING_TIME_STEP {
+        time_options.time_step = Some(WEIGHTING_TIME_STEP);
+        response = system
+            .time_response(&input, &outputs, &time_options)
+            .map_err(&err)?;
+    }
+    let evaluation = match args.weighting {
+        None => None,
+        Some(w) => {
+            let first = first_settled(&response);
+            let history = &response.outputs[0].acceleration[first..];
+            let e = evaluate(w, history, response.time_step).map_err(CliError::Weighting)?;
+            Some(evaluation_json(&e)?)
+        }
+    };
+    let history = &response.outputs[0];
+    let json = TimeJson {
+        model: name,
+        input: &args.input,
+        axis: humanvib::response::Axis::from(args.axis).name(),
+        output: history.name,
+        damping: &args.damping.text,
+        signal: signal_json,
+        duration_s: args.duration,
+        time_step_s: response.time_step,
+        settle_s: response.settle,
+        time_s: &response.time,
+        input_m_s2: &response.input,
+        displacement_m: &history.displacement,
+        acceleration_m_s2: &history.acceleration,
+        rms: RmsJson {
+            input_m_s2: response.rms_input,
+            displacement_m: history.rms_displacement,
+            acceleration_m_s2: history.rms_acceleration,
+        },
+        evaluation,
+    };
+    if args.json {
+        write_json(out, &json)
+    } else if args.csv {
+        write_csv(out, &json)
+    } else {
+        write_text(out, options, &json)
+    }
+}
+
+/// The index of the first sample at or after the settling time (as the runtime counts it).
+fn first_settled(response: &TimeResponse) -> usize {
+    let dt = response.time_step;
+    let first = (response.settle / dt * (1.0 - 1e-9)).ceil().max(0.0) as usize;
+    first.min(response.time.len().saturating_sub(2))
+}
+
+/// The evaluation with its comfort reactions.
+fn evaluation_json(e: &Evaluation) -> Result<EvaluationJson, CliError> {
+    let reactions = comfort_reactions(e.a_w).map_err(CliError::Weighting)?;
+    Ok(EvaluationJson {
+        weighting: e.weighting.name(),
+        duration_s: e.duration,
+        a_w_m_s2: e.a_w,
+        mtvv_m_s2: e.mtvv,
+        vdv_m_s175: e.vdv,
+        peak_m_s2: e.peak,
+        crest_factor: e.crest_factor,
+        comfort_reactions: reactions.into_iter().map(|r| r.description()).collect(),
+    })
+}
+
+/// `time_s,input_m_s2,displacement_m,acceleration_m_s2`, one line per time.
+fn write_csv(out: &mut dyn Write, json: &TimeJson) -> Result<(), CliError> {
+    writeln!(out, "time_s,input_m_s2,displacement_m,acceleration_m_s2")?;
+    for i in 0..json.time_s.len() {
+        writeln!(
+            out,
+            "{},{},{},{}",
+            exact(json.time_s[i]),
+            exact(json.input_m_s2[i]),
+            exact(json.displacement_m[i]),
+            exact(json.acceleration_m_s2[i])
+        )?;
+    }
+    Ok(())
+}
+
+/// The settings, the r.m.s. values, the evaluation, then the history as a table.
+fn write_text(out: &mut dyn Write, options: &Options, json: &TimeJson) -> Result<(), CliError> {
+    writeln!(
+        out,
+        "{}",
+        options.bold(&format!(
+            "Time response of {} at {} to {} along {} (damping {})",
+            json.model,
+            json.output,
+            json.input.join("+"),
+            json.axis,
+            json.damping
+        ))
+    )?;
+    match &json.signal {
+        SignalJson::Sine {
+            frequency_hz,
+            amplitude_m_s2,
+            phase_deg,
+        } => writeln!(
+            out,
+            "  input: sine {frequency_hz} Hz, amplitude {amplitude_m_s2} m/s^2, phase \
+             {phase_deg} deg"
+        )?,
+        SignalJson::Record { path, samples } => {
+            writeln!(out, "  input: record {path} ({samples} samples)")?
+        }
+    }
+    writeln!(
+        out,
+        "  duration {} s, time step {:.6e} s, {} steps; r.m.s. from {} s on",
+        json.duration_s,
+        json.time_step_s,
+        json.time_s.len().saturating_sub(1),
+        json.settle_s
+    )?;
+    writeln!(
+        out,
+        "  r.m.s. input acceleration   {:.6} m/s^2",
+        json.rms.input_m_s2
+    )?;
+    writeln!(
+        out,
+        "  r.m.s. output displacement  {:.6e} m",
+        json.rms.displacement_m
+    )?;
+    writeln!(
+        out,
+        "  r.m.s. output acceleration  {:.6} m/s^2",
+        json.rms.acceleration_m_s2
+    )?;
+    if let Some(e) = &json.evaluation {
+        writeln!(
+            out,
+            "  ISO 2631-1, {} weighting of the output acceleration over {:.3} s:",
+            e.weighting, e.duration_s
+        )?;
+        writeln!(out, "    a_w   {:.6} m/s^2", e.a_w_m_s2)?;
+        writeln!(out, "    MTVV  {:.6} m/s^2", e.mtvv_m_s2)?;
+        writeln!(out, "    VDV   {:.6} m/s^1.75", e.vdv_m_s175)?;
+        writeln!(
+            out,
+            "    peak  {:.6} m/s^2 (crest factor {:.3})",
+            e.peak_m_s2, e.crest_factor
+        )?;
+        writeln!(out, "    comfort: {}", e.comfort_reactions.join(" / "))?;
+    }
+    writeln!(out)?;
+    writeln!(
+        out,
+        "{}",
+        options.bold(&format!(
+            "{:>12}  {:>14}  {:>15}  {:>17}",
+            "time_s", "input_m_s2", "displacement_m", "acceleration_m_s2"
+        ))
+    )?;
+    for i in 0..json.time_s.len() {
+        writeln!(
+            out,
+            "{:>12.6}  {:>14.6}  {:>15.6e}  {:>17.6}",
+            json.time_s[i], json.input_m_s2[i], json.displacement_m[i], json.acceleration_m_s2[i]
+        )?;
+    }
+    Ok(())
+}

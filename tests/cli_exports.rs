@@ -1,0 +1,513 @@
+//! `humanvib matrices` (every format read back), `anthropometry`, `population` and the
+//! error paths of the exports.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn humanvib(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = humanvib(args);
+    assert!(
+        o.status.success(),
+        "{args:?}: {:?}\n{}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).expect("UTF-8")
+}
+
+fn json(args: &[&str]) -> Value {
+    serde_json::from_str(&ok(args)).expect("stdout is exactly one JSON value")
+}
+
+fn matrix(v: &Value) -> Vec<Vec<f64>> {
+    v.as_array()
+        .expect("rows")
+        .iter()
+        .map(|r| {
+            r.as_array()
+                .expect("a row")
+                .iter()
+                .map(|x| x.as_f64().expect("a number"))
+                .collect()
+        })
+        .collect()
+}
+
+fn strings(v: &Value) -> Vec<String> {
+    v.as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_str().expect("a string").to_string())
+        .collect()
+}
+
+/// Equal to the last bit, or within 1 ulp where one side went through serde_json's
+/// default (not round-trip exact) float parser.
+fn assert_same(a: &[Vec<f64>], b: &[Vec<f64>], what: &str) {
+    assert_eq!(a.len(), b.len(), "{what}: rows");
+    for (i, (ra, rb)) in a.iter().zip(b).enumerate() {
+        assert_eq!(ra.len(), rb.len(), "{what}: row {i}");
+        for (j, (x, y)) in ra.iter().zip(rb).enumerate() {
+            assert!(
+                (x - y).abs() <= 2.0 * f64::EPSILON * x.abs().max(y.abs()),
+                "{what}[{i}][{j}]: {x} != {y}"
+            );
+        }
+    }
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("humanvib-cli-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+const MODELS: [&str; 3] = ["thesis-9dof", "thesis-11dof", "fairley-griffin-1989"];
+
+#[test]
+fn matrices_json_equals_modes_json() {
+    for model in MODELS {
+        let modes = json(&["modes", model, "--json"]);
+        let m = json(&["matrices", model, "--format", "json"]);
+        for key in [
+            "model",
+            "coordinates",
+            "coordinate_units",
+            "support_variables",
+            "mass",
+            "stiffness",
+            "damping",
+            "support_mass",
+            "support_stiffness",
+            "support_damping",
+        ] {
+            assert!(m.get(key).is_some(), "{model}: key `{key}` missing");
+        }
+        assert_eq!(m["model"], model);
+        assert_eq!(m["coordinates"], modes["coordinates"]);
+        assert_eq!(m["coordinate_units"], modes["coordinate_units"]);
+        assert_eq!(m["mass"], modes["mass"]);
+        assert_eq!(m["stiffness"], modes["stiffness"]);
+        let n = strings(&m["coordinates"]).len();
+        let vars = strings(&m["support_variables"]);
+        assert_eq!(vars.len() % 2, 0);
+        assert!(
+            vars[0].ends_with(".x") && vars[1].ends_with(".z"),
+            "{vars:?}"
+        );
+        for key in ["support_mass", "support_stiffness", "support_damping"] {
+            let b = matrix(&m[key]);
+            assert_eq!(b.len(), n, "{model} {key}");
+            assert!(b.iter().all(|r| r.len() == vars.len()), "{model} {key}");
+        }
+    }
+    // Fairley and Griffin: Ku = -k on seat.z, C = 2 zeta m omega.
+    let m = json(&["matrices", "fairley-griffin-1989"]);
+    assert_eq!(strings(&m["support_variables"]), ["seat.x", "seat.z"]);
+    let w = std::f64::consts::TAU * 5.0;
+    let ku = matrix(&m["support_stiffness"]);
+    assert!(
+        (ku[0][1] + 45.6 * w * w).abs() < 1e-9 * 45.6 * w * w,
+        "{ku:?}"
+    );
+    let c = matrix(&m["damping"]);
+    assert!((c[0][0] - 2.0 * 0.475 * 45.6 * w).abs() < 1e-9, "{c:?}");
+}
+
+/// One labelled block of the CSV export: column names, row names, values.
+type CsvBlock = (Vec<String>, Vec<String>, Vec<Vec<f64>>);
+
+/// The labelled blocks of the CSV export, by name.
+fn parse_csv(text: &str) -> BTreeMap<String, CsvBlock> {
+    let mut blocks = BTreeMap::new();
+    for block in text.split("\n\n") {
+        let mut lines = block.lines();
+        let title = lines.next().expect("a title");
+        let name = title
+            .strip_prefix("# ")
+            .and_then(|t| t.split_whitespace().next())
+            .unwrap_or_else(|| panic!("not a block title: {title}"))
+            .to_string();
+        let header: Vec<String> = lines
+            .next()
+            .expect("a header")
+            .split(',')
+            .map(String::from)
+            .collect();
+        assert_eq!(header[0], "row");
+        let mut rows = Vec::new();
+        let mut values = Vec::new();
+        for line in lines {
+            let mut fields = line.split(',');
+            rows.push(fields.next().expect("a row name").to_string());
+            values.push(
+                fields
+                    .map(|x| x.parse::<f64>().expect("a number"))
+                    .collect(),
+            );
+        }
+        blocks.insert(name, (header[1..].to_vec(), rows, values));
+    }
+    blocks
+}
+
+#[test]
+fn matrices_csv_reads_back_equal() {
+    for model in MODELS {
+        let modes = json(&["modes", model, "--json"]);
+        let m = json(&["matrices", model]);
+        let blocks = parse_csv(&ok(&["matrices", model, "--format", "csv"]));
+        let coordinates = strings(&modes["coordinates"]);
+        let vars = strings(&m["support_variables"]);
+        for (key, columns) in [
+            ("mass", &coordinates),
+            ("stiffness", &coordinates),
+            ("damping", &coordinates),
+            ("support_mass", &vars),
+            ("support_stiffness", &vars),
+            ("support_damping", &vars),
+        ] {
+            let (cols, rows, values) = blocks
+                .get(key)
+                .unwrap_or_else(|| panic!("{model}: no block {key}"));
+            assert_eq!(cols, columns, "{model} {key}");
+            assert_eq!(rows, &coordinates, "{model} {key}");
+            let expected = if key == "mass" || key == "stiffness" {
+                matrix(&modes[key])
+            } else {
+                matrix(&m[key])
+            };
+            assert_same(values, &expected, &format!("{model} {key}"));
+        }
+    }
+}
+
+/// A minimal .npy (format 1.0) reader: magic, version, header dict, little-endian f64s.
+fn read_npy(path: &Path) -> (usize, usize, Vec<f64>) {
+    let bytes = std::fs::read(path).expect("the .npy file");
+    assert_eq!(&bytes[..6], b"\x93NUMPY", "{}", path.display());
+    assert_eq!((bytes[6], bytes[7]), (1, 0), "version 1.0");
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    assert_eq!((10 + len) % 64, 0, "header padded to 64 bytes");
+    let header = std::str::from_utf8(&bytes[10..10 + len]).expect("ASCII header");
+    assert!(header.ends_with('\n'), "{header:?}");
+    assert!(header.contains("'descr': '<f8'"), "{header}");
+    assert!(header.contains("'fortran_order': False"), "{header}");
+    let shape = header
+        .split("'shape': (")
+        .nth(1)
+        .and_then(|s| s.split(')').next())
+        .expect("a shape");
+    let dims: Vec<usize> = shape
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| s.parse().expect("a dimension"))
+        .collect();
+    assert_eq!(dims.len(), 2, "{header}");
+    let data = &bytes[10 + len..];
+    assert_eq!(data.len(), 8 * dims[0] * dims[1]);
+    let values = data
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+        .collect();
+    (dims[0], dims[1], values)
+}
+
+#[test]
+fn matrices_npy_reads_back_equal() {
+    let dir = temp_dir("npy");
+    for model in MODELS {
+        let out = dir.join(model);
+        let text = ok(&[
+            "matrices",
+            model,
+            "--format",
+            "npy",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(text.is_empty(), "{text}");
+        let m = json(&["matrices", model]);
+        for key in [
+            "mass",
+            "stiffness",
+            "damping",
+            "support_mass",
+            "support_stiffness",
+            "support_damping",
+        ] {
+            let (r, c, values) = read_npy(&out.join(format!("{key}.npy")));
+            let expected = matrix(&m[key]);
+            assert_eq!(r, expected.len(), "{model} {key}");
+            let rows: Vec<Vec<f64>> = values.chunks(c.max(1)).map(<[f64]>::to_vec).collect();
+            assert_same(
+                &rows[..r.min(rows.len())],
+                &expected,
+                &format!("{model} {key}"),
+            );
+        }
+        let names = std::fs::read_to_string(out.join("coordinates.txt")).expect("names");
+        let names: Vec<String> = names.lines().map(String::from).collect();
+        assert_eq!(names, strings(&m["coordinates"]));
+        let vars = std::fs::read_to_string(out.join("support_variables.txt")).expect("vars");
+        assert_eq!(
+            vars.lines().map(String::from).collect::<Vec<_>>(),
+            strings(&m["support_variables"])
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The matrix assigned to `name` in the script: the lines between `name = [` and `];`.
+fn matlab_matrix(script: &str, name: &str) -> Vec<Vec<f64>> {
+    let start = format!("{name} = [");
+    let mut lines = script.lines().skip_while(|l| *l != start);
+    assert!(lines.next().is_some(), "no `{start}` in the script");
+    lines
+        .take_while(|l| *l != "];")
+        .map(|l| {
+            l.split_whitespace()
+                .map(|x| x.parse::<f64>().expect("a number"))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn matrices_matlab_reads_back_equal_and_computes_the_frequencies() {
+    let dir = temp_dir("matlab");
+    for model in MODELS {
+        let path = dir.join(format!("{model}.m"));
+        let text = ok(&[
+            "matrices",
+            model,
+            "--format",
+            "matlab",
+            "--out",
+            path.to_str().unwrap(),
+        ]);
+        assert!(text.is_empty(), "{text}");
+        let script = std::fs::read_to_string(&path).expect("the script");
+        // Same as the standard output form.
+        assert_eq!(script, ok(&["matrices", model, "--format", "matlab"]));
+        let modes = json(&["modes", model, "--json"]);
+        let m = json(&["matrices", model]);
+        assert_same(&matlab_matrix(&script, "M"), &matrix(&modes["mass"]), "M");
+        assert_same(
+            &matlab_matrix(&script, "K"),
+            &matrix(&modes["stiffness"]),
+            "K",
+        );
+        for (name, key) in [
+            ("C", "damping"),
+            ("Mu", "support_mass"),
+            ("Ku", "support_stiffness"),
+            ("Cu", "support_damping"),
+        ] {
+            assert_same(&matlab_matrix(&script, name), &matrix(&m[key]), name);
+        }
+        assert!(script.contains("[V, D] = eig(K, M);"), "{script}");
+        assert!(script.contains("f = sqrt(diag(D)) / (2*pi)"), "{script}");
+        assert!(script.contains(&format!("model = '{model}';")), "{script}");
+    }
+    // %.17g: the legs' 18.13 kg prints with 17 significant digits.
+    let script = ok(&["matrices", "thesis-9dof", "--format", "matlab"]);
+    assert!(script.contains("\n  18.129999999999999 0 "), "{script}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Runs and expects exit 2, nothing on stdout, and every needle on stderr.
+fn fails(args: &[&str], needles: &[&str]) {
+    let o = humanvib(args);
+    assert_eq!(o.status.code(), Some(2), "{args:?}");
+    assert!(o.stdout.is_empty(), "{args:?}");
+    let err = String::from_utf8_lossy(&o.stderr);
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: `{n}` not in {err}");
+    }
+}
+
+#[test]
+fn export_errors_exit_2_and_write_nothing() {
+    let dir = temp_dir("export-errors");
+    fails(
+        &[
+            "matrices",
+            "thesis-9dof",
+            "--out",
+            "/nonexistent/dir/x.json",
+        ],
+        &["/nonexistent/dir/x.json"],
+    );
+    fails(
+        &[
+            "matrices",
+            "thesis-9dof",
+            "--format",
+            "npy",
+            "--out",
+            "/nonexistent/dir/npy",
+        ],
+        &["/nonexistent/dir/npy"],
+    );
+    fails(&["matrices", "thesis-9dof", "--format", "npy"], &["--out"]);
+    fails(&["matrices", "thesis-9dof", "--format", "xml"], &["xml"]);
+    let out = dir.join("x.json");
+    fails(
+        &["matrices", "no-such-model", "--out", out.to_str().unwrap()],
+        &["no-such-model", "thesis-9dof"],
+    );
+    assert!(!out.exists(), "nothing is written on error");
+    let broken = dir.join("broken.hvm");
+    std::fs::write(
+        &broken,
+        "pub model M {\n    parameters { m = 70 kgs; }\n}\n",
+    )
+    .expect("write");
+    fails(
+        &[
+            "matrices",
+            broken.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &["unknown unit `kgs`"],
+    );
+    fails(
+        &[
+            "frf",
+            broken.to_str().unwrap(),
+            "--input",
+            "seat",
+            "--output",
+            "x",
+        ],
+        &["unknown unit `kgs`"],
+    );
+    assert!(!out.exists(), "nothing is written on error");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn anthropometry_json_and_text() {
+    let v = json(&["anthropometry", "--json"]);
+    for key in [
+        "segments",
+        "joint_springs",
+        "model_springs",
+        "model_masses",
+        "models",
+    ] {
+        assert!(v.get(key).is_some(), "key `{key}` missing");
+    }
+    assert_eq!(v["segments"].as_array().unwrap().len(), 15);
+    assert_eq!(v["joint_springs"].as_array().unwrap().len(), 14);
+    // Thesis Table 3.7: m1 = 18.13 kg (legs and feet), within 0.2 %.
+    let m1 = v["model_masses"]["m1"].as_f64().unwrap();
+    assert!((m1 - 18.13).abs() < 0.002 * 18.13, "{m1}");
+    // The thesis-9dof's lowest mode, 17.12 Hz.
+    let f = v["models"]["thesis-9dof"]["frequencies_hz"][0]
+        .as_f64()
+        .unwrap();
+    assert!((f - 17.12).abs() < 0.05, "{f}");
+    let text = ok(&["anthropometry"]);
+    for needle in [
+        "Table 3.1",
+        "Table 3.2",
+        "Table 3.3",
+        "Table 3.4",
+        "Table 3.6",
+        "Table 3.7",
+    ] {
+        assert!(text.contains(needle), "`{needle}` not in {text}");
+    }
+    // The preset's file gives the same report.
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/subjects/indian-male-50.toml"
+    );
+    let from_file = json(&["anthropometry", "--file", file, "--json"]);
+    assert_eq!(from_file["models"], v["models"]);
+}
+
+#[test]
+fn anthropometry_errors_exit_2() {
+    let dir = temp_dir("anthropometry");
+    fails(
+        &["anthropometry", "--preset", "nobody"],
+        &["nobody", "indian-male-50"],
+    );
+    fails(
+        &["anthropometry", "--file", "/nonexistent/dims.toml"],
+        &["/nonexistent/dims.toml"],
+    );
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "[dimensions]\nL34 = 1.0\n").expect("write");
+    fails(
+        &["anthropometry", "--file", bad.to_str().unwrap()],
+        &["bad.toml", "line 2", "L34"],
+    );
+    fails(
+        &[
+            "anthropometry",
+            "--preset",
+            "indian-male-50",
+            "--file",
+            bad.to_str().unwrap(),
+        ],
+        &["--file"],
+    );
+    fails(
+        &["population", "--model", "standing"],
+        &["standing", "thesis-9dof"],
+    );
+    fails(&["population", "--subjects", "0"], &["--subjects"]);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn population_statistics_per_mode() {
+    let args = [
+        "population",
+        "--subjects",
+        "200",
+        "--seed",
+        "7",
+        "--model",
+        "thesis-9dof",
+    ];
+    let v = json(&[&args[..], &["--json"]].concat());
+    assert_eq!(v["model"], "thesis-9dof");
+    assert_eq!(v["subjects"], 200);
+    let modes = v["modes"].as_array().expect("modes");
+    assert_eq!(modes.len(), 9);
+    for m in modes {
+        let get = |k: &str| m[k].as_f64().unwrap();
+        assert!(
+            get("p5_hz") < get("mean_hz") && get("mean_hz") < get("p95_hz"),
+            "{m}"
+        );
+        assert!(get("std_dev_hz") > 0.0, "{m}");
+    }
+    // The same seed, the same numbers; the text prints the table. --quiet changes nothing
+    // on stdout (the bar is on stderr, and hidden without a terminal).
+    assert_eq!(json(&[&args[..], &["--json"]].concat()), v);
+    let text = ok(&[&args[..], &["--quiet"]].concat());
+    assert!(
+        text.contains("mean Hz") && text.contains("p95 Hz"),
+        "{text}"
+    );
+    let o = humanvib(&args);
+    assert!(o.stderr.is_empty(), "no progress bar without a terminal");
+}

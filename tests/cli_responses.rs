@@ -1,0 +1,614 @@
+//! `humanvib frf`, `time` and `weighting`. Expected values come from hand derivations and
+//! from ISO 2631-1's Table 3, not from the program's own output.
+
+use std::f64::consts::TAU;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+/// Fairley and Griffin (1989): 45.6 kg on k, c to the seat (5 Hz, zeta = 0.475), plus
+/// 6 kg riding rigidly on the seat.
+const FG: &str = "fairley-griffin-1989";
+const F_N: f64 = 5.0;
+const ZETA: f64 = 0.475;
+const TOTAL_MASS: f64 = 45.6 + 6.0;
+
+fn humanvib(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = humanvib(args);
+    assert!(
+        o.status.success(),
+        "{args:?}: {:?}\n{}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).expect("UTF-8")
+}
+
+fn json(args: &[&str]) -> Value {
+    serde_json::from_str(&ok(args)).expect("stdout is exactly one JSON value")
+}
+
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
+
+fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {
+    assert!(
+        (actual - expected).abs() <= rel * expected.abs(),
+        "{what}: {actual} is not within {rel} (relative) of {expected}"
+    );
+}
+
+/// Base excitation of a damped single mass: |T| = sqrt((1 + (2 zeta r)^2) /
+/// ((1 - r^2)^2 + (2 zeta r)^2)).
+fn single_mass_transmissibility(f: f64) -> f64 {
+    let r = f / F_N;
+    let d = (2.0 * ZETA * r).powi(2);
+    ((1.0 + d) / ((1.0 - r * r).powi(2) + d)).sqrt()
+}
+
+#[test]
+fn frf_json_has_exactly_the_interface_keys() {
+    let v = json(&[
+        "frf",
+        FG,
+        "--input",
+        "seat",
+        "--output",
+        "upper_body_z",
+        "--points",
+        "7",
+        "--json",
+    ]);
+    for key in [
+        "model",
+        "input",
+        "output",
+        "quantity",
+        "frequency_hz",
+        "magnitude",
+        "phase_deg",
+        "axis",
+        "damping",
+        "unit",
+    ] {
+        assert!(v.get(key).is_some(), "key `{key}` missing: {v}");
+    }
+    assert_eq!(v["model"], FG);
+    assert_eq!(v["input"], serde_json::json!(["seat"]));
+    assert_eq!(v["output"], "upper_body_z");
+    assert_eq!(v["quantity"], "transmissibility");
+    assert_eq!(v["axis"], "z");
+    assert_eq!(v["damping"], "none");
+    assert_eq!(v["unit"], "1");
+    let f = numbers(&v["frequency_hz"]);
+    assert_eq!(f.len(), 7);
+    // The defaults: 0.5 to 80 Hz, logarithmic.
+    assert_eq!((f[0], f[6]), (0.5, 80.0));
+    assert_rel(f[1] / f[0], f[2] / f[1], 1e-12, "log spacing");
+    assert_eq!(numbers(&v["magnitude"]).len(), 7);
+    assert_eq!(numbers(&v["phase_deg"]).len(), 7);
+}
+
+#[test]
+fn frf_of_fairley_griffin_is_the_single_mass_transmissibility() {
+    // `--damping none` keeps the model's own damper: zeta = 0.475.
+    let v = json(&[
+        "frf",
+        FG,
+        "--input",
+        "seat",
+        "--output",
+        "upper_body_z",
+        "--from",
+        "1",
+        "--to",
+        "20",
+        "--points",
+        "20",
+        "--grid",
+        "linear",
+        "--json",
+    ]);
+    let f = numbers(&v["frequency_hz"]);
+    let m = numbers(&v["magnitude"]);
+    for (i, (&f, &m)) in f.iter().zip(&m).enumerate() {
+        assert_rel(f, 1.0 + i as f64, 1e-12, "linear grid");
+        assert_rel(
+            m,
+            single_mass_transmissibility(f),
+            1e-9,
+            &format!("|T({f} Hz)|"),
+        );
+    }
+    // Phase at resonance: arg(1 + i 2 zeta) - 90 degrees.
+    let v = json(&[
+        "frf",
+        FG,
+        "--input",
+        "seat",
+        "--output",
+        "upper_body_z",
+        "--from",
+        "4",
+        "--to",
+        "5",
+        "--points",
+        "2",
+        "--json",
+    ]);
+    let phase = numbers(&v["phase_deg"])[1];
+    let expected = (2.0 * ZETA).atan().to_degrees() - 90.0;
+    assert!((phase - expected).abs() < 1e-6, "{phase} vs {expected}");
+}
+
+#[test]
+fn frf_csv_has_the_header_and_the_same_numbers() {
+    let args = [
+        "frf",
+        FG,
+        "--input",
+        "seat",
+        "--output",
+        "upper_body_z",
+        "--points",
+        "5",
+    ];
+    let text = ok(&[&args[..], &["--csv"]].concat());
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("frequency_hz,magnitude,phase_deg"));
+    let v = json(&[&args[..], &["--json"]].concat());
+    let m = numbers(&v["magnitude"]);
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().expect("a number")).collect())
+        .collect();
+    assert_eq!(rows.len(), 5);
+    for (row, m) in rows.iter().zip(&m) {
+        assert_eq!(row.len(), 3);
+        // serde_json's default parser may be 1 ulp off; the CSV text is exact.
+        assert_rel(row[1], *m, 4.0 * f64::EPSILON, "CSV magnitude");
+    }
+    // Text: a table with the frequencies.
+    let table = ok(&args);
+    assert!(
+        table.contains("frequency_hz") && table.contains("80.0000"),
+        "{table}"
+    );
+}
+
+#[test]
+fn apparent_mass_tends_to_the_total_mass_at_low_frequency() {
+    let v = json(&[
+        "frf",
+        FG,
+        "--input",
+        "seat",
+        "--quantity",
+        "apparent-mass",
+        "--from",
+        "0.001",
+        "--to",
+        "0.01",
+        "--points",
+        "2",
+        "--json",
+    ]);
+    assert_eq!(v["quantity"], "apparent-mass");
+    assert_eq!(v["unit"], "kg");
+    assert!(v["output"].is_null());
+    let m = numbers(&v["magnitude"]);
+    assert_rel(m[0], TOTAL_MASS, 1e-6, "apparent mass at 1 mHz");
+    // Hand derivation: M(w) = m_rigid + m (k + i w c) / (k - w^2 m + i w c), here at 10 Hz.
+    let v = json(&[
+        "frf",
+        FG,
+        "--input",
+        "seat",
+        "--quantity",
+        "apparent-mass",
+        "--from",
+        "1",
+        "--to",
+        "10",
+        "--points",
+        "2",
+        "--json",
+    ]);
+    let w = TAU * 10.0;
+    let wn = TAU * F_N;
+    let (m, k, c) = (45.6, 45.6 * wn * wn, 2.0 * ZETA * 45.6 * wn);
+    let num = (k, w * c);
+    let den = (k - w * w * m, w * c);
+    let d2 = den.0 * den.0 + den.1 * den.1;
+    let ratio = (
+        (num.0 * den.0 + num.1 * den.1) / d2,
+        (num.1 * den.0 - num.0 * den.1) / d2,
+    );
+    let expected = ((6.0 + m * ratio.0).powi(2) + (m * ratio.1).powi(2)).sqrt();
+    assert_rel(
+        numbers(&v["magnitude"])[1],
+        expected,
+        1e-9,
+        "apparent mass at 10 Hz",
+    );
+    // Impedance = i w times the apparent mass.
+    let z = json(&[
+        "frf",
+        FG,
+        "--input",
+        "seat",
+        "--quantity",
+        "impedance",
+        "--from",
+        "1",
+        "--to",
+        "10",
+        "--points",
+        "2",
+        "--json",
+    ]);
+    assert_eq!(z["unit"], "N*s/m");
+    assert_rel(
+        numbers(&z["magnitude"])[1],
+        w * expected,
+        1e-9,
+        "impedance at 10 Hz",
+    );
+}
+
+#[test]
+fn modal_damping_replaces_the_model_damper() {
+    // The same single mass with zeta = 0.1 instead: |T| at resonance sqrt(1 + 0.04) / 0.2.
+    let v = json(&[
+        "frf",
+        FG,
+        "--input",
+        "seat",
+        "--output",
+        "upper_body_z",
+        "--damping",
+        "modal:0.1",
+        "--from",
+        "1",
+        "--to",
+        "5",
+        "--points",
+        "2",
+        "--json",
+    ]);
+    assert_eq!(v["damping"], "modal:0.1");
+    assert_rel(
+        numbers(&v["magnitude"])[1],
+        1.04f64.sqrt() / 0.2,
+        1e-9,
+        "|T(5 Hz)|",
+    );
+}
+
+#[test]
+fn undamped_seated_peaks_sit_at_natural_frequencies() {
+    let modes = json(&["modes", "thesis-9dof", "--json"]);
+    let natural = numbers(&modes["frequencies_hz"]);
+    let n = 6000;
+    let v = json(&[
+        "frf",
+        "thesis-9dof",
+        "--input",
+        "seat,floor,backrest",
+        "--output",
+        "head_z",
+        "--from",
+        "5",
+        "--to",
+        "120",
+        "--points",
+        &n.to_string(),
+        "--json",
+    ]);
+    let f = numbers(&v["frequency_hz"]);
+    let m = numbers(&v["magnitude"]);
+    let step = (120.0f64 / 5.0).ln() / (n - 1) as f64;
+    let mut peaks = Vec::new();
+    for i in 1..n - 1 {
+        if m[i] > m[i - 1] && m[i] > m[i + 1] {
+            peaks.push(f[i]);
+        }
+    }
+    assert!(peaks.len() >= 3, "too few peaks: {peaks:?}");
+    for p in &peaks {
+        let nearest = natural
+            .iter()
+            .map(|fn_| (p / fn_).ln().abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            nearest <= 1.01 * step,
+            "peak at {p} Hz is not at a natural frequency {natural:?}"
+        );
+    }
+}
+
+#[test]
+fn weighting_wk_matches_iso_2631_table_3() {
+    let v = json(&["weighting", "Wk", "--at", "1,5", "--json"]);
+    assert_eq!(v["weighting"], "Wk");
+    assert_eq!(numbers(&v["frequency_hz"]), [1.0, 5.0]);
+    let m = numbers(&v["magnitude"]);
+    assert_rel(m[0], 0.482, 0.005, "Wk(1 Hz)");
+    assert_rel(m[1], 1.039, 0.005, "Wk(5 Hz)");
+    assert_eq!(numbers(&v["phase_deg"]).len(), 2);
+    let text = ok(&["weighting", "wk", "--at", "1,5"]);
+    assert!(text.contains("0.48") && text.contains("1.03"), "{text}");
+}
+
+#[test]
+fn time_response_of_fairley_griffin_follows_the_transmissibility() {
+    let v = json(&[
+        "time",
+        FG,
+        "--input",
+        "seat",
+        "--output",
+        "upper_body_z",
+        "--sine",
+        "5,1",
+        "--duration",
+        "6",
+        "--settle",
+        "3",
+        "--weighting",
+        "Wk",
+        "--json",
+    ]);
+    for key in [
+        "time_s",
+        "input_m_s2",
+        "displacement_m",
+        "acceleration_m_s2",
+        "rms",
+        "evaluation",
+    ] {
+        assert!(v.get(key).is_some(), "key `{key}` missing");
+    }
+    let t = numbers(&v["time_s"]);
+    assert_eq!(t.len(), numbers(&v["acceleration_m_s2"]).len());
+    assert_rel(*t.last().unwrap(), 6.0, 1e-12, "duration");
+    // Steady state: r.m.s. = |T(5 Hz)| / sqrt 2 (the transient decays as e^{-zeta w t}).
+    let expected = single_mass_transmissibility(5.0) / 2f64.sqrt();
+    let rms = v["rms"]["acceleration_m_s2"].as_f64().unwrap();
+    assert_rel(rms, expected, 0.01, "r.m.s. acceleration");
+    // Weighted: times Wk(5 Hz) = 1.039.
+    let e = &v["evaluation"];
+    assert_eq!(e["weighting"], "Wk");
+    assert_rel(
+        e["a_w_m_s2"].as_f64().unwrap(),
+        1.039 * expected,
+        0.02,
+        "a_w",
+    );
+    assert!(e["vdv_m_s175"].as_f64().unwrap() > 0.0);
+    assert!(e["mtvv_m_s2"].as_f64().unwrap() >= 0.9 * 1.039 * expected);
+    // 1.07 m/s^2 is "uncomfortable" (0.8 to 1.6) in Annex C.
+    assert_eq!(e["comfort_reactions"], serde_json::json!(["uncomfortable"]));
+}
+
+#[test]
+fn time_csv_and_record_input() {
+    let dir = std::env::temp_dir().join(format!("humanvib-cli-time-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    // A constant 1 m/s^2 for 0.5 s, from rest: the body's acceleration ends near it.
+    let record = dir.join("step.csv");
+    std::fs::write(&record, "time_s,accel\n0,0\n0.01,1\n2,1\n").expect("write");
+    let text = ok(&[
+        "time",
+        FG,
+        "--input",
+        "seat",
+        "--output",
+        "upper_body_z",
+        "--record",
+        record.to_str().unwrap(),
+        "--duration",
+        "2",
+        "--dt",
+        "0.001",
+        "--csv",
+    ]);
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("time_s,input_m_s2,displacement_m,acceleration_m_s2")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 2001);
+    let last = rows.last().unwrap();
+    assert_rel(last[1], 1.0, 1e-12, "input at the end");
+    assert_rel(last[3], 1.0, 0.01, "output acceleration at the end");
+    // A broken record names the file and the line.
+    let broken = dir.join("broken.csv");
+    std::fs::write(&broken, "0,0\n1,x\n").expect("write");
+    let o = humanvib(&[
+        "time",
+        FG,
+        "--input",
+        "seat",
+        "--output",
+        "upper_body_z",
+        "--record",
+        broken.to_str().unwrap(),
+        "--duration",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("broken.csv") && err.contains("line 2"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Runs and expects exit 2, nothing on stdout, and every needle on stderr.
+fn fails(args: &[&str], needles: &[&str]) {
+    let o = humanvib(args);
+    assert_eq!(o.status.code(), Some(2), "{args:?}");
+    assert!(
+        o.stdout.is_empty(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: `{n}` not in {err}");
+    }
+}
+
+#[test]
+fn response_errors_exit_2_naming_the_problem() {
+    let base = ["frf", FG, "--input", "seat", "--output", "upper_body_z"];
+    let with = |extra: &[&'static str]| -> Vec<&str> { [&base[..], extra].concat() };
+    fails(&with(&["--damping", "foo"]), &["--damping", "foo"]);
+    fails(&with(&["--damping", "modal:-1"]), &["zeta", "-1"]);
+    fails(&with(&["--points", "1"]), &["--points", "1"]);
+    fails(&with(&["--from", "10", "--to", "1"]), &["grid", "10"]);
+    fails(&with(&["--quantity", "mass"]), &["--quantity", "mass"]);
+    fails(&with(&["--axis", "y"]), &["--axis"]);
+    fails(&with(&["--json", "--csv"]), &["--json", "--csv"]);
+    fails(
+        &["frf", FG, "--input", "seat", "--output", "nose"],
+        &["nose", "upper_body_z"],
+    );
+    fails(
+        &["frf", FG, "--input", "armrest", "--output", "upper_body_z"],
+        &["armrest", "seat"],
+    );
+    fails(
+        &["frf", FG, "--input", "seat"],
+        &["--output", "upper_body_z"],
+    );
+    fails(
+        &["frf", "no-such-model", "--input", "seat", "--output", "x"],
+        &["no-such-model", "thesis-9dof"],
+    );
+    fails(&["weighting", "Wz", "--at", "1"], &["Wz", "Wk"]);
+    fails(&["weighting", "Wk", "--at", "-1"], &["-1"]);
+    fails(&["weighting", "Wk", "--at", "abc"], &["abc"]);
+    fails(
+        &[
+            "time",
+            FG,
+            "--input",
+            "seat",
+            "--output",
+            "upper_body_z",
+            "--duration",
+            "1",
+        ],
+        &["--sine"],
+    );
+    fails(
+        &[
+            "time",
+            FG,
+            "--input",
+            "seat",
+            "--output",
+            "upper_body_z",
+            "--sine",
+            "0,1",
+            "--duration",
+            "1",
+        ],
+        &["frequency"],
+    );
+    fails(
+        &[
+            "time",
+            FG,
+            "--input",
+            "seat",
+            "--output",
+            "upper_body_z",
+            "--sine",
+            "5,1",
+            "--duration",
+            "1",
+            "--settle",
+            "2",
+        ],
+        &["settle"],
+    );
+    fails(
+        &[
+            "time",
+            FG,
+            "--input",
+            "seat",
+            "--output",
+            "upper_body_z",
+            "--record",
+            "/nonexistent/dir/a.csv",
+            "--duration",
+            "1",
+        ],
+        &["/nonexistent/dir/a.csv"],
+    );
+}
+
+#[test]
+fn help_lists_every_option_with_its_default() {
+    let frf = ok(&["frf", "--help"]);
+    for needle in [
+        "--input",
+        "--axis",
+        "--output",
+        "--from",
+        "--to",
+        "--points",
+        "--damping",
+        "--quantity",
+        "--grid",
+        "--json",
+        "--csv",
+        "--quiet",
+        "[default: 0.5]",
+        "[default: 80]",
+        "[default: 200]",
+        "[default: none]",
+        "[default: transmissibility]",
+        "[default: log]",
+        "[default: z]",
+        "apparent-mass",
+        "phase_deg",
+    ] {
+        assert!(frf.contains(needle), "`{needle}` not in {frf}");
+    }
+    let time = ok(&["time", "--help"]);
+    for needle in [
+        "--sine",
+        "--record",
+        "--duration",
+        "--settle",
+        "--dt",
+        "--weighting",
+        "--csv",
+        "--json",
+        "[default: 0]",
+    ] {
+        assert!(time.contains(needle), "`{needle}` not in {time}");
+    }
+    let w = ok(&["weighting", "--help"]);
+    assert!(w.contains("--at") && w.contains("Wk"), "{w}");
+}

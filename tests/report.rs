@@ -1,0 +1,325 @@
+//! `humanvib report`: the HTML page, its structure, its inline SVG (well-formed XML), and
+//! its rendering in headless Chromium (no console errors, a screenshot).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+use std::{env, fs};
+
+/// A fresh, empty directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("report-{name}"));
+    if dir.exists() {
+        fs::remove_dir_all(&dir).unwrap();
+    }
+    fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs the binary with `args` in `cwd`; it must succeed.
+fn humanvib(args: &[&str], cwd: &Path) -> Output {
+    let out = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .expect("the binary runs");
+    assert!(
+        out.status.success(),
+        "humanvib {args:?} failed: {}\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// The last line of the output: the report's path.
+fn last_line(out: &Output) -> String {
+    let stdout = String::from_utf8(out.stdout.clone()).expect("UTF-8 output");
+    stdout.lines().last().expect("some output").to_string()
+}
+
+/// Writes the report into `dir/out` and returns the page's path and text.
+fn write_report(dir: &Path) -> (PathBuf, String, Output) {
+    let target = dir.join("out");
+    let out = humanvib(&["report", "--out", target.to_str().unwrap()], dir);
+    let path = target.join("index.html");
+    assert_eq!(
+        Path::new(&last_line(&out)),
+        path,
+        "the last line names the report"
+    );
+    let html = fs::read_to_string(&path).expect("the report exists");
+    (path, html, out)
+}
+
+/// Every inline `<svg>...</svg>` of the page (the page does not nest them).
+fn svgs(html: &str) -> Vec<&str> {
+    let mut found = Vec::new();
+    let mut rest = html;
+    while let Some(start) = rest.find("<svg") {
+        let end =
+            rest[start..].find("</svg>").expect("every <svg> is closed") + start + "</svg>".len();
+        found.push(&rest[start..end]);
+        rest = &rest[end..];
+    }
+    found
+}
+
+/// The model's section of the page.
+fn section<'a>(html: &'a str, name: &str) -> &'a str {
+    let open = format!("data-model=\"{name}\"");
+    let start = html
+        .find(&open)
+        .unwrap_or_else(|| panic!("no section for {name}"));
+    let end = html[start..].find("</section>").expect("section closed") + start;
+    &html[start..end]
+}
+
+#[test]
+fn report_writes_a_page_with_a_section_per_model() {
+    let dir = scratch("out");
+    let (_, html, out) = write_report(&dir);
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = stdout.lines().collect();
+    let models = humanvib_models::builtin();
+    assert_eq!(lines.len(), models.len() + 1, "{stdout}");
+
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(html.contains("<style>"), "inline CSS");
+    assert!(html.contains("id=\"introduction\""));
+    assert!(html.contains("<nav id=\"contents\">"));
+    assert!(html.contains("id=\"validation\""));
+    for forbidden in [
+        "<script", "<link", "<img", "<iframe", "@import", "url(", "src=",
+    ] {
+        assert!(
+            !html.contains(forbidden),
+            "the page loads nothing: {forbidden}"
+        );
+    }
+    let without_xmlns = html.replace("xmlns=\"http://www.w3.org/2000/svg\"", "");
+    assert!(!without_xmlns.contains("http://") && !without_xmlns.contains("https://"));
+
+    for (model, line) in models.iter().zip(&lines) {
+        let info = model.info();
+        let name = info.name;
+        assert!(
+            line.starts_with(&format!("{name}: {} dof, ", info.dof())),
+            "summary line {line:?}"
+        );
+        assert!(
+            html.contains(&format!("href=\"#model-{name}\"")),
+            "{name} in the contents"
+        );
+        let s = section(&html, name);
+        assert!(s.contains(&format!("<h2>{name}</h2>")), "{name}'s heading");
+        assert_eq!(s.matches("<svg").count(), s.matches("</svg>").count());
+        assert_eq!(s.matches("class=\"diagram\"").count(), 2, "{name}: diagram");
+        assert_eq!(
+            s.matches("<figure class=\"mode\">").count(),
+            info.dof(),
+            "{name}: one picture per mode"
+        );
+        let table_start = s
+            .find("<table class=\"frequencies\">")
+            .expect("frequency table");
+        let table = &s[table_start..s[table_start..].find("</table>").unwrap() + table_start];
+        assert_eq!(
+            table.matches("<tr>").count(),
+            info.dof() + 1,
+            "{name}: a row per mode and the heading"
+        );
+        let modes = model.linear_system().modes().unwrap();
+        assert!(table.contains(&format!("{:.3}", modes.modes[0].frequency_hz)));
+        let plotted = info.outputs.contains(&"head_z")
+            && (info.supports.contains(&"seat") || info.supports.contains(&"floor"));
+        assert_eq!(
+            s.contains("<figure class=\"transmissibility\">"),
+            plotted,
+            "{name}: transmissibility plot"
+        );
+        if plotted {
+            assert!(s.contains("seat to head"), "{name}: seat curve");
+            assert!(s.contains("foot (floor) to head"), "{name}: floor curve");
+        }
+    }
+
+    // The thesis's printed frequencies beside the 9-DOF model's.
+    let nine = section(&html, "thesis-9dof");
+    for printed in [
+        "17.123",
+        "35.26",
+        "106.786",
+        "Table 6.1",
+        "6.1.1",
+        "33.6",
+        "62.27",
+    ] {
+        assert!(nine.contains(printed), "thesis-9dof lacks {printed}");
+    }
+    let eleven = section(&html, "thesis-11dof");
+    assert!(eleven.contains("83.92"), "Table 6.1's multibody column");
+    // Undamped models say their plot's damping is added; damped ones use their own.
+    assert!(nine.contains("light modal damping of 5 %"));
+    assert!(section(&html, "seated-lumped-backrest-damped").contains("own dampers"));
+    // The validation table and the contradictions.
+    let validation = &html[html.find("id=\"validation\"").unwrap()..];
+    assert!(validation.contains("<table class=\"validation\">"));
+    assert!(validation.contains("10.34") && validation.contains("S8v"));
+    assert_eq!(validation.matches("<li>").count(), 11, "the contradictions");
+}
+
+#[test]
+fn every_inline_svg_is_well_formed_xml() {
+    let dir = scratch("svg");
+    let (_, html, _) = write_report(&dir);
+    let all = svgs(&html);
+    let dofs: usize = humanvib_models::builtin()
+        .iter()
+        .map(|m| m.info().dof() + 1)
+        .sum();
+    assert!(all.len() > dofs, "{} pictures", all.len());
+    for (i, svg) in all.iter().enumerate() {
+        let doc = roxmltree::Document::parse(svg)
+            .unwrap_or_else(|e| panic!("SVG {i} is not well-formed XML: {e}\n{svg:.400}"));
+        let root = doc.root_element();
+        assert_eq!(root.tag_name().name(), "svg");
+        assert_eq!(
+            root.tag_name().namespace(),
+            Some("http://www.w3.org/2000/svg")
+        );
+        assert!(root.attribute("viewBox").is_some(), "SVG {i} has a viewBox");
+        assert!(root.descendants().count() > 3, "SVG {i} draws something");
+    }
+    // The transmissibility plots draw curves: long polylines or paths.
+    let plots: Vec<&&str> = all
+        .iter()
+        .filter(|s| s.contains("transmissibility |head_z"))
+        .collect();
+    assert!(!plots.is_empty());
+    for p in plots {
+        let doc = roxmltree::Document::parse(p).unwrap();
+        let longest = doc
+            .descendants()
+            .filter_map(|n| n.attribute("points").or_else(|| n.attribute("d")))
+            .map(str::len)
+            .max()
+            .unwrap_or(0);
+        assert!(longest > 1000, "a curve of many points");
+    }
+}
+
+#[test]
+fn no_arguments_write_the_report_into_the_current_directory() {
+    let dir = scratch("default");
+    let out = humanvib(&[], &dir);
+    let last = last_line(&out);
+    assert!(
+        last.ends_with("humanvib-report/index.html"),
+        "the last line names the report: {last}"
+    );
+    let page = dir.join("humanvib-report").join("index.html");
+    assert!(page.is_file(), "{} exists", page.display());
+    let html = fs::read_to_string(page).unwrap();
+    assert!(html.contains("data-model=\"thesis-9dof\""));
+}
+
+#[test]
+fn an_unwritable_directory_is_named_in_the_error() {
+    let dir = scratch("unwritable");
+    let file = dir.join("a-file");
+    fs::write(&file, "not a directory").unwrap();
+    let target = file.join("report");
+    let out = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(["report", "--out", target.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("a-file"),
+        "the error names the path: {stderr}"
+    );
+}
+
+/// The Chromium binary, if installed.
+fn chromium() -> Option<PathBuf> {
+    let path = env::var_os("PATH")?;
+    env::split_paths(&path)
+        .map(|d| d.join("chromium"))
+        .find(|p| p.is_file())
+}
+
+#[test]
+fn headless_chromium_renders_the_page_without_console_errors() {
+    let Some(chromium) = chromium() else {
+        if env::var_os("CI").is_some() {
+            panic!(
+                "chromium is not installed: install Debian's chromium \
+                 (apt-get update && apt-get install -y chromium); .ci/run does"
+            );
+        }
+        eprintln!(
+            "note: skipping the Chromium check: chromium is not installed \
+             (apt-get install chromium)"
+        );
+        return;
+    };
+    let dir = scratch("chromium");
+    let (page, _, _) = write_report(&dir);
+    let profile = dir.join("profile");
+    let shot = dir.join("shot.png");
+    let url = format!("file://{}", page.canonicalize().unwrap().display());
+    let mut child = Command::new(chromium)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--enable-logging=stderr",
+            "--v=0",
+            "--window-size=1280,2400",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg(format!("--screenshot={}", shot.display()))
+        .arg(&url)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("chromium starts");
+    let deadline = Instant::now() + Duration::from_secs(180);
+    while child.try_wait().unwrap().is_none() {
+        if Instant::now() > deadline {
+            child.kill().unwrap();
+            panic!("chromium did not finish within 180 s");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // The page has no script: any console message (an uncaught error, a failed load,
+    // which Chromium logs as `INFO:CONSOLE` or `ERROR:CONSOLE`) is a fault.
+    let errors: Vec<&str> = stderr
+        .lines()
+        .filter(|l| {
+            l.contains("Uncaught")
+                || l.contains(":CONSOLE")
+                || l.contains("Failed to load resource")
+        })
+        .collect();
+    assert!(errors.is_empty(), "console errors:\n{}", errors.join("\n"));
+    assert!(
+        out.status.success(),
+        "chromium failed: {}\n{stderr}",
+        out.status
+    );
+    let size = fs::metadata(&shot)
+        .unwrap_or_else(|e| panic!("no screenshot {}: {e}\n{stderr}", shot.display()))
+        .len();
+    assert!(size > 10_000, "the screenshot has content ({size} bytes)");
+}
