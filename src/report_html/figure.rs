@@ -559,7 +559,7 @@ impl Figure {
     /// The model's diagram: supports, springs and dampers, bodies with their names.
     pub fn diagram_svg(&self, title: &str) -> String {
         let q = vec![0.0; self.dof()];
-        let view = View::new(self.bounds(0.3, 0.0), 330.0);
+        let view = View::new(self.bounds(0.3, 0.0), 390.0);
         let mut s = view.open(title, "diagram");
         self.draw_supports(&mut s, &view);
         let (centres, hinges) = self.positions(&q);

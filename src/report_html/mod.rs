@@ -161,7 +161,8 @@ const HEAD: &str = r##"<!DOCTYPE html>
 body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #222; margin: 0; background: #fafafa; line-height: 1.45; }
 header { background: #1f3b5a; color: #fff; padding: 1.2em 2em; }
 header h1 { margin: 0; font-size: 1.6em; }
-header .meta { margin: 0.3em 0 0; opacity: 0.8; font-size: 0.9em; }
+header .meta { margin: 0.3em 0 0; opacity: 0.85; font-size: 0.9em; }
+header code { background: rgba(255, 255, 255, 0.15); color: #fff; }
 main { max-width: 1180px; margin: 0 auto; padding: 0 1.5em 3em; }
 section { background: #fff; border: 1px solid #ddd; border-radius: 6px; padding: 0.6em 1.4em 1.2em; margin: 1.2em 0; }
 h2 { color: #1f3b5a; border-bottom: 2px solid #1f3b5a; padding-bottom: 0.15em; }
@@ -217,7 +218,8 @@ the thesis's printed values beside them where the thesis gives them; its mode sh
 stick figure at rest in grey, displaced by the mode in red: x coordinates move bodies \
 horizontally, z vertically, angles rotate the arms; the displacement is scaled for \
 visibility); and the transmissibility of the head's vertical motion (<code>head_z</code>) \
-from the seat and from the floor moving vertically. The last section compares the \
+from the seat (alone, and with the backrest) and from the floor, moving vertically. The \
+last section compares the \
 anthropometric chain's springs, masses and frequencies with the thesis's tables and lists \
 where the thesis contradicts itself.</p>\n";
 
@@ -335,12 +337,18 @@ fn model_page(model: &'static dyn Model) -> Result<ModelPage, ReportError> {
             let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
         }
         None => {
+            let reason = if info.outputs.contains(&plot::OUTPUT) {
+                "neither a seat nor a floor support".to_string()
+            } else {
+                format!(
+                    "no <code>{}</code> output (its outputs: {})",
+                    plot::OUTPUT,
+                    escape(&info.outputs.join(", "))
+                )
+            };
             let _ = writeln!(
                 s,
-                "<p>No plot: the model has no <code>{}</code> output or neither a seat nor a \
-                 floor support (outputs: {}).</p>",
-                plot::OUTPUT,
-                escape(&info.outputs.join(", "))
+                "<p class=\"note\">No transmissibility plot: the model has {reason}.</p>"
             );
         }
     }

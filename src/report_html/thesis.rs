@@ -170,15 +170,19 @@ pub fn validation_html() -> String {
             "printed formula S9h; the value is S8h (contradiction 3)",
         ),
         (
-            "k8h (Table 3.4 K8h)",
+            "k8h",
             996.42,
             k.k8h,
-            "only the variants without backrest",
+            "Table 3.4's K8h; only the variants without backrest",
         ),
     ]
     .into_iter()
     .map(|(q, printed, v, note)| Row {
-        quantity: format!("spring {q} (Table 3.6)"),
+        quantity: if q == "k8h" {
+            format!("spring {q} (Table 3.4)")
+        } else {
+            format!("spring {q} (Table 3.6)")
+        },
         printed,
         computed: kn(v),
         unit: "kN/m",
