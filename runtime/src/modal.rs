@@ -6,7 +6,7 @@
 //!
 //! Method: `M = L Lᵀ` (Cholesky), `A = L⁻¹ K L⁻ᵀ` by triangular solves,
 //! `A y = λ y` by [`nalgebra::SymmetricEigen`], `φ = L⁻ᵀ y`; then, when a
-//! residual is above `1e-12`, up to [`SolveOptions::refinement_steps`]
+//! residual is above `1e-11`, up to [`SolveOptions::refinement_steps`]
 //! Newton refinement steps on the whole decomposition (see [`SolveOptions`]).
 //! The solver works with the symmetric parts `(M + Mᵀ)/2` and `(K + Kᵀ)/2`
 //! of matrices that passed the symmetry check.
@@ -28,7 +28,7 @@ const ZERO_RELATIVE: f64 = 1e-9;
 const CERTIFY_FACTOR: f64 = 100.0;
 
 /// Refinement runs only when some mode's residual is above this.
-const REFINE_ABOVE: f64 = 1e-12;
+const REFINE_ABOVE: f64 = 1e-11;
 
 /// A refinement step must not degrade `max |ΦᵀMΦ - I|` beyond this (or
 /// beyond the previous value, if larger).
@@ -99,7 +99,7 @@ pub struct SolveOptions {
     /// infinity disables the check. Default 1e-9.
     pub symmetry_tolerance: f64,
     /// Maximum number of refinement steps, taken only while some residual is
-    /// above 1e-12; 0 disables refinement. Default 2.
+    /// above 1e-11; 0 disables refinement. Default 2.
     ///
     /// Why: the dense eigen-solver's error is about `ε max |λ|` in absolute
     /// terms, so in badly scaled models (stiffnesses of 1e6 N/m beside
