@@ -1,33 +1,13 @@
 //! `humanvib matrices` (every format read back), `anthropometry`, `population` and the
 //! error paths of the exports.
 
+mod common;
+use common::{humanvib, json, ok};
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use serde_json::Value;
-
-fn humanvib(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_humanvib"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn ok(args: &[&str]) -> String {
-    let o = humanvib(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {:?}\n{}",
-        o.status,
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8(o.stdout).expect("UTF-8")
-}
-
-fn json(args: &[&str]) -> Value {
-    serde_json::from_str(&ok(args)).expect("stdout is exactly one JSON value")
-}
 
 fn matrix(v: &Value) -> Vec<Vec<f64>> {
     v.as_array()

@@ -1,8 +1,10 @@
 //! `humanvib frf`, `time` and `weighting`. Expected values come from hand derivations and
 //! from ISO 2631-1's Table 3, not from the program's own output.
 
+mod common;
+use common::{humanvib, json, ok};
+
 use std::f64::consts::TAU;
-use std::process::{Command, Output};
 
 use serde_json::Value;
 
@@ -12,28 +14,6 @@ const FG: &str = "fairley-griffin-1989";
 const F_N: f64 = 5.0;
 const ZETA: f64 = 0.475;
 const TOTAL_MASS: f64 = 45.6 + 6.0;
-
-fn humanvib(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_humanvib"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn ok(args: &[&str]) -> String {
-    let o = humanvib(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {:?}\n{}",
-        o.status,
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8(o.stdout).expect("UTF-8")
-}
-
-fn json(args: &[&str]) -> Value {
-    serde_json::from_str(&ok(args)).expect("stdout is exactly one JSON value")
-}
 
 fn numbers(v: &Value) -> Vec<f64> {
     v.as_array()

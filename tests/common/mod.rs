@@ -1,0 +1,30 @@
+//! Helpers shared by the command-line tests: run the binary, check it succeeded, read JSON.
+
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+/// Runs `humanvib` with `args`.
+pub fn humanvib(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// Runs `humanvib` and returns its stdout, asserting that it succeeded.
+pub fn ok(args: &[&str]) -> String {
+    let o = humanvib(args);
+    assert!(
+        o.status.success(),
+        "{args:?}: {:?}\n{}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).expect("UTF-8")
+}
+
+/// Runs `humanvib` and parses its stdout as one JSON value.
+pub fn json(args: &[&str]) -> Value {
+    serde_json::from_str(&ok(args)).expect("stdout is exactly one JSON value")
+}
