@@ -306,14 +306,35 @@ fn undamped_seated_peaks_sit_at_natural_frequencies() {
         }
     }
     assert!(peaks.len() >= 3, "too few peaks: {peaks:?}");
+    let coords: Vec<String> = modes["coordinates"]
+        .as_array()
+        .expect("names")
+        .iter()
+        .map(|c| c.as_str().expect("a name").to_string())
+        .collect();
+    let head = coords
+        .iter()
+        .position(|c| c == "z5")
+        .expect("z5 is the head");
     for p in &peaks {
-        let nearest = natural
+        let (k, nearest) = natural
             .iter()
             .map(|fn_| (p / fn_).ln().abs())
-            .fold(f64::INFINITY, f64::min);
+            .enumerate()
+            .fold(
+                (0, f64::INFINITY),
+                |b, (k, d)| if d < b.1 { (k, d) } else { b },
+            );
         assert!(
             nearest <= 1.01 * step,
             "peak at {p} Hz is not at a natural frequency {natural:?}"
+        );
+        // ... and that mode moves the head (its unit-max shape has a head entry).
+        let shape = numbers(&modes["mode_shapes"][k]);
+        assert!(
+            shape[head].abs() > 1e-3,
+            "the mode at {} Hz, peaking at {p} Hz, does not move the head: {shape:?}",
+            natural[k]
         );
     }
 }
