@@ -6,10 +6,12 @@
 //! double pendulum hanging from the upper torso, and solved with a generalized eigen-solver
 //! written here (Cholesky, then a symmetric eigen-solution), not with humanvib's.
 
+mod common;
+
 use humanvib::Model;
 use humanvib::modal::solve;
 use humanvib_models::thesis::Thesis11Dof;
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use nalgebra::{DMatrix, SymmetricEigen};
 
 const N: usize = 11;
 const COORDS: [&str; N] = [
@@ -215,19 +217,7 @@ fn frequencies_equal_those_of_the_hand_matrices() {
 fn residuals() {
     let sys = Thesis11Dof.linear_system();
     let modes = solve(&sys.mass, &sys.stiffness).unwrap();
-    for (k, mode) in modes.modes.iter().enumerate() {
-        assert!(
-            mode.residual < 1e-10,
-            "mode {k}: residual {}",
-            mode.residual
-        );
-        let phi: &DVector<f64> = &mode.shape;
-        let kphi = &sys.stiffness * phi;
-        let mphi = &sys.mass * phi;
-        let r = (&kphi - &mphi * mode.eigenvalue).norm()
-            / kphi.norm().max(mode.eigenvalue * mphi.norm());
-        assert!(r < 1e-10, "mode {k}: recomputed residual {r}");
-    }
+    common::assert_residuals_below_1e_10(&sys, &modes);
 }
 
 #[test]

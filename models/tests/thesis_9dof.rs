@@ -4,10 +4,12 @@
 //! matrices of section 3.8, the springs of Table 3.6) or from the re-computed natural
 //! frequencies of the reading notes, never copied from the program's output.
 
+mod common;
+
 use humanvib::Model;
 use humanvib::modal::solve;
 use humanvib_models::thesis::Thesis9Dof;
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use nalgebra::{DMatrix, SymmetricEigen};
 
 const N: usize = 9;
 
@@ -127,19 +129,8 @@ fn natural_frequencies_and_residuals() {
             "mode {k}: {got} Hz, expected {want} Hz (0.01 %)"
         );
     }
-    for (k, mode) in modes.modes.iter().enumerate() {
-        assert!(
-            mode.residual < 1e-10,
-            "mode {k}: residual {}",
-            mode.residual
-        );
-        // The residual again, from the definition, with the constants themselves.
-        let phi: &DVector<f64> = &mode.shape;
-        let kphi = &sys.stiffness * phi;
-        let mphi = &sys.mass * phi;
-        let r = (&kphi - &mphi * mode.eigenvalue).norm()
-            / kphi.norm().max(mode.eigenvalue * mphi.norm());
-        assert!(r < 1e-10, "mode {k}: recomputed residual {r}");
+    common::assert_residuals_below_1e_10(&sys, &modes);
+    for mode in &modes.modes {
         let omega = 2.0 * std::f64::consts::PI * mode.frequency_hz;
         assert!((omega * omega - mode.eigenvalue).abs() <= 1e-12 * mode.eigenvalue);
     }
