@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use humanvib::iso2631::Weighting;
 use humanvib::response::{Axis, Damping, Sine};
-use humanvib_models::anthropometry::{SeatedVariant, Truncation};
+use humanvib_models::anthropometry::{ChainModel, Truncation};
 
 /// Long description shown by `humanvib --help`.
 const LONG_ABOUT: &str = "\
@@ -323,8 +323,8 @@ fn parse_weighting(text: &str) -> Result<Weighting, String> {
 }
 
 /// Parses a seated variant's name.
-fn parse_variant(text: &str) -> Result<SeatedVariant, String> {
-    text.parse::<SeatedVariant>().map_err(|e| e.to_string())
+fn parse_variant(text: &str) -> Result<ChainModel, String> {
+    text.parse::<ChainModel>().map_err(|e| e.to_string())
 }
 
 /// Parses a truncation choice.
@@ -547,7 +547,7 @@ pub struct PopulationArgs {
     pub seed: u64,
     /// The seated model
     #[arg(long, value_name = "NAME", default_value = "thesis-11dof", value_parser = parse_variant)]
-    pub model: SeatedVariant,
+    pub model: ChainModel,
     /// Coefficient of variation of every dimension (normal, independent)
     #[arg(long, value_name = "CV", default_value = "0.05", value_parser = parse_cv)]
     pub cv: f64,

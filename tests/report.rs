@@ -138,8 +138,10 @@ fn report_writes_a_page_with_a_section_per_model() {
             plotted,
             "{name}: transmissibility plot"
         );
-        if plotted {
+        if plotted && info.supports.contains(&"seat") {
             assert!(s.contains("seat to head"), "{name}: seat curve");
+        }
+        if plotted && info.supports.contains(&"floor") {
             assert!(s.contains("foot (floor) to head"), "{name}: floor curve");
         }
     }

@@ -9,8 +9,7 @@
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use humanvib::modal::{SolveOptions, solve_with};
 use humanvib_models::anthropometry::{
-    Anthropometry, Chain, SeatedVariant, Spread, Truncation, population_frequencies,
-    sample_subjects,
+    Anthropometry, Chain, ChainModel, Spread, Truncation, population_frequencies, sample_subjects,
 };
 use humanvib_models::thesis::Thesis11DofParams;
 use std::hint::black_box;
@@ -25,7 +24,7 @@ fn population(c: &mut Criterion) {
         &Spread::default(),
         2013,
     );
-    let model = SeatedVariant::Thesis11Dof;
+    let model = ChainModel::Thesis11Dof;
     let first = population_frequencies(&subjects[..100], model);
     assert!(
         first
@@ -66,7 +65,7 @@ fn stages(c: &mut Criterion) {
         b.iter(|| solve_with(black_box(&sys.mass), black_box(&sys.stiffness), &plain))
     });
     g.bench_function("frequencies", |b| {
-        b.iter(|| SeatedVariant::Thesis11Dof.frequencies_hz(black_box(&chain)))
+        b.iter(|| ChainModel::Thesis11Dof.frequencies_hz(black_box(&chain)))
     });
     g.bench_function("sample_one", |b| {
         b.iter_batched(

@@ -8,7 +8,7 @@
 
 use humanvib::Model;
 use humanvib::modal::solve;
-use humanvib_models::anthropometry::{Anthropometry, Chain, SeatedVariant, Segment, Truncation};
+use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Segment, Truncation};
 use humanvib_models::thesis::{Thesis9Dof, Thesis11Dof};
 use nalgebra::DMatrix;
 
@@ -298,10 +298,10 @@ fn main() {
         .modes()
         .expect("sound")
         .frequencies_hz();
-    let f9 = SeatedVariant::Thesis9Dof
+    let f9 = ChainModel::Thesis9Dof
         .frequencies_hz(&c)
         .expect("the chain gives a sound model");
-    let f9_exact = SeatedVariant::Thesis9Dof
+    let f9_exact = ChainModel::Thesis9Dof
         .frequencies_hz(&Chain::new(&subject, Truncation::Exact))
         .expect("sound");
     println!("\n### The 9-DOF model's natural frequencies (Hz)\n");
@@ -340,7 +340,7 @@ fn main() {
         );
     }
 
-    let f11 = SeatedVariant::Thesis11Dof
+    let f11 = ChainModel::Thesis11Dof
         .frequencies_hz(&c)
         .expect("the chain gives a sound model");
     let f11_printed = Thesis11Dof

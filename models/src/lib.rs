@@ -2,10 +2,12 @@
 //!
 //! Human-body vibration models, written with `human_model!`: the source thesis's seated
 //! models, with their printed parameters, as one family of variants (arms lumped or as a
-//! double pendulum, with or without backrest).
+//! double pendulum, with or without backrest), its 15-segment standing body, and models
+//! from the literature.
 
 pub mod anthropometry;
 pub mod literature;
+pub mod standing;
 pub mod thesis;
 
 use humanvib::Model;
@@ -13,6 +15,7 @@ use humanvib::Model;
 /// Every built-in model, by its public name.
 pub fn builtin() -> Vec<&'static dyn Model> {
     let mut all = thesis::Seated::variants().to_vec();
+    all.extend_from_slice(&standing::Standing::variants());
     all.push(&literature::FairleyGriffin1989);
     all
 }

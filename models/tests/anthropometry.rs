@@ -5,7 +5,7 @@
 
 use humanvib::Model;
 use humanvib_models::anthropometry::{
-    Anthropometry, Chain, Dimension, Ellipsoid, SeatedVariant, Segment, TRUNCATION_LOG_EXACT,
+    Anthropometry, Chain, ChainModel, Dimension, Ellipsoid, Segment, TRUNCATION_LOG_EXACT,
     TRUNCATION_LOG_PRINTED, Truncation,
 };
 use humanvib_models::thesis::Thesis9Dof;
@@ -387,7 +387,7 @@ fn exact_truncation_scales_every_stiffness_by_3_66_over_ln_39() {
         );
     }
     // Frequencies scale with the square root of the stiffnesses.
-    let f = |c: &Chain| SeatedVariant::Thesis9Dof.frequencies_hz(c).unwrap();
+    let f = |c: &Chain| ChainModel::Thesis9Dof.frequencies_hz(c).unwrap();
     for (p, e) in f(&printed).iter().zip(f(&exact)) {
         assert!((e / p - ratio.sqrt()).abs() < 1e-9);
     }
@@ -398,11 +398,11 @@ fn exact_truncation_scales_every_stiffness_by_3_66_over_ln_39() {
 #[test]
 fn seated_frequencies_from_the_chain_within_0_3_percent_of_the_printed_parameters() {
     let c = chain();
-    for v in SeatedVariant::ALL {
+    for v in ChainModel::ALL {
         let from_chain = v.frequencies_hz(&c).unwrap();
         // Thesis9Dof: its compile-time constants; the others: their Default parameters
         // through the run-time path.
-        let printed = if v == SeatedVariant::Thesis9Dof {
+        let printed = if v == ChainModel::Thesis9Dof {
             Thesis9Dof.linear_system()
         } else {
             v.model().linearize_default().unwrap()
@@ -428,10 +428,20 @@ fn seated_frequencies_from_the_chain_within_0_3_percent_of_the_printed_parameter
 fn variants_take_the_parameters_the_issue_names() {
     let c = chain();
     let m = c.model_masses;
-    for v in SeatedVariant::ALL {
+    for v in ChainModel::ALL {
         let p = v.parameters(&c);
         let get = |n: &str| p.iter().find(|(k, _)| *k == n).map(|(_, x)| *x);
-        if v.has_pendulum_arms() {
+        if v.is_standing() {
+            // Table 3.2's masses by segment number, Table 3.4's springs by joint.
+            assert_eq!(get("m3"), Some(c.segment(Segment::UpperTorso).mass_kg));
+            assert_eq!(get("m8"), Some(c.segment(Segment::CentralTorso).mass_kg));
+            assert_eq!(get("m15"), Some(c.segment(Segment::LeftFoot).mass_kg));
+            let k13 = c.joint_spring("K13").unwrap();
+            assert_eq!(get("k13v"), Some(k13.vertical_n_per_m));
+            let planar = v == ChainModel::Standing15SegPlanar;
+            assert_eq!(get("k13h"), planar.then_some(k13.horizontal_n_per_m));
+            assert_eq!(p.len(), if planar { 43 } else { 29 });
+        } else if v.has_pendulum_arms() {
             assert_eq!(get("m4"), Some(m.m4));
             assert_eq!(get("m6"), Some(m.m6));
             assert_eq!(get("l2"), Some(0.389));
@@ -439,7 +449,8 @@ fn variants_take_the_parameters_the_issue_names() {
             assert_eq!(get("m4"), Some(m.m4_lumped()));
             assert_eq!(get("m6"), None);
         }
-        if v.has_backrest() {
+        if v.is_standing() {
+        } else if v.has_backrest() {
             assert_eq!(get("k4v"), Some(c.model_springs.k4v));
             assert_eq!(get("k8h"), None);
         } else {
@@ -468,10 +479,10 @@ fn variants_take_the_parameters_the_issue_names() {
 
 #[test]
 fn variant_names_round_trip() {
-    for v in SeatedVariant::ALL {
-        assert_eq!(v.name().parse::<SeatedVariant>(), Ok(v));
+    for v in ChainModel::ALL {
+        assert_eq!(v.name().parse::<ChainModel>(), Ok(v));
     }
-    let names: Vec<_> = SeatedVariant::ALL.iter().map(|v| v.name()).collect();
+    let names: Vec<_> = ChainModel::ALL.iter().map(|v| v.name()).collect();
     assert_eq!(
         names,
         [
@@ -485,8 +496,10 @@ fn variant_names_round_trip() {
             "seated-pendulum-backrest-damped",
             "seated-lumped-free-damped",
             "seated-pendulum-free-damped",
+            "standing-15seg",
+            "standing-15seg-planar",
         ]
     );
-    let err = "thesis-10dof".parse::<SeatedVariant>().unwrap_err();
+    let err = "thesis-10dof".parse::<ChainModel>().unwrap_err();
     assert!(err.to_string().contains("thesis-10dof") && err.to_string().contains("thesis-9dof"));
 }

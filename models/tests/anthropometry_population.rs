@@ -1,7 +1,7 @@
 //! Scaling, populations, statistics and the report's JSON.
 
 use humanvib_models::anthropometry::{
-    Anthropometry, Chain, Dimension, InvalidValue, PopulationConfig, Report, SeatedVariant, Spread,
+    Anthropometry, Chain, ChainModel, Dimension, InvalidValue, PopulationConfig, Report, Spread,
     Truncation, frequency_statistics, population_frequencies, population_frequencies_with,
     run_population, sample_subjects,
 };
@@ -75,7 +75,7 @@ fn scaling_refuses_bad_targets() {
 #[test]
 fn identical_subjects_have_zero_spread() {
     let subjects = vec![Anthropometry::indian_male_50(); 40];
-    let f: Vec<Vec<f64>> = population_frequencies(&subjects, SeatedVariant::Thesis11Dof)
+    let f: Vec<Vec<f64>> = population_frequencies(&subjects, ChainModel::Thesis11Dof)
         .into_iter()
         .map(Result::unwrap)
         .collect();
@@ -128,7 +128,7 @@ fn results_keep_the_subjects_order_and_match_the_single_computation() {
     let subjects = sample_subjects(&base, 300, &Spread::default(), 11);
     let done = AtomicUsize::new(0);
     let calls = AtomicUsize::new(0);
-    let model = SeatedVariant::SeatedPendulumFree;
+    let model = ChainModel::SeatedPendulumFree;
     let all = population_frequencies_with(&subjects, model, Truncation::Printed, |k| {
         assert!((1..=64).contains(&k));
         done.fetch_add(k, Ordering::Relaxed);
@@ -173,7 +173,7 @@ fn run_population_summarizes_every_mode() {
     let config = PopulationConfig {
         subjects: 200,
         seed: 5,
-        model: SeatedVariant::Thesis9Dof,
+        model: ChainModel::Thesis9Dof,
         ..PopulationConfig::default()
     };
     let done = AtomicUsize::new(0);
@@ -279,11 +279,11 @@ fn report_json_has_the_issue_keys() {
     assert!((masses["m4"].as_f64().unwrap() / 10.395 - 1.0).abs() < 2e-3);
 
     let models = j["models"].as_object().unwrap();
-    for v in SeatedVariant::ALL {
+    for v in ChainModel::ALL {
         let f = models[v.name()]["frequencies_hz"].as_array().unwrap();
         assert_eq!(f.len(), v.dof(), "{v}");
     }
-    assert_eq!(models.len(), SeatedVariant::ALL.len());
+    assert_eq!(models.len(), ChainModel::ALL.len());
     for name in [
         "thesis-9dof",
         "thesis-11dof",
@@ -312,7 +312,7 @@ fn report_text_has_every_table() {
         assert!(text.contains(t), "{t}");
     }
     assert!(text.contains("I = 3.66356"));
-    for v in SeatedVariant::ALL {
+    for v in ChainModel::ALL {
         assert!(text.contains(v.name()));
     }
 }
@@ -331,7 +331,7 @@ fn throughput_100k_subjects() {
         2013,
     );
     let start = std::time::Instant::now();
-    let f = population_frequencies(&subjects, SeatedVariant::Thesis11Dof);
+    let f = population_frequencies(&subjects, ChainModel::Thesis11Dof);
     let secs = start.elapsed().as_secs_f64();
     assert!(f.iter().all(Result::is_ok));
     println!(

@@ -257,10 +257,19 @@ fn model_page(model: &'static dyn Model) -> Result<ModelPage, ReportError> {
         escape(info.description)
     );
     s.push_str("<div class=\"overview\">\n<figure class=\"diagram\">");
-    s.push_str(&figure.diagram_svg(&format!("{}: the model in the sagittal plane", info.name)));
-    let mut caption = String::from(
-        "The model in the sagittal plane (x forward, z up). Circles: masses; zigzags: springs",
-    );
+    let view = if figure.frontal {
+        "seen from the front"
+    } else {
+        "in the sagittal plane"
+    };
+    s.push_str(&figure.diagram_svg(&format!("{}: the model {view}", info.name)));
+    let mut caption = String::from(if figure.frontal {
+        "The model seen from the front (right limbs on the left, z up; fore-and-aft motion \
+         drawn sideways, its springs beside the vertical ones). Circles: masses; zigzags: \
+         springs"
+    } else {
+        "The model in the sagittal plane (x forward, z up). Circles: masses; zigzags: springs"
+    });
     if figure.has_dampers() {
         caption.push_str("; dashpots: dampers beside the springs");
     }

@@ -4,7 +4,7 @@
 
 use std::fmt::Write as _;
 
-use humanvib_models::anthropometry::{Anthropometry, Chain, SeatedVariant, Truncation};
+use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Truncation};
 
 use super::escape;
 
@@ -216,7 +216,7 @@ pub fn validation_html() -> String {
         unit: "kg",
         note,
     }));
-    let frequencies = SeatedVariant::Thesis9Dof.frequencies_hz(&chain);
+    let frequencies = ChainModel::Thesis9Dof.frequencies_hz(&chain);
     if let Ok(f) = &frequencies {
         for (i, (computed, printed)) in f.iter().zip(PRINTED_MATRICES_9DOF).enumerate() {
             rows.push(Row {

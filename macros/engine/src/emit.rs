@@ -224,6 +224,11 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
         let positive = crate::resolve::must_be_positive(p.dim);
         quote!((#name, self.#f, #positive))
     });
+    let param_values = model.params.iter().map(|p| {
+        let f = Ident::new(&p.id.name, Span::call_site());
+        let name = &p.id.name;
+        quote!((#name, self.#f))
+    });
     let (t_stmts, t_out) = code(model, &[model.kinetic]);
     let (d_stmts, d_out) = code(model, &[model.dissipation]);
     let (g_stmts, g_out) = code(model, &[model.gravity_potential]);
@@ -344,6 +349,11 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
             pub fn linearize(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {
                 #p::check_parameters(&#ty::INFO, &[#(#param_checks),*])?;
                 #p::linearize_checked(self, &#ty::INFO)
+            }
+
+            /// The parameters as (name, value in SI), in the model's declaration order.
+            pub fn values(&self) -> ::std::vec::Vec<(&'static str, f64)> {
+                ::std::vec![#(#param_values),*]
             }
         }
 

@@ -1,8 +1,11 @@
 //! From segments to the model: joint springs (Table 3.4), model springs (Table 3.6), model
-//! masses (Table 3.7), and the parameters of every seated variant.
+//! masses (Table 3.7), and the parameters of every seated variant and of the standing body.
 
 use super::dimensions::{Anthropometry, Dimension};
 use super::segments::{Segment, SegmentProperties, Truncation};
+use crate::standing::{
+    Standing15Seg, Standing15SegParams, Standing15SegPlanar, Standing15SegPlanarParams,
+};
 use crate::thesis::{
     SeatedLumpedBackrest, SeatedLumpedBackrestDamped, SeatedLumpedBackrestDampedParams,
     SeatedLumpedBackrestParams, SeatedLumpedFree, SeatedLumpedFreeDamped,
@@ -280,23 +283,26 @@ impl Chain {
     }
 }
 
-/// One of the seated family's variants (see [`crate::thesis`]), by its public name.
+/// A built-in model whose parameters the anthropometric chain computes: the seated family's
+/// variants (see [`crate::thesis`]) and the standing body (see [`crate::standing`]), by
+/// public name.
 ///
 /// The damped variants share their undamped twin's parameters and natural frequencies
 /// (the modes are those of M and K); their damping coefficient `beta` is not anthropometric
 /// and keeps the model's value.
 ///
 /// ```
-/// use humanvib_models::anthropometry::SeatedVariant;
+/// use humanvib_models::anthropometry::ChainModel;
 ///
-/// let v: SeatedVariant = "thesis-11dof".parse()?;
-/// assert_eq!(v, SeatedVariant::Thesis11Dof);
+/// let v: ChainModel = "thesis-11dof".parse()?;
+/// assert_eq!(v, ChainModel::Thesis11Dof);
 /// assert_eq!(v.dof(), 11);
-/// assert_eq!(SeatedVariant::ALL.len(), 10);
-/// # Ok::<(), humanvib_models::anthropometry::UnknownVariant>(())
+/// assert_eq!(ChainModel::ALL.len(), 12);
+/// assert!(ChainModel::Standing15Seg.is_standing());
+/// # Ok::<(), humanvib_models::anthropometry::UnknownModel>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum SeatedVariant {
+pub enum ChainModel {
     /// `thesis-9dof`: arms lumped, backrest.
     Thesis9Dof,
     /// `thesis-11dof`: arms as a double pendulum, backrest.
@@ -317,28 +323,38 @@ pub enum SeatedVariant {
     SeatedLumpedFreeDamped,
     /// `seated-pendulum-free-damped`.
     SeatedPendulumFreeDamped,
+    /// `standing-15seg`: the 15-segment standing body, vertical motion.
+    Standing15Seg,
+    /// `standing-15seg-planar`: the 15-segment standing body, vertical and fore-and-aft.
+    Standing15SegPlanar,
 }
 
-/// A model name that is not a seated variant.
+/// A model name that is not one of [`ChainModel::ALL`].
 ///
 /// ```
-/// use humanvib_models::anthropometry::SeatedVariant;
+/// use humanvib_models::anthropometry::ChainModel;
 ///
-/// let e = "standing".parse::<SeatedVariant>().unwrap_err();
-/// assert!(e.to_string().starts_with("unknown seated model `standing`; expected one of thesis-9dof"));
+/// let e = "standing".parse::<ChainModel>().unwrap_err();
+/// assert!(e.to_string().starts_with(
+///     "`standing` is not a model of the anthropometric chain; expected one of thesis-9dof"
+/// ));
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct UnknownVariant(pub String);
+pub struct UnknownModel(pub String);
 
-impl fmt::Display for UnknownVariant {
+impl fmt::Display for UnknownModel {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "unknown seated model `{}`; expected one of ", self.0)?;
-        let names: Vec<&str> = SeatedVariant::ALL.iter().map(|v| v.name()).collect();
+        write!(
+            f,
+            "`{}` is not a model of the anthropometric chain; expected one of ",
+            self.0
+        )?;
+        let names: Vec<&str> = ChainModel::ALL.iter().map(|v| v.name()).collect();
         f.write_str(&names.join(", "))
     }
 }
 
-impl std::error::Error for UnknownVariant {}
+impl std::error::Error for UnknownModel {}
 
 /// Every parameter a variant can take, from a chain; `lumped` chooses m4.
 struct Values {
@@ -396,15 +412,14 @@ impl Values {
     }
 }
 
-// Each variant is its own type with its own parameter struct. Every field is named here, so
-// a parameter added to the model and not given a value from the chain fails to compile;
-// the fields after `keep` are not anthropometric and keep the model's default.
-macro_rules! variants {
-    ($($variant:ident: $model:ident, $params:ident, lumped = $lumped:literal,
-        { $($field:ident),* } $(keep $keep:ident)?;)*) => {
+// Each seated variant is its own type with its own parameter struct. Every field is named
+// here, so a parameter added to the model and not given a value from the chain fails to
+// compile; the fields after `keep` are not anthropometric and keep the model's default.
+macro_rules! seated_params {
+    ($($params:ident, lumped = $lumped:literal, { $($field:ident),* } $(keep $keep:ident)?;)*) => {
         $(
             impl From<&Chain> for $params {
-                #[doc = concat!("The parameters of [`", stringify!($model), "`] from an anthropometric chain.")]
+                #[doc = concat!("The parameters of `", stringify!($params), "` from an anthropometric chain.")]
                 fn from(c: &Chain) -> Self {
                     let v = Values::new(c, $lumped);
                     Self {
@@ -414,99 +429,157 @@ macro_rules! variants {
                 }
             }
         )*
+    };
+}
 
-        impl SeatedVariant {
+seated_params! {
+    Thesis9DofParams, lumped = true,
+        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h };
+    Thesis11DofParams, lumped = false,
+        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
+          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h };
+    SeatedLumpedBackrestParams, lumped = true,
+        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h };
+    SeatedPendulumBackrestParams, lumped = false,
+        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
+          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h };
+    SeatedLumpedFreeParams, lumped = true,
+        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k8h };
+    SeatedPendulumFreeParams, lumped = false,
+        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
+          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k8h };
+    SeatedLumpedBackrestDampedParams, lumped = true,
+        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h }
+        keep beta;
+    SeatedPendulumBackrestDampedParams, lumped = false,
+        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
+          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h }
+        keep beta;
+    SeatedLumpedFreeDampedParams, lumped = true,
+        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k8h }
+        keep beta;
+    SeatedPendulumFreeDampedParams, lumped = false,
+        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
+          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k8h }
+        keep beta;
+}
+
+// The standing body's parameters are the chain's own tables: m_i = M_i (Table 3.2, by
+// segment number), k_iv / k_ih = K_i (Table 3.4).
+macro_rules! standing_params {
+    ($($params:ident { $($field:ident),* };)*) => {
+        $(
+            impl From<&Chain> for $params {
+                #[doc = concat!("The parameters of `", stringify!($params), "` from an anthropometric chain: Table 3.2's masses and Table 3.4's springs.")]
+                fn from(c: &Chain) -> Self {
+                    let values = standing_values(c);
+                    let get = |name: &str| {
+                        values.iter().find(|(n, _)| *n == name).map_or(f64::NAN, |(_, v)| *v)
+                    };
+                    Self { $($field: get(stringify!($field)),)* }
+                }
+            }
+        )*
+    };
+}
+
+/// The standing body's parameter values by name: `m1` ... `m15` by segment number,
+/// `k1v` ... `k14v` and `k1h` ... `k14h` by joint.
+fn standing_values(c: &Chain) -> Vec<(String, f64)> {
+    let mut v: Vec<(String, f64)> = c
+        .segments
+        .iter()
+        .map(|s| (format!("m{}", s.segment.number()), s.mass_kg))
+        .collect();
+    for (i, j) in c.joint_springs.iter().enumerate() {
+        v.push((format!("k{}v", i + 1), j.vertical_n_per_m));
+        v.push((format!("k{}h", i + 1), j.horizontal_n_per_m));
+    }
+    v
+}
+
+standing_params! {
+    Standing15SegParams { m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15,
+        k1v, k2v, k3v, k4v, k5v, k6v, k7v, k8v, k9v, k10v, k11v, k12v, k13v, k14v };
+    Standing15SegPlanarParams { m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15,
+        k1v, k2v, k3v, k4v, k5v, k6v, k7v, k8v, k9v, k10v, k11v, k12v, k13v, k14v,
+        k1h, k2h, k3h, k4h, k5h, k6h, k7h, k8h, k9h, k10h, k11h, k12h, k13h, k14h };
+}
+
+// The enum's methods: one arm per model, its generated type and parameter struct.
+macro_rules! chain_models {
+    ($($variant:ident: $model:ident, $params:ident;)*) => {
+        impl ChainModel {
             /// The generated model (compile-time matrices, printed parameters).
             pub fn model(self) -> &'static dyn Model {
-                match self { $(SeatedVariant::$variant => &$model,)* }
+                match self { $(ChainModel::$variant => &$model,)* }
             }
 
-            /// Linearizes the variant with the parameters of `chain`, through the generated
+            /// Linearizes the model with the parameters of `chain`, through the generated
             /// run-time path (`<Variant>Params::from(chain).linearize()`).
             ///
             /// ```
-            /// use humanvib_models::anthropometry::{Anthropometry, Chain, SeatedVariant, Truncation};
+            /// use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Truncation};
             ///
             /// let chain = Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed);
-            /// let sys = SeatedVariant::Thesis11Dof.linearize(&chain)?;
+            /// let sys = ChainModel::Thesis11Dof.linearize(&chain)?;
             /// assert_eq!(sys.dof(), 11);
             /// # Ok::<(), humanvib::ModelError>(())
             /// ```
             pub fn linearize(self, chain: &Chain) -> Result<LinearSystem, ModelError> {
-                match self { $(SeatedVariant::$variant => $params::from(chain).linearize(),)* }
+                match self { $(ChainModel::$variant => $params::from(chain).linearize(),)* }
             }
 
-            /// The variant's parameters from `chain`, as (name, SI value) in the parameter
+            /// The model's parameters from `chain`, as (name, SI value) in the parameter
             /// struct's field order.
             ///
             /// ```
-            /// use humanvib_models::anthropometry::{Anthropometry, Chain, SeatedVariant, Truncation};
+            /// use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Truncation};
             ///
             /// let chain = Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed);
-            /// let p = SeatedVariant::SeatedLumpedFree.parameters(&chain);
+            /// let p = ChainModel::SeatedLumpedFree.parameters(&chain);
             /// assert!(p.iter().any(|(n, _)| *n == "k8h"));
             /// assert!(!p.iter().any(|(n, _)| *n == "k4v"));
             /// ```
             pub fn parameters(self, chain: &Chain) -> Vec<(&'static str, f64)> {
                 match self {
-                    $(SeatedVariant::$variant => {
-                        let p = $params::from(chain);
-                        vec![$((stringify!($field), p.$field),)* $((stringify!($keep), p.$keep),)?]
-                    })*
+                    $(ChainModel::$variant => $params::from(chain).values(),)*
                 }
             }
         }
     };
 }
 
-variants! {
-    Thesis9Dof: Thesis9Dof, Thesis9DofParams, lumped = true,
-        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h };
-    Thesis11Dof: Thesis11Dof, Thesis11DofParams, lumped = false,
-        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
-          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h };
-    SeatedLumpedBackrest: SeatedLumpedBackrest, SeatedLumpedBackrestParams, lumped = true,
-        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h };
-    SeatedPendulumBackrest: SeatedPendulumBackrest, SeatedPendulumBackrestParams, lumped = false,
-        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
-          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h };
-    SeatedLumpedFree: SeatedLumpedFree, SeatedLumpedFreeParams, lumped = true,
-        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k8h };
-    SeatedPendulumFree: SeatedPendulumFree, SeatedPendulumFreeParams, lumped = false,
-        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
-          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k8h };
-    SeatedLumpedBackrestDamped: SeatedLumpedBackrestDamped, SeatedLumpedBackrestDampedParams,
-        lumped = true,
-        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h }
-        keep beta;
-    SeatedPendulumBackrestDamped: SeatedPendulumBackrestDamped,
-        SeatedPendulumBackrestDampedParams, lumped = false,
-        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
-          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k4v, k4h }
-        keep beta;
-    SeatedLumpedFreeDamped: SeatedLumpedFreeDamped, SeatedLumpedFreeDampedParams, lumped = true,
-        { m1, m2, m3, m5, m4, k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k8h }
-        keep beta;
-    SeatedPendulumFreeDamped: SeatedPendulumFreeDamped, SeatedPendulumFreeDampedParams,
-        lumped = false,
-        { m1, m2, m3, m5, m4, m6, m7, l1, l2,
-          k1v, k1h, k2v, k2h, k21, k32, k42, k43, k34, k54, k8h }
-        keep beta;
+chain_models! {
+    Thesis9Dof: Thesis9Dof, Thesis9DofParams;
+    Thesis11Dof: Thesis11Dof, Thesis11DofParams;
+    SeatedLumpedBackrest: SeatedLumpedBackrest, SeatedLumpedBackrestParams;
+    SeatedPendulumBackrest: SeatedPendulumBackrest, SeatedPendulumBackrestParams;
+    SeatedLumpedFree: SeatedLumpedFree, SeatedLumpedFreeParams;
+    SeatedPendulumFree: SeatedPendulumFree, SeatedPendulumFreeParams;
+    SeatedLumpedBackrestDamped: SeatedLumpedBackrestDamped, SeatedLumpedBackrestDampedParams;
+    SeatedPendulumBackrestDamped: SeatedPendulumBackrestDamped, SeatedPendulumBackrestDampedParams;
+    SeatedLumpedFreeDamped: SeatedLumpedFreeDamped, SeatedLumpedFreeDampedParams;
+    SeatedPendulumFreeDamped: SeatedPendulumFreeDamped, SeatedPendulumFreeDampedParams;
+    Standing15Seg: Standing15Seg, Standing15SegParams;
+    Standing15SegPlanar: Standing15SegPlanar, Standing15SegPlanarParams;
 }
 
-impl SeatedVariant {
-    /// Every variant, in the family's declaration order.
-    pub const ALL: [SeatedVariant; 10] = [
-        SeatedVariant::Thesis9Dof,
-        SeatedVariant::Thesis11Dof,
-        SeatedVariant::SeatedLumpedBackrest,
-        SeatedVariant::SeatedPendulumBackrest,
-        SeatedVariant::SeatedLumpedFree,
-        SeatedVariant::SeatedPendulumFree,
-        SeatedVariant::SeatedLumpedBackrestDamped,
-        SeatedVariant::SeatedPendulumBackrestDamped,
-        SeatedVariant::SeatedLumpedFreeDamped,
-        SeatedVariant::SeatedPendulumFreeDamped,
+impl ChainModel {
+    /// Every model, the seated family in its declaration order, then the standing body.
+    pub const ALL: [ChainModel; 12] = [
+        ChainModel::Thesis9Dof,
+        ChainModel::Thesis11Dof,
+        ChainModel::SeatedLumpedBackrest,
+        ChainModel::SeatedPendulumBackrest,
+        ChainModel::SeatedLumpedFree,
+        ChainModel::SeatedPendulumFree,
+        ChainModel::SeatedLumpedBackrestDamped,
+        ChainModel::SeatedPendulumBackrestDamped,
+        ChainModel::SeatedLumpedFreeDamped,
+        ChainModel::SeatedPendulumFreeDamped,
+        ChainModel::Standing15Seg,
+        ChainModel::Standing15SegPlanar,
     ];
 
     /// The public name, e.g. `thesis-9dof`.
@@ -515,18 +588,19 @@ impl SeatedVariant {
     }
 
     /// The variant with that public name.
-    pub fn from_name(name: &str) -> Option<SeatedVariant> {
-        SeatedVariant::ALL.into_iter().find(|v| v.name() == name)
+    pub fn from_name(name: &str) -> Option<ChainModel> {
+        ChainModel::ALL.into_iter().find(|v| v.name() == name)
     }
 
-    /// Number of coordinates (9 with lumped arms, 11 with the pendulum).
+    /// Number of coordinates (seated: 9 with lumped arms, 11 with the pendulum; standing:
+    /// 13 vertical, 26 planar).
     pub fn dof(self) -> usize {
         self.model().info().dof()
     }
 
     /// Whether the arms are a double pendulum (m4 the upper torso alone, m6, m7, l1, l2).
     pub fn has_pendulum_arms(self) -> bool {
-        use SeatedVariant::*;
+        use ChainModel::*;
         matches!(
             self,
             Thesis11Dof
@@ -537,21 +611,33 @@ impl SeatedVariant {
         )
     }
 
-    /// Whether the upper torso leans on a backrest (k4v, k4h), else k8h holds it.
+    /// Whether the upper torso leans on a backrest (k4v, k4h); a seated body without one
+    /// is held fore-and-aft by k8h.
     pub fn has_backrest(self) -> bool {
-        use SeatedVariant::*;
+        use ChainModel::*;
         !matches!(
             self,
             SeatedLumpedFree
                 | SeatedPendulumFree
                 | SeatedLumpedFreeDamped
                 | SeatedPendulumFreeDamped
+                | Standing15Seg
+                | Standing15SegPlanar
+        )
+    }
+
+    /// Whether this is the standing body (Table 3.2's masses and Table 3.4's springs as
+    /// parameters) rather than a seated variant (Tables 3.6 and 3.7).
+    pub fn is_standing(self) -> bool {
+        matches!(
+            self,
+            ChainModel::Standing15Seg | ChainModel::Standing15SegPlanar
         )
     }
 
     /// Whether the variant has dampers (c = beta k beside every spring).
     pub fn is_damped(self) -> bool {
-        use SeatedVariant::*;
+        use ChainModel::*;
         matches!(
             self,
             SeatedLumpedBackrestDamped
@@ -561,14 +647,14 @@ impl SeatedVariant {
         )
     }
 
-    /// The natural frequencies (Hz, ascending) of the variant with the parameters of
+    /// The natural frequencies (Hz, ascending) of the model with the parameters of
     /// `chain`.
     ///
     /// ```
-    /// use humanvib_models::anthropometry::{Anthropometry, Chain, SeatedVariant, Truncation};
+    /// use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Truncation};
     ///
     /// let chain = Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed);
-    /// let f = SeatedVariant::Thesis9Dof.frequencies_hz(&chain)?;
+    /// let f = ChainModel::Thesis9Dof.frequencies_hz(&chain)?;
     /// assert!((f[0] - 17.12).abs() < 0.05); // the thesis's lowest mode
     /// # Ok::<(), humanvib_models::anthropometry::FrequencyError>(())
     /// ```
@@ -578,16 +664,16 @@ impl SeatedVariant {
     }
 }
 
-impl fmt::Display for SeatedVariant {
+impl fmt::Display for ChainModel {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
     }
 }
 
-impl FromStr for SeatedVariant {
-    type Err = UnknownVariant;
+impl FromStr for ChainModel {
+    type Err = UnknownModel;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        SeatedVariant::from_name(s).ok_or_else(|| UnknownVariant(s.to_owned()))
+        ChainModel::from_name(s).ok_or_else(|| UnknownModel(s.to_owned()))
     }
 }
 

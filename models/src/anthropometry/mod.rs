@@ -10,7 +10,7 @@
 //!    I = 3.66 as printed or ln 39 ([`Truncation`]).
 //! 3. [`Chain`]: the joint springs of Table 3.4 (series combinations), the model springs of
 //!    Table 3.6 and the model masses of Table 3.7.
-//! 4. [`SeatedVariant`]: the parameters of each seated variant (`From<&Chain>` for every
+//! 4. [`ChainModel`]: the parameters of each seated variant (`From<&Chain>` for every
 //!    `<Variant>Params` of [`crate::thesis`]), linearized through the generated run-time
 //!    path, `Params::linearize()`.
 //! 5. Populations ([`population_frequencies`], [`sample_subjects`],
@@ -20,11 +20,11 @@
 //! consistent reading; `docs/anthropometry.md` lists each case and why.
 //!
 //! ```
-//! use humanvib_models::anthropometry::{Anthropometry, Chain, SeatedVariant, Truncation};
+//! use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Truncation};
 //!
 //! let subject = Anthropometry::indian_male_50().scaled(1.75, 68.0)?;
 //! let chain = Chain::new(&subject, Truncation::Printed);
-//! let f = SeatedVariant::Thesis9Dof.frequencies_hz(&chain).unwrap();
+//! let f = ChainModel::Thesis9Dof.frequencies_hz(&chain).unwrap();
 //! assert_eq!(f.len(), 9);
 //! # Ok::<(), humanvib_models::anthropometry::InvalidValue>(())
 //! ```
@@ -38,8 +38,8 @@ mod scaling;
 mod segments;
 
 pub use chain::{
-    ArmLengths, Chain, FrequencyError, JointSpring, ModelMasses, ModelSprings, SeatedVariant,
-    UnknownVariant,
+    ArmLengths, Chain, ChainModel, FrequencyError, JointSpring, ModelMasses, ModelSprings,
+    UnknownModel,
 };
 pub use dimensions::{Anthropometry, Dimension, DimensionKind, InvalidValue, PRESETS};
 pub use file::{DimensionsError, DimensionsErrorKind};

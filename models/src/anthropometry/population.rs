@@ -1,6 +1,6 @@
 //! Populations: many subjects through one model, in parallel, and their statistics.
 
-use super::chain::{Chain, FrequencyError, SeatedVariant};
+use super::chain::{Chain, ChainModel, FrequencyError};
 use super::dimensions::{Anthropometry, Dimension, DimensionKind};
 use super::segments::Truncation;
 use rand::SeedableRng;
@@ -16,16 +16,16 @@ const CHUNK: usize = 64;
 /// parallel (rayon's global pool), in the subjects' order, with [`Truncation::Printed`].
 ///
 /// ```
-/// use humanvib_models::anthropometry::{population_frequencies, Anthropometry, SeatedVariant};
+/// use humanvib_models::anthropometry::{population_frequencies, Anthropometry, ChainModel};
 ///
 /// let subjects = vec![Anthropometry::indian_male_50(); 3];
-/// let f = population_frequencies(&subjects, SeatedVariant::Thesis9Dof);
+/// let f = population_frequencies(&subjects, ChainModel::Thesis9Dof);
 /// assert_eq!(f.len(), 3);
 /// assert_eq!(f[0].as_ref().unwrap().len(), 9);
 /// ```
 pub fn population_frequencies(
     subjects: &[Anthropometry],
-    model: SeatedVariant,
+    model: ChainModel,
 ) -> Vec<Result<Vec<f64>, FrequencyError>> {
     population_frequencies_with(subjects, model, Truncation::Printed, |_| {})
 }
@@ -37,13 +37,13 @@ pub fn population_frequencies(
 ///
 /// ```
 /// use humanvib_models::anthropometry::{
-///     population_frequencies_with, Anthropometry, SeatedVariant, Truncation,
+///     population_frequencies_with, Anthropometry, ChainModel, Truncation,
 /// };
 /// use std::sync::atomic::{AtomicUsize, Ordering};
 ///
 /// let subjects = vec![Anthropometry::indian_male_50(); 100];
 /// let done = AtomicUsize::new(0);
-/// let f = population_frequencies_with(&subjects, SeatedVariant::Thesis11Dof, Truncation::Printed, |k| {
+/// let f = population_frequencies_with(&subjects, ChainModel::Thesis11Dof, Truncation::Printed, |k| {
 ///     done.fetch_add(k, Ordering::Relaxed);
 /// });
 /// assert_eq!(done.into_inner(), 100);
@@ -51,7 +51,7 @@ pub fn population_frequencies(
 /// ```
 pub fn population_frequencies_with(
     subjects: &[Anthropometry],
-    model: SeatedVariant,
+    model: ChainModel,
     truncation: Truncation,
     progress: impl Fn(usize) + Sync,
 ) -> Vec<Result<Vec<f64>, FrequencyError>> {
@@ -314,10 +314,10 @@ pub fn frequency_statistics(samples: &[Vec<f64>]) -> Vec<ModeStatistics> {
 /// `seed`, through `model`.
 ///
 /// ```
-/// use humanvib_models::anthropometry::{PopulationConfig, SeatedVariant};
+/// use humanvib_models::anthropometry::{PopulationConfig, ChainModel};
 ///
 /// let c = PopulationConfig { subjects: 10_000, seed: 7, ..Default::default() };
-/// assert_eq!(c.model, SeatedVariant::Thesis11Dof);
+/// assert_eq!(c.model, ChainModel::Thesis11Dof);
 /// assert_eq!(c.base.name(), "indian-male-50");
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -329,7 +329,7 @@ pub struct PopulationConfig {
     /// Seed of the sampling.
     pub seed: u64,
     /// The model.
-    pub model: SeatedVariant,
+    pub model: ChainModel,
     /// The spread of the dimensions.
     pub spread: Spread,
     /// The truncation integral of the stiffnesses.
@@ -343,7 +343,7 @@ impl Default for PopulationConfig {
             base: Anthropometry::indian_male_50(),
             subjects: 1000,
             seed: 0,
-            model: SeatedVariant::Thesis11Dof,
+            model: ChainModel::Thesis11Dof,
             spread: Spread::default(),
             truncation: Truncation::Printed,
         }
@@ -390,9 +390,9 @@ pub struct PopulationSummary {
 /// summarizes them per mode; `progress` as in [`population_frequencies_with`].
 ///
 /// ```
-/// use humanvib_models::anthropometry::{run_population, PopulationConfig, SeatedVariant};
+/// use humanvib_models::anthropometry::{run_population, PopulationConfig, ChainModel};
 ///
-/// let config = PopulationConfig { subjects: 50, seed: 1, model: SeatedVariant::Thesis9Dof, ..Default::default() };
+/// let config = PopulationConfig { subjects: 50, seed: 1, model: ChainModel::Thesis9Dof, ..Default::default() };
 /// let summary = run_population(&config, |_| {});
 /// assert_eq!((summary.succeeded, summary.failed), (50, 0));
 /// assert_eq!(summary.modes.len(), 9);

@@ -1,7 +1,7 @@
 //! The full report of a subject (`humanvib anthropometry`): every intermediate table and
 //! every seated variant's natural frequencies, as JSON or as text.
 
-use super::chain::{ArmLengths, Chain, FrequencyError, ModelMasses, ModelSprings, SeatedVariant};
+use super::chain::{ArmLengths, Chain, ChainModel, FrequencyError, ModelMasses, ModelSprings};
 use super::dimensions::{Anthropometry, Dimension};
 use super::segments::{
     BONE_MODULUS_PA, DENSITY_KG_PER_M3, TISSUE_MODULUS_PA, TRUNCATION_FACTOR, Truncation,
@@ -151,7 +151,7 @@ impl Report {
     pub fn new(subject: &Anthropometry, truncation: Truncation) -> Result<Report, FrequencyError> {
         let chain = Chain::new(subject, truncation);
         let mut models = Vec::new();
-        for v in SeatedVariant::ALL {
+        for v in ChainModel::ALL {
             let parameters = v
                 .parameters(&chain)
                 .into_iter()

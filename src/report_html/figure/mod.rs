@@ -8,6 +8,8 @@
 //! places the known bodies (the thesis's seated family, Fairley and Griffin's model); any
 //! other model gets a generic stacked layout.
 
+mod standing;
+
 use std::fmt::Write as _;
 
 use humanvib::LinearSystem;
@@ -116,6 +118,8 @@ pub struct Figure {
     pub known_layout: bool,
     /// A body resting rigidly on a support, drawn as a block (label, support index).
     rigid: Vec<(String, usize)>,
+    /// Seen from the front (left and right limbs side by side), not from the side.
+    pub frontal: bool,
 }
 
 /// The thesis family's bodies by index: name, position, drawing radius.
@@ -202,8 +206,11 @@ impl Figure {
             .collect();
         let mut figure = Figure::thesis(system)
             .or_else(|| Figure::fairley_griffin(system))
+            .or_else(|| Figure::standing(system))
             .unwrap_or_else(|| Figure::generic(system));
-        figure.supports = supports;
+        if figure.supports.is_empty() {
+            figure.supports = supports;
+        }
         for i in 0..figure.springs.len() {
             figure.springs[i].damper = figure.has_damper(system, &figure.springs[i]);
         }
@@ -304,6 +311,7 @@ impl Figure {
             supports: Vec::new(),
             known_layout: true,
             rigid: Vec::new(),
+            frontal: false,
         })
     }
 
@@ -341,6 +349,7 @@ impl Figure {
             supports: Vec::new(),
             known_layout: true,
             rigid: vec![("seated mass".into(), seat)],
+            frontal: false,
         })
     }
 
@@ -420,6 +429,7 @@ impl Figure {
             supports: Vec::new(),
             known_layout: false,
             rigid: Vec::new(),
+            frontal: false,
         }
     }
 
