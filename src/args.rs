@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use humanvib::iso2631::Weighting;
 use humanvib::response::{Axis, Damping, Sine};
-use humanvib_models::anthropometry::{ChainModel, Truncation};
+use humanvib_models::anthropometry::{ChainModel, GirthRadii, Truncation};
 
 /// Long description shown by `humanvib --help`.
 const LONG_ABOUT: &str = "\
@@ -150,7 +150,7 @@ pub enum Command {
     #[command(after_help = known_models_help())]
     Matrices(MatricesArgs),
     /// The thesis's anthropometric chain for one subject: every intermediate table and
-    /// every seated model's natural frequencies
+    /// the natural frequencies of the seated models and of the standing body
     Anthropometry(AnthropometryArgs),
     /// Natural frequencies of a sampled population of subjects: mean, standard deviation,
     /// 5th and 95th percentiles per mode
@@ -325,6 +325,17 @@ fn parse_weighting(text: &str) -> Result<Weighting, String> {
 /// Parses a seated variant's name.
 fn parse_variant(text: &str) -> Result<ChainModel, String> {
     text.parse::<ChainModel>().map_err(|e| e.to_string())
+}
+
+/// Parses a girth-radius choice.
+fn parse_girth_radii(text: &str) -> Result<GirthRadii, String> {
+    match text {
+        "printed" => Ok(GirthRadii::Printed),
+        "exact" => Ok(GirthRadii::Exact),
+        other => Err(format!(
+            "`{other}` is not a choice; expected printed or exact"
+        )),
+    }
 }
 
 /// Parses a truncation choice.
@@ -530,6 +541,10 @@ pub struct AnthropometryArgs {
     /// The subject.
     #[command(flatten)]
     pub subject: SubjectArgs,
+    /// The girth radii L/2pi of neck, arms and legs: `printed` (rounded to 0.01 cm, as
+    /// Table 3.2) or `exact`
+    #[arg(long, value_name = "R", default_value = "printed", value_parser = parse_girth_radii)]
+    pub girth_radii: GirthRadii,
     /// Print one JSON object (subject, constants, segments, joint_springs, model_springs,
     /// model_masses, arm_lengths_m, models) instead of the tables
     #[arg(long)]
@@ -545,7 +560,7 @@ pub struct PopulationArgs {
     /// Seed of the sampling (the same seed gives the same subjects)
     #[arg(long, value_name = "S", default_value = "0")]
     pub seed: u64,
-    /// The seated model
+    /// The model: a seated variant or the standing body (`humanvib list`)
     #[arg(long, value_name = "NAME", default_value = "thesis-11dof", value_parser = parse_variant)]
     pub model: ChainModel,
     /// Coefficient of variation of every dimension (normal, independent)

@@ -9,10 +9,11 @@ use crate::args::{AnthropometryArgs, SubjectArgs};
 use crate::commands::write_json;
 use crate::error::CliError;
 
-/// Prints every intermediate table and every seated model's frequencies, or the JSON.
+/// Prints every intermediate table and the frequencies of every model of the chain (seated
+/// and standing), or the JSON.
 pub fn run(args: &AnthropometryArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let subject = load_subject(&args.subject)?;
-    let report = Report::new(&subject, args.subject.truncation)
+    let report = Report::with(&subject, args.subject.truncation, args.girth_radii)
         .map_err(|e| CliError::Failed(format!("subject `{}`: {e}", subject.name())))?;
     if args.json {
         write_json(out, &report)

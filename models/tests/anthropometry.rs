@@ -5,8 +5,8 @@
 
 use humanvib::Model;
 use humanvib_models::anthropometry::{
-    Anthropometry, Chain, ChainModel, Dimension, Ellipsoid, Segment, TRUNCATION_LOG_EXACT,
-    TRUNCATION_LOG_PRINTED, Truncation,
+    Anthropometry, Chain, ChainModel, Dimension, Ellipsoid, GirthRadii, Segment,
+    TRUNCATION_LOG_EXACT, TRUNCATION_LOG_PRINTED, Truncation,
 };
 use humanvib_models::thesis::Thesis9Dof;
 
@@ -14,6 +14,14 @@ const TOL: f64 = 2e-3; // 0.2 %
 
 fn chain() -> Chain {
     Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed)
+}
+
+fn exact_radii_chain() -> Chain {
+    Chain::with(
+        &Anthropometry::indian_male_50(),
+        Truncation::Printed,
+        GirthRadii::Exact,
+    )
 }
 
 fn rel(got: f64, want: f64) -> f64 {
@@ -139,34 +147,68 @@ fn model_spring(c: &Chain, name: &str) -> f64 {
 }
 
 #[test]
-fn table_3_2_masses_within_0_2_percent_except_the_rounded_neck() {
+fn table_3_2_masses_within_0_2_percent() {
     let c = chain();
     for (segments, _, mass) in TABLE_3_2 {
         for s in segments {
-            if *s == Segment::Neck {
-                continue; // see the next test
-            }
             within(s.name(), c.segment(*s).mass_kg, mass, TOL);
         }
     }
 }
 
-/// The neck: the thesis rounds a = b = L9 / 2 pi = 5.3635 cm to 5.36 cm before computing
-/// M2, so the exact semi-axis gives 0.5503 kg, 0.23 % above the printed 0.549 kg; the
-/// table's own rounded semi-axes give 0.5496 kg, within 0.2 %. (docs/anthropometry.md)
+/// The neck: the thesis rounds a = b = L9 / 2 pi = 5.3635 cm to 5.36 cm (as Table 3.2
+/// prints it) before computing M2. The unrounded radius gives 0.5503 kg, 0.23 % above the
+/// printed 0.549 kg; the rounded one, the chain's default, 0.5496 kg. (docs/anthropometry.md)
 #[test]
 fn neck_mass_differs_by_the_rounding_of_its_semi_axis() {
-    let c = chain();
-    let neck = c.segment(Segment::Neck);
+    let exact = exact_radii_chain();
+    let neck = exact.segment(Segment::Neck);
     let r = rel(neck.mass_kg, 0.549);
     assert!((0.0020..0.0025).contains(&r), "neck {:+.4} %", 100.0 * r);
     assert!((neck.ellipsoid.a_m * 100.0 - 33.7 / (2.0 * std::f64::consts::PI)).abs() < 1e-12);
-    let rounded = Ellipsoid {
-        a_m: 0.0536,
-        b_m: 0.0536,
-        c_m: 0.043,
-    };
-    within("neck with a = b = 5.36 cm", rounded.mass_kg(), 0.549, TOL);
+    let printed = chain();
+    let rounded = printed.segment(Segment::Neck);
+    assert_eq!(
+        (rounded.ellipsoid.a_m, rounded.ellipsoid.b_m),
+        (0.0536, 0.0536)
+    );
+    let by_hand = 1062.0 * 4.0 / 3.0 * std::f64::consts::PI * 0.0536 * 0.0536 * 0.043;
+    assert!((rounded.mass_kg - by_hand).abs() < 1e-12);
+    within("neck with a = b = 5.36 cm", rounded.mass_kg, 0.549, TOL);
+    // Only the girth radii are rounded: the other semi-axes are exact either way.
+    for s in [
+        Segment::Head,
+        Segment::UpperTorso,
+        Segment::CentralTorso,
+        Segment::LowerTorso,
+        Segment::RightFoot,
+    ] {
+        assert_eq!(exact.segment(s), printed.segment(s), "{s}");
+    }
+}
+
+/// With unrounded girth radii every table value but the neck's mass is still within 0.2 %.
+#[test]
+fn exact_girth_radii_keep_every_other_value_within_0_2_percent() {
+    let c = exact_radii_chain();
+    for (segments, _, mass) in TABLE_3_2 {
+        for s in segments.iter().filter(|s| **s != Segment::Neck) {
+            within(s.name(), c.segment(*s).mass_kg, mass, TOL);
+        }
+    }
+    for (i, sv, sh) in TABLE_3_3 {
+        let p = c.segment(Segment::from_number(i).unwrap());
+        within(&format!("S{i}v"), p.sv_n_per_m, sv * 1e3, TOL);
+        within(&format!("S{i}h"), p.sh_n_per_m, sh * 1e3, TOL);
+    }
+    for (k, v, h) in TABLE_3_4 {
+        let j = c.joint_spring(k).unwrap();
+        within(&format!("{k}v"), j.vertical_n_per_m, v * 1e3, TOL);
+        within(&format!("{k}h"), j.horizontal_n_per_m, h * 1e3, TOL);
+    }
+    for (k, v) in TABLE_3_6 {
+        within(k, model_spring(&c, k), v * 1e3, TOL);
+    }
 }
 
 #[test]
@@ -329,9 +371,14 @@ fn contradiction_8_upper_leg_formula_is_negative() {
         TOL,
     );
 
-    let ul = chain().segment(Segment::RightUpperLeg).ellipsoid;
+    let ul = exact_radii_chain()
+        .segment(Segment::RightUpperLeg)
+        .ellipsoid;
     assert!((ul.a_m - ul.c_m).abs() < 1e-15);
     assert!((ul.a_m * 100.0 - cm(Dimension::L25) / std::f64::consts::TAU).abs() < 1e-12);
+    // As printed, the radius rounded to 0.01 cm: 6.75 cm.
+    let printed = chain().segment(Segment::RightUpperLeg).ellipsoid;
+    assert_eq!((printed.a_m, printed.c_m), (0.0675, 0.0675));
     assert!((ul.b_m - s.get(Dimension::L33)).abs() < 1e-15);
 }
 
@@ -343,7 +390,9 @@ fn contradiction_9_lower_leg_b_is_the_calf_girth() {
     let tau = std::f64::consts::TAU;
     let printed_b = s.get_cm(Dimension::L25) / tau;
     assert!((printed_b - 6.748).abs() < 1e-3, "{printed_b}");
-    let ll = chain().segment(Segment::RightLowerLeg).ellipsoid;
+    let ll = exact_radii_chain()
+        .segment(Segment::RightLowerLeg)
+        .ellipsoid;
     assert!((ll.b_m * 100.0 - s.get_cm(Dimension::L27) / tau).abs() < 1e-12);
     let with_printed_b = Ellipsoid {
         b_m: printed_b / 100.0,

@@ -1,14 +1,15 @@
 //! Scaling, populations, statistics and the report's JSON.
 
 use humanvib_models::anthropometry::{
-    Anthropometry, Chain, ChainModel, Dimension, InvalidValue, PopulationConfig, Report, Spread,
-    Truncation, frequency_statistics, population_frequencies, population_frequencies_with,
-    run_population, sample_subjects,
+    Anthropometry, Chain, ChainModel, Dimension, GirthRadii, InvalidValue, PopulationConfig,
+    Report, Spread, Truncation, frequency_statistics, population_frequencies,
+    population_frequencies_with, run_population, sample_subjects,
 };
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+/// The 15 ellipsoids' mass, unrounded (the geometry the scaling rule is exact for).
 fn segment_mass(s: &Anthropometry) -> f64 {
-    Chain::new(s, Truncation::Printed).segment_mass_kg()
+    Chain::with(s, Truncation::Printed, GirthRadii::Exact).segment_mass_kg()
 }
 
 // ---- Scaling ----
@@ -159,9 +160,10 @@ fn sampling_is_reproducible_and_has_the_stated_spread() {
         assert!((mean - 1.0).abs() < 0.006, "{d}: mean {mean}");
         assert!((sd - spread.cv(d)).abs() < 0.005, "{d}: s.d. {sd}");
     }
-    // Body mass follows the ellipsoids.
+    // Body mass follows the ellipsoids (as the chain computes them).
     let s = &a[3];
-    let want = base.body_mass_kg() * segment_mass(s) / segment_mass(&base);
+    let chain_mass = |s: &Anthropometry| Chain::new(s, Truncation::Printed).segment_mass_kg();
+    let want = base.body_mass_kg() * chain_mass(s) / chain_mass(&base);
     assert!((s.body_mass_kg() - want).abs() < 1e-12);
     // No spread: the base subject again.
     let same = sample_subjects(&base, 3, &Spread::uniform(0.0).unwrap(), 1);

@@ -2,7 +2,7 @@
 //! masses (Table 3.7), and the parameters of every seated variant and of the standing body.
 
 use super::dimensions::{Anthropometry, Dimension};
-use super::segments::{Segment, SegmentProperties, Truncation};
+use super::segments::{GirthRadii, Segment, SegmentProperties, Truncation};
 use crate::standing::{
     Standing15Seg, Standing15SegParams, Standing15SegPlanar, Standing15SegPlanarParams,
 };
@@ -185,6 +185,8 @@ pub struct ArmLengths {
 pub struct Chain {
     /// The truncation integral the stiffnesses use.
     pub truncation: Truncation,
+    /// How the girth radii are taken.
+    pub girth_radii: GirthRadii,
     /// The 15 segments, in [`Segment::ALL`] order.
     pub segments: [SegmentProperties; 15],
     /// Table 3.4's 14 springs, K1 ... K14.
@@ -198,9 +200,26 @@ pub struct Chain {
 }
 
 impl Chain {
-    /// Runs the chain for `subject`.
+    /// Runs the chain for `subject`, the girth radii rounded as printed
+    /// ([`GirthRadii::Printed`]).
     pub fn new(subject: &Anthropometry, truncation: Truncation) -> Self {
-        let segments = Segment::ALL.map(|s| SegmentProperties::of(s, subject, truncation));
+        Chain::with(subject, truncation, GirthRadii::Printed)
+    }
+
+    /// Runs the chain for `subject`, the girth radii taken as `radii` says.
+    ///
+    /// ```
+    /// use humanvib_models::anthropometry::{Anthropometry, Chain, GirthRadii, Segment, Truncation};
+    ///
+    /// let s = Anthropometry::indian_male_50();
+    /// let printed = Chain::new(&s, Truncation::Printed);
+    /// let exact = Chain::with(&s, Truncation::Printed, GirthRadii::Exact);
+    /// let neck = |c: &Chain| c.segment(Segment::Neck).mass_kg;
+    /// assert!((neck(&printed) / 0.549 - 1.0).abs() < 2e-3); // Table 3.2, M2
+    /// assert!(neck(&exact) > neck(&printed));
+    /// ```
+    pub fn with(subject: &Anthropometry, truncation: Truncation, radii: GirthRadii) -> Self {
+        let segments = Segment::ALL.map(|s| SegmentProperties::with(s, subject, truncation, radii));
         let seg = |s: Segment| segments[s.index()];
         let joint_springs = JOINTS.map(|(designation, parts)| {
             // One segment alone, or two in series.
@@ -257,6 +276,7 @@ impl Chain {
         };
         Chain {
             truncation,
+            girth_radii: radii,
             segments,
             joint_springs,
             model_springs,

@@ -53,7 +53,7 @@ pub use report::{
 };
 pub use scaling::ScaleFactors;
 pub use segments::{
-    BONE_MODULUS_PA, DENSITY_KG_PER_M3, Ellipsoid, Segment, SegmentProperties, TISSUE_MODULUS_PA,
-    TRUNCATION_FACTOR, TRUNCATION_LOG_EXACT, TRUNCATION_LOG_PRINTED, Truncation,
+    BONE_MODULUS_PA, DENSITY_KG_PER_M3, Ellipsoid, GirthRadii, Segment, SegmentProperties,
+    TISSUE_MODULUS_PA, TRUNCATION_FACTOR, TRUNCATION_LOG_EXACT, TRUNCATION_LOG_PRINTED, Truncation,
     elastic_modulus_pa,
 };

@@ -4,8 +4,8 @@
 use super::chain::{ArmLengths, Chain, ChainModel, FrequencyError, ModelMasses, ModelSprings};
 use super::dimensions::{Anthropometry, Dimension};
 use super::segments::{
-    BONE_MODULUS_PA, DENSITY_KG_PER_M3, TISSUE_MODULUS_PA, TRUNCATION_FACTOR, Truncation,
-    elastic_modulus_pa,
+    BONE_MODULUS_PA, DENSITY_KG_PER_M3, GirthRadii, TISSUE_MODULUS_PA, TRUNCATION_FACTOR,
+    Truncation, elastic_modulus_pa,
 };
 use serde::ser::{Serialize, SerializeMap, Serializer};
 use std::fmt::{self, Write};
@@ -70,6 +70,8 @@ pub struct ConstantsSection {
     pub truncation_log: f64,
     /// `printed` (3.66) or `exact` (ln 39).
     pub truncation: &'static str,
+    /// `printed` (girth radii L / 2 pi rounded to 0.01 cm, as Table 3.2) or `exact`.
+    pub girth_radii: &'static str,
 }
 
 /// A row of Tables 3.2 and 3.3.
@@ -142,14 +144,32 @@ pub struct Report {
     pub model_masses: ModelMasses,
     /// The arms' pendulum lengths l1 = L17, l2 = L18, m.
     pub arm_lengths_m: ArmLengths,
-    /// Every seated variant by name.
+    /// Every model of [`ChainModel::ALL`] by name.
     pub models: Ordered<ModelSection>,
 }
 
 impl Report {
-    /// Runs the chain for `subject` and linearizes every seated variant with it.
+    /// Runs the chain for `subject` (girth radii rounded as printed) and linearizes every
+    /// model of [`ChainModel::ALL`] with it.
     pub fn new(subject: &Anthropometry, truncation: Truncation) -> Result<Report, FrequencyError> {
-        let chain = Chain::new(subject, truncation);
+        Report::with(subject, truncation, GirthRadii::Printed)
+    }
+
+    /// As [`Report::new`], the girth radii taken as `radii` says.
+    ///
+    /// ```
+    /// use humanvib_models::anthropometry::{Anthropometry, GirthRadii, Report, Truncation};
+    ///
+    /// let r = Report::with(&Anthropometry::indian_male_50(), Truncation::Exact, GirthRadii::Exact)?;
+    /// assert_eq!((r.constants.truncation, r.constants.girth_radii), ("exact", "exact"));
+    /// # Ok::<(), humanvib_models::anthropometry::FrequencyError>(())
+    /// ```
+    pub fn with(
+        subject: &Anthropometry,
+        truncation: Truncation,
+        radii: GirthRadii,
+    ) -> Result<Report, FrequencyError> {
+        let chain = Chain::with(subject, truncation, radii);
         let mut models = Vec::new();
         for v in ChainModel::ALL {
             let parameters = v
@@ -186,6 +206,7 @@ impl Report {
                 truncation_factor: TRUNCATION_FACTOR,
                 truncation_log: truncation.log_factor(),
                 truncation: truncation.name(),
+                girth_radii: radii.name(),
             },
             segments: chain
                 .segments
@@ -244,14 +265,20 @@ impl fmt::Display for Report {
         );
         let _ = writeln!(
             o,
-            "Density {} kg/m^3; E = sqrt({:e} Pa x {:e} Pa) = {:.5e} Pa; t = {}, I = {} ({})",
+            "Density {} kg/m^3; E = sqrt({:e} Pa x {:e} Pa) = {:.5e} Pa; t = {}, I = {} ({}); \
+             girth radii {}",
             c.density_kg_per_m3,
             c.bone_modulus_pa,
             c.tissue_modulus_pa,
             c.elastic_modulus_pa,
             c.truncation_factor,
             c.truncation_log,
-            c.truncation
+            c.truncation,
+            if c.girth_radii == "printed" {
+                "rounded to 0.01 cm as printed"
+            } else {
+                "exact"
+            }
         );
 
         let _ = writeln!(o, "\nTable 3.1  Dimensions (cm)");
@@ -372,13 +399,20 @@ impl fmt::Display for Report {
         );
 
         let _ = writeln!(o, "\nNatural frequencies (Hz)");
+        let width = self
+            .models
+            .0
+            .iter()
+            .map(|(n, _)| n.len())
+            .max()
+            .unwrap_or(0);
         for (name, sec) in &self.models.0 {
             let fs: Vec<String> = sec
                 .frequencies_hz
                 .iter()
                 .map(|x| format!("{x:.3}"))
                 .collect();
-            let _ = writeln!(o, "  {name:<25} {}", fs.join("  "));
+            let _ = writeln!(o, "  {name:<width$}  {}", fs.join("  "));
         }
         f.write_str(&o)
     }

@@ -108,15 +108,19 @@ impl Anthropometry {
     /// times s = `stature_m` / L1, every girth, breadth and depth times w, with w such that
     /// the 15 segments' mass scales exactly as the body mass does (see
     /// [`Anthropometry::scale_factors`] and `docs/anthropometry.md`). The result has the
-    /// given stature (L1) and body mass, and keeps the name.
+    /// given stature (L1) and body mass, and keeps the name. The rule is exact for the
+    /// unrounded ellipsoids ([`GirthRadii::Exact`](super::GirthRadii)); with the girth radii
+    /// rounded to 0.01 cm as printed, the masses scale to within that rounding (< 0.2 %).
     ///
     /// ```
-    /// use humanvib_models::anthropometry::{Anthropometry, Chain, Dimension, Truncation};
+    /// use humanvib_models::anthropometry::{Anthropometry, Chain, GirthRadii, Truncation};
     ///
     /// let base = Anthropometry::indian_male_50();
     /// let big = base.scaled(1.80, 75.0)?;
     /// assert!((big.stature_m() - 1.80).abs() < 1e-12);
-    /// let mass = |s: &Anthropometry| Chain::new(s, Truncation::Printed).segment_mass_kg();
+    /// let mass = |s: &Anthropometry| {
+    ///     Chain::with(s, Truncation::Printed, GirthRadii::Exact).segment_mass_kg()
+    /// };
     /// assert!((mass(&big) / mass(&base) - 75.0 / 54.0).abs() < 1e-12);
     /// # Ok::<(), humanvib_models::anthropometry::InvalidValue>(())
     /// ```

@@ -69,6 +69,48 @@ impl Truncation {
     }
 }
 
+/// How the radii of the round segments, a girth over 2 pi (neck, arms, legs), are taken.
+///
+/// They are the only semi-axes that are not exact in 0.005 cm (the others are halves and
+/// quarters of dimensions measured to 0.1 cm), and Table 3.2 prints them rounded to
+/// 0.01 cm; the thesis computed its masses and stiffnesses from the rounded radii (the
+/// neck: a = 33.7 / 2 pi = 5.3635 cm printed and used as 5.36 cm, M2 = 0.549 kg).
+///
+/// ```
+/// use humanvib_models::anthropometry::GirthRadii;
+///
+/// assert_eq!(GirthRadii::default(), GirthRadii::Printed);
+/// assert_eq!(GirthRadii::Printed.apply(0.053635), 0.0536);
+/// assert_eq!(GirthRadii::Exact.apply(0.053635), 0.053635);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum GirthRadii {
+    /// Rounded to 0.01 cm, as Table 3.2 prints them: reproduces the thesis's masses.
+    #[default]
+    Printed,
+    /// Unrounded, L / 2 pi.
+    Exact,
+}
+
+impl GirthRadii {
+    /// A girth radius (m) taken this way.
+    pub fn apply(self, radius_m: f64) -> f64 {
+        match self {
+            // 0.01 cm = 1e-4 m.
+            GirthRadii::Printed => (radius_m * 1e4).round() / 1e4,
+            GirthRadii::Exact => radius_m,
+        }
+    }
+
+    /// `printed` or `exact`.
+    pub fn name(self) -> &'static str {
+        match self {
+            GirthRadii::Printed => "printed",
+            GirthRadii::Exact => "exact",
+        }
+    }
+}
+
 /// One of the 15 ellipsoid segments of the Nigam-Malik body.
 ///
 /// ```
@@ -202,6 +244,9 @@ impl Segment {
     /// upper legs a = c = L25 / 2 pi, b = L33 (the formula c = (L2 - L17 - L23) / 2 is
     /// negative), and lower legs b = L27 / 2 pi (not L25 / 2 pi).
     ///
+    /// The girth radii are unrounded here; [`Segment::semi_axes_with`] rounds them as
+    /// printed.
+    ///
     /// ```
     /// use humanvib_models::anthropometry::{Anthropometry, Segment};
     ///
@@ -209,8 +254,20 @@ impl Segment {
     /// assert!((e.a_m - 0.0735).abs() < 1e-12 && (e.c_m - 0.0935).abs() < 1e-12);
     /// ```
     pub fn semi_axes(self, s: &Anthropometry) -> Ellipsoid {
+        self.semi_axes_with(s, GirthRadii::Exact)
+    }
+
+    /// The semi-axes with the girth radii (L / 2 pi) taken as `radii` says.
+    ///
+    /// ```
+    /// use humanvib_models::anthropometry::{Anthropometry, GirthRadii, Segment};
+    ///
+    /// let e = Segment::Neck.semi_axes_with(&Anthropometry::indian_male_50(), GirthRadii::Printed);
+    /// assert_eq!((e.a_m, e.b_m), (0.0536, 0.0536)); // Table 3.2: 5.36 cm
+    /// ```
+    pub fn semi_axes_with(self, s: &Anthropometry, radii: GirthRadii) -> Ellipsoid {
         let l = |d: Dimension| s.get(d);
-        let round = |d: Dimension| s.get(d) / TAU; // radius of a circular girth
+        let round = |d: Dimension| radii.apply(s.get(d) / TAU); // radius of a circular girth
         let (a, b, c) = match self {
             Segment::Head => (l(L7) / 2.0, l(L7) / 2.0, l(L6) / 2.0),
             Segment::Neck => (round(L9), round(L9), l(L32)),
@@ -319,7 +376,8 @@ pub struct SegmentProperties {
 }
 
 impl SegmentProperties {
-    /// The properties of `segment` for `subject`.
+    /// The properties of `segment` for `subject`, with the girth radii rounded as printed
+    /// ([`GirthRadii::Printed`]).
     ///
     /// ```
     /// use humanvib_models::anthropometry::{Anthropometry, Segment, SegmentProperties, Truncation};
@@ -328,7 +386,27 @@ impl SegmentProperties {
     /// assert!((p.sv_n_per_m / 645.93e3 - 1.0).abs() < 2e-3); // Table 3.3, S1
     /// ```
     pub fn of(segment: Segment, subject: &Anthropometry, truncation: Truncation) -> Self {
-        let e = segment.semi_axes(subject);
+        Self::with(segment, subject, truncation, GirthRadii::Printed)
+    }
+
+    /// The properties of `segment` for `subject`, the girth radii taken as `radii` says.
+    ///
+    /// ```
+    /// use humanvib_models::anthropometry::{
+    ///     Anthropometry, GirthRadii, Segment, SegmentProperties, Truncation,
+    /// };
+    ///
+    /// let s = Anthropometry::indian_male_50();
+    /// let exact = SegmentProperties::with(Segment::Neck, &s, Truncation::Printed, GirthRadii::Exact);
+    /// assert!((exact.mass_kg / 0.549 - 1.0 - 0.0023).abs() < 1e-4); // 0.23 % above M2
+    /// ```
+    pub fn with(
+        segment: Segment,
+        subject: &Anthropometry,
+        truncation: Truncation,
+        radii: GirthRadii,
+    ) -> Self {
+        let e = segment.semi_axes_with(subject, radii);
         Self {
             segment,
             ellipsoid: e,
