@@ -8,7 +8,9 @@
 
 use humanvib::Model;
 use humanvib::modal::solve;
-use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Segment, Truncation};
+use humanvib_models::anthropometry::{
+    Anthropometry, Chain, ChainModel, GirthRadii, Segment, Truncation,
+};
 use humanvib_models::thesis::{Thesis9Dof, Thesis11Dof};
 use nalgebra::DMatrix;
 
@@ -159,38 +161,52 @@ fn diff(computed: f64, printed: f64) -> String {
 fn main() {
     let subject = Anthropometry::indian_male_50();
     let c = Chain::new(&subject, Truncation::Printed);
+    let exact_radii = Chain::with(&subject, Truncation::Printed, GirthRadii::Exact);
 
     println!("### Table 3.2: ellipsoid semi-axes (cm) and masses (kg)\n");
-    println!("| segment | quantity | printed | computed | difference |");
-    println!("| --- | --- | ---: | ---: | ---: |");
+    println!(
+        "Computed: the girth radii L / 2 pi rounded to 0.01 cm as the table prints them (the \
+         chain's default); the last two columns with them unrounded (`GirthRadii::Exact`).\n"
+    );
+    println!("| segment | quantity | printed | computed | difference | exact radii | difference |");
+    println!("| --- | --- | ---: | ---: | ---: | ---: | ---: |");
     let mut printed_sum = 0.0;
     for (label, seg, axes, symbol, mass) in TABLE_3_2 {
         let p = c.segment(seg);
-        let e = p.ellipsoid;
+        let x = exact_radii.segment(seg);
+        let (e, ex) = (p.ellipsoid, x.ellipsoid);
         let got = [e.a_m * 100.0, e.b_m * 100.0, e.c_m * 100.0];
+        let got_exact = [ex.a_m * 100.0, ex.b_m * 100.0, ex.c_m * 100.0];
         for (i, axis) in ["a", "b", "c"].iter().enumerate() {
             println!(
-                "| {label} | {axis} | {} | {:.4} | {} |",
+                "| {label} | {axis} | {} | {:.4} | {} | {:.4} | {} |",
                 axes[i],
                 got[i],
-                diff(got[i], axes[i])
+                diff(got[i], axes[i]),
+                got_exact[i],
+                diff(got_exact[i], axes[i])
             );
         }
         println!(
-            "| {label} | {symbol} | {mass} | {:.4} | {} |",
+            "| {label} | {symbol} | {mass} | {:.4} | {} | {:.4} | {} |",
             p.mass_kg,
-            diff(p.mass_kg, mass)
+            diff(p.mass_kg, mass),
+            x.mass_kg,
+            diff(x.mass_kg, mass)
         );
         printed_sum += if symbol.contains(',') { 2.0 } else { 1.0 } * mass;
     }
     let total = c.segment_mass_kg();
+    let total_exact = exact_radii.segment_mass_kg();
     println!(
-        "| all 15 | sum of masses | {printed_sum:.3} | {total:.4} | {} |",
-        diff(total, printed_sum)
+        "| all 15 | sum of masses | {printed_sum:.3} | {total:.4} | {} | {total_exact:.4} | {} |",
+        diff(total, printed_sum),
+        diff(total_exact, printed_sum)
     );
     println!(
-        "| all 15 | stated body mass | 54 | {total:.4} | {} |",
-        diff(total, 54.0)
+        "| all 15 | stated body mass | 54 | {total:.4} | {} | {total_exact:.4} | {} |",
+        diff(total, 54.0),
+        diff(total_exact, 54.0)
     );
 
     println!("\n### Table 3.3: segment stiffness (kN/m)\n");
@@ -374,5 +390,23 @@ fn main() {
             diff(f, MB_TABLE_6_1[i]),
             diff(f, MB_6_2_1[i])
         );
+    }
+
+    // The standing body has no printed frequencies; its parameters are Tables 3.2 and 3.4.
+    println!("\n### standing-15seg: the printed parameters against the chain (Hz)\n");
+    println!(
+        "The thesis prints no frequencies for the standing body; its parameters are Table \
+         3.2's masses and Table 3.4's springs, printed or from the chain.\n"
+    );
+    println!("| mode | printed parameters | chain | difference |");
+    println!("| ---: | ---: | ---: | ---: |");
+    let standing_printed = humanvib_models::standing::Standing15Seg
+        .linear_system()
+        .modes()
+        .expect("sound")
+        .frequencies_hz();
+    let standing = ChainModel::Standing15Seg.frequencies_hz(&c).expect("sound");
+    for (i, (p, f)) in standing_printed.iter().zip(&standing).enumerate() {
+        println!("| {} | {p:.3} | {f:.3} | {} |", i + 1, diff(*f, *p));
     }
 }
