@@ -51,3 +51,17 @@ pub mod __private {
     pub use nalgebra;
     pub use num_dual;
 }
+
+// The Rust examples of the user guide and the README compile and run as doctests, so the
+// documentation cannot drift from the language.
+#[cfg(doctest)]
+#[doc = include_str!("../../docs/language.md")]
+struct LanguageReference;
+
+#[cfg(doctest)]
+#[doc = include_str!("../../docs/tutorial.md")]
+struct Tutorial;
+
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+struct Readme;
