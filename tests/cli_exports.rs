@@ -412,6 +412,27 @@ fn anthropometry_json_and_text() {
     ] {
         assert!(text.contains(needle), "`{needle}` not in {text}");
     }
+    // The standing body from the same chain: 13 vertical modes, the planar 26.
+    for (name, dof) in [("standing-15seg", 13), ("standing-15seg-planar", 26)] {
+        let f = v["models"][name]["frequencies_hz"].as_array().unwrap();
+        assert_eq!(f.len(), dof, "{name}");
+    }
+    // Table 3.2, M2 = 0.549 kg: the neck from its radius rounded as printed (5.36 cm),
+    // and 0.23 % heavier with the radius unrounded.
+    let neck = |v: &serde_json::Value| {
+        let s = v["segments"].as_array().unwrap();
+        let n = s.iter().find(|s| s["name"] == "neck").unwrap();
+        (n["a_m"].as_f64().unwrap(), n["mass_kg"].as_f64().unwrap())
+    };
+    let (a, m) = neck(&v);
+    assert_eq!(a, 0.0536);
+    assert!((m / 0.549 - 1.0).abs() < 2e-3, "{m}");
+    assert_eq!(v["constants"]["girth_radii"], "printed");
+    let exact = json(&["anthropometry", "--girth-radii", "exact", "--json"]);
+    let (a, m) = neck(&exact);
+    assert!((a - 0.337 / std::f64::consts::TAU).abs() < 1e-15);
+    assert!((m / 0.549 - 1.0 - 0.0023).abs() < 1e-4, "{m}");
+    assert_eq!(exact["constants"]["girth_radii"], "exact");
     // The preset's file gives the same report.
     let file = concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -490,4 +511,15 @@ fn population_statistics_per_mode() {
     );
     let o = humanvib(&args);
     assert!(o.stderr.is_empty(), "no progress bar without a terminal");
+    // The standing body too: 13 vertical modes.
+    let v = json(&[
+        "population",
+        "--subjects",
+        "50",
+        "--model",
+        "standing-15seg",
+        "--json",
+    ]);
+    assert_eq!(v["model"], "standing-15seg");
+    assert_eq!(v["modes"].as_array().unwrap().len(), 13);
 }
