@@ -172,7 +172,7 @@ pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
 }
 
 /// A mistake in a model read from text, with its position.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct TextError {
     /// Line, counting from 1.
     pub line: usize,
@@ -182,8 +182,8 @@ pub struct TextError {
     pub message: String,
 }
 
-/// Compiles a model (or family) written as text, as in a model file. Every error is returned,
-/// in source order, with its line and column.
+/// Compiles a model (or family) written as text, as in a model file. Every error is returned
+/// once, in source order, with its line and column.
 pub fn compile_text(text: &str) -> Result<Family, Vec<TextError>> {
     let tokens: TokenStream = text.parse().map_err(|e: proc_macro2::LexError| {
         let s = e.span().start();
@@ -205,6 +205,9 @@ pub fn compile_text(text: &str) -> Result<Family, Vec<TextError>> {
                 }
             })
             .collect();
+        // A mistake in a guard is found once per variant that reads it: report it once.
+        let mut seen = std::collections::HashSet::new();
+        v.retain(|e| seen.insert(e.clone()));
         v.sort_by_key(|e| (e.line, e.column));
         v
     })

@@ -484,6 +484,20 @@ fn assign(input: ParseStream) -> syn::Result<Assign> {
     let name: Ident = input.parse()?;
     input.parse::<Token![=]>()?;
     let value = signed_quantity(input)?;
+    // `10 kN/meter`: the unit stops before a name that is not a unit; in a value nothing
+    // else may follow, so that name is a misspelt part of the unit.
+    let f = input.fork();
+    if (f.parse::<Token![*]>().is_ok() || f.parse::<Token![/]>().is_ok())
+        && let Ok(id) = f.parse::<Ident>()
+    {
+        return Err(syn::Error::new(
+            id.span(),
+            format!(
+                "unknown unit `{id}` in this value's unit (known units: {})",
+                units::symbol_list()
+            ),
+        ));
+    }
     if !input.is_empty() {
         return Err(input.error(
             "a value is a number with a unit, e.g. `m4 = 10.395 kg`; nothing may follow it",
