@@ -784,6 +784,13 @@ impl Figure {
         let mid = ((p.0 + q.0) / 2.0, (p.1 + q.1) / 2.0);
         let (ux, uy) = unit((q.0 - p.0, q.1 - p.1));
         let side = if spring.damper { 15.0 } else { 9.0 };
+        // A spring drawn beside another between the same bodies, on its right: its name on
+        // the right too, clear of the other's.
+        let side = if spring.lane < 0.0 && matches!(spring.b, End::Body(_)) {
+            -side
+        } else {
+            side
+        };
         let (lx, ly) = (mid.0 - uy * side, mid.1 + ux * side);
         let anchor = if -uy * side >= 0.0 { "start" } else { "end" };
         let _ = write!(

@@ -43,8 +43,9 @@ const JOINTS: [(usize, usize); 14] = [
     (13, 15),
 ];
 
-/// Sideways offset of the horizontal springs' drawings from the vertical ones', m.
-const HORIZONTAL_LANE: f64 = 0.045;
+/// Sideways offset of the horizontal springs' drawings from the vertical ones', m (to their
+/// right, with their names on the right).
+const HORIZONTAL_LANE: f64 = -0.045;
 
 impl Figure {
     /// The standing body: coordinates `z_<segment>` (and `x_<segment>`) of its segments,
