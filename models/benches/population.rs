@@ -57,6 +57,20 @@ fn stages(c: &mut Criterion) {
         b.iter(|| Chain::new(black_box(&subject), Truncation::Printed))
     });
     g.bench_function("linearize", |b| b.iter(|| black_box(&params).linearize()));
+    g.bench_function("mass_and_stiffness", |b| {
+        b.iter(|| black_box(&params).mass_and_stiffness())
+    });
+    let ms = params.mass_and_stiffness().expect("sound");
+    g.bench_function("eigenvalue_frequencies", |b| {
+        b.iter(|| black_box(&ms).frequencies_hz())
+    });
+    g.bench_function("fast_frequencies", |b| {
+        b.iter(|| {
+            Thesis11DofParams::from(black_box(&chain))
+                .mass_and_stiffness()
+                .map(|m| m.frequencies_hz())
+        })
+    });
     g.bench_function("modes", |b| b.iter(|| black_box(&sys).modes()));
     let plain = SolveOptions {
         refinement_steps: 0,

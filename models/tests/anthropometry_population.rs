@@ -140,7 +140,13 @@ fn results_keep_the_subjects_order_and_match_the_single_computation() {
         let one = model
             .frequencies_hz(&Chain::new(s, Truncation::Printed))
             .unwrap();
-        assert_eq!(r.as_ref().unwrap(), &one);
+        // The population path computes M and K by specialized code and the frequencies
+        // from eigenvalues alone: the same numbers to rounding, not to the bit.
+        let r = r.as_ref().unwrap();
+        assert_eq!(r.len(), one.len());
+        for (a, b) in r.iter().zip(&one) {
+            assert!((a - b).abs() <= 1e-10 * b, "{a} vs {b}");
+        }
     }
 }
 

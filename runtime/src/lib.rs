@@ -41,13 +41,13 @@ pub use humanvib_engine::CoordinateKind;
 pub use humanvib_engine::checks::Diagnostic;
 pub use humanvib_engine::{Energies, State};
 pub use humanvib_macros::human_model;
-pub use system::{LinearSystem, Model, ModelError, ModelInfo};
+pub use system::{LinearSystem, MassStiffness, Model, ModelError, ModelInfo};
 
 /// What generated code needs; not part of the public API.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::system::{check_parameters, linearize_checked};
-    pub use humanvib_engine::{Energies, State};
+    pub use crate::system::{check_parameters, linearize_checked, mass_stiffness_checked};
+    pub use humanvib_engine::{Energies, MassStiffnessParts, State};
     pub use nalgebra;
     pub use num_dual;
 }

@@ -3,7 +3,9 @@
 use crate::CoordinateKind;
 use crate::modal::{self, ModalError, Modes};
 use humanvib_engine::checks::{self, Diagnostic, Names};
-use humanvib_engine::{Energies, Layout, Linearization};
+use humanvib_engine::{
+    Energies, Layout, Linearization, MassStiffnessLinearization, MassStiffnessParts,
+};
 use nalgebra::DMatrix;
 use std::fmt;
 
@@ -213,5 +215,269 @@ pub fn linearize_checked<E: Energies>(
             model: info.name,
             diagnostics,
         })
+    }
+}
+
+/// The mass and stiffness matrices of a model for given parameter values, checked: what its
+/// natural frequencies need, and less than a [`LinearSystem`] (no damping, support couplings
+/// or outputs).
+///
+/// Made by the generated `<Model>Params::mass_and_stiffness()`, which computes M and K with
+/// straight-line code that `human_model!` specializes to the operating point at compile time,
+/// instead of the dual numbers of `linearize()`; its matrices equal those of `linearize()` to
+/// rounding and its errors are `linearize()`'s errors. Its checks prove the model sound for
+/// these values on the coordinates' block (finite M and K, springs that act, M positive
+/// definite, equilibrium, stability, no free modes unless allowed, dampers that dissipate);
+/// whenever one of them cannot be proved cheaply, the full `linearize()` and its checks
+/// decide. What it does not compute (the support couplings) it does not check.
+///
+/// ```
+/// use humanvib::{human_model, MassStiffness};
+///
+/// human_model! {
+///     /// A mass on a spring, standing on the floor.
+///     pub model Bouncer {
+///         parameters { m = 70 kg; k = 35 kN/m; }
+///         gravity 9.81 m/s^2 along -z;
+///         coordinates { z }
+///         supports { floor }
+///         bodies { body: point(m) at (0 m, z); }
+///         springs { k: body.z - floor.z; }
+///     }
+/// }
+///
+/// let p = BouncerParams { m: 80.0, ..Default::default() };
+/// let ms: MassStiffness = p.mass_and_stiffness()?;
+/// assert_eq!((ms.mass[(0, 0)], ms.stiffness[(0, 0)]), (80.0, 35_000.0));
+/// let f = ms.frequencies_hz().unwrap();
+/// assert!((f[0] - (35_000.0f64 / 80.0).sqrt() / std::f64::consts::TAU).abs() < 1e-12);
+///
+/// // A parameter that makes no sense is refused, as by `linearize()`.
+/// assert!(BouncerParams { k: -1.0, ..Default::default() }.mass_and_stiffness().is_err());
+/// # Ok::<(), humanvib::ModelError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct MassStiffness {
+    /// The model's description.
+    pub info: ModelInfo,
+    /// Mass matrix M (n x n).
+    pub mass: DMatrix<f64>,
+    /// Stiffness matrix K (n x n).
+    pub stiffness: DMatrix<f64>,
+    /// The eigenvalues of `L^-1 K L^-T` (`M = L L^T`), ascending, when the checks computed
+    /// them and they are well separated from zero: then they are the squared circular
+    /// frequencies, to rounding.
+    eigenvalues: Option<Vec<f64>>,
+}
+
+impl From<&LinearSystem> for MassStiffness {
+    /// The mass and stiffness of a linear system.
+    ///
+    /// ```
+    /// use humanvib::{human_model, MassStiffness, Model};
+    ///
+    /// human_model! {
+    ///     /// A mass on a spring.
+    ///     pub model Bouncer {
+    ///         parameters { m = 70 kg; k = 35 kN/m; }
+    ///         coordinates { z }
+    ///         supports { floor }
+    ///         bodies { body: point(m) at (0 m, z); }
+    ///         springs { k: body.z - floor.z; }
+    ///     }
+    /// }
+    ///
+    /// let sys = Bouncer.linear_system();
+    /// let ms = MassStiffness::from(&sys);
+    /// assert_eq!(ms.frequencies_hz().unwrap(), sys.modes().unwrap().frequencies_hz());
+    /// ```
+    fn from(sys: &LinearSystem) -> Self {
+        MassStiffness {
+            info: sys.info,
+            mass: sys.mass.clone(),
+            stiffness: sys.stiffness.clone(),
+            eigenvalues: None,
+        }
+    }
+}
+
+impl MassStiffness {
+    /// Number of generalized coordinates.
+    ///
+    /// ```
+    /// use humanvib::{human_model, MassStiffness, Model};
+    ///
+    /// human_model! {
+    ///     /// Two masses in a chain.
+    ///     pub model Two {
+    ///         parameters { m = 1 kg; k1 = 1 kN/m; k2 = 2 kN/m; }
+    ///         coordinates { z1, z2 }
+    ///         supports { floor }
+    ///         bodies { a: point(m) at (0 m, z1); b: point(m) at (0 m, z2); }
+    ///         springs { k1: a.z - floor.z; k2: b.z - a.z; }
+    ///     }
+    /// }
+    ///
+    /// assert_eq!(TwoParams::default().mass_and_stiffness().unwrap().dof(), 2);
+    /// ```
+    pub fn dof(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    /// The natural frequencies in Hz, ascending: those of [`MassStiffness::modes`], to
+    /// rounding. When the checks computed the eigenvalues (the usual case), no
+    /// eigenvectors are computed; near-zero frequencies, or a spread of eigenvalues beyond
+    /// 1e6, go through [`crate::modal::solve`], whose refinement and zero certification
+    /// they need.
+    ///
+    /// ```
+    /// use humanvib::{human_model, MassStiffness};
+    ///
+    /// human_model! {
+    ///     /// A mass on a spring.
+    ///     pub model Bouncer {
+    ///         parameters { m = 70 kg; k = 35 kN/m; }
+    ///         coordinates { z }
+    ///         supports { floor }
+    ///         bodies { body: point(m) at (0 m, z); }
+    ///         springs { k: body.z - floor.z; }
+    ///     }
+    /// }
+    ///
+    /// let ms = BouncerParams::default().mass_and_stiffness().unwrap();
+    /// let from_modes = ms.modes().unwrap().frequencies_hz();
+    /// assert!((ms.frequencies_hz().unwrap()[0] - from_modes[0]).abs() < 1e-12 * from_modes[0]);
+    /// ```
+    pub fn frequencies_hz(&self) -> Result<Vec<f64>, ModalError> {
+        match &self.eigenvalues {
+            Some(l) => Ok(l.iter().map(|v| v.sqrt() / std::f64::consts::TAU).collect()),
+            None => Ok(self.modes()?.frequencies_hz()),
+        }
+    }
+
+    /// Natural frequencies and mode shapes, by [`crate::modal::solve`].
+    ///
+    /// ```
+    /// use humanvib::{human_model, MassStiffness};
+    ///
+    /// human_model! {
+    ///     /// A mass on a spring.
+    ///     pub model Bouncer {
+    ///         parameters { m = 70 kg; k = 35 kN/m; }
+    ///         coordinates { z }
+    ///         supports { floor }
+    ///         bodies { body: point(m) at (0 m, z); }
+    ///         springs { k: body.z - floor.z; }
+    ///     }
+    /// }
+    ///
+    /// let modes = BouncerParams::default().mass_and_stiffness().unwrap().modes().unwrap();
+    /// assert_eq!(modes.len(), 1);
+    /// ```
+    pub fn modes(&self) -> Result<Modes, ModalError> {
+        modal::solve(&self.mass, &self.stiffness)
+    }
+}
+
+/// Eigenvalues spread wider than this (largest over smallest) are left to the modal solver,
+/// whose refinement keeps the low ones accurate.
+const EIGENVALUE_SPREAD: f64 = 1e6;
+
+/// The cheap checks of [`MassStiffness`]: the eigenvalues of `L^-1 K L^-T` if every check
+/// passes for certain (`Some(None)` if they pass but the eigenvalues are better left to the
+/// modal solver), `None` if some check may fail (then the full path decides).
+fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Option<Vec<f64>>> {
+    let n = lin.mass.nrows();
+    let finite = |m: &DMatrix<f64>| m.iter().all(|v| v.is_finite());
+    if n == 0
+        || !(finite(&lin.mass)
+            && finite(&lin.stiffness)
+            && finite(&lin.damping)
+            && finite(&lin.stretch_gradients)
+            && lin.gradient.iter().all(|v| v.is_finite()))
+    {
+        return None;
+    }
+    // Every spring acts on some coordinate.
+    let g = &lin.stretch_gradients;
+    if (0..g.nrows()).any(|i| g.row(i).iter().all(|v| *v == 0.0)) {
+        return None;
+    }
+    // Dampers with non-negative constants dissipate: C = sum c g g^T is semi-definite.
+    if lin
+        .damper_constants
+        .iter()
+        .any(|c| !(c.is_finite() && *c >= 0.0))
+    {
+        return None;
+    }
+    // M positive definite with its smallest eigenvalue above 1e-9 of its largest entry (the
+    // full check asks 1e-10): 1 / |L^-1|_F^2 bounds the smallest eigenvalue from below.
+    let scale = lin.mass.amax();
+    if (0..n).any(|i| lin.mass[(i, i)] <= 1e-12 * scale) {
+        return None;
+    }
+    let chol = nalgebra::Cholesky::new(lin.mass.clone())?;
+    let l = chol.l();
+    let linv = l.solve_lower_triangular(&DMatrix::identity(n, n))?;
+    let bound = 1.0 / linv.norm_squared();
+    if bound.is_nan() || bound <= 1e-9 * scale {
+        return None;
+    }
+    // Equilibrium, as the full check judges it.
+    let gscale = lin
+        .gravity_force
+        .amax()
+        .max(lin.gradient.amax())
+        .max(f64::MIN_POSITIVE);
+    if lin
+        .gradient
+        .iter()
+        .any(|r| r.abs() > 1e-9 * gscale && r.abs() > 1e-12)
+    {
+        return None;
+    }
+    // Stability and free modes, from the eigenvalues of A = L^-1 K L^-T (no eigenvectors);
+    // anything near the full check's thresholds goes to the full check.
+    let a = &linv * &lin.stiffness * linv.transpose();
+    let a = (&a + a.transpose()) * 0.5;
+    if !finite(&a) {
+        return None;
+    }
+    let mut eig: Vec<f64> = a.symmetric_eigenvalues().iter().copied().collect();
+    eig.sort_by(f64::total_cmp);
+    let top = eig.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let low = eig[0];
+    if top.is_nan() || top <= 0.0 || low < -1e-9 * top {
+        return None;
+    }
+    if low <= 1e-9 * top {
+        // A free mode: an error unless allowed, and then exactly zero by the modal solver.
+        return if info.allow_free_modes {
+            Some(None)
+        } else {
+            None
+        };
+    }
+    Some((low * EIGENVALUE_SPREAD >= top).then_some(eig))
+}
+
+/// Mass and stiffness from their specialized parts, checked; called by generated code.
+/// `full` is the model's full `linearize()`, run when a cheap check cannot decide.
+#[doc(hidden)]
+pub fn mass_stiffness_checked(
+    info: &'static ModelInfo,
+    parts: MassStiffnessParts,
+    full: impl FnOnce() -> Result<LinearSystem, ModelError>,
+) -> Result<MassStiffness, ModelError> {
+    let lin = humanvib_engine::assemble_mass_stiffness(parts);
+    match quick_checks(&lin, info) {
+        Some(eigenvalues) => Ok(MassStiffness {
+            info: *info,
+            mass: lin.mass,
+            stiffness: lin.stiffness,
+            eigenvalues,
+        }),
+        None => full().map(|sys| MassStiffness::from(&sys)),
     }
 }

@@ -140,6 +140,109 @@ fn code(model: &Model, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
     (stmts, outs)
 }
 
+/// The body of `mass_and_stiffness()`: straight-line `f64` code that fills a
+/// `MassStiffnessParts` named `parts` from the specialized graph.
+fn mass_stiffness_code(model: &Model, c: &crate::specialize::MassStiffnessCode) -> TokenStream {
+    let tape = &c.tape;
+    let roots = c.roots();
+    let need = tape.needed(&roots);
+    let v = |n: NodeId| format_ident!("s{}", n);
+    let mut out = TokenStream::new();
+    for (i, op) in tape.ops().iter().enumerate() {
+        if !need[i] {
+            continue;
+        }
+        let me = v(i as NodeId);
+        let e = match *op {
+            Op::Const(bits) => f64_lit(f64::from_bits(bits)),
+            Op::Param(p) => {
+                let f = Ident::new(&model.params[p as usize].id.name, Span::call_site());
+                quote!(self.#f)
+            }
+            Op::Coord(_) | Op::Rate(_) | Op::Support(_) | Op::SupportRate(_) => {
+                unreachable!("a specialized graph has parameters only")
+            }
+            Op::Add(a, b) => {
+                let (a, b) = (v(a), v(b));
+                quote!(#a + #b)
+            }
+            Op::Sub(a, b) => {
+                let (a, b) = (v(a), v(b));
+                quote!(#a - #b)
+            }
+            Op::Mul(a, b) => {
+                let (a, b) = (v(a), v(b));
+                quote!(#a * #b)
+            }
+            Op::Div(a, b) => {
+                let (a, b) = (v(a), v(b));
+                quote!(#a / #b)
+            }
+            Op::Neg(a) => {
+                let a = v(a);
+                quote!(-#a)
+            }
+            Op::Sin(a) => {
+                let a = v(a);
+                quote!(#a.sin())
+            }
+            Op::Cos(a) => {
+                let a = v(a);
+                quote!(#a.cos())
+            }
+            Op::Tan(a) => {
+                let a = v(a);
+                quote!(#a.tan())
+            }
+            Op::Sqrt(a) => {
+                let a = v(a);
+                quote!(#a.sqrt())
+            }
+            Op::Powi(a, n) => {
+                let a = v(a);
+                quote!(#a.powi(#n))
+            }
+        };
+        out.extend(quote!(let #me: f64 = #e;));
+    }
+    let sym = |field: Ident, entries: &[(usize, usize, NodeId)]| {
+        let mut t = TokenStream::new();
+        for &(i, j, n) in entries {
+            let x = v(n);
+            t.extend(quote!(parts.#field[(#i, #j)] = #x;));
+            if i != j {
+                t.extend(quote!(parts.#field[(#j, #i)] = #x;));
+            }
+        }
+        t
+    };
+    let id = |s: &str| Ident::new(s, Span::call_site());
+    out.extend(sym(id("mass"), &c.mass));
+    out.extend(sym(id("damping"), &c.damping));
+    out.extend(sym(id("gravity_hessian"), &c.gravity_hessian));
+    for &(i, n) in &c.gravity_gradient {
+        let x = v(n);
+        out.extend(quote!(parts.gravity_gradient[#i] = #x;));
+    }
+    for (k, &n) in c.spring_constants.iter().enumerate() {
+        let x = v(n);
+        out.extend(quote!(parts.spring_constants[#k] = #x;));
+    }
+    for (k, &n) in c.damper_constants.iter().enumerate() {
+        let x = v(n);
+        out.extend(quote!(parts.damper_constants[#k] = #x;));
+    }
+    for &(s, i, n) in &c.stretch_gradients {
+        let x = v(n);
+        out.extend(quote!(parts.stretch_gradients[(#s, #i)] = #x;));
+    }
+    for &(s, i, j, n) in &c.stretch_hessians {
+        let x = v(n);
+        out.extend(quote!(parts.stretch_hessians.push((#s, #i, #j, #x));));
+    }
+    out
+}
+
 /// The items of every variant of a declaration, and for a family, the family's type.
 pub fn emit_family(f: &crate::Family) -> TokenStream {
     let mut out = TokenStream::new();
@@ -207,6 +310,7 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
     let gradient = matrix(&DMatrix::from_column_slice(n, 1, lin.gradient.as_slice()));
     let forces = lin.spring_forces.iter().map(|v| f64_lit(*v));
 
+    let p = quote!(::humanvib::__private);
     let fields = model.params.iter().map(|p| {
         let f = Ident::new(&p.id.name, Span::call_site());
         let doc = format!("`{}`, in {} (SI).", p.id.name, p.unit);
@@ -218,12 +322,32 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
         quote!(#f: #v,)
     });
 
-    let param_checks = model.params.iter().map(|p| {
-        let f = Ident::new(&p.id.name, Span::call_site());
-        let name = &p.id.name;
-        let positive = crate::resolve::must_be_positive(p.dim);
-        quote!((#name, self.#f, #positive))
-    });
+    let param_checks: Vec<TokenStream> = model
+        .params
+        .iter()
+        .map(|p| {
+            let f = Ident::new(&p.id.name, Span::call_site());
+            let name = &p.id.name;
+            let positive = crate::resolve::must_be_positive(p.dim);
+            quote!((#name, self.#f, #positive))
+        })
+        .collect();
+    let nd = model.dampers.len();
+    let mass_stiffness_body = match crate::specialize::mass_stiffness_code(model) {
+        Some(code) => {
+            let fill = mass_stiffness_code(model, &code);
+            quote! {
+                #p::check_parameters(&#ty::INFO, &[#(#param_checks),*])?;
+                let mut parts = #p::MassStiffnessParts::zeros(#n, #nk, #nd);
+                #fill
+                #p::mass_stiffness_checked(&#ty::INFO, parts, || self.linearize())
+            }
+        }
+        // Too large to specialize: the full linearization.
+        None => quote! {
+            self.linearize().map(|sys| ::humanvib::MassStiffness::from(&sys))
+        },
+    };
     let (t_stmts, t_out) = code(model, &[model.kinetic]);
     let (d_stmts, d_out) = code(model, &[model.dissipation]);
     let (g_stmts, g_out) = code(model, &[model.gravity_potential]);
@@ -259,7 +383,6 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
         "Parameters of [`{}`], in SI units; `Default` holds the values the model was written with.",
         model.type_name
     );
-    let p = quote!(::humanvib::__private);
     quote! {
         #[doc = #type_doc]
         #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -344,6 +467,19 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
             pub fn linearize(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {
                 #p::check_parameters(&#ty::INFO, &[#(#param_checks),*])?;
                 #p::linearize_checked(self, &#ty::INFO)
+            }
+
+            /// The mass and stiffness matrices with these parameter values, checked: what
+            /// natural frequencies need, from straight-line code specialized to the operating
+            /// point at compile time (no dual numbers, no support couplings or outputs). The
+            /// matrices equal those of [`linearize`](Self::linearize) to rounding, and its
+            /// errors are `linearize`'s; see [`::humanvib::MassStiffness`].
+            #[allow(
+                unused_mut, clippy::excessive_precision, clippy::unreadable_literal,
+                clippy::neg_multiply, clippy::double_neg, clippy::identity_op
+            )]
+            pub fn mass_and_stiffness(&self) -> ::core::result::Result<::humanvib::MassStiffness, ::humanvib::ModelError> {
+                #mass_stiffness_body
             }
         }
 

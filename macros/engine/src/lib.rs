@@ -15,11 +15,15 @@ pub mod linearize;
 pub mod model;
 pub mod parse;
 pub mod resolve;
+pub mod specialize;
 pub mod tape;
 pub mod units;
 
 pub use eval::State;
-pub use linearize::{Energies, Layout, Linearization, linearize};
+pub use linearize::{
+    Energies, Layout, Linearization, MassStiffnessLinearization, MassStiffnessParts,
+    assemble_mass_stiffness, linearize,
+};
 pub use model::CoordinateKind;
 
 use proc_macro2::TokenStream;

@@ -216,6 +216,148 @@ fn least_squares_psd(a: &DMatrix<f64>, b: &DVector<f64>) -> DVector<f64> {
     x
 }
 
+/// The parts of M and K at the operating point for given parameter values, as the code that
+/// `human_model!` specializes at compile time computes them (see [`crate::specialize`]): all
+/// derivatives are taken over the coordinates (or their rates) alone.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MassStiffnessParts {
+    /// M = d2T/dq' dq' (n x n).
+    pub mass: DMatrix<f64>,
+    /// C = d2D/dq' dq' (n x n).
+    pub damping: DMatrix<f64>,
+    /// dV_g/dq (n).
+    pub gravity_gradient: DVector<f64>,
+    /// d2V_g/dq dq (n x n).
+    pub gravity_hessian: DMatrix<f64>,
+    /// Each spring's constant.
+    pub spring_constants: Vec<f64>,
+    /// Each damper's constant.
+    pub damper_constants: Vec<f64>,
+    /// ds/dq, one row per spring.
+    pub stretch_gradients: DMatrix<f64>,
+    /// The non-zero entries (spring, i, j, value), i <= j, of each stretch's d2s/dq dq.
+    pub stretch_hessians: Vec<(usize, usize, usize, f64)>,
+}
+
+impl MassStiffnessParts {
+    /// All zero, for `dof` coordinates, `springs` springs and `dampers` dampers.
+    pub fn zeros(dof: usize, springs: usize, dampers: usize) -> MassStiffnessParts {
+        MassStiffnessParts {
+            mass: DMatrix::zeros(dof, dof),
+            damping: DMatrix::zeros(dof, dof),
+            gravity_gradient: DVector::zeros(dof),
+            gravity_hessian: DMatrix::zeros(dof, dof),
+            spring_constants: vec![0.0; springs],
+            damper_constants: vec![0.0; dampers],
+            stretch_gradients: DMatrix::zeros(springs, dof),
+            stretch_hessians: Vec::new(),
+        }
+    }
+}
+
+/// The coordinate block of a [`Linearization`]: what natural frequencies and the checks on
+/// them need, assembled from [`MassStiffnessParts`] by [`assemble_mass_stiffness`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct MassStiffnessLinearization {
+    /// Mass matrix M (n x n).
+    pub mass: DMatrix<f64>,
+    /// Stiffness matrix K (n x n), gravity's and the preloads' geometric stiffness included.
+    pub stiffness: DMatrix<f64>,
+    /// Damping matrix C (n x n).
+    pub damping: DMatrix<f64>,
+    /// dV/dq at the operating point, springs' static forces included.
+    pub gradient: DVector<f64>,
+    /// Gravity's generalized force -dV_g/dq.
+    pub gravity_force: DVector<f64>,
+    /// The static force in each spring.
+    pub spring_forces: Vec<f64>,
+    /// ds_i/dq, one row per spring.
+    pub stretch_gradients: DMatrix<f64>,
+    /// Each damper's constant.
+    pub damper_constants: Vec<f64>,
+}
+
+/// M and K from their parts, as [`linearize`] assembles them (the same static preloads and
+/// geometric stiffness), restricted to the coordinates.
+pub fn assemble_mass_stiffness(p: MassStiffnessParts) -> MassStiffnessLinearization {
+    let n = p.mass.nrows();
+    let g = &p.stretch_gradients;
+    let mut ks = DMatrix::zeros(n, n);
+    for (i, &k) in p.spring_constants.iter().enumerate() {
+        let gi = g.row(i);
+        ks += k * gi.transpose() * gi;
+    }
+    let gq = p.gravity_gradient;
+    let dq = preload_displacement(&ks, g, &(-&gq));
+    let gradient = &gq + &ks * &dq;
+    let elong = g * &dq;
+    let spring_forces: Vec<f64> = p
+        .spring_constants
+        .iter()
+        .zip(elong.iter())
+        .map(|(k, e)| k * e)
+        .collect();
+    let mut stiffness = p.gravity_hessian + ks;
+    for &(s, i, j, h) in &p.stretch_hessians {
+        let v = spring_forces[s] * h;
+        stiffness[(i, j)] += v;
+        if i != j {
+            stiffness[(j, i)] += v;
+        }
+    }
+    MassStiffnessLinearization {
+        mass: p.mass,
+        stiffness,
+        damping: p.damping,
+        gradient,
+        gravity_force: -gq,
+        spring_forces,
+        stretch_gradients: p.stretch_gradients,
+        damper_constants: p.damper_constants,
+    }
+}
+
+/// The static deflection `K_s dq = b` in the least-squares, smallest-norm sense, as
+/// [`least_squares_psd`] gives it, for `K_s = G^T diag(k) G` with stretch gradients `G`.
+///
+/// Coordinates that no spring's stretch depends on (zero columns of `G`) span part of the
+/// null space of `K_s` exactly; they get no deflection. On the others `K_s` is usually
+/// positive definite: then a Cholesky solve gives the same solution, and is used when a
+/// bound on the smallest eigenvalue (`1 / |L^-1|_F^2`) shows that the least-squares
+/// solution would keep every eigenvalue (the bound exceeds `1e-10` of the trace, a margin
+/// of 100 over its cut-off). Otherwise the eigen-decomposition decides.
+fn preload_displacement(ks: &DMatrix<f64>, g: &DMatrix<f64>, b: &DVector<f64>) -> DVector<f64> {
+    let n = ks.nrows();
+    if n == 0 || b.iter().all(|v| *v == 0.0) {
+        return DVector::zeros(n);
+    }
+    let active: Vec<usize> = (0..n)
+        .filter(|&j| g.column(j).iter().any(|v| *v != 0.0))
+        .collect();
+    let m = active.len();
+    if m > 0 {
+        let kr = DMatrix::from_fn(m, m, |r, c| ks[(active[r], active[c])]);
+        let trace = kr.trace();
+        if let Some(ch) = nalgebra::Cholesky::new(kr) {
+            let l = ch.l_dirty();
+            let linv = l.solve_lower_triangular(&DMatrix::identity(m, m));
+            if let Some(linv) = linv {
+                let bound = 1.0 / linv.norm_squared();
+                if bound.is_finite() && bound > 1e-10 * trace {
+                    let br = DVector::from_fn(m, |r, _| b[active[r]]);
+                    let xr = ch.solve(&br);
+                    let mut x = DVector::zeros(n);
+                    for (r, &j) in active.iter().enumerate() {
+                        x[j] = xr[r];
+                    }
+                    return x;
+                }
+            }
+        }
+    }
+    least_squares_psd(ks, b)
+}
+
 /// The interpreter's view of a resolved model: its tape evaluated with given parameters.
 pub struct TapeEnergies<'a> {
     /// The model.

@@ -60,12 +60,40 @@ pub fn population_frequencies_with(
         .flat_map_iter(|chunk| {
             let out: Vec<_> = chunk
                 .iter()
-                .map(|s| model.frequencies_hz(&Chain::new(s, truncation)))
+                .map(|s| subject_frequencies(model, &Chain::new(s, truncation)))
                 .collect();
             progress(chunk.len());
             out
         })
         .collect()
+}
+
+/// One subject's frequencies: what [`SeatedVariant::frequencies_hz`] gives, to rounding, with
+/// the same errors, through the generated `mass_and_stiffness()` (M and K from straight-line
+/// code specialized to the operating point, eigenvalues without eigenvectors) instead of the
+/// full `linearize()` and `modes()`.
+fn subject_frequencies(model: SeatedVariant, chain: &Chain) -> Result<Vec<f64>, FrequencyError> {
+    use crate::thesis::*;
+    use SeatedVariant as V;
+    let ms = match model {
+        V::Thesis9Dof => Thesis9DofParams::from(chain).mass_and_stiffness(),
+        V::Thesis11Dof => Thesis11DofParams::from(chain).mass_and_stiffness(),
+        V::SeatedLumpedBackrest => SeatedLumpedBackrestParams::from(chain).mass_and_stiffness(),
+        V::SeatedPendulumBackrest => SeatedPendulumBackrestParams::from(chain).mass_and_stiffness(),
+        V::SeatedLumpedFree => SeatedLumpedFreeParams::from(chain).mass_and_stiffness(),
+        V::SeatedPendulumFree => SeatedPendulumFreeParams::from(chain).mass_and_stiffness(),
+        V::SeatedLumpedBackrestDamped => {
+            SeatedLumpedBackrestDampedParams::from(chain).mass_and_stiffness()
+        }
+        V::SeatedPendulumBackrestDamped => {
+            SeatedPendulumBackrestDampedParams::from(chain).mass_and_stiffness()
+        }
+        V::SeatedLumpedFreeDamped => SeatedLumpedFreeDampedParams::from(chain).mass_and_stiffness(),
+        V::SeatedPendulumFreeDamped => {
+            SeatedPendulumFreeDampedParams::from(chain).mass_and_stiffness()
+        }
+    }?;
+    Ok(ms.frequencies_hz()?)
 }
 
 /// A spread refused by [`Spread`]'s constructors.

@@ -1,0 +1,523 @@
+//! The mass and stiffness parts of a model as expressions of its parameters alone.
+//!
+//! Frequencies need M = d2T/dq' dq' and the pieces K is assembled from (gravity's gradient and
+//! Hessian, each spring's constant and its stretch's gradient and Hessian over q), not the
+//! support couplings or the outputs. The operating point is known at compile time, so the
+//! model's graph is evaluated there with symbolic second-order dual numbers ([`Jet`]): every
+//! coordinate is its number at the operating point plus a unit derivative, every support
+//! displacement and rate is zero, and each value, gradient and Hessian entry is a node of a
+//! new graph over the parameters only. Folding does the rest: `sin(q0)` becomes a number,
+//! products with a zero derivative vanish, and a spring whose stretch is linear in q has no
+//! Hessian at all. The new graph is printed as straight-line `f64` code (see `emit`), which
+//! computes the same quantities as [`crate::linearize`]'s dual numbers, in a different order
+//! of rounding, without any allocation per operation.
+//!
+//! The derivatives are sparse: a jet keeps only its non-zero entries. A model whose
+//! specialization grows beyond [`BUDGET`] nodes (large chains, whose Hessians are dense) gets
+//! `None`, and its generated code falls back to the full linearization.
+
+use crate::model::Model;
+use crate::tape::{NodeId, Op, Tape};
+use std::collections::BTreeMap;
+
+/// Largest specialized graph (nodes) that is emitted; beyond it the work (and the generated
+/// code) would grow as the cube of the model's size.
+pub const BUDGET: usize = 20_000;
+
+/// A value with its gradient and Hessian (upper triangle, `i <= j`), each entry a node of the
+/// parameter-only graph; absent entries are zero.
+#[derive(Clone, Debug, Default)]
+pub struct Jet {
+    /// The value.
+    pub v: NodeId,
+    /// Non-zero gradient entries by variable.
+    pub g: BTreeMap<u32, NodeId>,
+    /// Non-zero Hessian entries by (i, j), i <= j.
+    pub h: BTreeMap<(u32, u32), NodeId>,
+}
+
+/// Which leaves are the differentiation variables.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Vars {
+    /// The coordinates q (rates, supports and their rates zero).
+    Positions,
+    /// The rates q' (q at the operating point; supports and their rates zero).
+    Rates,
+}
+
+/// Symbolic evaluation of a model's graph into a parameter-only graph.
+struct Specializer<'a> {
+    model: &'a Model,
+    out: Tape,
+    work: usize,
+}
+
+/// Work (map entries touched) after which specialization gives up.
+const WORK_BUDGET: usize = 4_000_000;
+
+impl Specializer<'_> {
+    fn over(&self) -> bool {
+        self.out.len() > BUDGET || self.work > WORK_BUDGET
+    }
+
+    fn is_zero(&self, n: NodeId) -> bool {
+        self.out.constant(n) == Some(0.0)
+    }
+
+    fn put_g(&self, g: &mut BTreeMap<u32, NodeId>, k: u32, n: NodeId) {
+        if !self.is_zero(n) {
+            g.insert(k, n);
+        }
+    }
+
+    fn put_h(&self, h: &mut BTreeMap<(u32, u32), NodeId>, k: (u32, u32), n: NodeId) {
+        if !self.is_zero(n) {
+            h.insert(k, n);
+        }
+    }
+
+    fn constant(&self, v: NodeId) -> Jet {
+        Jet {
+            v,
+            ..Jet::default()
+        }
+    }
+
+    fn linear(&mut self, a: &Jet, b: &Jet, sub: bool) -> Jet {
+        let t = &mut self.out;
+        let v = if sub {
+            t.sub(a.v, b.v)
+        } else {
+            t.add(a.v, b.v)
+        };
+        let mut g = a.g.clone();
+        for (&k, &y) in &b.g {
+            let x = g.get(&k).copied();
+            let t = &mut self.out;
+            let r = match (x, sub) {
+                (Some(x), false) => t.add(x, y),
+                (Some(x), true) => t.sub(x, y),
+                (None, false) => y,
+                (None, true) => t.neg(y),
+            };
+            g.remove(&k);
+            self.put_g(&mut g, k, r);
+        }
+        let mut h = a.h.clone();
+        for (&k, &y) in &b.h {
+            let x = h.get(&k).copied();
+            let t = &mut self.out;
+            let r = match (x, sub) {
+                (Some(x), false) => t.add(x, y),
+                (Some(x), true) => t.sub(x, y),
+                (None, false) => y,
+                (None, true) => t.neg(y),
+            };
+            h.remove(&k);
+            self.put_h(&mut h, k, r);
+        }
+        self.work += g.len() + h.len();
+        Jet { v, g, h }
+    }
+
+    fn neg(&mut self, a: &Jet) -> Jet {
+        let t = &mut self.out;
+        Jet {
+            v: t.neg(a.v),
+            g: a.g.iter().map(|(&k, &x)| (k, t.neg(x))).collect(),
+            h: a.h.iter().map(|(&k, &x)| (k, t.neg(x))).collect(),
+        }
+    }
+
+    /// c * a for a parameter-only c.
+    fn scale(&mut self, a: &Jet, c: NodeId) -> Jet {
+        let v = self.out.mul(a.v, c);
+        let mut out = self.constant(v);
+        for (&k, &x) in &a.g {
+            let r = self.out.mul(x, c);
+            self.put_g(&mut out.g, k, r);
+        }
+        for (&k, &x) in &a.h {
+            let r = self.out.mul(x, c);
+            self.put_h(&mut out.h, k, r);
+        }
+        self.work += out.g.len() + out.h.len();
+        out
+    }
+
+    /// The Hessian entries of the outer product x y^T + y x^T, scaled by c.
+    fn add_outer(
+        &mut self,
+        h: &mut BTreeMap<(u32, u32), NodeId>,
+        x: &BTreeMap<u32, NodeId>,
+        y: &BTreeMap<u32, NodeId>,
+        c: Option<NodeId>,
+    ) {
+        let mut terms: BTreeMap<(u32, u32), NodeId> = BTreeMap::new();
+        for (&i, &xi) in x {
+            for (&j, &yj) in y {
+                let p = self.out.mul(xi, yj);
+                let key = (i.min(j), i.max(j));
+                // x_i y_j lands on (i, j) and y_j x_i on (j, i): both on the upper entry,
+                // and on the diagonal twice.
+                let p = if i == j { self.out.add(p, p) } else { p };
+                let r = match terms.get(&key) {
+                    Some(&s) => self.out.add(s, p),
+                    None => p,
+                };
+                terms.insert(key, r);
+            }
+        }
+        self.work += terms.len();
+        for (k, mut p) in terms {
+            if let Some(c) = c {
+                p = self.out.mul(p, c);
+            }
+            let r = match h.get(&k) {
+                Some(&s) => self.out.add(s, p),
+                None => p,
+            };
+            h.remove(&k);
+            self.put_h(h, k, r);
+        }
+    }
+
+    fn mul(&mut self, a: &Jet, b: &Jet) -> Jet {
+        if a.g.is_empty() && a.h.is_empty() {
+            return self.scale(b, a.v);
+        }
+        if b.g.is_empty() && b.h.is_empty() {
+            return self.scale(a, b.v);
+        }
+        // (ab)' = a b' + b a'; (ab)'' = a b'' + b a'' + a' b'^T + b' a'^T.
+        let sa = self.scale(b, a.v);
+        let sb = self.scale(a, b.v);
+        let mut out = self.linear(&sa, &sb, false);
+        out.v = self.out.mul(a.v, b.v);
+        self.add_outer(&mut out.h, &a.g, &b.g, None);
+        out
+    }
+
+    /// f(a) from f(a.v), f'(a.v) and f''(a.v).
+    fn chain(&mut self, a: &Jet, f: NodeId, d1: NodeId, d2: NodeId) -> Jet {
+        let mut out = self.scale(a, d1);
+        out.v = f;
+        if !self.is_zero(d2) && !a.g.is_empty() {
+            // f'' a' a'^T: half of the symmetric outer product a' a'^T + a' a'^T.
+            let half = self.out.num(0.5);
+            let c = self.out.mul(d2, half);
+            let g = a.g.clone();
+            self.add_outer(&mut out.h, &g, &g, Some(c));
+        }
+        out
+    }
+
+    fn unary(&mut self, op: Op, a: &Jet) -> Jet {
+        if a.g.is_empty() && a.h.is_empty() {
+            let v = self.apply(op, a.v);
+            return self.constant(v);
+        }
+        let x = a.v;
+        let t = &mut self.out;
+        let (f, d1, d2) = match op {
+            Op::Sin(_) => {
+                let s = t.sin(x);
+                let c = t.cos(x);
+                (s, c, t.neg(s))
+            }
+            Op::Cos(_) => {
+                let s = t.sin(x);
+                let c = t.cos(x);
+                (c, t.neg(s), t.neg(c))
+            }
+            Op::Tan(_) => {
+                // tan' = 1 + tan^2, tan'' = 2 tan (1 + tan^2)
+                let tn = t.tan(x);
+                let t2 = t.powi(tn, 2);
+                let one = t.num(1.0);
+                let d1 = t.add(one, t2);
+                let two = t.num(2.0);
+                let tt = t.mul(two, tn);
+                (tn, d1, t.mul(tt, d1))
+            }
+            Op::Sqrt(_) => {
+                // sqrt' = 1 / (2 sqrt x), sqrt'' = -sqrt' / (2 x)
+                let s = t.sqrt(x);
+                let two = t.num(2.0);
+                let den = t.mul(two, s);
+                let one = t.num(1.0);
+                let d1 = t.div(one, den);
+                let den2 = t.mul(two, x);
+                let q = t.div(d1, den2);
+                (s, d1, t.neg(q))
+            }
+            Op::Powi(_, k) => {
+                let f = t.powi(x, k);
+                let p1 = t.powi(x, k - 1);
+                let ck = t.num(k as f64);
+                let d1 = t.mul(ck, p1);
+                let p2 = t.powi(x, k - 2);
+                let ck2 = t.num((k as f64) * (k as f64 - 1.0));
+                (f, d1, t.mul(ck2, p2))
+            }
+            _ => unreachable!("not a unary operation"),
+        };
+        self.chain(a, f, d1, d2)
+    }
+
+    fn apply(&mut self, op: Op, x: NodeId) -> NodeId {
+        let t = &mut self.out;
+        match op {
+            Op::Sin(_) => t.sin(x),
+            Op::Cos(_) => t.cos(x),
+            Op::Tan(_) => t.tan(x),
+            Op::Sqrt(_) => t.sqrt(x),
+            Op::Powi(_, k) => t.powi(x, k),
+            _ => unreachable!("not a unary operation"),
+        }
+    }
+
+    fn div(&mut self, a: &Jet, b: &Jet) -> Jet {
+        if b.g.is_empty() && b.h.is_empty() {
+            // a / c, as the interpreter divides (not a multiplication by 1 / c).
+            let v = self.out.div(a.v, b.v);
+            let mut out = self.constant(v);
+            for (&k, &x) in &a.g {
+                let r = self.out.div(x, b.v);
+                self.put_g(&mut out.g, k, r);
+            }
+            for (&k, &x) in &a.h {
+                let r = self.out.div(x, b.v);
+                self.put_h(&mut out.h, k, r);
+            }
+            return out;
+        }
+        // 1 / b: f' = -1 / b^2, f'' = 2 / b^3.
+        let x = b.v;
+        let t = &mut self.out;
+        let one = t.num(1.0);
+        let f = t.div(one, x);
+        let f2 = t.powi(f, 2);
+        let d1 = t.neg(f2);
+        let two = t.num(2.0);
+        let f3 = t.powi(f, 3);
+        let d2 = t.mul(two, f3);
+        let r = self.chain(b, f, d1, d2);
+        self.mul(a, &r)
+    }
+
+    /// Jets of `roots` with respect to `vars`, or `None` past the budget.
+    fn run(&mut self, roots: &[NodeId], vars: Vars) -> Option<Vec<Jet>> {
+        let tape = &self.model.tape;
+        let need = tape.needed(roots);
+        let mut vals: Vec<Option<Jet>> = vec![None; tape.len()];
+        for (i, op) in tape.ops().iter().enumerate() {
+            if !need[i] {
+                continue;
+            }
+            let get = |vals: &Vec<Option<Jet>>, n: NodeId| {
+                vals[n as usize].clone().expect("operand evaluated first")
+            };
+            let jet = match *op {
+                Op::Const(bits) => {
+                    let v = self.out.num(f64::from_bits(bits));
+                    self.constant(v)
+                }
+                Op::Param(p) => {
+                    let v = self.out.leaf(Op::Param(p));
+                    self.constant(v)
+                }
+                Op::Coord(k) => {
+                    let v = self.out.num(self.model.q0[k as usize]);
+                    let mut j = self.constant(v);
+                    if vars == Vars::Positions {
+                        j.g.insert(k, self.out.num(1.0));
+                    }
+                    j
+                }
+                Op::Rate(k) => {
+                    let v = self.out.num(0.0);
+                    let mut j = self.constant(v);
+                    if vars == Vars::Rates {
+                        j.g.insert(k, self.out.num(1.0));
+                    }
+                    j
+                }
+                Op::Support(_) | Op::SupportRate(_) => {
+                    let v = self.out.num(0.0);
+                    self.constant(v)
+                }
+                Op::Add(a, b) => {
+                    let (a, b) = (get(&vals, a), get(&vals, b));
+                    self.linear(&a, &b, false)
+                }
+                Op::Sub(a, b) => {
+                    let (a, b) = (get(&vals, a), get(&vals, b));
+                    self.linear(&a, &b, true)
+                }
+                Op::Mul(a, b) => {
+                    let (a, b) = (get(&vals, a), get(&vals, b));
+                    self.mul(&a, &b)
+                }
+                Op::Div(a, b) => {
+                    let (a, b) = (get(&vals, a), get(&vals, b));
+                    self.div(&a, &b)
+                }
+                Op::Neg(a) => {
+                    let a = get(&vals, a);
+                    self.neg(&a)
+                }
+                Op::Sin(a) | Op::Cos(a) | Op::Tan(a) | Op::Sqrt(a) | Op::Powi(a, _) => {
+                    let a = get(&vals, a);
+                    self.unary(*op, &a)
+                }
+            };
+            vals[i] = Some(jet);
+            if self.over() {
+                return None;
+            }
+        }
+        Some(
+            roots
+                .iter()
+                .map(|&r| vals[r as usize].clone().expect("root evaluated"))
+                .collect(),
+        )
+    }
+}
+
+/// The specialized graph and where each part of M and K is in it.
+#[derive(Clone, Debug)]
+pub struct MassStiffnessCode {
+    /// Nodes over the parameters only (no coordinate, rate or support leaf).
+    pub tape: Tape,
+    /// Number of coordinates.
+    pub dof: usize,
+    /// Non-zero entries (i, j, node), i <= j, of M = d2T/dq' dq'.
+    pub mass: Vec<(usize, usize, NodeId)>,
+    /// Non-zero entries (i, j, node), i <= j, of C = d2D/dq' dq'.
+    pub damping: Vec<(usize, usize, NodeId)>,
+    /// Non-zero entries (i, node) of dV_g/dq.
+    pub gravity_gradient: Vec<(usize, NodeId)>,
+    /// Non-zero entries (i, j, node), i <= j, of d2V_g/dq dq.
+    pub gravity_hessian: Vec<(usize, usize, NodeId)>,
+    /// Each spring's constant.
+    pub spring_constants: Vec<NodeId>,
+    /// Each damper's constant.
+    pub damper_constants: Vec<NodeId>,
+    /// Non-zero entries (spring, i, node) of ds/dq.
+    pub stretch_gradients: Vec<(usize, usize, NodeId)>,
+    /// Non-zero entries (spring, i, j, node), i <= j, of d2s/dq dq.
+    pub stretch_hessians: Vec<(usize, usize, usize, NodeId)>,
+}
+
+impl MassStiffnessCode {
+    /// Every node the parts are read from.
+    pub fn roots(&self) -> Vec<NodeId> {
+        let mut r: Vec<NodeId> = Vec::new();
+        r.extend(self.mass.iter().map(|e| e.2));
+        r.extend(self.damping.iter().map(|e| e.2));
+        r.extend(self.gravity_gradient.iter().map(|e| e.1));
+        r.extend(self.gravity_hessian.iter().map(|e| e.2));
+        r.extend(&self.spring_constants);
+        r.extend(&self.damper_constants);
+        r.extend(self.stretch_gradients.iter().map(|e| e.2));
+        r.extend(self.stretch_hessians.iter().map(|e| e.3));
+        r
+    }
+
+    /// Evaluates the parts for parameter values `params` (SI, declaration order), as the
+    /// emitted code does.
+    pub fn evaluate(&self, params: &[f64]) -> crate::linearize::MassStiffnessParts {
+        let roots = self.roots();
+        let vals = crate::eval::eval_constants(&self.tape, params, &roots);
+        let mut it = vals.into_iter();
+        let nk = self.spring_constants.len();
+        let nd = self.damper_constants.len();
+        let mut p = crate::linearize::MassStiffnessParts::zeros(self.dof, nk, nd);
+        for &(i, j, _) in &self.mass {
+            let v = it.next().expect("one value per root");
+            p.mass[(i, j)] = v;
+            p.mass[(j, i)] = v;
+        }
+        for &(i, j, _) in &self.damping {
+            let v = it.next().expect("one value per root");
+            p.damping[(i, j)] = v;
+            p.damping[(j, i)] = v;
+        }
+        for &(i, _) in &self.gravity_gradient {
+            p.gravity_gradient[i] = it.next().expect("one value per root");
+        }
+        for &(i, j, _) in &self.gravity_hessian {
+            let v = it.next().expect("one value per root");
+            p.gravity_hessian[(i, j)] = v;
+            p.gravity_hessian[(j, i)] = v;
+        }
+        for k in 0..nk {
+            p.spring_constants[k] = it.next().expect("one value per root");
+        }
+        for k in 0..nd {
+            p.damper_constants[k] = it.next().expect("one value per root");
+        }
+        for &(s, i, _) in &self.stretch_gradients {
+            p.stretch_gradients[(s, i)] = it.next().expect("one value per root");
+        }
+        for &(s, i, j, _) in &self.stretch_hessians {
+            p.stretch_hessians
+                .push((s, i, j, it.next().expect("one value per root")));
+        }
+        p
+    }
+}
+
+fn upper(h: &BTreeMap<(u32, u32), NodeId>) -> Vec<(usize, usize, NodeId)> {
+    h.iter()
+        .map(|(&(i, j), &n)| (i as usize, j as usize, n))
+        .collect()
+}
+
+/// Specializes `model` at its operating point; `None` if the result would exceed [`BUDGET`].
+pub fn mass_stiffness_code(model: &Model) -> Option<MassStiffnessCode> {
+    let mut s = Specializer {
+        model,
+        out: Tape::new(),
+        work: 0,
+    };
+    let t = s.run(&[model.kinetic], Vars::Rates)?.remove(0);
+    let d = s.run(&[model.dissipation], Vars::Rates)?.remove(0);
+    let g = s
+        .run(&[model.gravity_potential], Vars::Positions)?
+        .remove(0);
+    let stretch_roots: Vec<NodeId> = model.springs.iter().map(|e| e.stretch).collect();
+    let stretches = s.run(&stretch_roots, Vars::Positions)?;
+    let constants =
+        |els: &[crate::model::Element], s: &mut Specializer<'_>| -> Option<Vec<NodeId>> {
+            let roots: Vec<NodeId> = els.iter().map(|e| e.constant).collect();
+            Some(
+                s.run(&roots, Vars::Positions)?
+                    .into_iter()
+                    .map(|j| j.v)
+                    .collect(),
+            )
+        };
+    let spring_constants = constants(&model.springs, &mut s)?;
+    let damper_constants = constants(&model.dampers, &mut s)?;
+    let mut stretch_gradients = Vec::new();
+    let mut stretch_hessians = Vec::new();
+    for (k, j) in stretches.iter().enumerate() {
+        stretch_gradients.extend(j.g.iter().map(|(&i, &n)| (k, i as usize, n)));
+        stretch_hessians.extend(upper(&j.h).into_iter().map(|(i, jj, n)| (k, i, jj, n)));
+    }
+    Some(MassStiffnessCode {
+        dof: model.dof(),
+        mass: upper(&t.h),
+        damping: upper(&d.h),
+        gravity_gradient: g.g.iter().map(|(&i, &n)| (i as usize, n)).collect(),
+        gravity_hessian: upper(&g.h),
+        spring_constants,
+        damper_constants,
+        stretch_gradients,
+        stretch_hessians,
+        tape: s.out,
+    })
+}
