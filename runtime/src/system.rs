@@ -417,9 +417,7 @@ fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Op
     if (0..n).any(|i| lin.mass[(i, i)] <= 1e-12 * scale) {
         return None;
     }
-    let chol = nalgebra::Cholesky::new(lin.mass.clone())?;
-    let l = chol.l();
-    let linv = l.solve_lower_triangular(&DMatrix::identity(n, n))?;
+    let linv = humanvib_engine::linearize::inverse_cholesky_factor(&lin.mass)?;
     let bound = 1.0 / linv.norm_squared();
     if bound.is_nan() || bound <= 1e-9 * scale {
         return None;
@@ -439,8 +437,7 @@ fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Op
     }
     // Stability and free modes, from the eigenvalues of A = L^-1 K L^-T (no eigenvectors);
     // anything near the full check's thresholds goes to the full check.
-    let a = &linv * &lin.stiffness * linv.transpose();
-    let a = (&a + a.transpose()) * 0.5;
+    let a = congruence(&linv, &lin.stiffness);
     if !finite(&a) {
         return None;
     }
@@ -460,6 +457,35 @@ fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Op
         };
     }
     Some((low * EIGENVALUE_SPREAD >= top).then_some(eig))
+}
+
+/// `L K L^T` for a lower-triangular `L` and symmetric `K`, symmetric by construction.
+fn congruence(l: &DMatrix<f64>, k: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = l.nrows();
+    // B = L K (row i of L has entries 0..=i).
+    let mut b = DMatrix::zeros(n, n);
+    for c in 0..n {
+        for i in 0..n {
+            let mut s = 0.0;
+            for p in 0..=i {
+                s += l[(i, p)] * k[(p, c)];
+            }
+            b[(i, c)] = s;
+        }
+    }
+    // A = B L^T, lower triangle computed and mirrored.
+    let mut a = DMatrix::zeros(n, n);
+    for j in 0..n {
+        for i in j..n {
+            let mut s = 0.0;
+            for p in 0..=j {
+                s += b[(i, p)] * l[(j, p)];
+            }
+            a[(i, j)] = s;
+            a[(j, i)] = s;
+        }
+    }
+    a
 }
 
 /// Mass and stiffness from their specialized parts, checked; called by generated code.

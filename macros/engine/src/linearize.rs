@@ -282,10 +282,18 @@ pub struct MassStiffnessLinearization {
 pub fn assemble_mass_stiffness(p: MassStiffnessParts) -> MassStiffnessLinearization {
     let n = p.mass.nrows();
     let g = &p.stretch_gradients;
+    // K_s = G^T diag(k) G over each spring's non-zero gradient entries (one or two for most).
     let mut ks = DMatrix::zeros(n, n);
+    let mut nz: Vec<(usize, f64)> = Vec::with_capacity(n);
     for (i, &k) in p.spring_constants.iter().enumerate() {
-        let gi = g.row(i);
-        ks += k * gi.transpose() * gi;
+        nz.clear();
+        nz.extend((0..n).map(|j| (j, g[(i, j)])).filter(|e| e.1 != 0.0));
+        for &(a, ga) in &nz {
+            let kga = k * ga;
+            for &(b, gb) in &nz {
+                ks[(a, b)] += kga * gb;
+            }
+        }
     }
     let gq = p.gravity_gradient;
     let dq = preload_displacement(&ks, g, &(-&gq));
@@ -317,6 +325,59 @@ pub fn assemble_mass_stiffness(p: MassStiffnessParts) -> MassStiffnessLinearizat
     }
 }
 
+/// `L^-1` for the Cholesky factor `L` of a symmetric positive definite `a` (`a = L L^T`;
+/// only the lower triangle of `a` is read), or `None` if a pivot is not positive and finite.
+/// Plain loops: at the sizes of human models (n about 10) they beat the general routines,
+/// whose set-up costs more than the arithmetic. `|L^-1|_F^-2` bounds the smallest
+/// eigenvalue of `a` from below, and `L^-1 K L^-T` has the generalized eigenvalues of
+/// `(K, a)`.
+///
+/// ```
+/// use humanvib_engine::linearize::inverse_cholesky_factor;
+/// use nalgebra::DMatrix;
+///
+/// let a = DMatrix::from_row_slice(2, 2, &[4.0, 2.0, 2.0, 5.0]);
+/// let li = inverse_cholesky_factor(&a).unwrap();
+/// let back = (li.transpose() * &li).try_inverse().unwrap(); // (L^-T L^-1)^-1 = L L^T
+/// assert!((back - &a).amax() < 1e-14);
+/// assert!(inverse_cholesky_factor(&DMatrix::from_row_slice(1, 1, &[-1.0])).is_none());
+/// ```
+pub fn inverse_cholesky_factor(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = a.nrows();
+    let mut l = DMatrix::zeros(n, n);
+    for j in 0..n {
+        let mut d = a[(j, j)];
+        for p in 0..j {
+            d -= l[(j, p)] * l[(j, p)];
+        }
+        if !(d.is_finite() && d > 0.0) {
+            return None;
+        }
+        let d = d.sqrt();
+        l[(j, j)] = d;
+        for i in j + 1..n {
+            let mut s = a[(i, j)];
+            for p in 0..j {
+                s -= l[(i, p)] * l[(j, p)];
+            }
+            l[(i, j)] = s / d;
+        }
+    }
+    // Column j of L^-1 by forward substitution, from row j down.
+    let mut inv = DMatrix::zeros(n, n);
+    for j in 0..n {
+        inv[(j, j)] = 1.0 / l[(j, j)];
+        for i in j + 1..n {
+            let mut s = 0.0;
+            for p in j..i {
+                s -= l[(i, p)] * inv[(p, j)];
+            }
+            inv[(i, j)] = s / l[(i, i)];
+        }
+    }
+    inv.iter().all(|v| v.is_finite()).then_some(inv)
+}
+
 /// The static deflection `K_s dq = b` in the least-squares, smallest-norm sense, as
 /// [`least_squares_psd`] gives it, for `K_s = G^T diag(k) G` with stretch gradients `G`.
 ///
@@ -337,21 +398,16 @@ fn preload_displacement(ks: &DMatrix<f64>, g: &DMatrix<f64>, b: &DVector<f64>) -
     let m = active.len();
     if m > 0 {
         let kr = DMatrix::from_fn(m, m, |r, c| ks[(active[r], active[c])]);
-        let trace = kr.trace();
-        if let Some(ch) = nalgebra::Cholesky::new(kr) {
-            let l = ch.l_dirty();
-            let linv = l.solve_lower_triangular(&DMatrix::identity(m, m));
-            if let Some(linv) = linv {
-                let bound = 1.0 / linv.norm_squared();
-                if bound.is_finite() && bound > 1e-10 * trace {
-                    let br = DVector::from_fn(m, |r, _| b[active[r]]);
-                    let xr = ch.solve(&br);
-                    let mut x = DVector::zeros(n);
-                    for (r, &j) in active.iter().enumerate() {
-                        x[j] = xr[r];
-                    }
-                    return x;
+        if let Some(li) = inverse_cholesky_factor(&kr) {
+            let bound = 1.0 / li.norm_squared();
+            if bound.is_finite() && bound > 1e-10 * kr.trace() {
+                let br = DVector::from_fn(m, |r, _| b[active[r]]);
+                let xr = li.tr_mul(&(&li * br));
+                let mut x = DVector::zeros(n);
+                for (r, &j) in active.iter().enumerate() {
+                    x[j] = xr[r];
                 }
+                return x;
             }
         }
     }
