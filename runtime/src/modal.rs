@@ -346,12 +346,10 @@ pub fn solve_with(
     let k = symmetric_part(stiffness);
 
     let l = cholesky(&m)?;
-    // A = L⁻¹ K L⁻ᵀ = L⁻¹ (L⁻¹ K)ᵀ since K is symmetric; no explicit inverse.
-    let l_inv_k = l.solve_lower_triangular(&k).ok_or(ModalError::Overflow)?;
-    let a = l
-        .solve_lower_triangular(&l_inv_k.transpose())
-        .ok_or(ModalError::Overflow)?;
-    let a = symmetric_part(&a);
+    // A = L⁻¹ K L⁻ᵀ with the explicit (triangular) L⁻¹: at n of about 10 its products in
+    // plain loops cost less than the triangular solves' set-up, and φ = L⁻ᵀ y is one more.
+    let l_inv = lower_inverse(&l).ok_or(ModalError::Overflow)?;
+    let a = congruence(&l_inv, &k);
     if !all_finite(&a) {
         return Err(ModalError::Overflow);
     }
@@ -373,9 +371,7 @@ pub fn solve_with(
     }
 
     let y = DMatrix::from_fn(n, n, |r, c| eigen.eigenvectors[(r, order[c])]);
-    let mut x = l
-        .tr_solve_lower_triangular(&y)
-        .ok_or(ModalError::Overflow)?;
+    let mut x = matmul(&l_inv.transpose(), &y);
     mass_normalize_columns(&m, &mut x);
     if !all_finite(&x) {
         return Err(ModalError::Overflow);
@@ -388,7 +384,13 @@ pub fn solve_with(
         l,
         zero_tol,
     };
-    let mut state = State::new(&problem, x);
+    // The Gram matrix of the first shapes is needed only if they are to be refined.
+    let gram_above = if options.refinement_steps > 0 {
+        REFINE_ABOVE
+    } else {
+        f64::INFINITY
+    };
+    let mut state = State::new(&problem, x, gram_above);
     for _ in 0..options.refinement_steps {
         if state.worst <= REFINE_ABOVE {
             break;
@@ -396,7 +398,7 @@ pub fn solve_with(
         let Some(refined) = newton_step(&problem, &state.x, options.max_iterations) else {
             break;
         };
-        let candidate = State::new(&problem, refined);
+        let candidate = State::new(&problem, refined, f64::NEG_INFINITY);
         let orthonormal_bound = state.orthonormality.max(ORTHONORMAL_OK);
         if candidate.worst < state.worst && candidate.orthonormality <= orthonormal_bound {
             state = candidate;
@@ -427,11 +429,13 @@ struct State {
     eigenvalues: Vec<f64>,
     residuals: Vec<f64>,
     worst: f64,
+    /// `max |ΦᵀMΦ - I|`, computed only when `worst` is above the threshold given to
+    /// [`State::new`] (else NaN, and never read: no refinement follows).
     orthonormality: f64,
 }
 
 impl State {
-    fn new(problem: &Problem, x: DMatrix<f64>) -> Self {
+    fn new(problem: &Problem, x: DMatrix<f64>, gram_above: f64) -> Self {
         let Problem {
             k,
             m,
@@ -441,8 +445,8 @@ impl State {
         } = problem;
         let zero_tol = *zero_tol;
         let n = x.ncols();
-        let kx = k * &x;
-        let mx = m * &x;
+        let kx = sym_mul(k, &x);
+        let mx = sym_mul(m, &x);
         let mut eigenvalues = Vec::with_capacity(n);
         let mut residuals = Vec::with_capacity(n);
         for j in 0..n {
@@ -450,11 +454,12 @@ impl State {
             // Rayleigh quotient: exact to second order in the shape's error,
             // so better than the eigen-solver's value once shapes are refined.
             let rq = phi.dot(&kp) / phi.dot(&mp);
-            let r = kp - mp * rq;
+            let residual_entries = || kp.iter().zip(mp.iter()).map(|(a, b)| a - b * rq);
             // Zero within round-off: inside the coarse band and not resolved
             // from 0 by the error bound ‖r‖ in the M⁻¹ norm (φᵀMφ = 1) plus
             // the round-off of φᵀKφ (which also covers round-off in K).
             let zero = rq.abs() <= zero_tol && {
+                let r = DVector::from_iterator(kp.len(), residual_entries());
                 let error_bound = l
                     .solve_lower_triangular(&r)
                     .map_or(f64::INFINITY, |scaled| norm2(&scaled));
@@ -464,7 +469,11 @@ impl State {
             let lambda = if zero { 0.0 } else { rq };
             let floor = if zero { zero_tol } else { 0.0 };
             let kp_norm = norm2(&kp);
-            let numerator = if zero { kp_norm } else { norm2(&r) };
+            let numerator = if zero {
+                kp_norm
+            } else {
+                norm2_iter(residual_entries)
+            };
             let denominator = kp_norm.max(lambda.abs().max(floor) * norm2(&mp));
             let residual = if denominator > 0.0 {
                 numerator / denominator
@@ -483,14 +492,18 @@ impl State {
                     if r.is_nan() { f64::INFINITY } else { w.max(r) }
                 },
             );
-        let gram = x.transpose() * &mx;
-        let orthonormality = (0..n)
-            .flat_map(|i| (0..n).map(move |j| (i, j)))
-            .map(|(i, j)| (gram[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs())
-            .fold(
-                0.0_f64,
-                |w, d| if d.is_nan() { f64::INFINITY } else { w.max(d) },
-            );
+        let orthonormality = if worst > gram_above {
+            let gram = matmul(&x.transpose(), &mx);
+            (0..n)
+                .flat_map(|i| (0..n).map(move |j| (i, j)))
+                .map(|(i, j)| (gram[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs())
+                .fold(
+                    0.0_f64,
+                    |w, d| if d.is_nan() { f64::INFINITY } else { w.max(d) },
+                )
+        } else {
+            f64::NAN
+        };
         Self {
             x,
             eigenvalues,
@@ -611,7 +624,7 @@ fn newton_step(problem: &Problem, x: &DMatrix<f64>, max_iterations: usize) -> Op
 }
 
 fn mass_normalize_columns(m: &DMatrix<f64>, x: &mut DMatrix<f64>) {
-    let mx = m * &*x;
+    let mx = sym_mul(m, x);
     for j in 0..x.ncols() {
         let norm = x.column(j).dot(&mx.column(j)).sqrt();
         x.column_mut(j).unscale_mut(norm);
@@ -623,18 +636,82 @@ fn norm2<S>(v: &nalgebra::Matrix<f64, nalgebra::Dyn, nalgebra::U1, S>) -> f64
 where
     S: nalgebra::RawStorage<f64, nalgebra::Dyn, nalgebra::U1>,
 {
-    if v.iter().any(|x| x.is_nan()) {
+    norm2_iter(|| v.iter().copied())
+}
+
+/// [`norm2`] of the values `v()` gives (called again when the plain sum of squares over-
+/// or underflows).
+fn norm2_iter<I: Iterator<Item = f64>>(v: impl Fn() -> I) -> f64 {
+    // The plain sum of squares is exact enough unless it left the normal range.
+    let plain = v().map(|x| x * x).sum::<f64>();
+    if plain.is_finite() && plain > 1e-290 {
+        return plain.sqrt();
+    }
+    if v().any(|x| x.is_nan()) {
         return f64::NAN;
     }
-    let scale = v.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let scale = v().fold(0.0_f64, |a, x| a.max(x.abs()));
     if scale == 0.0 || scale.is_infinite() {
         return scale;
     }
-    v.iter()
-        .map(|x| (x / scale) * (x / scale))
-        .sum::<f64>()
-        .sqrt()
-        * scale
+    v().map(|x| (x / scale) * (x / scale)).sum::<f64>().sqrt() * scale
+}
+
+/// `a b` in plain loops over contiguous columns: at the sizes of human models (n about 10)
+/// the general matrix product spends more on packing and set-up than on arithmetic.
+pub(crate) fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let (n, m, p) = (a.nrows(), a.ncols(), b.ncols());
+    assert_eq!(m, b.nrows(), "matmul: inner dimensions");
+    let mut c = DMatrix::zeros(n, p);
+    if n == 0 {
+        return c;
+    }
+    let (ad, bd) = (a.as_slice(), b.as_slice());
+    for (j, cj) in c.as_mut_slice().chunks_exact_mut(n).enumerate() {
+        for (q, aq) in ad.chunks_exact(n).enumerate() {
+            let f = bd[q + j * m];
+            // Mass and stiffness matrices of models are mostly zeros.
+            if f == 0.0 {
+                continue;
+            }
+            for (ci, ai) in cj.iter_mut().zip(aq) {
+                *ci += ai * f;
+            }
+        }
+    }
+    c
+}
+
+/// `s x` for a symmetric `s`, as `(xᵀ s)ᵀ`, so that [`matmul`] skips the zeros of `s`.
+fn sym_mul(s: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
+    matmul(&x.transpose(), s).transpose()
+}
+
+/// The inverse of a lower-triangular matrix with a non-zero diagonal, by column-oriented
+/// forward substitution; `None` if it is not finite.
+pub(crate) fn lower_inverse(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = l.nrows();
+    let mut inv = DMatrix::zeros(n, n);
+    let ld = l.as_slice();
+    for (j, x) in inv.as_mut_slice().chunks_exact_mut(n.max(1)).enumerate() {
+        x[j] = 1.0;
+        for p in j..n {
+            let xp = x[p] / ld[p * n + p];
+            x[p] = xp;
+            for (xi, li) in x[p + 1..].iter_mut().zip(&ld[p * n + p + 1..(p + 1) * n]) {
+                *xi -= li * xp;
+            }
+        }
+    }
+    all_finite(&inv).then_some(inv)
+}
+
+/// `L K Lᵀ` for symmetric `K`, symmetrized: the generalized eigenproblem `(K, M)` as a
+/// standard one when `L = chol(M)⁻¹`.
+pub(crate) fn congruence(l: &DMatrix<f64>, k: &DMatrix<f64>) -> DMatrix<f64> {
+    // (L K)ᵀ = K Lᵀ, so L K Lᵀ = L (L K)ᵀ; L K skips the zeros of K.
+    let lk = matmul(l, k);
+    symmetric_part(&matmul(l, &lk.transpose()))
 }
 
 fn symmetric_part(a: &DMatrix<f64>) -> DMatrix<f64> {

@@ -437,7 +437,7 @@ fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Op
     }
     // Stability and free modes, from the eigenvalues of A = L^-1 K L^-T (no eigenvectors);
     // anything near the full check's thresholds goes to the full check.
-    let a = congruence(&linv, &lin.stiffness);
+    let a = modal::congruence(&linv, &lin.stiffness);
     if !finite(&a) {
         return None;
     }
@@ -457,35 +457,6 @@ fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Op
         };
     }
     Some((low * EIGENVALUE_SPREAD >= top).then_some(eig))
-}
-
-/// `L K L^T` for a lower-triangular `L` and symmetric `K`, symmetric by construction.
-fn congruence(l: &DMatrix<f64>, k: &DMatrix<f64>) -> DMatrix<f64> {
-    let n = l.nrows();
-    // B = L K (row i of L has entries 0..=i).
-    let mut b = DMatrix::zeros(n, n);
-    for c in 0..n {
-        for i in 0..n {
-            let mut s = 0.0;
-            for p in 0..=i {
-                s += l[(i, p)] * k[(p, c)];
-            }
-            b[(i, c)] = s;
-        }
-    }
-    // A = B L^T, lower triangle computed and mirrored.
-    let mut a = DMatrix::zeros(n, n);
-    for j in 0..n {
-        for i in j..n {
-            let mut s = 0.0;
-            for p in 0..=j {
-                s += b[(i, p)] * l[(j, p)];
-            }
-            a[(i, j)] = s;
-            a[(j, i)] = s;
-        }
-    }
-    a
 }
 
 /// Mass and stiffness from their specialized parts, checked; called by generated code.

@@ -344,35 +344,53 @@ pub fn assemble_mass_stiffness(p: MassStiffnessParts) -> MassStiffnessLinearizat
 /// ```
 pub fn inverse_cholesky_factor(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let n = a.nrows();
+    // Column by column, each an update with the earlier (contiguous) columns.
     let mut l = DMatrix::zeros(n, n);
-    for j in 0..n {
-        let mut d = a[(j, j)];
-        for p in 0..j {
-            d -= l[(j, p)] * l[(j, p)];
-        }
-        if !(d.is_finite() && d > 0.0) {
-            return None;
-        }
-        let d = d.sqrt();
-        l[(j, j)] = d;
-        for i in j + 1..n {
-            let mut s = a[(i, j)];
+    {
+        let ld = l.as_mut_slice();
+        let ad = a.as_slice();
+        for j in 0..n {
+            let (done, rest) = ld.split_at_mut(j * n);
+            let col = &mut rest[j..n];
+            col.copy_from_slice(&ad[j * n + j..(j + 1) * n]);
             for p in 0..j {
-                s -= l[(i, p)] * l[(j, p)];
+                let lp = &done[p * n + j..(p + 1) * n];
+                let f = lp[0];
+                for (c, v) in col.iter_mut().zip(lp) {
+                    *c -= f * v;
+                }
             }
-            l[(i, j)] = s / d;
+            let d = col[0];
+            if !(d.is_finite() && d > 0.0) {
+                return None;
+            }
+            let d = d.sqrt();
+            for c in col.iter_mut() {
+                *c /= d;
+            }
+            col[0] = d;
         }
     }
-    // Column j of L^-1 by forward substitution, from row j down.
+    lower_inverse(&l)
+}
+
+/// The inverse of a lower-triangular matrix with a non-zero diagonal, by forward
+/// substitution on each column of the identity (column-oriented, contiguous); `None` if it
+/// is not finite.
+fn lower_inverse(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = l.nrows();
     let mut inv = DMatrix::zeros(n, n);
+    let ld = l.as_slice();
+    let id = inv.as_mut_slice();
     for j in 0..n {
-        inv[(j, j)] = 1.0 / l[(j, j)];
-        for i in j + 1..n {
-            let mut s = 0.0;
-            for p in j..i {
-                s -= l[(i, p)] * inv[(p, j)];
+        let x = &mut id[j * n..(j + 1) * n];
+        x[j] = 1.0;
+        for p in j..n {
+            let xp = x[p] / ld[p * n + p];
+            x[p] = xp;
+            for (xi, li) in x[p + 1..].iter_mut().zip(&ld[p * n + p + 1..(p + 1) * n]) {
+                *xi -= li * xp;
             }
-            inv[(i, j)] = s / l[(i, i)];
         }
     }
     inv.iter().all(|v| v.is_finite()).then_some(inv)
