@@ -219,6 +219,22 @@ fn least_squares_psd(a: &DMatrix<f64>, b: &DVector<f64>) -> DVector<f64> {
 /// The parts of M and K at the operating point for given parameter values, as the code that
 /// `human_model!` specializes at compile time computes them (see [`crate::specialize`]): all
 /// derivatives are taken over the coordinates (or their rates) alone.
+///
+/// ```
+/// use humanvib_engine::{assemble_mass_stiffness, MassStiffnessParts};
+///
+/// // One mass m on a spring k under gravity g: M = m, K = k, and the spring carries m g.
+/// let (m, k, g) = (2.0, 100.0, 9.81);
+/// let mut p = MassStiffnessParts::zeros(1, 1, 0);
+/// p.mass[(0, 0)] = m;
+/// p.gravity_gradient[0] = m * g; // V_g = m g z
+/// p.spring_constants[0] = k;
+/// p.stretch_gradients[(0, 0)] = 1.0; // s = z
+/// let lin = assemble_mass_stiffness(p);
+/// assert_eq!((lin.mass[(0, 0)], lin.stiffness[(0, 0)]), (m, k));
+/// assert!((lin.spring_forces[0] + m * g).abs() < 1e-12);
+/// assert!(lin.gradient[0].abs() < 1e-12); // an equilibrium
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct MassStiffnessParts {
     /// M = d2T/dq' dq' (n x n).
@@ -240,7 +256,8 @@ pub struct MassStiffnessParts {
 }
 
 impl MassStiffnessParts {
-    /// All zero, for `dof` coordinates, `springs` springs and `dampers` dampers.
+    /// All zero, for `dof` coordinates, `springs` springs and `dampers` dampers (see the
+    /// example on [`MassStiffnessParts`]).
     pub fn zeros(dof: usize, springs: usize, dampers: usize) -> MassStiffnessParts {
         MassStiffnessParts {
             mass: DMatrix::zeros(dof, dof),
@@ -256,7 +273,8 @@ impl MassStiffnessParts {
 }
 
 /// The coordinate block of a [`Linearization`]: what natural frequencies and the checks on
-/// them need, assembled from [`MassStiffnessParts`] by [`assemble_mass_stiffness`].
+/// them need, assembled from [`MassStiffnessParts`] by [`assemble_mass_stiffness`] (see
+/// the example there).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MassStiffnessLinearization {
     /// Mass matrix M (n x n).
@@ -279,6 +297,22 @@ pub struct MassStiffnessLinearization {
 
 /// M and K from their parts, as [`linearize`] assembles them (the same static preloads and
 /// geometric stiffness), restricted to the coordinates.
+///
+/// ```
+/// use humanvib_engine::{assemble_mass_stiffness, MassStiffnessParts};
+///
+/// // One mass m on a spring k under gravity g: M = m, K = k, and the spring carries m g.
+/// let (m, k, g) = (2.0, 100.0, 9.81);
+/// let mut p = MassStiffnessParts::zeros(1, 1, 0);
+/// p.mass[(0, 0)] = m;
+/// p.gravity_gradient[0] = m * g; // V_g = m g z
+/// p.spring_constants[0] = k;
+/// p.stretch_gradients[(0, 0)] = 1.0; // s = z
+/// let lin = assemble_mass_stiffness(p);
+/// assert_eq!((lin.mass[(0, 0)], lin.stiffness[(0, 0)]), (m, k));
+/// assert!((lin.spring_forces[0] + m * g).abs() < 1e-12);
+/// assert!(lin.gradient[0].abs() < 1e-12); // an equilibrium
+/// ```
 pub fn assemble_mass_stiffness(p: MassStiffnessParts) -> MassStiffnessLinearization {
     let n = p.mass.nrows();
     let g = &p.stretch_gradients;

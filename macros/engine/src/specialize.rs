@@ -21,24 +21,28 @@ use crate::tape::{NodeId, Op, Tape};
 use std::collections::BTreeMap;
 
 /// Largest specialized graph (nodes) that is emitted; beyond it the work (and the generated
-/// code) would grow as the cube of the model's size.
+/// code) would grow as the cube of the model's size. A chain of about 30 links fits.
+///
+/// ```
+/// assert!(humanvib_engine::specialize::BUDGET >= 10_000);
+/// ```
 pub const BUDGET: usize = 20_000;
 
 /// A value with its gradient and Hessian (upper triangle, `i <= j`), each entry a node of the
 /// parameter-only graph; absent entries are zero.
 #[derive(Clone, Debug, Default)]
-pub struct Jet {
+struct Jet {
     /// The value.
-    pub v: NodeId,
+    v: NodeId,
     /// Non-zero gradient entries by variable.
-    pub g: BTreeMap<u32, NodeId>,
+    g: BTreeMap<u32, NodeId>,
     /// Non-zero Hessian entries by (i, j), i <= j.
-    pub h: BTreeMap<(u32, u32), NodeId>,
+    h: BTreeMap<(u32, u32), NodeId>,
 }
 
 /// Which leaves are the differentiation variables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Vars {
+enum Vars {
     /// The coordinates q (rates, supports and their rates zero).
     Positions,
     /// The rates q' (q at the operating point; supports and their rates zero).
@@ -387,6 +391,27 @@ impl Specializer<'_> {
 }
 
 /// The specialized graph and where each part of M and K is in it.
+///
+/// ```
+/// use humanvib_engine::{assemble_mass_stiffness, compile_text, specialize::mass_stiffness_code};
+///
+/// let family = compile_text(
+///     "pub model Bouncer {
+///         parameters { m = 70 kg; k = 35 kN/m; }
+///         gravity 9.81 m/s^2 along -z;
+///         coordinates { z }
+///         supports { floor }
+///         bodies { body: point(m) at (0 m, z); }
+///         springs { k: body.z - floor.z; }
+///     }",
+/// ).unwrap();
+/// let model = &family.members[0].model;
+/// let code = mass_stiffness_code(model).unwrap();
+/// assert!(!code.roots().is_empty());
+/// let lin = assemble_mass_stiffness(code.evaluate(&[80.0, 40_000.0]));
+/// assert_eq!((lin.mass[(0, 0)], lin.stiffness[(0, 0)]), (80.0, 40_000.0));
+/// assert!((lin.spring_forces[0] + 80.0 * 9.81).abs() < 1e-9); // compressed by the weight
+/// ```
 #[derive(Clone, Debug)]
 pub struct MassStiffnessCode {
     /// Nodes over the parameters only (no coordinate, rate or support leaf).
@@ -412,7 +437,7 @@ pub struct MassStiffnessCode {
 }
 
 impl MassStiffnessCode {
-    /// Every node the parts are read from.
+    /// Every node the parts are read from (see the example on [`MassStiffnessCode`]).
     pub fn roots(&self) -> Vec<NodeId> {
         let mut r: Vec<NodeId> = Vec::new();
         r.extend(self.mass.iter().map(|e| e.2));
@@ -427,7 +452,7 @@ impl MassStiffnessCode {
     }
 
     /// Evaluates the parts for parameter values `params` (SI, declaration order), as the
-    /// emitted code does.
+    /// emitted code does (see the example on [`MassStiffnessCode`]).
     pub fn evaluate(&self, params: &[f64]) -> crate::linearize::MassStiffnessParts {
         let roots = self.roots();
         let vals = crate::eval::eval_constants(&self.tape, params, &roots);
@@ -477,6 +502,27 @@ fn upper(h: &BTreeMap<(u32, u32), NodeId>) -> Vec<(usize, usize, NodeId)> {
 }
 
 /// Specializes `model` at its operating point; `None` if the result would exceed [`BUDGET`].
+///
+/// ```
+/// use humanvib_engine::{assemble_mass_stiffness, compile_text, specialize::mass_stiffness_code};
+///
+/// let family = compile_text(
+///     "pub model Bouncer {
+///         parameters { m = 70 kg; k = 35 kN/m; }
+///         gravity 9.81 m/s^2 along -z;
+///         coordinates { z }
+///         supports { floor }
+///         bodies { body: point(m) at (0 m, z); }
+///         springs { k: body.z - floor.z; }
+///     }",
+/// ).unwrap();
+/// let model = &family.members[0].model;
+/// let code = mass_stiffness_code(model).unwrap();
+/// assert!(!code.roots().is_empty());
+/// let lin = assemble_mass_stiffness(code.evaluate(&[80.0, 40_000.0]));
+/// assert_eq!((lin.mass[(0, 0)], lin.stiffness[(0, 0)]), (80.0, 40_000.0));
+/// assert!((lin.spring_forces[0] + 80.0 * 9.81).abs() < 1e-9); // compressed by the weight
+/// ```
 pub fn mass_stiffness_code(model: &Model) -> Option<MassStiffnessCode> {
     let mut s = Specializer {
         model,
