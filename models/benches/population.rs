@@ -1,9 +1,11 @@
 //! Population throughput: 100,000 subjects sampled around `indian-male-50` through
 //! `thesis-11dof` with the population API (rayon, all cores), and the per-subject cost of
-//! each stage on one core, to show where the time goes.
+//! each stage on one core, to show where the time goes: the population path
+//! (`fast_frequencies` = `mass_and_stiffness` + `eigenvalue_frequencies`) beside the full
+//! one (`frequencies` = `linearize` + `modes`).
 //!
 //! Run with `cargo bench -p humanvib-models --bench population`; the whole run takes about
-//! four minutes on 2 cores. Subjects per second = 100,000 / the `population/thesis-11dof`
+//! two minutes on 2 cores. Subjects per second = 100,000 / the `population/thesis-11dof`
 //! time (criterion also prints it as `thrpt`).
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};

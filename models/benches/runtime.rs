@@ -1,5 +1,6 @@
 //! Run-time cost of the thesis's 11-DOF model: its modal solution from the compile-time
-//! matrices, and its re-linearization through the generated energy code.
+//! matrices, its re-linearization through the generated energy code, and the specialized
+//! mass-and-stiffness path (`mass_and_stiffness()`, frequencies from eigenvalues alone).
 //!
 //! Run with `cargo bench -p humanvib-models --bench runtime`. Results and targets are in
 //! `docs/performance.md`.
@@ -68,6 +69,16 @@ fn relinearize(c: &mut Criterion) {
     g.measurement_time(Duration::from_millis(1500));
     g.bench_function("relinearize", |b| {
         b.iter(|| black_box(Thesis11DofParams::default()).linearize())
+    });
+    g.bench_function("mass_and_stiffness", |b| {
+        b.iter(|| black_box(Thesis11DofParams::default()).mass_and_stiffness())
+    });
+    g.bench_function("mass_and_stiffness_frequencies", |b| {
+        b.iter(|| {
+            black_box(Thesis11DofParams::default())
+                .mass_and_stiffness()
+                .map(|m| m.frequencies_hz())
+        })
     });
     g.bench_function("relinearize_and_modes", |b| {
         b.iter(|| {
