@@ -1,9 +1,11 @@
 //! Population throughput: 100,000 subjects sampled around `indian-male-50` through
 //! `thesis-11dof` with the population API (rayon, all cores), and the per-subject cost of
-//! each stage on one core, to show where the time goes.
+//! each stage on one core, to show where the time goes: the population path
+//! (`fast_frequencies` = `mass_and_stiffness` + `eigenvalue_frequencies`) beside the full
+//! one (`frequencies` = `linearize` + `modes`).
 //!
 //! Run with `cargo bench -p humanvib-models --bench population`; the whole run takes about
-//! four minutes on 2 cores. Subjects per second = 100,000 / the `population/thesis-11dof`
+//! two minutes on 2 cores. Subjects per second = 100,000 / the `population/thesis-11dof`
 //! time (criterion also prints it as `thrpt`).
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
@@ -56,6 +58,20 @@ fn stages(c: &mut Criterion) {
         b.iter(|| Chain::new(black_box(&subject), Truncation::Printed))
     });
     g.bench_function("linearize", |b| b.iter(|| black_box(&params).linearize()));
+    g.bench_function("mass_and_stiffness", |b| {
+        b.iter(|| black_box(&params).mass_and_stiffness())
+    });
+    let ms = params.mass_and_stiffness().expect("sound");
+    g.bench_function("eigenvalue_frequencies", |b| {
+        b.iter(|| black_box(&ms).frequencies_hz())
+    });
+    g.bench_function("fast_frequencies", |b| {
+        b.iter(|| {
+            Thesis11DofParams::from(black_box(&chain))
+                .mass_and_stiffness()
+                .map(|m| m.frequencies_hz())
+        })
+    });
     g.bench_function("modes", |b| b.iter(|| black_box(&sys).modes()));
     let plain = SolveOptions {
         refinement_steps: 0,

@@ -15,7 +15,7 @@ use crate::thesis::{
     SeatedPendulumFreeParams, Thesis9Dof, Thesis9DofParams, Thesis11Dof, Thesis11DofParams,
 };
 use humanvib::modal::ModalError;
-use humanvib::{LinearSystem, Model, ModelError};
+use humanvib::{LinearSystem, MassStiffness, Model, ModelError};
 use std::fmt;
 use std::str::FromStr;
 
@@ -548,6 +548,27 @@ macro_rules! chain_models {
             /// ```
             pub fn linearize(self, chain: &Chain) -> Result<LinearSystem, ModelError> {
                 match self { $(ChainModel::$variant => $params::from(chain).linearize(),)* }
+            }
+
+            /// The mass and stiffness matrices with the parameters of `chain`, checked,
+            /// through the generated code specialized at compile time
+            /// (`<Variant>Params::from(chain).mass_and_stiffness()`): what natural
+            /// frequencies need, faster than [`ChainModel::linearize`] and equal to its
+            /// matrices to rounding.
+            ///
+            /// ```
+            /// use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Truncation};
+            ///
+            /// let chain = Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed);
+            /// let fast = ChainModel::Thesis11Dof.mass_and_stiffness(&chain)?.frequencies_hz()?;
+            /// let full = ChainModel::Thesis11Dof.frequencies_hz(&chain)?;
+            /// assert!(fast.iter().zip(&full).all(|(a, b)| (a / b - 1.0).abs() < 1e-10));
+            /// # Ok::<(), Box<dyn std::error::Error>>(())
+            /// ```
+            pub fn mass_and_stiffness(self, chain: &Chain) -> Result<MassStiffness, ModelError> {
+                match self {
+                    $(ChainModel::$variant => $params::from(chain).mass_and_stiffness(),)*
+                }
             }
 
             /// The model's parameters from `chain`, as (name, SI value) in the parameter

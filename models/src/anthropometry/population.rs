@@ -60,12 +60,20 @@ pub fn population_frequencies_with(
         .flat_map_iter(|chunk| {
             let out: Vec<_> = chunk
                 .iter()
-                .map(|s| model.frequencies_hz(&Chain::new(s, truncation)))
+                .map(|s| subject_frequencies(model, &Chain::new(s, truncation)))
                 .collect();
             progress(chunk.len());
             out
         })
         .collect()
+}
+
+/// One subject's frequencies: what [`ChainModel::frequencies_hz`] gives, to rounding, with
+/// the same errors, through the generated `mass_and_stiffness()` (M and K from straight-line
+/// code specialized to the operating point, eigenvalues without eigenvectors) instead of the
+/// full `linearize()` and `modes()`.
+fn subject_frequencies(model: ChainModel, chain: &Chain) -> Result<Vec<f64>, FrequencyError> {
+    Ok(model.mass_and_stiffness(chain)?.frequencies_hz()?)
 }
 
 /// A spread refused by [`Spread`]'s constructors.
