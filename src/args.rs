@@ -533,6 +533,10 @@ pub struct SubjectArgs {
     /// The truncation integral I: `printed` (3.66, as the thesis) or `exact` (ln 39)
     #[arg(long, value_name = "I", default_value = "printed", value_parser = parse_truncation)]
     pub truncation: Truncation,
+    /// The girth radii L/2pi of neck, arms and legs: `printed` (rounded to 0.01 cm, as
+    /// Table 3.2) or `exact`
+    #[arg(long, value_name = "R", default_value = "printed", value_parser = parse_girth_radii)]
+    pub girth_radii: GirthRadii,
 }
 
 /// Options of `humanvib anthropometry`.
@@ -541,10 +545,6 @@ pub struct AnthropometryArgs {
     /// The subject.
     #[command(flatten)]
     pub subject: SubjectArgs,
-    /// The girth radii L/2pi of neck, arms and legs: `printed` (rounded to 0.01 cm, as
-    /// Table 3.2) or `exact`
-    #[arg(long, value_name = "R", default_value = "printed", value_parser = parse_girth_radii)]
-    pub girth_radii: GirthRadii,
     /// Print one JSON object (subject, constants, segments, joint_springs, model_springs,
     /// model_masses, arm_lengths_m, models) instead of the tables
     #[arg(long)]
@@ -570,8 +570,8 @@ pub struct PopulationArgs {
     #[command(flatten)]
     pub subject: SubjectArgs,
     /// Print one JSON object (model, base, subjects, seed, spread_cv, truncation,
-    /// succeeded, failed, failures, modes with mode, count, mean_hz, std_dev_hz, p5_hz,
-    /// p95_hz, min_hz, max_hz) instead of the table
+    /// truncation_log, girth_radii, succeeded, failed, failures, modes with mode, count,
+    /// mean_hz, std_dev_hz, p5_hz, p95_hz, min_hz, max_hz) instead of the table
     #[arg(long)]
     pub json: bool,
 }

@@ -13,7 +13,7 @@ use crate::error::CliError;
 /// and standing), or the JSON.
 pub fn run(args: &AnthropometryArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let subject = load_subject(&args.subject)?;
-    let report = Report::with(&subject, args.subject.truncation, args.girth_radii)
+    let report = Report::with(&subject, args.subject.truncation, args.subject.girth_radii)
         .map_err(|e| CliError::Failed(format!("subject `{}`: {e}", subject.name())))?;
     if args.json {
         write_json(out, &report)

@@ -23,6 +23,7 @@ pub fn run(args: &PopulationArgs, options: &Options, out: &mut dyn Write) -> Res
         model: args.model,
         spread,
         truncation: args.subject.truncation,
+        girth_radii: args.subject.girth_radii,
     };
     let bar = progress_bar(args.subjects as u64, options);
     let summary = run_population(&config, |k| bar.inc(k as u64));

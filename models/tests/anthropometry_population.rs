@@ -1,8 +1,8 @@
 //! Scaling, populations, statistics and the report's JSON.
 
 use humanvib_models::anthropometry::{
-    Anthropometry, Chain, ChainModel, Dimension, GirthRadii, InvalidValue, PopulationConfig,
-    Report, Spread, Truncation, frequency_statistics, population_frequencies,
+    Anthropometry, Chain, ChainModel, ChainSettings, Dimension, GirthRadii, InvalidValue,
+    PopulationConfig, Report, Spread, Truncation, frequency_statistics, population_frequencies,
     population_frequencies_with, run_population, sample_subjects,
 };
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -347,4 +347,28 @@ fn throughput_100k_subjects() {
         rayon::current_num_threads(),
         n as f64 / secs
     );
+}
+
+#[test]
+fn population_takes_the_chain_settings() {
+    let subjects = sample_subjects(&Anthropometry::indian_male_50(), 20, &Spread::default(), 5);
+    let settings = ChainSettings {
+        truncation: Truncation::Exact,
+        girth_radii: GirthRadii::Exact,
+    };
+    let f = population_frequencies_with(&subjects, ChainModel::Thesis9Dof, settings, |_| {});
+    for (s, got) in subjects.iter().zip(&f) {
+        let chain = Chain::with(s, Truncation::Exact, GirthRadii::Exact);
+        let want = ChainModel::Thesis9Dof.frequencies_hz(&chain).unwrap();
+        for (g, w) in got.as_ref().unwrap().iter().zip(&want) {
+            assert!((g / w - 1.0).abs() < 1e-10, "{g} vs {w}");
+        }
+    }
+    // And the summary says which.
+    let config = PopulationConfig {
+        subjects: 5,
+        girth_radii: GirthRadii::Exact,
+        ..Default::default()
+    };
+    assert_eq!(run_population(&config, |_| {}).girth_radii, "exact");
 }

@@ -171,6 +171,33 @@ pub struct ArmLengths {
     pub l2: f64,
 }
 
+/// How the chain rounds: the truncation integral and the girth radii. A [`Truncation`] alone
+/// converts into settings with the girth radii as printed.
+///
+/// ```
+/// use humanvib_models::anthropometry::{ChainSettings, GirthRadii, Truncation};
+///
+/// let s = ChainSettings::from(Truncation::Exact);
+/// assert_eq!((s.truncation, s.girth_radii), (Truncation::Exact, GirthRadii::Printed));
+/// assert_eq!(ChainSettings::default().truncation, Truncation::Printed);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct ChainSettings {
+    /// The truncation integral I.
+    pub truncation: Truncation,
+    /// How the girth radii are taken.
+    pub girth_radii: GirthRadii,
+}
+
+impl From<Truncation> for ChainSettings {
+    fn from(truncation: Truncation) -> Self {
+        ChainSettings {
+            truncation,
+            girth_radii: GirthRadii::Printed,
+        }
+    }
+}
+
 /// The whole calculation chain for one subject: segments, joint springs, model springs and
 /// masses, from which every seated variant's parameters follow.
 ///

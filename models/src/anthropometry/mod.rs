@@ -38,8 +38,8 @@ mod scaling;
 mod segments;
 
 pub use chain::{
-    ArmLengths, Chain, ChainModel, FrequencyError, JointSpring, ModelMasses, ModelSprings,
-    UnknownModel,
+    ArmLengths, Chain, ChainModel, ChainSettings, FrequencyError, JointSpring, ModelMasses,
+    ModelSprings, UnknownModel,
 };
 pub use dimensions::{Anthropometry, Dimension, DimensionKind, InvalidValue, PRESETS};
 pub use file::{DimensionsError, DimensionsErrorKind};

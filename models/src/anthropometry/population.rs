@@ -1,8 +1,8 @@
 //! Populations: many subjects through one model, in parallel, and their statistics.
 
-use super::chain::{Chain, ChainModel, FrequencyError};
+use super::chain::{Chain, ChainModel, ChainSettings, FrequencyError};
 use super::dimensions::{Anthropometry, Dimension, DimensionKind};
-use super::segments::Truncation;
+use super::segments::{GirthRadii, Truncation};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -30,7 +30,8 @@ pub fn population_frequencies(
     population_frequencies_with(subjects, model, Truncation::Printed, |_| {})
 }
 
-/// As [`population_frequencies`], with a choice of truncation integral and a progress
+/// As [`population_frequencies`], with the chain's settings (a [`Truncation`] alone, or
+/// [`ChainSettings`] with the girth radii too) and a progress
 /// callback. `progress(k)` is called from the worker threads, each time with the number of
 /// subjects finished since its previous call (at most 64); the calls add up to
 /// `subjects.len()`. An `indicatif::ProgressBar` fits as `|k| bar.inc(k as u64)`.
@@ -52,15 +53,19 @@ pub fn population_frequencies(
 pub fn population_frequencies_with(
     subjects: &[Anthropometry],
     model: ChainModel,
-    truncation: Truncation,
+    settings: impl Into<ChainSettings>,
     progress: impl Fn(usize) + Sync,
 ) -> Vec<Result<Vec<f64>, FrequencyError>> {
+    let ChainSettings {
+        truncation,
+        girth_radii,
+    } = settings.into();
     subjects
         .par_chunks(CHUNK)
         .flat_map_iter(|chunk| {
             let out: Vec<_> = chunk
                 .iter()
-                .map(|s| subject_frequencies(model, &Chain::new(s, truncation)))
+                .map(|s| subject_frequencies(model, &Chain::with(s, truncation, girth_radii)))
                 .collect();
             progress(chunk.len());
             out
@@ -342,10 +347,13 @@ pub struct PopulationConfig {
     pub spread: Spread,
     /// The truncation integral of the stiffnesses.
     pub truncation: Truncation,
+    /// How the girth radii are taken.
+    pub girth_radii: GirthRadii,
 }
 
 impl Default for PopulationConfig {
-    /// 1000 subjects around `indian-male-50`, seed 0, `thesis-11dof`, 5 % spread, I = 3.66.
+    /// 1000 subjects around `indian-male-50`, seed 0, `thesis-11dof`, 5 % spread, I = 3.66,
+    /// girth radii as printed.
     fn default() -> Self {
         PopulationConfig {
             base: Anthropometry::indian_male_50(),
@@ -354,6 +362,7 @@ impl Default for PopulationConfig {
             model: ChainModel::Thesis11Dof,
             spread: Spread::default(),
             truncation: Truncation::Printed,
+            girth_radii: GirthRadii::Printed,
         }
     }
 }
@@ -384,6 +393,8 @@ pub struct PopulationSummary {
     pub truncation: &'static str,
     /// The truncation integral I used.
     pub truncation_log: f64,
+    /// `printed` (girth radii rounded to 0.01 cm) or `exact`.
+    pub girth_radii: &'static str,
     /// Subjects whose frequencies were computed.
     pub succeeded: usize,
     /// The first (at most 10) subjects that failed.
@@ -412,7 +423,11 @@ pub fn run_population(
     progress: impl Fn(usize) + Sync,
 ) -> PopulationSummary {
     let subjects = sample_subjects(&config.base, config.subjects, &config.spread, config.seed);
-    let results = population_frequencies_with(&subjects, config.model, config.truncation, progress);
+    let settings = ChainSettings {
+        truncation: config.truncation,
+        girth_radii: config.girth_radii,
+    };
+    let results = population_frequencies_with(&subjects, config.model, settings, progress);
     let mut ok = Vec::with_capacity(results.len());
     let mut failures = Vec::new();
     let mut failed = 0;
@@ -438,6 +453,7 @@ pub fn run_population(
         spread_cv: config.spread.cv.to_vec(),
         truncation: config.truncation.name(),
         truncation_log: config.truncation.log_factor(),
+        girth_radii: config.girth_radii.name(),
         succeeded: ok.len(),
         failures,
         failed,
@@ -459,8 +475,14 @@ impl fmt::Display for PopulationSummary {
         writeln!(
             f,
             "Population: {} subjects around {} (normal, coefficient of variation {cv} per \
-             dimension, seed {}), model {}, I = {} ({})",
-            self.subjects, self.base, self.seed, self.model, self.truncation_log, self.truncation
+             dimension, seed {}), model {}, I = {} ({}), girth radii {}",
+            self.subjects,
+            self.base,
+            self.seed,
+            self.model,
+            self.truncation_log,
+            self.truncation,
+            self.girth_radii
         )?;
         writeln!(f, "Succeeded: {}, failed: {}", self.succeeded, self.failed)?;
         for e in &self.failures {
