@@ -338,15 +338,17 @@ fn throughput_100k_subjects() {
         &Spread::default(),
         2013,
     );
-    let start = std::time::Instant::now();
-    let f = population_frequencies(&subjects, ChainModel::Thesis11Dof);
-    let secs = start.elapsed().as_secs_f64();
-    assert!(f.iter().all(Result::is_ok));
-    println!(
-        "{n} subjects through thesis-11dof on {} threads: {secs:.2} s, {:.0} subjects/s",
-        rayon::current_num_threads(),
-        n as f64 / secs
-    );
+    for model in [ChainModel::Thesis11Dof, ChainModel::Standing15Seg] {
+        let start = std::time::Instant::now();
+        let f = population_frequencies(&subjects, model);
+        let secs = start.elapsed().as_secs_f64();
+        assert!(f.iter().all(Result::is_ok));
+        println!(
+            "{n} subjects through {model} on {} threads: {secs:.2} s, {:.0} subjects/s",
+            rayon::current_num_threads(),
+            n as f64 / secs
+        );
+    }
 }
 
 #[test]
