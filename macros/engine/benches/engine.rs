@@ -159,6 +159,15 @@ fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream, slow: bo
             BatchSize::SmallInput,
         )
     });
+    // What `human_model!` costs in all: compile, then emit (with the specialized
+    // mass-and-stiffness code).
+    g.bench_function(BenchmarkId::new("expand", id), |b| {
+        b.iter_batched(
+            || toks.clone(),
+            |t| humanvib_engine::expand(black_box(t)),
+            BatchSize::SmallInput,
+        )
+    });
     g.bench_function(BenchmarkId::new("parse", id), |b| {
         b.iter_batched(
             || toks.clone(),
