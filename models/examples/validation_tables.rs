@@ -13,6 +13,7 @@ use humanvib_models::anthropometry::{
 };
 use humanvib_models::thesis::{Thesis9Dof, Thesis11Dof};
 use nalgebra::DMatrix;
+use std::fmt::Write as _;
 
 /// Table 3.2: row label, segments, printed a, b, c (cm), mass symbol, printed mass (kg).
 const TABLE_3_2: [(&str, Segment, [f64; 3], &str, f64); 10] = [
@@ -155,10 +156,25 @@ const MB_TABLE_6_1: [f64; 9] = [17.12, 24.01, 33.6, 41.7, 48.7, 63.2, 78.36, 83.
 const MB_6_2_1: [f64; 9] = [17.12, 24.0, 35.0, 43.08, 48.68, 76.92, 78.33, 98.91, 107.78];
 
 fn diff(computed: f64, printed: f64) -> String {
-    format!("{:+.3} %", 100.0 * (computed / printed - 1.0))
+    let r = 100.0 * (computed / printed - 1.0);
+    // A difference that rounds to zero prints as +0.000, whatever its sign.
+    let r = if r.abs() < 5e-4 { 0.0 } else { r };
+    format!("{r:+.3} %")
 }
 
 fn main() {
+    print!("{}", tables());
+}
+
+/// The tables of `docs/validation.md`, as markdown (a test holds the document to them).
+pub fn tables() -> String {
+    let mut o = String::new();
+    // Every line of the tables goes to `o`.
+    macro_rules! println {
+        ($($t:tt)*) => {{
+            let _ = writeln!(o, $($t)*);
+        }};
+    }
     let subject = Anthropometry::indian_male_50();
     let c = Chain::new(&subject, Truncation::Printed);
     let exact_radii = Chain::with(&subject, Truncation::Printed, GirthRadii::Exact);
@@ -409,4 +425,5 @@ fn main() {
     for (i, (p, f)) in standing_printed.iter().zip(&standing).enumerate() {
         println!("| {} | {p:.3} | {f:.3} | {} |", i + 1, diff(*f, *p));
     }
+    o
 }
