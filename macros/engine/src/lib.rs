@@ -3,7 +3,7 @@
 //! An ordinary library, so that every stage is tested on its own and can run at run time too
 //! (model files). The stages: [`parse`] (tokens -> syntax tree), [`resolve`] (names, units,
 //! kinematics -> [`model::Model`] with its energies as one expression graph, [`tape`]),
-//! [`linearize`] (dual-number Hessians at the operating point), [`checks`] (what makes a model
+//! [`linearize`](mod@linearize) (dual-number Hessians at the operating point), [`checks`] (what makes a model
 //! wrong), and [`emit`] (the Rust code of the model's type).
 
 pub mod ast;

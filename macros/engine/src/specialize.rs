@@ -3,13 +3,13 @@
 //! Frequencies need M = d2T/dq' dq' and the pieces K is assembled from (gravity's gradient and
 //! Hessian, each spring's constant and its stretch's gradient and Hessian over q), not the
 //! support couplings or the outputs. The operating point is known at compile time, so the
-//! model's graph is evaluated there with symbolic second-order dual numbers ([`Jet`]): every
+//! model's graph is evaluated there with symbolic second-order dual numbers (`Jet`): every
 //! coordinate is its number at the operating point plus a unit derivative, every support
 //! displacement and rate is zero, and each value, gradient and Hessian entry is a node of a
 //! new graph over the parameters only. Folding does the rest: `sin(q0)` becomes a number,
 //! products with a zero derivative vanish, and a spring whose stretch is linear in q has no
 //! Hessian at all. The new graph is printed as straight-line `f64` code (see `emit`), which
-//! computes the same quantities as [`crate::linearize`]'s dual numbers, in a different order
+//! computes the same quantities as [`crate::linearize()`]'s dual numbers, in a different order
 //! of rounding, without any allocation per operation.
 //!
 //! The derivatives are sparse: a jet keeps only its non-zero entries. A model whose
