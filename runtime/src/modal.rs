@@ -11,6 +11,7 @@
 //! The solver works with the symmetric parts `(M + Mᵀ)/2` and `(K + Kᵀ)/2`
 //! of matrices that passed the symmetry check.
 
+use std::borrow::Cow;
 use std::fmt;
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
@@ -342,14 +343,17 @@ pub fn solve_with(
     check_finite(stiffness, MatrixKind::Stiffness)?;
     check_symmetric(mass, MatrixKind::Mass, options.symmetry_tolerance)?;
     check_symmetric(stiffness, MatrixKind::Stiffness, options.symmetry_tolerance)?;
-    let m = symmetric_part(mass);
-    let k = symmetric_part(stiffness);
+    // Matrices that passed the check are usually exactly symmetric: use them as they are.
+    let m = symmetrized(mass);
+    let k = symmetrized(stiffness);
 
     let l = cholesky(&m)?;
     // A = L⁻¹ K L⁻ᵀ with the explicit (triangular) L⁻¹: at n of about 10 its products in
     // plain loops cost less than the triangular solves' set-up, and φ = L⁻ᵀ y is one more.
-    let l_inv = lower_inverse(&l).ok_or(ModalError::Overflow)?;
-    let a = congruence(&l_inv, &k);
+    // `l_inv_t` is L⁻ᵀ (L⁻¹ by rows); all products skip the zero triangle.
+    let l_inv_t = lower_inverse_transposed(&l).ok_or(ModalError::Overflow)?;
+    let l_inv = l_inv_t.transpose();
+    let a = congruence_triangular(&l_inv, &l_inv_t, &k);
     if !all_finite(&a) {
         return Err(ModalError::Overflow);
     }
@@ -370,17 +374,24 @@ pub fn solve_with(
         });
     }
 
-    let y = DMatrix::from_fn(n, n, |r, c| eigen.eigenvectors[(r, order[c])]);
-    let mut x = matmul(&l_inv.transpose(), &y);
-    mass_normalize_columns(&m, &mut x);
+    // φ = L⁻ᵀ y, the columns in ascending order of eigenvalue, then mass-normalized; `M X`
+    // is scaled with them and reused for the residuals.
+    let mut x = upper_times_columns(&l_inv_t, &eigen.eigenvectors, &order);
+    let mut mx = matmul(&m, &x);
+    for j in 0..n {
+        let columns = j * n..(j + 1) * n;
+        let norm = dot(&x.as_slice()[columns.clone()], &mx.as_slice()[columns]).sqrt();
+        x.column_mut(j).unscale_mut(norm);
+        mx.column_mut(j).unscale_mut(norm);
+    }
     if !all_finite(&x) {
         return Err(ModalError::Overflow);
     }
+    let kx = matmul(&k, &x);
 
     let problem = Problem {
-        k_abs: k.abs(),
-        k,
-        m,
+        k: &k,
+        m: &m,
         l,
         zero_tol,
     };
@@ -390,7 +401,7 @@ pub fn solve_with(
     } else {
         f64::INFINITY
     };
-    let mut state = State::new(&problem, x, gram_above);
+    let mut state = State::from_products(&problem, x, &kx, &mx, gram_above);
     for _ in 0..options.refinement_steps {
         if state.worst <= REFINE_ABOVE {
             break;
@@ -411,13 +422,11 @@ pub fn solve_with(
 }
 
 /// The symmetrized problem and what the refinement loop reuses.
-struct Problem {
-    k: DMatrix<f64>,
-    m: DMatrix<f64>,
+struct Problem<'a> {
+    k: &'a DMatrix<f64>,
+    m: &'a DMatrix<f64>,
     /// Cholesky factor of `m`.
     l: DMatrix<f64>,
-    /// `|k|` entrywise, for round-off bounds.
-    k_abs: DMatrix<f64>,
     /// Eigenvalues of at most this magnitude may be zero-frequency modes.
     zero_tol: f64,
 }
@@ -435,26 +444,44 @@ struct State {
 }
 
 impl State {
-    fn new(problem: &Problem, x: DMatrix<f64>, gram_above: f64) -> Self {
-        let Problem {
-            k,
-            m,
-            l,
-            k_abs,
-            zero_tol,
-        } = problem;
+    fn new(problem: &Problem<'_>, x: DMatrix<f64>, gram_above: f64) -> Self {
+        let kx = matmul(problem.k, &x);
+        let mx = matmul(problem.m, &x);
+        Self::from_products(problem, x, &kx, &mx, gram_above)
+    }
+
+    /// [`State::new`] given `K X` and `M X`.
+    fn from_products(
+        problem: &Problem<'_>,
+        x: DMatrix<f64>,
+        kx: &DMatrix<f64>,
+        mx: &DMatrix<f64>,
+        gram_above: f64,
+    ) -> Self {
+        let Problem { k, l, zero_tol, .. } = problem;
         let zero_tol = *zero_tol;
         let n = x.ncols();
-        let kx = sym_mul(k, &x);
-        let mx = sym_mul(m, &x);
         let mut eigenvalues = Vec::with_capacity(n);
         let mut residuals = Vec::with_capacity(n);
         for j in 0..n {
-            let (phi, kp, mp) = (x.column(j), kx.column(j), mx.column(j));
+            let columns = j * n..(j + 1) * n;
+            let (phi, kp, mp) = (
+                &x.as_slice()[columns.clone()],
+                &kx.as_slice()[columns.clone()],
+                &mx.as_slice()[columns],
+            );
+            // The four sums in one pass (independent chains, each in index order).
+            let (mut phi_kp, mut phi_mp, mut kp_kp, mut mp_mp) = (0.0, 0.0, 0.0, 0.0);
+            for ((&p, &a), &b) in phi.iter().zip(kp).zip(mp) {
+                phi_kp += p * a;
+                phi_mp += p * b;
+                kp_kp += a * a;
+                mp_mp += b * b;
+            }
             // Rayleigh quotient: exact to second order in the shape's error,
             // so better than the eigen-solver's value once shapes are refined.
-            let rq = phi.dot(&kp) / phi.dot(&mp);
-            let residual_entries = || kp.iter().zip(mp.iter()).map(|(a, b)| a - b * rq);
+            let rq = phi_kp / phi_mp;
+            let residual_entries = || kp.iter().zip(mp).map(|(a, b)| a - b * rq);
             // Zero within round-off: inside the coarse band and not resolved
             // from 0 by the error bound ‖r‖ in the M⁻¹ norm (φᵀMφ = 1) plus
             // the round-off of φᵀKφ (which also covers round-off in K).
@@ -463,18 +490,19 @@ impl State {
                 let error_bound = l
                     .solve_lower_triangular(&r)
                     .map_or(f64::INFINITY, |scaled| norm2(&scaled));
-                let rounding = n as f64 * f64::EPSILON * phi.abs().dot(&(k_abs * phi.abs()));
+                let rounding = n as f64 * f64::EPSILON * abs_quadratic_form(k, phi);
                 rq.abs() <= CERTIFY_FACTOR * (error_bound + rounding)
             };
             let lambda = if zero { 0.0 } else { rq };
             let floor = if zero { zero_tol } else { 0.0 };
-            let kp_norm = norm2(&kp);
+            let kp_norm = norm2_from_squares(kp_kp, || kp.iter().copied());
             let numerator = if zero {
                 kp_norm
             } else {
                 norm2_iter(residual_entries)
             };
-            let denominator = kp_norm.max(lambda.abs().max(floor) * norm2(&mp));
+            let mp_norm = norm2_from_squares(mp_mp, || mp.iter().copied());
+            let denominator = kp_norm.max(lambda.abs().max(floor) * mp_norm);
             let residual = if denominator > 0.0 {
                 numerator / denominator
             } else {
@@ -493,7 +521,7 @@ impl State {
                 },
             );
         let orthonormality = if worst > gram_above {
-            let gram = matmul(&x.transpose(), &mx);
+            let gram = matmul(&x.transpose(), mx);
             (0..n)
                 .flat_map(|i| (0..n).map(move |j| (i, j)))
                 .map(|(i, j)| (gram[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs())
@@ -512,6 +540,24 @@ impl State {
             orthonormality,
         }
     }
+}
+
+/// `|φ|ᵀ |K| |φ|` (entrywise absolute values), the scale of the round-off of `φᵀKφ`.
+fn abs_quadratic_form(k: &DMatrix<f64>, phi: &[f64]) -> f64 {
+    let n = phi.len();
+    k.as_slice()
+        .chunks_exact(n)
+        .zip(phi)
+        .map(|(column, p)| p.abs() * dot_abs(column, phi))
+        .sum()
+}
+
+fn dot_abs(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x * y).abs()).sum()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 fn build_modes(state: State) -> Result<Modes, ModalError> {
@@ -570,8 +616,12 @@ fn largest_entry(v: &DVector<f64>) -> usize {
 /// One Newton step on `ΦᵀKΦ = Λ`, `ΦᵀMΦ = I` (Ogita & Aishima, 2018, in
 /// the generalized form), then Rayleigh–Ritz within groups of eigenvalues
 /// too close for the step to separate. `None` if the small eigen-solves fail.
-fn newton_step(problem: &Problem, x: &DMatrix<f64>, max_iterations: usize) -> Option<DMatrix<f64>> {
-    let (k, m) = (&problem.k, &problem.m);
+fn newton_step(
+    problem: &Problem<'_>,
+    x: &DMatrix<f64>,
+    max_iterations: usize,
+) -> Option<DMatrix<f64>> {
+    let (k, m) = (problem.k, problem.m);
     let n = x.ncols();
     let s = symmetric_part(&(x.transpose() * (k * x)));
     let r = DMatrix::identity(n, n) - symmetric_part(&(x.transpose() * (m * x)));
@@ -624,7 +674,7 @@ fn newton_step(problem: &Problem, x: &DMatrix<f64>, max_iterations: usize) -> Op
 }
 
 fn mass_normalize_columns(m: &DMatrix<f64>, x: &mut DMatrix<f64>) {
-    let mx = sym_mul(m, x);
+    let mx = matmul(m, x);
     for j in 0..x.ncols() {
         let norm = x.column(j).dot(&mx.column(j)).sqrt();
         x.column_mut(j).unscale_mut(norm);
@@ -637,6 +687,15 @@ where
     S: nalgebra::RawStorage<f64, nalgebra::Dyn, nalgebra::U1>,
 {
     norm2_iter(|| v.iter().copied())
+}
+
+/// [`norm2_iter`] when the plain sum of squares of `v()` is already known.
+fn norm2_from_squares<I: Iterator<Item = f64>>(squares: f64, v: impl Fn() -> I) -> f64 {
+    if squares.is_finite() && squares > 1e-290 {
+        squares.sqrt()
+    } else {
+        norm2_iter(v)
+    }
 }
 
 /// [`norm2`] of the values `v()` gives (called again when the plain sum of squares over-
@@ -682,28 +741,94 @@ pub(crate) fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
     c
 }
 
-/// `s x` for a symmetric `s`, as `(xᵀ s)ᵀ`, so that [`matmul`] skips the zeros of `s`.
-fn sym_mul(s: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
-    matmul(&x.transpose(), s).transpose()
+/// `L⁻ᵀ` for a lower-triangular `L` with a non-zero diagonal (so `L⁻¹` by rows), by
+/// row-oriented forward substitution (each row's divisions are independent of one
+/// another); `None` if it is not finite.
+fn lower_inverse_transposed(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = l.nrows();
+    let ld = l.as_slice();
+    // Row i of L⁻¹ (entries 0..=i) is column i of the result.
+    let mut t = vec![0.0; n * n];
+    for i in 0..n {
+        let (done, rest) = t.split_at_mut(i * n);
+        let row = &mut rest[..=i];
+        row[i] = 1.0;
+        for p in 0..i {
+            let lip = ld[p * n + i];
+            for (x, y) in row[..=p].iter_mut().zip(&done[p * n..=p * n + p]) {
+                *x -= lip * y;
+            }
+        }
+        let d = ld[i * n + i];
+        for x in row.iter_mut() {
+            *x /= d;
+        }
+    }
+    let t = DMatrix::from_vec(n, n, t);
+    all_finite(&t).then_some(t)
 }
 
-/// The inverse of a lower-triangular matrix with a non-zero diagonal, by column-oriented
-/// forward substitution; `None` if it is not finite.
-pub(crate) fn lower_inverse(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+/// `L K Lᵀ` for symmetric `K` and lower-triangular `L` (given also as `Lᵀ`), exactly
+/// symmetric: the lower triangle is computed, the upper mirrors it.
+fn congruence_triangular(l: &DMatrix<f64>, l_t: &DMatrix<f64>, k: &DMatrix<f64>) -> DMatrix<f64> {
     let n = l.nrows();
-    let mut inv = DMatrix::zeros(n, n);
-    let ld = l.as_slice();
-    for (j, x) in inv.as_mut_slice().chunks_exact_mut(n.max(1)).enumerate() {
-        x[j] = 1.0;
-        for p in j..n {
-            let xp = x[p] / ld[p * n + p];
-            x[p] = xp;
-            for (xi, li) in x[p + 1..].iter_mut().zip(&ld[p * n + p + 1..(p + 1) * n]) {
-                *xi -= li * xp;
+    let (ld, lt, kd) = (l.as_slice(), l_t.as_slice(), k.as_slice());
+    // B = L K: column j is the sum over q of L[q.., q] K[q, j].
+    let mut b = vec![0.0; n * n];
+    for (bj, kj) in b.chunks_exact_mut(n).zip(kd.chunks_exact(n)) {
+        for (q, &f) in kj.iter().enumerate() {
+            // Stiffness matrices of models are mostly zeros.
+            if f == 0.0 {
+                continue;
+            }
+            for (x, y) in bj[q..].iter_mut().zip(&ld[q * n + q..(q + 1) * n]) {
+                *x += y * f;
             }
         }
     }
-    all_finite(&inv).then_some(inv)
+    // A = B Lᵀ: column j, rows j.., is the sum over q <= j of B[j.., q] L[j, q].
+    let mut a = DMatrix::zeros(n, n);
+    let ad = a.as_mut_slice();
+    for j in 0..n {
+        let aj = &mut ad[j * n + j..(j + 1) * n];
+        for (q, &f) in lt[j * n..=j * n + j].iter().enumerate() {
+            for (x, y) in aj.iter_mut().zip(&b[q * n + j..(q + 1) * n]) {
+                *x += y * f;
+            }
+        }
+    }
+    for j in 0..n {
+        for i in j + 1..n {
+            ad[i * n + j] = ad[j * n + i];
+        }
+    }
+    a
+}
+
+/// `U Y[:, order]` for an upper-triangular `U`, skipping its zero triangle.
+fn upper_times_columns(u: &DMatrix<f64>, y: &DMatrix<f64>, order: &[usize]) -> DMatrix<f64> {
+    let n = u.nrows();
+    let (ud, yd) = (u.as_slice(), y.as_slice());
+    let mut x = DMatrix::zeros(n, order.len());
+    for (xc, &c) in x.as_mut_slice().chunks_exact_mut(n).zip(order) {
+        for (q, &f) in yd[c * n..(c + 1) * n].iter().enumerate() {
+            for (a, b) in xc[..=q].iter_mut().zip(&ud[q * n..=q * n + q]) {
+                *a += b * f;
+            }
+        }
+    }
+    x
+}
+
+/// The symmetric part `(A + Aᵀ)/2`, borrowed when `A` is exactly symmetric.
+fn symmetrized(a: &DMatrix<f64>) -> Cow<'_, DMatrix<f64>> {
+    let n = a.nrows();
+    let exact = (0..n).all(|j| (j + 1..n).all(|i| a[(i, j)] == a[(j, i)]));
+    if exact {
+        Cow::Borrowed(a)
+    } else {
+        Cow::Owned(symmetric_part(a))
+    }
 }
 
 /// `L K Lᵀ` for symmetric `K`, symmetrized: the generalized eigenproblem `(K, M)` as a
@@ -718,10 +843,14 @@ fn symmetric_part(a: &DMatrix<f64>) -> DMatrix<f64> {
     (a + a.transpose()) * 0.5
 }
 
-fn all_finite<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::RawStorage<f64, R, C>>(
-    a: &nalgebra::Matrix<f64, R, C, S>,
-) -> bool {
-    a.iter().all(|v| v.is_finite())
+fn all_finite<R, C, S>(a: &nalgebra::Matrix<f64, R, C, S>) -> bool
+where
+    R: nalgebra::Dim,
+    C: nalgebra::Dim,
+    S: nalgebra::RawStorage<f64, R, C> + nalgebra::IsContiguous,
+{
+    // Without early exit, so that it vectorizes.
+    a.as_slice().iter().fold(true, |ok, v| ok & v.is_finite())
 }
 
 fn check_options(options: &SolveOptions) -> Result<(), ModalError> {
@@ -764,6 +893,9 @@ fn check_shapes(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<usize, 
 }
 
 fn check_finite(a: &DMatrix<f64>, matrix: MatrixKind) -> Result<(), ModalError> {
+    if all_finite(a) {
+        return Ok(());
+    }
     for row in 0..a.nrows() {
         for col in 0..a.ncols() {
             if !a[(row, col)].is_finite() {
@@ -824,12 +956,13 @@ fn cholesky(m: &DMatrix<f64>) -> Result<DMatrix<f64>, ModalError> {
     // A pivot that lost all but the last few digits of its diagonal entry
     // means the row is (numerically) a combination of earlier rows.
     let pivot_floor = 16.0 * f64::EPSILON * n as f64;
-    let mut l = DMatrix::zeros(n, n);
+    // Right-looking, in place on the lower triangle of a copy: entry (i, j) receives
+    // m_ij - l_i0 l_j0 - l_i1 l_j1 - ... in the same order as the dot-product form, so the
+    // same values, but each update is a contiguous column operation.
+    let mut l = m.clone();
+    let ld = l.as_mut_slice();
     for j in 0..n {
-        let mut pivot = m[(j, j)];
-        for p in 0..j {
-            pivot -= l[(j, p)] * l[(j, p)];
-        }
+        let pivot = ld[j * n + j];
         if !pivot.is_finite() {
             return Err(ModalError::Overflow);
         }
@@ -837,14 +970,23 @@ fn cholesky(m: &DMatrix<f64>) -> Result<DMatrix<f64>, ModalError> {
             return Err(ModalError::MassNotPositiveDefinite { index: j, pivot });
         }
         let diagonal = pivot.sqrt();
-        l[(j, j)] = diagonal;
-        for i in j + 1..n {
-            let mut sum = m[(i, j)];
-            for p in 0..j {
-                sum -= l[(i, p)] * l[(j, p)];
-            }
-            l[(i, j)] = sum / diagonal;
+        let (left, right) = ld.split_at_mut((j + 1) * n);
+        let column = &mut left[j * n..];
+        column[j] = diagonal;
+        for v in &mut column[j + 1..] {
+            *v /= diagonal;
         }
+        let column = &column[..];
+        for (c, later) in right.chunks_exact_mut(n).enumerate() {
+            let q = j + 1 + c;
+            let f = column[q];
+            for (x, y) in later[q..].iter_mut().zip(&column[q..]) {
+                *x -= y * f;
+            }
+        }
+    }
+    for j in 1..n {
+        ld[j * n..j * n + j].fill(0.0);
     }
     if all_finite(&l) {
         Ok(l)
