@@ -351,9 +351,11 @@ pub fn solve_with(
     // A = L⁻¹ K L⁻ᵀ with the explicit (triangular) L⁻¹: at n of about 10 its products in
     // plain loops cost less than the triangular solves' set-up, and φ = L⁻ᵀ y is one more.
     // `l_inv_t` is L⁻ᵀ (L⁻¹ by rows); all products skip the zero triangle.
+    // Mass and stiffness matrices of models are mostly zeros, and so is L⁻¹ when M is
+    // nearly diagonal: the products go over the non-zero entries of these factors.
     let l_inv_t = lower_inverse_transposed(&l).ok_or(ModalError::Overflow)?;
     let l_inv = l_inv_t.transpose();
-    let a = congruence_triangular(&l_inv, &l_inv_t, &k);
+    let a = Factor::new(&l_inv).congruence(&k);
     if !all_finite(&a) {
         return Err(ModalError::Overflow);
     }
@@ -376,8 +378,9 @@ pub fn solve_with(
 
     // φ = L⁻ᵀ y, the columns in ascending order of eigenvalue, then mass-normalized; `M X`
     // is scaled with them and reused for the residuals.
-    let mut x = upper_times_columns(&l_inv_t, &eigen.eigenvectors, &order);
-    let mut mx = matmul(&m, &x);
+    let mut x = Factor::new(&l_inv_t).mul_columns(&eigen.eigenvectors, &order);
+    let (m_factor, k_factor) = (Factor::new(&m), Factor::new(&k));
+    let mut mx = m_factor.mul(&x);
     for j in 0..n {
         let columns = j * n..(j + 1) * n;
         let norm = dot(&x.as_slice()[columns.clone()], &mx.as_slice()[columns]).sqrt();
@@ -387,7 +390,7 @@ pub fn solve_with(
     if !all_finite(&x) {
         return Err(ModalError::Overflow);
     }
-    let kx = matmul(&k, &x);
+    let kx = k_factor.mul(&x);
 
     let problem = Problem {
         k: &k,
@@ -445,8 +448,8 @@ struct State {
 
 impl State {
     fn new(problem: &Problem<'_>, x: DMatrix<f64>, gram_above: f64) -> Self {
-        let kx = matmul(problem.k, &x);
-        let mx = matmul(problem.m, &x);
+        let kx = Factor::new(problem.k).mul(&x);
+        let mx = Factor::new(problem.m).mul(&x);
         Self::from_products(problem, x, &kx, &mx, gram_above)
     }
 
@@ -768,56 +771,90 @@ fn lower_inverse_transposed(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     all_finite(&t).then_some(t)
 }
 
-/// `L K Lᵀ` for symmetric `K` and lower-triangular `L` (given also as `Lᵀ`), exactly
-/// symmetric: the lower triangle is computed, the upper mirrors it.
-fn congruence_triangular(l: &DMatrix<f64>, l_t: &DMatrix<f64>, k: &DMatrix<f64>) -> DMatrix<f64> {
-    let n = l.nrows();
-    let (ld, lt, kd) = (l.as_slice(), l_t.as_slice(), k.as_slice());
-    // B = L K: column j is the sum over q of L[q.., q] K[q, j].
-    let mut b = vec![0.0; n * n];
-    for (bj, kj) in b.chunks_exact_mut(n).zip(kd.chunks_exact(n)) {
-        for (q, &f) in kj.iter().enumerate() {
-            // Stiffness matrices of models are mostly zeros.
-            if f == 0.0 {
-                continue;
-            }
-            for (x, y) in bj[q..].iter_mut().zip(&ld[q * n + q..(q + 1) * n]) {
-                *x += y * f;
-            }
-        }
-    }
-    // A = B Lᵀ: column j, rows j.., is the sum over q <= j of B[j.., q] L[j, q].
-    let mut a = DMatrix::zeros(n, n);
-    let ad = a.as_mut_slice();
-    for j in 0..n {
-        let aj = &mut ad[j * n + j..(j + 1) * n];
-        for (q, &f) in lt[j * n..=j * n + j].iter().enumerate() {
-            for (x, y) in aj.iter_mut().zip(&b[q * n + j..(q + 1) * n]) {
-                *x += y * f;
-            }
-        }
-    }
-    for j in 0..n {
-        for i in j + 1..n {
-            ad[i * n + j] = ad[j * n + i];
-        }
-    }
-    a
+/// A square matrix as the left factor of products with dense matrices: its non-zero
+/// entries when they are at most half of it, else the dense matrix. Either way each
+/// product entry sums the non-zero terms in the order of the inner index.
+enum Factor<'a> {
+    /// `(row, column, value)`, column by column.
+    Sparse(usize, Vec<(usize, usize, f64)>),
+    Dense(&'a DMatrix<f64>),
 }
 
-/// `U Y[:, order]` for an upper-triangular `U`, skipping its zero triangle.
-fn upper_times_columns(u: &DMatrix<f64>, y: &DMatrix<f64>, order: &[usize]) -> DMatrix<f64> {
-    let n = u.nrows();
-    let (ud, yd) = (u.as_slice(), y.as_slice());
-    let mut x = DMatrix::zeros(n, order.len());
-    for (xc, &c) in x.as_mut_slice().chunks_exact_mut(n).zip(order) {
-        for (q, &f) in yd[c * n..(c + 1) * n].iter().enumerate() {
-            for (a, b) in xc[..=q].iter_mut().zip(&ud[q * n..=q * n + q]) {
-                *a += b * f;
+impl<'a> Factor<'a> {
+    fn new(a: &'a DMatrix<f64>) -> Self {
+        let n = a.nrows();
+        let nonzeros = a.as_slice().iter().filter(|v| **v != 0.0).count();
+        if 2 * nonzeros > n * n {
+            return Factor::Dense(a);
+        }
+        let mut entries = Vec::with_capacity(nonzeros);
+        for (q, column) in a.as_slice().chunks_exact(n.max(1)).enumerate() {
+            for (i, &v) in column.iter().enumerate() {
+                if v != 0.0 {
+                    entries.push((i, q, v));
+                }
+            }
+        }
+        Factor::Sparse(n, entries)
+    }
+
+    /// `A X`.
+    fn mul(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
+        match self {
+            Factor::Dense(a) => matmul(a, x),
+            Factor::Sparse(..) => self.mul_columns(x, &(0..x.ncols()).collect::<Vec<_>>()),
+        }
+    }
+
+    /// `A X[:, columns]`.
+    fn mul_columns(&self, x: &DMatrix<f64>, columns: &[usize]) -> DMatrix<f64> {
+        let n = x.nrows();
+        match self {
+            Factor::Dense(a) => matmul(
+                a,
+                &DMatrix::from_fn(n, columns.len(), |r, c| x[(r, columns[c])]),
+            ),
+            Factor::Sparse(_, entries) => {
+                let xd = x.as_slice();
+                let mut out = DMatrix::zeros(n, columns.len());
+                for (oc, &c) in out.as_mut_slice().chunks_exact_mut(n).zip(columns) {
+                    let xc = &xd[c * n..(c + 1) * n];
+                    for &(i, q, v) in entries {
+                        oc[i] += v * xc[q];
+                    }
+                }
+                out
             }
         }
     }
-    x
+
+    /// `A K Aᵀ` for symmetric `K`, exactly symmetric: the lower triangle of
+    /// `A (A K)ᵀ`, mirrored.
+    fn congruence(&self, k: &DMatrix<f64>) -> DMatrix<f64> {
+        let b = self.mul(k);
+        let mut a = match self {
+            Factor::Dense(l) => matmul(l, &b.transpose()),
+            Factor::Sparse(n, entries) => {
+                let n = *n;
+                let bd = b.as_slice();
+                let mut a = DMatrix::zeros(n, n);
+                for (j, aj) in a.as_mut_slice().chunks_exact_mut(n).enumerate() {
+                    // Column j of A is A times row j of B.
+                    for &(i, q, v) in entries {
+                        aj[i] += v * bd[q * n + j];
+                    }
+                }
+                a
+            }
+        };
+        let n = a.nrows();
+        for j in 0..n {
+            for i in j + 1..n {
+                a[(j, i)] = a[(i, j)];
+            }
+        }
+        a
+    }
 }
 
 /// The symmetric part `(A + Aᵀ)/2`, borrowed when `A` is exactly symmetric.
@@ -992,5 +1029,70 @@ fn cholesky(m: &DMatrix<f64>) -> Result<DMatrix<f64>, ModalError> {
         Ok(l)
     } else {
         Err(ModalError::Overflow)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A symmetric matrix with a few zeros (`sparse`) or none.
+    fn sample(n: usize, sparse: bool) -> DMatrix<f64> {
+        DMatrix::from_fn(n, n, |i, j| {
+            let (a, b) = (i.min(j), i.max(j));
+            if sparse && b > a + 1 {
+                0.0
+            } else {
+                1.0 + (3 * a + 7 * b) as f64 * 0.37 + if a == b { 10.0 } else { 0.0 }
+            }
+        })
+    }
+
+    fn close(a: &DMatrix<f64>, b: &DMatrix<f64>) -> bool {
+        (a - b).amax() <= 1e-13 * b.amax()
+    }
+
+    #[test]
+    fn factor_products_match_dense_products_both_ways() {
+        for sparse in [true, false] {
+            let a = sample(7, sparse);
+            let factor = Factor::new(&a);
+            assert_eq!(matches!(factor, Factor::Sparse(..)), sparse);
+            let x = DMatrix::from_fn(7, 7, |i, j| ((i * 5 + j * 3) % 11) as f64 - 4.5);
+            assert!(close(&factor.mul(&x), &(&a * &x)));
+            let order = [3, 0, 6, 1, 5, 2, 4];
+            let picked = DMatrix::from_fn(7, 7, |r, c| x[(r, order[c])]);
+            assert!(close(&factor.mul_columns(&x, &order), &(&a * &picked)));
+            let k = sample(7, !sparse);
+            let congruence = factor.congruence(&k);
+            assert!(close(&congruence, &(&a * &k * a.transpose())));
+            assert_eq!(congruence, congruence.transpose());
+        }
+    }
+
+    #[test]
+    fn cholesky_and_triangular_inverse_match_nalgebra() {
+        for sparse in [true, false] {
+            let s = sample(6, sparse);
+            let m = &s * s.transpose() + DMatrix::identity(6, 6);
+            let l = cholesky(&m).unwrap();
+            let want = m.clone().cholesky().unwrap().l();
+            assert!(close(&l, &want));
+            let inverse_t = lower_inverse_transposed(&l).unwrap();
+            let want = want.try_inverse().unwrap().transpose();
+            assert!(close(&inverse_t, &want));
+        }
+    }
+
+    #[test]
+    fn symmetrized_borrows_exactly_symmetric_matrices_only() {
+        let a = sample(4, false);
+        assert!(matches!(symmetrized(&a), Cow::Borrowed(_)));
+        let mut b = a.clone();
+        b[(0, 3)] += 1e-12;
+        let owned = symmetrized(&b);
+        assert!(matches!(owned, Cow::Owned(_)));
+        assert_eq!(*owned, symmetric_part(&b));
+        assert_eq!(*owned, owned.transpose());
     }
 }
