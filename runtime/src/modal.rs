@@ -783,18 +783,19 @@ enum Factor<'a> {
 impl<'a> Factor<'a> {
     fn new(a: &'a DMatrix<f64>) -> Self {
         let n = a.nrows();
-        let nonzeros = a.as_slice().iter().filter(|v| **v != 0.0).count();
-        if 2 * nonzeros > n * n {
-            return Factor::Dense(a);
-        }
-        let mut entries = Vec::with_capacity(nonzeros);
+        // Branch-free: every entry is written, only the non-zero ones are kept.
+        let mut entries = vec![(0, 0, 0.0); n * n];
+        let mut len = 0;
         for (q, column) in a.as_slice().chunks_exact(n.max(1)).enumerate() {
             for (i, &v) in column.iter().enumerate() {
-                if v != 0.0 {
-                    entries.push((i, q, v));
-                }
+                entries[len] = (i, q, v);
+                len += usize::from(v != 0.0);
             }
         }
+        if 2 * len > n * n {
+            return Factor::Dense(a);
+        }
+        entries.truncate(len);
         Factor::Sparse(n, entries)
     }
 
