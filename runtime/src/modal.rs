@@ -350,7 +350,7 @@ pub fn solve_with(
     let l = cholesky(&m)?;
     // A = L⁻¹ K L⁻ᵀ with the explicit (triangular) L⁻¹: at n of about 10 its products in
     // plain loops cost less than the triangular solves' set-up, and φ = L⁻ᵀ y is one more.
-    // `l_inv_t` is L⁻ᵀ (L⁻¹ by rows); all products skip the zero triangle.
+    // `l_inv_t` is L⁻ᵀ (L⁻¹ by rows).
     // Mass and stiffness matrices of models are mostly zeros, and so is L⁻¹ when M is
     // nearly diagonal: the products go over the non-zero entries of these factors.
     let l_inv_t = lower_inverse_transposed(&l).ok_or(ModalError::Overflow)?;
