@@ -11,6 +11,7 @@
 //! The solver works with the symmetric parts `(M + Mᵀ)/2` and `(K + Kᵀ)/2`
 //! of matrices that passed the symmetry check.
 
+use std::borrow::Cow;
 use std::fmt;
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
@@ -342,14 +343,19 @@ pub fn solve_with(
     check_finite(stiffness, MatrixKind::Stiffness)?;
     check_symmetric(mass, MatrixKind::Mass, options.symmetry_tolerance)?;
     check_symmetric(stiffness, MatrixKind::Stiffness, options.symmetry_tolerance)?;
-    let m = symmetric_part(mass);
-    let k = symmetric_part(stiffness);
+    // Matrices that passed the check are usually exactly symmetric: use them as they are.
+    let m = symmetrized(mass);
+    let k = symmetrized(stiffness);
 
     let l = cholesky(&m)?;
     // A = L⁻¹ K L⁻ᵀ with the explicit (triangular) L⁻¹: at n of about 10 its products in
     // plain loops cost less than the triangular solves' set-up, and φ = L⁻ᵀ y is one more.
-    let l_inv = lower_inverse(&l).ok_or(ModalError::Overflow)?;
-    let a = congruence(&l_inv, &k);
+    // `l_inv_t` is L⁻ᵀ (L⁻¹ by rows).
+    // Mass and stiffness matrices of models are mostly zeros, and so is L⁻¹ when M is
+    // nearly diagonal: the products go over the non-zero entries of these factors.
+    let l_inv_t = lower_inverse_transposed(&l).ok_or(ModalError::Overflow)?;
+    let l_inv = l_inv_t.transpose();
+    let a = Factor::new(&l_inv).congruence(&k);
     if !all_finite(&a) {
         return Err(ModalError::Overflow);
     }
@@ -370,17 +376,25 @@ pub fn solve_with(
         });
     }
 
-    let y = DMatrix::from_fn(n, n, |r, c| eigen.eigenvectors[(r, order[c])]);
-    let mut x = matmul(&l_inv.transpose(), &y);
-    mass_normalize_columns(&m, &mut x);
+    // φ = L⁻ᵀ y, the columns in ascending order of eigenvalue, then mass-normalized; `M X`
+    // is scaled with them and reused for the residuals.
+    let mut x = Factor::new(&l_inv_t).mul_columns(&eigen.eigenvectors, &order);
+    let (m_factor, k_factor) = (Factor::new(&m), Factor::new(&k));
+    let mut mx = m_factor.mul(&x);
+    for j in 0..n {
+        let columns = j * n..(j + 1) * n;
+        let norm = dot(&x.as_slice()[columns.clone()], &mx.as_slice()[columns]).sqrt();
+        x.column_mut(j).unscale_mut(norm);
+        mx.column_mut(j).unscale_mut(norm);
+    }
     if !all_finite(&x) {
         return Err(ModalError::Overflow);
     }
+    let kx = k_factor.mul(&x);
 
     let problem = Problem {
-        k_abs: k.abs(),
-        k,
-        m,
+        k: &k,
+        m: &m,
         l,
         zero_tol,
     };
@@ -390,7 +404,7 @@ pub fn solve_with(
     } else {
         f64::INFINITY
     };
-    let mut state = State::new(&problem, x, gram_above);
+    let mut state = State::from_products(&problem, x, &kx, &mx, gram_above);
     for _ in 0..options.refinement_steps {
         if state.worst <= REFINE_ABOVE {
             break;
@@ -411,13 +425,11 @@ pub fn solve_with(
 }
 
 /// The symmetrized problem and what the refinement loop reuses.
-struct Problem {
-    k: DMatrix<f64>,
-    m: DMatrix<f64>,
+struct Problem<'a> {
+    k: &'a DMatrix<f64>,
+    m: &'a DMatrix<f64>,
     /// Cholesky factor of `m`.
     l: DMatrix<f64>,
-    /// `|k|` entrywise, for round-off bounds.
-    k_abs: DMatrix<f64>,
     /// Eigenvalues of at most this magnitude may be zero-frequency modes.
     zero_tol: f64,
 }
@@ -435,26 +447,44 @@ struct State {
 }
 
 impl State {
-    fn new(problem: &Problem, x: DMatrix<f64>, gram_above: f64) -> Self {
-        let Problem {
-            k,
-            m,
-            l,
-            k_abs,
-            zero_tol,
-        } = problem;
+    fn new(problem: &Problem<'_>, x: DMatrix<f64>, gram_above: f64) -> Self {
+        let kx = Factor::new(problem.k).mul(&x);
+        let mx = Factor::new(problem.m).mul(&x);
+        Self::from_products(problem, x, &kx, &mx, gram_above)
+    }
+
+    /// [`State::new`] given `K X` and `M X`.
+    fn from_products(
+        problem: &Problem<'_>,
+        x: DMatrix<f64>,
+        kx: &DMatrix<f64>,
+        mx: &DMatrix<f64>,
+        gram_above: f64,
+    ) -> Self {
+        let Problem { k, l, zero_tol, .. } = problem;
         let zero_tol = *zero_tol;
         let n = x.ncols();
-        let kx = sym_mul(k, &x);
-        let mx = sym_mul(m, &x);
         let mut eigenvalues = Vec::with_capacity(n);
         let mut residuals = Vec::with_capacity(n);
         for j in 0..n {
-            let (phi, kp, mp) = (x.column(j), kx.column(j), mx.column(j));
+            let columns = j * n..(j + 1) * n;
+            let (phi, kp, mp) = (
+                &x.as_slice()[columns.clone()],
+                &kx.as_slice()[columns.clone()],
+                &mx.as_slice()[columns],
+            );
+            // The four sums in one pass (independent chains, each in index order).
+            let (mut phi_kp, mut phi_mp, mut kp_kp, mut mp_mp) = (0.0, 0.0, 0.0, 0.0);
+            for ((&p, &a), &b) in phi.iter().zip(kp).zip(mp) {
+                phi_kp += p * a;
+                phi_mp += p * b;
+                kp_kp += a * a;
+                mp_mp += b * b;
+            }
             // Rayleigh quotient: exact to second order in the shape's error,
             // so better than the eigen-solver's value once shapes are refined.
-            let rq = phi.dot(&kp) / phi.dot(&mp);
-            let residual_entries = || kp.iter().zip(mp.iter()).map(|(a, b)| a - b * rq);
+            let rq = phi_kp / phi_mp;
+            let residual_entries = || kp.iter().zip(mp).map(|(a, b)| a - b * rq);
             // Zero within round-off: inside the coarse band and not resolved
             // from 0 by the error bound ‖r‖ in the M⁻¹ norm (φᵀMφ = 1) plus
             // the round-off of φᵀKφ (which also covers round-off in K).
@@ -463,18 +493,19 @@ impl State {
                 let error_bound = l
                     .solve_lower_triangular(&r)
                     .map_or(f64::INFINITY, |scaled| norm2(&scaled));
-                let rounding = n as f64 * f64::EPSILON * phi.abs().dot(&(k_abs * phi.abs()));
+                let rounding = n as f64 * f64::EPSILON * abs_quadratic_form(k, phi);
                 rq.abs() <= CERTIFY_FACTOR * (error_bound + rounding)
             };
             let lambda = if zero { 0.0 } else { rq };
             let floor = if zero { zero_tol } else { 0.0 };
-            let kp_norm = norm2(&kp);
+            let kp_norm = norm2_from_squares(kp_kp, || kp.iter().copied());
             let numerator = if zero {
                 kp_norm
             } else {
                 norm2_iter(residual_entries)
             };
-            let denominator = kp_norm.max(lambda.abs().max(floor) * norm2(&mp));
+            let mp_norm = norm2_from_squares(mp_mp, || mp.iter().copied());
+            let denominator = kp_norm.max(lambda.abs().max(floor) * mp_norm);
             let residual = if denominator > 0.0 {
                 numerator / denominator
             } else {
@@ -493,7 +524,7 @@ impl State {
                 },
             );
         let orthonormality = if worst > gram_above {
-            let gram = matmul(&x.transpose(), &mx);
+            let gram = matmul(&x.transpose(), mx);
             (0..n)
                 .flat_map(|i| (0..n).map(move |j| (i, j)))
                 .map(|(i, j)| (gram[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs())
@@ -512,6 +543,24 @@ impl State {
             orthonormality,
         }
     }
+}
+
+/// `|φ|ᵀ |K| |φ|` (entrywise absolute values), the scale of the round-off of `φᵀKφ`.
+fn abs_quadratic_form(k: &DMatrix<f64>, phi: &[f64]) -> f64 {
+    let n = phi.len();
+    k.as_slice()
+        .chunks_exact(n)
+        .zip(phi)
+        .map(|(column, p)| p.abs() * dot_abs(column, phi))
+        .sum()
+}
+
+fn dot_abs(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x * y).abs()).sum()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 fn build_modes(state: State) -> Result<Modes, ModalError> {
@@ -570,8 +619,12 @@ fn largest_entry(v: &DVector<f64>) -> usize {
 /// One Newton step on `ΦᵀKΦ = Λ`, `ΦᵀMΦ = I` (Ogita & Aishima, 2018, in
 /// the generalized form), then Rayleigh–Ritz within groups of eigenvalues
 /// too close for the step to separate. `None` if the small eigen-solves fail.
-fn newton_step(problem: &Problem, x: &DMatrix<f64>, max_iterations: usize) -> Option<DMatrix<f64>> {
-    let (k, m) = (&problem.k, &problem.m);
+fn newton_step(
+    problem: &Problem<'_>,
+    x: &DMatrix<f64>,
+    max_iterations: usize,
+) -> Option<DMatrix<f64>> {
+    let (k, m) = (problem.k, problem.m);
     let n = x.ncols();
     let s = symmetric_part(&(x.transpose() * (k * x)));
     let r = DMatrix::identity(n, n) - symmetric_part(&(x.transpose() * (m * x)));
@@ -624,7 +677,7 @@ fn newton_step(problem: &Problem, x: &DMatrix<f64>, max_iterations: usize) -> Op
 }
 
 fn mass_normalize_columns(m: &DMatrix<f64>, x: &mut DMatrix<f64>) {
-    let mx = sym_mul(m, x);
+    let mx = matmul(m, x);
     for j in 0..x.ncols() {
         let norm = x.column(j).dot(&mx.column(j)).sqrt();
         x.column_mut(j).unscale_mut(norm);
@@ -637,6 +690,15 @@ where
     S: nalgebra::RawStorage<f64, nalgebra::Dyn, nalgebra::U1>,
 {
     norm2_iter(|| v.iter().copied())
+}
+
+/// [`norm2_iter`] when the plain sum of squares of `v()` is already known.
+fn norm2_from_squares<I: Iterator<Item = f64>>(squares: f64, v: impl Fn() -> I) -> f64 {
+    if squares.is_finite() && squares > 1e-290 {
+        squares.sqrt()
+    } else {
+        norm2_iter(v)
+    }
 }
 
 /// [`norm2`] of the values `v()` gives (called again when the plain sum of squares over-
@@ -682,28 +744,129 @@ pub(crate) fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
     c
 }
 
-/// `s x` for a symmetric `s`, as `(xᵀ s)ᵀ`, so that [`matmul`] skips the zeros of `s`.
-fn sym_mul(s: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
-    matmul(&x.transpose(), s).transpose()
+/// `L⁻ᵀ` for a lower-triangular `L` with a non-zero diagonal (so `L⁻¹` by rows), by
+/// row-oriented forward substitution (each row's divisions are independent of one
+/// another); `None` if it is not finite.
+fn lower_inverse_transposed(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = l.nrows();
+    let ld = l.as_slice();
+    // Row i of L⁻¹ (entries 0..=i) is column i of the result.
+    let mut t = vec![0.0; n * n];
+    for i in 0..n {
+        let (done, rest) = t.split_at_mut(i * n);
+        let row = &mut rest[..=i];
+        row[i] = 1.0;
+        for p in 0..i {
+            let lip = ld[p * n + i];
+            for (x, y) in row[..=p].iter_mut().zip(&done[p * n..=p * n + p]) {
+                *x -= lip * y;
+            }
+        }
+        let d = ld[i * n + i];
+        for x in row.iter_mut() {
+            *x /= d;
+        }
+    }
+    let t = DMatrix::from_vec(n, n, t);
+    all_finite(&t).then_some(t)
 }
 
-/// The inverse of a lower-triangular matrix with a non-zero diagonal, by column-oriented
-/// forward substitution; `None` if it is not finite.
-pub(crate) fn lower_inverse(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
-    let n = l.nrows();
-    let mut inv = DMatrix::zeros(n, n);
-    let ld = l.as_slice();
-    for (j, x) in inv.as_mut_slice().chunks_exact_mut(n.max(1)).enumerate() {
-        x[j] = 1.0;
-        for p in j..n {
-            let xp = x[p] / ld[p * n + p];
-            x[p] = xp;
-            for (xi, li) in x[p + 1..].iter_mut().zip(&ld[p * n + p + 1..(p + 1) * n]) {
-                *xi -= li * xp;
+/// A square matrix as the left factor of products with dense matrices: its non-zero
+/// entries when they are at most half of it, else the dense matrix. Either way each
+/// product entry sums the non-zero terms in the order of the inner index.
+enum Factor<'a> {
+    /// `(row, column, value)`, column by column.
+    Sparse(usize, Vec<(usize, usize, f64)>),
+    Dense(&'a DMatrix<f64>),
+}
+
+impl<'a> Factor<'a> {
+    fn new(a: &'a DMatrix<f64>) -> Self {
+        let n = a.nrows();
+        // Branch-free: every entry is written, only the non-zero ones are kept.
+        let mut entries = vec![(0, 0, 0.0); n * n];
+        let mut len = 0;
+        for (q, column) in a.as_slice().chunks_exact(n.max(1)).enumerate() {
+            for (i, &v) in column.iter().enumerate() {
+                entries[len] = (i, q, v);
+                len += usize::from(v != 0.0);
+            }
+        }
+        if 2 * len > n * n {
+            return Factor::Dense(a);
+        }
+        entries.truncate(len);
+        Factor::Sparse(n, entries)
+    }
+
+    /// `A X`.
+    fn mul(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
+        match self {
+            Factor::Dense(a) => matmul(a, x),
+            Factor::Sparse(..) => self.mul_columns(x, &(0..x.ncols()).collect::<Vec<_>>()),
+        }
+    }
+
+    /// `A X[:, columns]`.
+    fn mul_columns(&self, x: &DMatrix<f64>, columns: &[usize]) -> DMatrix<f64> {
+        let n = x.nrows();
+        match self {
+            Factor::Dense(a) => matmul(
+                a,
+                &DMatrix::from_fn(n, columns.len(), |r, c| x[(r, columns[c])]),
+            ),
+            Factor::Sparse(_, entries) => {
+                let xd = x.as_slice();
+                let mut out = DMatrix::zeros(n, columns.len());
+                for (oc, &c) in out.as_mut_slice().chunks_exact_mut(n).zip(columns) {
+                    let xc = &xd[c * n..(c + 1) * n];
+                    for &(i, q, v) in entries {
+                        oc[i] += v * xc[q];
+                    }
+                }
+                out
             }
         }
     }
-    all_finite(&inv).then_some(inv)
+
+    /// `A K Aᵀ` for symmetric `K`, exactly symmetric: the lower triangle of
+    /// `A (A K)ᵀ`, mirrored.
+    fn congruence(&self, k: &DMatrix<f64>) -> DMatrix<f64> {
+        let b = self.mul(k);
+        let mut a = match self {
+            Factor::Dense(l) => matmul(l, &b.transpose()),
+            Factor::Sparse(n, entries) => {
+                let n = *n;
+                let bd = b.as_slice();
+                let mut a = DMatrix::zeros(n, n);
+                for (j, aj) in a.as_mut_slice().chunks_exact_mut(n).enumerate() {
+                    // Column j of A is A times row j of B.
+                    for &(i, q, v) in entries {
+                        aj[i] += v * bd[q * n + j];
+                    }
+                }
+                a
+            }
+        };
+        let n = a.nrows();
+        for j in 0..n {
+            for i in j + 1..n {
+                a[(j, i)] = a[(i, j)];
+            }
+        }
+        a
+    }
+}
+
+/// The symmetric part `(A + Aᵀ)/2`, borrowed when `A` is exactly symmetric.
+fn symmetrized(a: &DMatrix<f64>) -> Cow<'_, DMatrix<f64>> {
+    let n = a.nrows();
+    let exact = (0..n).all(|j| (j + 1..n).all(|i| a[(i, j)] == a[(j, i)]));
+    if exact {
+        Cow::Borrowed(a)
+    } else {
+        Cow::Owned(symmetric_part(a))
+    }
 }
 
 /// `L K Lᵀ` for symmetric `K`, symmetrized: the generalized eigenproblem `(K, M)` as a
@@ -718,10 +881,14 @@ fn symmetric_part(a: &DMatrix<f64>) -> DMatrix<f64> {
     (a + a.transpose()) * 0.5
 }
 
-fn all_finite<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::RawStorage<f64, R, C>>(
-    a: &nalgebra::Matrix<f64, R, C, S>,
-) -> bool {
-    a.iter().all(|v| v.is_finite())
+fn all_finite<R, C, S>(a: &nalgebra::Matrix<f64, R, C, S>) -> bool
+where
+    R: nalgebra::Dim,
+    C: nalgebra::Dim,
+    S: nalgebra::RawStorage<f64, R, C> + nalgebra::IsContiguous,
+{
+    // Without early exit, so that it vectorizes.
+    a.as_slice().iter().fold(true, |ok, v| ok & v.is_finite())
 }
 
 fn check_options(options: &SolveOptions) -> Result<(), ModalError> {
@@ -764,6 +931,9 @@ fn check_shapes(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<usize, 
 }
 
 fn check_finite(a: &DMatrix<f64>, matrix: MatrixKind) -> Result<(), ModalError> {
+    if all_finite(a) {
+        return Ok(());
+    }
     for row in 0..a.nrows() {
         for col in 0..a.ncols() {
             if !a[(row, col)].is_finite() {
@@ -824,12 +994,13 @@ fn cholesky(m: &DMatrix<f64>) -> Result<DMatrix<f64>, ModalError> {
     // A pivot that lost all but the last few digits of its diagonal entry
     // means the row is (numerically) a combination of earlier rows.
     let pivot_floor = 16.0 * f64::EPSILON * n as f64;
-    let mut l = DMatrix::zeros(n, n);
+    // Right-looking, in place on the lower triangle of a copy: entry (i, j) receives
+    // m_ij - l_i0 l_j0 - l_i1 l_j1 - ... in the same order as the dot-product form, so the
+    // same values, but each update is a contiguous column operation.
+    let mut l = m.clone();
+    let ld = l.as_mut_slice();
     for j in 0..n {
-        let mut pivot = m[(j, j)];
-        for p in 0..j {
-            pivot -= l[(j, p)] * l[(j, p)];
-        }
+        let pivot = ld[j * n + j];
         if !pivot.is_finite() {
             return Err(ModalError::Overflow);
         }
@@ -837,18 +1008,92 @@ fn cholesky(m: &DMatrix<f64>) -> Result<DMatrix<f64>, ModalError> {
             return Err(ModalError::MassNotPositiveDefinite { index: j, pivot });
         }
         let diagonal = pivot.sqrt();
-        l[(j, j)] = diagonal;
-        for i in j + 1..n {
-            let mut sum = m[(i, j)];
-            for p in 0..j {
-                sum -= l[(i, p)] * l[(j, p)];
-            }
-            l[(i, j)] = sum / diagonal;
+        let (left, right) = ld.split_at_mut((j + 1) * n);
+        let column = &mut left[j * n..];
+        column[j] = diagonal;
+        for v in &mut column[j + 1..] {
+            *v /= diagonal;
         }
+        let column = &column[..];
+        for (c, later) in right.chunks_exact_mut(n).enumerate() {
+            let q = j + 1 + c;
+            let f = column[q];
+            for (x, y) in later[q..].iter_mut().zip(&column[q..]) {
+                *x -= y * f;
+            }
+        }
+    }
+    for j in 1..n {
+        ld[j * n..j * n + j].fill(0.0);
     }
     if all_finite(&l) {
         Ok(l)
     } else {
         Err(ModalError::Overflow)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A symmetric matrix with a few zeros (`sparse`) or none.
+    fn sample(n: usize, sparse: bool) -> DMatrix<f64> {
+        DMatrix::from_fn(n, n, |i, j| {
+            let (a, b) = (i.min(j), i.max(j));
+            if sparse && b > a + 1 {
+                0.0
+            } else {
+                1.0 + (3 * a + 7 * b) as f64 * 0.37 + if a == b { 10.0 } else { 0.0 }
+            }
+        })
+    }
+
+    fn close(a: &DMatrix<f64>, b: &DMatrix<f64>) -> bool {
+        (a - b).amax() <= 1e-13 * b.amax()
+    }
+
+    #[test]
+    fn factor_products_match_dense_products_both_ways() {
+        for sparse in [true, false] {
+            let a = sample(7, sparse);
+            let factor = Factor::new(&a);
+            assert_eq!(matches!(factor, Factor::Sparse(..)), sparse);
+            let x = DMatrix::from_fn(7, 7, |i, j| ((i * 5 + j * 3) % 11) as f64 - 4.5);
+            assert!(close(&factor.mul(&x), &(&a * &x)));
+            let order = [3, 0, 6, 1, 5, 2, 4];
+            let picked = DMatrix::from_fn(7, 7, |r, c| x[(r, order[c])]);
+            assert!(close(&factor.mul_columns(&x, &order), &(&a * &picked)));
+            let k = sample(7, !sparse);
+            let congruence = factor.congruence(&k);
+            assert!(close(&congruence, &(&a * &k * a.transpose())));
+            assert_eq!(congruence, congruence.transpose());
+        }
+    }
+
+    #[test]
+    fn cholesky_and_triangular_inverse_match_nalgebra() {
+        for sparse in [true, false] {
+            let s = sample(6, sparse);
+            let m = &s * s.transpose() + DMatrix::identity(6, 6);
+            let l = cholesky(&m).unwrap();
+            let want = m.clone().cholesky().unwrap().l();
+            assert!(close(&l, &want));
+            let inverse_t = lower_inverse_transposed(&l).unwrap();
+            let want = want.try_inverse().unwrap().transpose();
+            assert!(close(&inverse_t, &want));
+        }
+    }
+
+    #[test]
+    fn symmetrized_borrows_exactly_symmetric_matrices_only() {
+        let a = sample(4, false);
+        assert!(matches!(symmetrized(&a), Cow::Borrowed(_)));
+        let mut b = a.clone();
+        b[(0, 3)] += 1e-12;
+        let owned = symmetrized(&b);
+        assert!(matches!(owned, Cow::Owned(_)));
+        assert_eq!(*owned, symmetric_part(&b));
+        assert_eq!(*owned, owned.transpose());
     }
 }
