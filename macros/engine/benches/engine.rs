@@ -4,6 +4,9 @@
 //! Run with `cargo bench -p humanvib-engine --bench engine`. Results and targets are in
 //! `docs/performance.md`.
 
+#[path = "../tests/support/mod.rs"]
+mod support;
+
 use criterion::measurement::WallTime;
 use criterion::{
     BatchSize, BenchmarkGroup, BenchmarkId, Criterion, SamplingMode, criterion_group,
@@ -13,7 +16,6 @@ use humanvib_engine::linearize::TapeEnergies;
 use humanvib_engine::model::Model;
 use humanvib_engine::{CoordinateKind, Linearization, checks, compile, linearize, parse, resolve};
 use proc_macro2::TokenStream;
-use std::fmt::Write as _;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -65,46 +67,6 @@ const THESIS_11DOF: &str = r#"
         }
     }
 "#;
-
-/// A planar chain of `n` rigid links hanging from the support `pivot` by pins with relative
-/// angles, a torsional spring on each joint angle, and gravity along -z.
-fn chain_model(n: usize) -> String {
-    let mut s = String::new();
-    let _ = writeln!(s, "/// A planar chain of {n} links hanging from a pivot.");
-    let _ = writeln!(s, "pub model Chain{n} {{");
-    s.push_str("    parameters {\n        l = 0.5 m;\n");
-    for i in 1..=n {
-        let _ = writeln!(s, "        m{i} = 1.5 kg;  k{i} = 40 N*m/rad;");
-    }
-    s.push_str("    }\n    gravity 9.81 m/s^2 along -z;\n    coordinates { ");
-    let coords: Vec<String> = (1..=n).map(|i| format!("th{i}: angle")).collect();
-    s.push_str(&coords.join(", "));
-    s.push_str(" }\n    supports { pivot }\n    bodies {\n");
-    for i in 1..=n {
-        let _ = writeln!(s, "        link{i}: rigid(m{i}, m{i} * l^2 / 12);");
-    }
-    s.push_str("    }\n    joints {\n");
-    for i in 1..=n {
-        if i == 1 {
-            let _ = writeln!(
-                s,
-                "        j1: pin(th1) from pivot to link1, centre (0 m, -l / 2);"
-            );
-        } else {
-            let _ = writeln!(
-                s,
-                "        j{i}: pin(th{i}) from link{} at (0 m, -l) to link{i}, centre (0 m, -l / 2);",
-                i - 1
-            );
-        }
-    }
-    s.push_str("    }\n    springs {\n");
-    for i in 1..=n {
-        let _ = writeln!(s, "        k{i}: th{i};");
-    }
-    s.push_str("    }\n}\n");
-    s
-}
 
 fn tokens(text: &str) -> TokenStream {
     text.parse().expect("the model text tokenizes")
@@ -204,7 +166,7 @@ fn thesis(c: &mut Criterion) {
 
 fn chain(c: &mut Criterion) {
     for n in [10, 12, 50, 100] {
-        let toks = tokens(&chain_model(n));
+        let toks = tokens(&support::chain_model(n));
         let model = compile(toks.clone()).expect("the chain compiles");
         assert_eq!(model.model.dof(), n);
         stages(c, "chain", &n.to_string(), &toks, n >= 50);

@@ -4,61 +4,13 @@
 //! so that most cases get past the tokenizer and the parser and exercise name resolution,
 //! units, kinematics, linearization and the checks with broken or extreme input.
 
+mod support;
+
 use humanvib_engine::compile_text;
 use proptest::prelude::*;
 
-const SEEDS: &[&str] = &[
-    r#"
-    /// One mass.
-    pub model One {
-        parameters { m = 70 kg; k = 35 kN/m; c = 1 kN*s/m; }
-        gravity 9.81 m/s^2 along -z;
-        coordinates { z }
-        supports { seat }
-        bodies { body: point(m) at (0 m, z); }
-        springs { k: body.z - seat.z; }
-        dampers { c: body.z - seat.z; }
-    }"#,
-    r#"
-    pub model Arm {
-        options { arms: down | up; }
-        parameters { m = 2 kg; l = 30 cm; M = 10 kg; k = 1 kN/m; kt = 5 N*m/rad; I = 0.01 kg*m^2; }
-        gravity 9.81 m/s^2 along -z;
-        coordinates { x, z, th: angle, ph: angle }
-        supports { seat }
-        bodies {
-            torso: point(M) at (x, z);
-            arm: rigid(m, I);
-            hand: point(m);
-        }
-        joints {
-            if arms == down {
-                shoulder: pin(th) from torso at (0 m, 0.1 m) to arm, centre (0 m, -l / 2);
-            } else {
-                shoulder: pin(th) from torso to arm, centre (0 m, l / 2);
-            }
-            wrist: pin(ph, absolute) from arm at (0 m, -l) to hand, centre (0 m, -l / 4);
-        }
-        springs {
-            k: torso.z - seat.z;
-            kx: torso.x - seat.x, stiffness k * 2;
-            kt: th - ph;
-            kth: th, stiffness 500 N*m/rad;
-            ks: sqrt((hand.x - seat.x)^2 + (hand.z - seat.z)^2), stiffness k;
-        }
-        operating_point { th = 0 deg; }
-        allow free_modes;
-    }"#,
-    r#"
-    pub model Slide {
-        parameters { m = 1 kg; k = 100 N/m; d = 5 cm; }
-        coordinates { s, a: angle }
-        supports { floor }
-        bodies { cart: rigid(m, m * d^2) at (s * cos(a), s * sin(a)), angle a; bob: point(m); }
-        joints { rail: slider(s) from floor at (d, 0 m) along (1, 1) to bob, centre (0 m, -d); }
-        springs { k: cart.x - floor.x; kb: bob.z - floor.z, stiffness k; ka: cart.angle, stiffness k * d^2 / 1 rad; }
-    }"#,
-];
+/// The valid models the mutations start from.
+const SEEDS: &[&str] = support::SAMPLE_MODELS;
 
 const VOCAB: &[&str] = &[
     "(",

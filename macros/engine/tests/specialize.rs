@@ -2,69 +2,20 @@
 //! M, K, C, gradient and spring forces, to 1e-12 of each matrix's largest entry, for the
 //! literal parameter values and for random ones.
 
+mod support;
+
 use humanvib_engine::linearize::{TapeEnergies, linearize};
 use humanvib_engine::model::Model;
 use humanvib_engine::specialize::mass_stiffness_code;
 use humanvib_engine::{MassStiffnessLinearization, assemble_mass_stiffness, compile_text};
 use nalgebra::DMatrix;
 use proptest::prelude::*;
-use std::fmt::Write;
 
 const THESIS: &str = include_str!("../../../examples/models/thesis-seated.hvm");
 const FAIRLEY_GRIFFIN: &str = include_str!("../../../examples/models/fairley-griffin-1989.hvm");
 
-const MODELS: &[&str] = &[
-    r#"
-    /// One mass.
-    pub model One {
-        parameters { m = 70 kg; k = 35 kN/m; c = 1 kN*s/m; }
-        gravity 9.81 m/s^2 along -z;
-        coordinates { z }
-        supports { seat }
-        bodies { body: point(m) at (0 m, z); }
-        springs { k: body.z - seat.z; }
-        dampers { c: body.z - seat.z; }
-    }"#,
-    r#"
-    pub model Arm {
-        options { arms: down | up; }
-        parameters { m = 2 kg; l = 30 cm; M = 10 kg; k = 1 kN/m; kt = 5 N*m/rad; I = 0.01 kg*m^2; }
-        gravity 9.81 m/s^2 along -z;
-        coordinates { x, z, th: angle, ph: angle }
-        supports { seat }
-        bodies {
-            torso: point(M) at (x, z);
-            arm: rigid(m, I);
-            hand: point(m);
-        }
-        joints {
-            if arms == down {
-                shoulder: pin(th) from torso at (0 m, 0.1 m) to arm, centre (0 m, -l / 2);
-            } else {
-                shoulder: pin(th) from torso to arm, centre (0 m, l / 2);
-            }
-            wrist: pin(ph, absolute) from arm at (0 m, -l) to hand, centre (0 m, -l / 4);
-        }
-        springs {
-            k: torso.z - seat.z;
-            kx: torso.x - seat.x, stiffness k * 2;
-            kt: th - ph;
-            kth: th, stiffness 500 N*m/rad;
-            ks: sqrt((hand.x - seat.x)^2 + (hand.z - seat.z)^2), stiffness k;
-        }
-        operating_point { th = 0 deg; }
-        allow free_modes;
-    }"#,
-    r#"
-    pub model Slide {
-        parameters { m = 1 kg; k = 100 N/m; d = 5 cm; }
-        coordinates { s, a: angle }
-        supports { floor }
-        bodies { cart: rigid(m, m * d^2) at (s * cos(a), s * sin(a)), angle a; bob: point(m); }
-        joints { rail: slider(s) from floor at (d, 0 m) along (1, 1) to bob, centre (0 m, -d); }
-        springs { k: cart.x - floor.x; kb: bob.z - floor.z, stiffness k; ka: cart.angle, stiffness k * d^2 / 1 rad; }
-    }"#,
-    r#"
+/// Models beyond the shared samples: preloads with geometric stiffness, a quotient, a tangent.
+const MODELS: &[&str] = &[r#"
     /// A tilted pendulum on a spring, off its equilibrium angle: preloads with geometric
     /// stiffness, a quotient and a tangent.
     pub model Tilted {
@@ -81,49 +32,17 @@ const MODELS: &[&str] = &[
         }
         dampers { c: bob.x - floor.x; }
         operating_point { th = 10 deg; }
-    }"#,
-];
-
-/// A planar chain of `n` rigid links hanging from a pivot (as in the engine bench).
-fn chain_model(n: usize) -> String {
-    let mut s = String::new();
-    let _ = writeln!(s, "pub model Chain{n} {{");
-    s.push_str("    parameters {\n        l = 0.5 m;\n");
-    for i in 1..=n {
-        let _ = writeln!(s, "        m{i} = 1.5 kg;  k{i} = 40 N*m/rad;");
-    }
-    s.push_str("    }\n    gravity 9.81 m/s^2 along -z;\n    coordinates { ");
-    let coords: Vec<String> = (1..=n).map(|i| format!("th{i}: angle")).collect();
-    s.push_str(&coords.join(", "));
-    s.push_str(" }\n    supports { pivot }\n    bodies {\n");
-    for i in 1..=n {
-        let _ = writeln!(s, "        link{i}: rigid(m{i}, m{i} * l^2 / 12);");
-    }
-    s.push_str("    }\n    joints {\n");
-    for i in 1..=n {
-        if i == 1 {
-            s.push_str("        j1: pin(th1) from pivot to link1, centre (0 m, -l / 2);\n");
-        } else {
-            let _ = writeln!(
-                s,
-                "        j{i}: pin(th{i}) from link{} at (0 m, -l) to link{i}, centre (0 m, -l / 2);",
-                i - 1
-            );
-        }
-    }
-    s.push_str("    }\n    springs {\n");
-    for i in 1..=n {
-        let _ = writeln!(s, "        k{i}: th{i};");
-    }
-    s.push_str("    }\n}\n");
-    s
-}
+    }"#];
 
 fn models() -> Vec<Model> {
-    let mut texts: Vec<String> = MODELS.iter().map(|s| s.to_string()).collect();
+    let mut texts: Vec<String> = support::SAMPLE_MODELS
+        .iter()
+        .chain(MODELS)
+        .map(|s| s.to_string())
+        .collect();
     texts.push(THESIS.to_string());
     texts.push(FAIRLEY_GRIFFIN.to_string());
-    texts.push(chain_model(6));
+    texts.push(support::chain_model(6));
     let mut out = Vec::new();
     for t in texts {
         let family = compile_text(&t).unwrap_or_else(|e| panic!("compiles: {e:?}"));
@@ -201,7 +120,7 @@ fn specialized_graph_has_parameters_only_and_drops_linear_hessians() {
 
 #[test]
 fn large_models_are_not_specialized() {
-    let family = compile_text(&chain_model(60)).unwrap();
+    let family = compile_text(&support::chain_model(60)).unwrap();
     assert!(mass_stiffness_code(&family.members[0].model).is_none());
 }
 

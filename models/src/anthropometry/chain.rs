@@ -512,45 +512,59 @@ seated_params! {
 }
 
 // The standing body's parameters are the chain's own tables: m_i = M_i (Table 3.2, by
-// segment number), k_iv / k_ih = K_i (Table 3.4).
+// segment number), k_iv / k_ih = K_i (Table 3.4). Every field is named, so a parameter
+// added to the model and not given a value here fails to compile.
 macro_rules! standing_params {
-    ($($params:ident { $($field:ident),* };)*) => {
+    ($($params:ident { $($field:ident = $table:ident($i:literal)),* };)*) => {
         $(
             impl From<&Chain> for $params {
                 #[doc = concat!("The parameters of `", stringify!($params), "` from an anthropometric chain: Table 3.2's masses and Table 3.4's springs.")]
                 fn from(c: &Chain) -> Self {
-                    let values = standing_values(c);
-                    let get = |name: &str| {
-                        values.iter().find(|(n, _)| *n == name).map_or(f64::NAN, |(_, v)| *v)
-                    };
-                    Self { $($field: get(stringify!($field)),)* }
+                    Self { $($field: $table(c, $i),)* }
                 }
             }
         )*
     };
 }
 
-/// The standing body's parameter values by name: `m1` ... `m15` by segment number,
-/// `k1v` ... `k14v` and `k1h` ... `k14h` by joint.
-fn standing_values(c: &Chain) -> Vec<(String, f64)> {
-    let mut v: Vec<(String, f64)> = c
-        .segments
-        .iter()
-        .map(|s| (format!("m{}", s.segment.number()), s.mass_kg))
-        .collect();
-    for (i, j) in c.joint_springs.iter().enumerate() {
-        v.push((format!("k{}v", i + 1), j.vertical_n_per_m));
-        v.push((format!("k{}h", i + 1), j.horizontal_n_per_m));
-    }
-    v
+/// M_i of Table 3.2, by segment number (1 ... 15, literals of the list below).
+fn mass(c: &Chain, i: usize) -> f64 {
+    Segment::from_number(i).map_or(f64::NAN, |s| c.segment(s).mass_kg)
+}
+
+/// K_i of Table 3.4, vertical.
+fn vertical(c: &Chain, i: usize) -> f64 {
+    c.joint_springs[i - 1].vertical_n_per_m
+}
+
+/// K_i of Table 3.4, horizontal.
+fn horizontal(c: &Chain, i: usize) -> f64 {
+    c.joint_springs[i - 1].horizontal_n_per_m
 }
 
 standing_params! {
-    Standing15SegParams { m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15,
-        k1v, k2v, k3v, k4v, k5v, k6v, k7v, k8v, k9v, k10v, k11v, k12v, k13v, k14v };
-    Standing15SegPlanarParams { m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15,
-        k1v, k2v, k3v, k4v, k5v, k6v, k7v, k8v, k9v, k10v, k11v, k12v, k13v, k14v,
-        k1h, k2h, k3h, k4h, k5h, k6h, k7h, k8h, k9h, k10h, k11h, k12h, k13h, k14h };
+    Standing15SegParams {
+        m1 = mass(1), m2 = mass(2), m3 = mass(3), m4 = mass(4), m5 = mass(5), m6 =
+        mass(6), m7 = mass(7), m8 = mass(8), m9 = mass(9), m10 = mass(10), m11 =
+        mass(11), m12 = mass(12), m13 = mass(13), m14 = mass(14), m15 = mass(15), k1v =
+        vertical(1), k2v = vertical(2), k3v = vertical(3), k4v = vertical(4), k5v =
+        vertical(5), k6v = vertical(6), k7v = vertical(7), k8v = vertical(8), k9v =
+        vertical(9), k10v = vertical(10), k11v = vertical(11), k12v = vertical(12), k13v
+        = vertical(13), k14v = vertical(14)
+    };
+    Standing15SegPlanarParams {
+        m1 = mass(1), m2 = mass(2), m3 = mass(3), m4 = mass(4), m5 = mass(5), m6 =
+        mass(6), m7 = mass(7), m8 = mass(8), m9 = mass(9), m10 = mass(10), m11 =
+        mass(11), m12 = mass(12), m13 = mass(13), m14 = mass(14), m15 = mass(15), k1v =
+        vertical(1), k2v = vertical(2), k3v = vertical(3), k4v = vertical(4), k5v =
+        vertical(5), k6v = vertical(6), k7v = vertical(7), k8v = vertical(8), k9v =
+        vertical(9), k10v = vertical(10), k11v = vertical(11), k12v = vertical(12), k13v
+        = vertical(13), k14v = vertical(14), k1h = horizontal(1), k2h = horizontal(2),
+        k3h = horizontal(3), k4h = horizontal(4), k5h = horizontal(5), k6h =
+        horizontal(6), k7h = horizontal(7), k8h = horizontal(8), k9h = horizontal(9),
+        k10h = horizontal(10), k11h = horizontal(11), k12h = horizontal(12), k13h =
+        horizontal(13), k14h = horizontal(14)
+    };
 }
 
 // The enum's methods: one arm per model, its generated type and parameter struct.
