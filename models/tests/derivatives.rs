@@ -8,7 +8,8 @@
 //! `Params::linearize()` (the generated code's dual numbers) are checked, the latter also
 //! for random parameter values.
 
-use humanvib::{Energies, LinearSystem, State};
+use humanvib::__private::{Energies, State};
+use humanvib::LinearSystem;
 use humanvib_models::thesis::{Thesis9Dof, Thesis9DofParams, Thesis11Dof, Thesis11DofParams};
 use nalgebra::DMatrix;
 use proptest::prelude::*;

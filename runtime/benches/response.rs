@@ -13,7 +13,7 @@ use humanvib::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity, Signal, Sine,
     TimeInput, TimeOptions,
 };
-use humanvib::{CoordinateKind, LinearSystem, ModelInfo};
+use humanvib::{CoordinateKind, LinearSystem, Matrices, ModelInfo};
 use nalgebra::{DMatrix, DVector};
 
 const INFO: ModelInfo = ModelInfo {
@@ -107,17 +107,19 @@ fn thesis_like_system() -> LinearSystem {
     yq[(2, x4)] = 1.0;
     LinearSystem {
         info: INFO,
-        mass: qq(&mass),
-        stiffness: qq(&stiffness),
-        damping: DMatrix::zeros(n, n),
-        support_mass: qu(&mass),
-        support_stiffness: qu(&stiffness),
-        support_damping: DMatrix::zeros(n, v),
-        support_mass_uu: uu(&mass),
-        support_stiffness_uu: uu(&stiffness),
-        support_damping_uu: DMatrix::zeros(v, v),
-        output_coordinates: yq,
-        output_supports: DMatrix::zeros(3, v),
+        matrices: Matrices {
+            mass: qq(&mass),
+            stiffness: qq(&stiffness),
+            damping: DMatrix::zeros(n, n),
+            support_mass: qu(&mass),
+            support_stiffness: qu(&stiffness),
+            support_damping: DMatrix::zeros(n, v),
+            support_mass_uu: uu(&mass),
+            support_stiffness_uu: uu(&stiffness),
+            support_damping_uu: DMatrix::zeros(v, v),
+            output_coordinates: yq,
+            output_supports: DMatrix::zeros(3, v),
+        },
     }
 }
 

@@ -32,22 +32,28 @@ extern crate self as humanvib;
 
 pub mod iso2631;
 pub mod modal;
+#[cfg(feature = "model-files")]
 pub mod model_file;
 pub mod response;
 pub mod state_space;
 mod system;
 
-pub use humanvib_engine::CoordinateKind;
-pub use humanvib_engine::checks::Diagnostic;
-pub use humanvib_engine::{Energies, State};
+pub use humanvib_core::checks::Diagnostic;
+pub use humanvib_core::{CoordinateKind, Matrices};
 pub use humanvib_macros::human_model;
+/// The matrix library of every matrix here (`DMatrix`), and of the constants generated
+/// models hold (`SMatrix`): re-exported so that users name the same version's types.
+pub use nalgebra;
 pub use system::{LinearSystem, MassStiffness, Model, ModelError, ModelInfo};
 
-/// What generated code needs; not part of the public API.
+/// What generated code needs; not part of the public API: the energies a model implements
+/// and the state they are evaluated at, and the constructors and checks it calls.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::system::{check_parameters, linearize_checked, mass_stiffness_checked};
-    pub use humanvib_engine::{Energies, MassStiffnessParts, State};
+    pub use crate::system::{
+        check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
+    };
+    pub use humanvib_core::{Energies, MassStiffnessParts, State};
     pub use nalgebra;
     pub use num_dual;
 }

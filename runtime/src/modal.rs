@@ -11,9 +11,12 @@
 //! The solver works with the symmetric parts `(M + Mᵀ)/2` and `(K + Kᵀ)/2`
 //! of matrices that passed the symmetry check.
 
-use std::borrow::Cow;
 use std::fmt;
 
+use humanvib_core::linalg::{
+    self, CholeskyError, Factor, all_finite, lower_inverse_transposed, matmul, symmetric_part,
+    symmetrized,
+};
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 /// Eigenvalues with `|λ| <= ZERO_RELATIVE * max |λ|` may be zero-frequency
@@ -146,9 +149,13 @@ impl fmt::Display for MatrixKind {
 }
 
 /// Why the modes could not be computed.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModalError {
     /// A matrix is not square.
+    #[error(
+        "the {matrix} matrix is {rows}×{cols}, but it must be square \
+         (one row and one column per coordinate)"
+    )]
     NotSquare {
         /// The matrix.
         matrix: MatrixKind,
@@ -158,6 +165,10 @@ pub enum ModalError {
         cols: usize,
     },
     /// The two matrices have different sizes.
+    #[error(
+        "the mass matrix is {mass}×{mass} but the stiffness matrix is \
+         {stiffness}×{stiffness}: both need one row and column per coordinate"
+    )]
     SizeMismatch {
         /// Rows (and columns) of the mass matrix.
         mass: usize,
@@ -165,8 +176,15 @@ pub enum ModalError {
         stiffness: usize,
     },
     /// Both matrices are 0×0.
+    #[error(
+        "the mass and stiffness matrices are empty (0×0): a model needs at least one coordinate"
+    )]
     Empty,
     /// An entry is NaN or infinite (the first one in row-major order).
+    #[error(
+        "the {matrix} matrix has a non-finite entry (NaN or infinity) \
+         at row {row}, column {col}"
+    )]
     NonFinite {
         /// The matrix.
         matrix: MatrixKind,
@@ -176,6 +194,11 @@ pub enum ModalError {
         col: usize,
     },
     /// A matrix is not symmetric; reports its worst pair of entries.
+    #[error(
+        "the {matrix} matrix is not symmetric: entry ({row}, {col}) is {value} \
+         but entry ({col}, {row}) is {mirror} (relative difference {asymmetry:.3e}, \
+         tolerance {tolerance:e})"
+    )]
     NotSymmetric {
         /// The matrix.
         matrix: MatrixKind,
@@ -194,6 +217,11 @@ pub enum ModalError {
     },
     /// The mass matrix is not positive definite: a coordinate has zero or
     /// negative mass, or its mass row depends on earlier rows.
+    #[error(
+        "the mass matrix is not positive definite: coordinate {index} has no \
+         mass of its own (pivot {pivot:e} at row {index}); give every coordinate \
+         a positive mass or inertia and remove dependent coordinates"
+    )]
     MassNotPositiveDefinite {
         /// The coordinate (0-based): the first with a non-positive diagonal
         /// entry, else the row where the Cholesky factorization breaks down.
@@ -202,12 +230,21 @@ pub enum ModalError {
         pivot: f64,
     },
     /// The eigen-solver did not converge within its iteration cap.
+    #[error(
+        "the eigenvalue iteration did not converge within {iterations} iterations; \
+         raise SolveOptions::max_iterations or check the matrices for extreme values"
+    )]
     NoConvergence {
         /// The cap that was reached ([`SolveOptions::max_iterations`]).
         iterations: usize,
     },
     /// The stiffness matrix has a clearly negative eigenvalue: the model is
     /// unstable and has no real natural frequency.
+    #[error(
+        "the model is unstable: mode {mode} has eigenvalue ω² = {eigenvalue:e} rad²/s² \
+         < 0, so the stiffness matrix is not positive semi-definite (look for a \
+         negative spring or a statically unstable configuration)"
+    )]
     Unstable {
         /// Index of the mode in ascending order (0-based; the most negative).
         mode: usize,
@@ -215,6 +252,7 @@ pub enum ModalError {
         eigenvalue: f64,
     },
     /// An option of [`SolveOptions`] is out of range.
+    #[error("invalid solver option `{option}`: {requirement}")]
     InvalidOption {
         /// The option's field name.
         option: &'static str,
@@ -223,74 +261,12 @@ pub enum ModalError {
     },
     /// Intermediate values overflowed: entries too large, too small or too
     /// badly scaled for double precision.
+    #[error(
+        "the computation overflowed: the matrix entries are too large, too small \
+         or too badly scaled for double precision"
+    )]
     Overflow,
 }
-
-impl fmt::Display for ModalError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ModalError::NotSquare { matrix, rows, cols } => write!(
-                f,
-                "the {matrix} matrix is {rows}×{cols}, but it must be square \
-                 (one row and one column per coordinate)"
-            ),
-            ModalError::SizeMismatch { mass, stiffness } => write!(
-                f,
-                "the mass matrix is {mass}×{mass} but the stiffness matrix is \
-                 {stiffness}×{stiffness}: both need one row and column per coordinate"
-            ),
-            ModalError::Empty => f.write_str(
-                "the mass and stiffness matrices are empty (0×0): a model needs at least one coordinate",
-            ),
-            ModalError::NonFinite { matrix, row, col } => write!(
-                f,
-                "the {matrix} matrix has a non-finite entry (NaN or infinity) \
-                 at row {row}, column {col}"
-            ),
-            ModalError::NotSymmetric {
-                matrix,
-                row,
-                col,
-                value,
-                mirror,
-                asymmetry,
-                tolerance,
-            } => write!(
-                f,
-                "the {matrix} matrix is not symmetric: entry ({row}, {col}) is {value} \
-                 but entry ({col}, {row}) is {mirror} (relative difference {asymmetry:.3e}, \
-                 tolerance {tolerance:e})"
-            ),
-            ModalError::MassNotPositiveDefinite { index, pivot } => write!(
-                f,
-                "the mass matrix is not positive definite: coordinate {index} has no \
-                 mass of its own (pivot {pivot:e} at row {index}); give every coordinate \
-                 a positive mass or inertia and remove dependent coordinates"
-            ),
-            ModalError::NoConvergence { iterations } => write!(
-                f,
-                "the eigenvalue iteration did not converge within {iterations} iterations; \
-                 raise SolveOptions::max_iterations or check the matrices for extreme values"
-            ),
-            ModalError::Unstable { mode, eigenvalue } => write!(
-                f,
-                "the model is unstable: mode {mode} has eigenvalue ω² = {eigenvalue:e} rad²/s² \
-                 < 0, so the stiffness matrix is not positive semi-definite (look for a \
-                 negative spring or a statically unstable configuration)"
-            ),
-            ModalError::InvalidOption {
-                option,
-                requirement,
-            } => write!(f, "invalid solver option `{option}`: {requirement}"),
-            ModalError::Overflow => f.write_str(
-                "the computation overflowed: the matrix entries are too large, too small \
-                 or too badly scaled for double precision",
-            ),
-        }
-    }
-}
-
-impl std::error::Error for ModalError {}
 
 /// Computes all natural modes of `K φ = ω² M φ`, ascending by frequency,
 /// with [`SolveOptions::default`].
@@ -719,178 +695,6 @@ fn norm2_iter<I: Iterator<Item = f64>>(v: impl Fn() -> I) -> f64 {
     v().map(|x| (x / scale) * (x / scale)).sum::<f64>().sqrt() * scale
 }
 
-/// `a b` in plain loops over contiguous columns: at the sizes of human models (n about 10)
-/// the general matrix product spends more on packing and set-up than on arithmetic.
-pub(crate) fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
-    let (n, m, p) = (a.nrows(), a.ncols(), b.ncols());
-    assert_eq!(m, b.nrows(), "matmul: inner dimensions");
-    let mut c = DMatrix::zeros(n, p);
-    if n == 0 {
-        return c;
-    }
-    let (ad, bd) = (a.as_slice(), b.as_slice());
-    for (j, cj) in c.as_mut_slice().chunks_exact_mut(n).enumerate() {
-        for (q, aq) in ad.chunks_exact(n).enumerate() {
-            let f = bd[q + j * m];
-            // Mass and stiffness matrices of models are mostly zeros.
-            if f == 0.0 {
-                continue;
-            }
-            for (ci, ai) in cj.iter_mut().zip(aq) {
-                *ci += ai * f;
-            }
-        }
-    }
-    c
-}
-
-/// `L⁻ᵀ` for a lower-triangular `L` with a non-zero diagonal (so `L⁻¹` by rows), by
-/// row-oriented forward substitution (each row's divisions are independent of one
-/// another); `None` if it is not finite.
-fn lower_inverse_transposed(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
-    let n = l.nrows();
-    let ld = l.as_slice();
-    // Row i of L⁻¹ (entries 0..=i) is column i of the result.
-    let mut t = vec![0.0; n * n];
-    for i in 0..n {
-        let (done, rest) = t.split_at_mut(i * n);
-        let row = &mut rest[..=i];
-        row[i] = 1.0;
-        for p in 0..i {
-            let lip = ld[p * n + i];
-            for (x, y) in row[..=p].iter_mut().zip(&done[p * n..=p * n + p]) {
-                *x -= lip * y;
-            }
-        }
-        let d = ld[i * n + i];
-        for x in row.iter_mut() {
-            *x /= d;
-        }
-    }
-    let t = DMatrix::from_vec(n, n, t);
-    all_finite(&t).then_some(t)
-}
-
-/// A square matrix as the left factor of products with dense matrices: its non-zero
-/// entries when they are at most half of it, else the dense matrix. Either way each
-/// product entry sums the non-zero terms in the order of the inner index.
-enum Factor<'a> {
-    /// `(row, column, value)`, column by column.
-    Sparse(usize, Vec<(usize, usize, f64)>),
-    Dense(&'a DMatrix<f64>),
-}
-
-impl<'a> Factor<'a> {
-    fn new(a: &'a DMatrix<f64>) -> Self {
-        let n = a.nrows();
-        // Branch-free: every entry is written, only the non-zero ones are kept.
-        let mut entries = vec![(0, 0, 0.0); n * n];
-        let mut len = 0;
-        for (q, column) in a.as_slice().chunks_exact(n.max(1)).enumerate() {
-            for (i, &v) in column.iter().enumerate() {
-                entries[len] = (i, q, v);
-                len += usize::from(v != 0.0);
-            }
-        }
-        if 2 * len > n * n {
-            return Factor::Dense(a);
-        }
-        entries.truncate(len);
-        Factor::Sparse(n, entries)
-    }
-
-    /// `A X`.
-    fn mul(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
-        match self {
-            Factor::Dense(a) => matmul(a, x),
-            Factor::Sparse(..) => self.mul_columns(x, &(0..x.ncols()).collect::<Vec<_>>()),
-        }
-    }
-
-    /// `A X[:, columns]`.
-    fn mul_columns(&self, x: &DMatrix<f64>, columns: &[usize]) -> DMatrix<f64> {
-        let n = x.nrows();
-        match self {
-            Factor::Dense(a) => matmul(
-                a,
-                &DMatrix::from_fn(n, columns.len(), |r, c| x[(r, columns[c])]),
-            ),
-            Factor::Sparse(_, entries) => {
-                let xd = x.as_slice();
-                let mut out = DMatrix::zeros(n, columns.len());
-                for (oc, &c) in out.as_mut_slice().chunks_exact_mut(n).zip(columns) {
-                    let xc = &xd[c * n..(c + 1) * n];
-                    for &(i, q, v) in entries {
-                        oc[i] += v * xc[q];
-                    }
-                }
-                out
-            }
-        }
-    }
-
-    /// `A K Aᵀ` for symmetric `K`, exactly symmetric: the lower triangle of
-    /// `A (A K)ᵀ`, mirrored.
-    fn congruence(&self, k: &DMatrix<f64>) -> DMatrix<f64> {
-        let b = self.mul(k);
-        let mut a = match self {
-            Factor::Dense(l) => matmul(l, &b.transpose()),
-            Factor::Sparse(n, entries) => {
-                let n = *n;
-                let bd = b.as_slice();
-                let mut a = DMatrix::zeros(n, n);
-                for (j, aj) in a.as_mut_slice().chunks_exact_mut(n).enumerate() {
-                    // Column j of A is A times row j of B.
-                    for &(i, q, v) in entries {
-                        aj[i] += v * bd[q * n + j];
-                    }
-                }
-                a
-            }
-        };
-        let n = a.nrows();
-        for j in 0..n {
-            for i in j + 1..n {
-                a[(j, i)] = a[(i, j)];
-            }
-        }
-        a
-    }
-}
-
-/// The symmetric part `(A + Aᵀ)/2`, borrowed when `A` is exactly symmetric.
-fn symmetrized(a: &DMatrix<f64>) -> Cow<'_, DMatrix<f64>> {
-    let n = a.nrows();
-    let exact = (0..n).all(|j| (j + 1..n).all(|i| a[(i, j)] == a[(j, i)]));
-    if exact {
-        Cow::Borrowed(a)
-    } else {
-        Cow::Owned(symmetric_part(a))
-    }
-}
-
-/// `L K Lᵀ` for symmetric `K`, symmetrized: the generalized eigenproblem `(K, M)` as a
-/// standard one when `L = chol(M)⁻¹`.
-pub(crate) fn congruence(l: &DMatrix<f64>, k: &DMatrix<f64>) -> DMatrix<f64> {
-    // (L K)ᵀ = K Lᵀ, so L K Lᵀ = L (L K)ᵀ; L K skips the zeros of K.
-    let lk = matmul(l, k);
-    symmetric_part(&matmul(l, &lk.transpose()))
-}
-
-fn symmetric_part(a: &DMatrix<f64>) -> DMatrix<f64> {
-    (a + a.transpose()) * 0.5
-}
-
-fn all_finite<R, C, S>(a: &nalgebra::Matrix<f64, R, C, S>) -> bool
-where
-    R: nalgebra::Dim,
-    C: nalgebra::Dim,
-    S: nalgebra::RawStorage<f64, R, C> + nalgebra::IsContiguous,
-{
-    // Without early exit, so that it vectorizes.
-    a.as_slice().iter().fold(true, |ok, v| ok & v.is_finite())
-}
-
 fn check_options(options: &SolveOptions) -> Result<(), ModalError> {
     if options.max_iterations == 0 {
         // nalgebra reads 0 as "no cap", which could loop forever.
@@ -993,107 +797,10 @@ fn cholesky(m: &DMatrix<f64>) -> Result<DMatrix<f64>, ModalError> {
     }
     // A pivot that lost all but the last few digits of its diagonal entry
     // means the row is (numerically) a combination of earlier rows.
-    let pivot_floor = 16.0 * f64::EPSILON * n as f64;
-    // Right-looking, in place on the lower triangle of a copy: entry (i, j) receives
-    // m_ij - l_i0 l_j0 - l_i1 l_j1 - ... in the same order as the dot-product form, so the
-    // same values, but each update is a contiguous column operation.
-    let mut l = m.clone();
-    let ld = l.as_mut_slice();
-    for j in 0..n {
-        let pivot = ld[j * n + j];
-        if !pivot.is_finite() {
-            return Err(ModalError::Overflow);
+    linalg::cholesky(m, 16.0 * f64::EPSILON * n as f64).map_err(|e| match e {
+        CholeskyError::NotPositive { index, pivot } => {
+            ModalError::MassNotPositiveDefinite { index, pivot }
         }
-        if pivot <= pivot_floor * m[(j, j)] {
-            return Err(ModalError::MassNotPositiveDefinite { index: j, pivot });
-        }
-        let diagonal = pivot.sqrt();
-        let (left, right) = ld.split_at_mut((j + 1) * n);
-        let column = &mut left[j * n..];
-        column[j] = diagonal;
-        for v in &mut column[j + 1..] {
-            *v /= diagonal;
-        }
-        let column = &column[..];
-        for (c, later) in right.chunks_exact_mut(n).enumerate() {
-            let q = j + 1 + c;
-            let f = column[q];
-            for (x, y) in later[q..].iter_mut().zip(&column[q..]) {
-                *x -= y * f;
-            }
-        }
-    }
-    for j in 1..n {
-        ld[j * n..j * n + j].fill(0.0);
-    }
-    if all_finite(&l) {
-        Ok(l)
-    } else {
-        Err(ModalError::Overflow)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A symmetric matrix with a few zeros (`sparse`) or none.
-    fn sample(n: usize, sparse: bool) -> DMatrix<f64> {
-        DMatrix::from_fn(n, n, |i, j| {
-            let (a, b) = (i.min(j), i.max(j));
-            if sparse && b > a + 1 {
-                0.0
-            } else {
-                1.0 + (3 * a + 7 * b) as f64 * 0.37 + if a == b { 10.0 } else { 0.0 }
-            }
-        })
-    }
-
-    fn close(a: &DMatrix<f64>, b: &DMatrix<f64>) -> bool {
-        (a - b).amax() <= 1e-13 * b.amax()
-    }
-
-    #[test]
-    fn factor_products_match_dense_products_both_ways() {
-        for sparse in [true, false] {
-            let a = sample(7, sparse);
-            let factor = Factor::new(&a);
-            assert_eq!(matches!(factor, Factor::Sparse(..)), sparse);
-            let x = DMatrix::from_fn(7, 7, |i, j| ((i * 5 + j * 3) % 11) as f64 - 4.5);
-            assert!(close(&factor.mul(&x), &(&a * &x)));
-            let order = [3, 0, 6, 1, 5, 2, 4];
-            let picked = DMatrix::from_fn(7, 7, |r, c| x[(r, order[c])]);
-            assert!(close(&factor.mul_columns(&x, &order), &(&a * &picked)));
-            let k = sample(7, !sparse);
-            let congruence = factor.congruence(&k);
-            assert!(close(&congruence, &(&a * &k * a.transpose())));
-            assert_eq!(congruence, congruence.transpose());
-        }
-    }
-
-    #[test]
-    fn cholesky_and_triangular_inverse_match_nalgebra() {
-        for sparse in [true, false] {
-            let s = sample(6, sparse);
-            let m = &s * s.transpose() + DMatrix::identity(6, 6);
-            let l = cholesky(&m).unwrap();
-            let want = m.clone().cholesky().unwrap().l();
-            assert!(close(&l, &want));
-            let inverse_t = lower_inverse_transposed(&l).unwrap();
-            let want = want.try_inverse().unwrap().transpose();
-            assert!(close(&inverse_t, &want));
-        }
-    }
-
-    #[test]
-    fn symmetrized_borrows_exactly_symmetric_matrices_only() {
-        let a = sample(4, false);
-        assert!(matches!(symmetrized(&a), Cow::Borrowed(_)));
-        let mut b = a.clone();
-        b[(0, 3)] += 1e-12;
-        let owned = symmetrized(&b);
-        assert!(matches!(owned, Cow::Owned(_)));
-        assert_eq!(*owned, symmetric_part(&b));
-        assert_eq!(*owned, owned.transpose());
-    }
+        CholeskyError::NotFinite => ModalError::Overflow,
+    })
 }

@@ -129,23 +129,9 @@ fn file_model(c: &Compiled) -> FileModel {
         operating_point: leak_slice(m.q0.clone()),
         allow_free_modes: m.allow_free_modes,
     }));
-    let l = c.linearization.clone();
     FileModel {
         info,
-        system: LinearSystem {
-            info: *info,
-            mass: l.mass,
-            stiffness: l.stiffness,
-            damping: l.damping,
-            support_mass: l.support_mass,
-            support_stiffness: l.support_stiffness,
-            support_damping: l.support_damping,
-            support_mass_uu: l.support_mass_uu,
-            support_stiffness_uu: l.support_stiffness_uu,
-            support_damping_uu: l.support_damping_uu,
-            output_coordinates: l.output_coordinates,
-            output_supports: l.output_supports,
-        },
+        system: LinearSystem::from_linearization(info, c.linearization.clone()),
     }
 }
 

@@ -2,12 +2,13 @@
 
 use crate::CoordinateKind;
 use crate::modal::{self, ModalError, Modes};
-use humanvib_engine::checks::{self, Diagnostic, Names};
-use humanvib_engine::{
-    Energies, Layout, Linearization, MassStiffnessLinearization, MassStiffnessParts,
+use humanvib_core::checks::{self, Diagnostic, Names};
+use humanvib_core::linalg::{Factor, inverse_cholesky_factor};
+use humanvib_core::{
+    Energies, Layout, Linearization, MassStiffnessLinearization, MassStiffnessParts, Matrices,
 };
 use nalgebra::DMatrix;
-use std::fmt;
+use std::ops::{Deref, DerefMut};
 
 /// What the runtime knows of a model besides its matrices.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -55,50 +56,51 @@ pub trait Model {
 }
 
 /// The linearized equations of motion
-/// `M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u)` of a model under support motion `u`.
+/// `M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u)` of a model under support motion `u`, and
+/// its outputs `y = Yq q + Yu u`: the model's [`ModelInfo`] and its [`Matrices`], read
+/// through `Deref` (`system.mass`, `system.support_stiffness`, ...).
+///
+/// Its fields are public because a linear system is plain data with no invariant that a
+/// method could keep: the response functions check the sizes they need and refuse what is
+/// not finite, and users build systems by hand (a model from elsewhere, a test case) or
+/// adjust one (another damping matrix) as freely as its matrices.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LinearSystem {
     /// The model's description.
     pub info: ModelInfo,
-    /// Mass matrix M (n x n).
-    pub mass: DMatrix<f64>,
-    /// Stiffness matrix K (n x n).
-    pub stiffness: DMatrix<f64>,
-    /// Damping matrix C (n x n).
-    pub damping: DMatrix<f64>,
-    /// Support-acceleration coupling Mu (n x 2s).
-    pub support_mass: DMatrix<f64>,
-    /// Support-displacement coupling Ku (n x 2s).
-    pub support_stiffness: DMatrix<f64>,
-    /// Support-velocity coupling Cu (n x 2s).
-    pub support_damping: DMatrix<f64>,
-    /// d2T/du' du' (2s x 2s): inertia that moves rigidly with the supports.
-    pub support_mass_uu: DMatrix<f64>,
-    /// d2V/du du (2s x 2s).
-    pub support_stiffness_uu: DMatrix<f64>,
-    /// d2D/du' du' (2s x 2s).
-    pub support_damping_uu: DMatrix<f64>,
-    /// Outputs y = Yq q + Yu u: Yq (one row per output, n columns).
-    pub output_coordinates: DMatrix<f64>,
-    /// Yu (one row per output, 2s columns).
-    pub output_supports: DMatrix<f64>,
+    /// M, K, C, the support couplings and the outputs.
+    pub matrices: Matrices,
 }
 
-impl LinearSystem {
-    /// Builds a system from column-major slices (as generated constants hold them), in the
-    /// order M, K, C, Mu, Ku, Cu, Muu, Kuu, Cuu.
-    pub fn from_constants(
-        info: &'static ModelInfo,
-        blocks: [&[f64]; 9],
-        output_coordinates: &[f64],
-        output_supports: &[f64],
-    ) -> LinearSystem {
-        let no = info.outputs.len();
-        let n = info.dof();
-        let s = info.support_vars();
-        let m = |r: usize, c: usize, v: &[f64]| DMatrix::from_column_slice(r, c, v);
-        LinearSystem {
-            info: *info,
+impl Deref for LinearSystem {
+    type Target = Matrices;
+    fn deref(&self) -> &Matrices {
+        &self.matrices
+    }
+}
+
+impl DerefMut for LinearSystem {
+    fn deref_mut(&mut self) -> &mut Matrices {
+        &mut self.matrices
+    }
+}
+
+/// Builds a system from column-major slices (as generated constants hold them), in the
+/// order M, K, C, Mu, Ku, Cu, Muu, Kuu, Cuu; called by generated code.
+#[doc(hidden)]
+pub fn linear_system_from_constants(
+    info: &'static ModelInfo,
+    blocks: [&[f64]; 9],
+    output_coordinates: &[f64],
+    output_supports: &[f64],
+) -> LinearSystem {
+    let no = info.outputs.len();
+    let n = info.dof();
+    let s = info.support_vars();
+    let m = |r: usize, c: usize, v: &[f64]| DMatrix::from_column_slice(r, c, v);
+    LinearSystem {
+        info: *info,
+        matrices: Matrices {
             mass: m(n, n, blocks[0]),
             stiffness: m(n, n, blocks[1]),
             damping: m(n, n, blocks[2]),
@@ -110,23 +112,16 @@ impl LinearSystem {
             support_damping_uu: m(s, s, blocks[8]),
             output_coordinates: m(no, n, output_coordinates),
             output_supports: m(no, s, output_supports),
-        }
+        },
     }
+}
 
-    fn from_linearization(info: &'static ModelInfo, l: Linearization) -> LinearSystem {
+impl LinearSystem {
+    /// The system of a linearization (its matrices; the checks' extras are dropped).
+    pub(crate) fn from_linearization(info: &'static ModelInfo, l: Linearization) -> LinearSystem {
         LinearSystem {
             info: *info,
-            mass: l.mass,
-            stiffness: l.stiffness,
-            damping: l.damping,
-            support_mass: l.support_mass,
-            support_stiffness: l.support_stiffness,
-            support_damping: l.support_damping,
-            support_mass_uu: l.support_mass_uu,
-            support_stiffness_uu: l.support_stiffness_uu,
-            support_damping_uu: l.support_damping_uu,
-            output_coordinates: l.output_coordinates,
-            output_supports: l.output_supports,
+            matrices: l.matrices,
         }
     }
 
@@ -151,8 +146,10 @@ impl LinearSystem {
     }
 }
 
-/// A model that is wrong for the parameter values it was linearized with.
-#[derive(Clone, Debug, PartialEq)]
+/// A model that is wrong for the parameter values it was linearized with: prints as
+/// ``model `{name}` is not sound:`` and one `\n  - {diagnostic}` per finding.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("model `{model}` is not sound:{}", findings(.diagnostics))]
 pub struct ModelError {
     /// The model's name.
     pub model: &'static str,
@@ -160,17 +157,9 @@ pub struct ModelError {
     pub diagnostics: Vec<Diagnostic>,
 }
 
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "model `{}` is not sound:", self.model)?;
-        for d in &self.diagnostics {
-            write!(f, "\n  - {d}")?;
-        }
-        Ok(())
-    }
+fn findings(diagnostics: &[Diagnostic]) -> String {
+    diagnostics.iter().map(|d| format!("\n  - {d}")).collect()
 }
-
-impl std::error::Error for ModelError {}
 
 /// Checks parameter values before a run-time linearization; called by generated code.
 #[doc(hidden)]
@@ -200,7 +189,7 @@ pub fn linearize_checked<E: Energies>(
         support_vars: info.support_vars(),
         q0: info.operating_point.to_vec(),
     };
-    let lin = humanvib_engine::linearize(energies, &layout);
+    let lin = humanvib_core::linearize(energies, &layout);
     let names = Names {
         coordinates: info.coordinates,
         kinds: info.kinds,
@@ -417,7 +406,7 @@ fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Op
     if (0..n).any(|i| lin.mass[(i, i)] <= 1e-12 * scale) {
         return None;
     }
-    let linv = humanvib_engine::linearize::inverse_cholesky_factor(&lin.mass)?;
+    let linv = inverse_cholesky_factor(&lin.mass)?;
     let bound = 1.0 / linv.norm_squared();
     if bound.is_nan() || bound <= 1e-9 * scale {
         return None;
@@ -437,7 +426,7 @@ fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Op
     }
     // Stability and free modes, from the eigenvalues of A = L^-1 K L^-T (no eigenvectors);
     // anything near the full check's thresholds goes to the full check.
-    let a = modal::congruence(&linv, &lin.stiffness);
+    let a = Factor::new(&linv).congruence(&lin.stiffness);
     if !finite(&a) {
         return None;
     }
@@ -467,7 +456,7 @@ pub fn mass_stiffness_checked(
     parts: MassStiffnessParts,
     full: impl FnOnce() -> Result<LinearSystem, ModelError>,
 ) -> Result<MassStiffness, ModelError> {
-    let lin = humanvib_engine::assemble_mass_stiffness(parts);
+    let lin = humanvib_core::assemble_mass_stiffness(parts);
     match quick_checks(&lin, info) {
         Some(eigenvalues) => Ok(MassStiffness {
             info: *info,

@@ -15,7 +15,7 @@ use humanvib::response::{
     ResponseError, Selector,
 };
 use humanvib::state_space::{StateInput, StateOutput, StateSpace};
-use humanvib::{CoordinateKind, LinearSystem, Model, ModelInfo, human_model};
+use humanvib::{CoordinateKind, LinearSystem, Matrices, Model, ModelInfo, human_model};
 use nalgebra::{Complex, DMatrix, DVector};
 
 type C64 = Complex<f64>;
@@ -88,17 +88,19 @@ impl Builder {
         let no = self.outputs.len();
         LinearSystem {
             info: *info,
-            mass: qq(&self.mass),
-            stiffness: qq(&self.stiffness),
-            damping: qq(&self.damping),
-            support_mass: qu(&self.mass),
-            support_stiffness: qu(&self.stiffness),
-            support_damping: qu(&self.damping),
-            support_mass_uu: uu(&self.mass),
-            support_stiffness_uu: uu(&self.stiffness),
-            support_damping_uu: uu(&self.damping),
-            output_coordinates: DMatrix::from_fn(no, n, |r, c| self.outputs[r][c]),
-            output_supports: DMatrix::from_fn(no, v, |r, c| self.outputs[r][n + c]),
+            matrices: Matrices {
+                mass: qq(&self.mass),
+                stiffness: qq(&self.stiffness),
+                damping: qq(&self.damping),
+                support_mass: qu(&self.mass),
+                support_stiffness: qu(&self.stiffness),
+                support_damping: qu(&self.damping),
+                support_mass_uu: uu(&self.mass),
+                support_stiffness_uu: uu(&self.stiffness),
+                support_damping_uu: uu(&self.damping),
+                output_coordinates: DMatrix::from_fn(no, n, |r, c| self.outputs[r][c]),
+                output_supports: DMatrix::from_fn(no, v, |r, c| self.outputs[r][n + c]),
+            },
         }
     }
 }
@@ -483,17 +485,19 @@ fn random_system(seed: u64) -> LinearSystem {
     let (n, v) = (6, 4);
     LinearSystem {
         info: RANDOM6,
-        mass: mass.view((0, 0), (n, n)).into_owned(),
-        stiffness: stiffness.view((0, 0), (n, n)).into_owned(),
-        damping: damping.view((0, 0), (n, n)).into_owned(),
-        support_mass: mass.view((0, n), (n, v)).into_owned(),
-        support_stiffness: stiffness.view((0, n), (n, v)).into_owned(),
-        support_damping: damping.view((0, n), (n, v)).into_owned(),
-        support_mass_uu: mass.view((n, n), (v, v)).into_owned(),
-        support_stiffness_uu: stiffness.view((n, n), (v, v)).into_owned(),
-        support_damping_uu: damping.view((n, n), (v, v)).into_owned(),
-        output_coordinates: yq,
-        output_supports: yu,
+        matrices: Matrices {
+            mass: mass.view((0, 0), (n, n)).into_owned(),
+            stiffness: stiffness.view((0, 0), (n, n)).into_owned(),
+            damping: damping.view((0, 0), (n, n)).into_owned(),
+            support_mass: mass.view((0, n), (n, v)).into_owned(),
+            support_stiffness: stiffness.view((0, n), (n, v)).into_owned(),
+            support_damping: damping.view((0, n), (n, v)).into_owned(),
+            support_mass_uu: mass.view((n, n), (v, v)).into_owned(),
+            support_stiffness_uu: stiffness.view((n, n), (v, v)).into_owned(),
+            support_damping_uu: damping.view((n, n), (v, v)).into_owned(),
+            output_coordinates: yq,
+            output_supports: yu,
+        },
     }
 }
 

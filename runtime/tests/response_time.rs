@@ -10,7 +10,7 @@ use humanvib::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity, Record,
     RecordError, ResponseError, Signal, Sine, TimeInput, TimeOptions,
 };
-use humanvib::{CoordinateKind, LinearSystem, ModelInfo};
+use humanvib::{CoordinateKind, LinearSystem, Matrices, ModelInfo};
 use nalgebra::{Complex, DMatrix};
 
 const ONE_DOF: ModelInfo = ModelInfo {
@@ -45,17 +45,19 @@ fn m(r: usize, c: usize, rows: &[f64]) -> DMatrix<f64> {
 fn one_dof(mass: f64, k: f64, cv: f64) -> LinearSystem {
     LinearSystem {
         info: ONE_DOF,
-        mass: m(1, 1, &[mass]),
-        stiffness: m(1, 1, &[k]),
-        damping: m(1, 1, &[cv]),
-        support_mass: m(1, 2, &[0.0, 0.0]),
-        support_stiffness: m(1, 2, &[0.0, -k]),
-        support_damping: m(1, 2, &[0.0, -cv]),
-        support_mass_uu: DMatrix::zeros(2, 2),
-        support_stiffness_uu: m(2, 2, &[0.0, 0.0, 0.0, k]),
-        support_damping_uu: m(2, 2, &[0.0, 0.0, 0.0, cv]),
-        output_coordinates: m(1, 1, &[1.0]),
-        output_supports: m(1, 2, &[0.0, 0.0]),
+        matrices: Matrices {
+            mass: m(1, 1, &[mass]),
+            stiffness: m(1, 1, &[k]),
+            damping: m(1, 1, &[cv]),
+            support_mass: m(1, 2, &[0.0, 0.0]),
+            support_stiffness: m(1, 2, &[0.0, -k]),
+            support_damping: m(1, 2, &[0.0, -cv]),
+            support_mass_uu: DMatrix::zeros(2, 2),
+            support_stiffness_uu: m(2, 2, &[0.0, 0.0, 0.0, k]),
+            support_damping_uu: m(2, 2, &[0.0, 0.0, 0.0, cv]),
+            output_coordinates: m(1, 1, &[1.0]),
+            output_supports: m(1, 2, &[0.0, 0.0]),
+        },
     }
 }
 
@@ -64,17 +66,19 @@ fn chain2() -> LinearSystem {
     let (m1, m2, k1, k2, c1, c2) = (8.0, 3.0, 6.0e4, 2.0e4, 300.0, 80.0);
     LinearSystem {
         info: CHAIN2,
-        mass: m(2, 2, &[m1, 0.0, 0.0, m2]),
-        stiffness: m(2, 2, &[k1 + k2, -k2, -k2, k2]),
-        damping: m(2, 2, &[c1 + c2, -c2, -c2, c2]),
-        support_mass: DMatrix::zeros(2, 2),
-        support_stiffness: m(2, 2, &[0.0, -k1, 0.0, 0.0]),
-        support_damping: m(2, 2, &[0.0, -c1, 0.0, 0.0]),
-        support_mass_uu: DMatrix::zeros(2, 2),
-        support_stiffness_uu: m(2, 2, &[0.0, 0.0, 0.0, k1]),
-        support_damping_uu: m(2, 2, &[0.0, 0.0, 0.0, c1]),
-        output_coordinates: m(2, 2, &[1.0, 0.0, 0.0, 1.0]),
-        output_supports: DMatrix::zeros(2, 2),
+        matrices: Matrices {
+            mass: m(2, 2, &[m1, 0.0, 0.0, m2]),
+            stiffness: m(2, 2, &[k1 + k2, -k2, -k2, k2]),
+            damping: m(2, 2, &[c1 + c2, -c2, -c2, c2]),
+            support_mass: DMatrix::zeros(2, 2),
+            support_stiffness: m(2, 2, &[0.0, -k1, 0.0, 0.0]),
+            support_damping: m(2, 2, &[0.0, -c1, 0.0, 0.0]),
+            support_mass_uu: DMatrix::zeros(2, 2),
+            support_stiffness_uu: m(2, 2, &[0.0, 0.0, 0.0, k1]),
+            support_damping_uu: m(2, 2, &[0.0, 0.0, 0.0, c1]),
+            output_coordinates: m(2, 2, &[1.0, 0.0, 0.0, 1.0]),
+            output_supports: DMatrix::zeros(2, 2),
+        },
     }
 }
 

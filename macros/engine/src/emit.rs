@@ -532,7 +532,7 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
                 &#ty::INFO
             }
             fn linear_system(&self) -> ::humanvib::LinearSystem {
-                ::humanvib::LinearSystem::from_constants(
+                ::humanvib::__private::linear_system_from_constants(
                     &#ty::INFO,
                     [
                         #ty::MASS.as_slice(),

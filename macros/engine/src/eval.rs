@@ -34,18 +34,7 @@ impl<D: DualNum<Primitive = f64>> Val<D> {
     }
 }
 
-/// The state the tape is evaluated at: coordinates, their rates, support displacements and
-/// their rates.
-pub struct State<'a, D> {
-    /// Generalized coordinates.
-    pub q: &'a [D],
-    /// Their rates.
-    pub qd: &'a [D],
-    /// Support displacements (x, z per support).
-    pub u: &'a [D],
-    /// Their rates.
-    pub ud: &'a [D],
-}
+pub use humanvib_core::State;
 
 /// Evaluates the nodes marked in `need` (see [`Tape::needed`]); the others are `None`.
 pub fn eval<D: DualNum<Primitive = f64>>(

@@ -7,7 +7,7 @@
 //! wrong), and [`emit`] (the Rust code of the model's type).
 
 pub mod ast;
-pub mod checks;
+pub use humanvib_core::checks;
 pub mod emit;
 pub mod eval;
 pub mod family;

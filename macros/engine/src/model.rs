@@ -4,42 +4,19 @@ use crate::ast::Loc;
 use crate::tape::{NodeId, Tape};
 use crate::units::Dim;
 
-/// The kind of a generalized coordinate.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum CoordinateKind {
-    /// A translation, in metres.
-    Length,
-    /// A rotation, in radians.
-    Angle,
+pub use humanvib_core::CoordinateKind;
+
+/// The dimension of a coordinate of a kind: the core, which knows no units, cannot say it.
+pub trait CoordinateDim {
+    /// Its dimension.
+    fn dim(self) -> Dim;
 }
 
-impl CoordinateKind {
-    /// Its dimension.
-    pub fn dim(self) -> Dim {
+impl CoordinateDim for CoordinateKind {
+    fn dim(self) -> Dim {
         match self {
             CoordinateKind::Length => Dim::LENGTH,
             CoordinateKind::Angle => Dim::ANGLE,
-        }
-    }
-    /// `"length"` or `"angle"`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            CoordinateKind::Length => "length",
-            CoordinateKind::Angle => "angle",
-        }
-    }
-    /// The SI unit of the coordinate (`m` or `rad`).
-    pub fn unit(self) -> &'static str {
-        match self {
-            CoordinateKind::Length => "m",
-            CoordinateKind::Angle => "rad",
-        }
-    }
-    /// The SI unit of a generalized force on the coordinate (`N` or `N*m`).
-    pub fn force_unit(self) -> &'static str {
-        match self {
-            CoordinateKind::Length => "N",
-            CoordinateKind::Angle => "N*m",
         }
     }
 }

@@ -3,6 +3,7 @@
 use super::ResponseError;
 use crate::LinearSystem;
 use crate::modal::{self, Modes};
+use humanvib_core::linalg::symmetric_part;
 use nalgebra::{DMatrix, SymmetricEigen};
 use std::str::FromStr;
 
@@ -237,7 +238,7 @@ impl DampedSystem {
                         for (j, d) in diagonal.iter().enumerate() {
                             scaled.column_mut(j).scale_mut(*d);
                         }
-                        symmetric(&(scaled * m_phi.transpose()))
+                        symmetric_part(&(scaled * m_phi.transpose()))
                     }
                 };
                 // The stiffness-proportional part is a damper beside every spring, so it
@@ -248,7 +249,7 @@ impl DampedSystem {
                     _ => (c.clone(), 0.0),
                 };
                 let cu = -(&relative_part * &quasi_static) + &system.support_stiffness * beta;
-                let cuu = symmetric(
+                let cuu = symmetric_part(
                     &(quasi_static.transpose() * &relative_part * &quasi_static
                         + &system.support_stiffness_uu * beta),
                 );
@@ -363,10 +364,6 @@ fn check_nonnegative(parameter: &str, value: f64) -> Result<(), ResponseError> {
     }
 }
 
-fn symmetric(a: &DMatrix<f64>) -> DMatrix<f64> {
-    (a + a.transpose()) * 0.5
-}
-
 /// The modal basis of the model's own `C`, rotating shapes within repeated eigenvalues to
 /// diagonalize it there (any basis of such a space is a set of modes), or the worst
 /// off-diagonal coupling when `C` is not classical.
@@ -377,7 +374,7 @@ fn classical_basis(
 ) -> Result<ModalBasis, (usize, usize, f64)> {
     let n = eigenvalues.len();
     let lambda_max = eigenvalues.iter().fold(0.0_f64, |a, l| a.max(l.abs()));
-    let mut reduced = symmetric(&(phi.transpose() * c * &phi));
+    let mut reduced = symmetric_part(&(phi.transpose() * c * &phi));
     let mut start = 0;
     while start < n {
         let mut end = start + 1;
@@ -394,7 +391,7 @@ fn classical_basis(
         start = end;
     }
     if n > 1 {
-        reduced = symmetric(&(phi.transpose() * c * &phi));
+        reduced = symmetric_part(&(phi.transpose() * c * &phi));
     }
     let diag_max = (0..n).fold(0.0_f64, |a, i| a.max(reduced[(i, i)].abs()));
     let mut worst: Option<(usize, usize, f64)> = None;

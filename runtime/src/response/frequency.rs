@@ -1,7 +1,7 @@
 //! Frequency responses: direct solution and modal superposition.
 
-use super::linalg::{row_major, solve_complex_in_place};
 use super::{DampedSystem, Excitation, FrequencyGrid, ItemKind, ResponseError, Selector};
+use humanvib_core::linalg::{row_major, solve_complex_in_place};
 use nalgebra::{Complex, DVector};
 use std::fmt;
 

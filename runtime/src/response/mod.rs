@@ -82,7 +82,6 @@ mod damping;
 mod error;
 mod frequency;
 mod grid;
-mod linalg;
 mod record;
 mod time;
 

@@ -1,4 +1,5 @@
-//! Small dense kernels the sweeps call once per frequency, without allocating.
+//! `A x = b` for a small dense complex `A`, without allocating: what a frequency sweep calls
+//! once per frequency.
 
 use nalgebra::{Complex, DMatrix};
 
@@ -6,11 +7,19 @@ use nalgebra::{Complex, DMatrix};
 /// factorization applied to `b` as it is built). `a` is row-major `n × n` and is destroyed;
 /// `x` holds `b` on entry and `x` on return. Returns `false` when a pivot is zero or not
 /// finite (the matrix is singular to working precision or holds NaN).
-pub(crate) fn solve_complex_in_place(
-    a: &mut [Complex<f64>],
-    x: &mut [Complex<f64>],
-    n: usize,
-) -> bool {
+///
+/// ```
+/// use humanvib_core::linalg::solve_complex_in_place;
+/// use nalgebra::Complex;
+///
+/// // [[i, 0], [0, 2]] x = [1, 4]: x = [-i, 2].
+/// let c = Complex::new;
+/// let mut a = [c(0.0, 1.0), c(0.0, 0.0), c(0.0, 0.0), c(2.0, 0.0)];
+/// let mut x = [c(1.0, 0.0), c(4.0, 0.0)];
+/// assert!(solve_complex_in_place(&mut a, &mut x, 2));
+/// assert_eq!(x, [c(0.0, -1.0), c(2.0, 0.0)]);
+/// ```
+pub fn solve_complex_in_place(a: &mut [Complex<f64>], x: &mut [Complex<f64>], n: usize) -> bool {
     debug_assert_eq!(a.len(), n * n);
     debug_assert_eq!(x.len(), n);
     for k in 0..n {
@@ -57,8 +66,16 @@ pub(crate) fn solve_complex_in_place(
     x.iter().all(|v| v.re.is_finite() && v.im.is_finite())
 }
 
-/// The entries of `m` in row-major order.
-pub(crate) fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+/// The entries of `m` in row-major order (the layout [`solve_complex_in_place`] reads).
+///
+/// ```
+/// use humanvib_core::linalg::row_major;
+/// use nalgebra::DMatrix;
+///
+/// let m = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 3.0, 4.0]);
+/// assert_eq!(row_major(&m), [1.0, 2.0, 3.0, 4.0]);
+/// ```
+pub fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
     let mut out = Vec::with_capacity(m.len());
     for i in 0..m.nrows() {
         for j in 0..m.ncols() {
@@ -72,10 +89,13 @@ pub(crate) fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
 mod tests {
     use super::*;
 
+    fn c(re: f64) -> Complex<f64> {
+        Complex::new(re, 0.0)
+    }
+
     #[test]
     fn solves_a_pivoting_system() {
         // [[0, 1], [2, 3]] x = [1, 5] needs a row swap; x = [1, 1].
-        let c = |re: f64| Complex::new(re, 0.0);
         let mut a = vec![c(0.0), c(1.0), c(2.0), c(3.0)];
         let mut x = vec![c(1.0), c(5.0)];
         assert!(solve_complex_in_place(&mut a, &mut x, 2));
@@ -84,9 +104,36 @@ mod tests {
 
     #[test]
     fn reports_singular() {
-        let c = |re: f64| Complex::new(re, 0.0);
         let mut a = vec![c(1.0), c(2.0), c(2.0), c(4.0)];
         let mut x = vec![c(1.0), c(1.0)];
         assert!(!solve_complex_in_place(&mut a, &mut x, 2));
+    }
+
+    #[test]
+    fn matches_nalgebra_on_a_dynamic_stiffness() {
+        // K - w^2 M + i w C of a chain, as the frequency sweeps build it.
+        for n in [2, 9, 15, 30] {
+            let a = DMatrix::from_fn(n, n, |i, j| {
+                let d = i.abs_diff(j);
+                let re = match d {
+                    0 => 4.0 - 0.3 * (i as f64),
+                    1 => -1.5,
+                    _ => 0.01 / d as f64,
+                };
+                Complex::new(re, if d <= 1 { 0.2 } else { 0.0 })
+            });
+            let b = nalgebra::DVector::from_fn(n, |i, _| Complex::new(1.0 + i as f64, -0.5));
+            let want = a.clone().lu().solve(&b).unwrap();
+            let mut rows: Vec<Complex<f64>> = (0..n)
+                .flat_map(|i| (0..n).map(move |j| (i, j)))
+                .map(|(i, j)| a[(i, j)])
+                .collect();
+            let mut x: Vec<Complex<f64>> = b.iter().copied().collect();
+            assert!(solve_complex_in_place(&mut rows, &mut x, n));
+            let scale = want.iter().map(|v| v.norm()).fold(0.0, f64::max);
+            for (got, want) in x.iter().zip(want.iter()) {
+                assert!((got - want).norm() <= 1e-13 * scale);
+            }
+        }
     }
 }

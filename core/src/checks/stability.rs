@@ -1,0 +1,89 @@
+//! Stability and free modes, from the generalized eigenvalues of (K, M).
+
+use super::{Culprit, Diagnostic, Names, diag, dominant, list, sig};
+use crate::linalg::symmetric_part;
+use crate::linearize::Linearization;
+use nalgebra::DMatrix;
+
+/// The modes with negative stiffness (an unstable equilibrium), and, unless the model
+/// allows them, those with zero stiffness (free modes); `l` is the Cholesky factor of M.
+pub(super) fn unstable_or_free(
+    lin: &Linearization,
+    l: &DMatrix<f64>,
+    names: &Names<'_>,
+) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    let Some(a) = l
+        .solve_lower_triangular(&lin.stiffness)
+        .and_then(|x| l.solve_lower_triangular(&x.transpose()))
+    else {
+        return out;
+    };
+    let Some(eig) = nalgebra::SymmetricEigen::try_new(symmetric_part(&a), 1e-14, 10_000) else {
+        out.push(diag(
+            Culprit::Model,
+            "the eigenvalue iteration did not converge while checking stability".into(),
+            "",
+        ));
+        return out;
+    };
+    let scale = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
+    let lt = l.transpose();
+    let mut free: Vec<usize> = Vec::new();
+    for (k, &lambda) in eig.eigenvalues.iter().enumerate() {
+        let y = eig.eigenvectors.column(k).into_owned();
+        let phi = lt.solve_upper_triangular(&y).unwrap_or(y);
+        if lambda < -1e-9 * scale {
+            out.push(unstable(lin, &dominant(&phi, &lin.mass), lambda, names));
+        } else if lambda.abs() <= 1e-9 * scale && !names.allow_free_modes {
+            for i in dominant(&phi, &lin.mass) {
+                if !free.contains(&i) {
+                    free.push(i);
+                }
+            }
+        }
+    }
+    if !free.is_empty() {
+        out.push(diag(
+            Culprit::Coordinate(free[0]),
+            format!(
+                "the model has a free (zero-stiffness) mode: {} can move without any spring resisting",
+                list(&free, names)
+            ),
+            "add a spring that holds them, or write `allow free_modes;` if the model is meant to float",
+        ));
+    }
+    out
+}
+
+/// A mode of eigenvalue `lambda < 0` in the coordinates `dom`, naming those of them that
+/// have a negative stiffness of their own.
+fn unstable(lin: &Linearization, dom: &[usize], lambda: f64, names: &Names<'_>) -> Diagnostic {
+    let negs: Vec<String> = dom
+        .iter()
+        .filter(|&&i| lin.stiffness[(i, i)] < 0.0)
+        .map(|&i| {
+            format!(
+                "`{}` has stiffness {} {}",
+                names.coordinates[i],
+                sig(lin.stiffness[(i, i)]),
+                names.kinds[i].stiffness_unit()
+            )
+        })
+        .collect();
+    let detail = if negs.is_empty() {
+        String::new()
+    } else {
+        format!("; {}", negs.join(", "))
+    };
+    diag(
+        dom.first()
+            .map_or(Culprit::Model, |&i| Culprit::Kinematics(i)),
+        format!(
+            "the operating point is an unstable equilibrium: a mode in {} has negative stiffness (omega^2 = {} rad^2/s^2){detail}",
+            list(dom, names),
+            sig(lambda)
+        ),
+        "an inverted pendulum falls over: a body hanging from a pin rests below it (`centre (0 m, -l/2)`)",
+    )
+}

@@ -1,0 +1,21 @@
+//! What humanvib runs at run time, apart from the model compiler: a model's [`Energies`]
+//! and the [`State`] they are evaluated at, their dual-number [`linearize`](fn@linearize)ation
+//! into [`Matrices`], the static-preload rule ([`preload`]), the [`checks`] of a linearized
+//! model, the assembly of M and K from specialized parts ([`assemble_mass_stiffness`]), and
+//! small dense linear algebra ([`linalg`]).
+//!
+//! Both the compiler (`humanvib-engine`, at compile time) and the runtime (`humanvib`, for
+//! other parameter values) use it; it depends on no parser.
+
+pub mod checks;
+pub mod coordinate;
+pub mod energies;
+pub mod linalg;
+pub mod linearize;
+pub mod mass_stiffness;
+pub mod preload;
+
+pub use coordinate::CoordinateKind;
+pub use energies::{Energies, State};
+pub use linearize::{Layout, Linearization, Matrices, linearize};
+pub use mass_stiffness::{MassStiffnessLinearization, MassStiffnessParts, assemble_mass_stiffness};

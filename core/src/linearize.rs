@@ -1,0 +1,203 @@
+//! Linearization at the operating point with dual numbers.
+//!
+//! M = d2T/dq' dq', C = d2D/dq' dq' and K = d2V/dq dq are Hessians computed exactly (to
+//! rounding) by second-order dual numbers; the support-coupling blocks are the mixed
+//! Hessians with respect to the support displacements and their rates. The springs carry
+//! the static load at the operating point (see [`crate::preload`]).
+
+use crate::energies::{Energies, State};
+use crate::linalg::symmetric_part;
+use crate::preload::least_squares_psd;
+use nalgebra::{DMatrix, DVector, Dyn, U1};
+use num_dual::{Derivative, Dual2DVec64};
+use std::ops::{Deref, DerefMut};
+
+/// Sizes and operating point of a model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Layout {
+    /// Number of generalized coordinates.
+    pub dof: usize,
+    /// Number of support displacement variables (x and z per support).
+    pub support_vars: usize,
+    /// The operating point, SI.
+    pub q0: Vec<f64>,
+}
+
+/// The matrices of the linearized equations of motion
+/// `M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u)` and of the outputs `y = Yq q + Yu u`,
+/// for `n` coordinates, `s` support variables and `o` outputs. Declared once: a
+/// [`Linearization`] and the runtime's `LinearSystem` both hold one (and read as one,
+/// through `Deref`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Matrices {
+    /// Mass matrix M (n x n).
+    pub mass: DMatrix<f64>,
+    /// Stiffness matrix K (n x n), including gravity's and the preloads' geometric stiffness.
+    pub stiffness: DMatrix<f64>,
+    /// Damping matrix C (n x n) of the model's dampers.
+    pub damping: DMatrix<f64>,
+    /// Support-acceleration coupling Mu = d2T/dq' du' (n x s).
+    pub support_mass: DMatrix<f64>,
+    /// Support-displacement coupling Ku = d2V/dq du (n x s).
+    pub support_stiffness: DMatrix<f64>,
+    /// Support-velocity coupling Cu = d2D/dq' du' (n x s).
+    pub support_damping: DMatrix<f64>,
+    /// d2T/du' du' (s x s): inertia that moves rigidly with the supports.
+    pub support_mass_uu: DMatrix<f64>,
+    /// d2V/du du (s x s).
+    pub support_stiffness_uu: DMatrix<f64>,
+    /// d2D/du' du' (s x s).
+    pub support_damping_uu: DMatrix<f64>,
+    /// Yq = dy/dq of the outputs (o x n, one row per output).
+    pub output_coordinates: DMatrix<f64>,
+    /// Yu = dy/du of the outputs (o x s, one row per output).
+    pub output_supports: DMatrix<f64>,
+}
+
+/// The linearized model: its [`Matrices`] (read through `Deref`, as `lin.mass`) and what
+/// the checks need besides.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Linearization {
+    /// M, K, C, the support couplings and the outputs.
+    pub matrices: Matrices,
+    /// dV/dq at the operating point, springs' static forces included: zero at an equilibrium.
+    pub gradient: DVector<f64>,
+    /// Gravity's generalized force -dV_g/dq at the operating point.
+    pub gravity_force: DVector<f64>,
+    /// The static force in each spring (N, or N*m for a torsional spring), positive in tension.
+    pub spring_forces: Vec<f64>,
+    /// ds_i/dq for every spring (one row per spring).
+    pub stretch_gradients: DMatrix<f64>,
+}
+
+impl Deref for Linearization {
+    type Target = Matrices;
+    fn deref(&self) -> &Matrices {
+        &self.matrices
+    }
+}
+
+impl DerefMut for Linearization {
+    fn deref_mut(&mut self) -> &mut Matrices {
+        &mut self.matrices
+    }
+}
+
+/// Dual-number variables seeded for a Hessian with respect to all of `x`.
+fn seed(x: &[f64]) -> Vec<Dual2DVec64> {
+    let n = x.len();
+    x.iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            let mut d = Dual2DVec64::from_re(v);
+            d.v1 = Derivative::derivative_generic(U1, Dyn(n), i);
+            d
+        })
+        .collect()
+}
+
+/// Value, gradient and Hessian of a seeded result.
+fn parts(d: Dual2DVec64, n: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
+    (
+        d.re,
+        d.v1.unwrap_generic(U1, Dyn(n)).transpose(),
+        d.v2.unwrap_generic(Dyn(n), Dyn(n)),
+    )
+}
+
+fn consts(v: &[f64]) -> Vec<Dual2DVec64> {
+    v.iter().map(|&x| Dual2DVec64::from_re(x)).collect()
+}
+
+/// Linearizes `e` at the operating point of `layout`.
+pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
+    let n = layout.dof;
+    let s = layout.support_vars;
+    let w = n + s;
+    let zeros_w = vec![0.0; w];
+
+    // Rates: T and D are quadratic in (q', u'), so their Hessians there are exact everywhere.
+    let rates = seed(&zeros_w);
+    let q0 = consts(&layout.q0);
+    let u0 = consts(&vec![0.0; s]);
+    let st = State {
+        q: &q0,
+        qd: &rates[..n],
+        u: &u0,
+        ud: &rates[n..],
+    };
+    let (_, _, ht) = parts(e.kinetic(&st), w);
+    let (_, _, hd) = parts(e.dissipation(&st), w);
+
+    // Positions.
+    let mut x0 = layout.q0.clone();
+    x0.extend(std::iter::repeat_n(0.0, s));
+    let pos = seed(&x0);
+    let (qv, uv) = pos.split_at(n);
+    let (_, grad_g, hess_g) = parts(e.gravity(qv, uv), w);
+    let k = e.spring_constants();
+    let stretches: Vec<_> = e
+        .stretches(qv, uv)
+        .into_iter()
+        .map(|d| parts(d, w))
+        .collect();
+
+    // Static preloads: solve K_s dq = -dV_g/dq in the least-squares sense.
+    let mut ks = DMatrix::zeros(n, n);
+    let mut stretch_gradients = DMatrix::zeros(stretches.len(), n);
+    for (i, (_, g, _)) in stretches.iter().enumerate() {
+        let gq = g.rows(0, n);
+        ks += k[i] * gq * gq.transpose();
+        stretch_gradients.row_mut(i).copy_from(&gq.transpose());
+    }
+    let gq = grad_g.rows(0, n).into_owned();
+    let dq = least_squares_psd(&ks, &(-&gq));
+    let gradient = &gq + &ks * &dq;
+
+    let mut kfull = hess_g;
+    let mut spring_forces = Vec::with_capacity(stretches.len());
+    for (i, (_, g, h)) in stretches.iter().enumerate() {
+        let elong = g.rows(0, n).dot(&dq);
+        kfull += k[i] * (g * g.transpose() + elong * h);
+        spring_forces.push(k[i] * elong);
+    }
+    let outs = e.outputs(qv, uv);
+    let mut output_coordinates = DMatrix::zeros(outs.len(), n);
+    let mut output_supports = DMatrix::zeros(outs.len(), s);
+    for (i, o) in outs.into_iter().enumerate() {
+        let (_, g, _) = parts(o, w);
+        for j in 0..n {
+            output_coordinates[(i, j)] = g[j];
+        }
+        for j in 0..s {
+            output_supports[(i, j)] = g[n + j];
+        }
+    }
+    let (ht, hd, kfull) = (
+        symmetric_part(&ht),
+        symmetric_part(&hd),
+        symmetric_part(&kfull),
+    );
+    let blk = |m: &DMatrix<f64>, r0: usize, c0: usize, r: usize, c: usize| {
+        m.view((r0, c0), (r, c)).into_owned()
+    };
+    Linearization {
+        matrices: Matrices {
+            mass: blk(&ht, 0, 0, n, n),
+            stiffness: blk(&kfull, 0, 0, n, n),
+            damping: blk(&hd, 0, 0, n, n),
+            support_mass: blk(&ht, 0, n, n, s),
+            support_stiffness: blk(&kfull, 0, n, n, s),
+            support_damping: blk(&hd, 0, n, n, s),
+            support_mass_uu: blk(&ht, n, n, s, s),
+            support_stiffness_uu: blk(&kfull, n, n, s, s),
+            support_damping_uu: blk(&hd, n, n, s, s),
+            output_coordinates,
+            output_supports,
+        },
+        gradient,
+        gravity_force: -gq,
+        spring_forces,
+        stretch_gradients,
+    }
+}
