@@ -5,6 +5,7 @@
 
 use std::path::PathBuf;
 
+use clap::builder::RangedU64ValueParser;
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use humanvib::iso2631::Weighting;
 use humanvib::response::{Axis, Damping, Sine};
@@ -271,19 +272,6 @@ pub fn parse_damping(text: &str) -> Result<DampingArg, String> {
     })
 }
 
-/// Parses `--points`: at least 2, at most 10^7.
-fn parse_points(text: &str) -> Result<usize, String> {
-    let n: usize = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a whole number"))?;
-    if (2..=10_000_000).contains(&n) {
-        Ok(n)
-    } else {
-        Err(format!("a grid needs 2 to 10000000 points, not {n}"))
-    }
-}
-
 /// Parses a finite number.
 fn parse_finite(text: &str) -> Result<f64, String> {
     let x: f64 = text
@@ -347,19 +335,6 @@ fn parse_truncation(text: &str) -> Result<Truncation, String> {
     }
 }
 
-/// Parses `--subjects`: 1 to 10^7.
-fn parse_subjects(text: &str) -> Result<usize, String> {
-    let n: usize = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a whole number"))?;
-    if (1..=10_000_000).contains(&n) {
-        Ok(n)
-    } else {
-        Err(format!("expected 1 to 10000000 subjects, not {n}"))
-    }
-}
-
 /// Parses a coefficient of variation in [0, 1).
 fn parse_cv(text: &str) -> Result<f64, String> {
     let cv = parse_finite(text)?;
@@ -399,7 +374,8 @@ pub struct FrfArgs {
     #[arg(long, value_name = "F1", default_value = "80", value_parser = parse_finite)]
     pub to: f64,
     /// Number of frequencies (2 or more)
-    #[arg(long, value_name = "N", default_value = "200", value_parser = parse_points)]
+    #[arg(long, value_name = "N", default_value = "200",
+          value_parser = RangedU64ValueParser::<usize>::new().range(2..=10_000_000))]
     pub points: usize,
     /// Damping: `none` (the model's own dampers only; the thesis's models have none),
     /// `rayleigh:ALPHA,BETA` (C = ALPHA M + BETA K) or `modal:ZETA` (every mode)
@@ -555,7 +531,8 @@ pub struct AnthropometryArgs {
 #[derive(Debug, Args)]
 pub struct PopulationArgs {
     /// Number of subjects
-    #[arg(long, value_name = "N", default_value = "1000", value_parser = parse_subjects)]
+    #[arg(long, value_name = "N", default_value = "1000",
+          value_parser = RangedU64ValueParser::<usize>::new().range(1..=10_000_000))]
     pub subjects: usize,
     /// Seed of the sampling (the same seed gives the same subjects)
     #[arg(long, value_name = "S", default_value = "0")]
@@ -612,7 +589,33 @@ mod tests {
 
     #[test]
     fn points_need_two() {
-        assert!(parse_points("1").is_err());
-        assert_eq!(parse_points("2"), Ok(2));
+        let frf = |points: &str| {
+            let argv = [
+                "humanvib", "frf", "m", "--input", "seat", "--points", points,
+            ];
+            Cli::try_parse_from(argv).map(|cli| match cli.command_or_default() {
+                Command::Frf(args) => args.points,
+                other => panic!("{other:?}"),
+            })
+        };
+        assert!(frf("1").is_err());
+        assert_eq!(frf("2").ok(), Some(2));
+        assert_eq!(frf("10000000").ok(), Some(10_000_000));
+        assert!(frf("10000001").is_err());
+    }
+
+    #[test]
+    fn subjects_need_one() {
+        let population = |subjects: &str| {
+            Cli::try_parse_from(["humanvib", "population", "--subjects", subjects]).map(|cli| {
+                match cli.command_or_default() {
+                    Command::Population(args) => args.subjects,
+                    other => panic!("{other:?}"),
+                }
+            })
+        };
+        assert!(population("0").is_err());
+        assert_eq!(population("1").ok(), Some(1));
+        assert!(population("10000001").is_err());
     }
 }

@@ -1,6 +1,5 @@
 //! What can go wrong in a command, and the exit status it gives.
 
-use std::fmt;
 use std::io::{self, Write};
 use std::path::PathBuf;
 
@@ -9,9 +8,10 @@ use humanvib::modal::ModalError;
 use humanvib::response::{RecordError, ResponseError};
 
 /// A failed command.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum CliError {
     /// No built-in model has this name.
+    #[error("unknown model `{name}`; the built-in models are: {}", .known.join(", "))]
     UnknownModel {
         /// The name asked for.
         name: String,
@@ -19,6 +19,7 @@ pub enum CliError {
         known: Vec<&'static str>,
     },
     /// The modes of a model could not be computed.
+    #[error("cannot compute the modes of `{model}`: {source}")]
     Modal {
         /// The model's name.
         model: &'static str,
@@ -26,8 +27,13 @@ pub enum CliError {
         source: ModalError,
     },
     /// A model file was refused.
+    #[error("{0}")]
     ModelFile(humanvib::model_file::LoadError),
     /// A model file declares several variants and none was chosen.
+    #[error(
+        "`{path}` declares several models; choose one as `{path}:NAME`, NAME one of: {}",
+        .variants.join(", ")
+    )]
     ChooseVariant {
         /// The file.
         path: String,
@@ -35,6 +41,7 @@ pub enum CliError {
         variants: Vec<&'static str>,
     },
     /// A response could not be computed (an unknown support or output, a bad grid, ...).
+    #[error("`{model}`: {source}")]
     Response {
         /// The model's name.
         model: &'static str,
@@ -42,12 +49,16 @@ pub enum CliError {
         source: ResponseError,
     },
     /// A weighting or an evaluation could not be computed.
+    #[error("{0}")]
     Weighting(WeightingError),
     /// A record file was refused.
+    #[error("{0}")]
     Record(RecordError),
     /// An option value that clap cannot check alone, e.g. a missing `--output`.
+    #[error("{0}")]
     Usage(String),
     /// A file could not be read.
+    #[error("cannot read `{path}`: {source}")]
     Read {
         /// The file.
         path: PathBuf,
@@ -55,6 +66,7 @@ pub enum CliError {
         source: io::Error,
     },
     /// A file or directory given with `--out` could not be written.
+    #[error("cannot write `{path}`: {source}")]
     Write {
         /// The path.
         path: PathBuf,
@@ -62,6 +74,7 @@ pub enum CliError {
         source: io::Error,
     },
     /// An input file was read but refused; the message names the place.
+    #[error("{path}: {message}")]
     Invalid {
         /// The file.
         path: PathBuf,
@@ -69,10 +82,13 @@ pub enum CliError {
         message: String,
     },
     /// A computation of the anthropometric chain or the report failed.
+    #[error("{0}")]
     Failed(String),
     /// Writing the output failed.
-    Io(io::Error),
+    #[error("cannot write the output: {0}")]
+    Io(#[from] io::Error),
     /// Several failures, e.g. of several models in one summary.
+    #[error("{}", one_per_line(.0))]
     Several(Vec<CliError>),
 }
 
@@ -118,50 +134,15 @@ impl CliError {
     }
 }
 
-impl fmt::Display for CliError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            CliError::UnknownModel { name, known } => write!(
-                f,
-                "unknown model `{name}`; the built-in models are: {}",
-                known.join(", ")
-            ),
-            CliError::Modal { model, source } => {
-                write!(f, "cannot compute the modes of `{model}`: {source}")
-            }
-            CliError::ModelFile(e) => write!(f, "{e}"),
-            CliError::ChooseVariant { path, variants } => write!(
-                f,
-                "`{path}` declares several models; choose one as `{path}:NAME`, NAME one of: {}",
-                variants.join(", ")
-            ),
-            CliError::Response { model, source } => write!(f, "`{model}`: {source}"),
-            CliError::Weighting(e) => write!(f, "{e}"),
-            CliError::Record(e) => write!(f, "{e}"),
-            CliError::Usage(message) => f.write_str(message),
-            CliError::Read { path, source } => {
-                write!(f, "cannot read `{}`: {source}", path.display())
-            }
-            CliError::Write { path, source } => {
-                write!(f, "cannot write `{}`: {source}", path.display())
-            }
-            CliError::Invalid { path, message } => write!(f, "{}: {message}", path.display()),
-            CliError::Failed(message) => f.write_str(message),
-            CliError::Io(e) => write!(f, "cannot write the output: {e}"),
-            CliError::Several(errors) => {
-                let lines: Vec<String> = errors.iter().map(ToString::to_string).collect();
-                f.write_str(&lines.join("\n"))
-            }
-        }
-    }
+/// The messages of `errors`, one per line.
+fn one_per_line(errors: &[CliError]) -> String {
+    let lines: Vec<String> = errors.iter().map(ToString::to_string).collect();
+    lines.join("\n")
 }
 
-impl std::error::Error for CliError {}
-
-impl From<io::Error> for CliError {
-    fn from(e: io::Error) -> Self {
-        CliError::Io(e)
-    }
+/// The runtime's error of a response of `model`, as the command's error.
+pub fn response_error(model: &'static str) -> impl Fn(ResponseError) -> CliError {
+    move |source| CliError::Response { model, source }
 }
 
 #[cfg(test)]

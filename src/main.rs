@@ -7,19 +7,15 @@
 //! program quietly.
 
 mod args;
-mod cmd_anthropometry;
-mod cmd_frf;
-mod cmd_matrices;
-mod cmd_population;
-mod cmd_report;
-mod cmd_time;
-mod cmd_weighting;
 mod commands;
 mod error;
+mod html_report;
 mod json;
-mod list;
-mod report;
-mod report_html;
+mod lookup;
+mod model_text;
+mod options;
+mod output;
+mod subject;
 mod table;
 mod text;
 
@@ -30,11 +26,12 @@ use clap::Parser;
 
 use crate::args::Cli;
 use crate::error::CliError;
+use crate::options::Options;
 
 fn main() -> ExitCode {
     // Prints help, version or a usage error itself; a usage error exits with status 2.
     let cli = Cli::parse();
-    let options = commands::Options::detect(cli.quiet);
+    let options = Options::detect(cli.quiet);
     let mut out = BufWriter::new(io::stdout().lock());
     let result = commands::run(cli.command_or_default(), &options, &mut out);
     let flushed = out.flush().map_err(CliError::from);

@@ -386,22 +386,12 @@ pub enum ChainModel {
 ///     "`standing` is not a model of the anthropometric chain; expected one of thesis-9dof"
 /// ));
 /// ```
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "`{0}` is not a model of the anthropometric chain; expected one of {names}",
+    names = ChainModel::ALL.map(ChainModel::name).join(", ")
+)]
 pub struct UnknownModel(pub String);
-
-impl fmt::Display for UnknownModel {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "`{}` is not a model of the anthropometric chain; expected one of ",
-            self.0
-        )?;
-        let names: Vec<&str> = ChainModel::ALL.iter().map(|v| v.name()).collect();
-        f.write_str(&names.join(", "))
-    }
-}
-
-impl std::error::Error for UnknownModel {}
 
 /// Every parameter a variant can take, from a chain; `lumped` chooses m4.
 struct Values {
@@ -768,40 +758,12 @@ impl FromStr for ChainModel {
 /// let e = FrequencyError::from(ModalError::Empty);
 /// assert!(e.to_string().starts_with("the modes could not be computed"));
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum FrequencyError {
     /// The linearized model failed its checks.
-    Model(ModelError),
+    #[error("{0}")]
+    Model(#[from] ModelError),
     /// The eigen-solution failed.
-    Modal(ModalError),
-}
-
-impl fmt::Display for FrequencyError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            FrequencyError::Model(e) => e.fmt(f),
-            FrequencyError::Modal(e) => write!(f, "the modes could not be computed: {e}"),
-        }
-    }
-}
-
-impl std::error::Error for FrequencyError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            FrequencyError::Model(e) => Some(e),
-            FrequencyError::Modal(e) => Some(e),
-        }
-    }
-}
-
-impl From<ModelError> for FrequencyError {
-    fn from(e: ModelError) -> Self {
-        FrequencyError::Model(e)
-    }
-}
-
-impl From<ModalError> for FrequencyError {
-    fn from(e: ModalError) -> Self {
-        FrequencyError::Modal(e)
-    }
+    #[error("the modes could not be computed: {0}")]
+    Modal(#[from] ModalError),
 }

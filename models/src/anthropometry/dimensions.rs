@@ -166,9 +166,10 @@ pub const PRESETS: [&str; 1] = ["indian-male-50"];
 /// assert_eq!(err, InvalidValue::BodyMass { value_kg: -3.0 });
 /// assert_eq!(err.to_string(), "the body mass must be positive, got -3 kg");
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum InvalidValue {
     /// A dimension is zero, negative or not finite.
+    #[error("dimension {dimension} must be a positive length, got {} cm", .value_m * 100.0)]
     Dimension {
         /// Which.
         dimension: Dimension,
@@ -176,11 +177,13 @@ pub enum InvalidValue {
         value_m: f64,
     },
     /// The body mass is zero, negative or not finite.
+    #[error("the body mass must be positive, got {value_kg} kg")]
     BodyMass {
         /// The refused value, in kg.
         value_kg: f64,
     },
     /// A scaling target (stature or body mass) is zero, negative or not finite.
+    #[error("the target {what} must be positive, got {value}")]
     ScalingTarget {
         /// `stature` or `body mass`.
         what: &'static str,
@@ -188,26 +191,6 @@ pub enum InvalidValue {
         value: f64,
     },
 }
-
-impl fmt::Display for InvalidValue {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            InvalidValue::Dimension { dimension, value_m } => write!(
-                f,
-                "dimension {dimension} must be a positive length, got {} cm",
-                value_m * 100.0
-            ),
-            InvalidValue::BodyMass { value_kg } => {
-                write!(f, "the body mass must be positive, got {value_kg} kg")
-            }
-            InvalidValue::ScalingTarget { what, value } => {
-                write!(f, "the target {what} must be positive, got {value}")
-            }
-        }
-    }
-}
-
-impl std::error::Error for InvalidValue {}
 
 fn positive(v: f64) -> bool {
     v.is_finite() && v > 0.0

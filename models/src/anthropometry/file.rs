@@ -16,20 +16,23 @@ use super::dimensions::{Anthropometry, Dimension};
 use super::segments::Truncation;
 use serde::Deserialize;
 use std::collections::BTreeMap;
-use std::fmt;
 use toml::Spanned;
 
 /// What is wrong with a dimension file.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum DimensionsErrorKind {
     /// Not TOML, a value of the wrong type, or a top-level key other than `name`,
     /// `body_mass_kg` and `dimensions` (the parser's message).
+    #[error("{0}")]
     Syntax(String),
     /// A key in `[dimensions]` that is not `L1` ... `L33`.
+    #[error("unknown dimension `{0}`: the keys are L1 ... L33 of Table 3.1, in cm")]
     UnknownDimension(String),
     /// A dimension that the file does not give (its line is that of `[dimensions]`).
+    #[error("missing dimension {0} in [dimensions]")]
     MissingDimension(Dimension),
     /// A dimension that is zero, negative or not finite.
+    #[error("dimension {dimension} must be a positive length in cm, got {value_cm}")]
     NotPositive {
         /// Which.
         dimension: Dimension,
@@ -37,32 +40,8 @@ pub enum DimensionsErrorKind {
         value_cm: f64,
     },
     /// A `body_mass_kg` that is zero, negative or not finite.
+    #[error("body_mass_kg must be a positive mass in kg, got {0}")]
     InvalidBodyMass(f64),
-}
-
-impl fmt::Display for DimensionsErrorKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            DimensionsErrorKind::Syntax(m) => f.write_str(m),
-            DimensionsErrorKind::UnknownDimension(k) => write!(
-                f,
-                "unknown dimension `{k}`: the keys are L1 ... L33 of Table 3.1, in cm"
-            ),
-            DimensionsErrorKind::MissingDimension(d) => {
-                write!(f, "missing dimension {d} in [dimensions]")
-            }
-            DimensionsErrorKind::NotPositive {
-                dimension,
-                value_cm,
-            } => write!(
-                f,
-                "dimension {dimension} must be a positive length in cm, got {value_cm}"
-            ),
-            DimensionsErrorKind::InvalidBodyMass(v) => {
-                write!(f, "body_mass_kg must be a positive mass in kg, got {v}")
-            }
-        }
-    }
 }
 
 /// A refused dimension file: what, and where (1-based line and column, in characters).
@@ -77,7 +56,8 @@ impl fmt::Display for DimensionsErrorKind {
 /// assert!(err.to_string().starts_with(&format!("line {}, column", err.line)));
 /// assert!(err.to_string().contains("L9 (Neck Circumference)"));
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("line {line}, column {column}: {kind}")]
 pub struct DimensionsError {
     /// Line, from 1.
     pub line: usize,
@@ -86,18 +66,6 @@ pub struct DimensionsError {
     /// What is wrong.
     pub kind: DimensionsErrorKind,
 }
-
-impl fmt::Display for DimensionsError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "line {}, column {}: {}",
-            self.line, self.column, self.kind
-        )
-    }
-}
-
-impl std::error::Error for DimensionsError {}
 
 /// Line and column (1-based, in characters) of a byte offset.
 fn position(text: &str, offset: usize) -> (usize, usize) {

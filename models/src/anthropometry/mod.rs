@@ -14,7 +14,7 @@
 //!    `<Variant>Params` of [`crate::thesis`]), linearized through the generated run-time
 //!    path, `Params::linearize()`.
 //! 5. Populations ([`population_frequencies`], [`sample_subjects`],
-//!    [`frequency_statistics`], [`run_population`]) and the full report ([`Report`]).
+//!    [`frequency_statistics`], [`run_population`]) and a subject's tables ([`SubjectTables`]).
 //!
 //! Where the thesis's printed formulas and values disagree the code follows the physically
 //! consistent reading; `docs/anthropometry.md` lists each case and why.
@@ -33,9 +33,9 @@ mod chain;
 mod dimensions;
 mod file;
 mod population;
-mod report;
 mod scaling;
 mod segments;
+mod subject_tables;
 
 pub use chain::{
     ArmLengths, Chain, ChainModel, ChainSettings, FrequencyError, JointSpring, ModelMasses,
@@ -48,12 +48,16 @@ pub use population::{
     frequency_statistics, percentile, population_frequencies, population_frequencies_with,
     run_population, sample_subjects,
 };
-pub use report::{
-    ConstantsSection, JointSpringRow, ModelSection, Ordered, Report, SegmentRow, SubjectSection,
-};
 pub use scaling::ScaleFactors;
 pub use segments::{
     BONE_MODULUS_PA, DENSITY_KG_PER_M3, Ellipsoid, GirthRadii, Segment, SegmentProperties,
     TISSUE_MODULUS_PA, TRUNCATION_FACTOR, TRUNCATION_LOG_EXACT, TRUNCATION_LOG_PRINTED, Truncation,
     elastic_modulus_pa,
 };
+pub use subject_tables::{
+    ConstantsSection, JointSpringRow, ModelSection, Ordered, SegmentRow, SubjectSection,
+    SubjectTables,
+};
+
+/// The former name of [`SubjectTables`], kept while its callers move to the new one.
+pub type Report = SubjectTables;

@@ -5,8 +5,9 @@ use std::io::Write;
 use serde::Serialize;
 
 use crate::args::WeightingArgs;
-use crate::commands::{Options, write_json};
 use crate::error::CliError;
+use crate::options::Options;
+use crate::output::write_json;
 
 /// The JSON of `humanvib weighting --json`.
 #[derive(Debug, Serialize)]

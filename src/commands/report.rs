@@ -3,9 +3,9 @@
 use std::io::Write;
 
 use crate::args::ReportArgs;
-use crate::commands::Options;
 use crate::error::CliError;
-use crate::report_html::write_report;
+use crate::html_report::write_report;
+use crate::options::Options;
 
 /// Writes the report, then prints its summary lines (unless `--quiet`) and its path last.
 pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {

@@ -10,8 +10,10 @@ use humanvib::response::{
 use serde::Serialize;
 
 use crate::args::TimeArgs;
-use crate::commands::{Options, exact, lookup, response_error, write_json};
-use crate::error::CliError;
+use crate::error::{CliError, response_error};
+use crate::lookup::lookup;
+use crate::options::Options;
+use crate::output::{write_csv, write_json};
 
 /// The longest time step with `--weighting` (2 kHz: the digital weighting within about 1 %
 /// up to 80 Hz).
@@ -165,7 +167,7 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
     if args.json {
         write_json(out, &json)
     } else if args.csv {
-        write_csv(out, &json)
+        write_time_csv(out, &json)
     } else {
         write_text(out, options, &json)
     }
@@ -194,19 +196,17 @@ fn evaluation_json(e: &Evaluation) -> Result<EvaluationJson, CliError> {
 }
 
 /// `time_s,input_m_s2,displacement_m,acceleration_m_s2`, one line per time.
-fn write_csv(out: &mut dyn Write, json: &TimeJson) -> Result<(), CliError> {
-    writeln!(out, "time_s,input_m_s2,displacement_m,acceleration_m_s2")?;
-    for i in 0..json.time_s.len() {
-        writeln!(
-            out,
-            "{},{},{},{}",
-            exact(json.time_s[i]),
-            exact(json.input_m_s2[i]),
-            exact(json.displacement_m[i]),
-            exact(json.acceleration_m_s2[i])
-        )?;
-    }
-    Ok(())
+fn write_time_csv(out: &mut dyn Write, json: &TimeJson) -> Result<(), CliError> {
+    write_csv(
+        out,
+        "time_s,input_m_s2,displacement_m,acceleration_m_s2",
+        &[
+            &json.time_s,
+            &json.input_m_s2,
+            &json.displacement_m,
+            &json.acceleration_m_s2,
+        ],
+    )
 }
 
 /// The settings, the r.m.s. values, the evaluation, then the history as a table.

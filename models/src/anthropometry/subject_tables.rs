@@ -1,5 +1,5 @@
-//! The full report of a subject (`humanvib anthropometry`): every intermediate table and
-//! every seated variant's natural frequencies, as JSON or as text.
+//! A subject's tables (`humanvib anthropometry`): every intermediate table of the
+//! anthropometric chain and every model's natural frequencies, as JSON or as text.
 
 use super::chain::{ArmLengths, Chain, ChainModel, FrequencyError, ModelMasses, ModelSprings};
 use super::dimensions::{Anthropometry, Dimension};
@@ -38,7 +38,7 @@ impl<V: Serialize> Serialize for Ordered<V> {
     }
 }
 
-/// The subject the report is about.
+/// The subject the tables are about.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct SubjectSection {
     /// Its name.
@@ -117,19 +117,20 @@ pub struct ModelSection {
     pub parameters: Ordered<f64>,
 }
 
-/// The report of `humanvib anthropometry`: serialize it for `--json`, print it for text.
+/// A subject's tables, the output of `humanvib anthropometry`: every intermediate table of
+/// the chain and every model's frequencies. Serialize it for `--json`, print it for text.
 ///
 /// ```
-/// use humanvib_models::anthropometry::{Anthropometry, Report, Truncation};
+/// use humanvib_models::anthropometry::{Anthropometry, SubjectTables, Truncation};
 ///
-/// let r = Report::new(&Anthropometry::indian_male_50(), Truncation::Printed)?;
+/// let r = SubjectTables::new(&Anthropometry::indian_male_50(), Truncation::Printed)?;
 /// assert_eq!(r.segments.len(), 15);
 /// assert_eq!(r.models.get("thesis-11dof").unwrap().frequencies_hz.len(), 11);
 /// assert!(r.to_string().contains("Table 3.6"));
 /// # Ok::<(), humanvib_models::anthropometry::FrequencyError>(())
 /// ```
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct Report {
+pub struct SubjectTables {
     /// The subject and its Table 3.1.
     pub subject: SubjectSection,
     /// The chain's constants.
@@ -148,19 +149,22 @@ pub struct Report {
     pub models: Ordered<ModelSection>,
 }
 
-impl Report {
+impl SubjectTables {
     /// Runs the chain for `subject` (girth radii rounded as printed) and linearizes every
     /// model of [`ChainModel::ALL`] with it.
-    pub fn new(subject: &Anthropometry, truncation: Truncation) -> Result<Report, FrequencyError> {
-        Report::with(subject, truncation, GirthRadii::Printed)
+    pub fn new(
+        subject: &Anthropometry,
+        truncation: Truncation,
+    ) -> Result<SubjectTables, FrequencyError> {
+        SubjectTables::with(subject, truncation, GirthRadii::Printed)
     }
 
-    /// As [`Report::new`], the girth radii taken as `radii` says.
+    /// As [`SubjectTables::new`], the girth radii taken as `radii` says.
     ///
     /// ```
-    /// use humanvib_models::anthropometry::{Anthropometry, GirthRadii, Report, Truncation};
+    /// use humanvib_models::anthropometry::{Anthropometry, GirthRadii, SubjectTables, Truncation};
     ///
-    /// let r = Report::with(&Anthropometry::indian_male_50(), Truncation::Exact, GirthRadii::Exact)?;
+    /// let r = SubjectTables::with(&Anthropometry::indian_male_50(), Truncation::Exact, GirthRadii::Exact)?;
     /// assert_eq!((r.constants.truncation, r.constants.girth_radii), ("exact", "exact"));
     /// # Ok::<(), humanvib_models::anthropometry::FrequencyError>(())
     /// ```
@@ -168,7 +172,7 @@ impl Report {
         subject: &Anthropometry,
         truncation: Truncation,
         radii: GirthRadii,
-    ) -> Result<Report, FrequencyError> {
+    ) -> Result<SubjectTables, FrequencyError> {
         let chain = Chain::with(subject, truncation, radii);
         let mut models = Vec::new();
         for v in ChainModel::ALL {
@@ -185,7 +189,7 @@ impl Report {
                 },
             ));
         }
-        Ok(Report {
+        Ok(SubjectTables {
             subject: SubjectSection {
                 name: subject.name().to_owned(),
                 body_mass_kg: subject.body_mass_kg(),
@@ -250,9 +254,9 @@ fn kn(k: f64) -> String {
     format!("{:.2}", k / 1e3)
 }
 
-impl fmt::Display for Report {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let mut o = String::new();
+impl SubjectTables {
+    /// The subject, then the chain's constants.
+    fn write_subject_and_constants(&self, o: &mut String) {
         let s = &self.subject;
         let c = &self.constants;
         let _ = writeln!(
@@ -266,7 +270,7 @@ impl fmt::Display for Report {
         let _ = writeln!(
             o,
             "Density {} kg/m^3; E = sqrt({:e} Pa x {:e} Pa) = {:.5e} Pa; t = {}, I = {} ({}); \
-             girth radii {}",
+         girth radii {}",
             c.density_kg_per_m3,
             c.bone_modulus_pa,
             c.tissue_modulus_pa,
@@ -280,7 +284,11 @@ impl fmt::Display for Report {
                 "exact"
             }
         );
+    }
 
+    /// Table 3.1: the dimensions.
+    fn write_dimensions(&self, o: &mut String) {
+        let s = &self.subject;
         let _ = writeln!(o, "\nTable 3.1  Dimensions (cm)");
         for (d, (_, v)) in Dimension::ALL.iter().zip(&s.dimensions_cm.0) {
             let _ = writeln!(
@@ -292,7 +300,10 @@ impl fmt::Display for Report {
                 v
             );
         }
+    }
 
+    /// Table 3.2: the ellipsoids' semi-axes and masses.
+    fn write_segments(&self, o: &mut String) {
         let _ = writeln!(o, "\nTable 3.2  Ellipsoid segments (semi-axes in cm)");
         let _ = writeln!(
             o,
@@ -311,7 +322,10 @@ impl fmt::Display for Report {
                 r.mass_kg
             );
         }
+    }
 
+    /// Table 3.3: the segments' stiffnesses, by the thesis's number.
+    fn write_segment_stiffness(&self, o: &mut String) {
         let _ = writeln!(o, "\nTable 3.3  Segment stiffness (kN/m)");
         let _ = writeln!(
             o,
@@ -330,7 +344,10 @@ impl fmt::Display for Report {
                 kn(r.sh_n_per_m)
             );
         }
+    }
 
+    /// Table 3.4: the joint springs.
+    fn write_joint_springs(&self, o: &mut String) {
         let _ = writeln!(o, "\nTable 3.4  Joint springs (kN/m)");
         let _ = writeln!(
             o,
@@ -347,7 +364,10 @@ impl fmt::Display for Report {
                 kn(j.horizontal_n_per_m)
             );
         }
+    }
 
+    /// Table 3.6 (and k8h): the model springs and how each is combined.
+    fn write_model_springs(&self, o: &mut String) {
         let k = &self.model_springs;
         let _ = writeln!(o, "\nTable 3.6  Model springs (kN/m)");
         for (name, v, how) in [
@@ -375,7 +395,10 @@ impl fmt::Display for Report {
         ] {
             let _ = writeln!(o, "  {name:<4} {:>10}   {how}", kn(v));
         }
+    }
 
+    /// Table 3.7: the model masses, then the arms' lengths.
+    fn write_model_masses(&self, o: &mut String) {
         let m = &self.model_masses;
         let _ = writeln!(o, "\nTable 3.7  Model masses (kg)");
         for (name, v, how) in [
@@ -397,7 +420,10 @@ impl fmt::Display for Report {
             a.l1 * 100.0,
             a.l2 * 100.0
         );
+    }
 
+    /// Every model's natural frequencies, one line each.
+    fn write_frequencies(&self, o: &mut String) {
         let _ = writeln!(o, "\nNatural frequencies (Hz)");
         let width = self
             .models
@@ -414,6 +440,20 @@ impl fmt::Display for Report {
                 .collect();
             let _ = writeln!(o, "  {name:<width$}  {}", fs.join("  "));
         }
+    }
+}
+
+impl fmt::Display for SubjectTables {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut o = String::new();
+        self.write_subject_and_constants(&mut o);
+        self.write_dimensions(&mut o);
+        self.write_segments(&mut o);
+        self.write_segment_stiffness(&mut o);
+        self.write_joint_springs(&mut o);
+        self.write_model_springs(&mut o);
+        self.write_model_masses(&mut o);
+        self.write_frequencies(&mut o);
         f.write_str(&o)
     }
 }

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 
 use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Truncation};
 
-use super::escape;
+use super::markup::escape;
 
 /// The eigenvalues of the thesis's printed 9-DOF matrices (chapter 3.8), as frequencies, Hz.
 pub const PRINTED_MATRICES_9DOF: [f64; 9] = [

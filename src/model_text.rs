@@ -1,5 +1,5 @@
-//! The text report of one model: heading, description, coordinates, natural frequencies
-//! and the mode-shape table.
+//! The text summary of one model (`humanvib summary`, `humanvib modes`): heading,
+//! description, coordinates, natural frequencies and the mode-shape table.
 
 use std::io::Write;
 
@@ -13,14 +13,15 @@ use crate::text::{WIDTH, fixed3, wrap_items, wrap_text};
 /// Indentation of the lines under a section title.
 const INDENT: &str = "  ";
 
-/// Writes the whole report of `model`. The heading and coordinates are written even when
-/// the modes cannot be computed; then the error is returned.
+/// Writes the whole text summary of `model`. The heading and coordinates are written even
+/// when the modes cannot be computed; then the error is returned.
 pub fn write_model(out: &mut dyn Write, model: &dyn Model) -> Result<(), CliError> {
-    write_report(out, model.info(), model.linear_system().modes())
+    write_summary(out, model.info(), model.linear_system().modes())
 }
 
-/// Writes the report of a model described by `info` with the outcome of its modal analysis.
-fn write_report(
+/// Writes the text summary of a model described by `info` with the outcome of its modal
+/// analysis.
+fn write_summary(
     out: &mut dyn Write,
     info: &ModelInfo,
     modes: Result<Modes, ModalError>,
@@ -108,7 +109,7 @@ mod tests {
         let n = info.dof();
         let failed = solve(&DMatrix::zeros(n, n), &DMatrix::identity(n, n));
         let mut out = Vec::new();
-        let err = write_report(&mut out, &info, failed).expect_err("no mass");
+        let err = write_summary(&mut out, &info, failed).expect_err("no mass");
         assert!(
             matches!(
                 err,
@@ -129,7 +130,7 @@ mod tests {
     }
 
     #[test]
-    fn every_builtin_report_fits_the_width() {
+    fn every_builtin_summary_fits_the_width() {
         for model in humanvib_models::builtin() {
             let mut out = Vec::new();
             write_model(&mut out, model).expect("the built-in models solve");

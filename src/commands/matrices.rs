@@ -15,9 +15,10 @@ use std::path::Path;
 use nalgebra::DMatrix;
 
 use crate::args::{MatricesArgs, MatrixFormat};
-use crate::commands::{emit, exact, json_text, lookup};
 use crate::error::CliError;
 use crate::json::{MatricesJson, support_variables};
+use crate::lookup::lookup;
+use crate::output::{emit, exact, json_text};
 
 /// One exported matrix: file stem and JSON key, MATLAB variable, what it is.
 struct Block<'a> {

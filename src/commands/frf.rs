@@ -8,8 +8,10 @@ use humanvib::response::{
 use serde::Serialize;
 
 use crate::args::{FrfArgs, GridArg, QuantityArg};
-use crate::commands::{Options, exact, lookup, response_error, write_json};
-use crate::error::CliError;
+use crate::error::{CliError, response_error};
+use crate::lookup::lookup;
+use crate::options::Options;
+use crate::output::{write_csv, write_json};
 
 /// The JSON of `humanvib frf --json`. Keys are an interface: add, never rename.
 #[derive(Debug, Serialize)]
@@ -81,7 +83,7 @@ pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(),
     if args.json {
         write_json(out, &json)
     } else if args.csv {
-        write_csv(out, &json)
+        write_frf_csv(out, &json)
     } else {
         write_table(out, options, &json, &response)
     }
@@ -95,18 +97,12 @@ impl FrfArgs {
 }
 
 /// `frequency_hz,magnitude,phase_deg`, then one line per frequency, every number exact.
-fn write_csv(out: &mut dyn Write, json: &FrfJson) -> Result<(), CliError> {
-    writeln!(out, "frequency_hz,magnitude,phase_deg")?;
-    for i in 0..json.frequency_hz.len() {
-        writeln!(
-            out,
-            "{},{},{}",
-            exact(json.frequency_hz[i]),
-            exact(json.magnitude[i]),
-            exact(json.phase_deg[i])
-        )?;
-    }
-    Ok(())
+fn write_frf_csv(out: &mut dyn Write, json: &FrfJson) -> Result<(), CliError> {
+    write_csv(
+        out,
+        "frequency_hz,magnitude,phase_deg",
+        &[&json.frequency_hz, &json.magnitude, &json.phase_deg],
+    )
 }
 
 /// A heading naming what was computed, then aligned columns.

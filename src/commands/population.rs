@@ -7,9 +7,10 @@ use humanvib_models::anthropometry::{PopulationConfig, Spread, run_population};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::args::PopulationArgs;
-use crate::cmd_anthropometry::load_subject;
-use crate::commands::{Options, write_json};
 use crate::error::CliError;
+use crate::options::Options;
+use crate::output::write_json;
+use crate::subject::load_subject;
 
 /// Samples the subjects, computes their frequencies in parallel and prints the per-mode
 /// statistics (mean, standard deviation, 5th and 95th percentiles, minimum, maximum).

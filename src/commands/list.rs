@@ -1,0 +1,46 @@
+//! `humanvib list [--json]`: the built-in models, one line each or as a JSON array.
+
+use std::io::{self, Write};
+
+use humanvib::ModelInfo;
+
+use crate::args::ListArgs;
+use crate::error::CliError;
+use crate::json::ListEntry;
+use crate::output::write_json;
+use crate::text::one_line;
+
+/// The built-in models, as lines or as a JSON array.
+pub fn run(args: &ListArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let infos: Vec<_> = humanvib_models::builtin()
+        .into_iter()
+        .map(|m| m.info())
+        .collect();
+    if args.json {
+        let entries: Vec<ListEntry> = infos.iter().map(|i| ListEntry::new(i)).collect();
+        write_json(out, &entries)
+    } else {
+        Ok(write_list(out, &infos)?)
+    }
+}
+
+/// Writes one line per model: name, number of coordinates and description, in aligned
+/// columns.
+fn write_list(out: &mut dyn Write, models: &[&ModelInfo]) -> io::Result<()> {
+    let name_width = models.iter().map(|m| m.name.len()).max().unwrap_or(0);
+    let dof_width = models
+        .iter()
+        .map(|m| m.dof().to_string().len())
+        .max()
+        .unwrap_or(0);
+    for m in models {
+        writeln!(
+            out,
+            "{:<name_width$}  {:>dof_width$} dof  {}",
+            m.name,
+            m.dof(),
+            one_line(m.description)
+        )?;
+    }
+    Ok(())
+}

@@ -1,0 +1,320 @@
+//! One model's section of the page: description, diagram and facts, natural frequencies
+//! beside the thesis's, mode-shape pictures and the transmissibility plot.
+
+use std::fmt::Write as _;
+
+use humanvib::modal::Modes;
+use humanvib::{CoordinateKind, LinearSystem, Model, ModelInfo};
+
+use super::error::{ErrorKind, ReportError};
+use super::figure::Figure;
+use super::markup::{anchor, escape};
+use super::plot::{self, Plot};
+use super::thesis;
+
+/// How many natural frequencies a summary line shows.
+const SUMMARY_FREQUENCIES: usize = 4;
+
+/// One model's computed content.
+pub struct ModelPage {
+    /// The model's name.
+    pub name: &'static str,
+    /// Its section of the page.
+    pub html: String,
+    /// Its summary line.
+    pub summary: String,
+}
+
+/// A model's section and summary line.
+pub fn model_page(model: &'static dyn Model) -> Result<ModelPage, ReportError> {
+    let info = model.info();
+    let system = model.linear_system();
+    let modes = system.modes().map_err(|source| {
+        ReportError(ErrorKind::Modal {
+            model: info.name,
+            source,
+        })
+    })?;
+    let figure = Figure::new(&system);
+    let plot = plot::transmissibility(&system, &format!("{}: head_z transmissibility", info.name))
+        .map_err(|message| {
+            ReportError(ErrorKind::Plot {
+                model: info.name,
+                message,
+            })
+        })?;
+
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "<section class=\"model\" id=\"{}\" data-model=\"{}\"><h2>{}</h2>",
+        anchor(info.name),
+        escape(info.name),
+        escape(info.name)
+    );
+    let _ = writeln!(
+        s,
+        "<p class=\"description\">{}</p>",
+        escape(info.description)
+    );
+    s.push_str(&overview(info, &system, &figure));
+    s.push_str("<h3>Natural frequencies</h3>\n");
+    s.push_str(&frequency_table(info.name, &modes));
+    s.push_str(&mode_pictures(info, &system, &figure, &modes));
+    s.push_str("<h3>Transmissibility</h3>\n");
+    s.push_str(&match plot {
+        Some(plot) => transmissibility_figure(info, &plot),
+        None => no_transmissibility(info),
+    });
+    s.push_str("</section>\n");
+    Ok(ModelPage {
+        name: info.name,
+        html: s,
+        summary: summary_line(info, &modes.frequencies_hz()),
+    })
+}
+
+/// The diagram with its caption beside the model's facts.
+fn overview(info: &ModelInfo, system: &LinearSystem, figure: &Figure) -> String {
+    let mut s = String::from("<div class=\"overview\">\n<figure class=\"diagram\">");
+    let view = if figure.frontal {
+        "seen from the front"
+    } else {
+        "in the sagittal plane"
+    };
+    s.push_str(&figure.diagram_svg(&format!("{}: the model {view}", info.name)));
+    let mut caption = String::from(if figure.frontal {
+        "The model seen from the front (right limbs on the left, z up; fore-and-aft motion \
+         drawn sideways, its springs beside the vertical ones). Circles: masses; zigzags: \
+         springs"
+    } else {
+        "The model in the sagittal plane (x forward, z up). Circles: masses; zigzags: springs"
+    });
+    if figure.has_dampers() {
+        caption.push_str("; dashpots: dampers beside the springs");
+    }
+    caption.push_str("; hatched lines: the supports.");
+    if !figure.known_layout {
+        caption.push_str(" A generic layout: this model's bodies are not in the drawing table.");
+    }
+    let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
+    s.push_str(&facts(system));
+    s.push_str("</div>\n");
+    s
+}
+
+/// One picture per mode, captioned with its frequency and its largest coordinate.
+fn mode_pictures(
+    info: &ModelInfo,
+    system: &LinearSystem,
+    figure: &Figure,
+    modes: &Modes,
+) -> String {
+    let mut s = String::from("<h3>Mode shapes</h3>\n<div class=\"modes\">\n");
+    for (i, mode) in modes.modes.iter().enumerate() {
+        let label = format!("mode {}: {:.2} Hz", i + 1, mode.frequency_hz);
+        let dominant = dominant(system, mode.unit_shape.as_slice());
+        s.push_str("<figure class=\"mode\">");
+        s.push_str(&figure.mode_svg(mode.shape.as_slice(), &format!("{}, {label}", info.name)));
+        let _ = writeln!(
+            s,
+            "<figcaption>{}<br><small>largest: {}</small></figcaption></figure>",
+            escape(&label),
+            escape(&dominant)
+        );
+    }
+    s.push_str("</div>\n");
+    s
+}
+
+/// The transmissibility plot with a caption saying what it shows and where it peaks.
+fn transmissibility_figure(info: &ModelInfo, plot: &Plot) -> String {
+    let mut s = String::from("<figure class=\"transmissibility\">");
+    s.push_str(&plot.svg);
+    let mut caption = format!(
+        "Transmissibility of head_z (vertical head motion over vertical support \
+         motion): {}; logarithmic axes, 0.5-80 Hz. ",
+        plot.curves.join(", ")
+    );
+    if plot.curves.contains(&"seat to head") && info.supports.contains(&"backrest") {
+        caption.push_str(
+            "Seat to head moves the seat alone, the backrest held still (so it stays \
+             below 1 at low frequency); seat and backrest to head moves both together. ",
+        );
+    }
+    for label in &plot.zero {
+        let why = if info.springs.contains(&"k21") {
+            ": the legs join the pelvis only fore-and-aft (k21)"
+        } else {
+            ""
+        };
+        let _ = write!(
+            caption,
+            "{label}: zero at every frequency, not drawn (vertical motion of that \
+             support does not reach head_z in this model{why}). "
+        );
+    }
+    if plot.added_damping {
+        let _ = write!(
+            caption,
+            "The model is undamped: a light modal damping of {} % in every mode is \
+             added for this plot (not part of the model). ",
+            plot::ADDED_DAMPING * 100.0
+        );
+    } else {
+        caption.push_str("With the model's own dampers. ");
+    }
+    let peaks: Vec<String> = plot
+        .peaks
+        .iter()
+        .map(|(label, m, f)| format!("{label} {m:.2} at {f:.1} Hz"))
+        .collect();
+    let _ = write!(caption, "Peaks: {}.", peaks.join(", "));
+    let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
+    s
+}
+
+/// Why the model has no transmissibility plot.
+fn no_transmissibility(info: &ModelInfo) -> String {
+    let reason = if info.outputs.contains(&plot::OUTPUT) {
+        "neither a seat nor a floor support".to_string()
+    } else {
+        format!(
+            "no <code>{}</code> output (its outputs: {})",
+            plot::OUTPUT,
+            escape(&info.outputs.join(", "))
+        )
+    };
+    format!("<p class=\"note\">No transmissibility plot: the model has {reason}.</p>\n")
+}
+
+/// The summary line: name, number of coordinates, the first natural frequencies.
+fn summary_line(info: &ModelInfo, frequencies: &[f64]) -> String {
+    let shown: Vec<String> = frequencies
+        .iter()
+        .take(SUMMARY_FREQUENCIES)
+        .map(|f| format!("{f:.2}"))
+        .collect();
+    let more = if frequencies.len() > SUMMARY_FREQUENCIES {
+        ", ..."
+    } else {
+        ""
+    };
+    format!(
+        "{}: {} dof, {}{more} Hz",
+        info.name,
+        info.dof(),
+        shown.join(", ")
+    )
+}
+
+/// The model's coordinates, supports, springs and outputs as a definition list.
+fn facts(system: &LinearSystem) -> String {
+    let info = &system.info;
+    let coordinates: Vec<String> = info
+        .coordinates
+        .iter()
+        .zip(info.kinds)
+        .map(|(c, k)| match k {
+            CoordinateKind::Angle => format!("{c} (rad)"),
+            _ => format!("{c} (m)"),
+        })
+        .collect();
+    let list = |items: &[&str]| {
+        if items.is_empty() {
+            "none".to_string()
+        } else {
+            items.join(", ")
+        }
+    };
+    let mass: f64 = (0..system.dof())
+        .filter(|&i| info.kinds[i] != CoordinateKind::Angle)
+        .map(|i| system.mass[(i, i)])
+        .fold(0.0, f64::max);
+    let mut s = String::from("<dl class=\"facts\">");
+    for (term, value) in [
+        ("coordinates", coordinates.join(", ")),
+        ("supports", list(info.supports)),
+        ("springs", list(info.springs)),
+        ("outputs", list(info.outputs)),
+        (
+            "damping",
+            if plot::is_damped(system) {
+                "declared by the model".to_string()
+            } else {
+                "none (undamped)".to_string()
+            },
+        ),
+        ("largest translational mass entry", format!("{mass:.2} kg")),
+    ] {
+        let _ = write!(s, "<dt>{term}</dt><dd>{}</dd>", escape(&value));
+    }
+    s.push_str("</dl>\n");
+    s
+}
+
+/// The natural frequencies, with the thesis's printed lists beside them where it has them.
+fn frequency_table(name: &str, modes: &Modes) -> String {
+    let f = modes.frequencies_hz();
+    let printed = thesis::printed_frequencies(name);
+    let mut s =
+        String::from("<table class=\"frequencies\"><thead><tr><th>mode</th><th>computed (Hz)</th>");
+    let columns: Vec<(&str, Vec<Option<f64>>)> = match &printed {
+        Some((cols, _)) => cols
+            .iter()
+            .map(|c| (c.heading, thesis::align(&f, c.values)))
+            .collect(),
+        None => Vec::new(),
+    };
+    for (heading, _) in &columns {
+        let _ = write!(s, "<th>{} (Hz)</th>", escape(heading));
+    }
+    s.push_str("</tr></thead><tbody>\n");
+    for (i, fi) in f.iter().enumerate() {
+        let _ = write!(s, "<tr><td>{}</td><td class=\"num\">{fi:.3}</td>", i + 1);
+        for (_, values) in &columns {
+            match values[i] {
+                Some(v) => {
+                    let _ = write!(
+                        s,
+                        "<td class=\"num\">{v} <small>({:+.1} %)</small></td>",
+                        100.0 * (fi / v - 1.0)
+                    );
+                }
+                None => s.push_str("<td class=\"num\">-</td>"),
+            }
+        }
+        s.push_str("</tr>\n");
+    }
+    s.push_str("</tbody></table>\n");
+    match printed {
+        Some((_, note)) => {
+            let _ = writeln!(
+                s,
+                "<p class=\"note\">{} Percentages: the computed value against the printed one.</p>",
+                escape(note)
+            );
+        }
+        None => {
+            s.push_str("<p class=\"note\">The thesis prints no frequencies for this model.</p>\n")
+        }
+    }
+    s
+}
+
+/// The coordinate with the largest entry of a unit-max shape.
+fn dominant(system: &LinearSystem, shape: &[f64]) -> String {
+    let i = shape
+        .iter()
+        .enumerate()
+        .fold(
+            (0, 0.0),
+            |best, (i, v)| if v.abs() > best.1 { (i, v.abs()) } else { best },
+        )
+        .0;
+    system
+        .info
+        .coordinates
+        .get(i)
+        .map_or_else(String::new, |c| (*c).to_string())
+}
