@@ -460,7 +460,7 @@ fn run_time_linearize_rechecks_values_and_matrices() {
     );
 
     // A K8h too weak to matter leaves the torso's fore-and-aft free mode of
-    // tests/ui/free_mode_seated_without_k8h.rs: the matrix checks find it at run time.
+    // runtime/tests/ui/free_mode_seated_without_k8h.rs: the matrix checks find it at run time.
     let weak = SeatedPendulumFreeParams {
         k8h: 1e-9,
         ..Default::default()
