@@ -380,6 +380,35 @@ mod tests {
         assert_eq!(t.constant(t.clone().sub(a, a)), Some(0.0));
     }
 
+    /// Evaluates every node of `t`, with parameters `p`, coordinates `q`, rates `qd`,
+    /// support displacements `u` and their rates `ud`: an evaluator of the test's own, so that
+    /// the derivatives are checked by value whatever shape `rate` gives them.
+    fn eval(t: &Tape, p: &[f64], q: &[f64], qd: &[f64], u: &[f64], ud: &[f64]) -> Vec<f64> {
+        let mut v: Vec<f64> = Vec::with_capacity(t.len());
+        for op in t.ops() {
+            let x = match *op {
+                Op::Const(bits) => f64::from_bits(bits),
+                Op::Param(i) => p[i as usize],
+                Op::Coord(i) => q[i as usize],
+                Op::Rate(i) => qd[i as usize],
+                Op::Support(i) => u[i as usize],
+                Op::SupportRate(i) => ud[i as usize],
+                Op::Add(a, b) => v[a as usize] + v[b as usize],
+                Op::Sub(a, b) => v[a as usize] - v[b as usize],
+                Op::Mul(a, b) => v[a as usize] * v[b as usize],
+                Op::Div(a, b) => v[a as usize] / v[b as usize],
+                Op::Neg(a) => -v[a as usize],
+                Op::Sin(a) => v[a as usize].sin(),
+                Op::Cos(a) => v[a as usize].cos(),
+                Op::Tan(a) => v[a as usize].tan(),
+                Op::Sqrt(a) => v[a as usize].sqrt(),
+                Op::Powi(a, n) => v[a as usize].powi(n),
+            };
+            v.push(x);
+        }
+        v
+    }
+
     #[test]
     fn rate_of_a_pendulum_position() {
         // x = l sin(q) -> x' = l cos(q) q'
@@ -393,10 +422,67 @@ mod tests {
         let c = t.cos(q);
         let e1 = t.mul(l, c);
         let expected = t.mul(e1, qd);
-        // l*(cos q * q') and (l cos q) q' differ in shape; compare by value instead.
-        let need = t.needed(&[dx, expected]);
-        assert!(need[dx as usize] && need[expected as usize]);
+        // l*(cos q * q') and (l cos q) q' differ in shape; compare by value instead, at
+        // points where no factor is 0 or 1 (so that a lost term cannot hide).
+        for (lv, qv, qdv) in [(0.35, 0.3, 1.7), (1.2, -2.1, -0.4), (0.8, 4.0, 2.5)] {
+            let v = eval(&t, &[lv], &[qv], &[qdv], &[], &[]);
+            let hand = lv * qv.cos() * qdv;
+            // The same product in another order: equal to the last bits.
+            for got in [v[dx as usize], v[expected as usize]] {
+                assert!(
+                    (got - hand).abs() <= 1e-15 * hand.abs().max(1.0),
+                    "{got} vs {hand}"
+                );
+            }
+        }
         assert!(t.deps(dx).rate && t.deps(dx).position);
         assert!(!t.deps(l).varying());
+    }
+
+    #[test]
+    fn rates_of_every_operation_match_their_hand_derivatives() {
+        // y = (a q0 + u0) / sqrt(q1) - cos(q0) tan(q1) + (q0 - q1)^3, with
+        // y' = (a q0' + u0') / sqrt(q1) - (a q0 + u0) q1' / (2 q1^(3/2))
+        //      + sin(q0) q0' tan(q1) - cos(q0) (1 + tan^2 q1) q1' + 3 (q0 - q1)^2 (q0' - q1').
+        let mut t = Tape::new();
+        let a = t.leaf(Op::Param(0));
+        let q0 = t.leaf(Op::Coord(0));
+        let q1 = t.leaf(Op::Coord(1));
+        let u0 = t.leaf(Op::Support(0));
+        let aq = t.mul(a, q0);
+        let num = t.add(aq, u0);
+        let root = t.sqrt(q1);
+        let first = t.div(num, root);
+        let c = t.cos(q0);
+        let tn = t.tan(q1);
+        let second = t.mul(c, tn);
+        let diff = t.sub(q0, q1);
+        let cube = t.powi(diff, 3);
+        let y = t.sub(first, second);
+        let y = t.add(y, cube);
+        let neg = t.neg(y);
+        let dy = t.rate(y);
+        let dneg = t.rate(neg);
+        for (av, q, qd, u, ud) in [
+            (2.0, [0.4, 1.3], [0.7, -1.1], 0.05, 0.3),
+            (-0.6, [-1.2, 0.2], [-0.3, 2.0], -0.2, -1.5),
+        ] {
+            let v = eval(&t, &[av], &q, &qd, &[u], &[ud]);
+            let (s0, c0, t1) = (q[0].sin(), q[0].cos(), q[1].tan());
+            let hand = (av * qd[0] + ud) / q[1].sqrt()
+                - (av * q[0] + u) * qd[1] / (2.0 * q[1].powf(1.5))
+                + s0 * qd[0] * t1
+                - c0 * (1.0 + t1 * t1) * qd[1]
+                + 3.0 * (q[0] - q[1]).powi(2) * (qd[0] - qd[1]);
+            assert!(
+                (v[dy as usize] - hand).abs() <= 1e-13 * hand.abs().max(1.0),
+                "y' = {} by the tape, {hand} by hand",
+                v[dy as usize]
+            );
+            assert_eq!(v[dneg as usize], -v[dy as usize]);
+        }
+        // A parameter and a number are constant in time.
+        let da = t.rate(a);
+        assert_eq!(t.constant(da), Some(0.0));
     }
 }
