@@ -12,6 +12,7 @@ use criterion::{
     BatchSize, BenchmarkGroup, BenchmarkId, Criterion, SamplingMode, criterion_group,
     criterion_main,
 };
+use humanvib_engine::diagnostics::Diagnostics;
 use humanvib_engine::linearize::TapeEnergies;
 use humanvib_engine::model::Model;
 use humanvib_engine::{CoordinateKind, Linearization, checks, compile, linearize, parse, resolve};
@@ -101,8 +102,10 @@ fn configure(g: &mut BenchmarkGroup<'_, WallTime>, slow: bool) {
 
 /// `compile` and each of its stages on one model.
 fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream, slow: bool) {
-    let ast = parse::parse_model(toks.clone()).expect("the model parses");
-    let model = resolve::resolve(&ast).expect("the model resolves");
+    let mut cx = Diagnostics::new();
+    let ast = parse::parse(toks.clone(), &mut cx).expect("the model parses");
+    let model = resolve::resolve(&ast, &mut cx).expect("the model resolves");
+    cx.check().expect("no problem");
     let energies = TapeEnergies::new(&model);
     let layout = energies.layout();
     let lin = linearize(&energies, &layout);
@@ -133,12 +136,12 @@ fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream, slow: bo
     g.bench_function(BenchmarkId::new("parse", id), |b| {
         b.iter_batched(
             || toks.clone(),
-            |t| parse::parse_model(black_box(t)),
+            |t| parse::parse(black_box(t), &mut Diagnostics::new()),
             BatchSize::SmallInput,
         )
     });
     g.bench_function(BenchmarkId::new("resolve", id), |b| {
-        b.iter(|| resolve::resolve(black_box(&ast)))
+        b.iter(|| resolve::resolve(black_box(&ast), &mut Diagnostics::new()))
     });
     g.bench_function(BenchmarkId::new("linearize", id), |b| {
         b.iter(|| {

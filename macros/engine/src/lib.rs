@@ -1,13 +1,24 @@
 //! The model compiler behind `human_model!`.
 //!
 //! An ordinary library, so that every stage is tested on its own and can run at run time too
-//! (model files). The stages: [`parse`] (tokens -> syntax tree), [`resolve`] (names, units,
-//! kinematics -> [`model::Model`] with its energies as one expression graph, [`tape`]),
-//! [`linearize`](mod@linearize) (dual-number Hessians at the operating point), [`checks`] (what makes a model
-//! wrong), and [`emit`] (the Rust code of the model's type).
+//! (model files). [`pipeline`] runs the stages in order, each pushing what it finds into one
+//! [`Diagnostics`](diagnostics::Diagnostics) collector:
+//!
+//! 1. [`parse`]: tokens -> syntax tree ([`ast`], units in SI by [`units`]);
+//! 2. [`family`]: the options, and for each combination of their values the variant's items;
+//! 3. [`resolve`]: names, units, kinematics -> [`model::Model`], its energies one expression
+//!    graph ([`tape`]);
+//! 4. [`linearize`](mod@linearize): dual-number Hessians at the operating point;
+//! 5. [`checks`]: what makes a model wrong (mass not positive definite, no equilibrium, ...);
+//! 6. [`specialize`]: the mass and stiffness as straight-line code over the parameters;
+//! 7. [`emit`]: the Rust items, printed from what the stages above computed.
+//!
+//! [`expand`] is the macro (the pipeline, then emit); [`compile_text`] reads a model file
+//! (the pipeline up to the checks, errors with line and column).
 
 pub mod ast;
 pub mod checks;
+pub mod diagnostics;
 pub mod emit;
 pub mod eval;
 pub mod family;
@@ -19,6 +30,7 @@ pub mod specialize;
 pub mod tape;
 pub mod units;
 
+pub use diagnostics::TextError;
 pub use eval::State;
 pub use linearize::{
     Energies, Layout, Linearization, MassStiffnessLinearization, MassStiffnessParts,
@@ -26,11 +38,12 @@ pub use linearize::{
 };
 pub use model::CoordinateKind;
 
+use diagnostics::{Diagnostics, Problem, VariantProblems};
 use proc_macro2::TokenStream;
-use resolve::{Problem, to_syn};
-use std::collections::HashMap;
+use specialize::MassStiffnessCode;
 
-/// A model that passed every check: its resolved form and its linearization.
+/// A model that passed every check: its resolved form, its linearization, and (when the
+/// pipeline was asked for code) its specialized mass-and-stiffness code.
 #[derive(Clone, Debug)]
 pub struct Compiled {
     /// The resolved model.
@@ -39,6 +52,10 @@ pub struct Compiled {
     pub linearization: Linearization,
     /// Visibility of the generated items.
     pub vis: syn::Visibility,
+    /// M and K over the parameters alone ([`specialize`]): `None` for a model too large to
+    /// specialize, or when the pipeline stopped at the checks ([`Goal::Check`]). Emitted
+    /// code without it falls back to the full linearization.
+    pub mass_stiffness: Option<MassStiffnessCode>,
 }
 
 /// Every variant of a declaration (one, for a declaration without options).
@@ -56,11 +73,74 @@ pub struct Family {
     pub members: Vec<Compiled>,
 }
 
-/// Resolves, linearizes and checks one selected model.
-pub fn compile_model(ast: &ast::ModelAst) -> Result<(model::Model, Linearization), Vec<Problem>> {
-    let model = resolve::resolve(ast)?;
-    let energies = linearize::TapeEnergies::new(&model);
-    let lin = linearize(&energies, &energies.layout());
+/// How far the pipeline goes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Goal {
+    /// Up to the checks: what a model read at run time needs.
+    Check,
+    /// Also specialize: what the macro emits.
+    Emit,
+}
+
+/// The stages, in order, for one declaration: parse, options, then for every combination of
+/// the options resolve, linearize, check (and specialize, for [`Goal::Emit`]). Every problem
+/// of every variant is returned at once, each spanning its culprit; one that shows in some
+/// variants only says which.
+pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>> {
+    let mut cx = Diagnostics::new();
+    let ast = parse::parse(tokens, &mut cx);
+    let combos = ast
+        .as_ref()
+        .and_then(|ast| family::combinations(ast, &mut cx));
+    cx.check()?;
+    let (ast, combos) = (ast.expect("parsed"), combos.expect("options checked"));
+    let mut members: Vec<(usize, Compiled)> = Vec::new();
+    let mut found = VariantProblems::default();
+    for (ci, c) in combos.iter().enumerate() {
+        let mut cx = Diagnostics::new();
+        let selected = family::select(&ast, &c.choices);
+        let Some(model) = resolve::resolve(&selected, &mut cx) else {
+            found.record(ci, cx);
+            continue;
+        };
+        let energies = linearize::TapeEnergies::new(&model);
+        let lin = linearize(&energies, &energies.layout());
+        check(&model, &lin, &mut cx);
+        if !cx.is_empty() {
+            found.record(ci, cx);
+            continue;
+        }
+        let mass_stiffness = match goal {
+            Goal::Check => None,
+            Goal::Emit => specialize::mass_stiffness_code(&model),
+        };
+        for (ty, public, desc, rank) in &c.names {
+            let mut m = model.clone();
+            m.type_name = ty.to_string();
+            m.name = public.clone();
+            m.description = desc.clone();
+            let compiled = Compiled {
+                model: m,
+                linearization: lin.clone(),
+                vis: ast.vis.clone(),
+                mass_stiffness: mass_stiffness.clone(),
+            };
+            members.push((*rank, compiled));
+        }
+    }
+    found.finish(combos.len(), |ci| combos[ci].label())?;
+    members.sort_by_key(|(rank, _)| *rank);
+    Ok(Family {
+        ident: ast.ident.clone(),
+        doc: ast.doc.clone(),
+        vis: ast.vis.clone(),
+        has_options: !ast.options.is_empty(),
+        members: members.into_iter().map(|(_, m)| m).collect(),
+    })
+}
+
+/// The checks of one linearized model, each problem spanning its culprit.
+fn check(model: &model::Model, lin: &Linearization, cx: &mut Diagnostics) {
     let coords: Vec<&str> = model.coords.iter().map(|c| c.id.name.as_str()).collect();
     let kinds: Vec<CoordinateKind> = model.coords.iter().map(|c| c.kind).collect();
     let springs: Vec<&str> = model.springs.iter().map(|s| s.id.name.as_str()).collect();
@@ -70,151 +150,30 @@ pub fn compile_model(ast: &ast::ModelAst) -> Result<(model::Model, Linearization
         springs: &springs,
         allow_free_modes: model.allow_free_modes,
     };
-    let problems: Vec<Problem> = checks::check(&lin, &names)
-        .into_iter()
-        .map(|d| {
-            let loc = match d.culprit {
-                checks::Culprit::Model => model.loc,
-                checks::Culprit::Coordinate(i) => model.coords[i].id.loc,
-                checks::Culprit::Kinematics(i) => model.motion_locs[i],
-                checks::Culprit::Spring(i) => model.springs[i].id.loc,
-                checks::Culprit::Parameter(i) => model.params[i].id.loc,
-            };
-            Problem::new(loc, &d.message, d.help.as_deref())
-        })
-        .collect();
-    if problems.is_empty() {
-        Ok((model, lin))
-    } else {
-        Err(problems)
+    for d in checks::check(lin, &names) {
+        cx.push(diagnostics::from_check(model, d));
     }
 }
 
-/// Parses a declaration and compiles every variant. All errors of all variants are returned
-/// at once, each spanning its culprit; one that shows in some variants only says which.
+/// Parses a declaration and compiles every variant, up to the checks ([`pipeline`]).
 pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
-    let ast = parse::parse_model(tokens)?;
-    let combos = family::combinations(&ast).map_err(|p| to_syn(&p))?;
-    let mut members: Vec<(usize, Compiled)> = Vec::new();
-    let mut order: Vec<String> = Vec::new();
-    let mut found: HashMap<String, (Problem, Vec<usize>)> = HashMap::new();
-    for (ci, c) in combos.iter().enumerate() {
-        let selected = family::select(&ast, &c.choices);
-        match compile_model(&selected) {
-            Ok((model, lin)) => {
-                for (ty, public, desc, rank) in &c.names {
-                    let mut m = model.clone();
-                    m.type_name = ty.to_string();
-                    m.name = public.clone();
-                    m.description = desc.clone();
-                    members.push((
-                        *rank,
-                        Compiled {
-                            model: m,
-                            linearization: lin.clone(),
-                            vis: ast.vis.clone(),
-                        },
-                    ));
-                }
-            }
-            Err(ps) => {
-                for p in ps {
-                    let k = p.key();
-                    match found.get_mut(&k) {
-                        Some((_, cs)) => {
-                            if !cs.contains(&ci) {
-                                cs.push(ci);
-                            }
-                        }
-                        None => {
-                            order.push(k.clone());
-                            found.insert(k, (p, vec![ci]));
-                        }
-                    }
-                }
-            }
-        }
-    }
-    if !order.is_empty() {
-        let problems: Vec<Problem> = order
-            .iter()
-            .map(|k| {
-                let (p, cs) = &found[k];
-                let mut p = p.clone();
-                if cs.len() < combos.len() {
-                    let which = cs
-                        .iter()
-                        .map(|&ci| {
-                            let c = &combos[ci];
-                            let sel = c
-                                .choices
-                                .iter()
-                                .map(|(o, v)| format!("{o} = {v}"))
-                                .collect::<Vec<_>>()
-                                .join(", ");
-                            format!("`{}` ({sel})", c.names[0].0)
-                        })
-                        .collect::<Vec<_>>()
-                        .join(", ");
-                    p.message = format!("{}\n\n= note: in variant {which}", p.message);
-                }
-                p
-            })
-            .collect();
-        return Err(to_syn(&problems));
-    }
-    Ok(Family {
-        ident: ast.ident.clone(),
-        doc: ast.doc.clone(),
-        vis: ast.vis.clone(),
-        has_options: !ast.options.is_empty(),
-        members: {
-            members.sort_by_key(|(rank, _)| *rank);
-            members.into_iter().map(|(_, m)| m).collect()
-        },
-    })
-}
-
-/// A mistake in a model read from text, with its position.
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
-pub struct TextError {
-    /// Line, counting from 1.
-    pub line: usize,
-    /// Column, counting from 1.
-    pub column: usize,
-    /// The message.
-    pub message: String,
+    pipeline(tokens, Goal::Check).map_err(|p| diagnostics::to_syn_error(&p))
 }
 
 /// Compiles a model (or family) written as text, as in a model file. Every error is returned
 /// once, in source order, with its line and column.
 pub fn compile_text(text: &str) -> Result<Family, Vec<TextError>> {
+    compile_text_for(text, Goal::Check)
+}
+
+fn compile_text_for(text: &str, goal: Goal) -> Result<Family, Vec<TextError>> {
     let tokens: TokenStream = text.parse().map_err(|e: proc_macro2::LexError| {
-        let s = e.span().start();
-        vec![TextError {
-            line: s.line,
-            column: s.column + 1,
-            message: format!("cannot read the model's tokens: {e}"),
-        }]
+        vec![TextError::at(
+            e.span(),
+            format!("cannot read the model's tokens: {e}"),
+        )]
     })?;
-    compile_family(tokens).map_err(|e| {
-        let mut v: Vec<TextError> = e
-            .into_iter()
-            .map(|e| {
-                let s = e.span().start();
-                TextError {
-                    line: s.line,
-                    column: s.column + 1,
-                    message: e.to_string(),
-                }
-            })
-            .collect();
-        // A mistake in a guard is found once per variant that reads it: report it once.
-        let mut seen = std::collections::HashSet::new();
-        v.retain(|e| seen.insert(e.clone()));
-        v.sort_by_key(|e| (e.line, e.column));
-        v
-    })
+    pipeline(tokens, goal).map_err(diagnostics::to_text_errors)
 }
 
 /// Parses, resolves, linearizes and checks a declaration without options.
@@ -237,9 +196,9 @@ pub fn expand(tokens: TokenStream) -> TokenStream {
     if let Ok(path) = syn::parse2::<FileArg>(tokens.clone()) {
         return expand_file(&path.0);
     }
-    match compile_family(tokens) {
+    match pipeline(tokens, Goal::Emit) {
         Ok(f) => emit::emit_family(&f),
-        Err(e) => e.to_compile_error(),
+        Err(p) => diagnostics::to_syn_error(&p).to_compile_error(),
     }
 }
 
@@ -273,34 +232,22 @@ fn expand_file(lit: &syn::LitStr) -> TokenStream {
                 .to_compile_error();
         }
     };
-    // Check with proc-macro2's own tokenizer, whose spans know lines and columns, so that a
-    // mistake in the file is reported as file:line:column.
+    // Compile with proc-macro2's own tokenizer, whose spans know lines and columns, so that
+    // a mistake in the file is reported as file:line:column. The items it emits are its own
+    // tokens too: they reach the compiler as text (`to_string`, then parsed again once the
+    // compiler's tokens are back), every span the call site's, as tokens parsed from a
+    // string in a macro are.
     proc_macro2::fallback::force();
-    let checked = compile_text(&text).map(|_| ());
+    let compiled = compile_text_for(&text, Goal::Emit).map(|f| emit::emit_family(&f).to_string());
     proc_macro2::fallback::unforce();
-    if let Err(errors) = checked {
-        let mut all: Option<syn::Error> = None;
-        for e in errors {
-            let err = syn::Error::new(
-                lit.span(),
-                format!("{rel}:{}:{}: {}", e.line, e.column, e.message),
-            );
-            match &mut all {
-                Some(a) => a.combine(err),
-                None => all = Some(err),
-            }
+    let items: TokenStream = match compiled {
+        Ok(items) => items.parse().expect("emitted items tokenize"),
+        Err(errors) => {
+            let messages = errors
+                .into_iter()
+                .map(|e| format!("{rel}:{}:{}: {}", e.line, e.column, e.message));
+            return diagnostics::to_compile_error_at(lit.span(), messages);
         }
-        return all.map(|e| e.to_compile_error()).unwrap_or_default();
-    }
-    let tokens: TokenStream = match text.parse() {
-        Ok(t) => t,
-        Err(e) => {
-            return syn::Error::new(lit.span(), format!("{rel}: {e}")).to_compile_error();
-        }
-    };
-    let items = match compile_family(tokens) {
-        Ok(f) => emit::emit_family(&f),
-        Err(e) => return e.to_compile_error(),
     };
     // Rebuild when the file changes.
     let abs = path.canonicalize().unwrap_or(path).display().to_string();

@@ -169,11 +169,4 @@ impl Model {
     pub fn support_vars(&self) -> usize {
         2 * self.supports.len()
     }
-    /// Names of the support displacement variables: `seat.x`, `seat.z`, ...
-    pub fn support_var_names(&self) -> Vec<String> {
-        self.supports
-            .iter()
-            .flat_map(|s| [format!("{}.x", s.name), format!("{}.z", s.name)])
-            .collect()
-    }
 }

@@ -5,6 +5,7 @@
 //! syntax error of a model, not only the first.
 
 use crate::ast::*;
+use crate::diagnostics::Diagnostics;
 use crate::units::{self, Dim};
 use proc_macro2::{Delimiter, TokenStream, TokenTree};
 use syn::parse::{ParseStream, Parser};
@@ -44,25 +45,23 @@ mod kw {
     syn::custom_keyword!(variants);
 }
 
-/// Collects errors; combines them into one `syn::Error` at the end.
-#[derive(Default)]
-struct Errors(Option<syn::Error>);
-
-impl Errors {
-    fn push(&mut self, e: syn::Error) {
-        match &mut self.0 {
-            Some(all) => all.combine(e),
-            None => self.0 = Some(e),
+/// Parses one model declaration; every syntax error found is pushed into `cx` (a statement
+/// that fails is skipped to the next, a section to the next section), and the tree is
+/// returned only if there was none.
+pub fn parse(tokens: TokenStream, cx: &mut Diagnostics) -> Option<ModelAst> {
+    let mut found = Diagnostics::new();
+    match Parser::parse2(|input: ParseStream| model_decl(input, &mut found), tokens) {
+        Ok(m) if found.is_empty() => Some(m),
+        Ok(_) => {
+            cx.extend(found);
+            None
+        }
+        // A declaration that cannot be read at all: its first error alone.
+        Err(e) => {
+            cx.syntax(e);
+            None
         }
     }
-    fn take<T>(&mut self, r: syn::Result<T>) -> Option<T> {
-        r.map_err(|e| self.push(e)).ok()
-    }
-}
-
-/// Parses one model declaration.
-pub fn parse_model(tokens: TokenStream) -> syn::Result<ModelAst> {
-    Parser::parse2(model_decl, tokens)
 }
 
 /// The doc text and `#[name = "..."]` of a model or variant.
@@ -103,9 +102,8 @@ fn doc_and_name(attrs: &[syn::Attribute]) -> syn::Result<(String, Option<(String
     Ok((doc.join("\n"), public_name))
 }
 
-fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
+fn model_decl(input: ParseStream, errs: &mut Diagnostics) -> syn::Result<ModelAst> {
     let attrs = input.call(syn::Attribute::parse_outer)?;
-    let mut errs = Errors::default();
     let (doc, public_name) = errs.take(doc_and_name(&attrs)).unwrap_or_default();
     let vis: syn::Visibility = input.parse()?;
     input
@@ -115,7 +113,7 @@ fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
     let body;
     syn::braced!(body in input);
     if !input.is_empty() {
-        errs.push(input.error("one model per `human_model!`; nothing may follow its `}`"));
+        errs.syntax(input.error("one model per `human_model!`; nothing may follow its `}`"));
     }
     let mut m = ModelAst {
         doc,
@@ -136,16 +134,13 @@ fn model_decl(input: ParseStream) -> syn::Result<ModelAst> {
         variants: vec![],
         outputs: vec![],
     };
-    sections(&body, &mut m, &mut errs);
-    match errs.0 {
-        Some(e) => Err(e),
-        None => Ok(m),
-    }
+    sections(&body, &mut m, errs);
+    Ok(m)
 }
 
 const SECTIONS: &str = "options, variants, parameters, gravity, coordinates, supports, bodies, joints, springs, dampers, outputs, operating_point, allow";
 
-fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Errors) {
+fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Diagnostics) {
     while !input.is_empty() {
         let r = (|| -> syn::Result<()> {
             let la = input.lookahead1();
@@ -214,7 +209,7 @@ fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Errors) {
             Ok(())
         })();
         if let Err(e) = r {
-            errs.push(e);
+            errs.syntax(e);
             // Skip to the next section: past one token tree, then on to a section keyword.
             let _ = input.step(|c| {
                 let mut rest = *c;
@@ -240,7 +235,7 @@ fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Errors) {
 fn stmts<T>(
     input: ParseStream,
     sep: char,
-    errs: &mut Errors,
+    errs: &mut Diagnostics,
     out: &mut Vec<Guarded<T>>,
     f: impl Fn(ParseStream) -> syn::Result<T> + Copy,
 ) -> syn::Result<()> {
@@ -322,7 +317,7 @@ fn guarded_stmts<T>(
     ts: TokenStream,
     sep: char,
     when: &[Guard],
-    errs: &mut Errors,
+    errs: &mut Diagnostics,
     out: &mut Vec<Guarded<T>>,
     f: impl Fn(ParseStream) -> syn::Result<T> + Copy,
 ) {
@@ -357,7 +352,7 @@ fn guarded_stmts<T>(
 
 /// Splits tokens into statements at top-level `sep` (and `;`). An `if` block ends its
 /// statement at its closing brace, unless `else` follows.
-fn split(ts: TokenStream, sep: char, errs: &mut Errors) -> Vec<TokenStream> {
+fn split(ts: TokenStream, sep: char, errs: &mut Diagnostics) -> Vec<TokenStream> {
     let tts: Vec<TokenTree> = ts.into_iter().collect();
     let mut out = Vec::new();
     let mut cur: Vec<TokenTree> = Vec::new();
@@ -380,7 +375,7 @@ fn split(ts: TokenStream, sep: char, errs: &mut Errors) -> Vec<TokenStream> {
     if !cur.is_empty() {
         if sep == ';' {
             let span = cur.last().map(|t| t.span());
-            errs.push(syn::Error::new(
+            errs.syntax(syn::Error::new(
                 span.unwrap_or_else(proc_macro2::Span::call_site),
                 "expected `;` at the end of this statement",
             ));

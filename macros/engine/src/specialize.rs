@@ -68,15 +68,10 @@ impl Specializer<'_> {
         self.out.constant(n) == Some(0.0)
     }
 
-    fn put_g(&self, g: &mut BTreeMap<u32, NodeId>, k: u32, n: NodeId) {
+    /// Sets entry `k` of a gradient or Hessian to `n`, unless `n` is zero (absent).
+    fn put<K: Ord>(&self, m: &mut BTreeMap<K, NodeId>, k: K, n: NodeId) {
         if !self.is_zero(n) {
-            g.insert(k, n);
-        }
-    }
-
-    fn put_h(&self, h: &mut BTreeMap<(u32, u32), NodeId>, k: (u32, u32), n: NodeId) {
-        if !self.is_zero(n) {
-            h.insert(k, n);
+            m.insert(k, n);
         }
     }
 
@@ -87,6 +82,29 @@ impl Specializer<'_> {
         }
     }
 
+    /// The entries of a + b (or a - b) of two gradients or Hessians.
+    fn merge<K: Ord + Copy>(
+        &mut self,
+        a: &BTreeMap<K, NodeId>,
+        b: &BTreeMap<K, NodeId>,
+        sub: bool,
+    ) -> BTreeMap<K, NodeId> {
+        let mut out = a.clone();
+        for (&k, &y) in b {
+            let x = out.get(&k).copied();
+            let t = &mut self.out;
+            let r = match (x, sub) {
+                (Some(x), false) => t.add(x, y),
+                (Some(x), true) => t.sub(x, y),
+                (None, false) => y,
+                (None, true) => t.neg(y),
+            };
+            out.remove(&k);
+            self.put(&mut out, k, r);
+        }
+        out
+    }
+
     fn linear(&mut self, a: &Jet, b: &Jet, sub: bool) -> Jet {
         let t = &mut self.out;
         let v = if sub {
@@ -94,32 +112,8 @@ impl Specializer<'_> {
         } else {
             t.add(a.v, b.v)
         };
-        let mut g = a.g.clone();
-        for (&k, &y) in &b.g {
-            let x = g.get(&k).copied();
-            let t = &mut self.out;
-            let r = match (x, sub) {
-                (Some(x), false) => t.add(x, y),
-                (Some(x), true) => t.sub(x, y),
-                (None, false) => y,
-                (None, true) => t.neg(y),
-            };
-            g.remove(&k);
-            self.put_g(&mut g, k, r);
-        }
-        let mut h = a.h.clone();
-        for (&k, &y) in &b.h {
-            let x = h.get(&k).copied();
-            let t = &mut self.out;
-            let r = match (x, sub) {
-                (Some(x), false) => t.add(x, y),
-                (Some(x), true) => t.sub(x, y),
-                (None, false) => y,
-                (None, true) => t.neg(y),
-            };
-            h.remove(&k);
-            self.put_h(&mut h, k, r);
-        }
+        let g = self.merge(&a.g, &b.g, sub);
+        let h = self.merge(&a.h, &b.h, sub);
         self.work += g.len() + h.len();
         Jet { v, g, h }
     }
@@ -139,11 +133,11 @@ impl Specializer<'_> {
         let mut out = self.constant(v);
         for (&k, &x) in &a.g {
             let r = self.out.mul(x, c);
-            self.put_g(&mut out.g, k, r);
+            self.put(&mut out.g, k, r);
         }
         for (&k, &x) in &a.h {
             let r = self.out.mul(x, c);
-            self.put_h(&mut out.h, k, r);
+            self.put(&mut out.h, k, r);
         }
         self.work += out.g.len() + out.h.len();
         out
@@ -182,7 +176,7 @@ impl Specializer<'_> {
                 None => p,
             };
             h.remove(&k);
-            self.put_h(h, k, r);
+            self.put(h, k, r);
         }
     }
 
@@ -288,11 +282,11 @@ impl Specializer<'_> {
             let mut out = self.constant(v);
             for (&k, &x) in &a.g {
                 let r = self.out.div(x, b.v);
-                self.put_g(&mut out.g, k, r);
+                self.put(&mut out.g, k, r);
             }
             for (&k, &x) in &a.h {
                 let r = self.out.div(x, b.v);
-                self.put_h(&mut out.h, k, r);
+                self.put(&mut out.h, k, r);
             }
             return out;
         }

@@ -101,6 +101,21 @@ impl Dim {
         }
     }
 
+    /// Whether a parameter of this dimension must be positive: masses, lengths, inertias
+    /// and spring and damper constants.
+    pub fn must_be_positive(self) -> bool {
+        [
+            Dim::MASS,
+            Dim::LENGTH,
+            Dim::INERTIA,
+            Dim::STIFFNESS,
+            Dim::TORSIONAL_STIFFNESS,
+            Dim::DAMPING,
+            Dim::TORSIONAL_DAMPING,
+        ]
+        .contains(&self)
+    }
+
     /// The unit of a linear spring constant acting on a stretch of this dimension.
     pub fn spring_constant(self) -> Dim {
         if self == Dim::ANGLE {

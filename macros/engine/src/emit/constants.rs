@@ -1,0 +1,118 @@
+//! The model's unit type and its constants: names, the operating point, and the matrices
+//! the compiler computed at the operating point.
+
+use super::{f64_lit, matrix, private};
+use crate::Compiled;
+use crate::model::CoordinateKind;
+use nalgebra::DMatrix;
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// `struct Name;` and `impl Name { const ... }`.
+pub(super) fn items(c: &Compiled) -> TokenStream {
+    let (model, lin, vis) = (&c.model, &c.linearization, &c.vis);
+    let ty = super::ident(&model.type_name);
+    let n = model.dof();
+    let s = model.support_vars();
+    let name = &model.name;
+    let description = &model.description;
+    let coord_names: Vec<&str> = model.coords.iter().map(|c| c.id.name.as_str()).collect();
+    let kinds = model.coords.iter().map(|c| match c.kind {
+        CoordinateKind::Length => quote!(::humanvib::CoordinateKind::Length),
+        CoordinateKind::Angle => quote!(::humanvib::CoordinateKind::Angle),
+    });
+    let supports: Vec<&str> = model.supports.iter().map(|s| s.name.as_str()).collect();
+    let ns = supports.len();
+    let springs: Vec<&str> = model.springs.iter().map(|s| s.id.name.as_str()).collect();
+    let nk = springs.len();
+    let q0 = model.q0.iter().map(|v| f64_lit(*v));
+    let allow_free = model.allow_free_modes;
+    let output_names: Vec<&str> = model.outputs.iter().map(|o| o.id.name.as_str()).collect();
+    let no = output_names.len();
+
+    let mass = matrix(&lin.mass);
+    let stiffness = matrix(&lin.stiffness);
+    let damping = matrix(&lin.damping);
+    let smass = matrix(&lin.support_mass);
+    let sstiff = matrix(&lin.support_stiffness);
+    let sdamp = matrix(&lin.support_damping);
+    let smass_uu = matrix(&lin.support_mass_uu);
+    let sstiff_uu = matrix(&lin.support_stiffness_uu);
+    let sdamp_uu = matrix(&lin.support_damping_uu);
+    let gradient = matrix(&DMatrix::from_column_slice(n, 1, lin.gradient.as_slice()));
+    let forces = lin.spring_forces.iter().map(|v| f64_lit(*v));
+    let out_q = matrix(&lin.output_coordinates);
+    let out_u = matrix(&lin.output_supports);
+    let p = private();
+
+    let type_doc = if description.is_empty() {
+        format!("The model `{name}`.")
+    } else {
+        description.clone()
+    };
+    quote! {
+        #[doc = #type_doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis struct #ty;
+
+        #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+        impl #ty {
+            /// The model's public name.
+            pub const NAME: &'static str = #name;
+            /// What the model is.
+            pub const DESCRIPTION: &'static str = #description;
+            /// Number of generalized coordinates.
+            pub const DOF: usize = #n;
+            /// Coordinate names, in matrix order.
+            pub const COORDINATES: [&'static str; #n] = [#(#coord_names),*];
+            /// Coordinate kinds, in matrix order.
+            pub const COORDINATE_KINDS: [::humanvib::CoordinateKind; #n] = [#(#kinds),*];
+            /// Support names; each has two displacement variables, x then z.
+            pub const SUPPORTS: [&'static str; #ns] = [#(#supports),*];
+            /// Spring names.
+            pub const SPRINGS: [&'static str; #nk] = [#(#springs),*];
+            /// Output names.
+            pub const OUTPUTS: [&'static str; #no] = [#(#output_names),*];
+            /// dy/dq: each output's linear dependence on the coordinates (one row per output).
+            pub const OUTPUT_COORDINATES: #p::nalgebra::SMatrix<f64, #no, #n> = #out_q;
+            /// dy/du: each output's linear dependence on the support displacements.
+            pub const OUTPUT_SUPPORTS: #p::nalgebra::SMatrix<f64, #no, #s> = #out_u;
+            /// The operating point, SI.
+            pub const OPERATING_POINT: [f64; #n] = [#(#q0),*];
+            /// Mass matrix M = d2T/dq' dq' at the operating point (kg, kg*m, kg*m^2).
+            pub const MASS: #p::nalgebra::SMatrix<f64, #n, #n> = #mass;
+            /// Stiffness matrix K = d2V/dq dq at the operating point (N/m, N, N*m/rad).
+            pub const STIFFNESS: #p::nalgebra::SMatrix<f64, #n, #n> = #stiffness;
+            /// Damping matrix C = d2D/dq' dq' of the model's dampers.
+            pub const DAMPING: #p::nalgebra::SMatrix<f64, #n, #n> = #damping;
+            /// d2T/dq' du': how support accelerations drive the coordinates.
+            pub const SUPPORT_MASS: #p::nalgebra::SMatrix<f64, #n, #s> = #smass;
+            /// d2V/dq du: how support displacements drive the coordinates.
+            pub const SUPPORT_STIFFNESS: #p::nalgebra::SMatrix<f64, #n, #s> = #sstiff;
+            /// d2D/dq' du': how support velocities drive the coordinates.
+            pub const SUPPORT_DAMPING: #p::nalgebra::SMatrix<f64, #n, #s> = #sdamp;
+            /// d2T/du' du': inertia moving rigidly with the supports.
+            pub const SUPPORT_MASS_UU: #p::nalgebra::SMatrix<f64, #s, #s> = #smass_uu;
+            /// d2V/du du.
+            pub const SUPPORT_STIFFNESS_UU: #p::nalgebra::SMatrix<f64, #s, #s> = #sstiff_uu;
+            /// d2D/du' du'.
+            pub const SUPPORT_DAMPING_UU: #p::nalgebra::SMatrix<f64, #s, #s> = #sdamp_uu;
+            /// dV/dq at the operating point (zero: the checks proved it an equilibrium).
+            pub const GRADIENT: #p::nalgebra::SMatrix<f64, #n, 1> = #gradient;
+            /// The static force each spring carries at the operating point (N or N*m).
+            pub const SPRING_FORCES: [f64; #nk] = [#(#forces),*];
+            /// What the runtime needs to know of the model.
+            pub const INFO: ::humanvib::ModelInfo = ::humanvib::ModelInfo {
+                name: #name,
+                description: #description,
+                coordinates: &Self::COORDINATES,
+                kinds: &Self::COORDINATE_KINDS,
+                supports: &Self::SUPPORTS,
+                springs: &Self::SPRINGS,
+                outputs: &Self::OUTPUTS,
+                operating_point: &Self::OPERATING_POINT,
+                allow_free_modes: #allow_free,
+            };
+        }
+    }
+}

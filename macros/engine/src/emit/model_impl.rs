@@ -1,0 +1,38 @@
+//! The runtime's `Model` trait for the model's unit type.
+
+use super::Names;
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// `impl ::humanvib::Model for Name`: its constants and its default linearization.
+pub(super) fn items(names: &Names) -> TokenStream {
+    let Names { ty, params_ty } = names;
+    quote! {
+        impl ::humanvib::Model for #ty {
+            fn info(&self) -> &'static ::humanvib::ModelInfo {
+                &#ty::INFO
+            }
+            fn linear_system(&self) -> ::humanvib::LinearSystem {
+                ::humanvib::LinearSystem::from_constants(
+                    &#ty::INFO,
+                    [
+                        #ty::MASS.as_slice(),
+                        #ty::STIFFNESS.as_slice(),
+                        #ty::DAMPING.as_slice(),
+                        #ty::SUPPORT_MASS.as_slice(),
+                        #ty::SUPPORT_STIFFNESS.as_slice(),
+                        #ty::SUPPORT_DAMPING.as_slice(),
+                        #ty::SUPPORT_MASS_UU.as_slice(),
+                        #ty::SUPPORT_STIFFNESS_UU.as_slice(),
+                        #ty::SUPPORT_DAMPING_UU.as_slice(),
+                    ],
+                    #ty::OUTPUT_COORDINATES.as_slice(),
+                    #ty::OUTPUT_SUPPORTS.as_slice(),
+                )
+            }
+            fn linearize_default(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {
+                <#params_ty as ::core::default::Default>::default().linearize()
+            }
+        }
+    }
+}
