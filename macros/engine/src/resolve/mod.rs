@@ -6,7 +6,7 @@
 //! hand), and the energies are assembled from the bodies: T = sum 1/2 m |r'|^2 + 1/2 I phi'^2
 //! and V_g = - sum m g . r.
 //!
-//! One file per concept: [`names`](self) (declarations, scopes, lookups), `expressions`
+//! One file per concept: `names` (declarations, scopes, lookups), `expressions`
 //! (lowering with dimension checks), `kinematics` (joints -> frames), `energies` (bodies,
 //! springs, dampers, outputs) and `messages` (suggestions and public names).
 
