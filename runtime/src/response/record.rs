@@ -1,6 +1,5 @@
 //! Sampled records (time, value) and their CSV reader.
 
-use std::fmt;
 use std::path::{Path, PathBuf};
 
 /// A sampled signal: strictly increasing times (s) and finite values (an acceleration in
@@ -23,9 +22,10 @@ pub struct Record {
 }
 
 /// Why a record could not be built or read.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum RecordError {
     /// The file could not be read.
+    #[error("cannot read record `{}`: {message}", .path.display())]
     Io {
         /// The file.
         path: PathBuf,
@@ -33,6 +33,7 @@ pub enum RecordError {
         message: String,
     },
     /// A line of CSV text is wrong.
+    #[error("line {line}: {message}")]
     Line {
         /// The line, counted from 1.
         line: usize,
@@ -40,6 +41,7 @@ pub enum RecordError {
         message: String,
     },
     /// A sample given to [`Record::new`] is wrong.
+    #[error("sample {index}: {message}")]
     Sample {
         /// The sample, counted from 0.
         index: usize,
@@ -47,11 +49,13 @@ pub enum RecordError {
         message: String,
     },
     /// Fewer than two samples.
+    #[error("a record needs at least 2 samples (time, value), but it has {found}")]
     TooFewSamples {
         /// The number found.
         found: usize,
     },
     /// Times and values of different lengths.
+    #[error("a record needs as many values as times, but it has {times} times and {values} values")]
     LengthMismatch {
         /// Number of times.
         times: usize,
@@ -59,29 +63,6 @@ pub enum RecordError {
         values: usize,
     },
 }
-
-impl fmt::Display for RecordError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            RecordError::Io { path, message } => {
-                write!(f, "cannot read record `{}`: {message}", path.display())
-            }
-            RecordError::Line { line, message } => write!(f, "line {line}: {message}"),
-            RecordError::Sample { index, message } => write!(f, "sample {index}: {message}"),
-            RecordError::TooFewSamples { found } => write!(
-                f,
-                "a record needs at least 2 samples (time, value), but it has {found}"
-            ),
-            RecordError::LengthMismatch { times, values } => write!(
-                f,
-                "a record needs as many values as times, but it has {times} times and \
-                 {values} values"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for RecordError {}
 
 impl Record {
     /// A record of `time` (s, finite, strictly increasing) and `values` (finite).
