@@ -50,3 +50,4 @@ pub use metrics::{
 };
 pub use weighting::{Weighting, WeightingParameters, weight_response, weight_spectrum};
 
+pub(crate) use metrics::trapezoidal_rms;

@@ -1,6 +1,7 @@
 //! Time responses by Newmark's average-acceleration method.
 
 use super::{DampedSystem, Excitation, ItemKind, Record, ResponseError, Selector};
+use crate::iso2631::trapezoidal_rms;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::TAU;
 
@@ -267,7 +268,6 @@ impl DampedSystem {
         options: &TimeOptions,
     ) -> Result<TimeResponse, ResponseError> {
         let s = &self.system;
-        let n = s.dof();
         if outputs.is_empty() {
             return Err(ResponseError::NoOutputSelected {
                 known: s.info.outputs.to_vec(),
@@ -277,131 +277,19 @@ impl DampedSystem {
             .iter()
             .map(|o| o.resolve(ItemKind::Output, s.info.outputs))
             .collect::<Result<_, _>>()?;
-
-        // Forcing g(t) = -(me a + ce v + ke d) (support) or fe f(t) (force), with the
-        // outputs' support parts ye.
-        let (signal, me, ce, ke, fe, ye, start) = match input {
-            TimeInput::Support {
-                excitation,
-                acceleration,
-            } => {
-                let e = DVector::from_vec(excitation.vector(s)?);
-                let ye: Vec<f64> = outputs
-                    .iter()
-                    .map(|&o| s.output_supports.row(o).dot(&e.transpose()))
-                    .collect();
-                let influence = &self.quasi_static * &e;
-                (
-                    acceleration,
-                    &s.support_mass * &e,
-                    &self.cu * &e,
-                    &s.support_stiffness * &e,
-                    DVector::zeros(n),
-                    ye,
-                    Some(influence),
-                )
-            }
-            TimeInput::Force { coordinate, force } => {
-                let j = coordinate.resolve(ItemKind::Coordinate, s.info.coordinates)?;
-                let mut fe = DVector::zeros(n);
-                fe[j] = 1.0;
-                let zero = DVector::zeros(n);
-                (
-                    force,
-                    zero.clone(),
-                    zero.clone(),
-                    zero,
-                    fe,
-                    vec![0.0; outputs.len()],
-                    None,
-                )
-            }
-        };
-        signal.check()?;
-        let (steps, dt) = self.steps(signal, options)?;
-
-        // Support kinematics (acceleration, velocity, displacement) along the axis.
-        let exact = !matches!(signal, Signal::Record(_));
-        let kinematics = |t: f64| -> (f64, f64, f64) {
-            let a = signal.value(t);
-            if exact {
-                let (v, d) = signal.exact_integrals(t);
-                (a, v, d)
-            } else {
-                (a, 0.0, 0.0)
-            }
-        };
-        let forcing = |a: f64, v: f64, d: f64| -> DVector<f64> {
-            if start.is_some() {
-                -(&me * a + &ce * v + &ke * d)
-            } else {
-                &fe * a
-            }
-        };
-
-        let (mass, damping, stiffness) = (&s.mass, &self.c, &s.stiffness);
-        let (mut a_s, mut v_s, mut d_s) = kinematics(0.0);
-        let (mut q, mut qd) = match &start {
-            Some(influence) => (influence * d_s, influence * v_s),
-            None => (DVector::zeros(n), DVector::zeros(n)),
-        };
-        let initial = forcing(a_s, v_s, d_s) - damping * &qd - stiffness * &q;
-        let mut qdd = mass
-            .clone()
-            .lu()
-            .solve(&initial)
-            .ok_or(ResponseError::Singular { frequency_hz: 0.0 })?;
-        let (gamma, beta) = (0.5, 0.25);
-        let effective: DMatrix<f64> = mass + damping * (gamma * dt) + stiffness * (beta * dt * dt);
-        let effective = effective.lu();
-
-        let mut time = Vec::with_capacity(steps + 1);
-        let mut input_history = Vec::with_capacity(steps + 1);
-        let mut histories: Vec<(Vec<f64>, Vec<f64>)> = outputs
-            .iter()
-            .map(|_| (Vec::with_capacity(steps + 1), Vec::with_capacity(steps + 1)))
-            .collect();
-        let rows: Vec<_> = outputs
-            .iter()
-            .map(|&o| s.output_coordinates.row(o).transpose())
-            .collect();
-        let mut record = |t: f64, a: f64, d: f64, q: &DVector<f64>, qdd: &DVector<f64>| {
-            time.push(t);
-            input_history.push(a);
-            for (k, (disp, acc)) in histories.iter_mut().enumerate() {
-                disp.push(rows[k].dot(q) + ye[k] * d);
-                acc.push(rows[k].dot(qdd) + ye[k] * a);
-            }
-        };
-        record(0.0, a_s, d_s, &q, &qdd);
-        for step in 1..=steps {
-            let t = step as f64 * dt;
-            let (a_next, mut v_next, mut d_next) = kinematics(t);
-            if !exact {
-                v_next = v_s + dt * 0.5 * (a_s + a_next);
-                d_next = d_s + dt * v_s + dt * dt * 0.25 * (a_s + a_next);
-            }
-            let q_pred = &q + &qd * dt + &qdd * ((0.5 - beta) * dt * dt);
-            let qd_pred = &qd + &qdd * ((1.0 - gamma) * dt);
-            let rhs = forcing(a_next, v_next, d_next) - damping * &qd_pred - stiffness * &q_pred;
-            qdd = effective
-                .solve(&rhs)
-                .ok_or(ResponseError::Singular { frequency_hz: 0.0 })?;
-            q = q_pred + &qdd * (beta * dt * dt);
-            qd = qd_pred + &qdd * (gamma * dt);
-            (a_s, v_s, d_s) = (a_next, v_next, d_next);
-            record(t, a_s, d_s, &q, &qdd);
-        }
-
+        let drive = self.drive(input, &outputs)?;
+        drive.signal.check()?;
+        let (steps, dt) = self.steps(drive.signal, options)?;
+        let histories = self.newmark(&drive, &outputs, steps, dt)?;
         let first = (options.settle / dt * (1.0 - 1e-9)).ceil().max(0.0) as usize;
         let first = first.min(steps);
-        let rms_input = rms(&input_history[first..], dt);
+        let rms_input = trapezoidal_rms(&histories.input[first..], dt);
         let outputs = outputs
             .iter()
-            .zip(histories)
+            .zip(histories.outputs)
             .map(|(&o, (displacement, acceleration))| {
-                let rms_displacement = rms(&displacement[first..], dt);
-                let rms_acceleration = rms(&acceleration[first..], dt);
+                let rms_displacement = trapezoidal_rms(&displacement[first..], dt);
+                let rms_acceleration = trapezoidal_rms(&acceleration[first..], dt);
                 OutputHistory {
                     name: s.info.outputs[o],
                     displacement,
@@ -422,13 +310,120 @@ impl DampedSystem {
             });
         }
         Ok(TimeResponse {
-            time,
+            time: histories.time,
             time_step: dt,
             settle: options.settle,
-            input: input_history,
+            input: histories.input,
             rms_input,
             outputs,
         })
+    }
+
+    /// How `input` forces the equations of motion, and the chosen outputs' support parts.
+    fn drive<'a>(
+        &self,
+        input: &'a TimeInput,
+        outputs: &[usize],
+    ) -> Result<Drive<'a>, ResponseError> {
+        let s = &self.system;
+        let n = s.dof();
+        Ok(match input {
+            TimeInput::Support {
+                excitation,
+                acceleration,
+            } => {
+                let e = DVector::from_vec(excitation.vector(s)?);
+                Drive {
+                    signal: acceleration,
+                    me: &s.support_mass * &e,
+                    ce: &self.cu * &e,
+                    ke: &s.support_stiffness * &e,
+                    fe: DVector::zeros(n),
+                    ye: outputs
+                        .iter()
+                        .map(|&o| s.output_supports.row(o).dot(&e.transpose()))
+                        .collect(),
+                    influence: Some(&self.quasi_static * &e),
+                }
+            }
+            TimeInput::Force { coordinate, force } => {
+                let j = coordinate.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                let mut fe = DVector::zeros(n);
+                fe[j] = 1.0;
+                Drive {
+                    signal: force,
+                    me: DVector::zeros(n),
+                    ce: DVector::zeros(n),
+                    ke: DVector::zeros(n),
+                    fe,
+                    ye: vec![0.0; outputs.len()],
+                    influence: None,
+                }
+            }
+        })
+    }
+
+    /// Newmark's average-acceleration integration over `steps` steps of `dt` from the
+    /// starting state of [`TimeInput`], recording the input and the outputs at every time.
+    fn newmark(
+        &self,
+        drive: &Drive,
+        outputs: &[usize],
+        steps: usize,
+        dt: f64,
+    ) -> Result<Histories, ResponseError> {
+        let s = &self.system;
+        let n = s.dof();
+        let (mass, damping, stiffness) = (&s.mass, &self.c, &s.stiffness);
+        let (mut a_s, mut v_s, mut d_s) = drive.kinematics(0.0);
+        let (mut q, mut qd) = match &drive.influence {
+            Some(influence) => (influence * d_s, influence * v_s),
+            None => (DVector::zeros(n), DVector::zeros(n)),
+        };
+        let initial = drive.forcing(a_s, v_s, d_s) - damping * &qd - stiffness * &q;
+        let mut qdd = mass
+            .clone()
+            .lu()
+            .solve(&initial)
+            .ok_or(ResponseError::Singular { frequency_hz: 0.0 })?;
+        let (gamma, beta) = (0.5, 0.25);
+        let effective: DMatrix<f64> = mass + damping * (gamma * dt) + stiffness * (beta * dt * dt);
+        let effective = effective.lu();
+
+        let rows: Vec<_> = outputs
+            .iter()
+            .map(|&o| s.output_coordinates.row(o).transpose())
+            .collect();
+        let mut histories = Histories::with_capacity(outputs.len(), steps + 1);
+        let mut record = |t: f64, a: f64, d: f64, q: &DVector<f64>, qdd: &DVector<f64>| {
+            histories.time.push(t);
+            histories.input.push(a);
+            for (k, (disp, acc)) in histories.outputs.iter_mut().enumerate() {
+                disp.push(rows[k].dot(q) + drive.ye[k] * d);
+                acc.push(rows[k].dot(qdd) + drive.ye[k] * a);
+            }
+        };
+        record(0.0, a_s, d_s, &q, &qdd);
+        for step in 1..=steps {
+            let t = step as f64 * dt;
+            let (a_next, mut v_next, mut d_next) = drive.kinematics(t);
+            if !drive.exact() {
+                v_next = v_s + dt * 0.5 * (a_s + a_next);
+                d_next = d_s + dt * v_s + dt * dt * 0.25 * (a_s + a_next);
+            }
+            let q_pred = &q + &qd * dt + &qdd * ((0.5 - beta) * dt * dt);
+            let qd_pred = &qd + &qdd * ((1.0 - gamma) * dt);
+            let rhs =
+                drive.forcing(a_next, v_next, d_next) - damping * &qd_pred - stiffness * &q_pred;
+            qdd = effective
+                .solve(&rhs)
+                .ok_or(ResponseError::Singular { frequency_hz: 0.0 })?;
+            q = q_pred + &qdd * (beta * dt * dt);
+            qd = qd_pred + &qdd * (gamma * dt);
+            (a_s, v_s, d_s) = (a_next, v_next, d_next);
+            record(t, a_s, d_s, &q, &qdd);
+        }
+        Ok(histories)
     }
 
     /// The number of steps and the step that fills the duration exactly.
@@ -482,16 +477,63 @@ impl DampedSystem {
     }
 }
 
-/// `sqrt(∫ y² dt / T)` by the trapezoidal rule over uniformly spaced samples; the one
-/// sample's magnitude when there is only one.
-fn rms(samples: &[f64], dt: f64) -> f64 {
-    match samples.len() {
-        0 => 0.0,
-        1 => samples[0].abs(),
-        len => {
-            let inner: f64 = samples[1..len - 1].iter().map(|v| v * v).sum();
-            let ends = 0.5 * (samples[0] * samples[0] + samples[len - 1] * samples[len - 1]);
-            ((inner + ends) * dt / (dt * (len - 1) as f64)).sqrt()
+/// The forcing `g(t) = -(me a + ce v + ke d)` of support motion (with the quasi-static
+/// `influence` `S e` that starts the body) or `fe f(t)` of a force, and the outputs'
+/// support parts `ye`.
+struct Drive<'a> {
+    signal: &'a Signal,
+    me: DVector<f64>,
+    ce: DVector<f64>,
+    ke: DVector<f64>,
+    fe: DVector<f64>,
+    ye: Vec<f64>,
+    influence: Option<DVector<f64>>,
+}
+
+impl Drive<'_> {
+    /// Whether the support's velocity and displacement are known exactly (sines), rather
+    /// than integrated from a record.
+    fn exact(&self) -> bool {
+        !matches!(self.signal, Signal::Record(_))
+    }
+
+    /// Support acceleration, velocity and displacement along the axis at `t` (the last two
+    /// zero for a record, whose integrals the integrator carries).
+    fn kinematics(&self, t: f64) -> (f64, f64, f64) {
+        let a = self.signal.value(t);
+        if self.exact() {
+            let (v, d) = self.signal.exact_integrals(t);
+            (a, v, d)
+        } else {
+            (a, 0.0, 0.0)
+        }
+    }
+
+    /// The generalized force on the coordinates for support (or force) values `a, v, d`.
+    fn forcing(&self, a: f64, v: f64, d: f64) -> DVector<f64> {
+        if self.influence.is_some() {
+            -(&self.me * a + &self.ce * v + &self.ke * d)
+        } else {
+            &self.fe * a
+        }
+    }
+}
+
+/// The recorded times, inputs and each output's displacement and acceleration.
+struct Histories {
+    time: Vec<f64>,
+    input: Vec<f64>,
+    outputs: Vec<(Vec<f64>, Vec<f64>)>,
+}
+
+impl Histories {
+    fn with_capacity(outputs: usize, samples: usize) -> Self {
+        Histories {
+            time: Vec::with_capacity(samples),
+            input: Vec::with_capacity(samples),
+            outputs: (0..outputs)
+                .map(|_| (Vec::with_capacity(samples), Vec::with_capacity(samples)))
+                .collect(),
         }
     }
 }
