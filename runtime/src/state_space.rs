@@ -47,7 +47,10 @@
 //! ```
 
 use crate::response::{DampedSystem, Excitation, ItemKind, ResponseError, Selector};
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::{Complex, DMatrix, DVector, Dyn, MatrixViewMut1xX, U1};
+
+/// A row of a column-major matrix, to fill in place.
+type RowView<'a> = MatrixViewMut1xX<'a, f64, U1, Dyn>;
 
 /// An input of the state-space form.
 #[derive(Clone, Debug, PartialEq)]
@@ -103,7 +106,6 @@ impl StateSpace {
         outputs: &[StateOutput],
     ) -> Result<Self, ResponseError> {
         let s = system.system();
-        let n = s.dof();
         if inputs.is_empty() {
             return Err(ResponseError::NoInputSelected);
         }
@@ -112,151 +114,22 @@ impl StateSpace {
                 known: s.info.outputs.to_vec(),
             });
         }
-        // Influence vectors of the support inputs, in order.
-        let mut support_inputs: Vec<(usize, DVector<f64>, String)> = Vec::new();
-        for (k, input) in inputs.iter().enumerate() {
-            if let StateInput::SupportAcceleration(e) = input {
-                support_inputs.push((k, DVector::from_vec(e.vector(s)?), e.label(s)?));
-            }
-        }
-        let m = support_inputs.len();
-        let size = 2 * n + 2 * m;
-        let (cu, cuu) = (system.support_damping(), system.support_damping_uu());
-        let mass = s.mass.clone().cholesky().ok_or(ResponseError::Modal(
-            crate::modal::ModalError::MassNotPositiveDefinite {
-                index: 0,
-                pivot: s.mass[(0, 0)],
-            },
-        ))?;
-
-        // q'' = Aq x + Bq w: the acceleration rows, reused by the outputs.
-        let mut forces_x = DMatrix::zeros(n, size);
-        forces_x
-            .view_mut((0, 0), (n, n))
-            .copy_from(&(-&s.stiffness));
-        forces_x
-            .view_mut((0, n), (n, n))
-            .copy_from(&(-system.damping_matrix()));
-        for (i, (_, e, _)) in support_inputs.iter().enumerate() {
-            forces_x
-                .column_mut(2 * n + i)
-                .copy_from(&(-(&s.support_stiffness * e)));
-            forces_x.column_mut(2 * n + m + i).copy_from(&(-(cu * e)));
-        }
-        let mut forces_w = DMatrix::zeros(n, inputs.len());
-        for (k, input) in inputs.iter().enumerate() {
-            match input {
-                StateInput::SupportAcceleration(_) => {
-                    let (_, e, _) = support_inputs.iter().find(|(j, _, _)| *j == k).unwrap();
-                    forces_w.column_mut(k).copy_from(&(-(&s.support_mass * e)));
-                }
-                StateInput::Force(c) => {
-                    let j = c.resolve(ItemKind::Coordinate, s.info.coordinates)?;
-                    forces_w[(j, k)] = 1.0;
-                }
-            }
-        }
-        let aq = mass.solve(&forces_x);
-        let bq = mass.solve(&forces_w);
-
-        let mut a = DMatrix::zeros(size, size);
-        let mut b = DMatrix::zeros(size, inputs.len());
-        a.view_mut((0, n), (n, n))
-            .copy_from(&DMatrix::identity(n, n));
-        a.view_mut((n, 0), (n, size)).copy_from(&aq);
-        b.view_mut((n, 0), (n, inputs.len())).copy_from(&bq);
-        for (i, (k, _, _)) in support_inputs.iter().enumerate() {
-            a[(2 * n + i, 2 * n + m + i)] = 1.0;
-            b[(2 * n + m + i, *k)] = 1.0;
-        }
-
-        let mut c = DMatrix::zeros(outputs.len(), size);
+        let assembly = Assembly::new(system, inputs)?;
+        let (a, b) = assembly.state_matrices(inputs.len());
+        let mut c = DMatrix::zeros(outputs.len(), assembly.size);
         let mut d = DMatrix::zeros(outputs.len(), inputs.len());
         let mut output_names = Vec::with_capacity(outputs.len());
         for (r, output) in outputs.iter().enumerate() {
-            match output {
-                StateOutput::Displacement(o)
-                | StateOutput::Velocity(o)
-                | StateOutput::Acceleration(o) => {
-                    let o = o.resolve(ItemKind::Output, s.info.outputs)?;
-                    let yq = s.output_coordinates.row(o);
-                    let yu = s.output_supports.row(o);
-                    let through: Vec<f64> = support_inputs
-                        .iter()
-                        .map(|(_, e, _)| yu.dot(&e.transpose()))
-                        .collect();
-                    let name = s.info.outputs[o];
-                    match output {
-                        StateOutput::Displacement(_) => {
-                            c.view_mut((r, 0), (1, n)).copy_from(&yq);
-                            for (i, t) in through.iter().enumerate() {
-                                c[(r, 2 * n + i)] = *t;
-                            }
-                            output_names.push(format!("disp[{name}]"));
-                        }
-                        StateOutput::Velocity(_) => {
-                            c.view_mut((r, n), (1, n)).copy_from(&yq);
-                            for (i, t) in through.iter().enumerate() {
-                                c[(r, 2 * n + m + i)] = *t;
-                            }
-                            output_names.push(format!("vel[{name}]"));
-                        }
-                        _ => {
-                            c.row_mut(r).copy_from(&(yq * &aq));
-                            d.row_mut(r).copy_from(&(yq * &bq));
-                            for (i, (k, _, _)) in support_inputs.iter().enumerate() {
-                                d[(r, *k)] += through[i];
-                            }
-                            output_names.push(format!("acc[{name}]"));
-                        }
-                    }
-                }
-                StateOutput::Coordinate(q) => {
-                    let j = q.resolve(ItemKind::Coordinate, s.info.coordinates)?;
-                    c[(r, j)] = 1.0;
-                    output_names.push(s.info.coordinates[j].to_string());
-                }
-                StateOutput::SupportForce(excitation) => {
-                    let e = DVector::from_vec(excitation.vector(s)?);
-                    let row = |m: &DMatrix<f64>| (m * &e).transpose();
-                    let mu_t = row(&s.support_mass);
-                    c.row_mut(r).copy_from(&(&mu_t * &aq));
-                    d.row_mut(r).copy_from(&(&mu_t * &bq));
-                    let ku_t = row(&s.support_stiffness);
-                    let cu_t = row(cu);
-                    c.view_mut((r, 0), (1, n)).zip_apply(&ku_t, |x, y| *x += y);
-                    c.view_mut((r, n), (1, n)).zip_apply(&cu_t, |x, y| *x += y);
-                    for (i, (k, ek, _)) in support_inputs.iter().enumerate() {
-                        c[(r, 2 * n + i)] += e.dot(&(&s.support_stiffness_uu * ek));
-                        c[(r, 2 * n + m + i)] += e.dot(&(cuu * ek));
-                        d[(r, *k)] += e.dot(&(&s.support_mass_uu * ek));
-                    }
-                    output_names.push(format!("F[{}]", excitation.label(s)?));
-                }
-            }
+            let name = assembly.output_row(output, c.row_mut(r), d.row_mut(r))?;
+            output_names.push(name);
         }
-
-        let mut states: Vec<String> = s.info.coordinates.iter().map(|c| c.to_string()).collect();
-        states.extend(s.info.coordinates.iter().map(|c| format!("{c}'")));
-        states.extend(support_inputs.iter().map(|(_, _, l)| format!("u[{l}]")));
-        states.extend(support_inputs.iter().map(|(_, _, l)| format!("u'[{l}]")));
-        let input_names = inputs
-            .iter()
-            .map(|input| match input {
-                StateInput::SupportAcceleration(e) => Ok(format!("a[{}]", e.label(s)?)),
-                StateInput::Force(c) => {
-                    let j = c.resolve(ItemKind::Coordinate, s.info.coordinates)?;
-                    Ok(format!("F[{}]", s.info.coordinates[j]))
-                }
-            })
-            .collect::<Result<Vec<_>, ResponseError>>()?;
         Ok(StateSpace {
             a,
             b,
             c,
             d,
-            states,
-            inputs: input_names,
+            states: assembly.state_names(),
+            inputs: assembly.input_names(inputs)?,
             outputs: output_names,
         })
     }
@@ -288,5 +161,209 @@ impl StateSpace {
         } else {
             Err(ResponseError::Singular { frequency_hz })
         }
+    }
+}
+
+/// One support-acceleration input: its place among the inputs, its influence vector `e`
+/// and its label (`seat.z`).
+struct SupportInput {
+    input: usize,
+    e: DVector<f64>,
+    label: String,
+}
+
+/// What the rows of `A`, `B`, `C` and `D` are built from: the support inputs, in order, and
+/// the acceleration rows `q'' = Aq x + Bq w` that the outputs reuse.
+struct Assembly<'a> {
+    system: &'a DampedSystem,
+    supports: Vec<SupportInput>,
+    /// Coordinates.
+    n: usize,
+    /// Support inputs.
+    m: usize,
+    /// States, `2 n + 2 m`.
+    size: usize,
+    aq: DMatrix<f64>,
+    bq: DMatrix<f64>,
+}
+
+impl<'a> Assembly<'a> {
+    fn new(system: &'a DampedSystem, inputs: &[StateInput]) -> Result<Self, ResponseError> {
+        let s = system.system();
+        let n = s.dof();
+        let mut supports = Vec::new();
+        for (k, input) in inputs.iter().enumerate() {
+            if let StateInput::SupportAcceleration(e) = input {
+                supports.push(SupportInput {
+                    input: k,
+                    e: DVector::from_vec(e.vector(s)?),
+                    label: e.label(s)?,
+                });
+            }
+        }
+        let m = supports.len();
+        let size = 2 * n + 2 * m;
+        let mass = s.mass.clone().cholesky().ok_or(ResponseError::Modal(
+            crate::modal::ModalError::MassNotPositiveDefinite {
+                index: 0,
+                pivot: s.mass[(0, 0)],
+            },
+        ))?;
+
+        // The forces on the coordinates: from the states, then from the inputs.
+        let mut forces_x = DMatrix::zeros(n, size);
+        forces_x
+            .view_mut((0, 0), (n, n))
+            .copy_from(&(-&s.stiffness));
+        forces_x
+            .view_mut((0, n), (n, n))
+            .copy_from(&(-system.damping_matrix()));
+        for (i, support) in supports.iter().enumerate() {
+            forces_x
+                .column_mut(2 * n + i)
+                .copy_from(&(-(&s.support_stiffness * &support.e)));
+            forces_x
+                .column_mut(2 * n + m + i)
+                .copy_from(&(-(system.support_damping() * &support.e)));
+        }
+        let mut forces_w = DMatrix::zeros(n, inputs.len());
+        for (k, input) in inputs.iter().enumerate() {
+            match input {
+                StateInput::SupportAcceleration(_) => {
+                    let support = supports.iter().find(|p| p.input == k).unwrap();
+                    forces_w
+                        .column_mut(k)
+                        .copy_from(&(-(&s.support_mass * &support.e)));
+                }
+                StateInput::Force(c) => {
+                    let j = c.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                    forces_w[(j, k)] = 1.0;
+                }
+            }
+        }
+        Ok(Assembly {
+            system,
+            supports,
+            n,
+            m,
+            size,
+            aq: mass.solve(&forces_x),
+            bq: mass.solve(&forces_w),
+        })
+    }
+
+    /// `A` and `B`: `q' = q'`, the acceleration rows, and the supports' integrators
+    /// `u' = v`, `v' = a`.
+    fn state_matrices(&self, inputs: usize) -> (DMatrix<f64>, DMatrix<f64>) {
+        let (n, m, size) = (self.n, self.m, self.size);
+        let mut a = DMatrix::zeros(size, size);
+        let mut b = DMatrix::zeros(size, inputs);
+        a.view_mut((0, n), (n, n))
+            .copy_from(&DMatrix::identity(n, n));
+        a.view_mut((n, 0), (n, size)).copy_from(&self.aq);
+        b.view_mut((n, 0), (n, inputs)).copy_from(&self.bq);
+        for (i, support) in self.supports.iter().enumerate() {
+            a[(2 * n + i, 2 * n + m + i)] = 1.0;
+            b[(2 * n + m + i, support.input)] = 1.0;
+        }
+        (a, b)
+    }
+
+    /// Fills the rows of `C` and `D` of one output (both zero on entry) and returns its name.
+    fn output_row(
+        &self,
+        output: &StateOutput,
+        mut c: RowView<'_>,
+        mut d: RowView<'_>,
+    ) -> Result<String, ResponseError> {
+        let s = self.system.system();
+        let (n, m) = (self.n, self.m);
+        Ok(match output {
+            StateOutput::Displacement(o)
+            | StateOutput::Velocity(o)
+            | StateOutput::Acceleration(o) => {
+                let o = o.resolve(ItemKind::Output, s.info.outputs)?;
+                let yq = s.output_coordinates.row(o);
+                let yu = s.output_supports.row(o);
+                let through: Vec<f64> = self
+                    .supports
+                    .iter()
+                    .map(|p| yu.dot(&p.e.transpose()))
+                    .collect();
+                let name = s.info.outputs[o];
+                match output {
+                    StateOutput::Displacement(_) => {
+                        c.columns_mut(0, n).copy_from(&yq);
+                        for (i, t) in through.iter().enumerate() {
+                            c[2 * n + i] = *t;
+                        }
+                        format!("disp[{name}]")
+                    }
+                    StateOutput::Velocity(_) => {
+                        c.columns_mut(n, n).copy_from(&yq);
+                        for (i, t) in through.iter().enumerate() {
+                            c[2 * n + m + i] = *t;
+                        }
+                        format!("vel[{name}]")
+                    }
+                    _ => {
+                        c.copy_from(&(yq * &self.aq));
+                        d.copy_from(&(yq * &self.bq));
+                        for (i, p) in self.supports.iter().enumerate() {
+                            d[p.input] += through[i];
+                        }
+                        format!("acc[{name}]")
+                    }
+                }
+            }
+            StateOutput::Coordinate(q) => {
+                let j = q.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                c[j] = 1.0;
+                s.info.coordinates[j].to_string()
+            }
+            StateOutput::SupportForce(excitation) => {
+                let e = DVector::from_vec(excitation.vector(s)?);
+                let row = |m: &DMatrix<f64>| (m * &e).transpose();
+                let mu_t = row(&s.support_mass);
+                c.copy_from(&(&mu_t * &self.aq));
+                d.copy_from(&(&mu_t * &self.bq));
+                let ku_t = row(&s.support_stiffness);
+                let cu_t = row(self.system.support_damping());
+                c.columns_mut(0, n).zip_apply(&ku_t, |x, y| *x += y);
+                c.columns_mut(n, n).zip_apply(&cu_t, |x, y| *x += y);
+                let cuu = self.system.support_damping_uu();
+                for (i, p) in self.supports.iter().enumerate() {
+                    c[2 * n + i] += e.dot(&(&s.support_stiffness_uu * &p.e));
+                    c[2 * n + m + i] += e.dot(&(cuu * &p.e));
+                    d[p.input] += e.dot(&(&s.support_mass_uu * &p.e));
+                }
+                format!("F[{}]", excitation.label(s)?)
+            }
+        })
+    }
+
+    /// Coordinates `z1`, rates `z1'`, then `u[seat.z]`, `u'[seat.z]`.
+    fn state_names(&self) -> Vec<String> {
+        let coordinates = self.system.system().info.coordinates;
+        let mut states: Vec<String> = coordinates.iter().map(|c| c.to_string()).collect();
+        states.extend(coordinates.iter().map(|c| format!("{c}'")));
+        states.extend(self.supports.iter().map(|p| format!("u[{}]", p.label)));
+        states.extend(self.supports.iter().map(|p| format!("u'[{}]", p.label)));
+        states
+    }
+
+    /// `a[seat.z]` for a support acceleration, `F[z1]` for a force.
+    fn input_names(&self, inputs: &[StateInput]) -> Result<Vec<String>, ResponseError> {
+        let s = self.system.system();
+        inputs
+            .iter()
+            .map(|input| match input {
+                StateInput::SupportAcceleration(e) => Ok(format!("a[{}]", e.label(s)?)),
+                StateInput::Force(c) => {
+                    let j = c.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                    Ok(format!("F[{}]", s.info.coordinates[j]))
+                }
+            })
+            .collect()
     }
 }
