@@ -438,7 +438,10 @@ fn comfort_reactions_return_every_overlapping_range() {
         assert_eq!(comfort_reactions(*a).unwrap(), expected.to_vec(), "{a}");
     }
     for bad in [-0.1, f64::NAN, f64::INFINITY] {
-        assert!(comfort_reactions(bad).is_err());
+        assert!(matches!(
+            comfort_reactions(bad),
+            Err(WeightingError::InvalidValue { value }) if value.to_bits() == bad.to_bits()
+        ));
     }
     assert_eq!(ALittleUncomfortable.to_string(), "a little uncomfortable");
     assert_eq!(VeryUncomfortable.range(), (Some(1.25), Some(2.5)));
@@ -450,20 +453,55 @@ fn inputs_are_validated() {
         Weighting::Wk.gain(-1.0),
         Err(WeightingError::InvalidFrequency { .. })
     ));
-    assert!(Weighting::Wk.gain(f64::NAN).is_err());
+    assert!(matches!(
+        Weighting::Wk.gain(f64::NAN),
+        Err(WeightingError::InvalidFrequency { value }) if value.is_nan()
+    ));
     let e = WeightingFilter::new(Weighting::Wk, 150.0).unwrap_err();
+    // Twice Wk's highest corner, f2 = 100 Hz.
+    assert_eq!(
+        e,
+        WeightingError::InvalidSampleRate {
+            value: 150.0,
+            weighting: Weighting::Wk,
+            minimum: 200.0
+        }
+    );
     assert!(e.to_string().contains("must exceed 200 Hz"), "{e}");
     assert!(WeightingFilter::new(Weighting::Wf, 2.0).is_ok());
-    assert!(rms(&[1.0], 0.01).is_err());
-    assert!(rms(&[1.0, 2.0], 0.0).is_err());
+    assert_eq!(
+        rms(&[1.0], 0.01),
+        Err(WeightingError::TooFewSamples {
+            found: 1,
+            needed: 2
+        })
+    );
+    assert_eq!(
+        rms(&[1.0, 2.0], 0.0),
+        Err(WeightingError::InvalidTime {
+            parameter: "time_step",
+            value: 0.0
+        })
+    );
     assert_eq!(
         vdv(&[1.0, f64::NAN], 0.01),
         Err(WeightingError::NonFiniteSample { index: 1 })
     );
-    assert!(running_rms(&[1.0, 2.0], 0.01, 0.0).is_err());
+    assert_eq!(
+        running_rms(&[1.0, 2.0], 0.01, 0.0),
+        Err(WeightingError::InvalidTime {
+            parameter: "integration_time",
+            value: 0.0
+        })
+    );
     assert_eq!("wk".parse::<Weighting>().unwrap(), Weighting::Wk);
     assert_eq!("Wf".parse::<Weighting>().unwrap(), Weighting::Wf);
-    assert!("Wz".parse::<Weighting>().is_err());
+    assert_eq!(
+        "Wz".parse::<Weighting>(),
+        Err(WeightingError::Unknown {
+            name: "Wz".to_string()
+        })
+    );
     let total = vibration_total_value(&[(0.3, 1.4), (0.4, 1.4), (0.5, 1.0)]);
     assert!((total - (0.42f64.powi(2) + 0.56f64.powi(2) + 0.25).sqrt()).abs() < 1e-15);
 }

@@ -367,26 +367,36 @@ fn shape_errors() {
 }
 
 #[test]
-fn extreme_magnitudes_give_errors_or_finite_modes() {
+fn extreme_magnitudes_give_overflow_or_exact_modes() {
     let huge = matrix(2, &[1e300, 0.0, 0.0, 1e300]);
     let tiny = matrix(2, &[1e-300, 0.0, 0.0, 1e-300]);
     let chain = matrix(2, &[2e300, -1e300, -1e300, 1e300]);
-    for (mass, stiffness) in [
-        (&tiny, &chain),
-        (&huge, &tiny),
-        (&tiny, &huge),
-        (&chain, &chain),
-    ] {
-        match solve(mass, stiffness) {
-            Ok(modes) => {
-                for mode in &modes.modes {
-                    assert!(mode.eigenvalue.is_finite() && mode.residual.is_finite());
-                    assert!(mode.shape.iter().all(|v| v.is_finite()));
-                }
-            }
-            Err(error) => assert!(!error.to_string().is_empty()),
-        }
+    // ω² = K / M of about 1e600 is beyond double precision.
+    assert_eq!(solve(&tiny, &chain), Err(ModalError::Overflow));
+    assert_eq!(solve(&tiny, &huge), Err(ModalError::Overflow));
+    // ω² = 1e-600 is below the smallest double: both modes at 0, still mass-normalized.
+    let modes = solve(&huge, &tiny).unwrap();
+    assert_eq!(modes.modes.len(), 2);
+    for mode in &modes.modes {
+        assert!(
+            mode.eigenvalue.abs() < f64::MIN_POSITIVE,
+            "{}",
+            mode.eigenvalue
+        );
+        assert!(mode.shape.iter().all(|v| v.is_finite()));
     }
+    assert!(orthonormality_error(&huge, &modes) < 1e-12);
+    // K = M: every ω² is 1, whatever the scale.
+    let modes = solve(&chain, &chain).unwrap();
+    assert_eq!(modes.modes.len(), 2);
+    for mode in &modes.modes {
+        assert!(
+            relative_error(mode.eigenvalue, 1.0) < 1e-12,
+            "{}",
+            mode.eigenvalue
+        );
+    }
+    assert!(orthonormality_error(&chain, &modes) < 1e-12);
 }
 
 #[test]
@@ -417,7 +427,13 @@ fn iteration_cap_gives_no_convergence() {
         symmetry_tolerance: -1.0,
         ..SolveOptions::default()
     };
-    assert!(solve_with(&mass, &stiffness, &negative).is_err());
+    assert!(matches!(
+        solve_with(&mass, &stiffness, &negative),
+        Err(ModalError::InvalidOption {
+            option: "symmetry_tolerance",
+            ..
+        })
+    ));
     // Chain of 3: λ = 2 - 2 cos(jπ/4), j = 1, 2, 3.
     let modes = solve(&mass, &stiffness).unwrap();
     for (j, mode) in modes.modes.iter().enumerate() {
@@ -427,27 +443,76 @@ fn iteration_cap_gives_no_convergence() {
 }
 
 #[test]
-fn errors_have_user_facing_messages() {
-    let errors = [
-        ModalError::Empty,
-        ModalError::SizeMismatch {
-            mass: 2,
-            stiffness: 3,
-        },
-        ModalError::NoConvergence { iterations: 5 },
-        ModalError::Overflow,
+fn errors_have_user_facing_messages_that_name_the_culprit() {
+    let cases = [
+        (ModalError::Empty, "empty (0×0)"),
+        (
+            ModalError::SizeMismatch {
+                mass: 2,
+                stiffness: 3,
+            },
+            "mass matrix is 2×2 but the stiffness matrix is 3×3",
+        ),
+        (
+            ModalError::NoConvergence { iterations: 5 },
+            "did not converge within 5 iterations",
+        ),
+        (ModalError::Overflow, "overflowed"),
+        (
+            ModalError::NonFinite {
+                matrix: MatrixKind::Stiffness,
+                row: 3,
+                col: 4,
+            },
+            "stiffness matrix has a non-finite entry (NaN or infinity) at row 3, column 4",
+        ),
+        (
+            ModalError::NotSquare {
+                matrix: MatrixKind::Mass,
+                rows: 2,
+                cols: 3,
+            },
+            "mass matrix is 2×3",
+        ),
+        (
+            ModalError::NotSymmetric {
+                matrix: MatrixKind::Stiffness,
+                row: 0,
+                col: 1,
+                value: 1.0,
+                mirror: 2.0,
+                asymmetry: 0.5,
+                tolerance: 1e-10,
+            },
+            "stiffness matrix is not symmetric: entry (0, 1) is 1 but entry (1, 0) is 2",
+        ),
+        (
+            ModalError::MassNotPositiveDefinite {
+                index: 1,
+                pivot: -2.0,
+            },
+            "coordinate 1 has no mass of its own (pivot -2e0 at row 1)",
+        ),
+        (
+            ModalError::Unstable {
+                mode: 0,
+                eigenvalue: -4.0,
+            },
+            "mode 0 has eigenvalue ω² = -4e0 rad²/s²",
+        ),
+        (
+            ModalError::InvalidOption {
+                option: "max_iterations",
+                requirement: "must be at least 1",
+            },
+            "`max_iterations`: must be at least 1",
+        ),
     ];
-    for error in errors {
+    for (error, culprit) in cases {
         let boxed: Box<dyn std::error::Error> = Box::new(error.clone());
-        assert!(!boxed.to_string().is_empty());
+        let message = boxed.to_string();
+        assert!(message.contains(culprit), "{message:?} lacks {culprit:?}");
     }
-    let message = ModalError::NonFinite {
-        matrix: MatrixKind::Stiffness,
-        row: 3,
-        col: 4,
-    }
-    .to_string();
-    assert!(message.contains("stiffness") && message.contains("row 3, column 4"));
 }
 
 /// 11 coordinates: 9 translations with springs of 1e5..4e6 N/m and masses

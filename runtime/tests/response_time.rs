@@ -496,3 +496,125 @@ fn csv_errors_name_the_line() {
         Err(RecordError::Sample { index: 1, .. })
     ));
 }
+
+/// `x'' + 2 ζ ω x' + ω² x = f sin(Ω t)` from rest, in closed form: the steady sine
+/// `X sin(Ω t - φ)` plus the free decay that cancels its initial displacement and velocity.
+fn forced_from_rest(omega: f64, zeta: f64, f: f64, big_omega: f64, t: f64) -> f64 {
+    let (re, im) = (
+        omega * omega - big_omega * big_omega,
+        2.0 * zeta * omega * big_omega,
+    );
+    let x = f / re.hypot(im);
+    let phi = im.atan2(re);
+    let omega_d = omega * (1.0 - zeta * zeta).sqrt();
+    let a = x * phi.sin();
+    let b = (zeta * omega * a - x * big_omega * phi.cos()) / omega_d;
+    x * (big_omega * t - phi).sin()
+        + (-zeta * omega * t).exp() * (a * (omega_d * t).cos() + b * (omega_d * t).sin())
+}
+
+/// The largest error of the time response's displacements against `exact`, on the
+/// samples of the coarsest step (every `stride`-th sample).
+fn max_error(
+    damped: &DampedSystem,
+    input: &TimeInput,
+    output: &str,
+    duration: f64,
+    dt: f64,
+    stride: usize,
+    exact: &dyn Fn(f64) -> f64,
+) -> f64 {
+    let options = TimeOptions {
+        duration,
+        time_step: Some(dt),
+        settle: 0.0,
+    };
+    let out = damped
+        .time_response(input, &[output.into()], &options)
+        .unwrap();
+    assert!((out.time_step - dt).abs() < 1e-15 * dt);
+    out.time
+        .iter()
+        .zip(&out.outputs[0].displacement)
+        .step_by(stride)
+        .map(|(&t, &x)| (x - exact(t)).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The observed orders `log2(e(dt) / e(dt/2))` from four halvings of the step.
+fn observed_orders(errors: &[f64]) -> Vec<f64> {
+    errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect()
+}
+
+#[test]
+fn newmark_is_second_order_on_a_forced_oscillator() {
+    // Average-acceleration Newmark is the trapezoidal rule: its global error is
+    // O(dt²), so halving the step divides the error by 4. A force sine on the
+    // 1-DOF oscillator (ω_n = 20 rad/s, ζ = 0.1) from rest, over 2 s, with ω dt from
+    // 0.08 down to 0.01: far from round-off, deep in the asymptotic range.
+    let (mass, k, zeta): (f64, f64, f64) = (10.0, 4000.0, 0.1);
+    let omega = (k / mass).sqrt();
+    let damped = DampedSystem::new(
+        &one_dof(mass, k, 2.0 * zeta * (k * mass).sqrt()),
+        Damping::Model,
+    )
+    .unwrap();
+    let (f, force) = (2.0, 100.0);
+    let input = TimeInput::Force {
+        coordinate: "z".into(),
+        force: Signal::Sine(Sine::new(f, force)),
+    };
+    let exact = |t: f64| forced_from_rest(omega, zeta, force / mass, TAU * f, t);
+    let errors: Vec<f64> = (0..4)
+        .map(|h| {
+            let dt = 4e-3 / f64::from(1 << h);
+            max_error(&damped, &input, "mass_z", 2.0, dt, 1 << h, &exact)
+        })
+        .collect();
+    // Against the right closed form the error is a small part of the response (whose
+    // static part is F / k).
+    assert!(errors[0] < 1e-2 * force / k, "{errors:?}");
+    for p in observed_orders(&errors) {
+        assert!((p - 2.0).abs() < 0.1, "order {p}: errors {errors:?}");
+    }
+}
+
+#[test]
+fn newmark_is_second_order_on_a_two_dof_chain() {
+    // The chain m1 = 8, m2 = 3, k1 = 6e4, k2 = 2e4 with modal damping 5 %, forced at z2.
+    // Its modes by hand: (K - λ M) φ = 0 gives m1 m2 λ² - ((k1 + k2) m2 + k2 m1) λ
+    // + k1 k2 = 0 and φ ∝ (k2, k1 + k2 - λ m1); each mode is a forced oscillator.
+    let (m1, m2, k1, k2, zeta): (f64, f64, f64, f64, f64) = (8.0, 3.0, 6.0e4, 2.0e4, 0.05);
+    let damped = DampedSystem::new(&chain2(), Damping::Modal(zeta)).unwrap();
+    let (qa, qb, qc) = (m1 * m2, -((k1 + k2) * m2 + k2 * m1), k1 * k2);
+    let root = (qb * qb - 4.0 * qa * qc).sqrt();
+    let modes: Vec<(f64, [f64; 2])> = [(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)]
+        .into_iter()
+        .map(|lambda: f64| {
+            let shape = [k2, k1 + k2 - lambda * m1];
+            let norm = (m1 * shape[0] * shape[0] + m2 * shape[1] * shape[1]).sqrt();
+            (lambda.sqrt(), [shape[0] / norm, shape[1] / norm])
+        })
+        .collect();
+    let (f, force) = (12.0, 100.0);
+    let input = TimeInput::Force {
+        coordinate: "z2".into(),
+        force: Signal::Sine(Sine::new(f, force)),
+    };
+    let exact = |t: f64| {
+        modes
+            .iter()
+            .map(|(w, phi)| phi[0] * forced_from_rest(*w, zeta, phi[1] * force, TAU * f, t))
+            .sum::<f64>()
+    };
+    // The upper mode is at 113 rad/s: ω dt from 0.06 down to 0.007.
+    let errors: Vec<f64> = (0..4)
+        .map(|h| {
+            let dt = 5e-4 / f64::from(1 << h);
+            max_error(&damped, &input, "m1_z", 1.0, dt, 1 << h, &exact)
+        })
+        .collect();
+    for p in observed_orders(&errors) {
+        assert!((p - 2.0).abs() < 0.1, "order {p}: errors {errors:?}");
+    }
+}
