@@ -3,6 +3,7 @@
 
 use super::{FUNCTIONS, Resolver, Scope, Sym};
 use crate::ast::*;
+use crate::model::CoordinateDim;
 use crate::tape::{NodeId, Op};
 use crate::units::Dim;
 
