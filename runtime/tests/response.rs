@@ -18,6 +18,9 @@ use humanvib::state_space::{StateInput, StateOutput, StateSpace};
 use humanvib::{CoordinateKind, LinearSystem, Model, ModelInfo, human_model};
 use nalgebra::{Complex, DMatrix, DVector};
 
+mod common;
+use common::{CHAIN2, ONE_DOF};
+
 type C64 = Complex<f64>;
 
 fn c(re: f64, im: f64) -> C64 {
@@ -106,18 +109,6 @@ impl Builder {
 static LENGTHS: [CoordinateKind; 8] = [CoordinateKind::Length; 8];
 static NAMES: [&str; 8] = ["q0", "q1", "q2", "q3", "q4", "q5", "q6", "q7"];
 static ZEROS: [f64; 8] = [0.0; 8];
-
-const ONE_DOF: ModelInfo = ModelInfo {
-    name: "one-dof",
-    description: "a mass on a spring and a damper to a moving base",
-    coordinates: &["z"],
-    kinds: &[CoordinateKind::Length],
-    supports: &["base"],
-    springs: &["k"],
-    outputs: &["mass_z"],
-    operating_point: &[0.0],
-    allow_free_modes: false,
-};
 
 const M1: f64 = 10.0;
 const K1: f64 = 4000.0; // ω_n = 20 rad/s
@@ -210,18 +201,6 @@ fn one_dof_phase_is_reported_in_degrees() {
     assert_eq!(t.unit, "1");
     assert_eq!(t.label, "transmissibility mass_z / base.z");
 }
-
-const CHAIN2: ModelInfo = ModelInfo {
-    name: "chain-2",
-    description: "base - k1, c1 - m1 - k2, c2 - m2",
-    coordinates: &["z1", "z2"],
-    kinds: &[CoordinateKind::Length; 2],
-    supports: &["base"],
-    springs: &["k1", "k2"],
-    outputs: &["m1_z", "m2_z"],
-    operating_point: &[0.0; 2],
-    allow_free_modes: false,
-};
 
 const CH: (f64, f64, f64, f64, f64, f64) = (8.0, 3.0, 6.0e4, 2.0e4, 300.0, 80.0);
 

@@ -6,36 +6,15 @@
 
 use std::f64::consts::TAU;
 
+use humanvib::LinearSystem;
 use humanvib::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity, Record,
     RecordError, ResponseError, Signal, Sine, TimeInput, TimeOptions,
 };
-use humanvib::{CoordinateKind, LinearSystem, ModelInfo};
 use nalgebra::{Complex, DMatrix};
 
-const ONE_DOF: ModelInfo = ModelInfo {
-    name: "one-dof",
-    description: "a mass on a spring and a damper to a moving base",
-    coordinates: &["z"],
-    kinds: &[CoordinateKind::Length],
-    supports: &["base"],
-    springs: &["k"],
-    outputs: &["mass_z"],
-    operating_point: &[0.0],
-    allow_free_modes: false,
-};
-
-const CHAIN2: ModelInfo = ModelInfo {
-    name: "chain-2",
-    description: "base - k1, c1 - m1 - k2, c2 - m2",
-    coordinates: &["z1", "z2"],
-    kinds: &[CoordinateKind::Length; 2],
-    supports: &["base"],
-    springs: &["k1", "k2"],
-    outputs: &["m1_z", "m2_z"],
-    operating_point: &[0.0; 2],
-    allow_free_modes: false,
-};
+mod common;
+use common::{CHAIN2, ONE_DOF};
 
 fn m(r: usize, c: usize, rows: &[f64]) -> DMatrix<f64> {
     DMatrix::from_row_slice(r, c, rows)
