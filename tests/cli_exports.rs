@@ -6,6 +6,7 @@ use common::{humanvib, json, ok};
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::process::Command;
 
 use serde_json::Value;
 
@@ -304,6 +305,78 @@ fn matrices_matlab_reads_back_equal_and_computes_the_frequencies() {
     // %.17g: the legs' 18.13 kg prints with 17 significant digits.
     let script = ok(&["matrices", "thesis-9dof", "--format", "matlab"]);
     assert!(script.contains("\n  18.129999999999999 0 "), "{script}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Octave's command-line program, if installed (`octave-cli`, or `octave` without its GUI).
+fn octave() -> Option<Command> {
+    let path = std::env::var_os("PATH")?;
+    let has = |name: &str| std::env::split_paths(&path).any(|d| d.join(name).is_file());
+    if has("octave-cli") {
+        Some(Command::new("octave-cli"))
+    } else if has("octave") {
+        let mut c = Command::new("octave");
+        c.args(["--no-gui", "--no-window-system"]);
+        Some(c)
+    } else {
+        None
+    }
+}
+
+/// The MATLAB script runs: Octave solves `eig(K, M)` with its own LAPACK and prints the
+/// frequencies that `modes --json` gives, to the six decimals it prints. Skipped, with a
+/// note, where Octave is not installed (Debian's `octave`).
+#[test]
+fn matlab_export_runs_in_octave_and_prints_the_modes_frequencies() {
+    let Some(_) = octave() else {
+        eprintln!("note: Octave is not installed (apt-get install octave): the script is not run");
+        return;
+    };
+    let dir = temp_dir("octave");
+    for model in MODELS {
+        let path = dir.join(format!("{}.m", model.replace('-', "_")));
+        std::fs::write(&path, ok(&["matrices", model, "--format", "matlab"])).expect("write");
+        let out = octave()
+            .unwrap()
+            .args(["--norc", "--quiet"])
+            .arg(&path)
+            .output()
+            .expect("octave runs");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{model}: octave failed: {}\n{stdout}\n{}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let mut lines = stdout
+            .lines()
+            .skip_while(|l| *l != "Natural frequencies (Hz):");
+        assert!(
+            lines.next().is_some(),
+            "{model}: no frequencies in\n{stdout}"
+        );
+        let mut octave_hz: Vec<f64> = lines
+            .map(|l| l.trim().parse::<f64>().expect("a frequency"))
+            .collect();
+        octave_hz.sort_by(f64::total_cmp);
+        let modes = json(&["modes", model, "--json"]);
+        let hz: Vec<f64> = modes["frequencies_hz"]
+            .as_array()
+            .expect("frequencies")
+            .iter()
+            .map(|f| f.as_f64().expect("a number"))
+            .collect();
+        assert_eq!(octave_hz.len(), hz.len(), "{model}: {stdout}");
+        for (i, (o, h)) in octave_hz.iter().zip(&hz).enumerate() {
+            // %.6f rounds to 5e-7 Hz; two LAPACK paths agree far closer than that.
+            assert!(
+                (o - h).abs() <= 5e-7 + 1e-9 * h,
+                "{model} mode {}: Octave {o} Hz, modes --json {h} Hz",
+                i + 1
+            );
+        }
+    }
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -252,20 +252,26 @@ fn chromium() -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
+/// Renders the page in headless Chromium (Debian's `chromium`, which `.ci/run` installs).
+/// A machine without Chromium fails this test, so that a missing browser never passes for a
+/// clean page; to run the suite there anyway, opt out explicitly with
+/// `HUMANVIB_SKIP_BROWSER=1`, which skips this check with a printed note.
 #[test]
 fn headless_chromium_renders_the_page_without_console_errors() {
+    let skip = env::var_os("HUMANVIB_SKIP_BROWSER").is_some_and(|v| v == "1");
     let Some(chromium) = chromium() else {
-        if env::var_os("CI").is_some() {
-            panic!(
-                "chromium is not installed: install Debian's chromium \
-                 (apt-get update && apt-get install -y chromium); .ci/run does"
+        if skip {
+            eprintln!(
+                "note: HUMANVIB_SKIP_BROWSER=1 and chromium is not installed: the page is not \
+                 rendered"
             );
+            return;
         }
-        eprintln!(
-            "note: skipping the Chromium check: chromium is not installed \
-             (apt-get install chromium)"
+        panic!(
+            "chromium is not installed: install Debian's chromium \
+             (apt-get update && apt-get install -y chromium; .ci/run does), or set \
+             HUMANVIB_SKIP_BROWSER=1 to skip this check"
         );
-        return;
     };
     let dir = scratch("chromium");
     let (page, _, _) = write_report(&dir);

@@ -1,0 +1,380 @@
+//! Command-line paths that the other tests leave out, each against an outcome known without
+//! the program: `--axis x` and `--damping rayleigh:A,B` on a one-mass model whose
+//! transmissibility is a closed form, `--truncation exact` as the ratio 3.66 / ln 39 it
+//! stands for, `population --cv 0` (every subject is the base), `--file` with a subject twice
+//! the size (frequencies halve), `--preset`, exit status 1 when standard output cannot be
+//! written, and `list --json` naming exactly the built-in models of `humanvib_models`.
+
+mod common;
+use common::{humanvib, json, ok};
+
+use std::f64::consts::TAU;
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+use humanvib::Model;
+use serde_json::Value;
+
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
+
+#[track_caller]
+fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {
+    assert!(
+        (actual - expected).abs() <= rel * expected.abs(),
+        "{what}: {actual} is not within {rel} (relative) of {expected}"
+    );
+}
+
+/// A file in this test's scratch directory.
+fn scratch(name: &str, text: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli-paths");
+    std::fs::create_dir_all(&dir).expect("the scratch directory");
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("write the scratch file");
+    path
+}
+
+// ---- --axis x and --damping rayleigh on one mass swaying on a spring ----
+
+const M: f64 = 20.0; // kg
+const K: f64 = 8000.0; // N/m: omega_n = sqrt(K / M) = 20 rad/s
+const C: f64 = 300.0; // N*s/m
+
+/// One mass moving fore and aft on a spring (and, with `damper`, a damper) to the seat; it
+/// does not move vertically.
+fn sway_model(damper: bool) -> PathBuf {
+    let dampers = if damper {
+        "dampers { c_b: b.x - seat.x; }"
+    } else {
+        ""
+    };
+    let c = if damper { " c_b = 300 N*s/m;" } else { "" };
+    let text = format!(
+        "/// One mass swaying on a spring to the seat.\n\
+         #[name = \"sway\"]\n\
+         model Sway {{\n\
+             parameters {{ m_b = 20 kg; k_b = 8 kN/m;{c} }}\n\
+             gravity 9.81 m/s^2 along -z;\n\
+             coordinates {{ x1 }}\n\
+             supports {{ seat }}\n\
+             bodies {{ b: point(m_b) at (x1, 0 m); }}\n\
+             springs {{ k_b: b.x - seat.x; }}\n\
+             {dampers}\n\
+             outputs {{ b_x: b.x; }}\n\
+         }}\n"
+    );
+    scratch(&format!("sway-{damper}.hvm"), &text)
+}
+
+/// Base excitation of one mass on k and c: with r = omega / omega_n and
+/// zeta = c / (2 sqrt(k m)), |T| = sqrt((1 + (2 zeta r)^2) / ((1 - r^2)^2 + (2 zeta r)^2)).
+fn transmissibility(f_hz: f64, c: f64) -> f64 {
+    let r = TAU * f_hz / (K / M).sqrt();
+    let zeta = c / (2.0 * (K * M).sqrt());
+    let d = (2.0 * zeta * r).powi(2);
+    ((1.0 + d) / ((1.0 - r * r).powi(2) + d)).sqrt()
+}
+
+fn sway_frf(model: &PathBuf, axis: &str, damping: &str) -> (Vec<f64>, Vec<f64>) {
+    let v = json(&[
+        "frf",
+        model.to_str().unwrap(),
+        "--input",
+        "seat",
+        "--output",
+        "b_x",
+        "--axis",
+        axis,
+        "--damping",
+        damping,
+        "--from",
+        "0.5",
+        "--to",
+        "12",
+        "--points",
+        "24",
+        "--json",
+    ]);
+    assert_eq!(v["axis"], axis);
+    (numbers(&v["frequency_hz"]), numbers(&v["magnitude"]))
+}
+
+#[test]
+fn axis_x_drives_the_fore_and_aft_spring() {
+    let model = sway_model(true);
+    let (f, m) = sway_frf(&model, "x", "none");
+    assert_eq!(f.len(), 24);
+    for (f, m) in f.iter().zip(&m) {
+        assert_rel(
+            *m,
+            transmissibility(*f, C),
+            1e-9,
+            &format!("|T({f} Hz)|, x"),
+        );
+    }
+    // The seat moving vertically does not move a mass that only sways.
+    let (_, m) = sway_frf(&model, "z", "none");
+    assert!(m.iter().all(|m| m.abs() < 1e-12), "{m:?}");
+}
+
+#[test]
+fn rayleigh_damping_is_a_damper_alpha_m_plus_beta_k() {
+    // C = 2 M + 0.003 K = 40 + 24 = 64 N*s/m (zeta = 0.08), on the model without dampers.
+    let (alpha, beta) = (2.0, 0.003);
+    let c = alpha * M + beta * K;
+    assert_rel(c / (2.0 * (K * M).sqrt()), 0.08, 1e-12, "zeta");
+    let model = sway_model(false);
+    let (f, m) = sway_frf(&model, "x", "rayleigh:2,0.003");
+    for (f, m) in f.iter().zip(&m) {
+        assert_rel(*m, transmissibility(*f, c), 1e-9, &format!("|T({f} Hz)|"));
+    }
+    // And it replaces the model's own damper: the damped file gives the same numbers.
+    let (_, with_damper) = sway_frf(&sway_model(true), "x", "rayleigh:2,0.003");
+    for (a, b) in m.iter().zip(&with_damper) {
+        assert_rel(*b, *a, 1e-12, "the model's damper replaced");
+    }
+    // Each part alone: alpha M, then beta K.
+    let (f, m) = sway_frf(&model, "x", "rayleigh:2,0");
+    assert_rel(m[5], transmissibility(f[5], alpha * M), 1e-9, "alpha alone");
+    let (f, m) = sway_frf(&model, "x", "rayleigh:0,0.003");
+    assert_rel(m[5], transmissibility(f[5], beta * K), 1e-9, "beta alone");
+}
+
+// ---- --truncation ----
+
+/// I = ln 39 instead of 3.66 divides every stiffness by ln 39 / 3.66 and leaves the masses:
+/// every frequency of a model without gravity stiffness scales by sqrt(3.66 / ln 39).
+#[test]
+fn truncation_exact_scales_stiffnesses_by_3_66_over_ln_39() {
+    let printed = json(&["anthropometry", "--json"]);
+    let exact = json(&["anthropometry", "--truncation", "exact", "--json"]);
+    let ratio = 3.66 / 39f64.ln();
+    assert_eq!(printed["constants"]["truncation_log"], 3.66);
+    assert_rel(
+        exact["constants"]["truncation_log"].as_f64().unwrap(),
+        39f64.ln(),
+        1e-15,
+        "I",
+    );
+    let segments = |v: &Value| v["segments"].as_array().unwrap().clone();
+    for (p, e) in segments(&printed).iter().zip(&segments(&exact)) {
+        for key in ["sv_n_per_m", "sh_n_per_m"] {
+            let (p, e) = (p[key].as_f64().unwrap(), e[key].as_f64().unwrap());
+            assert_rel(e, p * ratio, 1e-13, key);
+        }
+        assert_eq!(p["mass_kg"], e["mass_kg"]);
+    }
+    let f = |v: &Value| numbers(&v["models"]["thesis-9dof"]["frequencies_hz"]);
+    for (p, e) in f(&printed).iter().zip(f(&exact)) {
+        assert_rel(e, p * ratio.sqrt(), 1e-10, "thesis-9dof frequency");
+    }
+    // The population takes the option too.
+    let v = json(&[
+        "population",
+        "--subjects",
+        "3",
+        "--cv",
+        "0",
+        "--model",
+        "thesis-9dof",
+        "--truncation",
+        "exact",
+        "--json",
+    ]);
+    assert_eq!(v["truncation"], "exact");
+    for (m, e) in v["modes"].as_array().unwrap().iter().zip(f(&exact)) {
+        assert_rel(
+            m["mean_hz"].as_f64().unwrap(),
+            e,
+            1e-10,
+            "population, exact",
+        );
+    }
+}
+
+// ---- population --cv, --preset, --file ----
+
+/// The population's per-mode mean, min and max, and that every subject gave the same value.
+fn identical_population(args: &[&str]) -> Vec<f64> {
+    let v = json(&[&["population", "--subjects", "4"][..], args, &["--json"]].concat());
+    assert_eq!(v["succeeded"], 4);
+    assert!(numbers(&v["spread_cv"]).iter().all(|cv| *cv == 0.0), "{v}");
+    v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| {
+            let get = |k: &str| m[k].as_f64().unwrap();
+            assert_eq!(get("std_dev_hz"), 0.0, "{m}");
+            assert_eq!(get("min_hz"), get("max_hz"), "{m}");
+            get("mean_hz")
+        })
+        .collect()
+}
+
+/// With cv = 0 every subject is the base (mean times 1 + 0 z), so the population's
+/// frequencies are the base subject's, as `anthropometry` computes them.
+#[test]
+fn population_cv_0_and_preset_give_the_base_subject() {
+    let base = json(&["anthropometry", "--preset", "indian-male-50", "--json"]);
+    for model in ["thesis-9dof", "thesis-11dof"] {
+        let want = numbers(&base["models"][model]["frequencies_hz"]);
+        let got =
+            identical_population(&["--cv", "0", "--preset", "indian-male-50", "--model", model]);
+        assert_eq!(got.len(), want.len());
+        for (g, w) in got.iter().zip(&want) {
+            assert_rel(*g, *w, 1e-10, model);
+        }
+    }
+    // A cv above 0 spreads them; the same cv and seed, the same statistics.
+    let spread = |cv: &str| {
+        json(&[
+            "population",
+            "--subjects",
+            "40",
+            "--cv",
+            cv,
+            "--model",
+            "thesis-9dof",
+            "--json",
+        ])
+    };
+    let (a, b) = (spread("0.02"), spread("0.1"));
+    assert!(numbers(&a["spread_cv"]).iter().all(|cv| *cv == 0.02), "{a}");
+    let sd = |v: &Value| v["modes"][0]["std_dev_hz"].as_f64().unwrap();
+    assert!(0.0 < sd(&a) && sd(&a) < sd(&b), "{} {}", sd(&a), sd(&b));
+    assert_eq!(spread("0.02"), a);
+    // The same name is refused the same way as by `anthropometry`.
+    let o = humanvib(&["population", "--preset", "nobody", "--subjects", "2"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+/// A subject with every dimension doubled has every semi-axis doubled (with the girth radii
+/// unrounded), so masses x 8 (a b c) and stiffnesses x 2 (pi E a b / (c I)): the 9-DOF
+/// model, whose stiffness is all springs, has omega^2 / 4, every frequency halved.
+#[test]
+fn population_file_of_a_subject_twice_the_size_halves_the_frequencies() {
+    let preset = include_str!("../examples/subjects/indian-male-50.toml");
+    let doubled: String = preset
+        .lines()
+        .map(|line| {
+            let (Some(key), Some(rest)) = (line.split(" = ").next(), line.split(" = ").nth(1))
+            else {
+                return format!("{line}\n");
+            };
+            if !key.starts_with('L') {
+                return format!("{line}\n");
+            }
+            let value: f64 = rest
+                .split('#')
+                .next()
+                .unwrap()
+                .trim()
+                .parse()
+                .expect("a dimension in cm");
+            format!("{key} = {}\n", 2.0 * value)
+        })
+        .collect::<String>()
+        .replace("name = \"indian-male-50\"", "name = \"twice\"");
+    assert_eq!(doubled.matches("\nL").count(), 33, "{doubled}");
+    let file = scratch("twice.toml", &doubled);
+    let base = json(&["anthropometry", "--girth-radii", "exact", "--json"]);
+    let want = numbers(&base["models"]["thesis-9dof"]["frequencies_hz"]);
+    let got = identical_population(&[
+        "--cv",
+        "0",
+        "--file",
+        file.to_str().unwrap(),
+        "--girth-radii",
+        "exact",
+        "--model",
+        "thesis-9dof",
+    ]);
+    for (g, w) in got.iter().zip(&want) {
+        assert_rel(*g, w / 2.0, 1e-10, "doubled subject");
+    }
+    // --file and --preset name the subject twice: a usage error.
+    let o = humanvib(&[
+        "population",
+        "--file",
+        file.to_str().unwrap(),
+        "--preset",
+        "indian-male-50",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+// ---- exit status 1 ----
+
+/// Standard output that cannot be written (a full disk: /dev/full) is exit status 1 with
+/// the reason on standard error; a path given with `--out` that cannot be written is 2.
+#[test]
+fn an_error_writing_standard_output_exits_1() {
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(["list", "--json"])
+        .stdout(full)
+        .stderr(Stdio::piped())
+        .output()
+        .expect("the binary runs");
+    assert_eq!(o.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("cannot write the output"), "{stderr}");
+    let out = scratch("a-file", "not a directory").join("m.json");
+    let o = humanvib(&["matrices", "thesis-9dof", "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+// ---- list --json ----
+
+/// Every built-in model is listed, no other, in the library's order, with its own DOF,
+/// coordinates and description.
+#[test]
+fn list_json_names_every_builtin_model() {
+    let v = json(&["list", "--json"]);
+    let listed: Vec<&str> = v
+        .as_array()
+        .expect("an array")
+        .iter()
+        .map(|m| m["name"].as_str().expect("a name"))
+        .collect();
+    assert_eq!(listed, humanvib_models::names());
+    for (m, model) in v.as_array().unwrap().iter().zip(humanvib_models::builtin()) {
+        let info = model.info();
+        assert_eq!(m["dof"], info.coordinates.len(), "{}", info.name);
+        let coordinates: Vec<&str> = m["coordinates"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_str().unwrap())
+            .collect();
+        assert_eq!(coordinates, info.coordinates, "{}", info.name);
+        // The listing joins the description's lines into one.
+        assert_eq!(
+            m["description"],
+            info.description.replace('\n', " "),
+            "{}",
+            info.name
+        );
+    }
+    // And the text form lists the same names, one line each.
+    let text = ok(&["list"]);
+    for name in humanvib_models::names() {
+        assert_eq!(
+            text.lines()
+                .filter(|l| l.split_whitespace().next() == Some(name))
+                .count(),
+            1,
+            "{name}: {text}"
+        );
+    }
+}
