@@ -101,7 +101,7 @@ fn write_frf_csv(out: &mut dyn Write, json: &FrfJson) -> Result<(), CliError> {
     write_csv(
         out,
         "frequency_hz,magnitude,phase_deg",
-        &[&json.frequency_hz, &json.magnitude, &json.phase_deg],
+        &[json.frequency_hz, &json.magnitude, &json.phase_deg],
     )
 }
 

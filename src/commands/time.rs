@@ -201,10 +201,10 @@ fn write_time_csv(out: &mut dyn Write, json: &TimeJson) -> Result<(), CliError> 
         out,
         "time_s,input_m_s2,displacement_m,acceleration_m_s2",
         &[
-            &json.time_s,
-            &json.input_m_s2,
-            &json.displacement_m,
-            &json.acceleration_m_s2,
+            json.time_s,
+            json.input_m_s2,
+            json.displacement_m,
+            json.acceleration_m_s2,
         ],
     )
 }
