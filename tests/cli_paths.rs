@@ -9,10 +9,9 @@ mod common;
 use common::{humanvib, json, ok};
 
 use std::f64::consts::TAU;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-use humanvib::Model;
 use serde_json::Value;
 
 fn numbers(v: &Value) -> Vec<f64> {
@@ -81,7 +80,7 @@ fn transmissibility(f_hz: f64, c: f64) -> f64 {
     ((1.0 + d) / ((1.0 - r * r).powi(2) + d)).sqrt()
 }
 
-fn sway_frf(model: &PathBuf, axis: &str, damping: &str) -> (Vec<f64>, Vec<f64>) {
+fn sway_frf(model: &Path, axis: &str, damping: &str) -> (Vec<f64>, Vec<f64>) {
     let v = json(&[
         "frf",
         model.to_str().unwrap(),
