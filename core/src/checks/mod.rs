@@ -2,9 +2,9 @@
 //!
 //! These checks run in the compiler (as errors on the culprit's span) and again at run time
 //! whenever a model is linearized for other parameter values (as `Err`). Each file checks
-//! one property: [`statics`] that the matrices are finite, the springs act, the dampers
-//! dissipate and the operating point is an equilibrium; [`mass`] that M is positive
-//! definite; [`stability`] that no mode has negative or (unless allowed) zero stiffness.
+//! one property: `statics` that the matrices are finite, the springs act, the dampers
+//! dissipate and the operating point is an equilibrium; `mass` that M is positive
+//! definite; `stability` that no mode has negative or (unless allowed) zero stiffness.
 
 mod mass;
 mod stability;

@@ -2,7 +2,7 @@
 //!
 //! An ordinary library, so that every stage is tested on its own and can run at run time too
 //! (model files). [`pipeline`] runs the stages in order, each pushing what it finds into one
-//! [`Diagnostics`](diagnostics::Diagnostics) collector:
+//! [`diagnostics::Diagnostics`] collector:
 //!
 //! 1. [`parse`]: tokens -> syntax tree ([`ast`], units in SI by [`units`]);
 //! 2. [`family`]: the options, and for each combination of their values the variant's items;
