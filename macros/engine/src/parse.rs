@@ -114,6 +114,8 @@ fn model_decl(input: ParseStream, errs: &mut Diagnostics) -> syn::Result<ModelAs
     syn::braced!(body in input);
     if !input.is_empty() {
         errs.syntax(input.error("one model per `human_model!`; nothing may follow its `}`"));
+        // Consumed, so that the parser's own "unexpected token" does not repeat the error.
+        let _rest: TokenStream = input.parse()?;
     }
     let mut m = ModelAst {
         doc,
