@@ -39,6 +39,7 @@ mod system;
 
 pub use humanvib_engine::CoordinateKind;
 pub use humanvib_engine::checks::Diagnostic;
+pub use humanvib_engine::description::{self, Description};
 pub use humanvib_engine::{Energies, State};
 pub use humanvib_macros::human_model;
 pub use system::{LinearSystem, MassStiffness, Model, ModelError, ModelInfo};

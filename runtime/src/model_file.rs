@@ -31,11 +31,15 @@ use std::fmt;
 pub struct FileModel {
     info: &'static ModelInfo,
     system: LinearSystem,
+    description: crate::Description,
 }
 
 impl Model for FileModel {
     fn info(&self) -> &'static ModelInfo {
         self.info
+    }
+    fn describe(&self) -> crate::Description {
+        self.description.clone()
     }
     fn linear_system(&self) -> LinearSystem {
         self.system.clone()
@@ -132,6 +136,7 @@ fn file_model(c: &Compiled) -> FileModel {
     let l = c.linearization.clone();
     FileModel {
         info,
+        description: c.description.clone(),
         system: LinearSystem {
             info: *info,
             mass: l.mass,

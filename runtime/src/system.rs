@@ -47,6 +47,8 @@ impl ModelInfo {
 pub trait Model {
     /// Names, coordinates and supports.
     fn info(&self) -> &'static ModelInfo;
+    /// Its bodies, springs, dampers and supports, where they sit and what they join.
+    fn describe(&self) -> crate::Description;
     /// The matrices computed at compile time.
     fn linear_system(&self) -> LinearSystem;
     /// The same matrices computed at run time from the default parameters, through the

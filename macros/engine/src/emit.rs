@@ -248,6 +248,10 @@ pub fn emit_family(f: &crate::Family) -> TokenStream {
     let mut out = TokenStream::new();
     for m in &f.members {
         out.extend(emit(&m.model, &m.vis, &m.linearization));
+        out.extend(crate::emit_description::emit(
+            &m.model.type_name,
+            &m.description,
+        ));
     }
     if f.has_options {
         let ty = &f.ident;
@@ -531,6 +535,7 @@ pub fn emit(model: &Model, vis: &syn::Visibility, lin: &Linearization) -> TokenS
             fn info(&self) -> &'static ::humanvib::ModelInfo {
                 &#ty::INFO
             }
+            fn describe(&self) -> ::humanvib::Description { #ty::describe() }
             fn linear_system(&self) -> ::humanvib::LinearSystem {
                 ::humanvib::LinearSystem::from_constants(
                     &#ty::INFO,

@@ -8,7 +8,10 @@
 
 pub mod ast;
 pub mod checks;
+pub mod describe;
+pub mod description;
 pub mod emit;
+mod emit_description;
 pub mod eval;
 pub mod family;
 pub mod linearize;
@@ -39,6 +42,8 @@ pub struct Compiled {
     pub linearization: Linearization,
     /// Visibility of the generated items.
     pub vis: syn::Visibility,
+    /// Its bodies, springs, dampers and supports, for drawing it.
+    pub description: description::Description,
 }
 
 /// Every variant of a declaration (one, for a declaration without options).
@@ -113,6 +118,7 @@ pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
                             model: m,
                             linearization: lin.clone(),
                             vis: ast.vis.clone(),
+                            description: describe::describe(&selected, &model),
                         },
                     ));
                 }

@@ -8,6 +8,9 @@
 //! places the known bodies (the thesis's seated family, Fairley and Griffin's model); any
 //! other model gets a generic stacked layout.
 
+// Drawn from the model's own description; unused until the report switches to it.
+#[allow(dead_code)]
+pub mod described;
 mod standing;
 
 use std::fmt::Write as _;
