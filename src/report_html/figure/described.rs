@@ -166,7 +166,7 @@ impl Described {
         for s in &self.layout.supports {
             match *s {
                 Shape::Level { z, x0, x1 } => {
-                    add(x0 - 0.03, z - 0.08);
+                    add(x0 - 0.15, z - 0.08);
                     add(x1 + 0.25, z);
                 }
                 Shape::Wall { x, z0, z1 } => {

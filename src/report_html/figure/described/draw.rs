@@ -113,17 +113,24 @@ impl Described {
     ) -> Ends {
         match (shape, c) {
             (Shape::Level { z, .. }, Component::X) => {
-                // A post standing on the level with a hatched stop at the body's height.
-                let x = a.0 + 0.2;
+                // A post standing on the level with a hatched stop at the body's height, on
+                // the side clear of the other bodies.
+                let crowded = self
+                    .layout
+                    .centres
+                    .iter()
+                    .any(|c| c.0 > a.0 + 1e-3 && c.0 < a.0 + 0.35 && (c.1 - a.1).abs() < 0.05);
+                let side = if crowded { -1.0 } else { 1.0 };
+                let x = a.0 + side * 0.2;
                 stub_line(s, view, (x, z), (x, a.1 - 0.05));
                 hatched(
                     s,
                     view.px((x, a.1 + 0.05)),
                     view.px((x, a.1 - 0.05)),
-                    (1.0, 0.0),
+                    (side, 0.0),
                 );
                 Ends {
-                    p: (a.0 + ra, a.1),
+                    p: (a.0 + side * ra, a.1),
                     q: (x, a.1),
                     stubs: Vec::new(),
                 }

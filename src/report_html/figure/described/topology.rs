@@ -62,9 +62,7 @@ impl Layout {
     pub fn new(d: &Description) -> Layout {
         let n = d.bodies.len();
         let real: Vec<Point> = d.bodies.iter().map(|b| (b.x, b.z)).collect();
-        let free: Vec<usize> = (0..n)
-            .filter(|&i| d.bodies[i].joint.is_none() && d.bodies[i].support.is_none())
-            .collect();
+        let free: Vec<usize> = (0..n).filter(|&i| d.bodies[i].joint.is_none()).collect();
         let coincide = free.iter().enumerate().any(|(k, &i)| {
             free[k + 1..]
                 .iter()
