@@ -72,14 +72,8 @@ pub fn describe(ast: &ModelAst, model: &Model) -> Description {
     let supports: Vec<String> = model.supports.iter().map(|s| s.name.clone()).collect();
     let mut bodies = bodies(model);
     for j in ast::items(&ast.joints) {
-        let child = model
-            .bodies
-            .iter()
-            .position(|b| b.id.name == j.child.to_string());
-        let coordinate = model
-            .coords
-            .iter()
-            .position(|c| c.id.name == j.coord.to_string());
+        let child = model.bodies.iter().position(|b| j.child == b.id.name);
+        let coordinate = model.coords.iter().position(|c| j.coord == c.id.name);
         let parent = anchor(model, &j.parent.to_string());
         let (Some(child), Some(coordinate), Some(parent)) = (child, coordinate, parent) else {
             continue;
@@ -219,11 +213,7 @@ fn collect_reads(model: &Model, e: &Expr, out: &mut Vec<Read>) {
             }
         }
         Expr::Name(name) => {
-            if let Some(k) = model
-                .coords
-                .iter()
-                .position(|c| c.id.name == name.to_string())
-            {
+            if let Some(k) = model.coords.iter().position(|c| *name == c.id.name) {
                 let read = Read::Coordinate(k);
                 if !out.contains(&read) {
                     out.push(read);
