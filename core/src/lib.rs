@@ -9,6 +9,7 @@
 
 pub mod checks;
 pub mod coordinate;
+pub mod description;
 pub mod energies;
 pub mod linalg;
 pub mod linearize;

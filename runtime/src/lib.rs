@@ -39,6 +39,7 @@ pub mod state_space;
 mod system;
 
 pub use humanvib_core::checks::Diagnostic;
+pub use humanvib_core::description::{self, Description};
 pub use humanvib_core::{CoordinateKind, Matrices};
 pub use humanvib_macros::human_model;
 /// The matrix library of every matrix here (`DMatrix`), and of the constants generated

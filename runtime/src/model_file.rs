@@ -31,11 +31,15 @@ use std::fmt;
 pub struct FileModel {
     info: &'static ModelInfo,
     system: LinearSystem,
+    description: crate::Description,
 }
 
 impl Model for FileModel {
     fn info(&self) -> &'static ModelInfo {
         self.info
+    }
+    fn describe(&self) -> crate::Description {
+        self.description.clone()
     }
     fn linear_system(&self) -> LinearSystem {
         self.system.clone()
@@ -131,6 +135,7 @@ fn file_model(c: &Compiled) -> FileModel {
     }));
     FileModel {
         info,
+        description: c.description.clone(),
         system: LinearSystem::from_linearization(info, c.linearization.clone()),
     }
 }

@@ -18,8 +18,11 @@
 
 pub mod ast;
 pub use humanvib_core::checks;
+pub mod describe;
+pub use humanvib_core::description;
 pub mod diagnostics;
 pub mod emit;
+mod emit_description;
 pub mod eval;
 pub mod family;
 pub mod linearize;
@@ -56,6 +59,8 @@ pub struct Compiled {
     /// specialize, or when the pipeline stopped at the checks ([`Goal::Check`]). Emitted
     /// code without it falls back to the full linearization.
     pub mass_stiffness: Option<MassStiffnessCode>,
+    /// Its bodies, springs, dampers and supports, for drawing it.
+    pub description: description::Description,
 }
 
 /// Every variant of a declaration (one, for a declaration without options).
@@ -114,6 +119,7 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
             Goal::Check => None,
             Goal::Emit => specialize::mass_stiffness_code(&model),
         };
+        let description = describe::describe(&selected, &model);
         for (ty, public, desc, rank) in &c.names {
             let mut m = model.clone();
             m.type_name = ty.to_string();
@@ -124,6 +130,7 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
                 linearization: lin.clone(),
                 vis: ast.vis.clone(),
                 mass_stiffness: mass_stiffness.clone(),
+                description: description.clone(),
             };
             members.push((*rank, compiled));
         }

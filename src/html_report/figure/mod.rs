@@ -10,6 +10,10 @@
 //! stacked layout. The drawing itself is shared: [`svg`] assembles the two pictures from
 //! [`spring`], [`support`] and [`view`], at the positions [`geometry`] computes.
 
+// Drawn from the model's own description; the report switches to it once it draws the built-in
+// models as clearly as their layouts do (its tests draw every built-in and a user file now).
+#[allow(dead_code)]
+pub mod described;
 mod geometry;
 mod layout;
 mod parts;

@@ -136,7 +136,7 @@ impl Figure {
 }
 
 /// A spring's zigzag from `p` to `q` (pixels).
-fn zigzag(s: &mut String, p: (f64, f64), q: (f64, f64)) {
+pub(super) fn zigzag(s: &mut String, p: (f64, f64), q: (f64, f64)) {
     let length = (q.0 - p.0).hypot(q.1 - p.1);
     let (ux, uy) = unit((q.0 - p.0, q.1 - p.1));
     let (nx, ny) = (-uy, ux);
@@ -159,7 +159,7 @@ fn zigzag(s: &mut String, p: (f64, f64), q: (f64, f64)) {
 }
 
 /// A dashpot from `p` to `q` (pixels): a rod with a piston into a cylinder.
-fn dashpot(s: &mut String, p: (f64, f64), q: (f64, f64)) {
+pub(super) fn dashpot(s: &mut String, p: (f64, f64), q: (f64, f64)) {
     let length = (q.0 - p.0).hypot(q.1 - p.1);
     let (ux, uy) = unit((q.0 - p.0, q.1 - p.1));
     let (nx, ny) = (-uy, ux);

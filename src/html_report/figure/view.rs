@@ -13,7 +13,7 @@ pub(super) struct View {
     x0: f64,
     z1: f64,
     width: f64,
-    height: f64,
+    pub(super) height: f64,
 }
 
 impl View {

@@ -24,6 +24,10 @@ pub fn emit_family(f: &Family) -> TokenStream {
     let mut out = TokenStream::new();
     for m in &f.members {
         out.extend(emit(m));
+        out.extend(crate::emit_description::emit(
+            &m.model.type_name,
+            &m.description,
+        ));
     }
     if f.has_options {
         let ty = &f.ident;

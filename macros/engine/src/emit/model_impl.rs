@@ -12,6 +12,7 @@ pub(super) fn items(names: &Names) -> TokenStream {
             fn info(&self) -> &'static ::humanvib::ModelInfo {
                 &#ty::INFO
             }
+            fn describe(&self) -> ::humanvib::Description { #ty::describe() }
             fn linear_system(&self) -> ::humanvib::LinearSystem {
                 ::humanvib::__private::linear_system_from_constants(
                     &#ty::INFO,
