@@ -247,9 +247,9 @@ fn stiffness_rows_hold_within_0_17_percent() {
     assert_eq!(checked, 30 + 28 + 13);
 }
 
-/// Table 3.7 and 4.3, row by row. The summary's "within 0.12 %" does not hold: m5 is
-/// -0.124 % and m7 (= M6 + M7) +0.185 %, the lower arms' Table 3.2 difference; every row is
-/// within the 0.19 % of the Table 3.2 masses it sums, except the two printed m4 values that
+/// Table 3.7 and 4.3, row by row, within the summary's 0.19 % (m5 is -0.124 % and
+/// m7 (= M6 + M7) +0.185 %, the lower arms' Table 3.2 difference): every row is within the
+/// 0.19 % of the Table 3.2 masses it sums, except the two printed m4 values that
 /// contradict their own formulas (+42.761 % and -29.595 %).
 #[test]
 fn model_mass_rows_hold() {
