@@ -1,7 +1,7 @@
 //! A model's own description: its bodies, where they sit and how they move with the
 //! coordinates, which bodies and supports each spring and damper joins, and its supports.
 //!
-//! Plain data (no syn, no quote), computed by the engine ([`crate::describe`]) and handed to
+//! Plain data (no syn, no quote), computed by the engine (`humanvib_engine::describe`) and handed to
 //! run time by generated code and model files alike, so that a report can draw any model,
 //! a user's included, from what the model file says rather than from tables of names.
 
