@@ -8,6 +8,9 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 
+mod common;
+use common::{humanvib, json, numbers, ok};
+
 /// Thesis Table 3.7: legs, pelvis, central torso, upper torso with the arms, head (kg).
 const M1: f64 = 18.13;
 const M2: f64 = 8.06;
@@ -36,44 +39,12 @@ const KEYS: [&str; 6] = [
     "mode_shapes",
 ];
 
-fn humanvib(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_humanvib"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).expect("stdout is UTF-8")
 }
 
 fn stderr(o: &Output) -> String {
     String::from_utf8(o.stderr.clone()).expect("stderr is UTF-8")
-}
-
-/// Runs and expects success.
-fn ok(args: &[&str]) -> String {
-    let o = humanvib(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {:?}\n{}",
-        o.status,
-        stderr(&o)
-    );
-    stdout(&o)
-}
-
-/// Parses the whole stdout as one JSON value (trailing text would fail).
-fn json(args: &[&str]) -> Value {
-    serde_json::from_str(&ok(args)).expect("stdout is exactly one JSON value")
-}
-
-fn numbers(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("an array")
-        .iter()
-        .map(|x| x.as_f64().expect("a number"))
-        .collect()
 }
 
 fn matrix(v: &Value) -> Vec<Vec<f64>> {

@@ -6,21 +6,13 @@
 //! written, and `list --json` naming exactly the built-in models of `humanvib_models`.
 
 mod common;
-use common::{humanvib, json, ok};
+use common::{humanvib, json, numbers, ok};
 
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 use serde_json::Value;
-
-fn numbers(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("an array")
-        .iter()
-        .map(|x| x.as_f64().expect("a number"))
-        .collect()
-}
 
 #[track_caller]
 fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {

@@ -2,11 +2,9 @@
 //! from ISO 2631-1's Table 3, not from the program's own output.
 
 mod common;
-use common::{humanvib, json, ok};
+use common::{humanvib, json, numbers, ok};
 
 use std::f64::consts::TAU;
-
-use serde_json::Value;
 
 /// Fairley and Griffin (1989): 45.6 kg on k, c to the seat (5 Hz, zeta = 0.475), plus
 /// 6 kg riding rigidly on the seat.
@@ -14,14 +12,6 @@ const FG: &str = "fairley-griffin-1989";
 const F_N: f64 = 5.0;
 const ZETA: f64 = 0.475;
 const TOTAL_MASS: f64 = 45.6 + 6.0;
-
-fn numbers(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .expect("an array")
-        .iter()
-        .map(|x| x.as_f64().expect("a number"))
-        .collect()
-}
 
 fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {
     assert!(

@@ -28,3 +28,13 @@ pub fn ok(args: &[&str]) -> String {
 pub fn json(args: &[&str]) -> Value {
     serde_json::from_str(&ok(args)).expect("stdout is exactly one JSON value")
 }
+
+/// The numbers of a JSON array.
+#[allow(dead_code)] // each test binary compiles this module; not all of them read arrays
+pub fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
