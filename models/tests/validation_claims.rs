@@ -180,6 +180,26 @@ fn table_3_2_rows_hold() {
     }
 }
 
+/// A row of Table 3.3 or 3.4 (name, segment or joint, then printed, computed and difference
+/// for the vertical and then the horizontal stiffness, kN/m): both hold within 0.17 %.
+/// Returns the number of cells checked.
+fn vertical_and_horizontal_hold(row: &[String], vertical: f64, horizontal: f64) -> usize {
+    for (what, printed, computed, cell, diff) in [
+        ("v", &row[2], vertical, &row[3], &row[4]),
+        ("h", &row[5], horizontal, &row[6], &row[7]),
+    ] {
+        let r = holds(
+            &format!("{}{what}", row[0]),
+            number(printed),
+            computed / 1e3,
+            cell,
+            diff,
+        );
+        assert!(r.abs() < 0.17, "{}{what}: {r:+.3} %", row[0]);
+    }
+    2
+}
+
 /// Tables 3.3, 3.4 and 3.6; the summary: within 0.17 % everywhere.
 #[test]
 fn stiffness_rows_hold_within_0_17_percent() {
@@ -190,37 +210,11 @@ fn stiffness_rows_hold_within_0_17_percent() {
         let s = Segment::from_number(number(&row[0][1..]) as usize).expect("S1 ... S15");
         assert_eq!(row[1], s.name());
         let p = c.segment(s);
-        for (what, printed, computed, cell, diff) in [
-            ("v", &row[2], p.sv_n_per_m, &row[3], &row[4]),
-            ("h", &row[5], p.sh_n_per_m, &row[6], &row[7]),
-        ] {
-            let r = holds(
-                &format!("{}{what}", row[0]),
-                number(printed),
-                computed / 1e3,
-                cell,
-                diff,
-            );
-            assert!(r.abs() < 0.17, "{}{what}: {r:+.3} %", row[0]);
-            checked += 1;
-        }
+        checked += vertical_and_horizontal_hold(&row, p.sv_n_per_m, p.sh_n_per_m);
     }
     for row in table(&t, "Table 3.4") {
         let j = c.joint_spring(&row[0]).expect("K1 ... K14");
-        for (what, printed, computed, cell, diff) in [
-            ("v", &row[2], j.vertical_n_per_m, &row[3], &row[4]),
-            ("h", &row[5], j.horizontal_n_per_m, &row[6], &row[7]),
-        ] {
-            let r = holds(
-                &format!("{}{what}", row[0]),
-                number(printed),
-                computed / 1e3,
-                cell,
-                diff,
-            );
-            assert!(r.abs() < 0.17, "{}{what}: {r:+.3} %", row[0]);
-            checked += 1;
-        }
+        checked += vertical_and_horizontal_hold(&row, j.vertical_n_per_m, j.horizontal_n_per_m);
     }
     let k = c.model_springs;
     for row in table(&t, "Table 3.6") {
