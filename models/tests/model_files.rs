@@ -1,5 +1,6 @@
 //! The model files in `examples/models/` and the built-in models compiled from them by the
-//! macro are one source of truth: the run-time loader gives the same matrices, bit for bit.
+//! macro are one source of truth: the run-time loader gives the same matrices, bit for bit,
+//! and the same description.
 
 use humanvib::Model;
 use humanvib::model_file::load_file;
@@ -28,6 +29,11 @@ fn every_builtin_model_equals_its_model_file() {
             .find(|m| m.info().name == name)
             .unwrap_or_else(|| panic!("built-in `{name}` is in no model file"));
         assert_eq!(b.linear_system(), f.linear_system(), "{name}");
+        // The generated description travels as text; the file's is the engine's own.
+        // Compared through Debug so that a NaN placement compares equal to itself.
+        let (generated, read) = (b.describe(), f.describe());
+        assert!(!generated.bodies.is_empty(), "{name}");
+        assert_eq!(format!("{generated:?}"), format!("{read:?}"), "{name}");
     }
 }
 

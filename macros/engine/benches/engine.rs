@@ -14,8 +14,7 @@ use criterion::{
 };
 use humanvib_engine::diagnostics::Diagnostics;
 use humanvib_engine::linearize::TapeEnergies;
-use humanvib_engine::model::Model;
-use humanvib_engine::{CoordinateKind, Linearization, checks, compile, linearize, parse, resolve};
+use humanvib_engine::{compile, describe, linearize, parse, resolve, run_checks};
 use proc_macro2::TokenStream;
 use std::hint::black_box;
 use std::time::Duration;
@@ -71,20 +70,6 @@ const THESIS_11DOF: &str = r#"
 
 fn tokens(text: &str) -> TokenStream {
     text.parse().expect("the model text tokenizes")
-}
-
-/// Runs the checks as `compile` does (names borrowed from the model).
-fn run_checks(model: &Model, lin: &Linearization) -> Vec<checks::Diagnostic> {
-    let coords: Vec<&str> = model.coords.iter().map(|c| c.id.name.as_str()).collect();
-    let kinds: Vec<CoordinateKind> = model.coords.iter().map(|c| c.kind).collect();
-    let springs: Vec<&str> = model.springs.iter().map(|s| s.id.name.as_str()).collect();
-    let names = checks::Names {
-        coordinates: &coords,
-        kinds: &kinds,
-        springs: &springs,
-        allow_free_modes: model.allow_free_modes,
-    };
-    checks::check(lin, &names)
 }
 
 /// Short runs, so that the whole bench takes a few minutes; `slow` (tens of ms per
@@ -151,6 +136,9 @@ fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream, slow: bo
     });
     g.bench_function(BenchmarkId::new("check", id), |b| {
         b.iter(|| run_checks(black_box(&model), black_box(&lin)))
+    });
+    g.bench_function(BenchmarkId::new("describe", id), |b| {
+        b.iter(|| describe::describe(black_box(&ast), black_box(&model)))
     });
     g.finish();
 }

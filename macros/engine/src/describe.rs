@@ -8,7 +8,7 @@ use crate::description::{
     Anchor, BodyDescription, BodyKind, Component, Description, ElementDescription, ElementKind,
     JointDescription, JointKind, Read,
 };
-use crate::eval::{State, Val, eval, eval_constants};
+use crate::eval::{State, Val, eval};
 use crate::model::{Element, Model};
 use crate::tape::NodeId;
 use crate::units::Dim;
@@ -70,7 +70,27 @@ fn derivatives(model: &Model, roots: &[NodeId]) -> Vec<Derivatives> {
 /// variant's choices made (its joints and stretches name what the model holds).
 pub fn describe(ast: &ModelAst, model: &Model) -> Description {
     let supports: Vec<String> = model.supports.iter().map(|s| s.name.clone()).collect();
-    let mut bodies = bodies(model);
+    // Every root the description reads, in one pass over the tape: per body its placement,
+    // mass and inertia; per element its stretch and constant.
+    let body_roots = model
+        .bodies
+        .iter()
+        .flat_map(|b| [b.x, b.z, b.angle, b.mass, b.inertia.unwrap_or(b.mass)]);
+    let element_roots = |es: &[Element]| {
+        es.iter()
+            .flat_map(|e| [e.stretch, e.constant])
+            .collect::<Vec<_>>()
+    };
+    let roots: Vec<NodeId> = body_roots
+        .chain(element_roots(&model.springs))
+        .chain(element_roots(&model.dampers))
+        .collect();
+    let mut values = derivatives(model, &roots).into_iter();
+    let mut take = |k: usize| values.by_ref().take(k).collect::<Vec<_>>();
+    let placed = take(5 * model.bodies.len());
+    let springs = take(2 * model.springs.len());
+    let dampers = take(2 * model.dampers.len());
+    let mut bodies = bodies(model, &placed);
     for j in ast::items(&ast.joints) {
         let child = model.bodies.iter().position(|b| j.child == b.id.name);
         let coordinate = model.coords.iter().position(|c| j.coord == c.id.name);
@@ -100,43 +120,37 @@ pub fn describe(ast: &ModelAst, model: &Model) -> Description {
     }
     Description {
         bodies,
-        springs: elements(model, &model.springs, ast::items(&ast.springs).collect()),
-        dampers: elements(model, &model.dampers, ast::items(&ast.dampers).collect()),
+        springs: elements(model, &model.springs, springs, &ast.springs),
+        dampers: elements(model, &model.dampers, dampers, &ast.dampers),
         supports,
     }
 }
 
-/// The bodies' masses, kinds and placements; joints are filled in by the caller.
-fn bodies(model: &Model) -> Vec<BodyDescription> {
-    let roots: Vec<NodeId> = model
-        .bodies
-        .iter()
-        .flat_map(|b| [b.x, b.z, b.angle])
-        .collect();
-    let placed = derivatives(model, &roots);
-    let params: Vec<f64> = model.params.iter().map(|p| p.si).collect();
+/// The bodies' masses, kinds and placements, from their five roots each (x, z, angle,
+/// mass, inertia); joints are filled in by the caller.
+fn bodies(model: &Model, placed: &[Derivatives]) -> Vec<BodyDescription> {
     model
         .bodies
         .iter()
-        .zip(placed.chunks(3))
+        .zip(placed.chunks(5))
         .map(|(b, p)| {
-            let mut constants = eval_constants(&model.tape, &params, &[b.mass]);
             let kind = match b.inertia {
-                Some(i) => BodyKind::Rigid {
-                    inertia: eval_constants(&model.tape, &params, &[i])[0],
+                Some(_) => BodyKind::Rigid {
+                    inertia: p[4].value,
                 },
                 None => BodyKind::Point,
             };
             // Moved by no coordinate but by a support's displacement: resting on it.
-            let still = p.iter().all(|d| d.q.iter().all(|&g| g == 0.0));
-            let support = p
+            let placement = &p[..3];
+            let still = placement.iter().all(|d| d.q.iter().all(|&g| g == 0.0));
+            let support = placement
                 .iter()
                 .find_map(|d| d.u.iter().position(|&g| g != 0.0))
                 .filter(|_| still)
                 .map(|k| k / 2);
             BodyDescription {
                 name: b.id.name.clone(),
-                mass: constants.remove(0),
+                mass: p[3].value,
                 kind,
                 x: p[0].value,
                 z: p[1].value,
@@ -158,22 +172,21 @@ fn anchor(model: &Model, name: &str) -> Option<Anchor> {
     support.map(Anchor::Support).or(body.map(Anchor::Body))
 }
 
-/// The springs or dampers of the model, with what their stretches (as declared) read.
+/// The springs or dampers of the model, from their two roots each (stretch, constant), with
+/// what their stretches (as declared) read.
 fn elements(
     model: &Model,
     resolved: &[Element],
-    decls: Vec<&ast::ElementDecl>,
+    values: Vec<Derivatives>,
+    decls: &[ast::Guarded<ast::ElementDecl>],
 ) -> Vec<ElementDescription> {
-    let roots: Vec<NodeId> = resolved.iter().map(|e| e.stretch).collect();
-    let stretches = derivatives(model, &roots);
-    let params: Vec<f64> = model.params.iter().map(|p| p.si).collect();
-    let constants: Vec<NodeId> = resolved.iter().map(|e| e.constant).collect();
-    let constants = eval_constants(&model.tape, &params, &constants);
+    let decls: Vec<&ast::ElementDecl> = ast::items(decls).collect();
+    let mut values = values.into_iter();
     resolved
         .iter()
-        .zip(stretches)
-        .zip(constants)
-        .map(|((e, d), constant)| {
+        .map(|e| {
+            let (stretch, constant) = (values.next(), values.next());
+            let (stretch, constant) = (stretch.expect("a stretch"), constant.expect("a constant"));
             let mut reads = Vec::new();
             if let Some(d) = decls.iter().find(|d| d.name == e.id.name) {
                 collect_reads(model, &d.stretch, &mut reads);
@@ -185,9 +198,9 @@ fn elements(
                 } else {
                     ElementKind::Translational
                 },
-                constant,
-                stretch: d.value,
-                gradient: d.q,
+                constant: constant.value,
+                stretch: stretch.value,
+                gradient: stretch.q,
                 reads,
             }
         })

@@ -146,8 +146,8 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
     })
 }
 
-/// The checks of one linearized model, each problem spanning its culprit.
-fn check(model: &model::Model, lin: &Linearization, cx: &mut Diagnostics) {
+/// The checks of one linearized model ([`checks::check`]), with the model's names.
+pub fn run_checks(model: &model::Model, lin: &Linearization) -> Vec<checks::Diagnostic> {
     let coords: Vec<&str> = model.coords.iter().map(|c| c.id.name.as_str()).collect();
     let kinds: Vec<CoordinateKind> = model.coords.iter().map(|c| c.kind).collect();
     let springs: Vec<&str> = model.springs.iter().map(|s| s.id.name.as_str()).collect();
@@ -157,7 +157,12 @@ fn check(model: &model::Model, lin: &Linearization, cx: &mut Diagnostics) {
         springs: &springs,
         allow_free_modes: model.allow_free_modes,
     };
-    for d in checks::check(lin, &names) {
+    checks::check(lin, &names)
+}
+
+/// The checks of one linearized model, each problem spanning its culprit.
+fn check(model: &model::Model, lin: &Linearization, cx: &mut Diagnostics) {
+    for d in run_checks(model, lin) {
         cx.push(diagnostics::from_check(model, d));
     }
 }
