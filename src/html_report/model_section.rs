@@ -35,7 +35,7 @@ pub fn model_page(model: &'static dyn Model) -> Result<ModelPage, ReportError> {
             source,
         })
     })?;
-    let figure = Figure::new(&system);
+    let figure = Figure::new(&model.describe());
     let plot = plot::transmissibility(&system, &format!("{}: head_z transmissibility", info.name))
         .map_err(|message| {
             ReportError(ErrorKind::Plot {
@@ -94,9 +94,6 @@ fn overview(info: &ModelInfo, system: &LinearSystem, figure: &Figure) -> String 
         caption.push_str("; dashpots: dampers beside the springs");
     }
     caption.push_str("; hatched lines: the supports.");
-    if !figure.known_layout {
-        caption.push_str(" A generic layout: this model's bodies are not in the drawing table.");
-    }
     let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
     s.push_str(&facts(system));
     s.push_str("</div>\n");

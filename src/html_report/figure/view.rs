@@ -4,7 +4,8 @@
 use std::fmt::Write as _;
 
 use super::super::markup::escape;
-use super::parts::Point;
+/// World coordinates, metres: `x` forward, `z` up.
+pub(super) type Point = (f64, f64);
 
 /// The mapping from world metres to SVG pixels.
 pub(super) struct View {

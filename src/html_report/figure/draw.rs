@@ -7,12 +7,12 @@ use std::fmt::Write as _;
 
 use humanvib::description::{Anchor, Component, ElementKind};
 
-use super::super::super::escape;
-use super::super::spring::{dashpot, zigzag};
-use super::super::support::hatched;
-use super::super::view::{View, stub_line, unit};
+use super::super::escape;
+use super::spring::{dashpot, zigzag};
+use super::support::hatched;
 use super::topology::{Point, Shape};
-use super::{Described, Drawn, Ends, LANES};
+use super::view::{View, stub_line, unit};
+use super::{Drawn, Ends, Figure, LANES};
 
 /// Distance from point `c` to the segment `p`-`q`.
 fn distance(c: Point, p: Point, q: Point) -> f64 {
@@ -31,7 +31,7 @@ fn near(a: Point, b: Point) -> bool {
     (a.0 - b.0).hypot(a.1 - b.1) < 1e-3
 }
 
-impl Described {
+impl Figure {
     /// The first lane whose segment from `a` to `b` crosses no other body and no element
     /// drawn before; `sideways` skips the straight line (an x element between stacked bodies).
     fn lane(
