@@ -127,23 +127,9 @@ const TABLE_3_6: [(&str, f64); 12] = [
 ];
 
 fn model_spring(c: &Chain, name: &str) -> f64 {
-    let k = c.model_springs;
-    match name {
-        "k34" => k.k34,
-        "k2h" => k.k2h,
-        "k21" => k.k21,
-        "k1h" => k.k1h,
-        "k54" => k.k54,
-        "k43" => k.k43,
-        "k32" => k.k32,
-        "k42" => k.k42,
-        "k2v" => k.k2v,
-        "k1v" => k.k1v,
-        "k4h" => k.k4h,
-        "k4v" => k.k4v,
-        "k8h" => k.k8h,
-        _ => panic!("no spring {name}"),
-    }
+    c.model_springs
+        .get(name)
+        .unwrap_or_else(|| panic!("no spring {name}"))
 }
 
 #[test]

@@ -2,29 +2,12 @@
 //! runs) against the compile-time constants (the engine's interpreter, when it compiles),
 //! and how the mass matrix follows a parameter.
 
+mod common;
+
+use common::{assert_matrix_rel, dm};
 use humanvib::{LinearSystem, Model};
 use humanvib_models::thesis::{Thesis9Dof, Thesis9DofParams, Thesis11Dof, Thesis11DofParams};
-use nalgebra::{DMatrix, SMatrix};
-
-fn dm<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> DMatrix<f64> {
-    DMatrix::from_column_slice(R, C, m.as_slice())
-}
-
-/// Entry by entry within `rel` of the larger magnitude (with a floor of `rel` times the
-/// largest entry of `want` for entries that are zero in one of them).
-fn assert_rel(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>, rel: f64) {
-    assert_eq!(got.shape(), want.shape(), "{what}: shape");
-    let floor = rel * want.amax();
-    for i in 0..want.nrows() {
-        for j in 0..want.ncols() {
-            let (a, b) = (got[(i, j)], want[(i, j)]);
-            assert!(
-                (a - b).abs() <= rel * a.abs().max(b.abs()) + floor * 1e-3,
-                "{what}[{i}, {j}]: {a} vs {b}"
-            );
-        }
-    }
-}
+use nalgebra::DMatrix;
 
 #[allow(clippy::too_many_arguments)]
 fn assert_same_system(
@@ -37,31 +20,47 @@ fn assert_same_system(
     sstiff: DMatrix<f64>,
     sdamp: DMatrix<f64>,
 ) {
-    assert_rel(&format!("{what} MASS"), &rt.mass, &mass, 1e-12);
-    assert_rel(
+    assert_matrix_rel(
+        &format!("{what} MASS"),
+        &rt.mass,
+        &mass,
+        1e-12,
+        1e-12 * 1e-3,
+    );
+    assert_matrix_rel(
         &format!("{what} STIFFNESS"),
         &rt.stiffness,
         &stiffness,
         1e-12,
+        1e-12 * 1e-3,
     );
-    assert_rel(&format!("{what} DAMPING"), &rt.damping, &damping, 1e-12);
-    assert_rel(
+    assert_matrix_rel(
+        &format!("{what} DAMPING"),
+        &rt.damping,
+        &damping,
+        1e-12,
+        1e-12 * 1e-3,
+    );
+    assert_matrix_rel(
         &format!("{what} SUPPORT_MASS"),
         &rt.support_mass,
         &smass,
         1e-12,
+        1e-12 * 1e-3,
     );
-    assert_rel(
+    assert_matrix_rel(
         &format!("{what} SUPPORT_STIFFNESS"),
         &rt.support_stiffness,
         &sstiff,
         1e-12,
+        1e-12 * 1e-3,
     );
-    assert_rel(
+    assert_matrix_rel(
         &format!("{what} SUPPORT_DAMPING"),
         &rt.support_damping,
         &sdamp,
         1e-12,
+        1e-12 * 1e-3,
     );
 }
 
@@ -81,8 +80,14 @@ fn default_9dof_linearize_equals_the_constants() {
     // The trait's two paths agree too.
     let ls = Thesis9Dof.linear_system();
     let ld = Thesis9Dof.linearize_default().unwrap();
-    assert_rel("9-DOF trait MASS", &ld.mass, &ls.mass, 1e-12);
-    assert_rel("9-DOF trait STIFFNESS", &ld.stiffness, &ls.stiffness, 1e-12);
+    assert_matrix_rel("9-DOF trait MASS", &ld.mass, &ls.mass, 1e-12, 1e-12 * 1e-3);
+    assert_matrix_rel(
+        "9-DOF trait STIFFNESS",
+        &ld.stiffness,
+        &ls.stiffness,
+        1e-12,
+        1e-12 * 1e-3,
+    );
     assert_eq!(rt.info, *Thesis9Dof.info());
 }
 
@@ -101,12 +106,13 @@ fn default_11dof_linearize_equals_the_constants() {
     );
     let ls = Thesis11Dof.linear_system();
     let ld = Thesis11Dof.linearize_default().unwrap();
-    assert_rel("11-DOF trait MASS", &ld.mass, &ls.mass, 1e-12);
-    assert_rel(
+    assert_matrix_rel("11-DOF trait MASS", &ld.mass, &ls.mass, 1e-12, 1e-12 * 1e-3);
+    assert_matrix_rel(
         "11-DOF trait STIFFNESS",
         &ld.stiffness,
         &ls.stiffness,
         1e-12,
+        1e-12 * 1e-3,
     );
     assert_eq!(rt.info, *Thesis11Dof.info());
 }
@@ -146,11 +152,12 @@ fn check_doubled_m4(
             );
         }
     }
-    assert_rel(
+    assert_matrix_rel(
         &format!("{what} K with m4 doubled"),
         &doubled.stiffness,
         &base.stiffness,
         1e-12,
+        1e-12 * 1e-3,
     );
 }
 

@@ -11,6 +11,9 @@
 //! from that, and the natural frequencies are solved here (Cholesky of M, then a symmetric
 //! eigen-solution of L^-1 K L^-T), not with humanvib's solver.
 
+mod common;
+
+use common::{assert_matrix_rel, dm};
 use humanvib::Model;
 use humanvib_models::thesis::{
     SeatedLumpedBackrest, SeatedLumpedBackrestDamped, SeatedLumpedBackrestParams, SeatedLumpedFree,
@@ -18,7 +21,7 @@ use humanvib_models::thesis::{
     SeatedPendulumBackrestDamped, SeatedPendulumFree, SeatedPendulumFreeDamped,
     SeatedPendulumFreeParams, Thesis9Dof, Thesis11Dof,
 };
-use nalgebra::{Cholesky, DMatrix, SMatrix, SymmetricEigen};
+use nalgebra::{Cholesky, DMatrix, SymmetricEigen};
 
 // Coordinates, in matrix order (th1, th2 with pendulum arms only).
 const Z1: usize = 0;
@@ -202,26 +205,6 @@ fn frequencies_hz(m: &DMatrix<f64>, k: &DMatrix<f64>) -> Vec<f64> {
     f
 }
 
-fn dm<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> DMatrix<f64> {
-    DMatrix::from_column_slice(R, C, m.as_slice())
-}
-
-/// Entry by entry within `rel` of the larger magnitude, with a floor of `rel` times the
-/// largest entry for entries that are zero in one of them.
-fn assert_matrix(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>, rel: f64) {
-    assert_eq!(got.shape(), want.shape(), "{what}: shape");
-    let floor = rel * want.amax();
-    for i in 0..want.nrows() {
-        for j in 0..want.ncols() {
-            let (a, b) = (got[(i, j)], want[(i, j)]);
-            assert!(
-                (a - b).abs() <= rel * a.abs().max(b.abs()) + floor,
-                "{what}[{i}, {j}]: {a} vs {b}"
-            );
-        }
-    }
-}
-
 /// A variant's matrices and frequencies against the hand-assembled ones.
 fn check_variant(what: &str, model: &dyn Model, arms: Arms, backrest: Backrest) {
     let sys = model.linear_system();
@@ -232,8 +215,14 @@ fn check_variant(what: &str, model: &dyn Model, arms: Arms, backrest: Backrest) 
     assert_eq!(sys.info.coordinates, coords, "{what}: coordinates");
     let m = mass(arms);
     let k = stiffness(arms, backrest);
-    assert_matrix(&format!("{what} MASS"), &sys.mass, &m, 1e-12);
-    assert_matrix(&format!("{what} STIFFNESS"), &sys.stiffness, &k, 1e-12);
+    assert_matrix_rel(&format!("{what} MASS"), &sys.mass, &m, 1e-12, 1e-12);
+    assert_matrix_rel(
+        &format!("{what} STIFFNESS"),
+        &sys.stiffness,
+        &k,
+        1e-12,
+        1e-12,
+    );
 
     let want = frequencies_hz(&m, &k);
     let got = sys.modes().expect("the variant's modes").frequencies_hz();
@@ -384,7 +373,7 @@ fn check_damped(what: &str, damped: &dyn Model, twin: &dyn Model, arms: Arms, ba
         "{what}: STIFFNESS differs from the undamped twin"
     );
     let c = spring_stiffness(arms, backrest) * BETA;
-    assert_matrix(&format!("{what} DAMPING"), &d.damping, &c, 1e-12);
+    assert_matrix_rel(&format!("{what} DAMPING"), &d.damping, &c, 1e-12, 1e-12);
     if arms == Arms::Pendulum {
         for i in 0..d.dof() {
             for th in [TH1, TH2] {
@@ -439,10 +428,11 @@ fn damped_variants_are_their_twins_with_stiffness_proportional_damping() {
 fn run_time_linearize_rechecks_values_and_matrices() {
     // The default values linearize to the compile-time constants.
     let sys = SeatedLumpedFreeParams::default().linearize().unwrap();
-    assert_matrix(
+    assert_matrix_rel(
         "seated-lumped-free run-time MASS",
         &sys.mass,
         &dm(&SeatedLumpedFree::MASS),
+        1e-12,
         1e-12,
     );
 

@@ -218,22 +218,9 @@ fn stiffness_rows_hold_within_0_17_percent() {
     }
     let k = c.model_springs;
     for row in table(&t, "Table 3.6") {
-        let computed = match row[0].as_str() {
-            "k34" => k.k34,
-            "k2h" => k.k2h,
-            "k21" => k.k21,
-            "k1h" => k.k1h,
-            "k54" => k.k54,
-            "k43" => k.k43,
-            "k32" => k.k32,
-            "k42" => k.k42,
-            "k2v" => k.k2v,
-            "k1v" => k.k1v,
-            "k4h" => k.k4h,
-            "k4v" => k.k4v,
-            "k8h" => k.k8h,
-            other => panic!("no spring `{other}`"),
-        };
+        let computed = k
+            .get(&row[0])
+            .unwrap_or_else(|| panic!("no spring `{}`", row[0]));
         let r = holds(&row[0], number(&row[2]), computed / 1e3, &row[3], &row[4]);
         assert!(r.abs() < 0.17, "{}: {r:+.3} %", row[0]);
         checked += 1;

@@ -99,18 +99,15 @@ pub fn inverse_cholesky_factor(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::samples::{close, positive_definite};
+    use crate::linalg::samples::{close, positive_definite, positive_definites};
 
     #[test]
     fn matches_nalgebra() {
-        for n in [1, 2, 6, 11, 30] {
-            for sparse in [true, false] {
-                let a = positive_definite(n, sparse);
-                let want = a.clone().cholesky().unwrap().l();
-                assert!(close(&cholesky(&a, 0.0).unwrap(), &want));
-                let want_inverse = want.try_inverse().unwrap();
-                assert!(close(&inverse_cholesky_factor(&a).unwrap(), &want_inverse));
-            }
+        for a in positive_definites() {
+            let want = a.clone().cholesky().unwrap().l();
+            assert!(close(&cholesky(&a, 0.0).unwrap(), &want));
+            let want_inverse = want.try_inverse().unwrap();
+            assert!(close(&inverse_cholesky_factor(&a).unwrap(), &want_inverse));
         }
     }
 

@@ -48,6 +48,13 @@ pub(crate) mod samples {
         &s * s.transpose() + DMatrix::identity(n, n)
     }
 
+    /// The positive definite samples of every size the models use (1 to 30), banded and full.
+    pub fn positive_definites() -> impl Iterator<Item = DMatrix<f64>> {
+        [1, 2, 6, 11, 30]
+            .into_iter()
+            .flat_map(|n| [true, false].map(|sparse| positive_definite(n, sparse)))
+    }
+
     /// `|a - b| <= 1e-13 |b|` entrywise, relative to the largest entry of `b`.
     pub fn close(a: &DMatrix<f64>, b: &DMatrix<f64>) -> bool {
         a.shape() == b.shape() && (a - b).amax() <= 1e-13 * b.amax()

@@ -49,20 +49,18 @@ pub fn lower_inverse(l: &DMatrix<f64>) -> Option<DMatrix<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::samples::{close, positive_definite};
+    use crate::linalg::samples::{close, positive_definites};
 
     #[test]
     fn matches_nalgebra() {
-        for n in [1, 2, 6, 11, 30] {
-            for sparse in [true, false] {
-                let l = positive_definite(n, sparse).cholesky().unwrap().l();
-                let want = l.clone().try_inverse().unwrap();
-                assert!(close(&lower_inverse(&l).unwrap(), &want));
-                assert!(close(
-                    &lower_inverse_transposed(&l).unwrap(),
-                    &want.transpose()
-                ));
-            }
+        for a in positive_definites() {
+            let l = a.cholesky().unwrap().l();
+            let want = l.clone().try_inverse().unwrap();
+            assert!(close(&lower_inverse(&l).unwrap(), &want));
+            assert!(close(
+                &lower_inverse_transposed(&l).unwrap(),
+                &want.transpose()
+            ));
         }
     }
 

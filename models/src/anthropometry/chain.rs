@@ -114,6 +114,44 @@ pub struct ModelSprings {
     pub k8h: f64,
 }
 
+impl ModelSprings {
+    /// Every spring with its name in the model, in the order of Table 3.6, N/m.
+    ///
+    /// ```
+    /// use humanvib_models::anthropometry::{Anthropometry, Chain, Truncation};
+    ///
+    /// let k = Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed).model_springs;
+    /// assert_eq!(k.named()[0], ("k34", k.k34));
+    /// assert_eq!(k.get("k8h"), Some(k.k8h));
+    /// assert_eq!(k.get("k99"), None);
+    /// ```
+    pub fn named(&self) -> [(&'static str, f64); 13] {
+        [
+            ("k34", self.k34),
+            ("k2h", self.k2h),
+            ("k21", self.k21),
+            ("k1h", self.k1h),
+            ("k54", self.k54),
+            ("k43", self.k43),
+            ("k32", self.k32),
+            ("k42", self.k42),
+            ("k2v", self.k2v),
+            ("k1v", self.k1v),
+            ("k4h", self.k4h),
+            ("k4v", self.k4v),
+            ("k8h", self.k8h),
+        ]
+    }
+
+    /// The spring named `name` in the model, N/m.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.named()
+            .into_iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, k)| k)
+    }
+}
+
 /// The model's masses (Table 3.7 / 4.3 with the arms separate), kg.
 ///
 /// ```

@@ -368,31 +368,24 @@ impl SubjectTables {
 
     /// Table 3.6 (and k8h): the model springs and how each is combined.
     fn write_model_springs(&self, o: &mut String) {
-        let k = &self.model_springs;
         let _ = writeln!(o, "\nTable 3.6  Model springs (kN/m)");
-        for (name, v, how) in [
-            ("k34", k.k34, "K3h"),
-            ("k2h", k.k2h, "S9h"),
-            ("k21", k.k21, "K9h + K10h"),
-            (
-                "k1h",
-                k.k1h,
-                "K11h K13h/(K11h+K13h) + K12h K14h/(K12h+K14h)",
-            ),
-            ("k54", k.k54, "K1v K2v/(K1v+K2v)"),
-            ("k43", k.k43, "K3v"),
-            ("k32", k.k32, "K8v"),
-            ("k42", k.k42, "S3v S9v/(S3v+S9v)"),
-            ("k2v", k.k2v, "S9v"),
-            (
-                "k1v",
-                k.k1v,
-                "K9v, K11v, K13v in series + K10v, K12v, K14v in series",
-            ),
-            ("k4h", k.k4h, "S8h (printed formula: S9h)"),
-            ("k4v", k.k4v, "S8v (printed formula: S9v)"),
-            ("k8h", k.k8h, "K8h (variants without backrest)"),
-        ] {
+        // How each is formed from the segment stiffnesses, in the order of `named`.
+        const HOW: [&str; 13] = [
+            "K3h",
+            "S9h",
+            "K9h + K10h",
+            "K11h K13h/(K11h+K13h) + K12h K14h/(K12h+K14h)",
+            "K1v K2v/(K1v+K2v)",
+            "K3v",
+            "K8v",
+            "S3v S9v/(S3v+S9v)",
+            "S9v",
+            "K9v, K11v, K13v in series + K10v, K12v, K14v in series",
+            "S8h (printed formula: S9h)",
+            "S8v (printed formula: S9v)",
+            "K8h (variants without backrest)",
+        ];
+        for ((name, v), how) in self.model_springs.named().into_iter().zip(HOW) {
             let _ = writeln!(o, "  {name:<4} {:>10}   {how}", kn(v));
         }
     }
