@@ -9,7 +9,7 @@ use std::process::{Command, Output};
 use serde_json::Value;
 
 mod common;
-use common::{humanvib, json, numbers, ok};
+use common::{humanvib, json, matrix, numbers, ok, strings};
 
 /// Thesis Table 3.7: legs, pelvis, central torso, upper torso with the arms, head (kg).
 const M1: f64 = 18.13;
@@ -45,22 +45,6 @@ fn stdout(o: &Output) -> String {
 
 fn stderr(o: &Output) -> String {
     String::from_utf8(o.stderr.clone()).expect("stderr is UTF-8")
-}
-
-fn matrix(v: &Value) -> Vec<Vec<f64>> {
-    v.as_array()
-        .expect("an array of rows")
-        .iter()
-        .map(numbers)
-        .collect()
-}
-
-fn strings(v: &Value) -> Vec<String> {
-    v.as_array()
-        .expect("an array")
-        .iter()
-        .map(|x| x.as_str().expect("a string").to_string())
-        .collect()
 }
 
 fn assert_close(actual: f64, expected: f64, tolerance: f64, what: &str) {

@@ -2,35 +2,11 @@
 //! error paths of the exports.
 
 mod common;
-use common::{humanvib, json, ok};
+use common::{humanvib, json, matrix, ok, strings};
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-use serde_json::Value;
-
-fn matrix(v: &Value) -> Vec<Vec<f64>> {
-    v.as_array()
-        .expect("rows")
-        .iter()
-        .map(|r| {
-            r.as_array()
-                .expect("a row")
-                .iter()
-                .map(|x| x.as_f64().expect("a number"))
-                .collect()
-        })
-        .collect()
-}
-
-fn strings(v: &Value) -> Vec<String> {
-    v.as_array()
-        .expect("an array")
-        .iter()
-        .map(|x| x.as_str().expect("a string").to_string())
-        .collect()
-}
 
 /// Equal to the last bit, or within 1 ulp where one side went through serde_json's
 /// default (not round-trip exact) float parser.
@@ -51,6 +27,19 @@ fn temp_dir(tag: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("humanvib-cli-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir
+}
+
+/// `humanvib matrices MODEL --format FORMAT --out OUT`, which prints nothing.
+fn export(model: &str, format: &str, out: &Path) {
+    let text = ok(&[
+        "matrices",
+        model,
+        "--format",
+        format,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(text.is_empty(), "{text}");
 }
 
 const MODELS: [&str; 3] = ["thesis-9dof", "thesis-11dof", "fairley-griffin-1989"];
@@ -210,15 +199,7 @@ fn matrices_npy_reads_back_equal() {
     let dir = temp_dir("npy");
     for model in MODELS {
         let out = dir.join(model);
-        let text = ok(&[
-            "matrices",
-            model,
-            "--format",
-            "npy",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(text.is_empty(), "{text}");
+        export(model, "npy", &out);
         let m = json(&["matrices", model]);
         for key in [
             "mass",
@@ -270,15 +251,7 @@ fn matrices_matlab_reads_back_equal_and_computes_the_frequencies() {
     let dir = temp_dir("matlab");
     for model in MODELS {
         let path = dir.join(format!("{model}.m"));
-        let text = ok(&[
-            "matrices",
-            model,
-            "--format",
-            "matlab",
-            "--out",
-            path.to_str().unwrap(),
-        ]);
-        assert!(text.is_empty(), "{text}");
+        export(model, "matlab", &path);
         let script = std::fs::read_to_string(&path).expect("the script");
         // Same as the standard output form.
         assert_eq!(script, ok(&["matrices", model, "--format", "matlab"]));

@@ -15,6 +15,10 @@ use humanvib_models::thesis::{Thesis9Dof, Thesis11Dof};
 use nalgebra::DMatrix;
 use std::fmt::Write as _;
 
+#[path = "../tests/printed/mod.rs"]
+mod printed;
+use printed::TABLE_3_3;
+
 /// Table 3.2: row label, segments, printed a, b, c (cm), mass symbol, printed mass (kg).
 const TABLE_3_2: [(&str, Segment, [f64; 3], &str, f64); 10] = [
     ("Head", Segment::Head, [7.35, 7.35, 9.35], "M1", 2.247),
@@ -75,25 +79,6 @@ const TABLE_3_2: [(&str, Segment, [f64; 3], &str, f64); 10] = [
         "M14, M15",
         0.791,
     ),
-];
-
-/// Table 3.3: S_i, printed S_v, S_h (kN/m).
-const TABLE_3_3: [(usize, f64, f64); 15] = [
-    (1, 645.93, 1045.29),
-    (2, 747.22, 480.72),
-    (3, 1073.14, 2585.66),
-    (4, 107.98, 1744.02),
-    (5, 107.98, 1744.02),
-    (6, 75.61, 2174.44),
-    (7, 75.61, 2174.44),
-    (8, 793.07, 2642.92),
-    (9, 2140.37, 1599.42),
-    (10, 3119.12, 182.30),
-    (11, 3119.12, 182.30),
-    (12, 125.73, 2560.14),
-    (13, 125.73, 2560.14),
-    (14, 2136.22, 129.24),
-    (15, 2136.22, 129.24),
 ];
 
 /// Table 3.4: designation, combination as printed, printed vertical, horizontal (kN/m).

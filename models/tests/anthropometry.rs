@@ -3,26 +3,18 @@
 //! contradictions as `docs/anthropometry.md` describes them, the truncation integral, and
 //! the seated models' frequencies from the chain against those from the printed parameters.
 
+mod common;
+mod printed;
+use common::{chain, exact_radii_chain};
 use humanvib::Model;
 use humanvib_models::anthropometry::{
-    Anthropometry, Chain, ChainModel, Dimension, Ellipsoid, GirthRadii, Segment,
-    TRUNCATION_LOG_EXACT, TRUNCATION_LOG_PRINTED, Truncation,
+    Anthropometry, Chain, ChainModel, Dimension, Ellipsoid, Segment, TRUNCATION_LOG_EXACT,
+    TRUNCATION_LOG_PRINTED, Truncation,
 };
 use humanvib_models::thesis::Thesis9Dof;
+use printed::TABLE_3_3;
 
 const TOL: f64 = 2e-3; // 0.2 %
-
-fn chain() -> Chain {
-    Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed)
-}
-
-fn exact_radii_chain() -> Chain {
-    Chain::with(
-        &Anthropometry::indian_male_50(),
-        Truncation::Printed,
-        GirthRadii::Exact,
-    )
-}
 
 fn rel(got: f64, want: f64) -> f64 {
     (got - want) / want
@@ -71,25 +63,6 @@ const TABLE_3_2: [(&[Segment], [f64; 3], f64); 10] = [
         [4.7, 12.4, 3.05],
         0.791,
     ),
-];
-
-/// Table 3.3: S_i, printed S_v and S_h in kN/m.
-const TABLE_3_3: [(usize, f64, f64); 15] = [
-    (1, 645.93, 1045.29),
-    (2, 747.22, 480.72),
-    (3, 1073.14, 2585.66),
-    (4, 107.98, 1744.02),
-    (5, 107.98, 1744.02),
-    (6, 75.61, 2174.44),
-    (7, 75.61, 2174.44),
-    (8, 793.07, 2642.92),
-    (9, 2140.37, 1599.42),
-    (10, 3119.12, 182.30),
-    (11, 3119.12, 182.30),
-    (12, 125.73, 2560.14),
-    (13, 125.73, 2560.14),
-    (14, 2136.22, 129.24),
-    (15, 2136.22, 129.24),
 ];
 
 /// Table 3.4: designation, printed vertical and horizontal in kN/m.

@@ -13,7 +13,8 @@
 
 mod common;
 
-use common::{assert_matrix_rel, dm};
+use common::table_3_7::{G, L1, L2, M1, M2, M3, M4_ALONE, M4_LUMPED, M5, M6, M7};
+use common::{COORDS_9, COORDS_11, assert_matrix_rel, dm};
 use humanvib::Model;
 use humanvib_models::thesis::{
     SeatedLumpedBackrest, SeatedLumpedBackrestDamped, SeatedLumpedBackrestParams, SeatedLumpedFree,
@@ -35,24 +36,6 @@ const X4: usize = 7;
 const Z5: usize = 8;
 const TH1: usize = 9;
 const TH2: usize = 10;
-
-const COORDS_9: [&str; 9] = ["z1", "x1", "z2", "x2", "z3", "x3", "z4", "x4", "z5"];
-const COORDS_11: [&str; 11] = [
-    "z1", "x1", "z2", "x2", "z3", "x3", "z4", "x4", "z5", "th1", "th2",
-];
-
-// Table 3.7, kg; arm lengths, m; gravity, m/s^2.
-const M1: f64 = 18.13;
-const M2: f64 = 8.06;
-const M3: f64 = 9.70;
-const M4_LUMPED: f64 = 14.76;
-const M4_ALONE: f64 = 10.395;
-const M5: f64 = 2.80;
-const M6: f64 = 2.092;
-const M7: f64 = 2.276;
-const L1: f64 = 0.312;
-const L2: f64 = 0.389;
-const G: f64 = 9.81;
 
 // Table 3.6 (and Table 3.4's K8h), N/m.
 const K1V: f64 = 209_860.0;

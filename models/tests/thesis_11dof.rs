@@ -8,46 +8,22 @@
 
 mod common;
 
+use common::table_3_7::{G, L1, L2, M1, M2, M3, M4_ALONE, M5, M6, M7};
+use common::{COORDS_11, PRINTED_K9};
 use humanvib::Model;
 use humanvib::modal::solve;
 use humanvib_models::thesis::Thesis11Dof;
 use nalgebra::{DMatrix, SymmetricEigen};
 
 const N: usize = 11;
-const COORDS: [&str; N] = [
-    "z1", "x1", "z2", "x2", "z3", "x3", "z4", "x4", "z5", "th1", "th2",
-];
+const COORDS: [&str; N] = COORDS_11;
 const Z4: usize = 6;
 const X4: usize = 7;
 const TH1: usize = 9;
 const TH2: usize = 10;
 
-// Parameters (Table 3.7 / 4.3 and the reading notes), SI.
-const M1: f64 = 18.13;
-const M2: f64 = 8.06;
-const M3: f64 = 9.70;
-const M4: f64 = 10.395;
-const M5: f64 = 2.80;
-const M6: f64 = 2.092;
-const M7: f64 = 2.276;
-const L1: f64 = 0.312;
-const L2: f64 = 0.389;
-const G: f64 = 9.81;
-
-/// The 9-DOF stiffness matrix printed in section 3.8 (also the translational block of the
-/// 11-DOF matrix printed in section 4.6), N/m.
-#[rustfmt::skip]
-const PRINTED_K9: [[f64; 9]; 9] = [
-    [209860.0,       0.0,        0.0,       0.0,        0.0,        0.0,        0.0,        0.0,       0.0],
-    [     0.0,  474190.0,        0.0, -327280.0,        0.0,        0.0,        0.0,        0.0,       0.0],
-    [     0.0,       0.0,  3433800.0,       0.0,  -578660.0,        0.0,  -714770.0,        0.0,       0.0],
-    [     0.0, -327280.0,        0.0, 1926700.0,        0.0,        0.0,        0.0,        0.0,       0.0],
-    [     0.0,       0.0,  -578660.0,       0.0,  1034700.0,        0.0,  -456040.0,        0.0,       0.0],
-    [     0.0,       0.0,        0.0,       0.0,        0.0,  1306990.0,        0.0, -1306990.0,       0.0],
-    [     0.0,       0.0,  -714770.0,       0.0,  -456040.0,        0.0,  2225780.0,        0.0, -261900.0],
-    [     0.0,       0.0,        0.0,       0.0,        0.0, -1306990.0,        0.0,  3949910.0,       0.0],
-    [     0.0,       0.0,        0.0,       0.0,        0.0,        0.0,  -261900.0,        0.0,  261900.0],
-];
+/// The upper torso alone (the arms are their own bodies), the reading notes' m4 = M3.
+const M4: f64 = M4_ALONE;
 
 /// The hand mass matrix: point masses of the trunk, and the arms' kinetic energy
 /// T = 1/2 m6 |r6'|^2 + 1/2 m7 |r7'|^2 with r6 = r4 + l1/2 (sin th1, -cos th1),

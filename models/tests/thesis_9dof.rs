@@ -6,6 +6,7 @@
 
 mod common;
 
+use common::{COORDS_9, PRINTED_K9};
 use humanvib::Model;
 use humanvib::modal::solve;
 use humanvib_models::thesis::Thesis9Dof;
@@ -14,21 +15,7 @@ use nalgebra::{DMatrix, SymmetricEigen};
 const N: usize = 9;
 
 /// Coordinate order of the printed matrices.
-const COORDS: [&str; N] = ["z1", "x1", "z2", "x2", "z3", "x3", "z4", "x4", "z5"];
-
-/// The stiffness matrix printed in section 3.8 (`k=[...]`), N/m, row by row.
-#[rustfmt::skip]
-const PRINTED_K: [[f64; N]; N] = [
-    [209860.0,       0.0,        0.0,       0.0,        0.0,        0.0,        0.0,        0.0,       0.0],
-    [     0.0,  474190.0,        0.0, -327280.0,        0.0,        0.0,        0.0,        0.0,       0.0],
-    [     0.0,       0.0,  3433800.0,       0.0,  -578660.0,        0.0,  -714770.0,        0.0,       0.0],
-    [     0.0, -327280.0,        0.0, 1926700.0,        0.0,        0.0,        0.0,        0.0,       0.0],
-    [     0.0,       0.0,  -578660.0,       0.0,  1034700.0,        0.0,  -456040.0,        0.0,       0.0],
-    [     0.0,       0.0,        0.0,       0.0,        0.0,  1306990.0,        0.0, -1306990.0,       0.0],
-    [     0.0,       0.0,  -714770.0,       0.0,  -456040.0,        0.0,  2225780.0,        0.0, -261900.0],
-    [     0.0,       0.0,        0.0,       0.0,        0.0, -1306990.0,        0.0,  3949910.0,       0.0],
-    [     0.0,       0.0,        0.0,       0.0,        0.0,        0.0,  -261900.0,        0.0,  261900.0],
-];
+const COORDS: [&str; N] = COORDS_9;
 
 /// The diagonal of the mass matrix printed in section 3.8 (`m=[...]`), kg.
 const PRINTED_M_DIAGONAL: [f64; N] = [18.13, 18.13, 8.06, 8.06, 9.70, 9.70, 14.76, 14.76, 2.80];
@@ -59,7 +46,7 @@ fn idx(name: &str) -> usize {
 }
 
 fn printed_k() -> DMatrix<f64> {
-    DMatrix::from_fn(N, N, |i, j| PRINTED_K[i][j])
+    DMatrix::from_fn(N, N, |i, j| PRINTED_K9[i][j])
 }
 
 fn printed_m() -> DMatrix<f64> {
@@ -80,7 +67,7 @@ fn stiffness_equals_the_printed_matrix() {
     let k = Thesis9Dof::STIFFNESS;
     for i in 0..N {
         for j in 0..N {
-            let (got, want) = (k[(i, j)], PRINTED_K[i][j]);
+            let (got, want) = (k[(i, j)], PRINTED_K9[i][j]);
             assert!(
                 (got - want).abs() <= 1.0,
                 "K[{}, {}] = {got} N/m, printed {want} N/m",

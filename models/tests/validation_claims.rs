@@ -10,12 +10,12 @@
 //! The 9-DOF column "printed matrices" is solved here by nalgebra's symmetric eigensolver,
 //! a second method beside the runtime's modal solver.
 
+mod common;
+use common::{chain, exact_radii_chain};
 use std::collections::BTreeMap;
 
 use humanvib::Model;
-use humanvib_models::anthropometry::{
-    Anthropometry, Chain, ChainModel, GirthRadii, Segment, Truncation,
-};
+use humanvib_models::anthropometry::{Anthropometry, Chain, ChainModel, Segment, Truncation};
 use humanvib_models::standing::Standing15Seg;
 use humanvib_models::thesis::{Thesis9Dof, Thesis11Dof};
 use nalgebra::{DMatrix, SymmetricEigen};
@@ -95,18 +95,6 @@ fn holds(
         "{what}: the document says {difference_cell}, the library is {r:+.4} % off {printed}"
     );
     r
-}
-
-fn chain() -> Chain {
-    Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed)
-}
-
-fn exact_radii_chain() -> Chain {
-    Chain::with(
-        &Anthropometry::indian_male_50(),
-        Truncation::Printed,
-        GirthRadii::Exact,
-    )
 }
 
 fn table_3_2_segment(label: &str) -> Segment {

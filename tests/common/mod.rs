@@ -38,3 +38,23 @@ pub fn numbers(v: &Value) -> Vec<f64> {
         .map(|x| x.as_f64().expect("a number"))
         .collect()
 }
+
+/// The rows of a JSON array of arrays of numbers.
+#[allow(dead_code)]
+pub fn matrix(v: &Value) -> Vec<Vec<f64>> {
+    v.as_array()
+        .expect("an array of rows")
+        .iter()
+        .map(numbers)
+        .collect()
+}
+
+/// The strings of a JSON array.
+#[allow(dead_code)]
+pub fn strings(v: &Value) -> Vec<String> {
+    v.as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_str().expect("a string").to_string())
+        .collect()
+}

@@ -20,14 +20,13 @@ pub enum CholeskyError {
 }
 
 /// The lower-triangular `L` with `A = L L^T` (its upper triangle zero); only the lower
-/// triangle of `a` is read. A pivot (what is left of `a_jj`) at or below
+/// triangle of `a` is read. A pivot (what is left of `a_jj`, `l_jj^2`) at or below
 /// `relative_floor * a_jj` is refused: 0 refuses only non-positive pivots, a few `n ε`
 /// also rows that lost all but their last digits to earlier ones.
 ///
-/// Right-looking, in place on the lower triangle of a copy: entry (i, j) receives
-/// `a_ij - l_i0 l_j0 - l_i1 l_j1 - ...` in the same order as the dot-product form (so the
-/// same values), but each update is a contiguous column operation. At n up to 30 it beats
-/// `nalgebra::Cholesky`, whose set-up costs more than the arithmetic.
+/// The factorization is `nalgebra::Cholesky`'s (it measured faster than a hand-written
+/// one at the sizes of human models, `docs/performance.md`); what this adds is the floor
+/// and, when it breaks down, which row and what pivot.
 ///
 /// ```
 /// use humanvib_core::linalg::{cholesky, CholeskyError};
@@ -40,41 +39,46 @@ pub enum CholeskyError {
 /// assert_eq!(cholesky(&singular, 0.0), Err(CholeskyError::NotPositive { index: 1, pivot: 0.0 }));
 /// ```
 pub fn cholesky(a: &DMatrix<f64>, relative_floor: f64) -> Result<DMatrix<f64>, CholeskyError> {
-    let n = a.nrows();
-    let mut l = a.clone();
-    let ld = l.as_mut_slice();
-    for j in 0..n {
-        let pivot = ld[j * n + j];
-        if !pivot.is_finite() {
-            return Err(CholeskyError::NotFinite);
-        }
+    let Some(factor) = nalgebra::Cholesky::new(a.clone()) else {
+        return Err(breakdown(a));
+    };
+    let l = factor.unpack();
+    for j in 0..a.nrows() {
+        let pivot = l[(j, j)] * l[(j, j)];
         if pivot <= relative_floor * a[(j, j)] {
             return Err(CholeskyError::NotPositive { index: j, pivot });
         }
-        let diagonal = pivot.sqrt();
-        let (left, right) = ld.split_at_mut((j + 1) * n);
-        let column = &mut left[j * n..];
-        column[j] = diagonal;
-        for v in &mut column[j + 1..] {
-            *v /= diagonal;
-        }
-        let column = &column[..];
-        for (c, later) in right.chunks_exact_mut(n).enumerate() {
-            let q = j + 1 + c;
-            let f = column[q];
-            for (x, y) in later[q..].iter_mut().zip(&column[q..]) {
-                *x -= y * f;
-            }
-        }
-    }
-    for j in 1..n {
-        ld[j * n..j * n + j].fill(0.0);
     }
     if all_finite(&l) {
         Ok(l)
     } else {
         Err(CholeskyError::NotFinite)
     }
+}
+
+/// Why `a` has no Cholesky factor: the first row `k` whose pivot
+/// `a_kk - |L_k^-1 a_k|^2` (`L_k` the factor of the leading `k x k` block, `a_k` row `k`
+/// left of the diagonal) is not positive, or not finite.
+fn breakdown(a: &DMatrix<f64>) -> CholeskyError {
+    for k in 0..a.nrows() {
+        let row = a.view((k, 0), (1, k)).transpose();
+        let pivot = if k == 0 {
+            a[(0, 0)]
+        } else {
+            let Some(lead) = nalgebra::Cholesky::new(a.view((0, 0), (k, k)).clone_owned()) else {
+                return CholeskyError::NotFinite;
+            };
+            let w = lead.l_dirty().solve_lower_triangular(&row);
+            a[(k, k)] - w.map_or(f64::NAN, |w| w.norm_squared())
+        };
+        if !pivot.is_finite() {
+            return CholeskyError::NotFinite;
+        }
+        if pivot <= 0.0 {
+            return CholeskyError::NotPositive { index: k, pivot };
+        }
+    }
+    CholeskyError::NotFinite
 }
 
 /// `L^-1` for the Cholesky factor `L` of a symmetric positive definite `a` (only the lower
@@ -109,6 +113,32 @@ mod tests {
             let want_inverse = want.try_inverse().unwrap();
             assert!(close(&inverse_cholesky_factor(&a).unwrap(), &want_inverse));
         }
+    }
+
+    /// By hand: L of the leading 2 x 2 block is [[2, 0], [1, 2]]; row 2 left of the
+    /// diagonal (2, 3) gives w = L^-1 (2, 3) = (1, 1), so the pivot is 2 - |w|^2 = 0, and
+    /// with a_22 = 2.5 it is 0.5, refused by a floor of 0.25 (0.5 <= 0.25 * 2.5).
+    #[test]
+    fn names_the_row_and_the_pivot_where_it_breaks_down() {
+        let mut a = DMatrix::from_row_slice(3, 3, &[4.0, 2.0, 2.0, 2.0, 5.0, 3.0, 2.0, 3.0, 2.0]);
+        assert_eq!(
+            cholesky(&a, 0.0),
+            Err(CholeskyError::NotPositive {
+                index: 2,
+                pivot: 0.0
+            })
+        );
+        a[(2, 2)] = 2.5;
+        let l = cholesky(&a, 0.0).expect("positive definite");
+        assert!((l[(2, 2)] * l[(2, 2)] - 0.5).abs() < 1e-15);
+        match cholesky(&a, 0.25) {
+            Err(CholeskyError::NotPositive { index: 2, pivot }) => {
+                assert!((pivot - 0.5).abs() < 1e-15)
+            }
+            other => panic!("{other:?}"),
+        }
+        a[(1, 1)] = f64::NAN;
+        assert_eq!(cholesky(&a, 0.0), Err(CholeskyError::NotFinite));
     }
 
     #[test]

@@ -1,7 +1,9 @@
 //! Small dense linear algebra, one kernel per file, for the sizes of human models (1 to 30
-//! coordinates). Each kernel is here because it measured faster than nalgebra's own at
-//! these sizes (`benches/linalg.rs`; the figures are in `docs/performance.md`); everything
-//! else is nalgebra's.
+//! coordinates). A kernel of ours is here because it measured faster than nalgebra's own
+//! at these sizes (`benches/linalg.rs`; the figures are in `docs/performance.md`): the
+//! complex LU solve, the triangular inverse, products with mostly-zero factors. Cholesky
+//! measured slower and is nalgebra's, with the pivot floor and the breakdown row the
+//! checks report on top; everything else is nalgebra's.
 
 pub mod cholesky;
 pub mod lu;

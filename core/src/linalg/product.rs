@@ -2,9 +2,11 @@
 
 use nalgebra::DMatrix;
 
-/// `a b` in plain loops over contiguous columns, skipping the zero entries of `b`: at the
-/// sizes of human models (n about 10) the general matrix product spends more on packing
-/// and set-up than on arithmetic, and mass and stiffness matrices are mostly zeros.
+/// `a b`. When at least half of `b` is zeros (mass and stiffness matrices mostly are), in
+/// plain loops over contiguous columns that skip them: at the sizes of human models the
+/// general product spends more on packing and set-up than on arithmetic. A fuller `b`
+/// goes to nalgebra's product, which measured faster on dense factors from n = 11 on
+/// (`docs/performance.md`).
 ///
 /// ```
 /// use humanvib_core::linalg::matmul;
@@ -17,11 +19,14 @@ use nalgebra::DMatrix;
 pub fn matmul(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
     let (n, m, p) = (a.nrows(), a.ncols(), b.ncols());
     assert_eq!(m, b.nrows(), "matmul: inner dimensions");
+    let (ad, bd) = (a.as_slice(), b.as_slice());
+    if 2 * bd.iter().filter(|&&v| v == 0.0).count() < bd.len() {
+        return a * b;
+    }
     let mut c = DMatrix::zeros(n, p);
     if n == 0 {
         return c;
     }
-    let (ad, bd) = (a.as_slice(), b.as_slice());
     for (j, cj) in c.as_mut_slice().chunks_exact_mut(n).enumerate() {
         for (q, aq) in ad.chunks_exact(n).enumerate() {
             let f = bd[q + j * m];

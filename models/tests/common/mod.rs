@@ -3,6 +3,7 @@
 
 use humanvib::LinearSystem;
 use humanvib::modal::Modes;
+use humanvib_models::anthropometry::{Anthropometry, Chain, GirthRadii, Truncation};
 use nalgebra::{DMatrix, SMatrix};
 
 /// Every mode's reported residual, and the residual recomputed from its definition
@@ -49,4 +50,56 @@ pub fn assert_matrix_rel(
             );
         }
     }
+}
+
+/// The seated models' coordinates, in matrix order: lumped arms (9) and pendulum arms (11).
+pub const COORDS_9: [&str; 9] = ["z1", "x1", "z2", "x2", "z3", "x3", "z4", "x4", "z5"];
+/// With the arms' two angles.
+pub const COORDS_11: [&str; 11] = [
+    "z1", "x1", "z2", "x2", "z3", "x3", "z4", "x4", "z5", "th1", "th2",
+];
+
+/// Table 3.7's masses (kg, m4 lumped with the arms and alone, the reading notes), the arms'
+/// lengths (m) and gravity (m/s^2).
+pub mod table_3_7 {
+    pub const M1: f64 = 18.13;
+    pub const M2: f64 = 8.06;
+    pub const M3: f64 = 9.70;
+    pub const M4_LUMPED: f64 = 14.76;
+    pub const M4_ALONE: f64 = 10.395;
+    pub const M5: f64 = 2.80;
+    pub const M6: f64 = 2.092;
+    pub const M7: f64 = 2.276;
+    pub const L1: f64 = 0.312;
+    pub const L2: f64 = 0.389;
+    pub const G: f64 = 9.81;
+}
+
+/// The 9-DOF stiffness matrix printed in section 3.8 (`k=[...]`; also the translational
+/// block of the 11-DOF matrix printed in section 4.6), N/m, row by row.
+#[rustfmt::skip]
+pub const PRINTED_K9: [[f64; 9]; 9] = [
+    [209860.0,       0.0,        0.0,       0.0,        0.0,        0.0,        0.0,        0.0,       0.0],
+    [     0.0,  474190.0,        0.0, -327280.0,        0.0,        0.0,        0.0,        0.0,       0.0],
+    [     0.0,       0.0,  3433800.0,       0.0,  -578660.0,        0.0,  -714770.0,        0.0,       0.0],
+    [     0.0, -327280.0,        0.0, 1926700.0,        0.0,        0.0,        0.0,        0.0,       0.0],
+    [     0.0,       0.0,  -578660.0,       0.0,  1034700.0,        0.0,  -456040.0,        0.0,       0.0],
+    [     0.0,       0.0,        0.0,       0.0,        0.0,  1306990.0,        0.0, -1306990.0,       0.0],
+    [     0.0,       0.0,  -714770.0,       0.0,  -456040.0,        0.0,  2225780.0,        0.0, -261900.0],
+    [     0.0,       0.0,        0.0,       0.0,        0.0, -1306990.0,        0.0,  3949910.0,       0.0],
+    [     0.0,       0.0,        0.0,       0.0,        0.0,        0.0,  -261900.0,        0.0,  261900.0],
+];
+
+/// The thesis's subject (Table 3.1) through the chain with the printed truncation.
+pub fn chain() -> Chain {
+    Chain::new(&Anthropometry::indian_male_50(), Truncation::Printed)
+}
+
+/// The same with the exact girth radii.
+pub fn exact_radii_chain() -> Chain {
+    Chain::with(
+        &Anthropometry::indian_male_50(),
+        Truncation::Printed,
+        GirthRadii::Exact,
+    )
 }
