@@ -347,9 +347,9 @@ fn parse_cv(text: &str) -> Result<f64, String> {
     }
 }
 
-/// Options of `humanvib frf`.
+/// The model and its moving supports: the first arguments of `frf` and `time`.
 #[derive(Debug, Args)]
-pub struct FrfArgs {
+pub struct DrivenArgs {
     /// The model's name or model file
     #[arg(value_name = "NAME")]
     pub name: String,
@@ -361,6 +361,14 @@ pub struct FrfArgs {
         required = true
     )]
     pub input: Vec<String>,
+}
+
+/// Options of `humanvib frf`.
+#[derive(Debug, Args)]
+pub struct FrfArgs {
+    /// The model and the supports that move it
+    #[command(flatten)]
+    pub driven: DrivenArgs,
     /// The direction of the support motion
     #[arg(long, value_enum, default_value = "z")]
     pub axis: AxisArg,
@@ -400,17 +408,9 @@ pub struct FrfArgs {
 #[derive(Debug, Args)]
 #[command(group(ArgGroup::new("signal").required(true).args(["sine", "record"])))]
 pub struct TimeArgs {
-    /// The model's name or model file
-    #[arg(value_name = "NAME")]
-    pub name: String,
-    /// The moving supports, moving together (e.g. `seat` or `seat,floor`)
-    #[arg(
-        long,
-        value_name = "SUPPORT[,SUPPORT...]",
-        value_delimiter = ',',
-        required = true
-    )]
-    pub input: Vec<String>,
+    /// The model and the supports that move it
+    #[command(flatten)]
+    pub driven: DrivenArgs,
     /// The output (e.g. `head_z`)
     #[arg(long, value_name = "OUTPUT")]
     pub output: String,

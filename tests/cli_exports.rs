@@ -42,6 +42,16 @@ fn export(model: &str, format: &str, out: &Path) {
     assert!(text.is_empty(), "{text}");
 }
 
+/// The matrices every export writes, by their JSON keys.
+const MATRIX_KEYS: [&str; 6] = [
+    "mass",
+    "stiffness",
+    "damping",
+    "support_mass",
+    "support_stiffness",
+    "support_damping",
+];
+
 const MODELS: [&str; 3] = ["thesis-9dof", "thesis-11dof", "fairley-griffin-1989"];
 
 #[test]
@@ -49,18 +59,8 @@ fn matrices_json_equals_modes_json() {
     for model in MODELS {
         let modes = json(&["modes", model, "--json"]);
         let m = json(&["matrices", model, "--format", "json"]);
-        for key in [
-            "model",
-            "coordinates",
-            "coordinate_units",
-            "support_variables",
-            "mass",
-            "stiffness",
-            "damping",
-            "support_mass",
-            "support_stiffness",
-            "support_damping",
-        ] {
+        let header = ["model", "coordinates", "coordinate_units", "support_variables"];
+        for key in header.into_iter().chain(MATRIX_KEYS) {
             assert!(m.get(key).is_some(), "{model}: key `{key}` missing");
         }
         assert_eq!(m["model"], model);
@@ -201,14 +201,7 @@ fn matrices_npy_reads_back_equal() {
         let out = dir.join(model);
         export(model, "npy", &out);
         let m = json(&["matrices", model]);
-        for key in [
-            "mass",
-            "stiffness",
-            "damping",
-            "support_mass",
-            "support_stiffness",
-            "support_damping",
-        ] {
+        for key in MATRIX_KEYS {
             let (r, c, values) = read_npy(&out.join(format!("{key}.npy")));
             let expected = matrix(&m[key]);
             assert_eq!(r, expected.len(), "{model} {key}");

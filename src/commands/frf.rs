@@ -32,7 +32,7 @@ struct FrfJson<'a> {
 
 /// Computes the response and prints it as a table, JSON or CSV.
 pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
-    let model = lookup(&args.name)?;
+    let model = lookup(&args.driven.name)?;
     let name = model.info().name;
     let quantity = match args.quantity {
         QuantityArg::Transmissibility => {
@@ -58,7 +58,7 @@ pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(),
     .map_err(&err)?;
     let system =
         DampedSystem::new(&model.linear_system(), args.damping.damping.clone()).map_err(&err)?;
-    let input = Input::Support(Excitation::new(&args.input, args.axis.into()));
+    let input = Input::Support(Excitation::new(&args.driven.input, args.axis.into()));
     let response = system
         .frequency_response(&input, &quantity, &grid, Method::Auto)
         .map_err(&err)?;
@@ -68,7 +68,7 @@ pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(),
     };
     let json = FrfJson {
         model: name,
-        input: &args.input,
+        input: &args.driven.input,
         axis: args.axis_name(),
         output,
         quantity: args.quantity.name(),

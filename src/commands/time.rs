@@ -77,7 +77,7 @@ struct TimeJson<'a> {
 
 /// Integrates the response and prints it.
 pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
-    let model = lookup(&args.name)?;
+    let model = lookup(&args.driven.name)?;
     let name = model.info().name;
     let err = response_error(name);
     let (signal, signal_json) = match (&args.sine, &args.record) {
@@ -115,7 +115,7 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
     let system =
         DampedSystem::new(&model.linear_system(), args.damping.damping.clone()).map_err(&err)?;
     let input = TimeInput::Support {
-        excitation: Excitation::new(&args.input, args.axis.into()),
+        excitation: Excitation::new(&args.driven.input, args.axis.into()),
         acceleration: signal,
     };
     let outputs = [args.output.as_str().into()];
@@ -145,7 +145,7 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
     let history = &response.outputs[0];
     let json = TimeJson {
         model: name,
-        input: &args.input,
+        input: &args.driven.input,
         axis: humanvib::response::Axis::from(args.axis).name(),
         output: history.name,
         damping: &args.damping.text,

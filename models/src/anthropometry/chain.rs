@@ -126,21 +126,10 @@ impl ModelSprings {
     /// assert_eq!(k.get("k99"), None);
     /// ```
     pub fn named(&self) -> [(&'static str, f64); 13] {
-        [
-            ("k34", self.k34),
-            ("k2h", self.k2h),
-            ("k21", self.k21),
-            ("k1h", self.k1h),
-            ("k54", self.k54),
-            ("k43", self.k43),
-            ("k32", self.k32),
-            ("k42", self.k42),
-            ("k2v", self.k2v),
-            ("k1v", self.k1v),
-            ("k4h", self.k4h),
-            ("k4v", self.k4v),
-            ("k8h", self.k8h),
-        ]
+        macro_rules! named {
+            ($s:expr; $($k:ident),*) => { [$((stringify!($k), $s.$k)),*] };
+        }
+        named!(self; k34, k2h, k21, k1h, k54, k43, k32, k42, k2v, k1v, k4h, k4v, k8h)
     }
 
     /// The spring named `name` in the model, N/m.
