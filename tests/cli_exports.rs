@@ -59,7 +59,12 @@ fn matrices_json_equals_modes_json() {
     for model in MODELS {
         let modes = json(&["modes", model, "--json"]);
         let m = json(&["matrices", model, "--format", "json"]);
-        let header = ["model", "coordinates", "coordinate_units", "support_variables"];
+        let header = [
+            "model",
+            "coordinates",
+            "coordinate_units",
+            "support_variables",
+        ];
         for key in header.into_iter().chain(MATRIX_KEYS) {
             assert!(m.get(key).is_some(), "{model}: key `{key}` missing");
         }

@@ -84,7 +84,7 @@ impl DerefMut for Linearization {
 }
 
 /// Dual-number variables seeded for a Hessian with respect to all of `x`.
-fn seed(x: &[f64]) -> Vec<Dual2DVec64> {
+pub(crate) fn seed(x: &[f64]) -> Vec<Dual2DVec64> {
     let n = x.len();
     x.iter()
         .enumerate()
@@ -97,7 +97,7 @@ fn seed(x: &[f64]) -> Vec<Dual2DVec64> {
 }
 
 /// Value, gradient and Hessian of a seeded result.
-fn parts(d: Dual2DVec64, n: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
+pub(crate) fn parts(d: Dual2DVec64, n: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
     (
         d.re,
         d.v1.unwrap_generic(U1, Dyn(n)).transpose(),
@@ -105,7 +105,7 @@ fn parts(d: Dual2DVec64, n: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
     )
 }
 
-fn consts(v: &[f64]) -> Vec<Dual2DVec64> {
+pub(crate) fn consts(v: &[f64]) -> Vec<Dual2DVec64> {
     v.iter().map(|&x| Dual2DVec64::from_re(x)).collect()
 }
 

@@ -1,0 +1,265 @@
+//! The static equilibrium of a model's potential exactly as written, supports at rest:
+//!
+//! `V(q) = V_g(q) + sum_i 1/2 k_i s_i(q)^2`
+//!
+//! with each stretch `s_i` as the model writes it (a natural length or a pretension in it
+//! counts). [`potential`] gives V with its exact gradient and Hessian (second-order dual
+//! numbers); [`settle`] finds where the gradient, the unbalanced generalized force, vanishes,
+//! by Newton's method from a starting configuration.
+//!
+//! Newton's step solves `H dq = -g`. Where `H` is not positive definite (an unstable or a
+//! flat direction on the way) the step uses `|H|`, the Hessian with its eigenvalues made
+//! positive, and drops the directions with no stiffness at all; a backtracking line search
+//! keeps V from rising, so the search goes downhill to a minimum. It stops when every
+//! generalized force is below `tolerance` times the largest force any single term
+//! (gravity, or one spring) exerts on that configuration, and says which coordinate is left
+//! unbalanced when it cannot get there.
+
+use crate::energies::Energies;
+use crate::linearize::{consts, parts, seed};
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+
+/// V, dV/dq and d2V/dq2 at one configuration, and the force scale the tests of balance use.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Potential {
+    /// V, J.
+    pub value: f64,
+    /// dV/dq: minus the unbalanced generalized force (N, or N*m for an angle).
+    pub gradient: DVector<f64>,
+    /// d2V/dq2: the stiffness of the written potential there.
+    pub hessian: DMatrix<f64>,
+    /// Per coordinate, the largest generalized force a single term exerts there (gravity's,
+    /// or one spring's `k s ds/dq`): what "balanced" is measured against.
+    pub force_scale: DVector<f64>,
+    /// Each spring's force `k s` (N, or N*m), positive in tension.
+    pub spring_forces: Vec<f64>,
+}
+
+/// The potential of `e` at `q`, its `support_vars` support displacements at rest.
+///
+/// ```
+/// use humanvib_core::equilibrium::potential;
+/// # use humanvib_core::{Energies, State};
+/// # use num_dual::DualNum;
+/// /// A mass of 2 kg on a spring of 100 N/m, natural length 0.5 m, hanging from z = 0.
+/// struct Hung;
+/// impl Energies for Hung {
+///     fn kinetic<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D {
+///         s.qd[0].powi(2)
+///     }
+///     fn dissipation<D: DualNum<Primitive = f64>>(&self, _: &State<'_, D>) -> D {
+///         D::zero()
+///     }
+///     fn gravity<D: DualNum<Primitive = f64>>(&self, q: &[D], _: &[D]) -> D {
+///         q[0].clone() * (2.0 * 9.81)
+///     }
+///     fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], _: &[D]) -> Vec<D> {
+///         vec![-q[0].clone() - 0.5]
+///     }
+///     fn spring_constants(&self) -> Vec<f64> {
+///         vec![100.0]
+///     }
+///     fn outputs<D: DualNum<Primitive = f64>>(&self, _: &[D], _: &[D]) -> Vec<D> {
+///         vec![]
+///     }
+/// }
+/// // At z = -0.6 m the spring is 0.1 m long beyond its natural length: 10 N of tension.
+/// let p = potential(&Hung, &[-0.6], 0);
+/// assert!((p.spring_forces[0] - 10.0).abs() < 1e-12);
+/// assert!((p.gradient[0] - (2.0 * 9.81 - 10.0)).abs() < 1e-12);
+/// assert_eq!(p.hessian[(0, 0)], 100.0);
+/// ```
+pub fn potential<E: Energies>(e: &E, q: &[f64], support_vars: usize) -> Potential {
+    let n = q.len();
+    let x = seed(q);
+    let u = consts(&vec![0.0; support_vars]);
+    let (value, gradient, hessian) = parts(e.gravity(&x, &u), n);
+    let mut force_scale = gradient.abs();
+    let (mut value, mut gradient, mut hessian) = (value, gradient, hessian);
+    let k = e.spring_constants();
+    let mut spring_forces = Vec::with_capacity(k.len());
+    for (ki, s) in k.iter().zip(e.stretches(&x, &u)) {
+        let (s, g, h) = parts(s, n);
+        let force = ki * s;
+        value += 0.5 * ki * s * s;
+        gradient += &g * force;
+        hessian += (&g * g.transpose()) * *ki + h * force;
+        force_scale = force_scale.zip_map(&g, |m, gi| m.max((force * gi).abs()));
+        spring_forces.push(force);
+    }
+    Potential {
+        value,
+        gradient,
+        hessian: crate::linalg::symmetric_part(&hessian),
+        force_scale,
+        spring_forces,
+    }
+}
+
+/// A static equilibrium found by [`settle`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settled {
+    /// The coordinates there, SI.
+    pub q: Vec<f64>,
+    /// The potential there (its gradient is the force left unbalanced, below the tolerance).
+    pub potential: Potential,
+    /// Newton steps taken.
+    pub iterations: usize,
+}
+
+/// Why no equilibrium was found.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SettleError {
+    /// The search stopped with a generalized force left unbalanced.
+    #[error(
+        "no static equilibrium found: after {iterations} steps, coordinate {coordinate} \
+         still has an unbalanced generalized force of {force:e} (SI)"
+    )]
+    Unbalanced {
+        /// The coordinate with the largest unbalanced force, relative to its scale.
+        coordinate: usize,
+        /// That force, `-dV/dq` (N, or N*m for an angle).
+        force: f64,
+        /// The configuration where the search stopped.
+        q: Vec<f64>,
+        /// Newton steps taken.
+        iterations: usize,
+    },
+    /// The potential or its derivatives are not finite where the search arrived.
+    #[error("the potential is not finite after {iterations} steps of the search for equilibrium")]
+    NotFinite {
+        /// Newton steps taken.
+        iterations: usize,
+    },
+}
+
+/// How [`settle`] searches.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SettleOptions {
+    /// Balanced: every `|dV/dq_i|` at most this times the coordinate's force scale.
+    pub tolerance: f64,
+    /// Newton steps at most.
+    pub max_iterations: usize,
+}
+
+impl Default for SettleOptions {
+    fn default() -> Self {
+        SettleOptions {
+            tolerance: 1e-12,
+            max_iterations: 100,
+        }
+    }
+}
+
+/// The coordinate least balanced relative to its scale, and its force `-dV/dq`, or `None`
+/// when every one is within `tolerance`.
+fn unbalanced(p: &Potential, tolerance: f64) -> Option<(usize, f64)> {
+    let largest = p.force_scale.amax();
+    let floor = f64::MIN_POSITIVE;
+    let ratio = |i: usize| p.gradient[i].abs() / (p.force_scale[i].max(1e-3 * largest)).max(floor);
+    let worst = (0..p.gradient.len()).max_by(|&a, &b| ratio(a).total_cmp(&ratio(b)))?;
+    (ratio(worst) > tolerance && p.gradient[worst] != 0.0).then(|| (worst, -p.gradient[worst]))
+}
+
+fn finite(p: &Potential) -> bool {
+    p.value.is_finite()
+        && p.gradient.iter().all(|v| v.is_finite())
+        && p.hessian.iter().all(|v| v.is_finite())
+}
+
+/// The Newton step `-|H|^+ g`: through the eigenvalues' magnitudes, without the directions
+/// no term stiffens (eigenvalues below `1e-12` of the largest).
+fn step(p: &Potential) -> DVector<f64> {
+    if let Some(c) = p.hessian.clone().cholesky() {
+        return c.solve(&(-&p.gradient));
+    }
+    let eig = SymmetricEigen::new(p.hessian.clone());
+    let largest = eig.eigenvalues.amax();
+    let mut dq = DVector::zeros(p.gradient.len());
+    for (i, &l) in eig.eigenvalues.iter().enumerate() {
+        if l.abs() > 1e-12 * largest {
+            let v = eig.eigenvectors.column(i);
+            dq -= v * (v.dot(&p.gradient) / l.abs());
+        }
+    }
+    dq
+}
+
+/// The static equilibrium of `e` reached from `q0` (supports at rest).
+///
+/// ```
+/// use humanvib_core::equilibrium::{settle, SettleOptions};
+/// # use humanvib_core::{Energies, State};
+/// # use num_dual::DualNum;
+/// # struct Hung;
+/// # impl Energies for Hung {
+/// #     fn kinetic<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D { s.qd[0].powi(2) }
+/// #     fn dissipation<D: DualNum<Primitive = f64>>(&self, _: &State<'_, D>) -> D { D::zero() }
+/// #     fn gravity<D: DualNum<Primitive = f64>>(&self, q: &[D], _: &[D]) -> D { q[0].clone() * (2.0 * 9.81) }
+/// #     fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], _: &[D]) -> Vec<D> { vec![-q[0].clone() - 0.5] }
+/// #     fn spring_constants(&self) -> Vec<f64> { vec![100.0] }
+/// #     fn outputs<D: DualNum<Primitive = f64>>(&self, _: &[D], _: &[D]) -> Vec<D> { vec![] }
+/// # }
+/// // The 2 kg mass on 100 N/m of natural length 0.5 m hangs 0.5 + 2 * 9.81 / 100 m down.
+/// let s = settle(&Hung, &[0.0], 0, SettleOptions::default()).unwrap();
+/// assert!((s.q[0] + 0.5 + 0.1962).abs() < 1e-12);
+/// ```
+pub fn settle<E: Energies>(
+    e: &E,
+    q0: &[f64],
+    support_vars: usize,
+    options: SettleOptions,
+) -> Result<Settled, SettleError> {
+    let mut q = DVector::from_column_slice(q0);
+    let mut p = potential(e, q.as_slice(), support_vars);
+    for iterations in 0..=options.max_iterations {
+        if !finite(&p) {
+            return Err(SettleError::NotFinite { iterations });
+        }
+        let Some((coordinate, force)) = unbalanced(&p, options.tolerance) else {
+            return Ok(Settled {
+                q: q.as_slice().to_vec(),
+                potential: p,
+                iterations,
+            });
+        };
+        let dq = step(&p);
+        let slope = p.gradient.dot(&dq);
+        // Backtrack until V falls enough (Armijo), or, once V no longer resolves the
+        // change, until the force does.
+        let mut alpha = 1.0;
+        let mut next = None;
+        for _ in 0..40 {
+            let trial = &q + &dq * alpha;
+            let t = potential(e, trial.as_slice(), support_vars);
+            let falls = t.value <= p.value + 1e-4 * alpha * slope;
+            let resolved = (t.value - p.value).abs() <= 1e-14 * p.value.abs().max(t.value.abs());
+            if finite(&t) && (falls || (resolved && t.gradient.norm() < p.gradient.norm())) {
+                next = Some((trial, t));
+                break;
+            }
+            alpha *= 0.5;
+        }
+        match next {
+            Some((trial, t)) if slope < 0.0 => (q, p) = (trial, t),
+            _ => {
+                return Err(SettleError::Unbalanced {
+                    coordinate,
+                    force,
+                    q: q.as_slice().to_vec(),
+                    iterations,
+                });
+            }
+        }
+    }
+    let (coordinate, force) = unbalanced(&p, options.tolerance).unwrap_or((0, 0.0));
+    Err(SettleError::Unbalanced {
+        coordinate,
+        force,
+        q: q.as_slice().to_vec(),
+        iterations: options.max_iterations,
+    })
+}
+
+#[cfg(test)]
+mod tests;
