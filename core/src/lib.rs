@@ -1,7 +1,8 @@
 //! What humanvib runs at run time, apart from the model compiler: a model's [`Energies`]
 //! and the [`State`] they are evaluated at, their dual-number [`linearize`](fn@linearize)ation
 //! into [`Matrices`], the static-preload rule ([`preload`]), the static equilibrium of the
-//! potential as written ([`equilibrium`], not yet used by the linearization), the [`checks`] of a linearized
+//! potential as written ([`equilibrium`], not yet used by the linearization), the nonlinear
+//! equations of motion by Lagrange's equations ([`motion`]), the [`checks`] of a linearized
 //! model, the assembly of M and K from specialized parts ([`assemble_mass_stiffness`]), and
 //! small dense linear algebra ([`linalg`]).
 //!
@@ -16,6 +17,7 @@ pub mod equilibrium;
 pub mod linalg;
 pub mod linearize;
 pub mod mass_stiffness;
+pub mod motion;
 pub mod preload;
 
 pub use coordinate::CoordinateKind;
