@@ -34,6 +34,7 @@ pub mod iso2631;
 pub mod modal;
 #[cfg(feature = "model-files")]
 pub mod model_file;
+pub mod motion;
 pub mod response;
 pub mod state_space;
 mod system;
@@ -51,6 +52,7 @@ pub use system::{LinearSystem, MassStiffness, Model, ModelError, ModelInfo};
 /// and the state they are evaluated at, and the constructors and checks it calls.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::motion::motion_checked;
     pub use crate::system::{
         check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
     };

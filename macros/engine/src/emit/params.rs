@@ -65,6 +65,16 @@ pub(super) fn items(c: &Compiled, names: &Names) -> TokenStream {
                 #p::linearize_checked(self, &#ty::INFO)
             }
 
+            /// The nonlinear equations of motion `M(q) q'' = f` at `state` with these parameter
+            /// values: the mass matrix and the generalized forces, exact; see
+            /// [`::humanvib::motion`].
+            pub fn motion(
+                &self,
+                state: &::humanvib::motion::MotionState<'_>,
+            ) -> ::core::result::Result<::humanvib::motion::Motion, ::humanvib::motion::StateError> {
+                #p::motion_checked(self, &#ty::INFO, state)
+            }
+
             /// The parameters as (name, value in SI), in the model's declaration order.
             pub fn values(&self) -> ::std::vec::Vec<(&'static str, f64)> {
                 ::std::vec![#(#param_values),*]
