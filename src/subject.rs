@@ -9,10 +9,14 @@ use crate::error::CliError;
 pub fn load_subject(args: &SubjectArgs) -> Result<Anthropometry, CliError> {
     match &args.file {
         Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|source| CliError::Read {
-                path: path.clone(),
-                source,
-            })?;
+            let limit = humanvib::input::DATA_FILE_LIMIT;
+            let text =
+                humanvib::input::read_capped(path, limit, "a subject file").map_err(|source| {
+                    CliError::Read {
+                        path: path.clone(),
+                        source,
+                    }
+                })?;
             Anthropometry::from_toml_str(&text).map_err(|e| CliError::Invalid {
                 path: path.clone(),
                 message: e.to_string(),

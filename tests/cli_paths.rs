@@ -369,3 +369,41 @@ fn list_json_names_every_builtin_model() {
         );
     }
 }
+
+/// An endless input (`/dev/zero`) as a model file, a record or a subject file is refused
+/// once it passes its cap, with exit 2 and the cap named, instead of filling memory.
+#[cfg(unix)]
+#[test]
+fn endless_input_files_are_refused_at_their_cap() {
+    for (args, message) in [
+        (
+            vec!["modes", "/dev/zero"],
+            "larger than the 16 MiB a model file may be",
+        ),
+        (
+            vec![
+                "time",
+                "thesis-9dof",
+                "--input",
+                "seat",
+                "--output",
+                "head_z",
+                "--record",
+                "/dev/zero",
+                "--duration",
+                "1",
+            ],
+            "larger than the 512 MiB a record file may be",
+        ),
+        (
+            vec!["anthropometry", "--file", "/dev/zero"],
+            "larger than the 16 MiB a subject file may be",
+        ),
+    ] {
+        let o = humanvib(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert!(stderr.contains(message), "{args:?}: {stderr}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+    }
+}

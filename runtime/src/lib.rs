@@ -30,6 +30,7 @@
 // Generated code names this crate `::humanvib`; inside the crate that name is `self`.
 extern crate self as humanvib;
 
+pub mod input;
 pub mod iso2631;
 pub mod modal;
 #[cfg(feature = "model-files")]

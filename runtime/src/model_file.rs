@@ -154,6 +154,7 @@ pub fn load_text(path: &str, text: &str) -> Result<Vec<FileModel>, LoadError> {
 
 /// Reads and compiles a model file.
 pub fn load_file(path: &str) -> Result<Vec<FileModel>, LoadError> {
-    let text = std::fs::read_to_string(path).map_err(|e| LoadError::io(path, &e))?;
+    let text = crate::input::read_capped(path, crate::input::MODEL_FILE_LIMIT, "a model file")
+        .map_err(|e| LoadError::io(path, &e))?;
     load_text(path, &text)
 }

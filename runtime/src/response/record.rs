@@ -167,9 +167,12 @@ impl Record {
     /// Reads a two-column CSV file; see [`Record::from_csv_str`].
     pub fn from_csv_path(path: impl AsRef<Path>) -> Result<Self, RecordError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| RecordError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
+        let limit = crate::input::RECORD_FILE_LIMIT;
+        let text = crate::input::read_capped(path, limit, "a record file").map_err(|e| {
+            RecordError::Io {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            }
         })?;
         Record::from_csv_str(&text)
     }
