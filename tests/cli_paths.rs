@@ -407,3 +407,21 @@ fn endless_input_files_are_refused_at_their_cap() {
         assert!(o.stdout.is_empty(), "{args:?}");
     }
 }
+
+/// A frequency far above every weighting's band prints finite numbers (no `null`), for
+/// every weighting: the gain there has rolled off to (nearly) zero.
+#[test]
+fn weighting_far_above_its_band_prints_finite_numbers() {
+    for w in ["wk", "wd", "wf", "wc", "we", "wj"] {
+        let v = json(&["weighting", w, "--at", "1e100,1.7e308", "--json"]);
+        for key in ["magnitude", "phase_deg"] {
+            let values = numbers(&v[key]);
+            assert_eq!(values.len(), 2, "{w} {key}");
+            assert!(
+                values.iter().all(|x| x.is_finite()),
+                "{w} {key}: {values:?}"
+            );
+        }
+        assert!(numbers(&v["magnitude"]).iter().all(|&m| m < 1e-50), "{w}");
+    }
+}

@@ -505,3 +505,22 @@ fn inputs_are_validated() {
     let total = vibration_total_value(&[(0.3, 1.4), (0.4, 1.4), (0.5, 1.0)]);
     assert!((total - (0.42f64.powi(2) + 0.56f64.powi(2) + 0.25).sqrt()).abs() < 1e-15);
 }
+
+/// Far above the band (1e100 Hz, where the polynomials' squares overflow, and f64::MAX,
+/// where 2 pi f does) every weighting still has a finite gain, no larger than at 1e60 Hz.
+#[test]
+fn every_weighting_has_a_finite_gain_far_above_its_band() {
+    for w in humanvib::iso2631::Weighting::ALL {
+        let far = w.gain(1e100).expect("a frequency");
+        assert!(far.is_finite(), "{w:?}: {far}");
+        let nearer = w.magnitude(1e60).expect("a frequency");
+        assert!(
+            far.norm() <= nearer,
+            "{w:?}: {} against {nearer}",
+            far.norm()
+        );
+        // 2 pi f overflows f64 here: the gain is the limit, still finite.
+        let top = w.gain(f64::MAX).expect("a finite frequency");
+        assert!(top.is_finite() && top.norm() <= nearer, "{w:?}: {top}");
+    }
+}
