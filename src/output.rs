@@ -22,16 +22,58 @@ pub fn json_text<T: serde::Serialize>(value: &T) -> String {
     text
 }
 
-/// Writes `content` to the file `path` (created or truncated; its directory must exist),
-/// or to `out` when there is no path. A file that cannot be written is an error naming it.
+/// Writes `content` to the file `path` ([`write_file`]; its directory must exist), or to
+/// `out` when there is no path. A file that cannot be written is an error naming it.
 pub fn emit(out: &mut dyn Write, path: Option<&Path>, content: &[u8]) -> Result<(), CliError> {
     match path {
         None => Ok(out.write_all(content)?),
-        Some(path) => std::fs::write(path, content).map_err(|source| CliError::Write {
-            path: path.to_path_buf(),
-            source,
-        }),
+        Some(path) => write_file(path, content),
     }
+}
+
+/// Writes `content` to `path` whole or not at all: into a temporary file beside it, flushed
+/// to disk, then renamed over `path`. On a full disk or any other failure the old file (if
+/// any) is untouched and no partial file remains.
+pub fn write_file(path: &Path, content: &[u8]) -> Result<(), CliError> {
+    write_files(&[(path, content)])
+}
+
+/// Writes every `(path, content)` whole, or none of them: all are written to temporary files
+/// beside their paths and flushed first, and only then renamed over their paths (a rename
+/// needs no new space), so a failure while writing leaves every old file untouched and no
+/// partial file behind. The error names the file that failed.
+pub fn write_files(files: &[(&Path, &[u8])]) -> Result<(), CliError> {
+    write_files_with(files, |file, content| file.write_all(content))
+}
+
+/// [`write_files`] with the writing of each temporary file given (a test makes it fail).
+fn write_files_with(
+    files: &[(&Path, &[u8])],
+    write: impl Fn(&mut std::fs::File, &[u8]) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    let fail = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| CliError::Write { path, source }
+    };
+    let mut written = Vec::with_capacity(files.len());
+    for &(path, content) in files {
+        let dir = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        let mut temp = tempfile::Builder::new()
+            .prefix(".humanvib-")
+            .tempfile_in(dir)
+            .map_err(fail(path))?;
+        write(temp.as_file_mut(), content)
+            .and_then(|()| temp.as_file().sync_all())
+            .map_err(fail(path))?;
+        written.push((temp, path));
+    }
+    for (temp, path) in written {
+        temp.persist(path).map_err(|e| fail(path)(e.error))?;
+    }
+    Ok(())
 }
 
 /// `header`, then one line per row of `columns` (all of one length), every number exact
@@ -49,4 +91,60 @@ pub fn write_csv(out: &mut dyn Write, header: &str, columns: &[&[f64]]) -> Resul
 /// large and very small magnitudes).
 pub fn exact(x: f64) -> String {
     format!("{x:?}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("humanvib-out-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    fn entries(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn a_file_is_replaced_whole() {
+        let dir = scratch("whole");
+        let path = dir.join("m.txt");
+        std::fs::write(&path, "old").unwrap();
+        write_file(&path, b"new content").unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "new content");
+        assert_eq!(entries(&dir), ["m.txt"]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// A writer that fails half-way through the second of three files (as a full disk
+    /// does): every old file keeps its content, no new file appears, no temporary remains.
+    #[test]
+    fn a_failed_write_leaves_the_old_files_and_no_partial_one() {
+        let dir = scratch("fail");
+        let (a, b, c) = (dir.join("a.npy"), dir.join("b.npy"), dir.join("c.npy"));
+        std::fs::write(&a, "old a").unwrap();
+        std::fs::write(&b, "old b").unwrap();
+        let files: [(&Path, &[u8]); 3] = [(&a, b"new a"), (&b, b"new b"), (&c, b"new c")];
+        let e = write_files_with(&files, |file, content| {
+            if content == b"new b" {
+                file.write_all(&content[..2])?;
+                return Err(std::io::Error::other("no space left on device"));
+            }
+            file.write_all(content)
+        })
+        .unwrap_err();
+        assert!(e.to_string().contains("b.npy"), "{e}");
+        assert_eq!(std::fs::read_to_string(&a).unwrap(), "old a");
+        assert_eq!(std::fs::read_to_string(&b).unwrap(), "old b");
+        assert_eq!(entries(&dir), ["a.npy", "b.npy"]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

@@ -425,3 +425,47 @@ fn weighting_far_above_its_band_prints_finite_numbers() {
         assert!(numbers(&v["magnitude"]).iter().all(|&m| m < 1e-50), "{w}");
     }
 }
+
+/// Several runs exporting into the same new directory at once all succeed, and leave
+/// complete files and no temporary ones (each file is written beside its path and renamed).
+#[test]
+fn concurrent_exports_into_one_new_directory_all_succeed() {
+    let base = std::env::temp_dir().join(format!("humanvib-concurrent-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    std::fs::create_dir_all(&base).expect("scratch directory");
+    let out = base.join("npy");
+    let runs: Vec<_> = (0..4)
+        .map(|_| {
+            Command::new(env!("CARGO_BIN_EXE_humanvib"))
+                .args(["matrices", "thesis-9dof", "--format", "npy", "--out"])
+                .arg(&out)
+                .stdout(Stdio::null())
+                .stderr(Stdio::piped())
+                .spawn()
+                .expect("the binary runs")
+        })
+        .collect();
+    for run in runs {
+        let o = run.wait_with_output().expect("it ends");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let mut names: Vec<String> = std::fs::read_dir(&out)
+        .expect("the directory")
+        .map(|e| {
+            e.expect("an entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    names.sort();
+    // The nine matrices (M, K, C, Mu, Ku, Cu, Muu, Kuu, Cuu) and the two name lists.
+    assert_eq!(names.len(), 11, "{names:?}");
+    assert!(names.iter().all(|n| !n.starts_with('.')), "{names:?}");
+    // Each file whole: the mass matrix is 128 bytes of header and 81 doubles.
+    let mass = std::fs::metadata(out.join("mass.npy"))
+        .expect("mass.npy")
+        .len();
+    assert_eq!(mass, 128 + 81 * 8);
+    std::fs::remove_dir_all(&base).expect("clean up");
+}

@@ -10,7 +10,7 @@
 
 use std::fmt::Write as _;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use nalgebra::DMatrix;
 
@@ -18,7 +18,7 @@ use crate::args::{MatricesArgs, MatrixFormat};
 use crate::error::CliError;
 use crate::json::{MatricesJson, support_variables};
 use crate::lookup::lookup;
-use crate::output::{emit, exact, json_text};
+use crate::output::{emit, exact, json_text, write_files};
 
 /// One exported matrix: file stem and JSON key, MATLAB variable, what it is.
 struct Block<'a> {
@@ -127,20 +127,25 @@ fn lines(names: &[String]) -> String {
     names.iter().map(|n| format!("{n}\n")).collect()
 }
 
-/// Creates `dir` if missing (its parent must exist) and writes the files into it.
+/// Creates `dir` if missing (its parent must exist; another run creating it at the same
+/// time is fine) and writes the files into it, all or none ([`write_files`]).
 fn write_directory(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), CliError> {
-    let fail = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source| CliError::Write { path, source }
-    };
-    if !dir.is_dir() {
-        std::fs::create_dir(dir).map_err(fail(dir))?;
+    match std::fs::create_dir(dir) {
+        Err(e) if !(e.kind() == std::io::ErrorKind::AlreadyExists && dir.is_dir()) => {
+            return Err(CliError::Write {
+                path: dir.to_path_buf(),
+                source: e,
+            });
+        }
+        _ => {}
     }
-    for (name, bytes) in files {
-        let path = dir.join(name);
-        std::fs::write(&path, bytes).map_err(fail(&path))?;
-    }
-    Ok(())
+    let paths: Vec<PathBuf> = files.iter().map(|(name, _)| dir.join(name)).collect();
+    let files: Vec<(&Path, &[u8])> = paths
+        .iter()
+        .zip(files)
+        .map(|(p, (_, bytes))| (p.as_path(), bytes.as_slice()))
+        .collect();
+    write_files(&files)
 }
 
 /// The labelled CSV blocks: `# key (R x C): what`, `row,COL...`, then the rows.

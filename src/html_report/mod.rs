@@ -46,11 +46,15 @@ pub fn write_report(dir: &Path, quiet: bool) -> Result<ReportSummary, ReportErro
         })
     })?;
     let path = dir.join("index.html");
-    fs::write(&path, html).map_err(|source| {
-        ReportError(ErrorKind::Io {
+    // Whole or not at all: a failed or interrupted run leaves the old page.
+    crate::output::write_file(&path, html.as_bytes()).map_err(|e| match e {
+        crate::error::CliError::Write { path, source } => {
+            ReportError(ErrorKind::Io { path, source })
+        }
+        other => ReportError(ErrorKind::Io {
             path: path.clone(),
-            source,
-        })
+            source: std::io::Error::other(other.to_string()),
+        }),
     })?;
     Ok(ReportSummary {
         path,
