@@ -75,10 +75,18 @@ impl LoadError {
     }
 }
 
+/// At most this many mistakes are shown; then how many more there are.
+const SHOWN_ERRORS: usize = 20;
+/// A source line longer than this many characters is shown as a window of it around the
+/// caret.
+const SHOWN_LINE: usize = 120;
+
 impl fmt::Display for LoadError {
-    /// `path:line:column: message`, then the line and a caret under the column.
+    /// `path:line:column: message`, then the line (a window of it around the column when it
+    /// is long) and a caret under the column; at most [`SHOWN_ERRORS`] mistakes, then how
+    /// many more there are.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, e) in self.errors.iter().enumerate() {
+        for (i, e) in self.errors.iter().take(SHOWN_ERRORS).enumerate() {
             if i > 0 {
                 writeln!(f)?;
             }
@@ -89,12 +97,8 @@ impl fmt::Display for LoadError {
             } else {
                 write!(f, "{}:{}:{}: {head}", self.path, e.line, e.column)?;
                 if let Some(src) = self.lines.get(e.line - 1) {
-                    let pad: String = src
-                        .chars()
-                        .take(e.column.saturating_sub(1))
-                        .map(|c| if c == '\t' { '\t' } else { ' ' })
-                        .collect();
-                    write!(f, "\n    {src}\n    {pad}^")?;
+                    let (shown, pad) = window(src, e.column);
+                    write!(f, "\n    {shown}\n    {pad}^")?;
                 }
             }
             if let Some(rest) = parts.next() {
@@ -103,8 +107,46 @@ impl fmt::Display for LoadError {
                 }
             }
         }
+        let more = self.errors.len().saturating_sub(SHOWN_ERRORS);
+        if more > 0 {
+            let s = if more == 1 { "" } else { "s" };
+            write!(f, "\n{}: ... and {more} more mistake{s}", self.path)?;
+        }
         Ok(())
     }
+}
+
+/// The part of `src` to show for a caret at 1-based character `column`, and the padding
+/// that puts the caret under it (tabs kept, so it lines up): the whole line when it is at
+/// most [`SHOWN_LINE`] characters, else that many around the column, `...` marking what
+/// is cut.
+fn window(src: &str, column: usize) -> (String, String) {
+    let chars: Vec<char> = src.chars().collect();
+    let at = column.saturating_sub(1).min(chars.len());
+    let (start, end) = if chars.len() <= SHOWN_LINE {
+        (0, chars.len())
+    } else {
+        let start = at
+            .saturating_sub(SHOWN_LINE / 2)
+            .min(chars.len() - SHOWN_LINE);
+        (start, start + SHOWN_LINE)
+    };
+    let mut shown = String::new();
+    let mut pad = String::new();
+    if start > 0 {
+        shown.push_str("...");
+        pad.push_str("   ");
+    }
+    shown.extend(&chars[start..end]);
+    if end < chars.len() {
+        shown.push_str("...");
+    }
+    pad.extend(
+        chars[start..at]
+            .iter()
+            .map(|&c| if c == '\t' { '\t' } else { ' ' }),
+    );
+    (shown, pad)
 }
 
 impl std::error::Error for LoadError {}
@@ -157,4 +199,53 @@ pub fn load_file(path: &str) -> Result<Vec<FileModel>, LoadError> {
     let text = crate::input::read_capped(path, crate::input::MODEL_FILE_LIMIT, "a model file")
         .map_err(|e| LoadError::io(path, &e))?;
     load_text(path, &text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 2,000 mistakes on one long line print 20 of them, each with a bounded window of the
+    /// line, then how many more there are: the output stays small however many there are.
+    #[test]
+    fn many_mistakes_on_one_long_line_print_a_bounded_message() {
+        let params: String = (0..2000).map(|i| format!("a{i} = 1 kgs; ")).collect();
+        let text = format!("pub model M {{ parameters {{ {params}}} }}");
+        let e = load_text("m.hvm", &text).unwrap_err();
+        assert_eq!(e.errors.len(), 2000);
+        let shown = e.to_string();
+        assert!(shown.len() < 20 * 600, "{} bytes", shown.len());
+        assert!(
+            shown.ends_with("m.hvm: ... and 1980 more mistakes"),
+            "{shown}"
+        );
+        assert_eq!(shown.matches("unknown unit `kgs`").count(), 20, "{shown}");
+    }
+
+    /// On a line of 10,000 characters the window shows at most 120 of them (and the
+    /// `...` marks), with the caret under the culprit's first character.
+    #[test]
+    fn a_long_line_is_shown_as_a_window_with_the_caret_under_the_culprit() {
+        let filler = "a = 1 kg; ".repeat(500);
+        let text = format!("pub model M {{ parameters {{ {filler}zz = 1 kgs; {filler}}} }}");
+        let e = load_text("m.hvm", &text).unwrap_err();
+        let shown = e.to_string();
+        let lines: Vec<&str> = shown.lines().collect();
+        let (source, caret) = (lines[1], lines[2]);
+        assert!(source.chars().count() <= 4 + 3 + 120 + 3, "{source}");
+        assert!(
+            source.starts_with("    ...") && source.ends_with("..."),
+            "{source}"
+        );
+        let at = caret.chars().count() - 1;
+        assert_eq!(caret.chars().last(), Some('^'));
+        let under: String = source.chars().skip(at).take(3).collect();
+        assert_eq!(under, "kgs", "{source}\n{caret}");
+    }
+
+    #[test]
+    fn a_short_line_is_shown_whole() {
+        let (shown, pad) = window("ab\tcd", 4);
+        assert_eq!((shown.as_str(), pad.as_str()), ("ab\tcd", "  \t"));
+    }
 }
