@@ -469,3 +469,21 @@ fn concurrent_exports_into_one_new_directory_all_succeed() {
     assert_eq!(mass, 128 + 81 * 8);
     std::fs::remove_dir_all(&base).expect("clean up");
 }
+
+/// The undamped 9-DOF model's apparent mass is real: positive below its first resonance,
+/// negative above it (phase 180 degrees, not -180, since phases are in (-180, 180]).
+#[test]
+fn phases_stay_in_their_documented_range() {
+    let v = json(&[
+        "frf",
+        "thesis-9dof",
+        "--input",
+        "seat",
+        "--quantity",
+        "apparent-mass",
+        "--json",
+    ]);
+    let phases = numbers(&v["phase_deg"]);
+    assert!(phases.iter().all(|&p| p > -180.0 && p <= 180.0), "{phases:?}");
+    assert!(phases.contains(&180.0), "{phases:?}");
+}

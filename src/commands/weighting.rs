@@ -38,7 +38,10 @@ pub fn run(args: &WeightingArgs, options: &Options, out: &mut dyn Write) -> Resu
         usage: w.usage(),
         frequency_hz: args.at.clone(),
         magnitude: gains.iter().map(|g| g.norm()).collect(),
-        phase_deg: gains.iter().map(|g| g.arg().to_degrees()).collect(),
+        phase_deg: gains
+            .iter()
+            .map(|&g| humanvib::response::phase_degrees(g))
+            .collect(),
     };
     if args.json {
         return write_json(out, &json);

@@ -111,6 +111,27 @@ pub struct FrequencyResponse {
     pub method: Method,
 }
 
+/// `arg z` in degrees, in `(-180, 180]`: a negative real `z` (whose `atan2` is -180 when its
+/// imaginary part is -0.0, as a computed apparent mass's can be) is 180.
+///
+/// ```
+/// use humanvib::response::phase_degrees;
+/// use nalgebra::Complex;
+///
+/// assert_eq!(phase_degrees(Complex::new(-2.0, -0.0)), 180.0);
+/// assert_eq!(phase_degrees(Complex::new(0.0, -1.0)), -90.0);
+/// ```
+pub fn phase_degrees(z: Complex<f64>) -> f64 {
+    let d = z.arg().to_degrees();
+    if d <= -180.0 {
+        d + 360.0
+    } else if d > 180.0 {
+        d - 360.0
+    } else {
+        d
+    }
+}
+
 impl FrequencyResponse {
     /// The magnitudes `|H|`.
     pub fn magnitude(&self) -> Vec<f64> {
@@ -119,7 +140,7 @@ impl FrequencyResponse {
 
     /// The phases `arg H` in degrees, in `(-180, 180]`.
     pub fn phase_deg(&self) -> Vec<f64> {
-        self.values.iter().map(|v| v.arg().to_degrees()).collect()
+        self.values.iter().map(|&v| phase_degrees(v)).collect()
     }
 
     /// The number of frequencies.
@@ -421,5 +442,37 @@ impl DampedSystem {
             out.push(v);
         }
         Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod phase_tests {
+    use super::*;
+
+    /// Every direction, the four signed zeros of the negative real axis included, has its
+    /// phase in (-180, 180], equal to atan2 wherever atan2 is already in that range.
+    #[test]
+    fn phases_are_in_the_documented_range() {
+        for (re, im) in [
+            (-1.0, 0.0),
+            (-1.0, -0.0),
+            (-0.0, -0.0),
+            (0.0, -0.0),
+            (-3.0, -1e-300),
+        ] {
+            let p = phase_degrees(Complex::new(re, im));
+            assert!(p > -180.0 && p <= 180.0, "{re} {im}: {p}");
+        }
+        assert_eq!(phase_degrees(Complex::new(-1.0, -0.0)), 180.0);
+        for k in 0..3600 {
+            let a = (k as f64 / 10.0 - 180.0).to_radians();
+            let z = Complex::new(a.cos(), a.sin());
+            let p = phase_degrees(z);
+            assert!(p > -180.0 && p <= 180.0, "{k}: {p}");
+            let raw = z.arg().to_degrees();
+            if raw > -180.0 {
+                assert_eq!(p, raw);
+            }
+        }
     }
 }

@@ -87,7 +87,7 @@ mod time;
 
 pub use damping::{DampedSystem, Damping};
 pub use error::ResponseError;
-pub use frequency::{FrequencyResponse, Input, Method, Quantity};
+pub use frequency::{FrequencyResponse, Input, Method, Quantity, phase_degrees};
 pub use grid::FrequencyGrid;
 pub use record::{Record, RecordError};
 pub use time::{OutputHistory, Signal, Sine, TimeInput, TimeOptions, TimeResponse};
