@@ -484,6 +484,30 @@ fn phases_stay_in_their_documented_range() {
         "--json",
     ]);
     let phases = numbers(&v["phase_deg"]);
-    assert!(phases.iter().all(|&p| p > -180.0 && p <= 180.0), "{phases:?}");
+    assert!(
+        phases.iter().all(|&p| p > -180.0 && p <= 180.0),
+        "{phases:?}"
+    );
     assert!(phases.contains(&180.0), "{phases:?}");
+}
+
+/// A model file whose name smuggles a line into the MATLAB script (`evil\n disp(1)`) is
+/// refused before anything is exported: exit 2, the name's literal pointed at, nothing on
+/// standard output.
+#[test]
+fn a_name_with_a_newline_is_refused_before_any_export() {
+    let path = scratch(
+        "evil.hvm",
+        "#[name = \"evil\\n disp(1)\"]\npub model M {\n  parameters { m = 1 kg; k = 1 kN/m; }\n  \
+         coordinates { z }\n  supports { floor }\n  bodies { b: point(m) at (0 m, z); }\n  \
+         springs { k: b.z - floor.z; }\n}\n",
+    );
+    let o = humanvib(&["matrices", path.to_str().unwrap(), "--format", "matlab"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(o.stdout.is_empty());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("evil.hvm:1:10: a model's name may not contain control characters"),
+        "{stderr}"
+    );
 }

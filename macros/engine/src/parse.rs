@@ -64,6 +64,22 @@ pub fn parse(tokens: TokenStream, cx: &mut Diagnostics) -> Option<ModelAst> {
     }
 }
 
+/// Refuses `text` if it holds a control character other than a tab: a name or a
+/// description reaches exports (a MATLAB script, CSV, a model file written back) where a
+/// newline or an escape would break them or smuggle a line in.
+fn refuse_control(text: &str, span: proc_macro2::Span, what: &str) -> syn::Result<()> {
+    match text.chars().find(|c| c.is_control() && *c != '\t') {
+        Some(c) => Err(syn::Error::new(
+            span,
+            format!(
+                "{what} may not contain control characters (found U+{:04X})",
+                c as u32
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
 /// The doc text and `#[name = "..."]` of a model or variant.
 fn doc_and_name(attrs: &[syn::Attribute]) -> syn::Result<(String, Option<(String, Loc)>)> {
     let mut doc = Vec::new();
@@ -76,7 +92,9 @@ fn doc_and_name(attrs: &[syn::Attribute]) -> syn::Result<(String, Option<(String
                     ..
                 }) = &nv.value
             {
-                doc.push(s.value().trim().to_string());
+                let line = s.value().trim().to_string();
+                refuse_control(&line, s.span(), "a doc comment")?;
+                doc.push(line);
             }
         } else if a.path().is_ident("name") {
             let nv = a.meta.require_name_value()?;
@@ -84,7 +102,10 @@ fn doc_and_name(attrs: &[syn::Attribute]) -> syn::Result<(String, Option<(String
                 syn::Expr::Lit(syn::ExprLit {
                     lit: syn::Lit::Str(s),
                     ..
-                }) => public_name = Some((s.value(), Loc::at(s.span()))),
+                }) => {
+                    refuse_control(&s.value(), s.span(), "a model's name")?;
+                    public_name = Some((s.value(), Loc::at(s.span())));
+                }
                 other => {
                     return Err(syn::Error::new_spanned(
                         other,

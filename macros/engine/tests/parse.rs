@@ -105,3 +105,33 @@ fn a_section_that_fails_is_skipped_to_the_next() {
         "{found:?}"
     );
 }
+
+/// A name or a doc line with a control character (a newline smuggled into a MATLAB
+/// script, an escape sequence into a terminal) is refused, spanning the literal; a tab is
+/// allowed.
+#[test]
+fn control_characters_in_names_and_descriptions_are_refused() {
+    let model = |attrs: &str| {
+        format!(
+            "{attrs}\npub model M {{ parameters {{ m = 1 kg; }} coordinates {{ z }} \
+             bodies {{ b: point(m) at (0 m, z); }} }}"
+        )
+    };
+    let ps = problems(&model("#[name = \"evil\\n disp(1)\"]"));
+    assert_eq!(ps.len(), 1, "{ps:?}");
+    assert_eq!(ps[0].0, 1);
+    assert!(
+        ps[0]
+            .1
+            .contains("a model's name may not contain control characters (found U+000A)"),
+        "{ps:?}"
+    );
+    let ps = problems(&model("#[doc = \"ring \\u{7} bell\"]"));
+    assert!(
+        ps[0]
+            .1
+            .contains("a doc comment may not contain control characters (found U+0007)"),
+        "{ps:?}"
+    );
+    assert!(parse_text(&model("/// a\ttab\n#[name = \"fine-name\"]")).is_ok());
+}
