@@ -20,7 +20,8 @@ fn dm<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> DMatrix<f64> {
 /// The state: coordinates, rates, support displacements, rates, accelerations.
 type Parts = [Vec<f64>; 5];
 
-fn force(p: &SeatedPendulumBackrestDampedParams, x: &Parts) -> nalgebra::DVector<f64> {
+/// The equations of motion at the state `x`.
+fn motion_at(p: &SeatedPendulumBackrestDampedParams, x: &Parts) -> humanvib::motion::Motion {
     let state = MotionState {
         q: &x[0],
         qd: &x[1],
@@ -28,7 +29,11 @@ fn force(p: &SeatedPendulumBackrestDampedParams, x: &Parts) -> nalgebra::DVector
         ud: &x[3],
         udd: &x[4],
     };
-    p.motion(&state).expect("a valid state").force
+    p.motion(&state).expect("a valid state")
+}
+
+fn force(p: &SeatedPendulumBackrestDampedParams, x: &Parts) -> nalgebra::DVector<f64> {
+    motion_at(p, x).force
 }
 
 /// df/d(part) by central differences with step `h` (relative to 1).
@@ -62,14 +67,7 @@ fn the_equations_of_motion_linearize_to_the_models_matrices() {
     let eq = settle(&p, &q0, S, SettleOptions::default()).expect("an equilibrium");
     let zeros = |k: usize| vec![0.0; k];
     let at: Parts = [eq.q.clone(), zeros(N), zeros(S), zeros(S), zeros(S)];
-    let state = MotionState {
-        q: &at[0],
-        qd: &at[1],
-        u: &at[2],
-        ud: &at[3],
-        udd: &at[4],
-    };
-    let m = p.motion(&state).expect("a valid state");
+    let m = motion_at(&p, &at);
     // Balanced: no generalized force beyond rounding of the largest static load.
     let weight = (18.13 + 8.06 + 9.70 + 10.395 + 2.80 + 2.092 + 2.276) * 9.81; // Table 3.7
     assert!(m.force.amax() < 1e-9 * weight, "{}", m.force);

@@ -5,6 +5,15 @@ use super::*;
 use num_dual::DualNum;
 
 const G: f64 = 9.81;
+// The bodies: masses (kg) and lengths (m); the spring's constant (N/m), damper's (N*s/m)
+// and natural length (m).
+const M1: f64 = 2.0;
+const L1: f64 = 0.7;
+const M2: f64 = 1.3;
+const L2: f64 = 0.45;
+const K: f64 = 400.0;
+const C: f64 = 12.0;
+const LN: f64 = 0.25;
 
 /// A model given by expressions in `q(i)`, `qd(i)`, `u(i)`, `ud(i)` (the state's entries, by
 /// the names given after the model's name):
@@ -73,9 +82,6 @@ fn close(what: &str, got: f64, want: f64) {
     );
 }
 
-const M1: f64 = 2.0;
-const L1: f64 = 0.7;
-
 // A pendulum (M1 at L1, angle from hanging down) whose pivot moves sideways by u(0):
 // bob at (u + L1 sin th, -L1 cos th).
 energies!(
@@ -113,9 +119,6 @@ fn a_pendulum_on_a_moving_pivot() {
         -M1 * L1 * th.cos() * udd - M1 * G * L1 * th.sin(),
     );
 }
-
-const M2: f64 = 1.3;
-const L2: f64 = 0.45;
 
 // A double pendulum in absolute angles: bob 1 at L1 (th1), bob 2 at L2 beyond it (th2).
 energies!(
@@ -165,10 +168,6 @@ fn a_double_pendulum_has_the_textbook_equations() {
         M2 * L1 * L2 * w1 * w1 * d.sin() - M2 * G * L2 * t2.sin(),
     );
 }
-
-const K: f64 = 400.0;
-const C: f64 = 12.0;
-const LN: f64 = 0.25;
 
 // A mass on a spring of natural length LN and a damper, both from a floor that moves by
 // u(1) (its z; u(0) is its x); the mass's height z, gravity down.
