@@ -27,14 +27,29 @@ pub fn json_text<T: serde::Serialize>(value: &T) -> String {
 pub fn emit(out: &mut dyn Write, path: Option<&Path>, content: &[u8]) -> Result<(), CliError> {
     match path {
         None => Ok(out.write_all(content)?),
-        Some(path) => write_file(path, content),
+        Some(path) => Ok(write_file(path, content)?),
+    }
+}
+
+/// A file that could not be written, and why.
+#[derive(Debug)]
+pub struct WriteError {
+    /// The file.
+    pub path: std::path::PathBuf,
+    /// Why.
+    pub source: std::io::Error,
+}
+
+impl From<WriteError> for CliError {
+    fn from(WriteError { path, source }: WriteError) -> CliError {
+        CliError::Write { path, source }
     }
 }
 
 /// Writes `content` to `path` whole or not at all: into a temporary file beside it, flushed
 /// to disk, then renamed over `path`. On a full disk or any other failure the old file (if
 /// any) is untouched and no partial file remains.
-pub fn write_file(path: &Path, content: &[u8]) -> Result<(), CliError> {
+pub fn write_file(path: &Path, content: &[u8]) -> Result<(), WriteError> {
     write_files(&[(path, content)])
 }
 
@@ -42,7 +57,7 @@ pub fn write_file(path: &Path, content: &[u8]) -> Result<(), CliError> {
 /// beside their paths and flushed first, and only then renamed over their paths (a rename
 /// needs no new space), so a failure while writing leaves every old file untouched and no
 /// partial file behind. The error names the file that failed.
-pub fn write_files(files: &[(&Path, &[u8])]) -> Result<(), CliError> {
+pub fn write_files(files: &[(&Path, &[u8])]) -> Result<(), WriteError> {
     write_files_with(files, |file, content| file.write_all(content))
 }
 
@@ -50,10 +65,10 @@ pub fn write_files(files: &[(&Path, &[u8])]) -> Result<(), CliError> {
 fn write_files_with(
     files: &[(&Path, &[u8])],
     write: impl Fn(&mut std::fs::File, &[u8]) -> std::io::Result<()>,
-) -> Result<(), CliError> {
+) -> Result<(), WriteError> {
     let fail = |path: &Path| {
         let path = path.to_path_buf();
-        move |source| CliError::Write { path, source }
+        move |source| WriteError { path, source }
     };
     let mut written = Vec::with_capacity(files.len());
     for &(path, content) in files {
@@ -141,7 +156,7 @@ mod tests {
             file.write_all(content)
         })
         .unwrap_err();
-        assert!(e.to_string().contains("b.npy"), "{e}");
+        assert!(e.path.ends_with("b.npy"), "{e:?}");
         assert_eq!(std::fs::read_to_string(&a).unwrap(), "old a");
         assert_eq!(std::fs::read_to_string(&b).unwrap(), "old b");
         assert_eq!(entries(&dir), ["a.npy", "b.npy"]);

@@ -12,8 +12,9 @@
 //! positive, and drops the directions with no stiffness at all; a backtracking line search
 //! keeps V from rising, so the search goes downhill to a minimum. It stops when every
 //! generalized force is below `tolerance` times the largest force any single term
-//! (gravity, or one spring) exerts on that configuration, and says which coordinate is left
-//! unbalanced when it cannot get there.
+//! (gravity, or one spring) exerts on that coordinate there (at least 1e-3 of the largest
+//! on any coordinate), and says which coordinate is left unbalanced when it cannot get
+//! there.
 
 use crate::energies::Energies;
 use crate::linearize::{consts, parts, seed};
@@ -73,9 +74,8 @@ pub fn potential<E: Energies>(e: &E, q: &[f64], support_vars: usize) -> Potentia
     let n = q.len();
     let x = seed(q);
     let u = consts(&vec![0.0; support_vars]);
-    let (value, gradient, hessian) = parts(e.gravity(&x, &u), n);
+    let (mut value, mut gradient, mut hessian) = parts(e.gravity(&x, &u), n);
     let mut force_scale = gradient.abs();
-    let (mut value, mut gradient, mut hessian) = (value, gradient, hessian);
     let k = e.spring_constants();
     let mut spring_forces = Vec::with_capacity(k.len());
     for (ki, s) in k.iter().zip(e.stretches(&x, &u)) {
@@ -152,7 +152,9 @@ impl Default for SettleOptions {
 }
 
 /// The coordinate least balanced relative to its scale, and its force `-dV/dq`, or `None`
-/// when every one is within `tolerance`.
+/// when every one is within `tolerance`. A coordinate's scale is its own force scale, but
+/// at least 1e-3 of the largest of any coordinate (so that one no term loads, where
+/// rounding is all there is, is not held to zero).
 fn unbalanced(p: &Potential, tolerance: f64) -> Option<(usize, f64)> {
     let largest = p.force_scale.amax();
     let floor = f64::MIN_POSITIVE;

@@ -145,7 +145,7 @@ fn write_directory(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), CliErr
         .zip(files)
         .map(|(p, (_, bytes))| (p.as_path(), bytes.as_slice()))
         .collect();
-    write_files(&files)
+    Ok(write_files(&files)?)
 }
 
 /// The labelled CSV blocks: `# key (R x C): what`, `row,COL...`, then the rows.

@@ -47,14 +47,11 @@ pub fn write_report(dir: &Path, quiet: bool) -> Result<ReportSummary, ReportErro
     })?;
     let path = dir.join("index.html");
     // Whole or not at all: a failed or interrupted run leaves the old page.
-    crate::output::write_file(&path, html.as_bytes()).map_err(|e| match e {
-        crate::error::CliError::Write { path, source } => {
-            ReportError(ErrorKind::Io { path, source })
-        }
-        other => ReportError(ErrorKind::Io {
-            path: path.clone(),
-            source: std::io::Error::other(other.to_string()),
-        }),
+    crate::output::write_file(&path, html.as_bytes()).map_err(|e| {
+        ReportError(ErrorKind::Io {
+            path: e.path,
+            source: e.source,
+        })
     })?;
     Ok(ReportSummary {
         path,

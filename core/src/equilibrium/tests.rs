@@ -195,14 +195,12 @@ fn a_mass_nothing_holds_has_no_equilibrium() {
     }
 }
 
-/// An inverted pendulum balanced upright is an equilibrium (an unstable one, which the
-/// stability check refuses elsewhere): the search does not move it.
+/// Started upright, where gravity exerts no moment, the torsional spring's moment
+/// k_t pi/2 is unbalanced: the search goes downhill and settles at the stable angle of the
+/// test above, not at the upright balance of gravity alone.
 #[test]
-fn an_upright_pendulum_is_balanced_where_it_stands() {
-    let s = settle(&Held, &[std::f64::consts::PI], 0, SettleOptions::default());
-    // Upright, gravity exerts no moment but the spring does: k_t pi/2 unbalanced, so the
-    // search goes downhill and settles at the stable angle found above.
-    let s = s.unwrap();
+fn started_upright_the_held_pendulum_comes_down_to_its_stable_angle() {
+    let s = settle(&Held, &[std::f64::consts::PI], 0, SettleOptions::default()).unwrap();
     assert!(
         s.q[0] > 0.0 && s.q[0] < std::f64::consts::FRAC_PI_2,
         "{:?}",

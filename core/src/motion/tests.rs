@@ -99,8 +99,8 @@ energies!(
 
 /// T = 1/2 m (u'^2 + 2 u' l cos th th' + l^2 th'^2): dT/dth' = m l cos th u' + m l^2 th',
 /// whose rate is m l^2 th'' + m l cos th u'' - m l sin th th' u', and dT/dth =
-/// -m l sin th th' u'. The th' u' terms cancel: m l^2 th'' = -m l cos th u'' - m g l sin th
-/// (and the support's x exists, though x_z does not: two support variables, x and z).
+/// -m l sin th th' u'. The th' u' terms cancel: m l^2 th'' = -m l cos th u'' - m g l sin th.
+/// The pivot has its two support variables, x (which moves) and z (which does not).
 #[test]
 fn a_pendulum_on_a_moving_pivot() {
     let (th, thd, ud, udd) = (0.8, -1.7, 0.9, 3.0);

@@ -71,7 +71,8 @@ fn derivatives(model: &Model, roots: &[NodeId]) -> Vec<Derivatives> {
 pub fn describe(ast: &ModelAst, model: &Model) -> Description {
     let supports: Vec<String> = model.supports.iter().map(|s| s.name.clone()).collect();
     // Every root the description reads, in one pass over the tape: per body its placement,
-    // mass and inertia; per element its stretch and constant.
+    // mass and inertia (a point body repeats its mass there, to keep five roots a body);
+    // per element its stretch and constant.
     let body_roots = model
         .bodies
         .iter()

@@ -254,14 +254,24 @@ pub(super) struct Stage {
 
 impl Stage {
     pub(super) fn eval(&self, s: Complex<f64>) -> Complex<f64> {
-        let p = |c: [f64; 3]| (s * c[2] + c[1]) * s + c[0];
-        let plain = p(self.num) / p(self.den);
+        let plain = self.plain(s);
         if plain.is_finite() {
             return plain;
         }
         // Far above the band (|s| beyond about 1e77) the polynomials' squares overflow the
-        // complex division: the same ratio with numerator and denominator divided by s^2
-        // (at an s that is itself infinite, 2 pi f beyond f64, its limit: 1/s = 0).
+        // complex division.
+        self.scaled(s)
+    }
+
+    /// `num(s) / den(s)` as written.
+    fn plain(&self, s: Complex<f64>) -> Complex<f64> {
+        let p = |c: [f64; 3]| (s * c[2] + c[1]) * s + c[0];
+        p(self.num) / p(self.den)
+    }
+
+    /// The same ratio with numerator and denominator divided by s^2 (at an s that is itself
+    /// infinite, 2 pi f beyond f64, its limit: 1/s = 0).
+    fn scaled(&self, s: Complex<f64>) -> Complex<f64> {
         let r = if s.is_finite() {
             s.inv()
         } else {
@@ -325,11 +335,7 @@ mod tests {
         let s = Complex::new(0.0, TAU * 1e60);
         for w in Weighting::ALL {
             for stage in w.stages() {
-                let p = |c: [f64; 3]| (s * c[2] + c[1]) * s + c[0];
-                let plain = p(stage.num) / p(stage.den);
-                let r = s.inv();
-                let q = |c: [f64; 3]| (r * c[0] + c[1]) * r + c[2];
-                let scaled = q(stage.num) / q(stage.den);
+                let (plain, scaled) = (stage.plain(s), stage.scaled(s));
                 assert!(plain.is_finite(), "{w:?}");
                 assert!(
                     (plain - scaled).norm() <= 1e-14 * plain.norm().max(1e-300),
