@@ -83,8 +83,8 @@ const SHOWN_LINE: usize = 120;
 
 impl fmt::Display for LoadError {
     /// `path:line:column: message`, then the line (a window of it around the column when it
-    /// is long) and a caret under the column; at most [`SHOWN_ERRORS`] mistakes, then how
-    /// many more there are.
+    /// is long) and a caret under the column; at most twenty mistakes, then how many more
+    /// there are.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         for (i, e) in self.errors.iter().take(SHOWN_ERRORS).enumerate() {
             if i > 0 {
