@@ -6,6 +6,7 @@ use humanvib::modal::Modes;
 use humanvib::{LinearSystem, ModelInfo};
 use nalgebra::DMatrix;
 use serde::Serialize;
+use serde::ser::SerializeMap;
 
 use crate::text::reflowed;
 
@@ -22,6 +23,14 @@ pub struct ModesJson {
     pub coordinate_kinds: Vec<&'static str>,
     /// SI unit (`m` or `rad`), per coordinate.
     pub coordinate_units: Vec<&'static str>,
+    /// The static equilibrium the matrices are taken at: coordinate -> value, in
+    /// `coordinate_units`.
+    pub equilibrium: ByName<f64>,
+    /// Each spring's static force `k s` there, positive in tension: spring -> value, in N
+    /// (N*m for a torsional spring, see `spring_force_units`).
+    pub spring_forces_n: ByName<f64>,
+    /// Each spring's force unit: spring -> `N` or `N*m`.
+    pub spring_force_units: ByName<&'static str>,
     /// Natural frequencies in Hz, ascending.
     pub frequencies_hz: Vec<f64>,
     /// Mass matrix, row-major, SI.
@@ -46,6 +55,9 @@ impl ModesJson {
             coordinates: info.coordinates,
             coordinate_kinds: info.kinds.iter().map(|k| k.as_str()).collect(),
             coordinate_units: info.kinds.iter().map(|k| k.unit()).collect(),
+            equilibrium: equilibrium(info),
+            spring_forces_n: spring_forces(info),
+            spring_force_units: spring_force_units(info),
             frequencies_hz: modes.frequencies_hz(),
             mass: row_major(&system.mass),
             stiffness: row_major(&system.stiffness),
@@ -98,6 +110,14 @@ pub struct MatricesJson {
     pub coordinates: &'static [&'static str],
     /// SI unit (`m` or `rad`), per coordinate.
     pub coordinate_units: Vec<&'static str>,
+    /// The static equilibrium the matrices are taken at: coordinate -> value, in
+    /// `coordinate_units`.
+    pub equilibrium: ByName<f64>,
+    /// Each spring's static force there: spring -> value, in N (N*m for a torsional
+    /// spring, see `spring_force_units`).
+    pub spring_forces_n: ByName<f64>,
+    /// Each spring's force unit: spring -> `N` or `N*m`.
+    pub spring_force_units: ByName<&'static str>,
     /// Support variable names, `SUPPORT.x`, `SUPPORT.z` per support (the columns of the
     /// support matrices).
     pub support_variables: Vec<String>,
@@ -131,6 +151,9 @@ impl MatricesJson {
             model: info.name,
             coordinates: info.coordinates,
             coordinate_units: info.kinds.iter().map(|k| k.unit()).collect(),
+            equilibrium: equilibrium(info),
+            spring_forces_n: spring_forces(info),
+            spring_force_units: spring_force_units(info),
             support_variables: support_variables(info),
             support_variable_units: vec!["m"; info.support_vars()],
             mass: row_major(&system.mass),
@@ -144,6 +167,53 @@ impl MatricesJson {
             support_damping_uu: row_major(&system.support_damping_uu),
         }
     }
+}
+
+/// Values by name, serialized as a JSON object in the model's order.
+#[derive(Debug)]
+pub struct ByName<T>(pub Vec<(&'static str, T)>);
+
+impl<T: Serialize> Serialize for ByName<T> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}
+
+/// The operating point by coordinate.
+pub fn equilibrium(info: &ModelInfo) -> ByName<f64> {
+    ByName(
+        info.coordinates
+            .iter()
+            .copied()
+            .zip(info.operating_point.iter().copied())
+            .collect(),
+    )
+}
+
+/// The springs' static forces by spring.
+pub fn spring_forces(info: &ModelInfo) -> ByName<f64> {
+    ByName(
+        info.springs
+            .iter()
+            .copied()
+            .zip(info.spring_forces.iter().copied())
+            .collect(),
+    )
+}
+
+/// The springs' force units by spring.
+pub fn spring_force_units(info: &ModelInfo) -> ByName<&'static str> {
+    ByName(
+        info.springs
+            .iter()
+            .copied()
+            .zip(info.spring_kinds.iter().map(|k| k.force_unit()))
+            .collect(),
+    )
 }
 
 /// `SUPPORT.x`, `SUPPORT.z` for each support, in the order of the support matrices'

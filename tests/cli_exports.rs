@@ -567,3 +567,56 @@ fn population_statistics_per_mode() {
     assert_eq!(v["model"], "standing-15seg");
     assert_eq!(v["modes"].as_array().unwrap().len(), 13);
 }
+
+/// `modes --json` and `matrices --format json` report the static equilibrium by coordinate
+/// and each spring's static force by spring, with units: for a mass slung on a string
+/// between two anchors 30 cm away, springs 20 cm long unstressed (k = 2 kN/m), the string
+/// rests straight with T = k 0.1 m = 200 N in each spring; a torsional spring's force is in
+/// N*m.
+#[test]
+fn the_equilibrium_and_the_spring_forces_are_reported_by_name() {
+    let dir = temp_dir("equilibrium");
+    let file = dir.join("strung.hvm");
+    std::fs::write(
+        &file,
+        "pub model Strung {
+            parameters { m = 1 kg; k = 2 kN/m; kt = 3 N*m/rad; j = 0.01 kg*m^2; }
+            coordinates { x, z, th: angle }
+            supports { left, right }
+            bodies { b: rigid(m, j) at (x, z), angle th; }
+            springs {
+                kl: sqrt((b.x - left.x + 30 cm)^2 + (b.z - left.z)^2) - 20 cm, stiffness k;
+                kr: sqrt((b.x - right.x - 30 cm)^2 + (b.z - right.z)^2) - 20 cm, stiffness k;
+                kt: b.angle - 10 deg;
+            }
+            operating_point settle { th = 5 deg; }
+        }",
+    )
+    .unwrap();
+    let path = file.to_str().unwrap();
+    for args in [
+        vec!["modes", path, "--json"],
+        vec!["matrices", path, "--format", "json"],
+    ] {
+        let v = json(&args);
+        let eq = v["equilibrium"].as_object().expect("an object");
+        let mut keys: Vec<&String> = eq.keys().collect();
+        keys.sort();
+        assert_eq!(keys, ["th", "x", "z"]);
+        assert!(eq["x"].as_f64().unwrap().abs() < 1e-12);
+        assert!(eq["z"].as_f64().unwrap().abs() < 1e-12);
+        // The torsional spring settles at its natural angle, 10 degrees.
+        assert!((eq["th"].as_f64().unwrap() - 10f64.to_radians()).abs() < 1e-12);
+        assert_eq!(strings(&v["coordinate_units"]), ["m", "m", "rad"]);
+        let f = &v["spring_forces_n"];
+        assert!((f["kl"].as_f64().unwrap() - 200.0).abs() < 1e-9, "{f}");
+        assert!((f["kr"].as_f64().unwrap() - 200.0).abs() < 1e-9, "{f}");
+        assert!(f["kt"].as_f64().unwrap().abs() < 1e-9, "{f}");
+        let u = &v["spring_force_units"];
+        assert_eq!(
+            (u["kl"].as_str(), u["kt"].as_str()),
+            (Some("N"), Some("N*m"))
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

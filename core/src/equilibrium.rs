@@ -1,4 +1,5 @@
-//! The static equilibrium of a model's potential exactly as written, supports at rest:
+//! The static equilibrium of a model's potential exactly as written, supports at rest, and
+//! the model's operating point ([`operating_point`]):
 //!
 //! `V(q) = V_g(q) + sum_i 1/2 k_i s_i(q)^2`
 //!
@@ -156,11 +157,37 @@ impl Default for SettleOptions {
 /// at least 1e-3 of the largest of any coordinate (so that one no term loads, where
 /// rounding is all there is, is not held to zero).
 fn unbalanced(p: &Potential, tolerance: f64) -> Option<(usize, f64)> {
-    let largest = p.force_scale.amax();
-    let floor = f64::MIN_POSITIVE;
-    let ratio = |i: usize| p.gradient[i].abs() / (p.force_scale[i].max(1e-3 * largest)).max(floor);
-    let worst = (0..p.gradient.len()).max_by(|&a, &b| ratio(a).total_cmp(&ratio(b)))?;
-    (ratio(worst) > tolerance && p.gradient[worst] != 0.0).then(|| (worst, -p.gradient[worst]))
+    unbalanced_forces(&p.gradient, &p.force_scale, tolerance)
+        .into_iter()
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+        .map(|(i, f, _)| (i, f))
+}
+
+/// Every coordinate whose `|dV/dq|` exceeds `tolerance` times its scale (its own force
+/// scale, but at least 1e-3 of the largest): its index, the force `-dV/dq` and the ratio.
+/// What [`settle`] stops on, and what the check of a declared operating point reports.
+///
+/// ```
+/// use humanvib_core::equilibrium::unbalanced_forces;
+/// use nalgebra::DVector;
+///
+/// // 1e-6 N left on a coordinate loaded with 100 N is a force at 1e-9, rounding at 1e-6.
+/// let (g, scale) = (DVector::from_row_slice(&[1e-6]), DVector::from_row_slice(&[100.0]));
+/// let u = unbalanced_forces(&g, &scale, 1e-9);
+/// assert_eq!((u.len(), u[0].0, u[0].1), (1, 0, -1e-6));
+/// assert!(unbalanced_forces(&g, &scale, 1e-6).is_empty());
+/// ```
+pub fn unbalanced_forces(
+    gradient: &DVector<f64>,
+    force_scale: &DVector<f64>,
+    tolerance: f64,
+) -> Vec<(usize, f64, f64)> {
+    let largest = force_scale.amax();
+    let scale = |i: usize| (force_scale[i].max(1e-3 * largest)).max(f64::MIN_POSITIVE);
+    (0..gradient.len())
+        .map(|i| (i, -gradient[i], gradient[i].abs() / scale(i)))
+        .filter(|&(_, f, r)| r > tolerance && f != 0.0)
+        .collect()
 }
 
 fn finite(p: &Potential) -> bool {
@@ -171,17 +198,17 @@ fn finite(p: &Potential) -> bool {
 
 /// The Newton step `-|H|^+ g`: through the eigenvalues' magnitudes, without the directions
 /// no term stiffens (eigenvalues below `1e-12` of the largest).
-fn step(p: &Potential) -> DVector<f64> {
-    if let Some(c) = p.hessian.clone().cholesky() {
-        return c.solve(&(-&p.gradient));
+pub(crate) fn step(hessian: &DMatrix<f64>, gradient: &DVector<f64>) -> DVector<f64> {
+    if let Some(c) = hessian.clone().cholesky() {
+        return c.solve(&(-gradient));
     }
-    let eig = SymmetricEigen::new(p.hessian.clone());
+    let eig = SymmetricEigen::new(hessian.clone());
     let largest = eig.eigenvalues.amax();
-    let mut dq = DVector::zeros(p.gradient.len());
+    let mut dq = DVector::zeros(gradient.len());
     for (i, &l) in eig.eigenvalues.iter().enumerate() {
         if l.abs() > 1e-12 * largest {
             let v = eig.eigenvectors.column(i);
-            dq -= v * (v.dot(&p.gradient) / l.abs());
+            dq -= v * (v.dot(gradient) / l.abs());
         }
     }
     dq
@@ -225,7 +252,7 @@ pub fn settle<E: Energies>(
                 iterations,
             });
         };
-        let dq = step(&p);
+        let dq = step(&p.hessian, &p.gradient);
         let slope = p.gradient.dot(&dq);
         // Backtrack until V falls enough (Armijo), or, once V no longer resolves the
         // change, until the force does.
@@ -244,6 +271,15 @@ pub fn settle<E: Energies>(
         }
         match next {
             Some((trial, t)) if slope < 0.0 => (q, p) = (trial, t),
+            // No step improves on rounding: balanced as well as the numbers resolve, which
+            // is as well as a declared operating point must be.
+            _ if unbalanced(&p, CLAIM_TOLERANCE).is_none() => {
+                return Ok(Settled {
+                    q: q.as_slice().to_vec(),
+                    potential: p,
+                    iterations,
+                });
+            }
             _ => {
                 return Err(SettleError::Unbalanced {
                     coordinate,
@@ -261,6 +297,46 @@ pub fn settle<E: Energies>(
         q: q.as_slice().to_vec(),
         iterations: options.max_iterations,
     })
+}
+
+/// Balanced, for a declared operating point: every `|dV/dq_i|` at most this times the
+/// coordinate's force scale (see [`crate::checks`]). Looser than [`settle`]'s `1e-12`, so
+/// that an equilibrium worked out by hand to ten digits is one.
+pub const CLAIM_TOLERANCE: f64 = 1e-9;
+
+/// Where a model is linearized: its declared operating point `declared` as it stands (a
+/// claim, that the checks test against [`CLAIM_TOLERANCE`]), or, when `settle`, the
+/// equilibrium [`settle`] reaches from there.
+///
+/// ```
+/// use humanvib_core::equilibrium::operating_point;
+/// # use humanvib_core::{Energies, State};
+/// # use num_dual::DualNum;
+/// # struct Hung;
+/// # impl Energies for Hung {
+/// #     fn kinetic<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D { s.qd[0].powi(2) }
+/// #     fn dissipation<D: DualNum<Primitive = f64>>(&self, _: &State<'_, D>) -> D { D::zero() }
+/// #     fn gravity<D: DualNum<Primitive = f64>>(&self, q: &[D], _: &[D]) -> D { q[0].clone() * (2.0 * 9.81) }
+/// #     fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], _: &[D]) -> Vec<D> { vec![-q[0].clone() - 0.5] }
+/// #     fn spring_constants(&self) -> Vec<f64> { vec![100.0] }
+/// #     fn outputs<D: DualNum<Primitive = f64>>(&self, _: &[D], _: &[D]) -> Vec<D> { vec![] }
+/// # }
+/// // The hung mass of `settle`'s example: a claim stands as written; a search moves.
+/// assert_eq!(operating_point(&Hung, &[-0.6], 0, false).unwrap(), vec![-0.6]);
+/// let q = operating_point(&Hung, &[-0.6], 0, true).unwrap();
+/// assert!((q[0] + 0.6962).abs() < 1e-12);
+/// ```
+pub fn operating_point<E: Energies>(
+    e: &E,
+    declared: &[f64],
+    support_vars: usize,
+    settle_from_it: bool,
+) -> Result<Vec<f64>, SettleError> {
+    if settle_from_it {
+        settle(e, declared, support_vars, SettleOptions::default()).map(|s| s.q)
+    } else {
+        Ok(declared.to_vec())
+    }
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! What humanvib runs at run time, apart from the model compiler: a model's [`Energies`]
 //! and the [`State`] they are evaluated at, their dual-number [`linearize`](fn@linearize)ation
-//! into [`Matrices`], the static-preload rule ([`preload`]), the static equilibrium of the
-//! potential as written ([`equilibrium`], not yet used by the linearization), the nonlinear
+//! into [`Matrices`] at the operating point, the static equilibrium of the potential as
+//! written and the operating point it decides ([`equilibrium`]), the nonlinear
 //! equations of motion by Lagrange's equations ([`motion`]), the [`checks`] of a linearized
 //! model, the assembly of M and K from specialized parts ([`assemble_mass_stiffness`]), and
 //! small dense linear algebra ([`linalg`]).
@@ -18,7 +18,6 @@ pub mod linalg;
 pub mod linearize;
 pub mod mass_stiffness;
 pub mod motion;
-pub mod preload;
 
 pub use coordinate::CoordinateKind;
 pub use energies::{Energies, State};

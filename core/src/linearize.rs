@@ -2,12 +2,14 @@
 //!
 //! M = d2T/dq' dq', C = d2D/dq' dq' and K = d2V/dq dq are Hessians computed exactly (to
 //! rounding) by second-order dual numbers; the support-coupling blocks are the mixed
-//! Hessians with respect to the support displacements and their rates. The springs carry
-//! the static load at the operating point (see [`crate::preload`]).
+//! Hessians with respect to the support displacements and their rates. V is the potential
+//! exactly as written, `V_g + sum 1/2 k s^2`: each spring's stretch at the operating point,
+//! natural length and pretension included, gives its force `k s` and its geometric
+//! stiffness `k s d2s/dq2`. Where the operating point is, is decided before (see
+//! [`crate::equilibrium`]); the linearization only measures it.
 
 use crate::energies::{Energies, State};
 use crate::linalg::symmetric_part;
-use crate::preload::least_squares_psd;
 use nalgebra::{DMatrix, DVector, Dyn, U1};
 use num_dual::{Derivative, Dual2DVec64};
 use std::ops::{Deref, DerefMut};
@@ -19,7 +21,7 @@ pub struct Layout {
     pub dof: usize,
     /// Number of support displacement variables (x and z per support).
     pub support_vars: usize,
-    /// The operating point, SI.
+    /// Where the model is linearized (its operating point), SI.
     pub q0: Vec<f64>,
 }
 
@@ -32,7 +34,8 @@ pub struct Layout {
 pub struct Matrices {
     /// Mass matrix M (n x n).
     pub mass: DMatrix<f64>,
-    /// Stiffness matrix K (n x n), including gravity's and the preloads' geometric stiffness.
+    /// Stiffness matrix K (n x n), including gravity's and the tensioned springs' geometric
+    /// stiffness.
     pub stiffness: DMatrix<f64>,
     /// Damping matrix C (n x n) of the model's dampers.
     pub damping: DMatrix<f64>,
@@ -60,11 +63,15 @@ pub struct Matrices {
 pub struct Linearization {
     /// M, K, C, the support couplings and the outputs.
     pub matrices: Matrices,
-    /// dV/dq at the operating point, springs' static forces included: zero at an equilibrium.
+    /// dV/dq at the operating point, springs' forces included: zero at an equilibrium.
     pub gradient: DVector<f64>,
     /// Gravity's generalized force -dV_g/dq at the operating point.
     pub gravity_force: DVector<f64>,
-    /// The static force in each spring (N, or N*m for a torsional spring), positive in tension.
+    /// Per coordinate, the largest generalized force a single term exerts there (gravity's,
+    /// or one spring's `k s ds/dq`): the scale the test of equilibrium is relative to.
+    pub force_scale: DVector<f64>,
+    /// The force `k s` in each spring at the operating point (N, or N*m for a torsional
+    /// spring), positive in tension.
     pub spring_forces: Vec<f64>,
     /// ds_i/dq for every spring (one row per spring).
     pub stretch_gradients: DMatrix<f64>,
@@ -142,24 +149,21 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
         .map(|d| parts(d, w))
         .collect();
 
-    // Static preloads: solve K_s dq = -dV_g/dq in the least-squares sense.
-    let mut ks = DMatrix::zeros(n, n);
+    // The written potential: each spring adds 1/2 k s^2, so k (ds ds^T + s d2s) to K.
     let mut stretch_gradients = DMatrix::zeros(stretches.len(), n);
-    for (i, (_, g, _)) in stretches.iter().enumerate() {
-        let gq = g.rows(0, n);
-        ks += k[i] * gq * gq.transpose();
-        stretch_gradients.row_mut(i).copy_from(&gq.transpose());
-    }
     let gq = grad_g.rows(0, n).into_owned();
-    let dq = least_squares_psd(&ks, &(-&gq));
-    let gradient = &gq + &ks * &dq;
-
+    let mut gradient = gq.clone();
+    let mut force_scale = gq.abs();
     let mut kfull = hess_g;
     let mut spring_forces = Vec::with_capacity(stretches.len());
-    for (i, (_, g, h)) in stretches.iter().enumerate() {
-        let elong = g.rows(0, n).dot(&dq);
-        kfull += k[i] * (g * g.transpose() + elong * h);
-        spring_forces.push(k[i] * elong);
+    for (i, (sv, g, h)) in stretches.iter().enumerate() {
+        let force = k[i] * sv;
+        let gn = g.rows(0, n);
+        stretch_gradients.row_mut(i).copy_from(&gn.transpose());
+        gradient += gn * force;
+        force_scale = force_scale.zip_map(&gn, |m, gi| m.max((force * gi).abs()));
+        kfull += k[i] * (g * g.transpose()) + h * force;
+        spring_forces.push(force);
     }
     let outs = e.outputs(qv, uv);
     let mut output_coordinates = DMatrix::zeros(outs.len(), n);
@@ -197,6 +201,7 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
         },
         gradient,
         gravity_force: -gq,
+        force_scale,
         spring_forces,
         stretch_gradients,
     }

@@ -1,9 +1,9 @@
 //! The dual-number Hessians against central finite differences of the same generated
 //! energy functions, evaluated with plain `f64`.
 //!
-//! For these models every spring's stretch is linear in the coordinates, so the static
-//! preloads the engine adds (see `linearize.rs`) have no second derivative, and
-//! K = d2/dq2 [V_g(q) + 1/2 sum k_i (s_i(q) - s_i(q0))^2], M = d2T/dq'2 at q0.
+//! K = d2/dq2 [V_g(q) + 1/2 sum k_i s_i(q)^2] and M = d2T/dq'2 at the operating point q0
+//! (for these models every stretch is linear in the coordinates, so K is the same at any
+//! q, and an offset in a stretch would change it by nothing).
 //! Both the compile-time constants (the interpreter's dual numbers) and the run-time
 //! `Params::linearize()` (the generated code's dual numbers) are checked, the latter also
 //! for random parameter values.
@@ -61,13 +61,10 @@ fn fd<E: Energies>(e: &E, q0: &[f64], angle: &[bool], support_vars: usize) -> Fd
     let n = q0.len();
     let u0 = vec![0.0; support_vars];
     let k = e.spring_constants();
-    let s0 = e.stretches(q0, &u0);
     let v = |x: &[f64]| {
         let (q, u) = x.split_at(n);
         let s = e.stretches(q, u);
-        let springs: f64 = (0..k.len())
-            .map(|i| 0.5 * k[i] * (s[i] - s0[i]).powi(2))
-            .sum();
+        let springs: f64 = (0..k.len()).map(|i| 0.5 * k[i] * s[i].powi(2)).sum();
         e.gravity(q, u) + springs
     };
     let mut x0 = q0.to_vec();

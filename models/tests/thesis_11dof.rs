@@ -198,7 +198,19 @@ fn residuals() {
 
 #[test]
 fn operating_point_is_an_equilibrium() {
-    assert_eq!(Thesis11Dof::OPERATING_POINT, [0.0; N]);
+    // Settled from the declared configuration (zero, springs unstressed) to K dq = -w, w
+    // the weights on the vertical coordinates (the arms hang from the upper torso's z4 and
+    // add theirs to it; hanging, they exert no torque).
+    assert_eq!(Thesis11Dof::DECLARED_POINT, [0.0; N]);
+    assert_eq!(Thesis11Dof::EQUILIBRIUM, Thesis11Dof::OPERATING_POINT);
+    let dq = nalgebra::SVector::<f64, N>::from(Thesis11Dof::STATIC_DEFLECTION);
+    let mut w = nalgebra::SVector::<f64, N>::zeros();
+    for (i, m) in [(0, M1), (2, M2), (4, M3), (Z4, M4 + M6 + M7), (8, M5)] {
+        w[i] = m * G;
+    }
+    let r = Thesis11Dof::STIFFNESS * dq + w;
+    assert!(r.amax() <= 1e-9 * w.amax(), "K dq + w = {r}");
+    assert_eq!((dq[TH1], dq[TH2]), (0.0, 0.0), "the arms still hang");
     let weight = (M1 + M2 + M3 + M4 + M5 + M6 + M7) * G;
     for i in 0..N {
         assert!(

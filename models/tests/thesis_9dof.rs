@@ -200,11 +200,33 @@ fn entries_are_the_table_3_6_springs() {
     }
 }
 
-/// The model is an equilibrium at the operating point (the springs carry gravity), and the
-/// generated gradient says so.
+/// The model settles from its declared configuration (every coordinate zero, every spring
+/// unstressed) to where its springs carry gravity: K dq = -w, w the weights m_i g on the
+/// vertical coordinates (K is constant: every stretch is linear), and the generated
+/// gradient is zero there.
 #[test]
 fn operating_point_is_an_equilibrium() {
-    assert_eq!(Thesis9Dof::OPERATING_POINT, [0.0; N]);
+    assert_eq!(Thesis9Dof::DECLARED_POINT, [0.0; N]);
+    assert_eq!(Thesis9Dof::EQUILIBRIUM, Thesis9Dof::OPERATING_POINT);
+    let dq = nalgebra::SVector::<f64, N>::from(Thesis9Dof::STATIC_DEFLECTION);
+    for i in 0..N {
+        let q = Thesis9Dof::DECLARED_POINT[i] + dq[i];
+        assert!(
+            (Thesis9Dof::EQUILIBRIUM[i] - q).abs() <= 1e-15,
+            "{}",
+            COORDS[i]
+        );
+    }
+    let w = nalgebra::SVector::<f64, N>::from_fn(|i, _| {
+        if i % 2 == 0 {
+            PRINTED_M_DIAGONAL[i] * 9.81
+        } else {
+            0.0
+        }
+    });
+    let r = Thesis9Dof::STIFFNESS * dq + w;
+    assert!(r.amax() <= 1e-9 * w.amax(), "K dq + w = {r}");
+    assert!(dq[0] < 0.0 && dq[1] == 0.0, "it sinks, straight down");
     let scale = 54.0 * 9.81;
     for i in 0..N {
         assert!(

@@ -39,6 +39,10 @@ const INFO: ModelInfo = ModelInfo {
     springs: &[],
     outputs: &["head_z", "pelvis_z", "upper_torso_x"],
     operating_point: &[0.0; 11],
+    declared_point: &[0.0; 11],
+    settle: false,
+    spring_kinds: &[],
+    spring_forces: &[],
     allow_free_modes: false,
 };
 

@@ -171,8 +171,12 @@ fn file_model(c: &Compiled) -> FileModel {
         kinds: leak_slice(m.coords.iter().map(|c| c.kind).collect()),
         supports: names(m.supports.iter().map(|s| s.name.as_str()).collect()),
         springs: names(m.springs.iter().map(|s| s.id.name.as_str()).collect()),
+        spring_kinds: leak_slice(m.springs.iter().map(|s| s.kind()).collect()),
+        spring_forces: leak_slice(c.linearization.spring_forces.clone()),
         outputs: names(m.outputs.iter().map(|o| o.id.name.as_str()).collect()),
         operating_point: leak_slice(m.q0.clone()),
+        declared_point: leak_slice(m.declared.clone()),
+        settle: m.settle,
         allow_free_modes: m.allow_free_modes,
     }));
     FileModel {

@@ -3,6 +3,7 @@
 use crate::CoordinateKind;
 use crate::modal::{self, ModalError, Modes};
 use humanvib_core::checks::{self, Diagnostic, Names};
+use humanvib_core::equilibrium::{CLAIM_TOLERANCE, operating_point, unbalanced_forces};
 use humanvib_core::linalg::{Factor, inverse_cholesky_factor};
 use humanvib_core::{
     Energies, Layout, Linearization, MassStiffnessLinearization, MassStiffnessParts, Matrices,
@@ -25,10 +26,23 @@ pub struct ModelInfo {
     pub supports: &'static [&'static str],
     /// Spring names.
     pub springs: &'static [&'static str],
+    /// Whether each spring's stretch is a length (its force in N) or an angle (N*m).
+    pub spring_kinds: &'static [CoordinateKind],
+    /// The force `k s` each spring carries at the operating point, positive in tension (N,
+    /// or N*m for a torsional spring).
+    pub spring_forces: &'static [f64],
     /// Output names.
     pub outputs: &'static [&'static str],
-    /// The operating point, SI.
+    /// The operating point, SI: the static equilibrium the matrices are taken at (for the
+    /// model's literal parameter values).
     pub operating_point: &'static [f64],
+    /// The declared configuration, SI: the `operating_point` as written (unlisted
+    /// coordinates zero).
+    pub declared_point: &'static [f64],
+    /// Whether the operating point is the equilibrium reached from `declared_point` (no
+    /// `operating_point` section, or `operating_point settle`); else it is `declared_point`
+    /// itself, checked to be an equilibrium.
+    pub settle: bool,
     /// Whether zero-stiffness modes are accepted.
     pub allow_free_modes: bool,
 }
@@ -186,18 +200,28 @@ pub fn linearize_checked<E: Energies>(
     energies: &E,
     info: &'static ModelInfo,
 ) -> Result<LinearSystem, ModelError> {
-    let layout = Layout {
-        dof: info.dof(),
-        support_vars: info.support_vars(),
-        q0: info.operating_point.to_vec(),
-    };
-    let lin = humanvib_core::linearize(energies, &layout);
     let names = Names {
         coordinates: info.coordinates,
         kinds: info.kinds,
         springs: info.springs,
         allow_free_modes: info.allow_free_modes,
     };
+    let found = operating_point(
+        energies,
+        info.declared_point,
+        info.support_vars(),
+        info.settle,
+    );
+    let q0 = found.map_err(|e| ModelError {
+        model: info.name,
+        diagnostics: vec![checks::settle_failure(&e, &names)],
+    })?;
+    let layout = Layout {
+        dof: info.dof(),
+        support_vars: info.support_vars(),
+        q0,
+    };
+    let lin = humanvib_core::linearize(energies, &layout);
     let diagnostics = checks::check(&lin, &names);
     if diagnostics.is_empty() {
         Ok(LinearSystem::from_linearization(info, lin))
@@ -414,16 +438,7 @@ fn quick_checks(lin: &MassStiffnessLinearization, info: &ModelInfo) -> Option<Op
         return None;
     }
     // Equilibrium, as the full check judges it.
-    let gscale = lin
-        .gravity_force
-        .amax()
-        .max(lin.gradient.amax())
-        .max(f64::MIN_POSITIVE);
-    if lin
-        .gradient
-        .iter()
-        .any(|r| r.abs() > 1e-9 * gscale && r.abs() > 1e-12)
-    {
+    if !unbalanced_forces(&lin.gradient, &lin.force_scale, CLAIM_TOLERANCE).is_empty() {
         return None;
     }
     // Stability and free modes, from the eigenvalues of A = L^-1 K L^-T (no eigenvectors);
@@ -459,6 +474,9 @@ pub fn mass_stiffness_checked(
     full: impl FnOnce() -> Result<LinearSystem, ModelError>,
 ) -> Result<MassStiffness, ModelError> {
     let lin = humanvib_core::assemble_mass_stiffness(parts);
+    if !lin.exact {
+        return full().map(|sys| MassStiffness::from(&sys));
+    }
     match quick_checks(&lin, info) {
         Some(eigenvalues) => Ok(MassStiffness {
             info: *info,

@@ -95,14 +95,15 @@ human_model! {
         supports { frame }
         bodies { bar: rigid(m_b, m_b * l_b^2 / 12); }
         joints { pivot: pin(th) from frame to bar, centre (0 m, -l_b / 2); }
-        springs { k_t: bar.angle; }
+        // Its natural angle lies beyond 30 degrees by the load it carries there.
+        springs { k_t: bar.angle - 30 deg - m_b * g * l_b / 2 * sin(30 deg) / k_t; }
         operating_point { th = 30 deg; }
     }
 }
 
-/// At th0 = 30 deg the weight pulls back with dV_g/dth = m g (l/2) sin th0, so the spring
-/// (unstressed at th0 but for the load it carries) holds f = -m g (l/2) sin th0 (negative:
-/// it pushes forward). Its stretch th is linear, so it adds no geometric stiffness:
+/// At th0 = 30 deg the weight pulls back with dV_g/dth = m g (l/2) sin th0, so the spring,
+/// whose natural angle is written to carry it, holds f = -m g (l/2) sin th0 (negative: it
+/// pushes forward). Its stretch th is linear, so it adds no geometric stiffness:
 /// K = k_t + d2V_g/dth2 = k_t + m g (l/2) cos th0; M = m l^2/3 whatever the angle.
 /// The frame's motion: r' = u' + (l/2)(cos th, sin th) th', so
 /// d2T/dth' du' = m (l/2)(cos th0, sin th0).
@@ -128,8 +129,9 @@ fn pendulum_held_at_30_degrees_by_a_torsional_spring() {
         [[m * l / 2.0 * th0.cos(), m * l / 2.0 * th0.sin()]],
     );
     assert_matrix("Ku", &HeldBar::SUPPORT_STIFFNESS, [[0.0, 0.0]]);
-    // The operating point is an equilibrium: the spring's preload balances gravity.
-    assert_matrix("dV/dq", &HeldBar::GRADIENT, [[0.0]]);
+    // The operating point is an equilibrium: the spring's torque balances gravity's, to
+    // rounding on their scale.
+    assert!(HeldBar::GRADIENT[0].abs() <= 1e-12 * m * G * l / 2.0);
 }
 
 // ---- A diagonal spring off the vertical ----
@@ -143,14 +145,14 @@ human_model! {
         supports { seat, wall }
         bodies { b: point(m_b) at (l_s * sin(a) + x1, l_s * cos(a) + z1); }
         springs {
-            k_s: sqrt((b.x - seat.x)^2 + (b.z - seat.z)^2);
-            k_w: b.x - wall.x;
+            k_s: sqrt((b.x - seat.x)^2 + (b.z - seat.z)^2) - l_s;
+            k_w: b.x - wall.x - l_s * sin(a);
         }
     }
 }
 
 /// The strut's stretch is its length s = |r - u_seat|, with unit vector n = (sin a, cos a) at
-/// rest: ds/dq = n, ds/du_seat = -n. Without gravity nothing is preloaded, so
+/// rest: ds/dq = n, ds/du_seat = -n. Without gravity nothing is tensioned, so
 /// K = k_s n n^T + k_w e_x e_x^T: lateral stiffness k_s sin^2 a + k_w, vertical k_s cos^2 a,
 /// coupling k_s sin a cos a; Ku = -k_s n n^T on (seat.x, seat.z), -k_w e_x on wall.x.
 #[test]
@@ -183,10 +185,14 @@ human_model! {
         coordinates { x1, z1 }
         supports { seat, wall }
         bodies { b: point(m_b) at (l_s * sin(a) + x1, l_s * cos(a) + z1); }
+        // Natural lengths written so that the springs carry the weight where it is
+        // declared: the strut compressed by m g / (k_s cos a) there, the wall spring
+        // stretched by m g tan a / k_w.
         springs {
-            k_s: sqrt((b.x - seat.x)^2 + (b.z - seat.z)^2);
-            k_w: b.x - wall.x;
+            k_s: sqrt((b.x - seat.x)^2 + (b.z - seat.z)^2) - l_s - m_b * g / cos(a) / k_s;
+            k_w: b.x - wall.x - l_s * sin(a) + m_b * g * tan(a) / k_w;
         }
+        operating_point { x1 = 0 m; z1 = 0 m; }
     }
 }
 
@@ -385,13 +391,14 @@ human_model! {
         coordinates { x1 }
         supports { seat }
         bodies { b: point(m_b) at (x1, 0 m); }
-        springs { k_c: sqrt((b.x - seat.x)^2 + (b.z - seat.z + h)^2); }
+        // Unstressed at the operating point: its natural length is the length there.
+        springs { k_c: sqrt((b.x - seat.x)^2 + (b.z - seat.z + h)^2) - sqrt((20 cm)^2 + h^2); }
         operating_point { x1 = 20 cm; }
     }
 }
 
 /// The cord's length is s = sqrt((x1 - u_x)^2 + (h - u_z)^2), L = sqrt(x0^2 + h^2) at the
-/// operating point x0: ds/dx1 = x0 / L, ds/du = -(x0, h) / L. Nothing is preloaded (no
+/// operating point x0: ds/dx1 = x0 / L, ds/du = -(x0, h) / L. Nothing is tensioned (no
 /// gravity), so K = k (x0/L)^2 (zero at x0 = 0, where the cord is vertical) and
 /// Ku = -k (x0/L)(x0, h)/L.
 #[test]

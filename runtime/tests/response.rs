@@ -274,6 +274,10 @@ const TWO_SUPPORTS: ModelInfo = ModelInfo {
     springs: &["ka", "kab", "kb", "kc", "kbc", "kbx", "kfx"],
     outputs: &["a_z", "b_z", "c_z", "b_x"],
     operating_point: &[0.0; 4],
+    declared_point: &[0.0; 4],
+    settle: false,
+    spring_kinds: &[CoordinateKind::Length; 7],
+    spring_forces: &[0.0; 7],
     allow_free_modes: false,
 };
 
@@ -442,6 +446,10 @@ const RANDOM6: ModelInfo = ModelInfo {
     springs: &[],
     outputs: &["y0", "y1", "y2"],
     operating_point: &[0.0; 6],
+    declared_point: &[0.0; 6],
+    settle: false,
+    spring_kinds: &[],
+    spring_forces: &[],
     allow_free_modes: false,
 };
 const NAMES_6: [&str; 6] = ["q0", "q1", "q2", "q3", "q4", "q5"];
@@ -495,6 +503,10 @@ fn chain(n: usize) -> LinearSystem {
                 springs: &[],
                 outputs: &NAMES[..n],
                 operating_point: &ZEROS[..n],
+                declared_point: &ZEROS[..n],
+                settle: false,
+                spring_kinds: &[],
+                spring_forces: &[],
                 allow_free_modes: false,
             })
             .collect()
@@ -645,6 +657,10 @@ fn repeated_frequencies_with_classical_damping_are_handled() {
         springs: &[],
         outputs: &["a", "b"],
         operating_point: &[0.0; 2],
+        declared_point: &[0.0; 2],
+        settle: false,
+        spring_kinds: &[],
+        spring_forces: &[],
         allow_free_modes: false,
     };
     let mut b = Builder::new(2, 1);

@@ -9,6 +9,8 @@
 mod mass;
 mod stability;
 mod statics;
+
+pub use statics::settle_failure;
 #[cfg(test)]
 mod tests;
 

@@ -1,6 +1,7 @@
 //! Finite matrices, springs that act, dampers that dissipate, and equilibrium.
 
 use super::{Culprit, Diagnostic, Names, diag, sig};
+use crate::equilibrium::{CLAIM_TOLERANCE, SettleError, unbalanced_forces};
 use crate::linearize::Linearization;
 use nalgebra::DMatrix;
 
@@ -54,29 +55,67 @@ pub(super) fn damping_gains_energy(damping: &DMatrix<f64>) -> Option<Diagnostic>
     })
 }
 
-/// Equilibrium: what gravity does that no spring balances.
+/// Equilibrium: a generalized force left unbalanced at a declared operating point, beyond
+/// [`CLAIM_TOLERANCE`] of the coordinate's force scale.
 pub(super) fn unbalanced(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
-    let gscale = lin
-        .gravity_force
-        .amax()
-        .max(lin.gradient.amax())
-        .max(f64::MIN_POSITIVE);
-    let mut out = Vec::new();
-    for i in 0..lin.mass.nrows() {
-        let r = lin.gradient[i];
-        if r.abs() > 1e-9 * gscale && r.abs() > 1e-12 {
-            let kind = names.kinds[i];
-            out.push(diag(
+    unbalanced_forces(&lin.gradient, &lin.force_scale, CLAIM_TOLERANCE)
+        .into_iter()
+        .map(|(i, force, _)| {
+            diag(
                 Culprit::Kinematics(i),
                 format!(
-                    "the operating point is not an equilibrium: gravity exerts a generalized force of {} {} on `{}` that no spring balances",
-                    sig(-r),
-                    kind.force_unit(),
+                    "the operating point is not an equilibrium of the potential as written: an unbalanced generalized force of {} {} acts on `{}`",
+                    sig(force),
+                    names.kinds[i].force_unit(),
                     names.coordinates[i]
                 ),
-                "add a spring that carries this load, or move the operating point to where the forces balance (a pendulum hangs straight down: check the signs of its kinematics)",
-            ));
-        }
+                SETTLE_HELP,
+            )
+        })
+        .collect()
+}
+
+const SETTLE_HELP: &str = "write `operating_point settle { ... }` to let the engine find the equilibrium from there, give the springs the natural lengths that carry the load there (`body.z - seat.z - 0.3 m`), or add a spring that carries it (a pendulum hangs straight down: check the signs of its kinematics)";
+
+/// Why no equilibrium was found from the declared configuration.
+pub fn settle_failure(e: &SettleError, names: &Names<'_>) -> Diagnostic {
+    match e {
+        SettleError::Unbalanced {
+            coordinate,
+            force,
+            iterations,
+            ..
+        } => diag(
+            Culprit::Kinematics(*coordinate),
+            format!(
+                "no static equilibrium found from the declared configuration: after {}, an unbalanced generalized force of {} {} still acts on `{}`",
+                newton_steps(*iterations),
+                sig(*force),
+                names.kinds[*coordinate].force_unit(),
+                names.coordinates[*coordinate]
+            ),
+            "add a spring that holds it, or start the search nearer the equilibrium it should find (`operating_point settle { ... }`; a pendulum hangs straight down: check the signs of its kinematics)",
+        ),
+        SettleError::NotFinite { iterations: 0 } => diag(
+            Culprit::Model,
+            "the model's potential is not finite in its declared configuration".into(),
+            "look for a division by zero or the square root of a negative number there",
+        ),
+        SettleError::NotFinite { iterations } => diag(
+            Culprit::Model,
+            format!(
+                "no static equilibrium found from the declared configuration: the potential is not finite after {}",
+                newton_steps(*iterations)
+            ),
+            "look for a division by zero or the square root of a negative number on the way, or start the search nearer the equilibrium (`operating_point settle { ... }`)",
+        ),
     }
-    out
+}
+
+fn newton_steps(n: usize) -> String {
+    if n == 1 {
+        "1 Newton step".into()
+    } else {
+        format!("{n} Newton steps")
+    }
 }

@@ -26,6 +26,7 @@ fn model(n: usize, mass: &[f64], stiffness: &[f64], gradients: &[f64]) -> Linear
         },
         gradient: DVector::zeros(n),
         gravity_force: DVector::zeros(n),
+        force_scale: DVector::zeros(n),
         spring_forces: vec![0.0; gradients.len() / n.max(1)],
         stretch_gradients: DMatrix::from_row_slice(gradients.len() / n.max(1), n, gradients),
     }
@@ -53,6 +54,7 @@ fn a_sound_model_passes() {
     // M = 2, K = 100, no residual force.
     let mut lin = model(1, &[2.0], &[100.0], &[1.0]);
     lin.gravity_force[0] = -2.0 * 9.81;
+    lin.force_scale[0] = 2.0 * 9.81;
     lin.spring_forces[0] = -2.0 * 9.81;
     assert_eq!(check(&lin, &names(&["z"], &[Length], &["k"])), vec![]);
 }
@@ -150,19 +152,29 @@ fn a_force_no_spring_balances_is_reported_in_the_coordinates_unit() {
     );
     lin.gradient[1] = 19.62;
     lin.gravity_force[1] = -19.62;
+    lin.force_scale[1] = 19.62;
     let d = check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"]));
     assert_eq!(d.len(), 1);
     assert_eq!(d[0].culprit, Culprit::Kinematics(1));
     assert!(d[0].message.starts_with(
-        "the operating point is not an equilibrium: gravity exerts a generalized force of \
-         -19.62 N on `z2` that no spring balances"
+        "the operating point is not an equilibrium of the potential as written: an unbalanced \
+         generalized force of -19.62 N acts on `z2`"
     ));
+    assert!(
+        d[0].help
+            .as_ref()
+            .unwrap()
+            .contains("operating_point settle")
+    );
     lin.gradient[1] = 9.81;
     let d = check(&lin, &names(&["z", "th"], &[Length, Angle], &["k1", "k2"]));
-    assert!(d[0].message.contains("of -9.810 N*m on `th`"));
-    // A residual below 1e-9 of the load is rounding, not a force.
+    assert!(d[0].message.contains("of -9.810 N*m acts on `th`"));
+    // A residual below 1e-9 of the coordinate's force scale is rounding, not a force; the
+    // same residual is a force where the scale is small.
     lin.gradient[1] = 19.62e-10;
     assert_eq!(check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"])), vec![]);
+    lin.force_scale[1] = 1.0;
+    assert_eq!(check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"])).len(), 1);
 }
 
 #[test]

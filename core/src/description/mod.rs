@@ -5,7 +5,8 @@
 //! run time by generated code and model files alike, so that a report can draw any model,
 //! a user's included, from what the model file says rather than from tables of names.
 
-/// A model's bodies, springs, dampers and supports, at its operating point.
+/// A model's bodies, springs, dampers and supports, in its declared configuration (as
+/// written, before it settles under its own weight).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Description {
     /// The bodies, in declaration order.
@@ -30,7 +31,7 @@ pub enum BodyKind {
     },
 }
 
-/// One body at the operating point (every support at rest).
+/// One body in the declared configuration (every support at rest).
 #[derive(Clone, Debug, PartialEq)]
 pub struct BodyDescription {
     /// Its name in the model.
@@ -88,7 +89,7 @@ pub struct JointDescription {
     pub parent: Anchor,
     /// The index of the coordinate the joint moves along.
     pub coordinate: usize,
-    /// For a pin, where the pin sits at the operating point (x, z), m.
+    /// For a pin, where the pin sits in the declared configuration (x, z), m.
     pub hinge: Option<(f64, f64)>,
 }
 
@@ -132,9 +133,9 @@ pub struct ElementDescription {
     pub kind: ElementKind,
     /// Its stiffness or damping constant, SI.
     pub constant: f64,
-    /// Its stretch at the operating point, m or rad.
+    /// Its stretch in the declared configuration, m or rad.
     pub stretch: f64,
-    /// d(stretch)/dq at the operating point.
+    /// d(stretch)/dq in the declared configuration.
     pub gradient: Vec<f64>,
     /// What its stretch reads, in the order written (`a.z - b.z`: `a.z` first): the first
     /// two are its ends.

@@ -306,6 +306,8 @@ pub struct ModelAst {
     pub dampers: Vec<Guarded<ElementDecl>>,
     /// `operating_point { ... }`
     pub operating_point: Vec<Guarded<Assign>>,
+    /// How the operating point is meant: `None` without an `operating_point` section.
+    pub operating_point_mode: Option<PointMode>,
     /// `outputs { ... }`: named response quantities.
     pub outputs: Vec<Guarded<OutputDecl>>,
     /// `allow free_modes;`
@@ -314,4 +316,13 @@ pub struct ModelAst {
     pub options: Vec<OptionDecl>,
     /// `variants { ... }`
     pub variants: Vec<VariantDecl>,
+}
+
+/// What an `operating_point` section means.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PointMode {
+    /// `operating_point { ... }`: the model is in equilibrium there (checked).
+    Claim,
+    /// `operating_point settle { ... }`: the search for equilibrium starts there.
+    Settle,
 }

@@ -1,5 +1,6 @@
 //! Computes a model's [`Description`] from its resolved form: values and first derivatives
-//! of the bodies' placements and the elements' stretches at the operating point, through the
+//! of the bodies' placements and the elements' stretches in the declared configuration (the
+//! model as written, before it settles under its own weight), through the
 //! tape's interpreter with first-order dual numbers; joints and what each stretch reads from
 //! the (selected) declaration, whose names the resolved model has bound.
 
@@ -15,7 +16,7 @@ use crate::units::Dim;
 use nalgebra::{Dyn, U1};
 use num_dual::{Derivative, DualDVec64};
 
-/// A root's value at the operating point (every support at rest) and its gradients with
+/// A root's value in the declared configuration (every support at rest) and its gradients with
 /// respect to the coordinates and to the support displacements.
 struct Derivatives {
     value: f64,
@@ -33,7 +34,7 @@ fn derivatives(model: &Model, roots: &[NodeId]) -> Vec<Derivatives> {
         d
     };
     let q: Vec<DualDVec64> = model
-        .q0
+        .declared
         .iter()
         .enumerate()
         .map(|(i, &v)| seeded(i, v))

@@ -369,6 +369,7 @@ pub fn select(ast: &ModelAst, choices: &[(String, String)]) -> ModelAst {
         springs: keep(&ast.springs, choices),
         dampers: keep(&ast.dampers, choices),
         operating_point: keep(&ast.operating_point, choices),
+        operating_point_mode: ast.operating_point_mode,
         outputs: keep(&ast.outputs, choices),
         allow_free_modes: ast.allow_free_modes,
         options: vec![],

@@ -17,6 +17,7 @@
 //! (the pipeline up to the checks, errors with line and column).
 
 pub mod ast;
+pub mod degree;
 pub use humanvib_core::checks;
 pub mod describe;
 pub use humanvib_core::description;
@@ -104,10 +105,15 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
     for (ci, c) in combos.iter().enumerate() {
         let mut cx = Diagnostics::new();
         let selected = family::select(&ast, &c.choices);
-        let Some(model) = resolve::resolve(&selected, &mut cx) else {
+        let Some(mut model) = resolve::resolve(&selected, &mut cx) else {
             found.record(ci, cx);
             continue;
         };
+        if let Err(d) = settle(&mut model) {
+            cx.push(diagnostics::from_check(&model, d));
+            found.record(ci, cx);
+            continue;
+        }
         let energies = linearize::TapeEnergies::new(&model);
         let lin = linearize(&energies, &energies.layout());
         check(&model, &lin, &mut cx);
@@ -146,18 +152,42 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
     })
 }
 
-/// The checks of one linearized model ([`checks::check`]), with the model's names.
-pub fn run_checks(model: &model::Model, lin: &Linearization) -> Vec<checks::Diagnostic> {
+/// Moves a settling model's operating point to the equilibrium of its potential as
+/// written, reached from its declared configuration ([`humanvib_core::equilibrium`]); a
+/// declared operating point stays, for the checks to test.
+pub fn settle(model: &mut model::Model) -> Result<(), checks::Diagnostic> {
+    let energies = linearize::TapeEnergies::new(model);
+    let found = humanvib_core::equilibrium::operating_point(
+        &energies,
+        &model.declared,
+        model.support_vars(),
+        model.settle,
+    );
+    match found {
+        Ok(q) => {
+            model.q0 = q;
+            Ok(())
+        }
+        Err(e) => Err(with_names(model, |names| checks::settle_failure(&e, names))),
+    }
+}
+
+/// `f` with the checks' view of the model's names.
+fn with_names<R>(model: &model::Model, f: impl FnOnce(&checks::Names<'_>) -> R) -> R {
     let coords: Vec<&str> = model.coords.iter().map(|c| c.id.name.as_str()).collect();
     let kinds: Vec<CoordinateKind> = model.coords.iter().map(|c| c.kind).collect();
     let springs: Vec<&str> = model.springs.iter().map(|s| s.id.name.as_str()).collect();
-    let names = checks::Names {
+    f(&checks::Names {
         coordinates: &coords,
         kinds: &kinds,
         springs: &springs,
         allow_free_modes: model.allow_free_modes,
-    };
-    checks::check(lin, &names)
+    })
+}
+
+/// The checks of one linearized model ([`checks::check`]), with the model's names.
+pub fn run_checks(model: &model::Model, lin: &Linearization) -> Vec<checks::Diagnostic> {
+    with_names(model, |names| checks::check(lin, names))
 }
 
 /// The checks of one linearized model, each problem spanning its culprit.

@@ -1,5 +1,5 @@
 //! Linearization at the operating point with dual numbers: the core's
-//! ([`humanvib_core::linearize`](mod@humanvib_core::linearize), the static preloads of [`humanvib_core::preload`], the
+//! ([`humanvib_core::linearize`](mod@humanvib_core::linearize), the operating point of [`humanvib_core::equilibrium`], the
 //! mass-and-stiffness assembly of [`humanvib_core::mass_stiffness`]), re-exported here, and
 //! the interpreter's energies ([`TapeEnergies`]) that the compiler linearizes.
 

@@ -82,6 +82,17 @@ pub struct Element {
     pub dim: Dim,
 }
 
+impl Element {
+    /// Whether the stretch is a length or an angle.
+    pub fn kind(&self) -> CoordinateKind {
+        if self.dim == Dim::ANGLE {
+            CoordinateKind::Angle
+        } else {
+            CoordinateKind::Length
+        }
+    }
+}
+
 /// A named response quantity.
 #[derive(Clone, Debug)]
 pub struct Output {
@@ -118,8 +129,15 @@ pub struct Model {
     pub outputs: Vec<Output>,
     /// Gravity vector (x, z) in m/s^2, if declared.
     pub gravity: Option<(f64, f64)>,
-    /// The operating point, SI.
+    /// The operating point, SI: where the model is linearized. The declared configuration
+    /// until the pipeline has settled the model; then its equilibrium.
     pub q0: Vec<f64>,
+    /// The declared configuration, SI: the `operating_point` as written (unlisted
+    /// coordinates zero).
+    pub declared: Vec<f64>,
+    /// Whether the operating point is the equilibrium reached from `declared` (no
+    /// `operating_point` section, or `operating_point settle`), not `declared` itself.
+    pub settle: bool,
     /// Whether zero-stiffness modes are accepted.
     pub allow_free_modes: bool,
     /// The expression graph.

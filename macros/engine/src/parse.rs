@@ -23,6 +23,7 @@ mod kw {
     syn::custom_keyword!(springs);
     syn::custom_keyword!(dampers);
     syn::custom_keyword!(operating_point);
+    syn::custom_keyword!(settle);
     syn::custom_keyword!(allow);
     syn::custom_keyword!(free_modes);
     syn::custom_keyword!(point);
@@ -152,6 +153,7 @@ fn model_decl(input: ParseStream, errs: &mut Diagnostics) -> syn::Result<ModelAs
         springs: vec![],
         dampers: vec![],
         operating_point: vec![],
+        operating_point_mode: None,
         allow_free_modes: false,
         options: vec![],
         variants: vec![],
@@ -172,6 +174,11 @@ fn sections(input: ParseStream, m: &mut ModelAst, errs: &mut Diagnostics) {
                 stmts(input, ';', errs, &mut m.parameters, assign)?;
             } else if la.peek(kw::operating_point) {
                 input.parse::<kw::operating_point>()?;
+                let settle = input.parse::<Option<kw::settle>>()?.is_some();
+                m.operating_point_mode = Some(match (m.operating_point_mode, settle) {
+                    (Some(PointMode::Settle), _) | (_, true) => PointMode::Settle,
+                    _ => PointMode::Claim,
+                });
                 stmts(input, ';', errs, &mut m.operating_point, assign)?;
             } else if la.peek(kw::gravity) {
                 let g = gravity(input)?;

@@ -428,6 +428,13 @@ pub struct MassStiffnessCode {
     pub stretch_gradients: Vec<(usize, usize, NodeId)>,
     /// Non-zero entries (spring, i, j, node), i <= j, of d2s/dq dq.
     pub stretch_hessians: Vec<(usize, usize, usize, NodeId)>,
+    /// Each stretch's value.
+    pub stretch_values: Vec<NodeId>,
+    /// Whether the model settles (see [`MassStiffnessParts::settle`](crate::linearize::MassStiffnessParts::settle)).
+    pub settle: bool,
+    /// The coordinates along which it is quadratic (see
+    /// [`linear_coordinates`](crate::degree::linear_coordinates)); empty unless it settles.
+    pub linear: Vec<bool>,
 }
 
 impl MassStiffnessCode {
@@ -442,6 +449,7 @@ impl MassStiffnessCode {
         r.extend(&self.damper_constants);
         r.extend(self.stretch_gradients.iter().map(|e| e.2));
         r.extend(self.stretch_hessians.iter().map(|e| e.3));
+        r.extend(&self.stretch_values);
         r
     }
 
@@ -485,6 +493,11 @@ impl MassStiffnessCode {
             p.stretch_hessians
                 .push((s, i, j, it.next().expect("one value per root")));
         }
+        for k in 0..nk {
+            p.stretch_values[k] = it.next().expect("one value per root");
+        }
+        p.settle = self.settle;
+        p.linear.clone_from(&self.linear);
         p
     }
 }
@@ -558,6 +571,15 @@ pub fn mass_stiffness_code(model: &Model) -> Option<MassStiffnessCode> {
         damper_constants,
         stretch_gradients,
         stretch_hessians,
+        stretch_values: stretches.iter().map(|j| j.v).collect(),
+        settle: model.settle,
+        // Code specialized at one equilibrium is exact at another only if the step there
+        // moves coordinates along which the potential is quadratic.
+        linear: if model.settle {
+            crate::degree::linear_coordinates(model)
+        } else {
+            vec![]
+        },
         tape: s.out,
     })
 }

@@ -100,7 +100,8 @@ fn a_compound_pendulum_hangs_half_its_length_below_its_pin() {
 
 #[test]
 fn a_pendulum_held_at_30_degrees_moves_across_its_arm() {
-    // Centre at l (sin th, -cos th) from the pin: d/dth = l (cos th, sin th).
+    // Centre at l (sin th, -cos th) from the pin: d/dth = l (cos th, sin th). Described as
+    // declared, at 30 degrees, although it settles from there towards hanging.
     let (l, th) = (0.35, 30f64.to_radians());
     let d = &describe(
         r#"pub model Held {
@@ -111,7 +112,7 @@ fn a_pendulum_held_at_30_degrees_moves_across_its_arm() {
             bodies { arm: point(m_a); }
             joints { shoulder: pin(th) from shoulder_frame to arm, centre (0 m, -l_a); }
             springs { k_sh: arm.angle; }
-            operating_point { th = 30 deg; }
+            operating_point settle { th = 30 deg; }
         }"#,
     )[0]
     .1;

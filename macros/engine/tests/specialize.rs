@@ -4,6 +4,8 @@
 
 mod support;
 
+use humanvib_core::equilibrium::operating_point;
+use humanvib_engine::degree::linear_coordinates;
 use humanvib_engine::linearize::{TapeEnergies, linearize};
 use humanvib_engine::model::Model;
 use humanvib_engine::specialize::mass_stiffness_code;
@@ -14,10 +16,11 @@ use proptest::prelude::*;
 const THESIS: &str = include_str!("../../../examples/models/thesis-seated.hvm");
 const FAIRLEY_GRIFFIN: &str = include_str!("../../../examples/models/fairley-griffin-1989.hvm");
 
-/// Models beyond the shared samples: preloads with geometric stiffness, a quotient, a tangent.
+/// Models beyond the shared samples: tensioned springs with geometric stiffness, a quotient,
+/// a tangent.
 const MODELS: &[&str] = &[r#"
-    /// A tilted pendulum on a spring, off its equilibrium angle: preloads with geometric
-    /// stiffness, a quotient and a tangent.
+    /// A tilted pendulum on a spring, settling from 10 degrees: tensioned springs with
+    /// geometric stiffness, a quotient and a tangent.
     pub model Tilted {
         parameters { m = 3 kg; l = 40 cm; k = 20 kN/m; kt = 80 N*m/rad; c = 50 N*s/m; }
         gravity 9.81 m/s^2 along -z;
@@ -31,7 +34,7 @@ const MODELS: &[&str] = &[r#"
             kd: (bob.z - floor.z) / (1 + tan(th) * 0.1), stiffness k / 10;
         }
         dampers { c: bob.x - floor.x; }
-        operating_point { th = 10 deg; }
+        operating_point settle { th = 10 deg; }
     }"#];
 
 fn models() -> Vec<Model> {
@@ -58,6 +61,10 @@ fn close(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>) {
     assert!(d <= tol, "{what}: differs by {d:e}\n{got}\n{want}");
 }
 
+fn code_has_nonlinear(model: &Model) -> bool {
+    linear_coordinates(model).iter().any(|l| !l)
+}
+
 fn compare(model: &Model, params: &[f64]) {
     let code = mass_stiffness_code(model).expect("small enough to specialize");
     let fast: MassStiffnessLinearization = assemble_mass_stiffness(code.evaluate(params));
@@ -65,14 +72,24 @@ fn compare(model: &Model, params: &[f64]) {
         model,
         params: params.to_vec(),
     };
-    let full = linearize(&e, &e.layout());
+    // The full linearization at these parameters' own operating point.
+    let mut layout = e.layout();
+    layout.q0 = operating_point(&e, &model.declared, model.support_vars(), model.settle)
+        .expect("an equilibrium");
+    let full = linearize(&e, &layout);
+    if !fast.exact {
+        // The step moved a coordinate along which the model is not quadratic: the runtime
+        // takes the full linearization instead. Only a model with such a coordinate may.
+        assert!(model.settle && code_has_nonlinear(model));
+        return;
+    }
     let name = &model.name;
     close(&format!("{name} M"), &fast.mass, &full.mass);
     close(&format!("{name} K"), &fast.stiffness, &full.stiffness);
     close(&format!("{name} C"), &fast.damping, &full.damping);
     let col = |v: &nalgebra::DVector<f64>| DMatrix::from_column_slice(v.len(), 1, v.as_slice());
-    // The gradient is zero at an equilibrium: compared on the scale of gravity's force.
-    let scale = full.gravity_force.amax().max(f64::MIN_POSITIVE);
+    // The gradient is zero at an equilibrium: compared on the scale of the forces.
+    let scale = full.force_scale.amax().max(f64::MIN_POSITIVE);
     let d = (&fast.gradient - &full.gradient).amax();
     assert!(d <= 1e-12 * scale, "{name} gradient: differs by {d:e}");
     close(

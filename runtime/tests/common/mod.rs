@@ -13,6 +13,10 @@ pub const ONE_DOF: ModelInfo = ModelInfo {
     springs: &["k"],
     outputs: &["mass_z"],
     operating_point: &[0.0],
+    declared_point: &[0.0],
+    settle: false,
+    spring_kinds: &[CoordinateKind::Length],
+    spring_forces: &[0.0],
     allow_free_modes: false,
 };
 
@@ -26,5 +30,9 @@ pub const CHAIN2: ModelInfo = ModelInfo {
     springs: &["k1", "k2"],
     outputs: &["m1_z", "m2_z"],
     operating_point: &[0.0; 2],
+    declared_point: &[0.0; 2],
+    settle: false,
+    spring_kinds: &[CoordinateKind::Length, CoordinateKind::Length],
+    spring_forces: &[0.0, 0.0],
     allow_free_modes: false,
 };

@@ -25,7 +25,18 @@ pub(super) fn items(c: &Compiled) -> TokenStream {
     let ns = supports.len();
     let springs: Vec<&str> = model.springs.iter().map(|s| s.id.name.as_str()).collect();
     let nk = springs.len();
+    let spring_kinds = model.springs.iter().map(|s| match s.kind() {
+        CoordinateKind::Length => quote!(::humanvib::CoordinateKind::Length),
+        CoordinateKind::Angle => quote!(::humanvib::CoordinateKind::Angle),
+    });
     let q0 = model.q0.iter().map(|v| f64_lit(*v));
+    let declared = model.declared.iter().map(|v| f64_lit(*v));
+    let deflection = model
+        .q0
+        .iter()
+        .zip(&model.declared)
+        .map(|(q, d)| f64_lit(q - d));
+    let settle = model.settle;
     let allow_free = model.allow_free_modes;
     let output_names: Vec<&str> = model.outputs.iter().map(|o| o.id.name.as_str()).collect();
     let no = output_names.len();
@@ -71,14 +82,26 @@ pub(super) fn items(c: &Compiled) -> TokenStream {
             pub const SUPPORTS: [&'static str; #ns] = [#(#supports),*];
             /// Spring names.
             pub const SPRINGS: [&'static str; #nk] = [#(#springs),*];
+            /// Whether each spring's stretch is a length (force in N) or an angle (N*m).
+            pub const SPRING_KINDS: [::humanvib::CoordinateKind; #nk] = [#(#spring_kinds),*];
             /// Output names.
             pub const OUTPUTS: [&'static str; #no] = [#(#output_names),*];
             /// dy/dq: each output's linear dependence on the coordinates (one row per output).
             pub const OUTPUT_COORDINATES: #p::nalgebra::SMatrix<f64, #no, #n> = #out_q;
             /// dy/du: each output's linear dependence on the support displacements.
             pub const OUTPUT_SUPPORTS: #p::nalgebra::SMatrix<f64, #no, #s> = #out_u;
-            /// The operating point, SI.
+            /// The operating point, SI: where the matrices are taken. A static equilibrium
+            /// of the potential as written: the one reached from the declared
+            /// configuration, or the `operating_point` the model declares.
             pub const OPERATING_POINT: [f64; #n] = [#(#q0),*];
+            /// The static equilibrium, SI: the same as [`Self::OPERATING_POINT`].
+            pub const EQUILIBRIUM: [f64; #n] = Self::OPERATING_POINT;
+            /// The declared configuration, SI: the `operating_point` as written
+            /// (unlisted coordinates zero), where the search for equilibrium starts.
+            pub const DECLARED_POINT: [f64; #n] = [#(#declared),*];
+            /// How far the model settled from its declared configuration under its own
+            /// weight and its springs' tensions: `EQUILIBRIUM - DECLARED_POINT`, SI.
+            pub const STATIC_DEFLECTION: [f64; #n] = [#(#deflection),*];
             /// Mass matrix M = d2T/dq' dq' at the operating point (kg, kg*m, kg*m^2).
             pub const MASS: #p::nalgebra::SMatrix<f64, #n, #n> = #mass;
             /// Stiffness matrix K = d2V/dq dq at the operating point (N/m, N, N*m/rad).
@@ -99,7 +122,8 @@ pub(super) fn items(c: &Compiled) -> TokenStream {
             pub const SUPPORT_DAMPING_UU: #p::nalgebra::SMatrix<f64, #s, #s> = #sdamp_uu;
             /// dV/dq at the operating point (zero: the checks proved it an equilibrium).
             pub const GRADIENT: #p::nalgebra::SMatrix<f64, #n, 1> = #gradient;
-            /// The static force each spring carries at the operating point (N or N*m).
+            /// The static force `k s` each spring carries at the operating point (N or N*m),
+            /// positive in tension.
             pub const SPRING_FORCES: [f64; #nk] = [#(#forces),*];
             /// What the runtime needs to know of the model.
             pub const INFO: ::humanvib::ModelInfo = ::humanvib::ModelInfo {
@@ -109,8 +133,12 @@ pub(super) fn items(c: &Compiled) -> TokenStream {
                 kinds: &Self::COORDINATE_KINDS,
                 supports: &Self::SUPPORTS,
                 springs: &Self::SPRINGS,
+                spring_kinds: &Self::SPRING_KINDS,
+                spring_forces: &Self::SPRING_FORCES,
                 outputs: &Self::OUTPUTS,
                 operating_point: &Self::OPERATING_POINT,
+                declared_point: &Self::DECLARED_POINT,
+                settle: #settle,
                 allow_free_modes: #allow_free,
             };
         }

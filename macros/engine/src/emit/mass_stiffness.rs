@@ -70,6 +70,13 @@ fn fill(c: &Compiled, code: &MassStiffnessCode) -> TokenStream {
         let x = v(n);
         out.extend(quote!(parts.stretch_hessians.push((#s, #i, #j, #x));));
     }
+    for (k, &n) in code.stretch_values.iter().enumerate() {
+        let x = v(n);
+        out.extend(quote!(parts.stretch_values[#k] = #x;));
+    }
+    let settle = code.settle;
+    let linear = &code.linear;
+    out.extend(quote!(parts.settle = #settle; parts.linear = ::std::vec![#(#linear),*];));
     out
 }
 

@@ -45,9 +45,10 @@ pub const SAMPLE_MODELS: &[&str] = &[
             kx: torso.x - seat.x, stiffness k * 2;
             kt: th - ph;
             kth: th, stiffness 500 N*m/rad;
-            ks: sqrt((hand.x - seat.x)^2 + (hand.z - seat.z)^2), stiffness k;
+            // Nonlinear, unstressed with the hand straight above the seat.
+            ks: sqrt((hand.x - seat.x - 1 m)^2 + (hand.x - seat.x)^2) - 1 m, stiffness k;
         }
-        operating_point { th = 0 deg; }
+        operating_point settle { th = 0 deg; }
         allow free_modes;
     }"#,
     r#"
