@@ -511,3 +511,28 @@ fn a_name_with_a_newline_is_refused_before_any_export() {
         "{stderr}"
     );
 }
+
+/// A model file nested far beyond the limit (parentheses 100 000 deep) is refused with the
+/// place and the limit, exit 2, not a crash of the process (a stack overflow aborts with
+/// SIGSEGV/SIGABRT and no exit code).
+#[test]
+fn a_model_file_nested_too_deep_is_refused_not_a_crash() {
+    let depth = 100_000;
+    let path = scratch(
+        "deep.hvm",
+        &format!(
+            "pub model M {{\n  parameters {{ m = 1 kg; k = 1 kN/m; }}\n  coordinates {{ z }}\n  \
+             supports {{ floor }}\n  bodies {{ b: point(m) at (0 m, z); }}\n  \
+             springs {{ k: b.z - floor.z - {}1 cm{}; }}\n}}\n",
+            "(".repeat(depth),
+            ")".repeat(depth)
+        ),
+    );
+    let o = humanvib(&["modes", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{o:?}");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("deep.hvm:6:") && stderr.contains("nest more than"),
+        "{stderr}"
+    );
+}

@@ -50,6 +50,10 @@ mod kw {
 /// that fails is skipped to the next, a section to the next section), and the tree is
 /// returned only if there was none.
 pub fn parse(tokens: TokenStream, cx: &mut Diagnostics) -> Option<ModelAst> {
+    if let Err(e) = shallow_enough(&tokens) {
+        cx.syntax(e);
+        return None;
+    }
     let mut found = Diagnostics::new();
     match Parser::parse2(|input: ParseStream| model_decl(input, &mut found), tokens) {
         Ok(m) if found.is_empty() => Some(m),
@@ -343,6 +347,10 @@ fn if_stmt(input: ParseStream) -> syn::Result<IfStmt> {
     })
 }
 
+/// How many conditions an item may stand under: `if` blocks nested in one another, each
+/// `else if` of a chain counting one more.
+pub const MAX_GUARDS: usize = 32;
+
 fn guarded_stmts<T>(
     ts: TokenStream,
     sep: char,
@@ -355,6 +363,17 @@ fn guarded_stmts<T>(
         let starts_with_if =
             matches!(s.clone().into_iter().next(), Some(TokenTree::Ident(i)) if i == "if");
         if starts_with_if {
+            if when.len() >= MAX_GUARDS {
+                let span = s.into_iter().next().map(|t| t.span());
+                errs.syntax(syn::Error::new(
+                    span.unwrap_or_else(proc_macro2::Span::call_site),
+                    format!(
+                        "`if` blocks nest more than {MAX_GUARDS} conditions deep (each \
+                         `else if` adds one): write fewer, or split the model into variants"
+                    ),
+                ));
+                continue;
+            }
             let Some(st) = errs.take(Parser::parse2(if_stmt, s)) else {
                 continue;
             };
@@ -907,52 +926,160 @@ fn element(input: ParseStream, spring: bool) -> syn::Result<ElementDecl> {
     })
 }
 
+/// How deep brackets of any kind may nest in a model's text. syn reads groups recursively,
+/// so deeper text is refused before it is handed to syn (by a walk with its own stack).
+pub const MAX_BRACKETS: usize = 128;
+
+/// Refuses tokens whose brackets nest deeper than [`MAX_BRACKETS`], at the first group
+/// past the limit.
+fn shallow_enough(tokens: &TokenStream) -> syn::Result<()> {
+    let mut stack = vec![tokens.clone().into_iter()];
+    while let Some(top) = stack.last_mut() {
+        match top.next() {
+            Some(TokenTree::Group(g)) => {
+                if stack.len() >= MAX_BRACKETS {
+                    return Err(syn::Error::new(
+                        g.span_open(),
+                        format!(
+                            "brackets nest more than {MAX_BRACKETS} deep here (parentheses, \
+                             braces and square brackets together)"
+                        ),
+                    ));
+                }
+                stack.push(g.stream().into_iter());
+            }
+            Some(_) => {}
+            None => {
+                stack.pop();
+            }
+        }
+    }
+    Ok(())
+}
+
+/// How deep an expression may nest: parentheses, function calls and unary minus signs,
+/// each one level. Deeper text is refused at the token where it passes the limit (the
+/// parser recurses once per level, and so does everything that walks the expression).
+pub const MAX_NESTING: usize = 64;
+
+/// A chain of more than this many `+`/`-` (or `*`/`/`) operators is built as a balanced
+/// tree, so that a long flat sum nests only logarithmically deep.
+pub const BALANCED_CHAIN: usize = 16;
+
+thread_local! {
+    static NESTING: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// One level of nesting, given back when dropped.
+struct Nested;
+
+impl Nested {
+    fn enter(input: ParseStream) -> syn::Result<Nested> {
+        let depth = NESTING.with(|d| {
+            d.set(d.get() + 1);
+            d.get()
+        });
+        let level = Nested;
+        if depth > MAX_NESTING {
+            return Err(input.error(format!(
+                "this expression nests more than {MAX_NESTING} levels deep (parentheses, \
+                 function calls and minus signs): write it in steps, e.g. through parameters"
+            )));
+        }
+        Ok(level)
+    }
+}
+
+impl Drop for Nested {
+    fn drop(&mut self) {
+        NESTING.with(|d| d.set(d.get() - 1));
+    }
+}
+
 /// Parses an expression (used by the model statements and by tests).
 pub fn expr(input: ParseStream) -> syn::Result<Expr> {
-    let mut lhs = term(input)?;
-    loop {
-        let op = if input.peek(Token![+]) {
-            BinOp::Add
-        } else if input.peek(Token![-]) {
-            BinOp::Sub
+    let _level = Nested::enter(input)?;
+    chain(input, term, |i| {
+        if i.peek(Token![+]) {
+            i.parse::<Token![+]>()?;
+            Ok(Some(BinOp::Add))
+        } else if i.peek(Token![-]) {
+            i.parse::<Token![-]>()?;
+            Ok(Some(BinOp::Sub))
         } else {
-            break;
-        };
-        let sp = input.span();
-        if op == BinOp::Add {
-            input.parse::<Token![+]>()?;
-        } else {
-            input.parse::<Token![-]>()?;
+            Ok(None)
         }
-        let rhs = term(input)?;
-        let _ = sp;
-        let loc = lhs.loc().to(rhs.loc());
-        lhs = Expr::Binary(op, Box::new(lhs), Box::new(rhs), loc);
-    }
-    Ok(lhs)
+    })
 }
 
 fn term(input: ParseStream) -> syn::Result<Expr> {
-    let mut lhs = unary(input)?;
-    loop {
-        let op = if input.peek(Token![*]) {
-            input.parse::<Token![*]>()?;
-            BinOp::Mul
-        } else if input.peek(Token![/]) {
-            input.parse::<Token![/]>()?;
-            BinOp::Div
+    chain(input, unary, |i| {
+        if i.peek(Token![*]) {
+            i.parse::<Token![*]>()?;
+            Ok(Some(BinOp::Mul))
+        } else if i.peek(Token![/]) {
+            i.parse::<Token![/]>()?;
+            Ok(Some(BinOp::Div))
         } else {
-            break;
-        };
-        let rhs = unary(input)?;
-        let loc = lhs.loc().to(rhs.loc());
-        lhs = Expr::Binary(op, Box::new(lhs), Box::new(rhs), loc);
+            Ok(None)
+        }
+    })
+}
+
+/// `operand (op operand)*`, left to right; a long chain as a balanced tree.
+fn chain(
+    input: ParseStream,
+    operand: fn(ParseStream) -> syn::Result<Expr>,
+    op: fn(ParseStream) -> syn::Result<Option<BinOp>>,
+) -> syn::Result<Expr> {
+    let first = operand(input)?;
+    let mut rest: Vec<(BinOp, Expr)> = Vec::new();
+    while let Some(o) = op(input)? {
+        rest.push((o, operand(input)?));
     }
-    Ok(lhs)
+    if rest.len() <= BALANCED_CHAIN {
+        let mut lhs = first;
+        for (o, rhs) in rest {
+            let loc = lhs.loc().to(rhs.loc());
+            lhs = Expr::Binary(o, Box::new(lhs), Box::new(rhs), loc);
+        }
+        return Ok(lhs);
+    }
+    let mut items = vec![(None, first)];
+    items.extend(rest.into_iter().map(|(o, e)| (Some(o), e)));
+    Ok(balanced(items))
+}
+
+/// `x0 op1 x1 op2 x2 ...` (left to right, `items[0]` without an operator) as a balanced
+/// tree: `A op B`, with B's operators flipped where its first is a subtraction or a
+/// division, since `a - (b + c) = a - b - c` and `a / (b * c) = a / b / c`.
+fn balanced(mut items: Vec<(Option<BinOp>, Expr)>) -> Expr {
+    if items.len() == 1 {
+        return items.pop().expect("one item").1;
+    }
+    let right = items.split_off(items.len() / 2);
+    let left = balanced(items);
+    let mut right = right;
+    let op = right[0].0.take().expect("an operator");
+    let flip = matches!(op, BinOp::Sub | BinOp::Div);
+    if flip {
+        for (o, _) in right.iter_mut().skip(1) {
+            *o = o.map(|o| match o {
+                BinOp::Add => BinOp::Sub,
+                BinOp::Sub => BinOp::Add,
+                BinOp::Mul => BinOp::Div,
+                BinOp::Div => BinOp::Mul,
+            });
+        }
+    }
+    let right = balanced(right);
+    let loc = left.loc().to(right.loc());
+    Expr::Binary(op, Box::new(left), Box::new(right), loc)
 }
 
 fn unary(input: ParseStream) -> syn::Result<Expr> {
     if input.peek(Token![-]) {
+        let _level = Nested::enter(input)?;
         let m: Token![-] = input.parse()?;
         let e = unary(input)?;
         let loc = Loc::at(m.span).to(e.loc());
