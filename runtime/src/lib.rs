@@ -37,6 +37,7 @@ pub mod modal;
 pub mod model_file;
 pub mod motion;
 pub mod response;
+pub mod simulate;
 pub mod state_space;
 mod system;
 
@@ -53,7 +54,7 @@ pub use system::{LinearSystem, MassStiffness, Model, ModelError, ModelInfo};
 /// and the state they are evaluated at, and the constructors and checks it calls.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::motion::motion_checked;
+    pub use crate::motion::{energy_checked, motion_checked, outputs_checked};
     pub use crate::system::{
         check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
     };

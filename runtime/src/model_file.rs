@@ -22,9 +22,12 @@
 //! assert!(err.to_string().starts_with("bad.hvm:1:"));
 //! ```
 
+use crate::motion::{Energy, Motion, MotionState, StateError};
 use crate::system::{LinearSystem, Model, ModelError, ModelInfo};
+use humanvib_engine::linearize::TapeEnergies;
 use humanvib_engine::{Compiled, TextError};
 use std::fmt;
+use std::sync::Arc;
 
 /// A model compiled from text at run time.
 #[derive(Clone, Debug)]
@@ -32,6 +35,20 @@ pub struct FileModel {
     info: &'static ModelInfo,
     system: LinearSystem,
     description: crate::Description,
+    /// The resolved model, whose tape the nonlinear methods interpret (shared by clones).
+    compiled: Arc<humanvib_engine::model::Model>,
+    /// Its parameter values, SI, in declaration order.
+    params: Arc<[f64]>,
+}
+
+impl FileModel {
+    /// The interpreter's energies of this model with its written parameter values.
+    fn energies(&self) -> TapeEnergies<'_> {
+        TapeEnergies {
+            model: &self.compiled,
+            params: self.params.to_vec(),
+        }
+    }
 }
 
 impl Model for FileModel {
@@ -47,6 +64,15 @@ impl Model for FileModel {
     fn linearize_default(&self) -> Result<LinearSystem, ModelError> {
         // Compiled through the interpreter, which is this model's run-time path.
         Ok(self.system.clone())
+    }
+    fn motion(&self, state: &MotionState<'_>) -> Result<Motion, StateError> {
+        crate::motion::motion_checked(&self.energies(), self.info, state)
+    }
+    fn outputs_at(&self, q: &[f64], u: &[f64]) -> Result<Vec<f64>, StateError> {
+        crate::motion::outputs_checked(&self.energies(), self.info, q, u)
+    }
+    fn energy(&self, state: &MotionState<'_>) -> Result<Energy, StateError> {
+        crate::motion::energy_checked(&self.energies(), self.info, state)
     }
 }
 
@@ -179,6 +205,8 @@ fn file_model(c: &Compiled) -> FileModel {
         info,
         description: c.description.clone(),
         system: LinearSystem::from_linearization(info, c.linearization.clone()),
+        compiled: Arc::new(c.model.clone()),
+        params: m.params.iter().map(|p| p.si).collect(),
     }
 }
 

@@ -30,8 +30,8 @@
 //! ```
 
 use crate::system::ModelInfo;
-use humanvib_core::Energies;
 pub use humanvib_core::motion::{Motion, MotionState};
+use humanvib_core::{Energies, State};
 
 /// A state the equations of motion cannot be evaluated at.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -62,14 +62,31 @@ pub enum StateError {
     },
 }
 
-/// The equations of motion of generated energies, after checking the state; called by
-/// generated code.
-#[doc(hidden)]
-pub fn motion_checked<E: Energies>(
-    energies: &E,
-    info: &'static ModelInfo,
-    state: &MotionState<'_>,
-) -> Result<Motion, StateError> {
+/// The mechanical energy of a model at one state, J: kinetic `T(q, q', u, u')` and potential
+/// `V(q, u) = V_g + sum 1/2 k s^2`, exactly as written (natural lengths and pretensions
+/// count), so that `T + V` is conserved by an undamped model whose supports are still.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Energy {
+    /// Kinetic energy `T`, J.
+    pub kinetic: f64,
+    /// Potential energy `V`, J: gravity's and the springs'.
+    pub potential: f64,
+}
+
+impl Energy {
+    /// `T + V`, J.
+    ///
+    /// ```
+    /// let e = humanvib::motion::Energy { kinetic: 1.5, potential: -0.5 };
+    /// assert_eq!(e.total(), 1.0);
+    /// ```
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.potential
+    }
+}
+
+/// Refuses a state of the wrong size or with an entry that is not finite.
+fn check_state(info: &ModelInfo, state: &MotionState<'_>) -> Result<(), StateError> {
     let (n, s) = (info.dof(), info.support_vars());
     for (part, values, expected) in [
         ("q", state.q, n),
@@ -95,5 +112,65 @@ pub fn motion_checked<E: Energies>(
             });
         }
     }
+    Ok(())
+}
+
+/// The equations of motion of generated energies, after checking the state; called by
+/// generated code.
+#[doc(hidden)]
+pub fn motion_checked<E: Energies>(
+    energies: &E,
+    info: &'static ModelInfo,
+    state: &MotionState<'_>,
+) -> Result<Motion, StateError> {
+    check_state(info, state)?;
     Ok(humanvib_core::motion::motion(energies, state))
+}
+
+/// The outputs `y(q, u)` of generated energies, nonlinear, after checking `q` and `u`;
+/// called by generated code.
+#[doc(hidden)]
+pub fn outputs_checked<E: Energies>(
+    energies: &E,
+    info: &'static ModelInfo,
+    q: &[f64],
+    u: &[f64],
+) -> Result<Vec<f64>, StateError> {
+    let state = MotionState {
+        q,
+        qd: q,
+        u,
+        ud: u,
+        udd: u,
+    };
+    check_state(info, &state)?;
+    Ok(energies.outputs(q, u))
+}
+
+/// The energy of generated energies at `state` (its `udd` is checked but unused), after
+/// checking it; called by generated code.
+#[doc(hidden)]
+pub fn energy_checked<E: Energies>(
+    energies: &E,
+    info: &'static ModelInfo,
+    state: &MotionState<'_>,
+) -> Result<Energy, StateError> {
+    check_state(info, state)?;
+    let (q, u) = (state.q, state.u);
+    let kinetic = energies.kinetic(&State {
+        q,
+        qd: state.qd,
+        u,
+        ud: state.ud,
+    });
+    let springs: f64 = energies
+        .spring_constants()
+        .iter()
+        .zip(energies.stretches(q, u))
+        .map(|(k, s)| 0.5 * k * s * s)
+        .sum();
+    Ok(Energy {
+        kinetic,
+        potential: energies.gravity(q, u) + springs,
+    })
 }

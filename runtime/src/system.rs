@@ -2,12 +2,13 @@
 
 use crate::CoordinateKind;
 use crate::modal::{self, ModalError, Modes};
+use crate::motion::{Energy, Motion, MotionState, StateError};
 use humanvib_core::checks::{self, Diagnostic, Names};
 use humanvib_core::linalg::{Factor, inverse_cholesky_factor};
 use humanvib_core::{
     Energies, Layout, Linearization, MassStiffnessLinearization, MassStiffnessParts, Matrices,
 };
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 use std::ops::{Deref, DerefMut};
 
 /// What the runtime knows of a model besides its matrices.
@@ -55,6 +56,123 @@ pub trait Model {
     /// The same matrices computed at run time from the default parameters, through the
     /// generated energy code.
     fn linearize_default(&self) -> Result<LinearSystem, ModelError>;
+
+    /// The nonlinear equations of motion `M(q) q'' = f` at `state`, with the default
+    /// parameters: the mass matrix and the generalized forces, exact (see
+    /// [`crate::motion`]). A state of the wrong size or not finite is refused by name.
+    ///
+    /// ```
+    /// use humanvib::{human_model, Model};
+    /// use humanvib::motion::MotionState;
+    ///
+    /// human_model! {
+    ///     /// A 2 kg pendulum of 0.5 m.
+    ///     pub model Pendulum {
+    ///         parameters { m = 2 kg; l = 0.5 m; }
+    ///         gravity 9.81 m/s^2 along -z;
+    ///         coordinates { th: angle }
+    ///         supports { pivot }
+    ///         bodies { bob: point(m); }
+    ///         joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
+    ///     }
+    /// }
+    ///
+    /// let model: &dyn Model = &Pendulum;
+    /// let rest = [0.0, 0.0];
+    /// let state = MotionState { q: &[1.0], qd: &[0.0], u: &rest, ud: &rest, udd: &rest };
+    /// let m = model.motion(&state).unwrap();
+    /// // m l^2 th'' = -m g l sin th.
+    /// assert!((m.force[0] / m.mass[(0, 0)] + 9.81 / 0.5 * 1f64.sin()).abs() < 1e-12);
+    /// ```
+    fn motion(&self, state: &MotionState<'_>) -> Result<Motion, StateError>;
+
+    /// [`Model::motion`] written into `mass` (n x n) and `force` (n), which are resized if
+    /// they have another size: what a time integration calls at every step, so that a
+    /// model with allocation-free code can avoid allocating.
+    ///
+    /// ```
+    /// use humanvib::{human_model, Model};
+    /// use humanvib::motion::MotionState;
+    /// use humanvib::nalgebra::{DMatrix, DVector};
+    ///
+    /// human_model! {
+    ///     /// A mass on a spring.
+    ///     pub model Bouncer {
+    ///         parameters { m = 70 kg; k = 35 kN/m; }
+    ///         coordinates { z }
+    ///         supports { floor }
+    ///         bodies { body: point(m) at (0 m, z); }
+    ///         springs { k: body.z - floor.z; }
+    ///     }
+    /// }
+    ///
+    /// let (mut mass, mut force) = (DMatrix::zeros(1, 1), DVector::zeros(1));
+    /// let rest = [0.0, 0.0];
+    /// let state = MotionState { q: &[0.01], qd: &[0.0], u: &rest, ud: &rest, udd: &rest };
+    /// Bouncer.motion_into(&state, &mut mass, &mut force).unwrap();
+    /// assert_eq!((mass[(0, 0)], force[0]), (70.0, -350.0));
+    /// ```
+    fn motion_into(
+        &self,
+        state: &MotionState<'_>,
+        mass: &mut DMatrix<f64>,
+        force: &mut DVector<f64>,
+    ) -> Result<(), StateError> {
+        let m = self.motion(state)?;
+        *mass = m.mass;
+        *force = m.force;
+        Ok(())
+    }
+
+    /// The outputs `y(q, u)` at coordinates `q` and support displacements `u`, nonlinear
+    /// (as written, not linearized), in the order of [`ModelInfo::outputs`], SI.
+    ///
+    /// ```
+    /// use humanvib::{human_model, Model};
+    ///
+    /// human_model! {
+    ///     /// A pendulum of 0.5 m.
+    ///     pub model Pendulum {
+    ///         parameters { m = 2 kg; l = 0.5 m; }
+    ///         gravity 9.81 m/s^2 along -z;
+    ///         coordinates { th: angle }
+    ///         supports { pivot }
+    ///         bodies { bob: point(m); }
+    ///         joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
+    ///         outputs { bob_x: bob.x; }
+    ///     }
+    /// }
+    ///
+    /// let y = Pendulum.outputs_at(&[0.5], &[0.0, 0.0]).unwrap();
+    /// assert!((y[0] - 0.5 * 0.5f64.sin()).abs() < 1e-15);
+    /// assert!(Pendulum.outputs_at(&[f64::NAN], &[0.0, 0.0]).is_err());
+    /// ```
+    fn outputs_at(&self, q: &[f64], u: &[f64]) -> Result<Vec<f64>, StateError>;
+
+    /// The mechanical energy `T` and `V` at `state` (its `udd` is not used), exactly as
+    /// written: see [`Energy`].
+    ///
+    /// ```
+    /// use humanvib::{human_model, Model};
+    /// use humanvib::motion::MotionState;
+    ///
+    /// human_model! {
+    ///     /// A mass on a spring.
+    ///     pub model Bouncer {
+    ///         parameters { m = 70 kg; k = 35 kN/m; }
+    ///         coordinates { z }
+    ///         supports { floor }
+    ///         bodies { body: point(m) at (0 m, z); }
+    ///         springs { k: body.z - floor.z; }
+    ///     }
+    /// }
+    ///
+    /// let rest = [0.0, 0.0];
+    /// let state = MotionState { q: &[0.01], qd: &[0.1], u: &rest, ud: &rest, udd: &rest };
+    /// let e = Bouncer.energy(&state).unwrap();
+    /// assert!((e.kinetic - 0.35).abs() < 1e-12 && (e.potential - 1.75).abs() < 1e-12);
+    /// ```
+    fn energy(&self, state: &MotionState<'_>) -> Result<Energy, StateError>;
 }
 
 /// The linearized equations of motion

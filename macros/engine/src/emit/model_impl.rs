@@ -4,7 +4,8 @@ use super::Names;
 use proc_macro2::TokenStream;
 use quote::quote;
 
-/// `impl ::humanvib::Model for Name`: its constants and its default linearization.
+/// `impl ::humanvib::Model for Name`: its constants, its default linearization and
+/// its nonlinear equations of motion, outputs and energy with the default parameters.
 pub(super) fn items(names: &Names) -> TokenStream {
     let Names { ty, params_ty } = names;
     quote! {
@@ -33,6 +34,25 @@ pub(super) fn items(names: &Names) -> TokenStream {
             }
             fn linearize_default(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {
                 <#params_ty as ::core::default::Default>::default().linearize()
+            }
+            fn motion(
+                &self,
+                state: &::humanvib::motion::MotionState<'_>,
+            ) -> ::core::result::Result<::humanvib::motion::Motion, ::humanvib::motion::StateError> {
+                <#params_ty as ::core::default::Default>::default().motion(state)
+            }
+            fn outputs_at(
+                &self,
+                q: &[f64],
+                u: &[f64],
+            ) -> ::core::result::Result<::std::vec::Vec<f64>, ::humanvib::motion::StateError> {
+                <#params_ty as ::core::default::Default>::default().outputs_at(q, u)
+            }
+            fn energy(
+                &self,
+                state: &::humanvib::motion::MotionState<'_>,
+            ) -> ::core::result::Result<::humanvib::motion::Energy, ::humanvib::motion::StateError> {
+                <#params_ty as ::core::default::Default>::default().energy(state)
             }
         }
     }

@@ -75,6 +75,25 @@ pub(super) fn items(c: &Compiled, names: &Names) -> TokenStream {
                 #p::motion_checked(self, &#ty::INFO, state)
             }
 
+            /// The outputs `y(q, u)` with these parameter values, nonlinear (as written),
+            /// in the order of the model's outputs; see [`::humanvib::Model::outputs_at`].
+            pub fn outputs_at(
+                &self,
+                q: &[f64],
+                u: &[f64],
+            ) -> ::core::result::Result<::std::vec::Vec<f64>, ::humanvib::motion::StateError> {
+                #p::outputs_checked(self, &#ty::INFO, q, u)
+            }
+
+            /// The mechanical energy `T` and `V` at `state` with these parameter values,
+            /// exactly as written; see [`::humanvib::motion::Energy`].
+            pub fn energy(
+                &self,
+                state: &::humanvib::motion::MotionState<'_>,
+            ) -> ::core::result::Result<::humanvib::motion::Energy, ::humanvib::motion::StateError> {
+                #p::energy_checked(self, &#ty::INFO, state)
+            }
+
             /// The parameters as (name, value in SI), in the model's declaration order.
             pub fn values(&self) -> ::std::vec::Vec<(&'static str, f64)> {
                 ::std::vec![#(#param_values),*]

@@ -1,0 +1,368 @@
+//! Time simulation of the nonlinear equations of motion `M(q) q'' = f(q, q', u, u', u'')`
+//! (see [`crate::motion`]): large motions, where the linearization of [`crate::response`]
+//! no longer holds.
+//!
+//! The first-order system `y = (q, q')`, `y' = (q', M(q)^-1 f)` (M symmetric positive
+//! definite: Cholesky) is integrated by an adaptive method ([`Method`]), the moving supports
+//! following a prescribed motion ([`SupportMotion`]: a sine, a record or a pulse of their
+//! acceleration, whose velocity and displacement are its exact integrals).
+//!
+//! The run starts at the model's operating point, at rest relative to the supports'
+//! quasi-static motion as `time` starts (`q = q_op + S u(0)`, `q' = S u'(0)`, `S = -K⁺ Ku`
+//! of the linearization; at rest when no support moves), then the given [`Initial`] values
+//! replace their entries. A run whose state becomes non-finite, whose mass matrix turns
+//! singular or whose step size collapses stops with an error naming the time and the
+//! coordinate ([`SimulateError`]): no NaN is ever returned.
+//!
+//! ```
+//! use humanvib::human_model;
+//! use humanvib::simulate::{simulate, Initial, SimulateOptions, SupportInput};
+//!
+//! human_model! {
+//!     /// A pendulum of 1 m.
+//!     pub model Pendulum {
+//!         parameters { m = 1 kg; l = 1 m; }
+//!         gravity 9.81 m/s^2 along -z;
+//!         coordinates { th: angle }
+//!         supports { pivot }
+//!         bodies { bob: point(m); }
+//!         joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
+//!     }
+//! }
+//!
+//! let options = SimulateOptions {
+//!     initial: vec![Initial::value("th", 0.01)],
+//!     ..SimulateOptions::new(2.0)
+//! };
+//! let run = simulate(&Pendulum, &SupportInput::still(), &options)?;
+//! // Small swings: th(t) = 0.01 cos(sqrt(g / l) t).
+//! let th = run.coordinates[0].last().unwrap();
+//! assert!((th - 0.01 * (9.81f64.sqrt() * 2.0).cos()).abs() < 1e-7);
+//! # Ok::<(), humanvib::simulate::SimulateError>(())
+//! ```
+
+mod dopri;
+mod equations;
+mod error;
+mod options;
+mod result;
+mod support;
+mod system;
+mod trapezoid;
+
+pub use error::SimulateError;
+pub use options::{Initial, Method, SimulateOptions};
+pub use result::Simulation;
+pub use support::{Pulse, SupportInput, SupportMotion};
+pub use system::Stats;
+
+use crate::Model;
+use crate::motion::MotionState;
+use crate::response::{DampedSystem, Damping, ResponseError};
+use equations::Equations;
+use support::Prepared;
+use system::{Failure, Stop, Tolerances};
+
+/// Simulates `model` under the support motion `input` with `options`: see the
+/// [module](self).
+///
+/// Errors: an unknown support or coordinate, an option out of range, a signal that is not
+/// finite, and a run that fails part-way (non-finite, singular, a collapsing step, too many
+/// steps), each naming its culprit.
+pub fn simulate(
+    model: &dyn Model,
+    input: &SupportInput,
+    options: &SimulateOptions,
+) -> Result<Simulation, SimulateError> {
+    let info = model.info();
+    let (n, s) = (info.dof(), info.support_vars());
+    let times = output_times(options)?;
+    let tol = tolerances(options)?;
+    let moving = input.motion != SupportMotion::Still;
+    check_motion(&input.motion)?;
+    let e = if moving {
+        input
+            .excitation
+            .vector(&model.linear_system())
+            .map_err(SimulateError::Input)?
+    } else {
+        vec![0.0; s]
+    };
+    let prepared = Prepared::new(&input.motion);
+    let mut eq = Equations::new(model, &prepared, e);
+    let y0 = initial_state(model, input, &mut eq, options)?;
+    let mut states: Vec<Vec<f64>> = Vec::with_capacity(times.len());
+    let mut record = |_: f64, y: &[f64]| states.push(y.to_vec());
+    let stats = match options.method {
+        Method::DormandPrince => dopri::integrate(&mut eq, &y0, &times, &tol, &mut record),
+        Method::Trapezoid => trapezoid::integrate(&mut eq, &y0, &times, &tol, &mut record),
+    }
+    .map_err(|stop| stopped(info, options.method, n, stop))?;
+    let mut run = Simulation {
+        model: info.name,
+        time: times.clone(),
+        coordinates: vec![Vec::with_capacity(times.len()); n],
+        rates: vec![Vec::with_capacity(times.len()); n],
+        outputs: vec![Vec::with_capacity(times.len()); info.outputs.len()],
+        support_displacement: Vec::with_capacity(times.len()),
+        support_acceleration: Vec::with_capacity(times.len()),
+        energy: Vec::with_capacity(times.len()),
+        stats,
+    };
+    for (&t, y) in times.iter().zip(&states) {
+        record_state(&mut run, &mut eq, t, y)?;
+    }
+    Ok(run)
+}
+
+/// Appends the state `y` at `t`, with its outputs, supports and energy, to `run`.
+fn record_state(
+    run: &mut Simulation,
+    eq: &mut Equations,
+    t: f64,
+    y: &[f64],
+) -> Result<(), SimulateError> {
+    let n = y.len() / 2;
+    eq.supports_at(t);
+    let k = eq.motion.at(t);
+    let state = MotionState {
+        q: &y[..n],
+        qd: &y[n..],
+        u: &eq.u[0],
+        ud: &eq.u[1],
+        udd: &eq.u[2],
+    };
+    let outputs = eq
+        .model
+        .outputs_at(state.q, state.u)
+        .map_err(SimulateError::State)?;
+    let energy = eq
+        .model
+        .energy(&state)
+        .map_err(SimulateError::State)?
+        .total();
+    for i in 0..n {
+        run.coordinates[i].push(y[i]);
+        run.rates[i].push(y[n + i]);
+    }
+    for (series, v) in run.outputs.iter_mut().zip(outputs) {
+        series.push(v);
+    }
+    run.support_displacement.push(k.d);
+    run.support_acceleration.push(k.a);
+    run.energy.push(energy);
+    Ok(())
+}
+
+/// The reported times: `options.times`, checked, or `0, step, ..., duration`.
+fn output_times(options: &SimulateOptions) -> Result<Vec<f64>, SimulateError> {
+    let bad = |option: &str, value: f64, requirement| {
+        Err(SimulateError::Option {
+            option: option.to_string(),
+            value,
+            requirement,
+        })
+    };
+    let duration = options.duration;
+    if !(duration.is_finite() && duration > 0.0) {
+        return bad("duration", duration, "must be finite and > 0");
+    }
+    let mut times = match &options.times {
+        Some(times) => {
+            for (i, &t) in times.iter().enumerate() {
+                if !(t.is_finite() && (0.0..=duration).contains(&t)) {
+                    return bad(&format!("times[{i}]"), t, "must be in [0, duration]");
+                }
+                if i > 0 && t <= times[i - 1] {
+                    return bad(
+                        &format!("times[{i}]"),
+                        t,
+                        "must be after the time before it",
+                    );
+                }
+            }
+            times.clone()
+        }
+        None => {
+            let step = options.output_step.unwrap_or(duration / 1000.0);
+            if !(step.is_finite() && step > 0.0) {
+                return bad("output_step", step, "must be finite and > 0");
+            }
+            let count = (duration / step * (1.0 - 1e-12)).ceil();
+            if count > 1e8 {
+                return bad("output_step", step, "must give at most 1e8 reported times");
+            }
+            let count = count as usize;
+            (0..=count)
+                .map(|k| (k as f64 * step).min(duration))
+                .collect()
+        }
+    };
+    // The integration runs from 0; a first reported time after 0 is reached from there.
+    if times.first() != Some(&0.0) {
+        times.insert(0, 0.0);
+    }
+    Ok(times)
+}
+
+/// The tolerances, checked.
+fn tolerances(options: &SimulateOptions) -> Result<Tolerances, SimulateError> {
+    let bad = |option: &str, value: f64, requirement| SimulateError::Option {
+        option: option.to_string(),
+        value,
+        requirement,
+    };
+    if !(options.rtol.is_finite() && (1e-14..1.0).contains(&options.rtol)) {
+        return Err(bad("rtol", options.rtol, "must be in [1e-14, 1)"));
+    }
+    if !(options.atol.is_finite() && options.atol > 0.0) {
+        return Err(bad("atol", options.atol, "must be finite and > 0"));
+    }
+    if options.max_steps == 0 {
+        return Err(bad("max_steps", 0.0, "must be at least 1"));
+    }
+    Ok(Tolerances {
+        rtol: options.rtol,
+        atol: options.atol,
+        max_steps: options.max_steps,
+    })
+}
+
+/// Refuses a signal that is not finite or out of range, naming the field.
+fn check_motion(motion: &SupportMotion) -> Result<(), SimulateError> {
+    let invalid = |parameter: &str, value: f64, requirement| {
+        SimulateError::Input(ResponseError::InvalidTime {
+            parameter: parameter.to_string(),
+            value,
+            requirement,
+        })
+    };
+    match motion {
+        SupportMotion::Sine(sine) => {
+            if !(sine.frequency_hz.is_finite() && sine.frequency_hz > 0.0) {
+                return Err(invalid(
+                    "sine.frequency_hz",
+                    sine.frequency_hz,
+                    "must be finite and > 0",
+                ));
+            }
+            for (field, value) in [
+                ("sine.amplitude", sine.amplitude),
+                ("sine.phase_deg", sine.phase_deg),
+            ] {
+                if !value.is_finite() {
+                    return Err(invalid(field, value, "must be finite"));
+                }
+            }
+        }
+        SupportMotion::Pulse(p) => {
+            if !p.amplitude.is_finite() {
+                return Err(invalid("pulse.amplitude", p.amplitude, "must be finite"));
+            }
+            if !(p.duration.is_finite() && p.duration > 0.0) {
+                return Err(invalid(
+                    "pulse.duration",
+                    p.duration,
+                    "must be finite and > 0",
+                ));
+            }
+        }
+        SupportMotion::Still | SupportMotion::Record(_) => {}
+    }
+    Ok(())
+}
+
+/// The starting state: see the [module](self).
+fn initial_state(
+    model: &dyn Model,
+    input: &SupportInput,
+    eq: &mut Equations,
+    options: &SimulateOptions,
+) -> Result<Vec<f64>, SimulateError> {
+    let info = model.info();
+    let n = info.dof();
+    let mut y = vec![0.0; 2 * n];
+    y[..n].copy_from_slice(info.operating_point);
+    if input.motion != SupportMotion::Still {
+        let system = DampedSystem::new(&model.linear_system(), Damping::Model)
+            .map_err(SimulateError::Input)?;
+        eq.supports_at(0.0);
+        let influence = system.quasi_static_influence();
+        for i in 0..n {
+            for j in 0..eq.e.len() {
+                y[i] += influence[(i, j)] * eq.u[0][j];
+                y[n + i] += influence[(i, j)] * eq.u[1][j];
+            }
+        }
+    }
+    for initial in &options.initial {
+        let Some(i) = info
+            .coordinates
+            .iter()
+            .position(|c| *c == initial.coordinate)
+        else {
+            return Err(SimulateError::UnknownCoordinate {
+                model: info.name,
+                name: initial.coordinate.clone(),
+                known: info.coordinates.to_vec(),
+            });
+        };
+        if !initial.value.is_finite() {
+            return Err(SimulateError::Option {
+                option: format!("initial `{}`", initial.coordinate),
+                value: initial.value,
+                requirement: "must be finite",
+            });
+        }
+        y[if initial.rate { n + i } else { i }] = initial.value;
+    }
+    Ok(y)
+}
+
+/// The error of a run that stopped, naming the coordinate (`name'` for a rate).
+fn stopped(info: &crate::ModelInfo, method: Method, n: usize, stop: Stop) -> SimulateError {
+    let component = |i: usize| {
+        let name = info.coordinates.get(i % n.max(1)).copied().unwrap_or("?");
+        if i >= n {
+            format!("{name}'")
+        } else {
+            name.to_string()
+        }
+    };
+    match stop {
+        Stop::Failed {
+            time,
+            failure: Failure::NotFinite(i),
+            ..
+        } => SimulateError::NotFinite {
+            model: info.name,
+            time_s: time,
+            component: component(i),
+        },
+        Stop::Failed {
+            time,
+            failure: Failure::Singular(i),
+            ..
+        } => SimulateError::SingularMass {
+            model: info.name,
+            time_s: time,
+            coordinate: info.coordinates.get(i).copied().unwrap_or("?"),
+        },
+        Stop::StepTooSmall {
+            time,
+            step,
+            component: i,
+        } => SimulateError::StepTooSmall {
+            model: info.name,
+            time_s: time,
+            step_s: step,
+            component: component(i),
+            method: method.name(),
+        },
+        Stop::TooManySteps { time, steps } => SimulateError::TooManySteps {
+            model: info.name,
+            time_s: time,
+            steps,
+        },
+    }
+}

@@ -1,0 +1,116 @@
+//! How a simulation is run: its length, output times, tolerances, method and initial values.
+
+/// The integration method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Method {
+    /// Dormand–Prince 5(4), explicit, adaptive, with 4th-order dense output: the default,
+    /// for every model whose fastest mode the tolerance resolves anyway.
+    #[default]
+    DormandPrince,
+    /// The trapezoidal rule (implicit, A-stable, order 2, no numerical damping: the
+    /// average-acceleration rule of `time`), its error estimated by step doubling, solved by
+    /// simplified Newton iterations on a finite-difference Jacobian: for stiff models at
+    /// moderate tolerances, when modes far above the motion's frequencies would limit an
+    /// explicit step without being excited.
+    Trapezoid,
+}
+
+impl Method {
+    /// The method's name in messages.
+    ///
+    /// ```
+    /// assert_eq!(humanvib::simulate::Method::default().name(), "Dormand-Prince 5(4)");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::DormandPrince => "Dormand-Prince 5(4)",
+            Method::Trapezoid => "trapezoidal",
+        }
+    }
+}
+
+/// A starting value given by the user: a coordinate's value (SI, absolute, replacing its
+/// operating-point value) or, with `rate`, its rate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Initial {
+    /// The coordinate's name.
+    pub coordinate: String,
+    /// Whether the value is the coordinate's rate (m/s or rad/s) instead of its value.
+    pub rate: bool,
+    /// The value, SI.
+    pub value: f64,
+}
+
+impl Initial {
+    /// The coordinate `coordinate` starting at `value` (SI).
+    ///
+    /// ```
+    /// let i = humanvib::simulate::Initial::value("th", 2.0);
+    /// assert!(!i.rate);
+    /// ```
+    pub fn value(coordinate: &str, value: f64) -> Self {
+        Initial {
+            coordinate: coordinate.to_string(),
+            rate: false,
+            value,
+        }
+    }
+
+    /// The coordinate `coordinate` starting with rate `value` (SI).
+    ///
+    /// ```
+    /// let i = humanvib::simulate::Initial::rate("th", 0.5);
+    /// assert!(i.rate);
+    /// ```
+    pub fn rate(coordinate: &str, value: f64) -> Self {
+        Initial {
+            coordinate: coordinate.to_string(),
+            rate: true,
+            value,
+        }
+    }
+}
+
+/// Settings of a simulation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulateOptions {
+    /// Simulated time from 0, s (finite, > 0).
+    pub duration: f64,
+    /// The times to report, s, ascending, in `[0, duration]`; `None`: `output_step` apart.
+    pub times: Option<Vec<f64>>,
+    /// The spacing of reported times when `times` is `None`, s; `None`: `duration / 1000`.
+    pub output_step: Option<f64>,
+    /// Relative tolerance of each step (finite, in [1e-14, 1)).
+    pub rtol: f64,
+    /// Absolute tolerance of each step, SI (m, rad, m/s, rad/s; finite, > 0).
+    pub atol: f64,
+    /// The method.
+    pub method: Method,
+    /// Starting values; every other coordinate starts at its operating-point value, at rest
+    /// relative to the supports' quasi-static motion (see [`super::simulate`]).
+    pub initial: Vec<Initial>,
+    /// Most steps (accepted and rejected) before giving up.
+    pub max_steps: usize,
+}
+
+impl SimulateOptions {
+    /// `duration` seconds, 1001 reported times, `rtol = 1e-8`, `atol = 1e-10`,
+    /// Dormand–Prince, from the operating point.
+    ///
+    /// ```
+    /// let o = humanvib::simulate::SimulateOptions::new(2.0);
+    /// assert_eq!((o.duration, o.rtol), (2.0, 1e-8));
+    /// ```
+    pub fn new(duration: f64) -> Self {
+        SimulateOptions {
+            duration,
+            times: None,
+            output_step: None,
+            rtol: 1e-8,
+            atol: 1e-10,
+            method: Method::default(),
+            initial: Vec::new(),
+            max_steps: 10_000_000,
+        }
+    }
+}
