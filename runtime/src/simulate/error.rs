@@ -35,7 +35,7 @@ pub enum SimulateError {
     State(StateError),
     /// A coordinate or its rate became NaN or infinite, and no shorter step avoided it.
     #[error(
-        "model `{model}`: `{component}` became non-finite at t = {time_s} s (the motion blew \
+        "model `{model}`: `{component}` became non-finite at t = {time_s:.6} s (the motion blew \
          up, or the input or the model overflowed)"
     )]
     NotFinite {
@@ -48,7 +48,7 @@ pub enum SimulateError {
     },
     /// The mass matrix stopped being positive definite (a singular configuration).
     #[error(
-        "model `{model}`: the mass matrix is not positive definite at t = {time_s} s (at \
+        "model `{model}`: the mass matrix is not positive definite at t = {time_s:.6} s (at \
          coordinate `{coordinate}`): the configuration is singular"
     )]
     SingularMass {
@@ -62,7 +62,7 @@ pub enum SimulateError {
     /// The step size collapsed: the motion blows up (or, with the explicit method, the
     /// model is too stiff for it).
     #[error(
-        "model `{model}`: the step size fell to {step_s:e} s at t = {time_s} s, driven by \
+        "model `{model}`: the step size fell to {step_s:.3e} s at t = {time_s:.6} s, driven by \
          `{component}`: the motion blows up there, or the model is too stiff for the {method} \
          method"
     )]
@@ -80,7 +80,7 @@ pub enum SimulateError {
     },
     /// More steps than allowed.
     #[error(
-        "model `{model}`: {steps} steps reached at t = {time_s} s without finishing; raise \
+        "model `{model}`: {steps} steps reached at t = {time_s:.6} s without finishing; raise \
          `max_steps`, loosen `rtol` or use the implicit method for a stiff model"
     )]
     TooManySteps {
