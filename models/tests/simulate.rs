@@ -74,3 +74,36 @@ fn thesis_11dof_under_a_small_seat_sine_moves_as_its_linearization() {
         );
     }
 }
+
+#[test]
+fn thesis_11dof_starts_at_its_equilibrium_and_stays_there() {
+    let info = Thesis11Dof.info();
+    let p = Thesis11DofParams::default();
+    let eq = settle(
+        &p,
+        info.operating_point,
+        info.support_vars(),
+        SettleOptions::default(),
+    )
+    .expect("an equilibrium")
+    .q;
+    let run = simulate(
+        &Thesis11Dof,
+        &SupportInput::still(),
+        &SimulateOptions::new(0.05),
+    )
+    .unwrap();
+    // The written potential sags the body by up to 0.85 mm from its operating point; the
+    // run starts there and nothing moves.
+    for i in 0..info.dof() {
+        for k in 0..run.time.len() {
+            let d = run.coordinates[i][k] - eq[i];
+            assert!(
+                d.abs() < 1e-12,
+                "{}: {d:e} at {}",
+                info.coordinates[i],
+                run.time[k]
+            );
+        }
+    }
+}
