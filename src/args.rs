@@ -9,6 +9,7 @@ use clap::builder::RangedU64ValueParser;
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use humanvib::iso2631::Weighting;
 use humanvib::response::{Axis, Damping, Sine};
+use humanvib::simulate::{Initial, Method, Pulse};
 use humanvib_models::anthropometry::{ChainModel, GirthRadii, Truncation};
 
 /// Long description shown by `humanvib --help`.
@@ -67,6 +68,19 @@ displacement_m, acceleration_m_s2 (arrays, one entry per time), rms (input_m_s2,
 displacement_m, acceleration_m_s2: from settle_s on), and evaluation (null without
 --weighting; else weighting, a_w_m_s2, mtvv_m_s2, vdv_m_s175, peak_m_s2, crest_factor,
 comfort_reactions) of the output's acceleration from settle_s on.";
+
+/// Long help of `simulate --json`.
+const SIMULATE_JSON_HELP: &str = "\
+Print exactly one JSON object instead of the table. Keys:
+  model        the model's name
+  time_s       the reported times (an array)
+  outputs      output name -> its values y(q, u) at each time (nonlinear, SI)
+  coordinates  coordinate name -> its values at each time (absolute, SI)
+  energy_j     the mechanical energy T + V at each time, J
+Extra keys: coordinate_units (name -> \"m\" or \"rad\"), rates (name -> the
+coordinate's rate at each time), input (array), axis, signal,
+support_displacement_m and support_acceleration_m_s2 (arrays), duration_s,
+method, rtol, atol, stats (accepted, rejected, evaluations).";
 
 /// Long help of `matrices --format`.
 const MATRICES_FORMAT_HELP: &str = "\
@@ -144,6 +158,10 @@ pub enum Command {
     /// values and the ISO 2631-1 evaluation
     #[command(after_help = known_models_help())]
     Time(TimeArgs),
+    /// Time simulation of the nonlinear equations of motion (large motions): released from
+    /// initial values, or driven by a sine, a record or a pulse of support acceleration
+    #[command(after_help = known_models_help())]
+    Simulate(SimulateArgs),
     /// ISO 2631-1 frequency weighting (Wk, Wd, Wc, We, Wj, Wf) at given frequencies
     Weighting(WeightingArgs),
     /// Export a model's matrices (M, K, C and the support couplings) as JSON, CSV, MATLAB
@@ -449,6 +467,150 @@ pub struct TimeArgs {
     pub json: bool,
     /// Print CSV with the header
     /// `time_s,input_m_s2,displacement_m,acceleration_m_s2`
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// Parses `--sine AMP,FREQ[,PHASE]` of `simulate`: amplitude (m/s^2), frequency (Hz, > 0),
+/// phase (degrees).
+fn parse_sine_amplitude_first(text: &str) -> Result<Sine, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if !(2..=3).contains(&parts.len()) {
+        return Err(
+            "expected AMP,FREQ (amplitude in m/s^2, frequency in Hz), or AMP,FREQ,PHASE".into(),
+        );
+    }
+    let a = parse_finite(parts[0])?;
+    let f = parse_finite(parts[1])?;
+    if f <= 0.0 {
+        return Err(format!("the frequency must be > 0 Hz, not {f}"));
+    }
+    let phase = parts.get(2).map_or(Ok(0.0), |p| parse_finite(p))?;
+    Ok(Sine {
+        frequency_hz: f,
+        amplitude: a,
+        phase_deg: phase,
+    })
+}
+
+/// Parses `--pulse AMP,DURATION`: peak acceleration (m/s^2) and length (s, > 0).
+fn parse_pulse(text: &str) -> Result<Pulse, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 2 {
+        return Err("expected AMP,DURATION (peak acceleration in m/s^2, length in s)".into());
+    }
+    let amplitude = parse_finite(parts[0])?;
+    let duration = parse_finite(parts[1])?;
+    if duration <= 0.0 {
+        return Err(format!("the pulse's length must be > 0 s, not {duration}"));
+    }
+    Ok(Pulse {
+        amplitude,
+        duration,
+    })
+}
+
+/// Parses one `--initial` entry: `COORD=VALUE` (the coordinate's value, SI) or
+/// `COORD'=VALUE` (its rate, SI); a value may end in `deg` (degrees, or degrees per second
+/// for a rate).
+fn parse_initial(text: &str) -> Result<Initial, String> {
+    let Some((name, value)) = text.split_once('=') else {
+        return Err(format!("`{text}`: expected COORD=VALUE or COORD'=VALUE"));
+    };
+    let name = name.trim();
+    let (name, rate) = match name.strip_suffix('\'') {
+        Some(n) => (n.trim(), true),
+        None => (name, false),
+    };
+    if name.is_empty() {
+        return Err(format!("`{text}`: the coordinate's name is missing"));
+    }
+    let value = value.trim();
+    let value = match value.strip_suffix("deg") {
+        Some(v) => parse_finite(v)?.to_radians(),
+        None => parse_finite(value)?,
+    };
+    Ok(Initial {
+        coordinate: name.to_string(),
+        rate,
+        value,
+    })
+}
+
+/// An integration method of `simulate`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Dormand-Prince 5(4), explicit (the default)
+    DormandPrince,
+    /// The trapezoidal rule, implicit: for stiff models at moderate tolerances
+    Trapezoid,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Method {
+        match m {
+            MethodArg::DormandPrince => Method::DormandPrince,
+            MethodArg::Trapezoid => Method::Trapezoid,
+        }
+    }
+}
+
+/// Options of `humanvib simulate`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("signal").args(["sine", "record", "pulse"]).requires("input")))]
+pub struct SimulateArgs {
+    /// The model's name or model file
+    #[arg(value_name = "NAME")]
+    pub name: String,
+    /// The moving supports, moving together (e.g. `seat`); required with a signal
+    #[arg(
+        long,
+        value_name = "SUPPORT[,SUPPORT...]",
+        value_delimiter = ',',
+        requires = "signal"
+    )]
+    pub input: Vec<String>,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// A sine support acceleration: amplitude in m/s^2 and frequency in Hz, optionally a
+    /// phase in degrees (AMP,FREQ,PHASE); the support moves as in `time`
+    #[arg(long, value_name = "AMP,FREQ", value_parser = parse_sine_amplitude_first)]
+    pub sine: Option<Sine>,
+    /// A recorded support acceleration: a CSV file of two columns, time in s and
+    /// acceleration in m/s^2 (as for `time`)
+    #[arg(long, value_name = "FILE.csv")]
+    pub record: Option<PathBuf>,
+    /// A half-sine pulse of support acceleration: peak in m/s^2 and length in s
+    #[arg(long, value_name = "AMP,DURATION", value_parser = parse_pulse)]
+    pub pulse: Option<Pulse>,
+    /// Simulated time, s
+    #[arg(long, value_name = "T", value_parser = parse_finite)]
+    pub duration: f64,
+    /// Initial values: `COORD=VALUE` (SI: m or rad; `120deg` for degrees) or
+    /// `COORD'=VALUE` for a rate; the others start at the equilibrium
+    #[arg(long, value_name = "COORD=VALUE[,...]", value_delimiter = ',', value_parser = parse_initial)]
+    pub initial: Vec<Initial>,
+    /// Relative tolerance of each step
+    #[arg(long, value_name = "R", default_value = "1e-10", value_parser = parse_finite)]
+    pub rtol: f64,
+    /// Absolute tolerance of each step, SI
+    #[arg(long, value_name = "A", default_value = "1e-12", value_parser = parse_finite)]
+    pub atol: f64,
+    /// Spacing of the reported times, s [default: duration / 1000]
+    #[arg(long, value_name = "S", value_parser = parse_finite)]
+    pub output_step: Option<f64>,
+    /// The integration method
+    #[arg(long, value_enum, default_value = "dormand-prince")]
+    pub method: MethodArg,
+    /// Start at the operating point, not at the static equilibrium near it
+    #[arg(long)]
+    pub no_settle: bool,
+    /// Print one JSON object instead of the summary and table
+    #[arg(long, long_help = SIMULATE_JSON_HELP, conflicts_with = "csv")]
+    pub json: bool,
+    /// Print CSV with the header `time_s`, then `coordinate.NAME` and `rate.NAME` for each
+    /// coordinate, `output.NAME` for each output, and `energy_j`
     #[arg(long)]
     pub csv: bool,
 }

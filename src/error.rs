@@ -48,6 +48,9 @@ pub enum CliError {
         /// Why.
         source: ResponseError,
     },
+    /// A simulation could not be run or stopped part-way.
+    #[error("{0}")]
+    Simulate(humanvib::simulate::SimulateError),
     /// A weighting or an evaluation could not be computed.
     #[error("{0}")]
     Weighting(WeightingError),
@@ -102,6 +105,7 @@ impl CliError {
             | CliError::ChooseVariant { .. }
             | CliError::Response { .. }
             | CliError::Weighting(_)
+            | CliError::Simulate(_)
             | CliError::Record(_)
             | CliError::Usage(_)
             | CliError::Read { .. }

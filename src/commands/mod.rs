@@ -9,6 +9,7 @@ mod matrices;
 mod modes;
 mod population;
 mod report;
+mod simulate;
 mod summary;
 mod time;
 mod weighting;
@@ -28,6 +29,7 @@ pub fn run(command: Command, options: &Options, out: &mut dyn Write) -> Result<(
         Command::List(args) => list::run(&args, out),
         Command::Frf(args) => frf::run(&args, options, out),
         Command::Time(args) => time::run(&args, options, out),
+        Command::Simulate(args) => simulate::run(&args, options, out),
         Command::Weighting(args) => weighting::run(&args, options, out),
         Command::Matrices(args) => matrices::run(&args, out),
         Command::Anthropometry(args) => anthropometry::run(&args, out),
