@@ -105,13 +105,17 @@ fn thesis(c: &mut Criterion) {
         atol: 1e-10,
         ..SimulateOptions::new(10.0)
     };
-    let run = simulate(&Thesis11Dof, &input, &options).unwrap();
-    println!("thesis-11dof 10 s seat sine at rtol 1e-8: {:?}", run.stats);
-    g.sample_size(10);
-    g.warm_up_time(Duration::from_millis(100));
-    g.bench_function("thesis11_seat_sine_10s_rtol_1e-8", |b| {
-        b.iter(|| simulate(black_box(&Thesis11Dof), &input, &options).unwrap())
+    // Criterion's repetitions of this run take minutes until the fast generated code
+    // lands; `THESIS_CRITERION=1` runs them.
+    timed("thesis-11dof 10 s seat sine at rtol 1e-8", || {
+        simulate(&Thesis11Dof, &input, &options).unwrap().stats
     });
+    if std::env::var("THESIS_CRITERION").is_ok() {
+        g.sample_size(10);
+        g.bench_function("thesis11_seat_sine_10s_rtol_1e-8", |b| {
+            b.iter(|| simulate(black_box(&Thesis11Dof), &input, &options).unwrap())
+        });
+    }
     g.finish();
 }
 

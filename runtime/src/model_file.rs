@@ -27,7 +27,7 @@ use crate::system::{LinearSystem, Model, ModelError, ModelInfo};
 use humanvib_engine::linearize::TapeEnergies;
 use humanvib_engine::{Compiled, TextError};
 use std::fmt;
-use std::sync::Arc;
+use std::rc::Rc;
 
 /// A model compiled from text at run time.
 #[derive(Clone, Debug)]
@@ -35,10 +35,11 @@ pub struct FileModel {
     info: &'static ModelInfo,
     system: LinearSystem,
     description: crate::Description,
-    /// The resolved model, whose tape the nonlinear methods interpret (shared by clones).
-    compiled: Arc<humanvib_engine::model::Model>,
+    /// The resolved model, whose tape the nonlinear methods interpret (shared by clones; it
+    /// holds the compiler's source spans, which are not `Send`, hence `Rc`).
+    compiled: Rc<humanvib_engine::model::Model>,
     /// Its parameter values, SI, in declaration order.
-    params: Arc<[f64]>,
+    params: Rc<[f64]>,
 }
 
 impl FileModel {
@@ -205,7 +206,7 @@ fn file_model(c: &Compiled) -> FileModel {
         info,
         description: c.description.clone(),
         system: LinearSystem::from_linearization(info, c.linearization.clone()),
-        compiled: Arc::new(c.model.clone()),
+        compiled: Rc::new(c.model.clone()),
         params: m.params.iter().map(|p| p.si).collect(),
     }
 }

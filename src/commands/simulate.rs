@@ -33,7 +33,7 @@ impl<T: Serialize> Serialize for Named<'_, T> {
 }
 
 /// The signal, in the JSON.
-#[derive(Debug, Serialize)]
+#[derive(Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 enum SignalJson {
     Still,
@@ -231,10 +231,10 @@ fn write_text(
         "released, supports still".to_string()
     } else {
         format!(
-            "{} along {}: {:?}",
+            "{} along {}: {}",
             json.input.join("+"),
             json.axis,
-            json.signal
+            describe(&json.signal)
         )
     };
     writeln!(

@@ -87,7 +87,7 @@ pub(super) fn cholesky_solve(a: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), 
         for k in 0..j {
             d -= a[(j, k)] * a[(j, k)];
         }
-        if !(d > 1e-14 * scale) {
+        if d.is_nan() || d <= 1e-14 * scale {
             return Err(j);
         }
         let d = d.sqrt();
