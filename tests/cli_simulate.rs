@@ -139,3 +139,32 @@ fn simulate_refuses_unknown_names_with_exit_status_2() {
         assert!(stderr.contains(message), "{all:?}: {stderr}");
     }
 }
+
+#[test]
+fn simulate_record_is_read_as_time_reads_it_and_integrated_exactly() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("ramp.csv");
+    // `time`'s record format: a header, then time in s and acceleration in m/s^2.
+    std::fs::write(&path, "time_s,accel_m_s2\n0,1\n1,1\n").unwrap();
+    let v = json(&[
+        "simulate",
+        CART,
+        "--input",
+        "wall",
+        "--axis",
+        "x",
+        "--record",
+        path.to_str().unwrap(),
+        "--duration",
+        "1.5",
+        "--output-step",
+        "0.5",
+        "--json",
+    ]);
+    assert_eq!(v["signal"]["samples"], 2);
+    // A constant 1 m/s^2 for 1 s from rest: d = t^2 / 2, then 1 m/s onwards.
+    let d = numbers(&v["support_displacement_m"]);
+    for (got, want) in d.iter().zip([0.0, 0.125, 0.5, 1.0]) {
+        assert!((got - want).abs() < 1e-15, "{d:?}");
+    }
+}
