@@ -292,6 +292,18 @@ fn a_run_that_overflows_stops_naming_the_time_and_the_coordinate() {
 }
 
 #[test]
+fn given_times_are_reported_and_no_others() {
+    let options = SimulateOptions {
+        times: Some(vec![0.25, 0.5, 1.0]),
+        ..released(&[("th", 0.1)], 1.0)
+    };
+    let run = simulate(&Pendulum, &SupportInput::still(), &options).unwrap();
+    assert_eq!(run.time, [0.25, 0.5, 1.0]);
+    assert_eq!(run.coordinate("th").unwrap().len(), 3);
+    assert_eq!(run.output("bob_x").unwrap().len(), 3);
+}
+
+#[test]
 fn bad_options_and_names_are_refused_by_name() {
     let still = SupportInput::still();
     let e = simulate(&Pendulum, &still, &released(&[("phi", 1.0)], 1.0)).unwrap_err();

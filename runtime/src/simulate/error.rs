@@ -5,6 +5,30 @@ use crate::motion::StateError;
 use crate::response::ResponseError;
 
 /// Why a simulation could not be run or stopped.
+///
+/// ```
+/// use humanvib::human_model;
+/// use humanvib::simulate::{simulate, Initial, SimulateError, SimulateOptions, SupportInput};
+///
+/// human_model! {
+///     /// A mass on a spring.
+///     pub model Bouncer {
+///         parameters { m = 70 kg; k = 35 kN/m; }
+///         coordinates { z }
+///         supports { floor }
+///         bodies { body: point(m) at (0 m, z); }
+///         springs { k: body.z - floor.z; }
+///     }
+/// }
+///
+/// let options = SimulateOptions {
+///     initial: vec![Initial::value("y", 1.0)],
+///     ..SimulateOptions::new(1.0)
+/// };
+/// let e = simulate(&Bouncer, &SupportInput::still(), &options).unwrap_err();
+/// assert!(matches!(e, SimulateError::UnknownCoordinate { .. }));
+/// assert_eq!(e.to_string(), "model `bouncer` has no coordinate `y`; its coordinates are: z");
+/// ```
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SimulateError {
     /// The moving supports or their signal are wrong (an unknown support, a bad sine).

@@ -71,6 +71,38 @@ use system::{Failure, Stop, Tolerances};
 /// Errors: an unknown support or coordinate, an option out of range, a signal that is not
 /// finite, and a run that fails part-way (non-finite, singular, a collapsing step, too many
 /// steps), each naming its culprit.
+///
+/// ```
+/// use humanvib::human_model;
+/// use humanvib::response::{Axis, Excitation, Sine};
+/// use humanvib::simulate::{simulate, SimulateOptions, SupportInput, SupportMotion};
+///
+/// human_model! {
+///     /// A mass on a spring, standing on the floor.
+///     pub model Bouncer {
+///         parameters { m = 70 kg; k = 35 kN/m; }
+///         gravity 9.81 m/s^2 along -z;
+///         coordinates { z }
+///         supports { floor }
+///         bodies { body: point(m) at (0 m, z); }
+///         springs { k: body.z - floor.z; }
+///         outputs { body_z: body.z; }
+///     }
+/// }
+///
+/// // Shaken at 0.5 Hz, far below its 3.6 Hz, the body rides on the floor: it moves
+/// // with the floor's 1 m/s^2 / (2 pi 0.5 Hz)^2 = 0.1 m to within 3 %.
+/// let input = SupportInput {
+///     excitation: Excitation::new(["floor"], Axis::Z),
+///     motion: SupportMotion::Sine(Sine::new(0.5, 1.0)),
+/// };
+/// let run = simulate(&Bouncer, &input, &SimulateOptions::new(2.0)).unwrap();
+/// let rest = -70.0 * 9.81 / 35_000.0;
+/// let body = run.output("body_z").unwrap();
+/// for (y, d) in body.iter().zip(&run.support_displacement) {
+///     assert!((y - rest - d).abs() < 0.03 * 0.1);
+/// }
+/// ```
 pub fn simulate(
     model: &dyn Model,
     input: &SupportInput,
@@ -78,7 +110,7 @@ pub fn simulate(
 ) -> Result<Simulation, SimulateError> {
     let info = model.info();
     let (n, s) = (info.dof(), info.support_vars());
-    let times = output_times(options)?;
+    let (times, from_zero) = output_times(options)?;
     let tol = tolerances(options)?;
     let moving = input.motion != SupportMotion::Still;
     check_motion(&input.motion)?;
@@ -100,9 +132,13 @@ pub fn simulate(
         Method::Trapezoid => trapezoid::integrate(&mut eq, &y0, &times, &tol, &mut record),
     }
     .map_err(|stop| stopped(info, options.method, n, stop))?;
+    // A first reported time after 0 was reached from 0, which is not reported.
+    let skip = usize::from(!from_zero);
     let mut run = Simulation {
         model: info.name,
-        time: times.clone(),
+        coordinate_names: info.coordinates,
+        output_names: info.outputs,
+        time: times[skip..].to_vec(),
         coordinates: vec![Vec::with_capacity(times.len()); n],
         rates: vec![Vec::with_capacity(times.len()); n],
         outputs: vec![Vec::with_capacity(times.len()); info.outputs.len()],
@@ -111,7 +147,7 @@ pub fn simulate(
         energy: Vec::with_capacity(times.len()),
         stats,
     };
-    for (&t, y) in times.iter().zip(&states) {
+    for (&t, y) in times.iter().zip(&states).skip(skip) {
         record_state(&mut run, &mut eq, t, y)?;
     }
     Ok(run)
@@ -156,8 +192,9 @@ fn record_state(
     Ok(())
 }
 
-/// The reported times: `options.times`, checked, or `0, step, ..., duration`.
-fn output_times(options: &SimulateOptions) -> Result<Vec<f64>, SimulateError> {
+/// The times to integrate through: `options.times`, checked, or `0, step, ..., duration`,
+/// with 0 put first if it is not there (then `false`: 0 is not to be reported).
+fn output_times(options: &SimulateOptions) -> Result<(Vec<f64>, bool), SimulateError> {
     let bad = |option: &str, value: f64, requirement| {
         Err(SimulateError::Option {
             option: option.to_string(),
@@ -201,10 +238,11 @@ fn output_times(options: &SimulateOptions) -> Result<Vec<f64>, SimulateError> {
         }
     };
     // The integration runs from 0; a first reported time after 0 is reached from there.
-    if times.first() != Some(&0.0) {
+    let from_zero = times.first() == Some(&0.0);
+    if !from_zero {
         times.insert(0, 0.0);
     }
-    Ok(times)
+    Ok((times, from_zero))
 }
 
 /// The tolerances, checked.

@@ -2,11 +2,17 @@
 
 use super::system::Stats;
 
-/// The motion of a model over time, at the reported times.
+/// The motion of a model over time, at the reported times: made by
+/// [`simulate`](super::simulate), read by name with [`Simulation::coordinate`] and
+/// [`Simulation::output`] or by index (`run.coordinates[i][k]`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Simulation {
     /// The model's name.
     pub model: &'static str,
+    /// Its coordinates' names, in the order of `coordinates` and `rates`.
+    pub coordinate_names: &'static [&'static str],
+    /// Its outputs' names, in the order of `outputs`.
+    pub output_names: &'static [&'static str],
     /// The reported times, s.
     pub time: Vec<f64>,
     /// Each coordinate's value at each time (`coordinates[i][k]`: coordinate `i` at
@@ -27,17 +33,60 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// The index of coordinate `name` in [`Simulation::coordinates`], given the model's
-    /// coordinate names.
+    /// The series of coordinate `name`, if the model has it.
     ///
     /// ```
-    /// use humanvib::simulate::Simulation;
-    /// # let s = Simulation { model: "m", time: vec![], coordinates: vec![], rates: vec![],
-    /// #     outputs: vec![], support_displacement: vec![], support_acceleration: vec![],
-    /// #     energy: vec![], stats: Default::default() };
-    /// assert_eq!(Simulation::index(&["x", "th"], "th"), Some(1));
+    /// use humanvib::human_model;
+    /// use humanvib::simulate::{simulate, SimulateOptions, SupportInput};
+    ///
+    /// human_model! {
+    ///     /// A mass on a spring.
+    ///     pub model Bouncer {
+    ///         parameters { m = 70 kg; k = 35 kN/m; }
+    ///         coordinates { z }
+    ///         supports { floor }
+    ///         bodies { body: point(m) at (0 m, z); }
+    ///         springs { k: body.z - floor.z; }
+    ///         outputs { body_z: body.z; }
+    ///     }
+    /// }
+    ///
+    /// let run = simulate(&Bouncer, &SupportInput::still(), &SimulateOptions::new(0.1)).unwrap();
+    /// assert_eq!(run.coordinate("z").unwrap().len(), run.time.len());
+    /// assert_eq!(run.output("body_z"), run.coordinate("z"));
+    /// assert!(run.coordinate("x").is_none());
     /// ```
-    pub fn index(names: &[&str], name: &str) -> Option<usize> {
-        names.iter().position(|n| *n == name)
+    pub fn coordinate(&self, name: &str) -> Option<&[f64]> {
+        let i = self.coordinate_names.iter().position(|n| *n == name)?;
+        Some(&self.coordinates[i])
+    }
+
+    /// The series of output `name`, if the model has it.
+    ///
+    /// ```
+    /// use humanvib::human_model;
+    /// use humanvib::simulate::{simulate, Initial, SimulateOptions, SupportInput};
+    ///
+    /// human_model! {
+    ///     /// A pendulum of 1 m.
+    ///     pub model Pendulum {
+    ///         parameters { m = 1 kg; l = 1 m; }
+    ///         gravity 9.81 m/s^2 along -z;
+    ///         coordinates { th: angle }
+    ///         supports { pivot }
+    ///         bodies { bob: point(m); }
+    ///         joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
+    ///         outputs { bob_x: bob.x; }
+    ///     }
+    /// }
+    ///
+    /// let options = SimulateOptions { initial: vec![Initial::value("th", 1.0)], ..SimulateOptions::new(0.5) };
+    /// let run = simulate(&Pendulum, &SupportInput::still(), &options).unwrap();
+    /// let (x, th) = (run.output("bob_x").unwrap(), run.coordinate("th").unwrap());
+    /// assert!((x[0] - th[0].sin()).abs() < 1e-15);
+    /// ```
+    pub fn output(&self, name: &str) -> Option<&[f64]> {
+        let i = self.output_names.iter().position(|n| *n == name)?;
+        Some(&self.outputs[i])
     }
 }

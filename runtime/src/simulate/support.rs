@@ -7,6 +7,18 @@ use std::f64::consts::{PI, TAU};
 /// A half-sine pulse of support acceleration: `amplitude · sin(π t / duration)` for
 /// `0 <= t <= duration`, zero after. The support ends it moving at `2 amplitude duration / π`
 /// (a shock that changes the support's velocity, as a jolt of a vehicle does).
+///
+/// ```
+/// use humanvib::response::{Axis, Excitation};
+/// use humanvib::simulate::{Pulse, SupportInput, SupportMotion};
+///
+/// // A 2 g jolt of the seat lasting 50 ms.
+/// let jolt = SupportInput {
+///     excitation: Excitation::new(["seat"], Axis::Z),
+///     motion: SupportMotion::Pulse(Pulse { amplitude: 2.0 * 9.81, duration: 0.05 }),
+/// };
+/// assert_eq!(jolt.excitation.axis, Axis::Z);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pulse {
     /// Peak acceleration, m/s² (finite).
@@ -17,6 +29,15 @@ pub struct Pulse {
 
 /// How the moving supports move along their axis, given by their acceleration (m/s²) as in
 /// [`crate::response::TimeInput`]; their velocity and displacement are its exact integrals.
+///
+/// ```
+/// use humanvib::response::{Record, Sine};
+/// use humanvib::simulate::SupportMotion;
+///
+/// let sine = SupportMotion::Sine(Sine::new(4.0, 1.0)); // 4 Hz, 1 m/s^2
+/// let record = Record::from_csv_str("time_s,accel_m_s2\n0,0\n0.5,1\n1,0\n").unwrap();
+/// assert_ne!(sine, SupportMotion::Record(record));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub enum SupportMotion {
     /// The supports stay where they are (a release from an initial state).
@@ -33,6 +54,17 @@ pub enum SupportMotion {
 }
 
 /// The moving supports and their motion.
+///
+/// ```
+/// use humanvib::response::{Axis, Excitation, Sine};
+/// use humanvib::simulate::{SupportInput, SupportMotion};
+///
+/// let seat_sine = SupportInput {
+///     excitation: Excitation::new(["seat"], Axis::Z),
+///     motion: SupportMotion::Sine(Sine::new(4.0, 1.0)),
+/// };
+/// assert_eq!(seat_sine.motion, SupportMotion::Sine(Sine::new(4.0, 1.0)));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct SupportInput {
     /// The supports that move together, and the axis.

@@ -46,6 +46,11 @@ pub(super) struct Tolerances {
 }
 
 /// What an integration did.
+///
+/// ```
+/// let s = humanvib::simulate::Stats::default();
+/// assert_eq!((s.accepted, s.rejected, s.evaluations), (0, 0, 0));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
     /// Accepted steps.
