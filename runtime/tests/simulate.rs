@@ -267,8 +267,9 @@ fn a_file_model_simulates_as_its_generated_twin() {
 }
 
 #[test]
-fn a_run_that_overflows_stops_naming_the_time_and_the_coordinate() {
-    // The floor's acceleration leaps to 1e308 m/s^2 after 0.5 s: the forces overflow.
+fn a_run_that_overflows_stops_naming_the_time_and_the_culprit() {
+    // The floor's acceleration ramps to 1e308 m/s^2 from 0.5 s to 0.6 s: its motion
+    // overflows, and the run stops at the last finite state, naming the support.
     let record = Record::new(vec![0.0, 0.5, 0.6], vec![0.0, 0.0, 1e308]).unwrap();
     let input = SupportInput {
         excitation: Excitation::new(["floor"], Axis::Z),
@@ -282,13 +283,25 @@ fn a_run_that_overflows_stops_naming_the_time_and_the_coordinate() {
             model,
         } => {
             assert!((0.49..0.6).contains(time_s), "{e}");
-            assert!(component == "z" || component == "z'", "{e}");
+            assert_eq!(component, "support floor.z", "{e}");
             assert_eq!(*model, "bouncer");
         }
         other => panic!("{other:?}"),
     }
-    let text = e.to_string();
-    assert!(text.contains("at t = 0.5") && text.contains("`z"), "{text}");
+    assert!(e.to_string().contains("at t = 0.5"), "{e}");
+    // A coordinate whose spring force overflows at the start is named, with its rate (the
+    // acceleration is what is not finite).
+    let options = SimulateOptions {
+        initial: vec![Initial::value("z", 1e305)],
+        ..SimulateOptions::new(1.0)
+    };
+    let e = simulate(&Bouncer, &SupportInput::still(), &options);
+    let e = e.unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("`z'` became non-finite at t = 0.000000 s"),
+        "{e}"
+    );
 }
 
 #[test]

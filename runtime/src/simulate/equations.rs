@@ -35,10 +35,12 @@ impl<'a> Equations<'a> {
     /// The support variables at time `t` into `self.u`.
     pub(super) fn supports_at(&mut self, t: f64) {
         let k = self.motion.at(t);
+        // The still variables stay 0 even when the motion overflows (0 * inf is NaN).
         for (i, &e) in self.e.iter().enumerate() {
-            self.u[0][i] = e * k.d;
-            self.u[1][i] = e * k.v;
-            self.u[2][i] = e * k.a;
+            let moving = e != 0.0;
+            self.u[0][i] = if moving { e * k.d } else { 0.0 };
+            self.u[1][i] = if moving { e * k.v } else { 0.0 };
+            self.u[2][i] = if moving { e * k.a } else { 0.0 };
         }
     }
 }
@@ -60,8 +62,11 @@ impl FirstOrder for Equations<'_> {
         {
             Ok(()) => {}
             Err(StateError::NotFinite { part, index, .. }) => {
-                let offset = if part == "qd" { n } else { 0 };
-                return Err(Failure::NotFinite(offset + index));
+                return Err(match part {
+                    "q" => Failure::NotFinite(index),
+                    "qd" => Failure::NotFinite(n + index),
+                    _ => Failure::Support(index),
+                });
             }
             // The sizes are the model's own; only a non-finite support value is left.
             Err(StateError::Length { .. }) => return Err(Failure::NotFinite(0)),

@@ -179,6 +179,21 @@ fn record_state(
         .energy(&state)
         .map_err(SimulateError::State)?
         .total();
+    // A finite state can still overflow what is computed from it; no NaN is returned.
+    let names = run.output_names.iter().map(|o| format!("output {o}"));
+    let computed = outputs
+        .iter()
+        .zip(names)
+        .chain([(&energy, "energy".to_string())]);
+    for (v, name) in computed {
+        if !v.is_finite() {
+            return Err(SimulateError::NotFinite {
+                model: run.model,
+                time_s: t,
+                component: name,
+            });
+        }
+    }
     for i in 0..n {
         run.coordinates[i].push(y[i]);
         run.rates[i].push(y[n + i]);
@@ -382,6 +397,19 @@ fn stopped(info: &crate::ModelInfo, method: Method, n: usize, stop: Stop) -> Sim
             model: info.name,
             time_s: time,
             component: component(i),
+        },
+        Stop::Failed {
+            time,
+            failure: Failure::Support(j),
+            ..
+        } => SimulateError::NotFinite {
+            model: info.name,
+            time_s: time,
+            component: format!(
+                "support {}.{}",
+                info.supports.get(j / 2).copied().unwrap_or("?"),
+                if j % 2 == 0 { "x" } else { "z" }
+            ),
         },
         Stop::Failed {
             time,

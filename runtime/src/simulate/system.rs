@@ -15,6 +15,8 @@ pub(super) enum Failure {
     NotFinite(usize),
     /// The mass matrix's pivot at this coordinate is not positive.
     Singular(usize),
+    /// Support variable `j`'s prescribed motion is not finite (the input overflowed).
+    Support(usize),
 }
 
 /// Why an integration stopped before the end.
