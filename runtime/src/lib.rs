@@ -30,6 +30,8 @@
 // Generated code names this crate `::humanvib`; inside the crate that name is `self`.
 extern crate self as humanvib;
 
+#[cfg(feature = "model-files")]
+mod file_energies;
 pub mod input;
 pub mod iso2631;
 pub mod modal;

@@ -22,12 +22,12 @@
 //! assert!(err.to_string().starts_with("bad.hvm:1:"));
 //! ```
 
+use crate::file_energies::FileEnergies;
 use crate::motion::{Energy, Motion, MotionState, StateError};
 use crate::system::{LinearSystem, Model, ModelError, ModelInfo};
-use humanvib_engine::linearize::TapeEnergies;
 use humanvib_engine::{Compiled, TextError};
 use std::fmt;
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// A model compiled from text at run time.
 #[derive(Clone, Debug)]
@@ -35,21 +35,8 @@ pub struct FileModel {
     info: &'static ModelInfo,
     system: LinearSystem,
     description: crate::Description,
-    /// The resolved model, whose tape the nonlinear methods interpret (shared by clones; it
-    /// holds the compiler's source spans, which are not `Send`, hence `Rc`).
-    compiled: Rc<humanvib_engine::model::Model>,
-    /// Its parameter values, SI, in declaration order.
-    params: Rc<[f64]>,
-}
-
-impl FileModel {
-    /// The interpreter's energies of this model with its written parameter values.
-    fn energies(&self) -> TapeEnergies<'_> {
-        TapeEnergies {
-            model: &self.compiled,
-            params: self.params.to_vec(),
-        }
-    }
+    /// Its energies, which the nonlinear methods interpret (shared by clones).
+    energies: Arc<FileEnergies>,
 }
 
 impl Model for FileModel {
@@ -67,13 +54,13 @@ impl Model for FileModel {
         Ok(self.system.clone())
     }
     fn motion(&self, state: &MotionState<'_>) -> Result<Motion, StateError> {
-        crate::motion::motion_checked(&self.energies(), self.info, state)
+        crate::motion::motion_checked(&*self.energies, self.info, state)
     }
     fn outputs_at(&self, q: &[f64], u: &[f64]) -> Result<Vec<f64>, StateError> {
-        crate::motion::outputs_checked(&self.energies(), self.info, q, u)
+        crate::motion::outputs_checked(&*self.energies, self.info, q, u)
     }
     fn energy(&self, state: &MotionState<'_>) -> Result<Energy, StateError> {
-        crate::motion::energy_checked(&self.energies(), self.info, state)
+        crate::motion::energy_checked(&*self.energies, self.info, state)
     }
 }
 
@@ -206,8 +193,7 @@ fn file_model(c: &Compiled) -> FileModel {
         info,
         description: c.description.clone(),
         system: LinearSystem::from_linearization(info, c.linearization.clone()),
-        compiled: Rc::new(c.model.clone()),
-        params: m.params.iter().map(|p| p.si).collect(),
+        energies: Arc::new(FileEnergies::new(m)),
     }
 }
 
@@ -270,6 +256,13 @@ mod tests {
         assert_eq!(caret.chars().last(), Some('^'));
         let under: String = source.chars().skip(at).take(3).collect();
         assert_eq!(under, "kgs", "{source}\n{caret}");
+    }
+
+    /// A model file can be shared across threads, its nonlinear methods included.
+    #[test]
+    fn a_file_model_is_send_and_sync() {
+        fn shared<T: Send + Sync>() {}
+        shared::<FileModel>();
     }
 
     #[test]

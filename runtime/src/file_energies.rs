@@ -1,0 +1,97 @@
+//! The energies of a model file, for its nonlinear methods: the compiled model's expression
+//! graph and roots without its source positions (the compiler's spans are not `Send`, a
+//! `FileModel` is), with the nodes each energy needs found once.
+
+use humanvib_core::{Energies, State};
+use humanvib_engine::eval::{Val, eval, eval_constants};
+use humanvib_engine::model::Model;
+use humanvib_engine::tape::{NodeId, Tape};
+use num_dual::DualNum;
+
+/// Roots and the nodes they need.
+#[derive(Clone, Debug)]
+struct Roots {
+    nodes: Vec<NodeId>,
+    need: Vec<bool>,
+}
+
+impl Roots {
+    fn new(tape: &Tape, nodes: Vec<NodeId>) -> Roots {
+        let need = tape.needed(&nodes);
+        Roots { nodes, need }
+    }
+}
+
+/// A compiled model's energies with its written parameter values.
+#[derive(Clone, Debug)]
+pub(crate) struct FileEnergies {
+    tape: Tape,
+    params: Vec<f64>,
+    kinetic: Roots,
+    dissipation: Roots,
+    gravity: Roots,
+    stretches: Roots,
+    constants: Vec<NodeId>,
+    outputs: Roots,
+}
+
+impl FileEnergies {
+    pub(crate) fn new(m: &Model) -> FileEnergies {
+        let tape = &m.tape;
+        FileEnergies {
+            params: m.params.iter().map(|p| p.si).collect(),
+            kinetic: Roots::new(tape, vec![m.kinetic]),
+            dissipation: Roots::new(tape, vec![m.dissipation]),
+            gravity: Roots::new(tape, vec![m.gravity_potential]),
+            stretches: Roots::new(tape, m.springs.iter().map(|e| e.stretch).collect()),
+            constants: m.springs.iter().map(|e| e.constant).collect(),
+            outputs: Roots::new(tape, m.outputs.iter().map(|o| o.node).collect()),
+            tape: m.tape.clone(),
+        }
+    }
+
+    fn run<D: DualNum<Primitive = f64>>(&self, roots: &Roots, s: &State<'_, D>) -> Vec<D> {
+        let vals = eval(&self.tape, &roots.need, &self.params, s);
+        roots
+            .nodes
+            .iter()
+            .map(|&r| {
+                vals[r as usize]
+                    .clone()
+                    .map_or(D::from(0.0), Val::into_dual)
+            })
+            .collect()
+    }
+
+    fn positions<D: DualNum<Primitive = f64>>(&self, roots: &Roots, q: &[D], u: &[D]) -> Vec<D> {
+        let none: Vec<D> = Vec::new();
+        let s = State {
+            q,
+            qd: &none,
+            u,
+            ud: &none,
+        };
+        self.run(roots, &s)
+    }
+}
+
+impl Energies for FileEnergies {
+    fn kinetic<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D {
+        self.run(&self.kinetic, s).remove(0)
+    }
+    fn dissipation<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D {
+        self.run(&self.dissipation, s).remove(0)
+    }
+    fn gravity<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> D {
+        self.positions(&self.gravity, q, u).remove(0)
+    }
+    fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
+        self.positions(&self.stretches, q, u)
+    }
+    fn spring_constants(&self) -> Vec<f64> {
+        eval_constants(&self.tape, &self.params, &self.constants)
+    }
+    fn outputs<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
+        self.positions(&self.outputs, q, u)
+    }
+}
