@@ -22,9 +22,12 @@
 //! assert!(err.to_string().starts_with("bad.hvm:1:"));
 //! ```
 
+use crate::file_energies::FileEnergies;
+use crate::motion::{Energy, Motion, MotionState, StateError};
 use crate::system::{LinearSystem, Model, ModelError, ModelInfo};
 use humanvib_engine::{Compiled, TextError};
 use std::fmt;
+use std::sync::Arc;
 
 /// A model compiled from text at run time.
 #[derive(Clone, Debug)]
@@ -32,6 +35,8 @@ pub struct FileModel {
     info: &'static ModelInfo,
     system: LinearSystem,
     description: crate::Description,
+    /// Its energies, which the nonlinear methods interpret (shared by clones).
+    energies: Arc<FileEnergies>,
 }
 
 impl Model for FileModel {
@@ -47,6 +52,15 @@ impl Model for FileModel {
     fn linearize_default(&self) -> Result<LinearSystem, ModelError> {
         // Compiled through the interpreter, which is this model's run-time path.
         Ok(self.system.clone())
+    }
+    fn motion(&self, state: &MotionState<'_>) -> Result<Motion, StateError> {
+        crate::motion::motion_checked(&*self.energies, self.info, state)
+    }
+    fn outputs_at(&self, q: &[f64], u: &[f64]) -> Result<Vec<f64>, StateError> {
+        crate::motion::outputs_checked(&*self.energies, self.info, q, u)
+    }
+    fn energy(&self, state: &MotionState<'_>) -> Result<Energy, StateError> {
+        crate::motion::energy_checked(&*self.energies, self.info, state)
     }
 }
 
@@ -183,6 +197,7 @@ fn file_model(c: &Compiled) -> FileModel {
         info,
         description: c.description.clone(),
         system: LinearSystem::from_linearization(info, c.linearization.clone()),
+        energies: Arc::new(FileEnergies::new(m)),
     }
 }
 
@@ -245,6 +260,13 @@ mod tests {
         assert_eq!(caret.chars().last(), Some('^'));
         let under: String = source.chars().skip(at).take(3).collect();
         assert_eq!(under, "kgs", "{source}\n{caret}");
+    }
+
+    /// A model file can be shared across threads, its nonlinear methods included.
+    #[test]
+    fn a_file_model_is_send_and_sync() {
+        fn shared<T: Send + Sync>() {}
+        shared::<FileModel>();
     }
 
     #[test]
