@@ -603,9 +603,6 @@ pub struct SimulateArgs {
     /// The integration method
     #[arg(long, value_enum, default_value = "dormand-prince")]
     pub method: MethodArg,
-    /// Start at the operating point, not at the static equilibrium near it
-    #[arg(long)]
-    pub no_settle: bool,
     /// Print one JSON object instead of the summary and table
     #[arg(long, long_help = SIMULATE_JSON_HELP, conflicts_with = "csv")]
     pub json: bool,

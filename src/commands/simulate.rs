@@ -132,7 +132,6 @@ pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Resul
         atol: args.atol,
         method: args.method.into(),
         initial: args.initial.clone(),
-        settle: !args.no_settle,
         ..SimulateOptions::new(args.duration)
     };
     let run = simulate(model, &input, &sim_options).map_err(CliError::Simulate)?;

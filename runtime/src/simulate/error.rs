@@ -54,21 +54,6 @@ pub enum SimulateError {
         /// The model's coordinates.
         known: Vec<&'static str>,
     },
-    /// No static equilibrium was found near the operating point to start from.
-    #[error(
-        "model `{model}`: no static equilibrium near the operating point: `{coordinate}` is          left with a force of {force:e} (of {scale:e}); start at the operating point with \
-         `settle: false`"
-    )]
-    NoEquilibrium {
-        /// The model's name.
-        model: &'static str,
-        /// The coordinate least balanced.
-        coordinate: &'static str,
-        /// Its generalized force, N or N·m.
-        force: f64,
-        /// The largest force met on the way, N or N·m.
-        scale: f64,
-    },
     /// The model refused the starting state.
     #[error("{0}")]
     State(StateError),

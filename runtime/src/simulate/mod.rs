@@ -7,8 +7,8 @@
 //! following a prescribed motion ([`SupportMotion`]: a sine, a record or a pulse of their
 //! acceleration, whose velocity and displacement are its exact integrals).
 //!
-//! The run starts at the static equilibrium of the written potential nearest the model's
-//! operating point (`settle`; the operating point itself without it), at rest relative to
+//! The run starts at the model's operating point (the static equilibrium of its potential
+//! as written, see `docs/language.md`), at rest relative to
 //! the supports' quasi-static motion as `time` starts (`q = q_eq + S u(0)`, `q' = S u'(0)`,
 //! `S = -K⁺ Ku` of the linearization; at rest when no support moves), then the given
 //! [`Initial`] values replace their entries. A run whose state becomes non-finite, whose mass matrix turns
@@ -47,7 +47,6 @@ mod equations;
 mod error;
 mod options;
 mod result;
-mod start;
 mod support;
 mod system;
 mod trapezoid;
@@ -337,11 +336,7 @@ fn initial_state(
     let info = model.info();
     let n = info.dof();
     let mut y = vec![0.0; 2 * n];
-    if options.settle {
-        y[..n].copy_from_slice(&start::equilibrium(model, info.operating_point)?);
-    } else {
-        y[..n].copy_from_slice(info.operating_point);
-    }
+    y[..n].copy_from_slice(info.operating_point);
     if input.motion != SupportMotion::Still {
         let system = DampedSystem::new(&model.linear_system(), Damping::Model)
             .map_err(SimulateError::Input)?;

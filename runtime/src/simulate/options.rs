@@ -91,16 +91,11 @@ pub struct SimulateOptions {
     pub initial: Vec<Initial>,
     /// Most steps (accepted and rejected) before giving up.
     pub max_steps: usize,
-    /// Whether the run starts at the static equilibrium of the written potential nearest
-    /// the operating point (the point the linearization describes) instead of the operating
-    /// point itself: a model at rest then stays at rest, and a small input gives the linear
-    /// response. On by default.
-    pub settle: bool,
 }
 
 impl SimulateOptions {
     /// `duration` seconds, 1001 reported times, `rtol = 1e-10`, `atol = 1e-12`,
-    /// Dormand–Prince, from the equilibrium near the operating point. The tolerances are tight because the
+    /// Dormand–Prince, from the operating point. The tolerances are tight because the
     /// error of Dormand–Prince accumulates as a drift of the energy proportional to them:
     /// at these an undamped model's energy drifts by about 3e-8 of its oscillation's over
     /// 100 periods (3e-6 at `rtol = 1e-8`), at some 170 steps per period.
@@ -119,7 +114,6 @@ impl SimulateOptions {
             method: Method::default(),
             initial: Vec::new(),
             max_steps: 10_000_000,
-            settle: true,
         }
     }
 }
