@@ -15,6 +15,7 @@ mod lookup;
 mod model_text;
 mod options;
 mod output;
+mod stdout;
 mod subject;
 mod table;
 mod text;
@@ -32,7 +33,11 @@ fn main() -> ExitCode {
     // Prints help, version or a usage error itself; a usage error exits with status 2.
     let cli = Cli::parse();
     let options = Options::detect(cli.quiet);
-    let mut out = BufWriter::new(io::stdout().lock());
+    let mut out: Box<dyn Write> = if stdout::was_closed() {
+        Box::new(stdout::Closed)
+    } else {
+        Box::new(BufWriter::new(io::stdout().lock()))
+    };
     let result = commands::run(cli.command_or_default(), &options, &mut out);
     let flushed = out.flush().map_err(CliError::from);
     match result.and(flushed) {

@@ -536,3 +536,26 @@ fn a_model_file_nested_too_deep_is_refused_not_a_crash() {
         "{stderr}"
     );
 }
+
+/// With standard output closed (`>&-`), a command that prints exits 1 naming the output,
+/// as the help promises; `>/dev/null` still succeeds. Unix shells only.
+#[cfg(unix)]
+#[test]
+fn a_closed_standard_output_is_an_error_not_success() {
+    let exe = env!("CARGO_BIN_EXE_humanvib");
+    for (redirect, code) in [(">&-", 1), (">/dev/null", 0)] {
+        for command in ["list", "modes thesis-9dof --json"] {
+            let o = Command::new("sh")
+                .arg("-c")
+                .arg(format!("exec \"$0\" {command} {redirect}"))
+                .arg(exe)
+                .output()
+                .expect("sh runs");
+            assert_eq!(o.status.code(), Some(code), "{command} {redirect}: {o:?}");
+            if code == 1 {
+                let stderr = String::from_utf8_lossy(&o.stderr);
+                assert!(stderr.contains("standard output is closed"), "{stderr}");
+            }
+        }
+    }
+}
