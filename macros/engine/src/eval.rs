@@ -57,6 +57,9 @@ pub fn eval<D: DualNum<Primitive = f64>>(
             Op::Rate(k) => Val::V(s.qd[k as usize].clone()),
             Op::Support(k) => Val::V(s.u[k as usize].clone()),
             Op::SupportRate(k) => Val::V(s.ud[k as usize].clone()),
+            // A model's tape never holds one (only the derived equations of motion do, which
+            // `motion_code` interprets).
+            Op::SupportAccel(_) => unreachable!("a support acceleration in an energy"),
             Op::Add(a, b) => match (v(a), v(b)) {
                 (Val::C(x), Val::C(y)) => Val::C(x + y),
                 (Val::V(x), Val::C(y)) | (Val::C(y), Val::V(x)) => Val::V(x.clone() + *y),

@@ -27,6 +27,7 @@ pub mod eval;
 pub mod family;
 pub mod linearize;
 pub mod model;
+pub mod motion_code;
 pub mod parse;
 pub mod resolve;
 pub mod specialize;

@@ -341,7 +341,7 @@ impl Specializer<'_> {
                     }
                     j
                 }
-                Op::Support(_) | Op::SupportRate(_) => {
+                Op::Support(_) | Op::SupportRate(_) | Op::SupportAccel(_) => {
                     let v = self.out.num(0.0);
                     self.constant(v)
                 }

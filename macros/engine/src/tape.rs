@@ -29,6 +29,9 @@ pub enum Op {
     Support(u32),
     /// The rate of a support displacement.
     SupportRate(u32),
+    /// The acceleration of a support displacement: never in an energy, only in the derived
+    /// equations of motion (`motion_code`), where it multiplies `d2T/dq' du'`.
+    SupportAccel(u32),
     /// a + b
     Add(NodeId, NodeId),
     /// a - b
@@ -140,7 +143,7 @@ impl Tape {
                 position: true,
                 rate: false,
             },
-            Op::Rate(_) | Op::SupportRate(_) => Deps {
+            Op::Rate(_) | Op::SupportRate(_) | Op::SupportAccel(_) => Deps {
                 position: false,
                 rate: true,
             },
@@ -271,76 +274,78 @@ impl Tape {
         if let Some(&r) = self.rates.get(&n) {
             return r;
         }
-        let r = match self.ops[n as usize] {
+        let op = self.ops[n as usize];
+        let r = match op {
             Op::Const(_) | Op::Param(_) => self.num(0.0),
             Op::Coord(i) => self.leaf(Op::Rate(i)),
             Op::Support(i) => self.leaf(Op::SupportRate(i)),
-            Op::Rate(_) | Op::SupportRate(_) => {
+            Op::Rate(_) | Op::SupportRate(_) | Op::SupportAccel(_) => {
                 // Accelerations never enter an energy; a rate of a rate is a model error caught
                 // before (rates are not written by users), so this is unreachable in practice.
                 self.num(0.0)
             }
-            Op::Add(a, b) => {
-                let (da, db) = (self.rate(a), self.rate(b));
-                self.add(da, db)
+            _ => {
+                let mut d = op.operands().map(|o| self.rate(o));
+                let (da, db) = (d.next(), d.next());
+                drop(d);
+                let da = da.expect("an operation has an operand");
+                self.differential(n, da, db.unwrap_or(da))
             }
-            Op::Sub(a, b) => {
-                let (da, db) = (self.rate(a), self.rate(b));
-                self.sub(da, db)
-            }
+        };
+        self.rates.insert(n, r);
+        r
+    }
+
+    /// The derivative of operation node `n` along some direction, from its operands'
+    /// derivatives `da` and `db` along it (`db` is ignored for a unary operation): the chain
+    /// rule of one operation, which [`Tape::rate`] and the equations of motion's directional
+    /// derivatives share. Returns zero for a leaf.
+    pub fn differential(&mut self, n: NodeId, da: NodeId, db: NodeId) -> NodeId {
+        match self.ops[n as usize] {
+            Op::Add(_, _) => self.add(da, db),
+            Op::Sub(_, _) => self.sub(da, db),
             Op::Mul(a, b) => {
-                let (da, db) = (self.rate(a), self.rate(b));
                 let x = self.mul(da, b);
                 let y = self.mul(a, db);
                 self.add(x, y)
             }
-            Op::Div(a, b) => {
+            Op::Div(_, b) => {
                 // (a/b)' = a'/b - (a/b) b'/b
-                let (da, db) = (self.rate(a), self.rate(b));
                 let x = self.div(da, b);
                 let y = self.mul(n, db);
                 let y = self.div(y, b);
                 self.sub(x, y)
             }
-            Op::Neg(a) => {
-                let da = self.rate(a);
-                self.neg(da)
-            }
+            Op::Neg(_) => self.neg(da),
             Op::Sin(a) => {
-                let da = self.rate(a);
                 let c = self.cos(a);
                 self.mul(c, da)
             }
             Op::Cos(a) => {
-                let da = self.rate(a);
                 let s = self.sin(a);
                 let s = self.neg(s);
                 self.mul(s, da)
             }
-            Op::Tan(a) => {
+            Op::Tan(_) => {
                 // tan' = 1 + tan^2
-                let da = self.rate(a);
                 let t2 = self.powi(n, 2);
                 let one = self.num(1.0);
                 let f = self.add(one, t2);
                 self.mul(f, da)
             }
-            Op::Sqrt(a) => {
-                let da = self.rate(a);
+            Op::Sqrt(_) => {
                 let two = self.num(2.0);
                 let den = self.mul(two, n);
                 self.div(da, den)
             }
             Op::Powi(a, k) => {
-                let da = self.rate(a);
                 let p = self.powi(a, k - 1);
                 let c = self.num(k as f64);
                 let f = self.mul(c, p);
                 self.mul(f, da)
             }
-        };
-        self.rates.insert(n, r);
-        r
+            _ => self.num(0.0),
+        }
     }
 
     /// Marks every node that `roots` need, in evaluation order.
@@ -393,6 +398,7 @@ mod tests {
                 Op::Rate(i) => qd[i as usize],
                 Op::Support(i) => u[i as usize],
                 Op::SupportRate(i) => ud[i as usize],
+                Op::SupportAccel(_) => unreachable!("not in an energy"),
                 Op::Add(a, b) => v[a as usize] + v[b as usize],
                 Op::Sub(a, b) => v[a as usize] - v[b as usize],
                 Op::Mul(a, b) => v[a as usize] * v[b as usize],

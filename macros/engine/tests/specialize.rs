@@ -110,7 +110,7 @@ fn specialized_graph_has_parameters_only_and_drops_linear_hessians() {
     use humanvib_engine::tape::Op;
     assert!(code.tape.ops().iter().all(|op| !matches!(
         op,
-        Op::Coord(_) | Op::Rate(_) | Op::Support(_) | Op::SupportRate(_)
+        Op::Coord(_) | Op::Rate(_) | Op::Support(_) | Op::SupportRate(_) | Op::SupportAccel(_)
     )));
     // Every spring of the thesis is linear in q; gravity is not (the arms' pendulum).
     assert!(code.stretch_hessians.is_empty());

@@ -3,8 +3,8 @@
 
 use super::{Names, f64_lit, ident, private};
 use crate::eval::eval_constants;
-use crate::model::Model;
-use crate::tape::{NodeId, Op};
+use crate::model::{Model, Param};
+use crate::tape::{NodeId, Op, Tape};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
@@ -70,9 +70,21 @@ pub(super) fn items(model: &Model, names: &Names) -> TokenStream {
     }
 }
 
-/// Straight-line code computing `roots` from the graph; returns (statements, root exprs).
+/// Straight-line code computing `roots` from the model's graph; returns (statements, root
+/// exprs).
 fn code(model: &Model, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
-    let tape = &model.tape;
+    generic_code(&model.tape, &model.params, roots)
+}
+
+/// Straight-line code computing `roots` from `tape`, generic over the number type `D`:
+/// `let vN: f64 = ...;` for parameter-only nodes, `let vN: D = ...;` for the others, leaves
+/// read from `q`, `qd`, `u`, `ud`, `udd` and parameters from `self`. Returns the statements
+/// and each root as an expression of type `D`.
+pub(super) fn generic_code(
+    tape: &Tape,
+    params: &[Param],
+    roots: &[NodeId],
+) -> (TokenStream, Vec<TokenStream>) {
     let need = tape.needed(roots);
     let v = |n: NodeId| format_ident!("v{}", n);
     let varying = |n: NodeId| tape.deps(n).varying();
@@ -82,7 +94,7 @@ fn code(model: &Model, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
             continue;
         }
         let me = v(i as NodeId);
-        let e = operation(model, *op);
+        let e = operation(tape, params, *op);
         let ty = if varying(i as NodeId) {
             quote!(D)
         } else {
@@ -107,8 +119,7 @@ fn code(model: &Model, roots: &[NodeId]) -> (TokenStream, Vec<TokenStream>) {
 /// One operation's expression over the variables of its operands. Mirrors the interpreter
 /// (eval.rs) operation for operation, so that both give the same bits: a commutative op with
 /// a constant left operand puts it on the right.
-fn operation(model: &Model, op: Op) -> TokenStream {
-    let tape = &model.tape;
+fn operation(tape: &Tape, params: &[Param], op: Op) -> TokenStream {
     let v = |n: NodeId| format_ident!("v{}", n);
     let varying = |n: NodeId| tape.deps(n).varying();
     let bin = |a: NodeId, b: NodeId, sym: TokenStream, commutes: bool| -> TokenStream {
@@ -124,7 +135,7 @@ fn operation(model: &Model, op: Op) -> TokenStream {
     match op {
         Op::Const(bits) => f64_lit(f64::from_bits(bits)),
         Op::Param(p) => {
-            let f = ident(&model.params[p as usize].id.name);
+            let f = ident(&params[p as usize].id.name);
             quote!(self.#f)
         }
         Op::Coord(k) => {
@@ -142,6 +153,10 @@ fn operation(model: &Model, op: Op) -> TokenStream {
         Op::SupportRate(k) => {
             let k = k as usize;
             quote!(ud[#k].clone())
+        }
+        Op::SupportAccel(k) => {
+            let k = k as usize;
+            quote!(udd[#k].clone())
         }
         Op::Add(a, b) => bin(a, b, quote!(+), true),
         Op::Sub(a, b) => bin(a, b, quote!(-), false),

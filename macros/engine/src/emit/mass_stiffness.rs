@@ -90,7 +90,11 @@ fn statements(c: &Compiled, code: &MassStiffnessCode) -> TokenStream {
                 let f = ident(&c.model.params[p as usize].id.name);
                 quote!(self.#f)
             }
-            Op::Coord(_) | Op::Rate(_) | Op::Support(_) | Op::SupportRate(_) => {
+            Op::Coord(_)
+            | Op::Rate(_)
+            | Op::Support(_)
+            | Op::SupportRate(_)
+            | Op::SupportAccel(_) => {
                 unreachable!("a specialized graph has parameters only")
             }
             Op::Add(a, b) => {
