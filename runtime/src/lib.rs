@@ -53,7 +53,7 @@ pub use system::{LinearSystem, MassStiffness, Model, ModelError, ModelInfo};
 /// and the state they are evaluated at, and the constructors and checks it calls.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::motion::motion_checked;
+    pub use crate::motion::{motion_arrays, motion_checked, motion_checked_into};
     pub use crate::system::{
         check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
     };

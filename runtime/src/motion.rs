@@ -32,6 +32,7 @@
 use crate::system::ModelInfo;
 use humanvib_core::Energies;
 pub use humanvib_core::motion::{Motion, MotionState};
+use nalgebra::{DMatrix, DVector};
 
 /// A state the equations of motion cannot be evaluated at.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -62,15 +63,15 @@ pub enum StateError {
     },
 }
 
-/// The equations of motion of generated energies, after checking the state; called by
-/// generated code.
-#[doc(hidden)]
-pub fn motion_checked<E: Energies>(
-    energies: &E,
-    info: &'static ModelInfo,
+/// Checks that `state` has `n` coordinates and rates and `s` support variables of each kind,
+/// all finite, part by part in the order `q`, `qd`, `u`, `ud`, `udd`; the error names
+/// `model`.
+pub(crate) fn check_state(
+    model: &'static str,
+    n: usize,
+    s: usize,
     state: &MotionState<'_>,
-) -> Result<Motion, StateError> {
-    let (n, s) = (info.dof(), info.support_vars());
+) -> Result<(), StateError> {
     for (part, values, expected) in [
         ("q", state.q, n),
         ("qd", state.qd, n),
@@ -80,7 +81,7 @@ pub fn motion_checked<E: Energies>(
     ] {
         if values.len() != expected {
             return Err(StateError::Length {
-                model: info.name,
+                model,
                 part,
                 expected,
                 found: values.len(),
@@ -88,12 +89,85 @@ pub fn motion_checked<E: Energies>(
         }
         if let Some(index) = values.iter().position(|v| !v.is_finite()) {
             return Err(StateError::NotFinite {
-                model: info.name,
+                model,
                 part,
                 index,
                 value: values[index],
             });
         }
     }
+    Ok(())
+}
+
+/// The equations of motion of generated energies, after checking the state; called by
+/// generated code for a model too large for straight-line equations of motion.
+#[doc(hidden)]
+pub fn motion_checked<E: Energies>(
+    energies: &E,
+    info: &'static ModelInfo,
+    state: &MotionState<'_>,
+) -> Result<Motion, StateError> {
+    check_state(info.name, info.dof(), info.support_vars(), state)?;
     Ok(humanvib_core::motion::motion(energies, state))
+}
+
+/// [`motion_checked`] into `mass` and `force`, resized if their shapes are wrong.
+#[doc(hidden)]
+pub fn motion_checked_into<E: Energies>(
+    energies: &E,
+    info: &'static ModelInfo,
+    state: &MotionState<'_>,
+    mass: &mut DMatrix<f64>,
+    force: &mut DVector<f64>,
+) -> Result<(), StateError> {
+    let m = motion_checked(energies, info, state)?;
+    *mass = m.mass;
+    *force = m.force;
+    Ok(())
+}
+
+/// A checked state as arrays of the model's sizes, for straight-line code.
+#[doc(hidden)]
+pub struct StateArrays<'a, const N: usize, const S: usize> {
+    /// Coordinates.
+    pub q: &'a [f64; N],
+    /// Their rates.
+    pub qd: &'a [f64; N],
+    /// Support displacements.
+    pub u: &'a [f64; S],
+    /// Their rates.
+    pub ud: &'a [f64; S],
+    /// Their accelerations.
+    pub udd: &'a [f64; S],
+}
+
+/// Checks `state` ([`check_state`]) and views it as arrays; `mass` and `force` as arrays of
+/// `NN = N * N` and `N` entries, replaced by zeros first if their shapes are wrong (the only
+/// allocation). Called by generated code.
+#[doc(hidden)]
+#[allow(clippy::type_complexity)]
+pub fn motion_arrays<'a, 'm, const N: usize, const S: usize, const NN: usize>(
+    info: &'static ModelInfo,
+    state: &MotionState<'a>,
+    mass: &'m mut DMatrix<f64>,
+    force: &'m mut DVector<f64>,
+) -> Result<(StateArrays<'a, N, S>, &'m mut [f64; NN], &'m mut [f64; N]), StateError> {
+    const { assert!(NN == N * N, "the mass matrix has N * N entries") };
+    check_state(info.name, N, S, state)?;
+    if mass.shape() != (N, N) {
+        *mass = DMatrix::zeros(N, N);
+    }
+    if force.len() != N {
+        *force = DVector::zeros(N);
+    }
+    let arrays = StateArrays {
+        q: state.q.try_into().expect("checked"),
+        qd: state.qd.try_into().expect("checked"),
+        u: state.u.try_into().expect("checked"),
+        ud: state.ud.try_into().expect("checked"),
+        udd: state.udd.try_into().expect("checked"),
+    };
+    let m = mass.as_mut_slice().try_into().expect("resized");
+    let f = force.as_mut_slice().try_into().expect("resized");
+    Ok((arrays, m, f))
 }

@@ -11,6 +11,7 @@
 //! 4. [`linearize`](mod@linearize): dual-number Hessians at the operating point;
 //! 5. [`checks`]: what makes a model wrong (mass not positive definite, no equilibrium, ...);
 //! 6. [`specialize`]: the mass and stiffness as straight-line code over the parameters;
+//!    [`motion_code`]: the nonlinear equations of motion as a derived graph;
 //! 7. [`emit`]: the Rust items, printed from what the stages above computed.
 //!
 //! [`expand`] is the macro (the pipeline, then emit); [`compile_text`] reads a model file
@@ -43,6 +44,7 @@ pub use linearize::{
 pub use model::CoordinateKind;
 
 use diagnostics::{Diagnostics, Problem, VariantProblems};
+use motion_code::MotionCode;
 use proc_macro2::TokenStream;
 use specialize::MassStiffnessCode;
 
@@ -60,6 +62,10 @@ pub struct Compiled {
     /// specialize, or when the pipeline stopped at the checks ([`Goal::Check`]). Emitted
     /// code without it falls back to the full linearization.
     pub mass_stiffness: Option<MassStiffnessCode>,
+    /// The equations of motion as a derived graph ([`motion_code`]): `None` for a model too
+    /// large, or when the pipeline stopped at the checks. Emitted code without it evaluates
+    /// them with dual numbers.
+    pub motion: Option<MotionCode>,
     /// Its bodies, springs, dampers and supports, for drawing it.
     pub description: description::Description,
 }
@@ -116,9 +122,12 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
             found.record(ci, cx);
             continue;
         }
-        let mass_stiffness = match goal {
-            Goal::Check => None,
-            Goal::Emit => specialize::mass_stiffness_code(&model),
+        let (mass_stiffness, motion) = match goal {
+            Goal::Check => (None, None),
+            Goal::Emit => (
+                specialize::mass_stiffness_code(&model),
+                motion_code::motion_code(&model),
+            ),
         };
         let description = describe::describe(&selected, &model);
         for (ty, public, desc, rank) in &c.names {
@@ -131,6 +140,7 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
                 linearization: lin.clone(),
                 vis: ast.vis.clone(),
                 mass_stiffness: mass_stiffness.clone(),
+                motion: motion.clone(),
                 description: description.clone(),
             };
             members.push((*rank, compiled));

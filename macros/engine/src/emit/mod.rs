@@ -12,6 +12,7 @@ mod constants;
 mod energies;
 mod mass_stiffness;
 mod model_impl;
+mod motion;
 mod params;
 
 use crate::{Compiled, Family};

@@ -1,7 +1,7 @@
 //! The parameter struct `NameParams`: its fields, its `Default` (the values the model was
 //! written with), and its methods (linearization, values, mass and stiffness).
 
-use super::{Names, f64_lit, ident, mass_stiffness, private};
+use super::{Names, f64_lit, ident, mass_stiffness, motion, private};
 use crate::Compiled;
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -43,7 +43,10 @@ pub(super) fn items(c: &Compiled, names: &Names) -> TokenStream {
         "Parameters of [`{}`], in SI units; `Default` holds the values the model was written with.",
         model.type_name
     );
+    let motion = motion::items(c, names);
     quote! {
+        #motion
+
         #[doc = #params_doc]
         #[derive(Clone, Copy, Debug, PartialEq)]
         #vis struct #params_ty {
@@ -63,16 +66,6 @@ pub(super) fn items(c: &Compiled, names: &Names) -> TokenStream {
             pub fn linearize(&self) -> ::core::result::Result<::humanvib::LinearSystem, ::humanvib::ModelError> {
                 #p::check_parameters(&#ty::INFO, &[#(#param_checks),*])?;
                 #p::linearize_checked(self, &#ty::INFO)
-            }
-
-            /// The nonlinear equations of motion `M(q) q'' = f` at `state` with these parameter
-            /// values: the mass matrix and the generalized forces, exact; see
-            /// [`::humanvib::motion`].
-            pub fn motion(
-                &self,
-                state: &::humanvib::motion::MotionState<'_>,
-            ) -> ::core::result::Result<::humanvib::motion::Motion, ::humanvib::motion::StateError> {
-                #p::motion_checked(self, &#ty::INFO, state)
             }
 
             /// The parameters as (name, value in SI), in the model's declaration order.
