@@ -240,14 +240,18 @@ mod over_budget {
 fn a_model_past_the_budget_falls_back_to_the_dual_numbers_with_the_same_numbers() {
     let text = include_str!("data/chain-40.hvm");
     let family = compile_text(text).expect("the chain compiles");
-    assert!(motion_code(&family.members[0].model).is_none(), "past the budget");
+    assert!(
+        motion_code(&family.members[0].model).is_none(),
+        "past the budget"
+    );
     let p = over_budget::Chain40Params::default();
     let info = &over_budget::Chain40::INFO;
     let mut r = Numbers(3);
     let x = random_state(info.operating_point, info.support_vars(), &mut r);
     // Buffers of the wrong shape are replaced.
     let (mut mass, mut force) = (DMatrix::zeros(2, 3), DVector::zeros(0));
-    p.motion_into(&view(&x), &mut mass, &mut force).expect("a valid state");
+    p.motion_into(&view(&x), &mut mass, &mut force)
+        .expect("a valid state");
     let want = motion(&p, &view(&x));
     assert_eq!((mass, force), (want.mass, want.force));
 }
