@@ -137,6 +137,10 @@ fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream, slow: bo
     g.bench_function(BenchmarkId::new("check", id), |b| {
         b.iter(|| run_checks(black_box(&model), black_box(&lin)))
     });
+    // The equations of motion as a derived graph (what `expand` adds for `motion_into`).
+    g.bench_function(BenchmarkId::new("motion_code", id), |b| {
+        b.iter(|| humanvib_engine::motion_code::motion_code(black_box(&model)))
+    });
     g.bench_function(BenchmarkId::new("describe", id), |b| {
         b.iter(|| describe::describe(black_box(&ast), black_box(&model)))
     });
