@@ -2,7 +2,9 @@
 //! matrix and the generalized forces at any state, exact (Lagrange's equations over the
 //! model's generated energies with second-order dual numbers; the potential exactly as
 //! written, natural lengths and pretensions included). Every generated parameter type has
-//! a `motion(&state)` method.
+//! a `motion_into(&state, &mut mass, &mut force)` method, straight-line code derived from
+//! the model's graph at compile time that allocates nothing (the dual-number path for a
+//! model too large for it), and `motion(&state)` through it.
 //!
 //! ```
 //! use humanvib::motion::MotionState;
@@ -26,6 +28,10 @@
 //! // m l^2 th'' = -m g l sin th.
 //! assert!((m.mass[(0, 0)] - 0.5).abs() < 1e-15);
 //! assert!((m.force[0] + 9.81 * 1f64.sin()).abs() < 1e-12);
+//! // The same into buffers, without allocating.
+//! let (mut mass, mut force) = (humanvib::nalgebra::DMatrix::zeros(1, 1), humanvib::nalgebra::DVector::zeros(1));
+//! PendulumParams::default().motion_into(&state, &mut mass, &mut force).unwrap();
+//! assert_eq!((mass, force), (m.mass, m.force));
 //! assert!(PendulumParams::default().motion(&MotionState { q: &[], ..state }).is_err());
 //! ```
 

@@ -27,7 +27,7 @@ use interpret::Program;
 use nalgebra::{DMatrix, DVector};
 
 /// Largest derived graph (nodes needed by `M` and `f`) that is emitted as code; beyond it
-/// the dual-number path is used. A planar chain of about 40 links fits (`docs/performance.md`).
+/// the dual-number path is used. A planar chain of 30 links fits, one of 40 does not (`docs/performance.md`).
 ///
 /// ```
 /// assert!(humanvib_engine::motion_code::BUDGET >= 10_000);
