@@ -62,6 +62,12 @@ pub const BUDGET: usize = 20_000;
 /// assert!((mass[(0, 0)] - 0.5).abs() < 1e-15);
 /// let f = -2.0 * 0.5 * (9.81 * th.sin() + udd_x * th.cos());
 /// assert!((force[0] - f).abs() < 1e-12);
+/// assert_eq!((code.dof(), code.support_vars()), (1, 2));
+/// assert!(code.nodes() < 100);
+/// // A state of the wrong size is an error, not a panic.
+/// let short = MotionState { udd: &[], ..state };
+/// let e = code.evaluate(&[2.0, 0.5], &short, &mut mass, &mut force).unwrap_err();
+/// assert_eq!(e.to_string(), "`udd` has 0 entries; the model has 2");
 /// ```
 #[derive(Clone, Debug)]
 pub struct MotionCode {
@@ -79,7 +85,8 @@ pub struct MotionCode {
     slots: Vec<usize>,
 }
 
-/// A part of the arguments of [`MotionCode::evaluate`] has the wrong number of entries.
+/// A part of the arguments of [`MotionCode::evaluate`] has the wrong number of entries
+/// (see the example on [`MotionCode`]).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct LengthError {
     /// `params`, `q`, `qd`, `u`, `ud` or `udd`.
