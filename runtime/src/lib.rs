@@ -56,7 +56,9 @@ pub use system::{LinearSystem, MassStiffness, Model, ModelError, ModelInfo};
 /// and the state they are evaluated at, and the constructors and checks it calls.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::motion::{energy_checked, motion_checked, outputs_checked};
+    pub use crate::motion::{
+        energy_checked, motion_arrays, motion_checked, motion_checked_into, outputs_checked,
+    };
     pub use crate::system::{
         check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
     };

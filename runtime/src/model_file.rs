@@ -25,7 +25,9 @@
 use crate::file_energies::FileEnergies;
 use crate::motion::{Energy, Motion, MotionState, StateError};
 use crate::system::{LinearSystem, Model, ModelError, ModelInfo};
+use humanvib_engine::motion_code::{MotionCode, motion_code};
 use humanvib_engine::{Compiled, TextError};
+use nalgebra::{DMatrix, DVector};
 use std::fmt;
 use std::sync::Arc;
 
@@ -37,6 +39,9 @@ pub struct FileModel {
     description: crate::Description,
     /// Its energies, which the nonlinear methods interpret (shared by clones).
     energies: Arc<FileEnergies>,
+    /// Its equations of motion derived on the graph, and its parameter values; `None` for
+    /// a model too large to derive them (then the energies' dual numbers do).
+    motion: Option<Arc<(MotionCode, Vec<f64>)>>,
 }
 
 impl Model for FileModel {
@@ -54,7 +59,32 @@ impl Model for FileModel {
         Ok(self.system.clone())
     }
     fn motion(&self, state: &MotionState<'_>) -> Result<Motion, StateError> {
-        crate::motion::motion_checked(&*self.energies, self.info, state)
+        let n = self.info.dof();
+        let (mut mass, mut force) = (DMatrix::zeros(n, n), DVector::zeros(n));
+        self.motion_into(state, &mut mass, &mut force)?;
+        Ok(Motion { mass, force })
+    }
+    fn motion_into(
+        &self,
+        state: &MotionState<'_>,
+        mass: &mut DMatrix<f64>,
+        force: &mut DVector<f64>,
+    ) -> Result<(), StateError> {
+        let Some(code) = &self.motion else {
+            return crate::motion::motion_checked_into(
+                &*self.energies,
+                self.info,
+                state,
+                mass,
+                force,
+            );
+        };
+        let info = self.info;
+        crate::motion::check_state(info.name, info.dof(), info.support_vars(), state)?;
+        let (code, params) = &**code;
+        code.evaluate(params, state, mass, force)
+            .expect("the state's lengths were checked");
+        Ok(())
     }
     fn outputs_at(&self, q: &[f64], u: &[f64]) -> Result<Vec<f64>, StateError> {
         crate::motion::outputs_checked(&*self.energies, self.info, q, u)
@@ -198,6 +228,8 @@ fn file_model(c: &Compiled) -> FileModel {
         description: c.description.clone(),
         system: LinearSystem::from_linearization(info, c.linearization.clone()),
         energies: Arc::new(FileEnergies::new(m)),
+        motion: motion_code(m)
+            .map(|code| Arc::new((code, m.params.iter().map(|p| p.si).collect()))),
     }
 }
 

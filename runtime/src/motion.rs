@@ -2,7 +2,9 @@
 //! matrix and the generalized forces at any state, exact (Lagrange's equations over the
 //! model's generated energies with second-order dual numbers; the potential exactly as
 //! written, natural lengths and pretensions included). Every generated parameter type has
-//! a `motion(&state)` method.
+//! a `motion_into(&state, &mut mass, &mut force)` method, straight-line code derived from
+//! the model's graph at compile time that allocates nothing (the dual-number path for a
+//! model too large for it), and `motion(&state)` through it.
 //!
 //! ```
 //! use humanvib::motion::MotionState;
@@ -26,12 +28,17 @@
 //! // m l^2 th'' = -m g l sin th.
 //! assert!((m.mass[(0, 0)] - 0.5).abs() < 1e-15);
 //! assert!((m.force[0] + 9.81 * 1f64.sin()).abs() < 1e-12);
+//! // The same into buffers, without allocating.
+//! let (mut mass, mut force) = (humanvib::nalgebra::DMatrix::zeros(1, 1), humanvib::nalgebra::DVector::zeros(1));
+//! PendulumParams::default().motion_into(&state, &mut mass, &mut force).unwrap();
+//! assert_eq!((mass, force), (m.mass, m.force));
 //! assert!(PendulumParams::default().motion(&MotionState { q: &[], ..state }).is_err());
 //! ```
 
 use crate::system::ModelInfo;
 pub use humanvib_core::motion::{Motion, MotionState};
 use humanvib_core::{Energies, State};
+use nalgebra::{DMatrix, DVector};
 
 /// A state the equations of motion cannot be evaluated at.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -85,9 +92,15 @@ impl Energy {
     }
 }
 
-/// Refuses a state of the wrong size or with an entry that is not finite.
-fn check_state(info: &ModelInfo, state: &MotionState<'_>) -> Result<(), StateError> {
-    let (n, s) = (info.dof(), info.support_vars());
+/// Checks that `state` has `n` coordinates and rates and `s` support variables of each kind,
+/// all finite, part by part in the order `q`, `qd`, `u`, `ud`, `udd`; the error names
+/// `model`.
+pub(crate) fn check_state(
+    model: &'static str,
+    n: usize,
+    s: usize,
+    state: &MotionState<'_>,
+) -> Result<(), StateError> {
     for (part, values, expected) in [
         ("q", state.q, n),
         ("qd", state.qd, n),
@@ -97,7 +110,7 @@ fn check_state(info: &ModelInfo, state: &MotionState<'_>) -> Result<(), StateErr
     ] {
         if values.len() != expected {
             return Err(StateError::Length {
-                model: info.name,
+                model,
                 part,
                 expected,
                 found: values.len(),
@@ -105,7 +118,7 @@ fn check_state(info: &ModelInfo, state: &MotionState<'_>) -> Result<(), StateErr
         }
         if let Some(index) = values.iter().position(|v| !v.is_finite()) {
             return Err(StateError::NotFinite {
-                model: info.name,
+                model,
                 part,
                 index,
                 value: values[index],
@@ -116,15 +129,76 @@ fn check_state(info: &ModelInfo, state: &MotionState<'_>) -> Result<(), StateErr
 }
 
 /// The equations of motion of generated energies, after checking the state; called by
-/// generated code.
+/// generated code for a model too large for straight-line equations of motion.
 #[doc(hidden)]
 pub fn motion_checked<E: Energies>(
     energies: &E,
     info: &'static ModelInfo,
     state: &MotionState<'_>,
 ) -> Result<Motion, StateError> {
-    check_state(info, state)?;
+    check_state(info.name, info.dof(), info.support_vars(), state)?;
     Ok(humanvib_core::motion::motion(energies, state))
+}
+
+/// [`motion_checked`] into `mass` and `force`, resized if their shapes are wrong.
+#[doc(hidden)]
+pub fn motion_checked_into<E: Energies>(
+    energies: &E,
+    info: &'static ModelInfo,
+    state: &MotionState<'_>,
+    mass: &mut DMatrix<f64>,
+    force: &mut DVector<f64>,
+) -> Result<(), StateError> {
+    let m = motion_checked(energies, info, state)?;
+    *mass = m.mass;
+    *force = m.force;
+    Ok(())
+}
+
+/// A checked state as arrays of the model's sizes, for straight-line code.
+#[doc(hidden)]
+pub struct StateArrays<'a, const N: usize, const S: usize> {
+    /// Coordinates.
+    pub q: &'a [f64; N],
+    /// Their rates.
+    pub qd: &'a [f64; N],
+    /// Support displacements.
+    pub u: &'a [f64; S],
+    /// Their rates.
+    pub ud: &'a [f64; S],
+    /// Their accelerations.
+    pub udd: &'a [f64; S],
+}
+
+/// Checks `state` ([`check_state`]) and views it as arrays; `mass` and `force` as arrays of
+/// `NN = N * N` and `N` entries, replaced by zeros first if their shapes are wrong (the only
+/// allocation). Called by generated code.
+#[doc(hidden)]
+#[allow(clippy::type_complexity)]
+pub fn motion_arrays<'a, 'm, const N: usize, const S: usize, const NN: usize>(
+    info: &'static ModelInfo,
+    state: &MotionState<'a>,
+    mass: &'m mut DMatrix<f64>,
+    force: &'m mut DVector<f64>,
+) -> Result<(StateArrays<'a, N, S>, &'m mut [f64; NN], &'m mut [f64; N]), StateError> {
+    const { assert!(NN == N * N, "the mass matrix has N * N entries") };
+    check_state(info.name, N, S, state)?;
+    if mass.shape() != (N, N) {
+        *mass = DMatrix::zeros(N, N);
+    }
+    if force.len() != N {
+        *force = DVector::zeros(N);
+    }
+    let arrays = StateArrays {
+        q: state.q.try_into().expect("checked"),
+        qd: state.qd.try_into().expect("checked"),
+        u: state.u.try_into().expect("checked"),
+        ud: state.ud.try_into().expect("checked"),
+        udd: state.udd.try_into().expect("checked"),
+    };
+    let m = mass.as_mut_slice().try_into().expect("resized");
+    let f = force.as_mut_slice().try_into().expect("resized");
+    Ok((arrays, m, f))
 }
 
 /// The outputs `y(q, u)` of generated energies, nonlinear, after checking `q` and `u`;
@@ -143,7 +217,7 @@ pub fn outputs_checked<E: Energies>(
         ud: u,
         udd: u,
     };
-    check_state(info, &state)?;
+    check_state(info.name, info.dof(), info.support_vars(), &state)?;
     Ok(energies.outputs(q, u))
 }
 
@@ -155,7 +229,7 @@ pub fn energy_checked<E: Energies>(
     info: &'static ModelInfo,
     state: &MotionState<'_>,
 ) -> Result<Energy, StateError> {
-    check_state(info, state)?;
+    check_state(info.name, info.dof(), info.support_vars(), state)?;
     let (q, u) = (state.q, state.u);
     let kinetic = energies.kinetic(&State {
         q,

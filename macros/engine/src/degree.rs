@@ -32,7 +32,12 @@ pub fn coordinate_degrees(tape: &Tape, vars: &[bool]) -> Vec<u8> {
     for op in tape.ops() {
         let of = |n: NodeId| d[n as usize];
         let v = match *op {
-            Op::Const(_) | Op::Param(_) | Op::Rate(_) | Op::Support(_) | Op::SupportRate(_) => 0,
+            Op::Const(_)
+            | Op::Param(_)
+            | Op::Rate(_)
+            | Op::Support(_)
+            | Op::SupportRate(_)
+            | Op::SupportAccel(_) => 0,
             Op::Coord(k) => u8::from(vars[k as usize]),
             Op::Add(a, b) | Op::Sub(a, b) => of(a).max(of(b)),
             Op::Mul(a, b) => (of(a) + of(b)).min(HIGH),

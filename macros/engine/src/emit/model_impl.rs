@@ -41,6 +41,14 @@ pub(super) fn items(names: &Names) -> TokenStream {
             ) -> ::core::result::Result<::humanvib::motion::Motion, ::humanvib::motion::StateError> {
                 <#params_ty as ::core::default::Default>::default().motion(state)
             }
+            fn motion_into(
+                &self,
+                state: &::humanvib::motion::MotionState<'_>,
+                mass: &mut ::humanvib::nalgebra::DMatrix<f64>,
+                force: &mut ::humanvib::nalgebra::DVector<f64>,
+            ) -> ::core::result::Result<(), ::humanvib::motion::StateError> {
+                <#params_ty as ::core::default::Default>::default().motion_into(state, mass, force)
+            }
             fn outputs_at(
                 &self,
                 q: &[f64],
