@@ -30,12 +30,14 @@ pub(super) fn unstable_or_free(
     let scale = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
     let lt = l.transpose();
     let mut free: Vec<usize> = Vec::new();
+    let mut weakest_free = 0.0f64;
     for (k, &lambda) in eig.eigenvalues.iter().enumerate() {
         let y = eig.eigenvectors.column(k).into_owned();
         let phi = lt.solve_upper_triangular(&y).unwrap_or(y);
         if lambda < -1e-9 * scale {
             out.push(unstable(lin, &dominant(&phi, &lin.mass), lambda, names));
         } else if lambda.abs() <= 1e-9 * scale && !names.allow_free_modes {
+            weakest_free = weakest_free.max(lambda.abs());
             for i in dominant(&phi, &lin.mass) {
                 if !free.contains(&i) {
                     free.push(i);
@@ -43,7 +45,23 @@ pub(super) fn unstable_or_free(
             }
         }
     }
-    if !free.is_empty() {
+    if free.is_empty() {
+        return out;
+    }
+    // Rounding leaves about 1e-13 of the stiffest mode in a truly free one; more than that
+    // is a spring, only too weak to tell from none.
+    if weakest_free > 1e-12 * scale {
+        out.push(diag(
+            Culprit::Coordinate(free[0]),
+            format!(
+                "the model has a nearly free mode: {} is held only by omega^2 = {} rad^2/s^2, below 1e-9 of its stiffest mode's {} rad^2/s^2, too weak to tell from a free mode",
+                list(&free, names),
+                sig(weakest_free),
+                sig(scale)
+            ),
+            "stiffen the weak spring or soften the stiffest ones (their modes must be within a factor 1e9), or write `allow free_modes;` if the model is meant to float",
+        ));
+    } else {
         out.push(diag(
             Culprit::Coordinate(free[0]),
             format!(

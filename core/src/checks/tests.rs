@@ -217,6 +217,34 @@ fn a_free_mode_is_refused_unless_allowed() {
 }
 
 #[test]
+fn a_weak_spring_is_named_for_what_was_measured_not_as_no_spring() {
+    // Two unit masses, one on k = 1e12 N/m, the other on k = 100 N/m: omega^2 = 1e12 and
+    // 100, 1e-10 of the stiffest, too weak to tell from free, but a spring does hold z2.
+    let lin = model(
+        2,
+        &[1.0, 0.0, 0.0, 1.0],
+        &[1e12, 0.0, 0.0, 100.0],
+        &[1.0, 0.0, 0.0, 1.0],
+    );
+    let d = check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"]));
+    assert_eq!(d.len(), 1);
+    assert_eq!(d[0].culprit, Culprit::Coordinate(1));
+    assert_eq!(
+        d[0].message,
+        "the model has a nearly free mode: `z2` is held only by omega^2 = 100.0 rad^2/s^2, \
+         below 1e-9 of its stiffest mode's 1.000e12 rad^2/s^2, too weak to tell from a free mode"
+    );
+    // Within 1e9 of the stiffest, the same weak spring is sound.
+    let lin = model(
+        2,
+        &[1.0, 0.0, 0.0, 1.0],
+        &[1e10, 0.0, 0.0, 100.0],
+        &[1.0, 0.0, 0.0, 1.0],
+    );
+    assert_eq!(check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"])), vec![]);
+}
+
+#[test]
 fn parameters_must_be_finite_and_positive_where_asked() {
     let d = check_parameters(&[
         ("m", 70.0, true),

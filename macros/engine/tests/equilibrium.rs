@@ -266,3 +266,41 @@ fn a_model_without_an_equilibrium_is_refused_naming_the_coordinate() {
         e[0]
     );
 }
+
+/// A vertical chain of 150 masses on springs under gravity settles and is sound: balance is
+/// judged against each coordinate's own force scale, so the rounding left on a coordinate
+/// that carries 150 weights is no unbalanced force. The bottom spring carries them all,
+/// the top one its own mass's: -n m g and -m g, and the chain sinks by the sum over the
+/// springs of what each carries over k.
+#[test]
+fn a_long_chain_under_gravity_settles_and_is_sound() {
+    let n = 150;
+    let (m, k, g) = (1.0, 1e5, 9.81);
+    let coords: Vec<String> = (1..=n).map(|i| format!("z{i}")).collect();
+    let bodies: Vec<String> = (1..=n)
+        .map(|i| format!("b{i}: point(m) at (0 m, z{i});"))
+        .collect();
+    let springs: Vec<String> = (1..=n)
+        .map(|i| {
+            let below = if i == 1 {
+                "floor.z".to_string()
+            } else {
+                format!("b{}.z", i - 1)
+            };
+            format!("k{i}: b{i}.z - {below}, stiffness k;")
+        })
+        .collect();
+    let text = format!(
+        "pub model Tower {{ parameters {{ m = 1 kg; k = 100 kN/m; }} gravity 9.81 m/s^2 along -z; \
+         coordinates {{ {} }} supports {{ floor }} bodies {{ {} }} springs {{ {} }} }}",
+        coords.join(", "),
+        bodies.join(" "),
+        springs.join(" ")
+    );
+    let c = compiled(&text);
+    let f = &c.linearization.spring_forces;
+    near("bottom spring", f[0], -(n as f64) * m * g, m * g);
+    near("top spring", f[n - 1], -m * g, m * g);
+    let sink: f64 = (1..=n).map(|j| (n - j + 1) as f64 * m * g / k).sum();
+    near("the top sinks", c.model.q0[n - 1], -sink, sink);
+}
