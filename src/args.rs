@@ -39,8 +39,20 @@ Print exactly one JSON object instead of the table. Keys:
                   frequencies_hz, entries in coordinate order;
                   unit-max shapes: each mode scaled so that its
                   entry of largest magnitude is exactly +1
+  equilibrium     the static equilibrium the matrices are taken
+                  at: coordinate -> value, in coordinate_units
+  spring_forces_n each spring's static force k s there, positive
+                  in tension: spring -> value, N (N*m for a
+                  torsional spring, see spring_force_units)
+  damping_ratios  each mode's damping ratio with the model's own
+                  dampers (0 without dampers)
+  damped_frequencies_hz
+                  each mode's damped natural frequency, Hz
+  outputs, supports
+                  the model's output and support names
 Extra keys: description; coordinate_kinds (\"length\" or
 \"angle\"); coordinate_units (\"m\" or \"rad\");
+spring_force_units (spring -> \"N\" or \"N*m\");
 mass_normalized_shapes (the modes scaled so that phi^T M phi = 1);
 residuals (each mode's relative residual).
 SI units: kg, kg*m, kg*m^2 in M; N/m, N/rad, N*m/rad in K.";

@@ -2,6 +2,7 @@
 //!
 //! The key names are an interface that scripts rely on: keys may be added, never renamed.
 
+use humanvib::damped_modes::{DampedMode, damped_modes};
 use humanvib::modal::Modes;
 use humanvib::{LinearSystem, ModelInfo};
 use nalgebra::DMatrix;
@@ -33,6 +34,15 @@ pub struct ModesJson {
     pub spring_force_units: ByName<&'static str>,
     /// Natural frequencies in Hz, ascending.
     pub frequencies_hz: Vec<f64>,
+    /// Each mode's damping ratio with the model's own dampers (0 without dampers), in the
+    /// order of its damped natural frequency (`humanvib::damped_modes`).
+    pub damping_ratios: Vec<f64>,
+    /// Each mode's damped natural frequency, Hz (the natural frequencies without dampers).
+    pub damped_frequencies_hz: Vec<f64>,
+    /// Output names.
+    pub outputs: &'static [&'static str],
+    /// Support names.
+    pub supports: &'static [&'static str],
     /// Mass matrix, row-major, SI.
     pub mass: Vec<Vec<f64>>,
     /// Stiffness matrix, row-major, SI.
@@ -49,6 +59,7 @@ impl ModesJson {
     /// Collects the JSON object of a model from its system and modes.
     pub fn new(system: &LinearSystem, modes: &Modes) -> Self {
         let info = &system.info;
+        let damped = damped(system, modes);
         ModesJson {
             model: info.name,
             description: reflowed(info.description),
@@ -59,6 +70,10 @@ impl ModesJson {
             spring_forces_n: spring_forces(info),
             spring_force_units: spring_force_units(info),
             frequencies_hz: modes.frequencies_hz(),
+            damping_ratios: damped.iter().map(|m| m.damping_ratio).collect(),
+            damped_frequencies_hz: damped.iter().map(|m| m.damped_frequency_hz).collect(),
+            outputs: info.outputs,
+            supports: info.supports,
             mass: row_major(&system.mass),
             stiffness: row_major(&system.stiffness),
             mode_shapes: modes
@@ -76,6 +91,26 @@ impl ModesJson {
     }
 }
 
+/// The damped modes with the model's dampers; without dampers, or where the state
+/// matrix's eigenvalues cannot be had, the undamped modes (ratio 0).
+fn damped(system: &LinearSystem, modes: &Modes) -> Vec<DampedMode> {
+    let undamped = || {
+        modes
+            .frequencies_hz()
+            .into_iter()
+            .map(|f| DampedMode {
+                natural_frequency_hz: f,
+                damping_ratio: 0.0,
+                damped_frequency_hz: f,
+            })
+            .collect()
+    };
+    if system.damping.iter().all(|v| *v == 0.0) {
+        return undamped();
+    }
+    damped_modes(system).unwrap_or_else(undamped)
+}
+
 /// One entry of `humanvib list --json`.
 #[derive(Debug, Serialize)]
 pub struct ListEntry {
@@ -85,6 +120,10 @@ pub struct ListEntry {
     pub dof: usize,
     /// Coordinate names, in matrix order.
     pub coordinates: &'static [&'static str],
+    /// Output names.
+    pub outputs: &'static [&'static str],
+    /// Support names.
+    pub supports: &'static [&'static str],
     /// What the model is (paragraphs separated by a blank line).
     pub description: String,
 }
@@ -96,6 +135,8 @@ impl ListEntry {
             name: info.name,
             dof: info.dof(),
             coordinates: info.coordinates,
+            outputs: info.outputs,
+            supports: info.supports,
             description: reflowed(info.description),
         }
     }

@@ -620,3 +620,40 @@ fn the_equilibrium_and_the_spring_forces_are_reported_by_name() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `modes --json` gives each mode's damping ratio and damped natural frequency, and names
+/// the outputs and supports (as `list --json` does). Fairley and Griffin's model is
+/// published as 5 Hz with a damping ratio of 0.475: damped, 5 sqrt(1 - 0.475^2) Hz. A model
+/// without dampers has ratio 0 and its natural frequencies.
+#[test]
+fn modes_json_gives_damping_ratios_damped_frequencies_outputs_and_supports() {
+    let v = json(&["modes", "fairley-griffin-1989", "--json"]);
+    let zeta = v["damping_ratios"][0].as_f64().unwrap();
+    assert!((zeta - 0.475).abs() < 1e-9, "{zeta}");
+    let fd = v["damped_frequencies_hz"][0].as_f64().unwrap();
+    assert!(
+        (fd - 5.0 * (1.0 - 0.475f64 * 0.475).sqrt()).abs() < 1e-9,
+        "{fd}"
+    );
+    assert_eq!(strings(&v["outputs"]), ["upper_body_z"]);
+    assert_eq!(strings(&v["supports"]), ["seat"]);
+    let v = json(&["modes", "thesis-9dof", "--json"]);
+    let f = v["frequencies_hz"].as_array().unwrap();
+    assert_eq!(v["damped_frequencies_hz"].as_array().unwrap(), f);
+    assert!(
+        v["damping_ratios"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|z| z == 0.0)
+    );
+    let list = json(&["list", "--json"]);
+    let fg = list
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| e["name"] == "fairley-griffin-1989")
+        .expect("listed");
+    assert_eq!(strings(&fg["supports"]), ["seat"]);
+    assert_eq!(strings(&fg["outputs"]), ["upper_body_z"]);
+}

@@ -30,6 +30,7 @@
 // Generated code names this crate `::humanvib`; inside the crate that name is `self`.
 extern crate self as humanvib;
 
+pub mod damped_modes;
 #[cfg(feature = "model-files")]
 mod file_energies;
 pub mod input;
