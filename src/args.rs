@@ -70,7 +70,8 @@ Print exactly one JSON object instead of the table. Keys:
   frequency_hz  the frequencies (an array)
   magnitude     |H| at each frequency
   phase_deg     arg H in degrees, in (-180, 180]; positive is a lead
-Extra keys: label, method (modal or direct).";
+Extra keys: label, method (modal or direct), damping_label (the damping
+in words: the model's own dampers by name for `none`).";
 
 /// Long help of `time --json`.
 const TIME_JSON_HELP: &str = "\
@@ -273,6 +274,27 @@ pub struct DampingArg {
     pub text: String,
     /// What it means.
     pub damping: Damping,
+}
+
+impl DampingArg {
+    /// What the damping is for `model`, in words: the model's own dampers by name (or that
+    /// it has none) for `none`, else the value as given.
+    pub fn label(&self, model: &dyn humanvib::Model) -> String {
+        if self.damping != Damping::Model {
+            return self.text.clone();
+        }
+        let dampers: Vec<String> = model
+            .describe()
+            .dampers
+            .into_iter()
+            .map(|d| d.name)
+            .collect();
+        if dampers.is_empty() {
+            "none: the model has no dampers".into()
+        } else {
+            format!("the model's own dampers: {}", dampers.join(", "))
+        }
+    }
 }
 
 /// Parses `--damping`: `none` is the model's own dampers (none in the thesis's models),

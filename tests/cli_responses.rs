@@ -603,3 +603,56 @@ fn help_lists_every_option_with_its_default() {
     let w = ok(&["weighting", "--help"]);
     assert!(w.contains("--at") && w.contains("Wk"), "{w}");
 }
+
+/// `frf`'s heading says what damping the curve has: with `--damping none` (the default) a
+/// model with dampers is damped by its own, named; one without has none.
+#[test]
+fn the_frf_heading_names_the_models_own_dampers() {
+    let text = ok(&[
+        "frf",
+        "fairley-griffin-1989",
+        "--input",
+        "seat",
+        "--axis",
+        "z",
+        "--quantity",
+        "apparent-mass",
+    ]);
+    assert!(
+        text.lines()
+            .next()
+            .unwrap()
+            .contains("(damping the model's own dampers: c,"),
+        "{text}"
+    );
+    let text = ok(&[
+        "frf",
+        "thesis-9dof",
+        "--input",
+        "seat",
+        "--axis",
+        "z",
+        "--output",
+        "head_z",
+    ]);
+    assert!(
+        text.lines()
+            .next()
+            .unwrap()
+            .contains("(damping none: the model has no dampers,"),
+        "{text}"
+    );
+    let v = json(&[
+        "frf",
+        "fairley-griffin-1989",
+        "--input",
+        "seat",
+        "--axis",
+        "z",
+        "--quantity",
+        "apparent-mass",
+        "--json",
+    ]);
+    assert_eq!(v["damping"], "none");
+    assert_eq!(v["damping_label"], "the model's own dampers: c");
+}

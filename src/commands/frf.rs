@@ -22,6 +22,8 @@ struct FrfJson<'a> {
     output: Option<&'a str>,
     quantity: &'static str,
     damping: &'a str,
+    /// The damping in words: the model's own dampers by name for `none`.
+    damping_label: String,
     unit: &'static str,
     label: &'a str,
     method: String,
@@ -73,6 +75,7 @@ pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(),
         output,
         quantity: args.quantity.name(),
         damping: &args.damping.text,
+        damping_label: args.damping.label(model),
         unit: response.unit,
         label: &response.label,
         method: response.method.to_string(),
@@ -115,7 +118,7 @@ fn write_table(
     writeln!(
         out,
         "{} of {}: {} (damping {}, {} method)",
-        json.quantity, json.model, response.label, json.damping, json.method
+        json.quantity, json.model, response.label, json.damping_label, json.method
     )?;
     let unit = if json.unit == "1" { "-" } else { json.unit };
     writeln!(

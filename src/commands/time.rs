@@ -63,6 +63,8 @@ struct TimeJson<'a> {
     axis: &'static str,
     output: &'a str,
     damping: &'a str,
+    /// The damping in words: the model's own dampers by name for `none`.
+    damping_label: String,
     signal: SignalJson,
     duration_s: f64,
     time_step_s: f64,
@@ -149,6 +151,7 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
         axis: humanvib::response::Axis::from(args.axis).name(),
         output: history.name,
         damping: &args.damping.text,
+        damping_label: args.damping.label(model),
         signal: signal_json,
         duration_s: args.duration,
         time_step_s: response.time_step,
@@ -220,7 +223,7 @@ fn write_text(out: &mut dyn Write, options: &Options, json: &TimeJson) -> Result
             json.output,
             json.input.join("+"),
             json.axis,
-            json.damping
+            json.damping_label
         ))
     )?;
     match &json.signal {
