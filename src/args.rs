@@ -730,7 +730,10 @@ pub struct PopulationArgs {
     /// Seed of the sampling (the same seed gives the same subjects)
     #[arg(long, value_name = "S", default_value = "0")]
     pub seed: u64,
-    /// The model: a seated variant or the standing body (`humanvib list`)
+    /// The model, one of those the anthropometric chain builds: thesis-9dof, thesis-11dof,
+    /// the eight seated-{lumped,pendulum}-{backrest,free}[-damped] variants, standing-15seg,
+    /// standing-15seg-planar (not fairley-griffin-1989: its parameters are fitted, not
+    /// computed from dimensions)
     #[arg(long, value_name = "NAME", default_value = "thesis-11dof", value_parser = parse_variant)]
     pub model: ChainModel,
     /// Coefficient of variation of every dimension (normal, independent)

@@ -657,3 +657,30 @@ fn modes_json_gives_damping_ratios_damped_frequencies_outputs_and_supports() {
     assert_eq!(strings(&fg["supports"]), ["seat"]);
     assert_eq!(strings(&fg["outputs"]), ["upper_body_z"]);
 }
+
+/// `population --model` accepts exactly the models its help lists: every built-in the
+/// anthropometric chain builds, and not Fairley and Griffin's fitted model, which the help
+/// names as excluded.
+#[test]
+fn population_accepts_exactly_the_models_its_help_lists() {
+    let help = ok(&["population", "--help"]);
+    let listed = help.replace('\n', " ");
+    for m in humanvib_models::names() {
+        let accepted = humanvib(&["population", "--model", m, "--subjects", "2"])
+            .status
+            .success();
+        let seated_variant = m.starts_with("seated-");
+        let named = listed.contains(m) || seated_variant;
+        if m == "fairley-griffin-1989" {
+            assert!(
+                !accepted && listed.contains("not fairley-griffin-1989"),
+                "{m}"
+            );
+        } else {
+            assert!(
+                accepted && named,
+                "{m}: accepted {accepted}, in the help {named}"
+            );
+        }
+    }
+}
