@@ -55,6 +55,26 @@ pub enum Op {
 }
 
 impl Op {
+    /// The value of an arithmetic operation in `f64` from its operands' values `v` (indexed
+    /// by node), or `None` for a leaf, whose value the caller knows: the one place the
+    /// interpreters of the graph compute an operation.
+    pub fn compute(&self, v: &[f64]) -> Option<f64> {
+        let at = |n: NodeId| v[n as usize];
+        Some(match *self {
+            Op::Add(a, b) => at(a) + at(b),
+            Op::Sub(a, b) => at(a) - at(b),
+            Op::Mul(a, b) => at(a) * at(b),
+            Op::Div(a, b) => at(a) / at(b),
+            Op::Neg(a) => -at(a),
+            Op::Sin(a) => at(a).sin(),
+            Op::Cos(a) => at(a).cos(),
+            Op::Tan(a) => at(a).tan(),
+            Op::Sqrt(a) => at(a).sqrt(),
+            Op::Powi(a, n) => at(a).powi(n),
+            _ => return None,
+        })
+    }
+
     /// The operands of this operation.
     pub fn operands(&self) -> impl Iterator<Item = NodeId> {
         let (a, b) = match *self {
@@ -399,16 +419,7 @@ mod tests {
                 Op::Support(i) => u[i as usize],
                 Op::SupportRate(i) => ud[i as usize],
                 Op::SupportAccel(_) => unreachable!("not in an energy"),
-                Op::Add(a, b) => v[a as usize] + v[b as usize],
-                Op::Sub(a, b) => v[a as usize] - v[b as usize],
-                Op::Mul(a, b) => v[a as usize] * v[b as usize],
-                Op::Div(a, b) => v[a as usize] / v[b as usize],
-                Op::Neg(a) => -v[a as usize],
-                Op::Sin(a) => v[a as usize].sin(),
-                Op::Cos(a) => v[a as usize].cos(),
-                Op::Tan(a) => v[a as usize].tan(),
-                Op::Sqrt(a) => v[a as usize].sqrt(),
-                Op::Powi(a, n) => v[a as usize].powi(n),
+                arith => arith.compute(&v).expect("an arithmetic operation"),
             };
             v.push(x);
         }

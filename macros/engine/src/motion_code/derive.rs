@@ -139,17 +139,7 @@ mod tests {
                 Op::Const(bits) => f64::from_bits(bits),
                 Op::Coord(i) => q[i as usize],
                 Op::Rate(i) => qd[i as usize],
-                Op::Add(a, b) => v[a as usize] + v[b as usize],
-                Op::Sub(a, b) => v[a as usize] - v[b as usize],
-                Op::Mul(a, b) => v[a as usize] * v[b as usize],
-                Op::Div(a, b) => v[a as usize] / v[b as usize],
-                Op::Neg(a) => -v[a as usize],
-                Op::Sin(a) => v[a as usize].sin(),
-                Op::Cos(a) => v[a as usize].cos(),
-                Op::Tan(a) => v[a as usize].tan(),
-                Op::Sqrt(a) => v[a as usize].sqrt(),
-                Op::Powi(a, k) => v[a as usize].powi(k),
-                _ => f64::NAN,
+                other => other.compute(&v).unwrap_or(f64::NAN),
             };
             v.push(x);
         }

@@ -62,16 +62,7 @@ impl Program {
                 Op::Support(i) => x.u[i as usize],
                 Op::SupportRate(i) => x.ud[i as usize],
                 Op::SupportAccel(i) => x.udd[i as usize],
-                Op::Add(a, b) => v[a as usize] + v[b as usize],
-                Op::Sub(a, b) => v[a as usize] - v[b as usize],
-                Op::Mul(a, b) => v[a as usize] * v[b as usize],
-                Op::Div(a, b) => v[a as usize] / v[b as usize],
-                Op::Neg(a) => -v[a as usize],
-                Op::Sin(a) => v[a as usize].sin(),
-                Op::Cos(a) => v[a as usize].cos(),
-                Op::Tan(a) => v[a as usize].tan(),
-                Op::Sqrt(a) => v[a as usize].sqrt(),
-                Op::Powi(a, k) => v[a as usize].powi(k),
+                arith => arith.compute(v).expect("an arithmetic operation"),
             };
             v.push(y);
         }
