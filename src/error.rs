@@ -29,6 +29,16 @@ pub enum CliError {
     /// A model file was refused.
     #[error("{0}")]
     ModelFile(humanvib::model_file::LoadError),
+    /// A model file has no variant of this name.
+    #[error("`{path}` has no model `{variant}`; its models are: {}", .variants.join(", "))]
+    UnknownVariant {
+        /// The file.
+        path: String,
+        /// The name asked for.
+        variant: String,
+        /// The models the file declares.
+        variants: Vec<&'static str>,
+    },
     /// A model file declares several variants and none was chosen.
     #[error(
         "`{path}` declares several models; choose one as `{path}:NAME`, NAME one of: {}",
@@ -103,6 +113,7 @@ impl CliError {
             | CliError::Modal { .. }
             | CliError::ModelFile(_)
             | CliError::ChooseVariant { .. }
+            | CliError::UnknownVariant { .. }
             | CliError::Response { .. }
             | CliError::Weighting(_)
             | CliError::Simulate(_)

@@ -35,9 +35,10 @@ pub fn lookup(name: &str) -> Result<&'static dyn Model, CliError> {
     match chosen {
         // The process lives as long as the command; the model with it.
         Some(m) => Ok(Box::leak(Box::new(m))),
-        None => Err(CliError::UnknownModel {
-            name: variant.unwrap_or_default().to_string(),
-            known: names,
+        None => Err(CliError::UnknownVariant {
+            path: path.to_string(),
+            variant: variant.unwrap_or_default().to_string(),
+            variants: names,
         }),
     }
 }

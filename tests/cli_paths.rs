@@ -559,3 +559,24 @@ fn a_closed_standard_output_is_an_error_not_success() {
         }
     }
 }
+
+/// An unknown variant of a model file is named with that file's models, not as an unknown
+/// built-in model.
+#[test]
+fn an_unknown_variant_lists_the_files_models() {
+    let path = scratch(
+        "family.hvm",
+        "pub model Fam {\n  options { arm: down | up; }\n  parameters { m = 1 kg; k = 1 kN/m; }\n  \
+         coordinates { z }\n  supports { floor }\n  bodies { b: point(m) at (0 m, z); }\n  \
+         springs { k: b.z - floor.z; }\n}\n",
+    );
+    let name = format!("{}:nope", path.to_str().unwrap());
+    let o = humanvib(&["modes", &name]);
+    assert_eq!(o.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("has no model `nope`; its models are: fam-down, fam-up"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("built-in"), "{stderr}");
+}
