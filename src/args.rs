@@ -200,7 +200,8 @@ pub struct ReportArgs {
 /// Options of `humanvib modes`.
 #[derive(Debug, Args)]
 pub struct ModesArgs {
-    /// The model's name (`humanvib list` shows them)
+    /// A built-in model (`humanvib list`), or a model file `FILE.hvm` (`FILE.hvm:VARIANT` for
+    /// one variant of a file that declares several)
     #[arg(value_name = "NAME")]
     pub name: String,
     /// Print one JSON object (model, coordinates, frequencies_hz, mass, stiffness,
@@ -402,7 +403,8 @@ fn parse_cv(text: &str) -> Result<f64, String> {
 /// The model and its moving supports: the first arguments of `frf` and `time`.
 #[derive(Debug, Args)]
 pub struct DrivenArgs {
-    /// The model's name or model file
+    /// A built-in model (`humanvib list`), or a model file `FILE.hvm` (`FILE.hvm:VARIANT` for
+    /// one variant of a file that declares several)
     #[arg(value_name = "NAME")]
     pub name: String,
     /// The moving supports, moving together (e.g. `seat` or `seat,floor`)
@@ -593,7 +595,8 @@ impl From<MethodArg> for Method {
 #[derive(Debug, Args)]
 #[command(group(ArgGroup::new("signal").args(["sine", "record", "pulse"]).requires("input")))]
 pub struct SimulateArgs {
-    /// The model's name or model file
+    /// A built-in model (`humanvib list`), or a model file `FILE.hvm` (`FILE.hvm:VARIANT` for
+    /// one variant of a file that declares several)
     #[arg(value_name = "NAME")]
     pub name: String,
     /// The moving supports, moving together (e.g. `seat`); required with a signal
@@ -678,7 +681,8 @@ pub enum MatrixFormat {
 /// Options of `humanvib matrices`.
 #[derive(Debug, Args)]
 pub struct MatricesArgs {
-    /// The model's name or model file
+    /// A built-in model (`humanvib list`), or a model file `FILE.hvm` (`FILE.hvm:VARIANT` for
+    /// one variant of a file that declares several)
     #[arg(value_name = "NAME")]
     pub name: String,
     /// The export format

@@ -580,3 +580,13 @@ fn an_unknown_variant_lists_the_files_models() {
     );
     assert!(!stderr.contains("built-in"), "{stderr}");
 }
+
+/// Every command that takes a model NAME says in its help that a model file works too.
+#[test]
+fn every_help_that_takes_a_name_says_a_model_file_works() {
+    for command in ["modes", "frf", "time", "matrices", "simulate"] {
+        let help = ok(&[command, "--help"]);
+        assert!(help.contains("<NAME>"), "{command}");
+        assert!(help.contains("model file `FILE.hvm`"), "{command}: {help}");
+    }
+}
