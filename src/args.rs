@@ -453,7 +453,8 @@ pub struct FrfArgs {
     /// phase_deg, axis, damping, unit) instead of the table
     #[arg(long, long_help = FRF_JSON_HELP, conflicts_with = "csv")]
     pub json: bool,
-    /// Print CSV with the header `frequency_hz,magnitude,phase_deg` instead of the table
+    /// Print CSV with the header `frequency_hz,magnitude_UNIT,phase_deg` (UNIT: ratio, kg or
+    /// N_s_per_m) instead of the table
     #[arg(long)]
     pub csv: bool,
 }

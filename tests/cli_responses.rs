@@ -137,7 +137,8 @@ fn frf_csv_has_the_header_and_the_same_numbers() {
     ];
     let text = ok(&[&args[..], &["--csv"]].concat());
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("frequency_hz,magnitude,phase_deg"));
+    // The header carries the units: a transmissibility is a ratio.
+    assert_eq!(lines.next(), Some("frequency_hz,magnitude_ratio,phase_deg"));
     let v = json(&[&args[..], &["--json"]].concat());
     let m = numbers(&v["magnitude"]);
     let rows: Vec<Vec<f64>> = lines
@@ -655,4 +656,24 @@ fn the_frf_heading_names_the_models_own_dampers() {
     ]);
     assert_eq!(v["damping"], "none");
     assert_eq!(v["damping_label"], "the model's own dampers: c");
+}
+
+/// `frf --csv` names the magnitude's unit in its header, for each quantity.
+#[test]
+fn frf_csv_headers_carry_the_units() {
+    for (quantity, unit) in [("apparent-mass", "kg"), ("impedance", "N_s_per_m")] {
+        let text = ok(&[
+            "frf",
+            FG,
+            "--input",
+            "seat",
+            "--quantity",
+            quantity,
+            "--points",
+            "3",
+            "--csv",
+        ]);
+        let header = text.lines().next().unwrap();
+        assert_eq!(header, format!("frequency_hz,magnitude_{unit},phase_deg"));
+    }
 }

@@ -99,11 +99,18 @@ impl FrfArgs {
     }
 }
 
-/// `frequency_hz,magnitude,phase_deg`, then one line per frequency, every number exact.
+/// `frequency_hz,magnitude_UNIT,phase_deg` (the magnitude's unit: `ratio` for a
+/// transmissibility, `kg` for an apparent mass, `N_s_per_m` for an impedance), then one
+/// line per frequency, every number exact.
 fn write_frf_csv(out: &mut dyn Write, json: &FrfJson) -> Result<(), CliError> {
+    let unit = match json.unit {
+        "1" => "ratio",
+        "kg" => "kg",
+        _ => "N_s_per_m",
+    };
     write_csv(
         out,
-        "frequency_hz,magnitude,phase_deg",
+        &format!("frequency_hz,magnitude_{unit},phase_deg"),
         &[json.frequency_hz, &json.magnitude, &json.phase_deg],
     )
 }
