@@ -94,6 +94,21 @@ fn unstable(lin: &Linearization, dom: &[usize], lambda: f64, names: &Names<'_>) 
     } else {
         format!("; {}", negs.join(", "))
     };
+    let hang = "a pendulum meant to hang rests below its pin (`centre (0 m, -l/2)`)";
+    // An angle with negative stiffness of its own: standing on a torsional spring needs at
+    // least that much more on it (K's diagonal must be positive; for a single pendulum this
+    // is exactly the weight's m g l less the spring it has).
+    let stand = dom
+        .iter()
+        .find(|&&i| lin.stiffness[(i, i)] < 0.0 && names.kinds[i] == crate::CoordinateKind::Angle)
+        .map(|&i| {
+            format!(
+                "; one meant to stand on a torsional spring needs at least {} N*m/rad more on `{}` (its weight's m g l less the springs it has)",
+                sig(-lin.stiffness[(i, i)]),
+                names.coordinates[i]
+            )
+        })
+        .unwrap_or_default();
     diag(
         dom.first()
             .map_or(Culprit::Model, |&i| Culprit::Kinematics(i)),
@@ -102,6 +117,6 @@ fn unstable(lin: &Linearization, dom: &[usize], lambda: f64, names: &Names<'_>) 
             list(dom, names),
             sig(lambda)
         ),
-        "an inverted pendulum falls over: a body hanging from a pin rests below it (`centre (0 m, -l/2)`)",
+        &format!("{hang}{stand}"),
     )
 }

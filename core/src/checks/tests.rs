@@ -190,6 +190,13 @@ fn an_inverted_pendulum_is_unstable() {
         "the operating point is an unstable equilibrium: a mode in `th` has negative \
          stiffness (omega^2 = -19.62 rad^2/s^2); `th` has stiffness -9.810 N*m/rad"
     );
+    // Hanging, or standing on a spring stiffer than m g l = 9.81 N*m/rad.
+    let help = d[0].help.as_deref().unwrap();
+    assert!(help.contains("meant to hang rests below its pin"), "{help}");
+    assert!(
+        help.contains("needs at least 9.810 N*m/rad more on `th`"),
+        "{help}"
+    );
 }
 
 #[test]
