@@ -75,17 +75,36 @@ pub fn potential<E: Energies>(e: &E, q: &[f64], support_vars: usize) -> Potentia
     let n = q.len();
     let x = seed(q);
     let u = consts(&vec![0.0; support_vars]);
-    let (mut value, mut gradient, mut hessian) = parts(e.gravity(&x, &u), n);
+    let stretches: Vec<_> = e
+        .stretches(&x, &u)
+        .into_iter()
+        .map(|s| parts(s, n))
+        .collect();
+    written(
+        parts(e.gravity(&x, &u), n),
+        &e.spring_constants(),
+        &stretches,
+    )
+}
+
+/// `V = V_g + sum 1/2 k s^2` with its gradient and Hessian from gravity's and each
+/// stretch's value, gradient and Hessian (over the same variables, coordinates first): the
+/// one place the written potential is assembled, for [`potential`] and for
+/// [`linearize`](fn@crate::linearize), whose variables also hold the supports'.
+pub(crate) fn written(
+    gravity: (f64, DVector<f64>, DMatrix<f64>),
+    k: &[f64],
+    stretches: &[(f64, DVector<f64>, DMatrix<f64>)],
+) -> Potential {
+    let (mut value, mut gradient, mut hessian) = gravity;
     let mut force_scale = gradient.abs();
-    let k = e.spring_constants();
     let mut spring_forces = Vec::with_capacity(k.len());
-    for (ki, s) in k.iter().zip(e.stretches(&x, &u)) {
-        let (s, g, h) = parts(s, n);
+    for (ki, (s, g, h)) in k.iter().zip(stretches) {
         let force = ki * s;
         value += 0.5 * ki * s * s;
-        gradient += &g * force;
-        hessian += (&g * g.transpose()) * *ki + h * force;
-        force_scale = force_scale.zip_map(&g, |m, gi| m.max((force * gi).abs()));
+        gradient += g * force;
+        hessian += (g * g.transpose()) * *ki + h * force;
+        force_scale = force_scale.zip_map(g, |m, gi| m.max((force * gi).abs()));
         spring_forces.push(force);
     }
     Potential {

@@ -141,30 +141,27 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
     x0.extend(std::iter::repeat_n(0.0, s));
     let pos = seed(&x0);
     let (qv, uv) = pos.split_at(n);
-    let (_, grad_g, hess_g) = parts(e.gravity(qv, uv), w);
-    let k = e.spring_constants();
+    let gravity = parts(e.gravity(qv, uv), w);
+    let gq = gravity.1.rows(0, n).into_owned();
     let stretches: Vec<_> = e
         .stretches(qv, uv)
         .into_iter()
         .map(|d| parts(d, w))
         .collect();
-
-    // The written potential: each spring adds 1/2 k s^2, so k (ds ds^T + s d2s) to K.
     let mut stretch_gradients = DMatrix::zeros(stretches.len(), n);
-    let gq = grad_g.rows(0, n).into_owned();
-    let mut gradient = gq.clone();
-    let mut force_scale = gq.abs();
-    let mut kfull = hess_g;
-    let mut spring_forces = Vec::with_capacity(stretches.len());
-    for (i, (sv, g, h)) in stretches.iter().enumerate() {
-        let force = k[i] * sv;
-        let gn = g.rows(0, n);
-        stretch_gradients.row_mut(i).copy_from(&gn.transpose());
-        gradient += gn * force;
-        force_scale = force_scale.zip_map(&gn, |m, gi| m.max((force * gi).abs()));
-        kfull += k[i] * (g * g.transpose()) + h * force;
-        spring_forces.push(force);
+    for (i, (_, g, _)) in stretches.iter().enumerate() {
+        stretch_gradients
+            .row_mut(i)
+            .copy_from(&g.rows(0, n).transpose());
     }
+    // The written potential over coordinates and supports: each spring adds 1/2 k s^2, so
+    // k (ds ds^T + s d2s) to K.
+    let v = crate::equilibrium::written(gravity, &e.spring_constants(), &stretches);
+    let (gradient, force_scale) = (
+        v.gradient.rows(0, n).into_owned(),
+        v.force_scale.rows(0, n).into_owned(),
+    );
+    let (kfull, spring_forces) = (v.hessian, v.spring_forces);
     let outs = e.outputs(qv, uv);
     let mut output_coordinates = DMatrix::zeros(outs.len(), n);
     let mut output_supports = DMatrix::zeros(outs.len(), s);
@@ -177,11 +174,8 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
             output_supports[(i, j)] = g[n + j];
         }
     }
-    let (ht, hd, kfull) = (
-        symmetric_part(&ht),
-        symmetric_part(&hd),
-        symmetric_part(&kfull),
-    );
+    // (`written` gives K symmetric already.)
+    let (ht, hd) = (symmetric_part(&ht), symmetric_part(&hd));
     let blk = |m: &DMatrix<f64>, r0: usize, c0: usize, r: usize, c: usize| {
         m.view((r0, c0), (r, c)).into_owned()
     };

@@ -11,6 +11,20 @@ use humanvib_core::equilibrium::{SettleOptions, settle};
 use humanvib_models::thesis::{Thesis11Dof, Thesis11DofParams};
 use nalgebra::{DMatrix, DVector};
 
+/// The written potential's static equilibrium, found by Newton's method from the operating
+/// point (a second method: the operating point should already be it).
+fn equilibrium() -> Vec<f64> {
+    let info = Thesis11Dof.info();
+    settle(
+        &Thesis11DofParams::default(),
+        info.operating_point,
+        info.support_vars(),
+        SettleOptions::default(),
+    )
+    .expect("an equilibrium")
+    .q
+}
+
 #[test]
 fn thesis_11dof_under_a_small_seat_sine_moves_as_its_linearization() {
     let (amplitude, f) = (1e-4, 4.0);
@@ -18,17 +32,7 @@ fn thesis_11dof_under_a_small_seat_sine_moves_as_its_linearization() {
     let info = Thesis11Dof.info();
     let n = info.dof();
     let sys = Thesis11Dof.linear_system();
-    // The written potential's equilibrium near the operating point: the linearization's
-    // point (models/tests/motion.rs).
-    let p = Thesis11DofParams::default();
-    let eq = settle(
-        &p,
-        info.operating_point,
-        info.support_vars(),
-        SettleOptions::default(),
-    )
-    .expect("an equilibrium")
-    .q;
+    let eq = equilibrium();
     // Seat z displacement u = U sin(wt), U = -A / w^2; undamped steady state q = Q sin(wt)
     // with (K - w^2 M) Q = -(Ku - w^2 Mu) e U.
     let seat = sys.support("seat").unwrap();
@@ -78,15 +82,7 @@ fn thesis_11dof_under_a_small_seat_sine_moves_as_its_linearization() {
 #[test]
 fn thesis_11dof_starts_at_its_equilibrium_and_stays_there() {
     let info = Thesis11Dof.info();
-    let p = Thesis11DofParams::default();
-    let eq = settle(
-        &p,
-        info.operating_point,
-        info.support_vars(),
-        SettleOptions::default(),
-    )
-    .expect("an equilibrium")
-    .q;
+    let eq = equilibrium();
     let run = simulate(
         &Thesis11Dof,
         &SupportInput::still(),

@@ -100,6 +100,57 @@ pub fn inverse_cholesky_factor(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     lower_inverse(&cholesky(a, 0.0).ok()?)
 }
 
+/// Solves `a x = b` in place for symmetric positive definite `a` (overwritten by its
+/// Cholesky factor), without allocating; `Err(j)` when pivot `j` is not positive (or
+/// below 1e-14 of the largest diagonal entry).
+///
+/// ```
+/// use humanvib_core::linalg::cholesky_solve_in_place;
+/// use nalgebra::DMatrix;
+///
+/// // [[4, 2], [2, 5]] x = [8, 12]: x = [1, 2].
+/// let (mut a, mut b) = (DMatrix::from_row_slice(2, 2, &[4.0, 2.0, 2.0, 5.0]), [8.0, 12.0]);
+/// cholesky_solve_in_place(&mut a, &mut b).unwrap();
+/// assert!((b[0] - 1.0).abs() < 1e-15 && (b[1] - 2.0).abs() < 1e-15);
+/// ```
+pub fn cholesky_solve_in_place(a: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), usize> {
+    let n = b.len();
+    let scale = (0..n).fold(0.0f64, |m, i| m.max(a[(i, i)].abs()));
+    for j in 0..n {
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= a[(j, k)] * a[(j, k)];
+        }
+        if d.is_nan() || d <= 1e-14 * scale {
+            return Err(j);
+        }
+        let d = d.sqrt();
+        a[(j, j)] = d;
+        for i in j + 1..n {
+            let mut s = a[(i, j)];
+            for k in 0..j {
+                s -= a[(i, k)] * a[(j, k)];
+            }
+            a[(i, j)] = s / d;
+        }
+    }
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= a[(i, k)] * b[k];
+        }
+        b[i] = s / a[(i, i)];
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in i + 1..n {
+            s -= a[(k, i)] * b[k];
+        }
+        b[i] = s / a[(i, i)];
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -172,5 +223,25 @@ mod tests {
         assert_eq!(cholesky(&nan, 0.0), Err(CholeskyError::NotFinite));
         let huge = DMatrix::from_row_slice(2, 2, &[1e-300, 1e300, 1e300, 1.0]);
         assert!(cholesky(&huge, 0.0).is_err());
+    }
+
+    #[test]
+    fn cholesky_solves_a_positive_definite_system_and_names_a_bad_pivot() {
+        let a =
+            nalgebra::DMatrix::from_row_slice(3, 3, &[4.0, 2.0, 0.4, 2.0, 5.0, 1.0, 0.4, 1.0, 3.0]);
+        let x = [1.0, -2.0, 0.5];
+        let mut b: Vec<f64> = (&a * nalgebra::DVector::from_column_slice(&x))
+            .iter()
+            .copied()
+            .collect();
+        super::cholesky_solve_in_place(&mut a.clone(), &mut b).unwrap();
+        for i in 0..3 {
+            assert!((b[i] - x[i]).abs() < 1e-14);
+        }
+        let mut singular = nalgebra::DMatrix::from_row_slice(2, 2, &[1.0, 1.0, 1.0, 1.0]);
+        assert_eq!(
+            super::cholesky_solve_in_place(&mut singular, &mut [1.0, 1.0]),
+            Err(1)
+        );
     }
 }

@@ -11,7 +11,7 @@ pub mod product;
 pub mod symmetric;
 pub mod triangular;
 
-pub use cholesky::{CholeskyError, cholesky, inverse_cholesky_factor};
+pub use cholesky::{CholeskyError, cholesky, cholesky_solve_in_place, inverse_cholesky_factor};
 pub use lu::{row_major, solve_complex_in_place};
 pub use product::{Factor, matmul};
 pub use symmetric::{symmetric_part, symmetrized};

@@ -2,7 +2,7 @@
 //! (Hairer, Nørsett and Wanner, Solving ODEs I, II.4-II.6): FSAL, seven stages, six
 //! evaluations per step, allocation-free after its buffers.
 
-use super::system::{FirstOrder, Stats, Stop, Tolerances, first_non_finite, min_step};
+use super::system::{FirstOrder, Stats, Stop, Tolerances, first_non_finite, min_step, next_step};
 
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
 const A: [[f64; 6]; 7] = [
@@ -223,16 +223,7 @@ pub(super) fn integrate(
     stats.evaluations += 2;
     let mut rejected_last = false;
     while next < times.len() {
-        if stats.accepted + stats.rejected >= tol.max_steps {
-            return Err(Stop::TooManySteps {
-                time: t,
-                steps: stats.accepted + stats.rejected,
-            });
-        }
-        let last = t + h >= t_end || t_end - (t + h) < min_step(t_end);
-        if last {
-            h = t_end - t;
-        }
+        let last = next_step(&stats, tol, t, &mut h, t_end)?;
         if h < min_step(t) {
             let (_, at) = error_norm(&w.err, &w.y, &w.y_new, tol);
             return Err(Stop::StepTooSmall {

@@ -5,6 +5,7 @@ use super::support::Prepared;
 use super::system::{Failure, FirstOrder};
 use crate::Model;
 use crate::motion::{MotionState, StateError};
+use humanvib_core::linalg::cholesky_solve_in_place;
 use nalgebra::{DMatrix, DVector};
 
 /// The equations of motion of `model` under support motion `motion` of the support
@@ -73,74 +74,10 @@ impl FirstOrder for Equations<'_> {
         }
         dy[..n].copy_from_slice(&y[n..]);
         dy[n..].copy_from_slice(self.force.as_slice());
-        cholesky_solve(&mut self.mass, &mut dy[n..]).map_err(Failure::Singular)?;
+        cholesky_solve_in_place(&mut self.mass, &mut dy[n..]).map_err(Failure::Singular)?;
         match super::system::first_non_finite(dy) {
             Some(i) => Err(Failure::NotFinite(i)),
             None => Ok(()),
         }
-    }
-}
-
-/// Solves `a x = b` in place for symmetric positive definite `a` (overwritten by its
-/// Cholesky factor), without allocating; `Err(j)` when pivot `j` is not positive (or
-/// below 1e-14 of the largest diagonal entry).
-pub(super) fn cholesky_solve(a: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), usize> {
-    let n = b.len();
-    let scale = (0..n).fold(0.0f64, |m, i| m.max(a[(i, i)].abs()));
-    for j in 0..n {
-        let mut d = a[(j, j)];
-        for k in 0..j {
-            d -= a[(j, k)] * a[(j, k)];
-        }
-        if d.is_nan() || d <= 1e-14 * scale {
-            return Err(j);
-        }
-        let d = d.sqrt();
-        a[(j, j)] = d;
-        for i in j + 1..n {
-            let mut s = a[(i, j)];
-            for k in 0..j {
-                s -= a[(i, k)] * a[(j, k)];
-            }
-            a[(i, j)] = s / d;
-        }
-    }
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[(i, k)] * b[k];
-        }
-        b[i] = s / a[(i, i)];
-    }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= a[(k, i)] * b[k];
-        }
-        b[i] = s / a[(i, i)];
-    }
-    Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn cholesky_solves_a_positive_definite_system_and_names_a_bad_pivot() {
-        let a =
-            nalgebra::DMatrix::from_row_slice(3, 3, &[4.0, 2.0, 0.4, 2.0, 5.0, 1.0, 0.4, 1.0, 3.0]);
-        let x = [1.0, -2.0, 0.5];
-        let mut b: Vec<f64> = (&a * nalgebra::DVector::from_column_slice(&x))
-            .iter()
-            .copied()
-            .collect();
-        super::cholesky_solve(&mut a.clone(), &mut b).unwrap();
-        for i in 0..3 {
-            assert!((b[i] - x[i]).abs() < 1e-14);
-        }
-        let mut singular = nalgebra::DMatrix::from_row_slice(2, 2, &[1.0, 1.0, 1.0, 1.0]);
-        assert_eq!(
-            super::cholesky_solve(&mut singular, &mut [1.0, 1.0]),
-            Err(1)
-        );
     }
 }

@@ -72,3 +72,24 @@ pub(super) fn first_non_finite(y: &[f64]) -> Option<usize> {
 pub(super) fn min_step(t: f64) -> f64 {
     16.0 * f64::EPSILON * t.abs().max(1e-3)
 }
+
+/// Before a step from `t`: the step budget (`TooManySteps` once spent), and `h` shortened
+/// to end exactly at `t_end` when it would reach it or leave less than a minimal step;
+/// whether this is the last step.
+pub(super) fn next_step(
+    stats: &Stats,
+    tol: &Tolerances,
+    t: f64,
+    h: &mut f64,
+    t_end: f64,
+) -> Result<bool, Stop> {
+    let steps = stats.accepted + stats.rejected;
+    if steps >= tol.max_steps {
+        return Err(Stop::TooManySteps { time: t, steps });
+    }
+    let last = t + *h >= t_end || t_end - (t + *h) < min_step(t_end);
+    if last {
+        *h = t_end - t;
+    }
+    Ok(last)
+}

@@ -4,7 +4,9 @@
 //! against two of `h/2`, whose difference is three times the error of the latter (order 2).
 //! The two half steps are kept, not extrapolated: extrapolation would lose A-stability.
 
-use super::system::{Failure, FirstOrder, Stats, Stop, Tolerances, first_non_finite, min_step};
+use super::system::{
+    Failure, FirstOrder, Stats, Stop, Tolerances, first_non_finite, min_step, next_step,
+};
 use nalgebra::{DMatrix, DVector};
 
 /// Newton's solver of one trapezoidal step.
@@ -130,16 +132,7 @@ pub(super) fn integrate(
     let (mut t, mut next) = (t0, 1);
     let mut h = (t_end - t0) * 1e-4;
     while next < times.len() {
-        if stats.accepted + stats.rejected >= tol.max_steps {
-            return Err(Stop::TooManySteps {
-                time: t,
-                steps: stats.accepted + stats.rejected,
-            });
-        }
-        let last = t + h >= t_end || t_end - (t + h) < min_step(t_end);
-        if last {
-            h = t_end - t;
-        }
+        let last = next_step(&stats, tol, t, &mut h, t_end)?;
         if s.stale {
             s.jacobian(sys, t, &y, &g, &mut stats)
                 .map_err(|f| fail(t, h, f))?;
