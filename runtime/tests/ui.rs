@@ -1,8 +1,10 @@
 //! Compile-fail tests of `human_model!`: every mistake is a compile error whose message
 //! names the problem and whose span underlines the culprit. The expected diagnostics are the
-//! `.stderr` files next to each case in `runtime/tests/ui/`; every one was read and checked by
-//! hand (message, numbers, and that the span underlines the culprit) before it was kept. The
-//! cases live in `humanvib`, the crate users depend on, so they compile as a user's code does.
+//! `.stderr` files next to each case in `runtime/tests/ui/`: most cases are one of three base
+//! models with one change, generated from `tests/ui/NAME/cases.txt` (see `one_change`). Every
+//! output was read and checked by hand (message, numbers, and that the span underlines the
+//! culprit) before it was kept. The cases live in `humanvib`, the crate users depend on, so
+//! they compile as a user's code does.
 //!
 //! Re-bless with `TRYBUILD=overwrite cargo test -p humanvib --test ui`, and read the changed
 //! `.stderr` files again: `number_without_unit.stderr` and `misspelt_unit.stderr` quote the
@@ -14,15 +16,28 @@
 //! leaves out), and the doc is edited through the template only
 //! (`diagnostics_doc_is_generated_from_its_template`).
 
+mod one_change;
+
+/// Every case: the bases compile, every other case fails as its `.stderr` says.
+fn run_cases(root: &str) {
+    one_change::write_all(root);
+    let t = trybuild::TestCases::new();
+    t.pass("tests/ui/bases/*.rs");
+    t.compile_fail("tests/ui/*.rs");
+    for base in one_change::BASES {
+        t.compile_fail(format!("tests/ui/{base}/*.rs"));
+    }
+}
+
 #[test]
 fn ui() {
-    let t = trybuild::TestCases::new();
-    t.compile_fail("tests/ui/*.rs");
+    run_cases(env!("CARGO_MANIFEST_DIR"));
 }
 
 /// The workspace's `docs/diagnostics.md` as its template `tests/ui/diagnostics.md.in` (in
 /// this crate, `runtime/`) makes it, where `@@case@@` stands for the blessed output of
-/// `tests/ui/case.rs`.
+/// `tests/ui/case.rs` (`@@bouncer/case@@` for a case made from a base) and `@@bases/NAME.rs@@`
+/// for the text of a base model.
 fn render_doc(root: &str) -> String {
     let template = std::fs::read_to_string(format!("{root}/tests/ui/diagnostics.md.in"))
         .expect("tests/ui/diagnostics.md.in");
@@ -33,9 +48,13 @@ fn render_doc(root: &str) -> String {
         let after = &rest[i + 2..];
         let j = after.find("@@").expect("a closed @@case@@");
         let case = &after[..j];
-        let stderr = std::fs::read_to_string(format!("{root}/tests/ui/{case}.stderr"))
-            .unwrap_or_else(|_| panic!("no tests/ui/{case}.stderr"));
-        out.push_str(&format!("```text\n{}\n```", stderr.trim_end_matches('\n')));
+        let (file, fence) = match case.strip_suffix(".rs") {
+            Some(_) => (case.to_owned(), "rust"),
+            None => (format!("{case}.stderr"), "text"),
+        };
+        let text = std::fs::read_to_string(format!("{root}/tests/ui/{file}"))
+            .unwrap_or_else(|_| panic!("no tests/ui/{file}"));
+        out.push_str(&format!("```{fence}\n{}\n```", text.trim_end_matches('\n')));
         rest = &after[j + 2..];
     }
     out.push_str(rest);
@@ -55,13 +74,14 @@ fn diagnostics_doc_quotes_every_case() {
     let root = env!("CARGO_MANIFEST_DIR");
     if std::env::var("TRYBUILD").is_ok_and(|v| v == "overwrite") {
         // Bless first, so the doc quotes the new outputs.
-        trybuild::TestCases::new().compile_fail("tests/ui/*.rs");
+        run_cases(root);
         regenerate_doc(root);
     }
     let doc = std::fs::read_to_string(format!("{root}/../docs/diagnostics.md"))
         .expect("docs/diagnostics.md");
-    let mut cases: Vec<std::path::PathBuf> = std::fs::read_dir(format!("{root}/tests/ui"))
-        .expect("tests/ui")
+    let folders = std::iter::once(String::new()).chain(one_change::BASES.map(|b| format!("/{b}")));
+    let mut cases: Vec<std::path::PathBuf> = folders
+        .flat_map(|f| std::fs::read_dir(format!("{root}/tests/ui{f}")).expect("tests/ui"))
         .map(|e| e.expect("a directory entry").path())
         .filter(|p| p.extension().is_some_and(|e| e == "stderr"))
         .collect();
