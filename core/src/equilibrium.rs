@@ -18,7 +18,7 @@
 //! there.
 
 use crate::energies::Energies;
-use crate::linearize::{consts, parts, seed};
+use crate::linearize::{Sparse, consts, parts, parts_lazy, seed};
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 /// V, dV/dq and d2V/dq2 at one configuration, and the force scale the tests of balance use.
@@ -78,7 +78,7 @@ pub fn potential<E: Energies>(e: &E, q: &[f64], support_vars: usize) -> Potentia
     let stretches: Vec<_> = e
         .stretches(&x, &u)
         .into_iter()
-        .map(|s| parts(s, n))
+        .map(|s| parts_lazy(s, n))
         .collect();
     written(
         parts(e.gravity(&x, &u), n),
@@ -94,7 +94,7 @@ pub fn potential<E: Energies>(e: &E, q: &[f64], support_vars: usize) -> Potentia
 pub(crate) fn written(
     gravity: (f64, DVector<f64>, DMatrix<f64>),
     k: &[f64],
-    stretches: &[(f64, DVector<f64>, DMatrix<f64>)],
+    stretches: &[Sparse],
 ) -> Potential {
     let (mut value, mut gradient, mut hessian) = gravity;
     let mut force_scale = gradient.abs();
@@ -103,7 +103,11 @@ pub(crate) fn written(
         let force = ki * s;
         value += 0.5 * ki * s * s;
         gradient += g * force;
-        hessian += (g * g.transpose()) * *ki + h * force;
+        // In place: a model with many coordinates has no room for a w x w temporary per spring.
+        hessian.ger(*ki, g, g, 1.0);
+        if let Some(h) = h {
+            hessian.zip_apply(h, |a, b| *a += force * b);
+        }
         force_scale = force_scale.zip_map(g, |m, gi| m.max((force * gi).abs()));
         spring_forces.push(force);
     }
@@ -209,6 +213,15 @@ pub fn unbalanced_forces(
         .collect()
 }
 
+/// The largest `|dV/dq_i|` relative to its coordinate's scale (as [`unbalanced_forces`]
+/// measures it).
+fn worst(p: &Potential) -> f64 {
+    unbalanced_forces(&p.gradient, &p.force_scale, 0.0)
+        .into_iter()
+        .map(|(_, _, r)| r)
+        .fold(0.0, f64::max)
+}
+
 fn finite(p: &Potential) -> bool {
     p.value.is_finite()
         && p.gradient.iter().all(|v| v.is_finite())
@@ -289,6 +302,25 @@ pub fn settle<E: Energies>(
             alpha *= 0.5;
         }
         match next {
+            // Within the claim's tolerance, a step that no longer halves the worst force
+            // is moving in rounding (a stretch of two long coordinates resolves its force
+            // only to about k eps |q|): balanced as well as the numbers resolve.
+            Some((trial, t))
+                if slope < 0.0
+                    && unbalanced(&t, CLAIM_TOLERANCE).is_none()
+                    && worst(&t) > 0.5 * worst(&p) =>
+            {
+                let (q, p) = if worst(&t) < worst(&p) {
+                    (trial, t)
+                } else {
+                    (q, p)
+                };
+                return Ok(Settled {
+                    q: q.as_slice().to_vec(),
+                    potential: p,
+                    iterations: iterations + 1,
+                });
+            }
             Some((trial, t)) if slope < 0.0 => (q, p) = (trial, t),
             // No step improves on rounding: balanced as well as the numbers resolve, which
             // is as well as a declared operating point must be.

@@ -112,6 +112,20 @@ pub(crate) fn parts(d: Dual2DVec64, n: usize) -> (f64, DVector<f64>, DMatrix<f64
     )
 }
 
+/// Value, gradient and, unless it is zero, Hessian of a seeded result: num-dual stores no
+/// second derivative for what is linear in the variables (a lumped model's stretches), and
+/// a dense zero over w variables is w^2 numbers that a large model has no room for.
+pub(crate) type Sparse = (f64, DVector<f64>, Option<DMatrix<f64>>);
+
+/// [`parts`], with the Hessian left out where num-dual holds none.
+pub(crate) fn parts_lazy(d: Dual2DVec64, n: usize) -> Sparse {
+    let hessian =
+        d.v2.0
+            .is_some()
+            .then(|| d.v2.unwrap_generic(Dyn(n), Dyn(n)));
+    (d.re, d.v1.unwrap_generic(U1, Dyn(n)).transpose(), hessian)
+}
+
 pub(crate) fn consts(v: &[f64]) -> Vec<Dual2DVec64> {
     v.iter().map(|&x| Dual2DVec64::from_re(x)).collect()
 }
@@ -146,7 +160,7 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
     let stretches: Vec<_> = e
         .stretches(qv, uv)
         .into_iter()
-        .map(|d| parts(d, w))
+        .map(|d| parts_lazy(d, w))
         .collect();
     let mut stretch_gradients = DMatrix::zeros(stretches.len(), n);
     for (i, (_, g, _)) in stretches.iter().enumerate() {

@@ -12,7 +12,7 @@
 //! run time evaluates.
 
 use crate::energies::{Energies, State};
-use crate::linearize::{parts, seed};
+use crate::linearize::{parts, parts_lazy, seed};
 use nalgebra::{DMatrix, DVector};
 
 /// The state of the equations of motion at one instant.
@@ -90,7 +90,7 @@ pub fn motion<E: Energies>(e: &E, x: &MotionState<'_>) -> Motion {
     let (_, gd, _) = parts(e.dissipation(&state), w);
     let mut gv = parts(e.gravity(q, u), w).1;
     for (k, st) in e.spring_constants().iter().zip(e.stretches(q, u)) {
-        let (sv, g, _) = parts(st, w);
+        let (sv, g, _) = parts_lazy(st, w);
         gv += g * (k * sv);
     }
     let (iq, iqd, iu, iud) = (0, n, 2 * n, 2 * n + s);

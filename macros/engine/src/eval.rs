@@ -43,6 +43,43 @@ pub fn eval<D: DualNum<Primitive = f64>>(
     params: &[f64],
     s: &State<'_, D>,
 ) -> Vec<Option<Val<D>>> {
+    eval_dropping(tape, need, None, params, s)
+}
+
+/// The values of `roots` alone. Every other node's value is dropped after its last use, so
+/// that what is alive at once stays small: a dual number over w variables holds a w x w
+/// Hessian, and a model with many coordinates has many such nodes.
+pub fn eval_roots<D: DualNum<Primitive = f64>>(
+    tape: &Tape,
+    roots: &[NodeId],
+    params: &[f64],
+    s: &State<'_, D>,
+) -> Vec<Option<Val<D>>> {
+    let need = tape.needed(roots);
+    let mut last_use: Vec<usize> = (0..tape.len()).collect();
+    for (i, op) in tape.ops().iter().enumerate() {
+        if need[i] {
+            for o in op.operands() {
+                last_use[o as usize] = i;
+            }
+        }
+    }
+    for &r in roots {
+        last_use[r as usize] = usize::MAX;
+    }
+    let vals = eval_dropping(tape, &need, Some(&last_use), params, s);
+    // Cloned, not taken: two roots can be one node (the tape shares equal expressions).
+    roots.iter().map(|&r| vals[r as usize].clone()).collect()
+}
+
+/// [`eval`], dropping each node's value once `last_use` says no later node reads it.
+fn eval_dropping<D: DualNum<Primitive = f64>>(
+    tape: &Tape,
+    need: &[bool],
+    last_use: Option<&[usize]>,
+    params: &[f64],
+    s: &State<'_, D>,
+) -> Vec<Option<Val<D>>> {
     let mut vals: Vec<Option<Val<D>>> = Vec::with_capacity(tape.len());
     for (i, op) in tape.ops().iter().enumerate() {
         if !need[i] {
@@ -93,6 +130,13 @@ pub fn eval<D: DualNum<Primitive = f64>>(
             Op::Powi(a, n) => unary(v(a), |x| x.powi(n), |d| d.powi(n)),
         };
         vals.push(Some(out));
+        if let Some(last) = last_use {
+            for o in op.operands() {
+                if last[o as usize] == i {
+                    vals[o as usize] = None;
+                }
+            }
+        }
     }
     vals
 }

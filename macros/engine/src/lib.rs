@@ -116,6 +116,11 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
             found.record(ci, cx);
             continue;
         };
+        if let Some(p) = too_large(&model) {
+            cx.push(p);
+            found.record(ci, cx);
+            continue;
+        }
         if let Err(d) = settle(&mut model) {
             cx.push(diagnostics::from_check(&model, d));
             found.record(ci, cx);
@@ -161,6 +166,32 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
         has_options: !ast.options.is_empty(),
         members: members.into_iter().map(|(_, m)| m).collect(),
     })
+}
+
+/// Coordinates and support variables (two per support) at most. The linearization's dual
+/// numbers and matrices are dense over them: memory grows as their square (about 65 MB for
+/// 500 coordinates) and time as their cube (about 9 s for 500 on a 2-core machine, so
+/// minutes near this limit); beyond it a model is refused before anything is allocated.
+pub const MAX_VARIABLES: usize = 2000;
+
+/// The refusal of a model with more than [`MAX_VARIABLES`], on the first coordinate past
+/// the limit (or the last one, when the supports take it past).
+fn too_large(model: &model::Model) -> Option<Problem> {
+    let (n, s) = (model.dof(), model.support_vars());
+    if n + s <= MAX_VARIABLES {
+        return None;
+    }
+    let culprit = &model.coords[MAX_VARIABLES.min(n - 1)].id;
+    let gb = ((n + s) as f64).powi(2) * 8.0 * 1e-9;
+    Some(Problem::new(
+        culprit.loc,
+        format!(
+            "the model is too large: {n} coordinates and {s} support variables, more than \
+             the {MAX_VARIABLES} one model may have (each dense matrix over them would take \
+             {gb:.2} GB, and the time grows as their cube)"
+        ),
+        Some("split the model, or model the chain with fewer, heavier segments"),
+    ))
 }
 
 /// Moves a settling model's operating point to the equilibrium of its potential as

@@ -3,7 +3,7 @@
 //! mass-and-stiffness assembly of [`humanvib_core::mass_stiffness`]), re-exported here, and
 //! the interpreter's energies ([`TapeEnergies`]) that the compiler linearizes.
 
-use crate::eval::{State, Val, eval};
+use crate::eval::{State, Val, eval_roots};
 use crate::model::Model;
 use crate::tape::NodeId;
 use num_dual::DualNum;
@@ -33,15 +33,9 @@ impl<'a> TapeEnergies<'a> {
     }
 
     fn run<D: DualNum<Primitive = f64>>(&self, roots: &[NodeId], s: &State<'_, D>) -> Vec<D> {
-        let need = self.model.tape.needed(roots);
-        let vals = eval(&self.model.tape, &need, &self.params, s);
-        roots
-            .iter()
-            .map(|&r| {
-                vals[r as usize]
-                    .clone()
-                    .map_or(D::from(0.0), Val::into_dual)
-            })
+        eval_roots(&self.model.tape, roots, &self.params, s)
+            .into_iter()
+            .map(|v| v.map_or(D::from(0.0), Val::into_dual))
             .collect()
     }
 

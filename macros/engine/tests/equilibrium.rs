@@ -2,7 +2,7 @@
 //! pretensioned string's lateral stiffness, masses slung and strung between pretensioned
 //! springs under gravity, a statically indeterminate beam sharing its load by its springs'
 //! natural lengths, and the errors for an operating point that is not an equilibrium and
-//! for a model that has none.
+//! for a model that has none; a tower of 500 masses, and a model too large to linearize.
 
 use humanvib_engine::{Compiled, compile_text};
 
@@ -276,6 +276,17 @@ fn a_model_without_an_equilibrium_is_refused_naming_the_coordinate() {
 fn a_long_chain_under_gravity_settles_and_is_sound() {
     let n = 150;
     let (m, k, g) = (1.0, 1e5, 9.81);
+    let text = tower(n);
+    let c = compiled(&text);
+    let f = &c.linearization.spring_forces;
+    near("bottom spring", f[0], -(n as f64) * m * g, m * g);
+    near("top spring", f[n - 1], -m * g, m * g);
+    let sink: f64 = (1..=n).map(|j| (n - j + 1) as f64 * m * g / k).sum();
+    near("the top sinks", c.model.q0[n - 1], -sink, sink);
+}
+
+/// A tower of `n` masses `m = 1 kg` on springs `k = 100 kN/m`, the first on the floor.
+fn tower(n: usize) -> String {
     let coords: Vec<String> = (1..=n).map(|i| format!("z{i}")).collect();
     let bodies: Vec<String> = (1..=n)
         .map(|i| format!("b{i}: point(m) at (0 m, z{i});"))
@@ -290,17 +301,54 @@ fn a_long_chain_under_gravity_settles_and_is_sound() {
             format!("k{i}: b{i}.z - {below}, stiffness k;")
         })
         .collect();
-    let text = format!(
+    format!(
         "pub model Tower {{ parameters {{ m = 1 kg; k = 100 kN/m; }} gravity 9.81 m/s^2 along -z; \
          coordinates {{ {} }} supports {{ floor }} bodies {{ {} }} springs {{ {} }} }}",
         coords.join(", "),
         bodies.join(" "),
         springs.join(" ")
+    )
+}
+
+/// A tower of 500 masses (issue: once refused by rounding, and 3 GB of memory): it settles
+/// where each spring carries the weights above it, z_i = -sum_{j<=i} (n - j + 1) m g / k,
+/// and its matrices are the chain's: M = m I, K = k tridiag(-1, 2, -1) with k at the top.
+#[test]
+fn a_tower_of_500_masses_settles_and_has_the_chains_matrices() {
+    let n = 500;
+    let (m, k, g) = (1.0, 1e5, 9.81);
+    let c = compiled(&tower(n));
+    let mut z = 0.0;
+    for i in 1..=n {
+        z -= (n - i + 1) as f64 * m * g / k;
+        near(&format!("z{i}"), c.model.q0[i - 1], z, 1.0);
+    }
+    let (mass, stiffness) = (&c.linearization.mass, &c.linearization.stiffness);
+    for i in 0..n {
+        for j in 0..n {
+            let want_m = if i == j { m } else { 0.0 };
+            let want_k = match (i, j) {
+                _ if i == j && i == n - 1 => k,
+                _ if i == j => 2.0 * k,
+                _ if i.abs_diff(j) == 1 => -k,
+                _ => 0.0,
+            };
+            near(&format!("M[{i},{j}]"), mass[(i, j)], want_m, m);
+            near(&format!("K[{i},{j}]"), stiffness[(i, j)], want_k, k);
+        }
+    }
+}
+
+/// A model with more coordinates and support variables than the linearization holds is
+/// refused, naming the limit, before any dense matrix over them is made.
+#[test]
+fn a_model_too_large_is_refused_before_it_is_linearized() {
+    let n = humanvib_engine::MAX_VARIABLES;
+    let e = errors(&tower(n));
+    assert!(
+        e.iter().any(|m| m.contains("the model is too large")
+            && m.contains(&format!("{n} coordinates and 2 support variables"))
+            && m.contains(&format!("more than the {n}"))),
+        "{e:?}"
     );
-    let c = compiled(&text);
-    let f = &c.linearization.spring_forces;
-    near("bottom spring", f[0], -(n as f64) * m * g, m * g);
-    near("top spring", f[n - 1], -m * g, m * g);
-    let sink: f64 = (1..=n).map(|j| (n - j + 1) as f64 * m * g / k).sum();
-    near("the top sinks", c.model.q0[n - 1], -sink, sink);
 }
