@@ -144,6 +144,8 @@ impl Cli {
 /// What `humanvib` does without a subcommand. The one place that decides it.
 pub fn default_command() -> Command {
     Command::Report(ReportArgs {
+        names: Vec::new(),
+        measured: Vec::new(),
         out: PathBuf::from(DEFAULT_REPORT_DIR),
     })
 }
@@ -151,7 +153,9 @@ pub fn default_command() -> Command {
 /// A subcommand of `humanvib`.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Write the HTML report of every built-in model into a directory (the default)
+    /// Write the HTML report of the models named (every built-in model without names) into a
+    /// directory (the default command)
+    #[command(after_help = known_models_help())]
     Report(ReportArgs),
     /// Every built-in model: coordinates, natural frequencies and mode shapes, as text
     ///
@@ -192,6 +196,15 @@ pub enum Command {
 /// Options of `humanvib report`.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
+    /// The models to report on: built-in models (`humanvib list`) or model files
+    /// `FILE.hvm` (`FILE.hvm:VARIANT` for one variant of a file that declares several);
+    /// without any, every built-in model
+    #[arg(value_name = "NAME")]
+    pub names: Vec<String>,
+    /// Measured data to overlay on the plots of its quantity (apparent mass,
+    /// transmissibility or impedance, told by the file's unit); repeatable
+    #[arg(long, value_name = "FILE.csv")]
+    pub measured: Vec<PathBuf>,
     /// The directory to write the report into (created if missing)
     #[arg(long, value_name = "DIR", default_value = DEFAULT_REPORT_DIR)]
     pub out: PathBuf,

@@ -331,3 +331,99 @@ fn headless_chromium_renders_the_page_without_console_errors() {
         .len();
     assert!(size > 10_000, "the screenshot has content ({size} bytes)");
 }
+
+/// A user model file the report is asked for: two masses stacked on springs over a shaker
+/// table, M = diag(10, 5) kg, K = [[60, -20], [-20, 20]] kN/m, whose eigenvalues
+/// det(K - w^2 M) = 0 are w^2 = 2000 and 8000 s^-2 by hand: 7.118 and 14.235 Hz.
+const TWO_MASS: &str = "\
+/// Two masses on springs over a shaker table.
+#[name = \"two-mass-test\"]
+pub model TwoMass {
+    parameters { m1 = 10 kg; m2 = 5 kg; }
+    gravity 9.81 m/s^2 along -z;
+    coordinates { z1, z2 }
+    supports { table }
+    bodies {
+        lower: point(m1) at (0 m, z1);
+        upper: point(m2) at (0 m, z2);
+    }
+    springs {
+        k1: lower.z - table.z, stiffness 40 kN/m;
+        k2: upper.z - lower.z, stiffness 20 kN/m;
+    }
+    outputs { top_z: upper.z; }
+}
+";
+
+/// Writes the two-mass model file into `dir` and returns its path.
+fn two_mass_file(dir: &Path) -> PathBuf {
+    let path = dir.join("two-mass.hvm");
+    fs::write(&path, TWO_MASS).unwrap();
+    path
+}
+
+#[test]
+fn named_models_and_a_model_file_get_a_page_of_their_own() {
+    let dir = scratch("named");
+    let file = two_mass_file(&dir);
+    let target = dir.join("out");
+    let out = humanvib(
+        &[
+            "report",
+            file.to_str().unwrap(),
+            "fairley-griffin-1989",
+            "--out",
+            target.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), 3, "two summary lines and the path: {stdout}");
+    let (w1, w2) = (2000f64.sqrt(), 8000f64.sqrt());
+    let tau = std::f64::consts::TAU;
+    assert_eq!(
+        lines[0],
+        format!("two-mass-test: 2 dof, {:.2}, {:.2} Hz", w1 / tau, w2 / tau)
+    );
+    assert!(
+        lines[1].starts_with("fairley-griffin-1989: 1 dof"),
+        "{}",
+        lines[1]
+    );
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    let s = section(&html, "two-mass-test");
+    assert!(s.contains("Two masses on springs over a shaker table."));
+    assert_eq!(s.matches("<figure class=\"mode\">").count(), 2);
+    assert!(s.contains(&format!("{:.3}", w2 / tau)), "the second mode");
+    section(&html, "fairley-griffin-1989");
+    assert_eq!(
+        html.matches("<section class=\"model\"").count(),
+        2,
+        "only those"
+    );
+    assert!(!html.contains("id=\"validation\""), "no thesis validation");
+}
+
+#[test]
+fn an_unknown_model_or_a_bad_file_exits_2_naming_it_and_writes_nothing() {
+    let dir = scratch("bad-names");
+    let bad = dir.join("bad.hvm");
+    fs::write(&bad, "model {\n").unwrap();
+    let good = two_mass_file(&dir);
+    for (name, named) in [
+        ("no-such-model", "no-such-model".to_string()),
+        (bad.to_str().unwrap(), "bad.hvm:1:".to_string()),
+    ] {
+        let target = dir.join("out");
+        let out = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+            .args(["report", good.to_str().unwrap(), name, "--out"])
+            .arg(&target)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(&named), "{name}: {stderr}");
+        assert!(!target.exists(), "{name}: nothing is written");
+    }
+}

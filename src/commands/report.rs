@@ -1,16 +1,42 @@
-//! `humanvib report [--out DIR]`: the HTML report, the default command.
+//! `humanvib report [NAME ...] [--measured FILE.csv ...] [--out DIR]`: the HTML report, the
+//! default command.
 
 use std::io::Write;
 
 use crate::args::ReportArgs;
 use crate::error::CliError;
-use crate::html_report::write_report;
+use crate::html_report::{Report, write_report};
+use crate::lookup::lookup;
 use crate::options::Options;
 
 /// Writes the report, then prints its summary lines (unless `--quiet`) and its path last.
+/// Every model is looked up before anything is written: an unknown name or a bad model file
+/// is an error naming it, and no page is written.
 pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
-    let summary =
-        write_report(&args.out, options.quiet).map_err(|e| CliError::Failed(e.to_string()))?;
+    let report = if args.names.is_empty() {
+        Report::builtin()
+    } else {
+        let mut models = Vec::with_capacity(args.names.len());
+        for name in &args.names {
+            let model = lookup(name)?;
+            let model_name = model.info().name;
+            if models
+                .iter()
+                .any(|m: &&'static dyn humanvib::Model| m.info().name == model_name)
+            {
+                return Err(CliError::Usage(format!(
+                    "the model `{model_name}` is named twice (`{name}`): each model once"
+                )));
+            }
+            models.push(model);
+        }
+        Report {
+            models,
+            builtin: false,
+        }
+    };
+    let summary = write_report(&args.out, &report, options.quiet)
+        .map_err(|e| CliError::Failed(e.to_string()))?;
     if !options.quiet {
         for line in &summary.lines {
             writeln!(out, "{line}")?;

@@ -72,3 +72,20 @@ from the seat (alone, and with the backrest) and from the floor, moving vertical
 last section compares the \
 anthropometric chain's springs, masses and frequencies with the thesis's tables and lists \
 where the thesis contradicts itself.</p>\n";
+
+/// The introduction of a page about the models named on the command line.
+pub fn chosen_introduction(models: &[&'static dyn humanvib::Model]) -> String {
+    let names: Vec<String> = models
+        .iter()
+        .map(|m| format!("<code>{}</code>", super::markup::escape(m.info().name)))
+        .collect();
+    format!(
+        "<p>This page describes the models named on the command line: {}. For each model: \
+         its description; a diagram (masses as circles, springs as zigzags, dampers as \
+         dashpots, supports as hatched lines; positions are schematic); its natural \
+         frequencies; its mode shapes (at rest in grey, displaced by the mode in red, the \
+         displacement scaled for visibility); and, where it has a support, its frequency \
+         responses under vertical support motion.</p>\n",
+        names.join(", ")
+    )
+}
