@@ -65,6 +65,22 @@ fn svgs(html: &str) -> Vec<&str> {
     found
 }
 
+/// The texts of an SVG document, trimmed.
+fn svg_texts(doc: &roxmltree::Document) -> Vec<String> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| n.text().unwrap_or("").trim().to_string())
+        .collect()
+}
+
+/// The SVG documents of one figure class in `html` (`transmissibility`, `apparent-mass`).
+fn figure_svgs<'a>(html: &'a str, class: &str) -> Vec<&'a str> {
+    let open = format!("<figure class=\"{class}\">");
+    html.match_indices(&open)
+        .filter_map(|(i, _)| svgs(&html[i..]).first().copied())
+        .collect()
+}
+
 /// The model's section of the page.
 fn section<'a>(html: &'a str, name: &str) -> &'a str {
     let open = format!("data-model=\"{name}\"");
@@ -131,17 +147,22 @@ fn report_writes_a_page_with_a_section_per_model() {
         );
         let modes = model.linear_system().modes().unwrap();
         assert!(table.contains(&format!("{:.3}", modes.modes[0].frequency_hz)));
-        let plotted = info.outputs.contains(&"head_z")
-            && (info.supports.contains(&"seat") || info.supports.contains(&"floor"));
+        let vertical = info.outputs.iter().any(|o| o.ends_with("_z"));
+        let supported = !info.supports.is_empty();
         assert_eq!(
             s.contains("<figure class=\"transmissibility\">"),
-            plotted,
+            vertical && supported,
             "{name}: transmissibility plot"
         );
-        if plotted && info.supports.contains(&"seat") {
-            assert!(s.contains("seat to head"), "{name}: seat curve");
+        assert_eq!(
+            s.contains("<figure class=\"apparent-mass\">"),
+            supported,
+            "{name}: apparent-mass plot"
+        );
+        if vertical && info.supports.contains(&"seat") {
+            assert!(s.contains("seat to "), "{name}: seat curve");
         }
-        if plotted && info.supports.contains(&"floor") {
+        if info.outputs.contains(&"head_z") && info.supports.contains(&"floor") {
             assert!(s.contains("foot (floor) to head"), "{name}: floor curve");
         }
     }
@@ -193,14 +214,27 @@ fn every_inline_svg_is_well_formed_xml() {
         assert!(root.attribute("viewBox").is_some(), "SVG {i} has a viewBox");
         assert!(root.descendants().count() > 3, "SVG {i} draws something");
     }
-    // The transmissibility plots draw curves: long polylines or paths.
+    // The response plots draw curves, long polylines or paths, under a title naming the
+    // damping, on a frequency axis labelled at 1, 2 and 5 of each decade.
     let plots: Vec<&&str> = all
         .iter()
-        .filter(|s| s.contains("transmissibility |head_z"))
+        .filter(|s| s.contains("transmissibility |") || s.contains("apparent mass |F / a|"))
         .collect();
-    assert!(!plots.is_empty());
+    assert!(
+        plots.len() >= 2 * humanvib_models::builtin().len() - 4,
+        "{}",
+        plots.len()
+    );
     for p in plots {
         let doc = roxmltree::Document::parse(p).unwrap();
+        let texts = svg_texts(&doc);
+        assert!(
+            texts.iter().any(|t| t.starts_with("damping: ")),
+            "the title names the damping: {texts:?}"
+        );
+        for tick in ["0.5", "1", "2", "5", "10", "20", "50"] {
+            assert!(texts.iter().any(|t| t == tick), "tick {tick}: {texts:?}");
+        }
         let longest = doc
             .descendants()
             .filter_map(|n| n.attribute("points").or_else(|| n.attribute("d")))
@@ -426,4 +460,71 @@ fn an_unknown_model_or_a_bad_file_exits_2_naming_it_and_writes_nothing() {
         assert!(stderr.contains(&named), "{name}: {stderr}");
         assert!(!target.exists(), "{name}: nothing is written");
     }
+}
+
+#[test]
+fn the_plots_name_the_damping_as_frf_does_and_fairley_griffin_gets_its_apparent_mass() {
+    let dir = scratch("responses");
+    let target = dir.join("out");
+    let names = [
+        "seated-lumped-backrest-damped",
+        "fairley-griffin-1989",
+        "thesis-9dof",
+    ];
+    let mut args = vec!["report"];
+    args.extend(names);
+    args.extend(["--out", target.to_str().unwrap()]);
+    humanvib(&args, &dir);
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    for name in names {
+        let s = section(&html, name);
+        // frf's damping label for this model, from frf itself.
+        let frf = humanvib(
+            &[
+                "frf",
+                name,
+                "--input",
+                "seat",
+                "--quantity",
+                "apparent-mass",
+                "--json",
+            ],
+            &dir,
+        );
+        let json: serde_json::Value = serde_json::from_slice(&frf.stdout).unwrap();
+        let label = json["damping_label"].as_str().unwrap();
+        for class in ["transmissibility", "apparent-mass"] {
+            let svg = figure_svgs(s, class);
+            assert_eq!(svg.len(), 1, "{name}: one {class} plot");
+            let doc = roxmltree::Document::parse(svg[0]).unwrap();
+            let texts = svg_texts(&doc);
+            let expected = if name == "thesis-9dof" {
+                assert!(label.starts_with("none"), "{label}");
+                "damping: 5 % modal damping added (the model has no dampers)".to_string()
+            } else {
+                format!("damping: {label}")
+            };
+            assert!(texts.contains(&expected), "{name} {class}: {texts:?}");
+            assert!(
+                texts.iter().any(|t| t == "phase (degrees)"),
+                "{name}: phase"
+            );
+        }
+    }
+    // Fairley and Griffin: a mass m_s on a spring and a damper (5 Hz, zeta 0.475) and a rigid
+    // mass m_r on the seat: M(w) = m_r + m_s (1 + 2 i zeta r) / (1 - r^2 + 2 i zeta r),
+    // r = f / 5 Hz; at 0.5 Hz, the plot's first frequency:
+    let (m_s, m_r, zeta, r): (f64, f64, f64, f64) = (45.6, 6.0, 0.475, 0.5 / 5.0);
+    let (a, b) = (1.0, 2.0 * zeta * r);
+    let (c, d) = (1.0 - r * r, 2.0 * zeta * r);
+    let den = c * c + d * d;
+    let (re, im) = ((a * c + b * d) / den, (b * c - a * d) / den);
+    let low = ((m_r + m_s * re).powi(2) + (m_s * im).powi(2)).sqrt();
+    let fg = section(&html, "fairley-griffin-1989");
+    assert!(fg.contains(&format!("seat {low:.2} kg")), "{low:.2} kg");
+    assert!(!fg.contains("No transmissibility plot"));
+    assert!(
+        fg.contains("dashpots: the dampers (c)"),
+        "the dashpot named"
+    );
 }

@@ -33,6 +33,7 @@ pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<
         Report {
             models,
             builtin: false,
+            measured: Default::default(),
         }
     };
     let summary = write_report(&args.out, &report, options.quiet)

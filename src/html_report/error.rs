@@ -22,8 +22,8 @@ pub(super) enum ErrorKind {
         model: &'static str,
         source: ModalError,
     },
-    /// A model's transmissibility could not be computed or drawn.
-    #[error("the transmissibility of `{model}` could not be computed: {message}")]
+    /// A model's frequency responses could not be computed or drawn.
+    #[error("the frequency response of `{model}` could not be computed: {message}")]
     Plot {
         model: &'static str,
         message: String,

@@ -10,6 +10,8 @@ mod markup;
 mod model_section;
 mod page_text;
 mod plot;
+mod response_section;
+mod responses;
 mod thesis;
 
 use std::fmt::Write as _;
@@ -22,6 +24,7 @@ use error::{ErrorKind, ReportError};
 use markup::{anchor, escape};
 use model_section::model_page;
 use page_text::{HEAD, INTRODUCTION};
+pub use response_section::Measured;
 
 /// What [`write_report`] wrote: the page's path and one summary line per model.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -40,6 +43,8 @@ pub struct Report {
     /// Whether these are the built-in models (no names given): the page then says so and
     /// ends with the validation of the anthropometric chain.
     pub builtin: bool,
+    /// Measured points to overlay on the plots of their quantity.
+    pub measured: Measured,
 }
 
 impl Report {
@@ -48,6 +53,7 @@ impl Report {
         Report {
             models: humanvib_models::builtin(),
             builtin: true,
+            measured: Measured::default(),
         }
     }
 }
@@ -86,7 +92,7 @@ fn render(report: &Report) -> Result<(String, Vec<String>), ReportError> {
     let pages = report
         .models
         .iter()
-        .map(|m| model_page(*m))
+        .map(|m| model_page(*m, &report.measured))
         .collect::<Result<Vec<_>, _>>()?;
     let mut s = String::with_capacity(1 << 20);
     s.push_str(HEAD);

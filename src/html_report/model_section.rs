@@ -1,5 +1,5 @@
 //! One model's section of the page: description, diagram and facts, natural frequencies
-//! beside the thesis's, mode-shape pictures and the transmissibility plot.
+//! beside the thesis's, mode-shape pictures and the frequency responses.
 
 use std::fmt::Write as _;
 
@@ -9,7 +9,8 @@ use humanvib::{CoordinateKind, LinearSystem, Model, ModelInfo};
 use super::error::{ErrorKind, ReportError};
 use super::figure::Figure;
 use super::markup::{anchor, escape};
-use super::plot::{self, Plot};
+use super::response_section::{Measured, responses_html};
+use super::responses::is_damped;
 use super::thesis;
 
 /// How many natural frequencies a summary line shows.
@@ -26,7 +27,10 @@ pub struct ModelPage {
 }
 
 /// A model's section and summary line.
-pub fn model_page(model: &'static dyn Model) -> Result<ModelPage, ReportError> {
+pub fn model_page(
+    model: &'static dyn Model,
+    measured: &Measured,
+) -> Result<ModelPage, ReportError> {
     let info = model.info();
     let system = model.linear_system();
     let modes = system.modes().map_err(|source| {
@@ -36,13 +40,12 @@ pub fn model_page(model: &'static dyn Model) -> Result<ModelPage, ReportError> {
         })
     })?;
     let figure = Figure::new(&model.describe());
-    let plot = plot::transmissibility(&system, &format!("{}: head_z transmissibility", info.name))
-        .map_err(|message| {
-            ReportError(ErrorKind::Plot {
-                model: info.name,
-                message,
-            })
-        })?;
+    let responses = responses_html(model, &system, measured).map_err(|message| {
+        ReportError(ErrorKind::Plot {
+            model: info.name,
+            message,
+        })
+    })?;
 
     let mut s = String::new();
     let _ = writeln!(
@@ -61,11 +64,7 @@ pub fn model_page(model: &'static dyn Model) -> Result<ModelPage, ReportError> {
     s.push_str("<h3>Natural frequencies</h3>\n");
     s.push_str(&frequency_table(info.name, &modes));
     s.push_str(&mode_pictures(info, &system, &figure, &modes));
-    s.push_str("<h3>Transmissibility</h3>\n");
-    s.push_str(&match plot {
-        Some(plot) => transmissibility_figure(info, &plot),
-        None => no_transmissibility(info),
-    });
+    s.push_str(&responses);
     s.push_str("</section>\n");
     Ok(ModelPage {
         name: info.name,
@@ -90,8 +89,13 @@ fn overview(info: &ModelInfo, system: &LinearSystem, figure: &Figure) -> String 
     } else {
         "The model in the sagittal plane (x forward, z up). Circles: masses; zigzags: springs"
     });
-    if figure.has_dampers() {
-        caption.push_str("; dashpots: dampers beside the springs");
+    let dampers = figure.damper_names();
+    if !dampers.is_empty() {
+        let _ = write!(
+            caption,
+            "; dashpots: the dampers ({}), beside the springs they share their ends with",
+            dampers.join(", ")
+        );
     }
     caption.push_str("; hatched lines: the supports.");
     let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
@@ -122,67 +126,6 @@ fn mode_pictures(
     }
     s.push_str("</div>\n");
     s
-}
-
-/// The transmissibility plot with a caption saying what it shows and where it peaks.
-fn transmissibility_figure(info: &ModelInfo, plot: &Plot) -> String {
-    let mut s = String::from("<figure class=\"transmissibility\">");
-    s.push_str(&plot.svg);
-    let mut caption = format!(
-        "Transmissibility of head_z (vertical head motion over vertical support \
-         motion): {}; logarithmic axes, 0.5-80 Hz. ",
-        plot.curves.join(", ")
-    );
-    if plot.curves.contains(&"seat to head") && info.supports.contains(&"backrest") {
-        caption.push_str(
-            "Seat to head moves the seat alone, the backrest held still (so it stays \
-             below 1 at low frequency); seat and backrest to head moves both together. ",
-        );
-    }
-    for label in &plot.zero {
-        let why = if info.springs.contains(&"k21") {
-            ": the legs join the pelvis only fore-and-aft (k21)"
-        } else {
-            ""
-        };
-        let _ = write!(
-            caption,
-            "{label}: zero at every frequency, not drawn (vertical motion of that \
-             support does not reach head_z in this model{why}). "
-        );
-    }
-    if plot.added_damping {
-        let _ = write!(
-            caption,
-            "The model is undamped: a light modal damping of {} % in every mode is \
-             added for this plot (not part of the model). ",
-            plot::ADDED_DAMPING * 100.0
-        );
-    } else {
-        caption.push_str("With the model's own dampers. ");
-    }
-    let peaks: Vec<String> = plot
-        .peaks
-        .iter()
-        .map(|(label, m, f)| format!("{label} {m:.2} at {f:.1} Hz"))
-        .collect();
-    let _ = write!(caption, "Peaks: {}.", peaks.join(", "));
-    let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
-    s
-}
-
-/// Why the model has no transmissibility plot.
-fn no_transmissibility(info: &ModelInfo) -> String {
-    let reason = if info.outputs.contains(&plot::OUTPUT) {
-        "neither a seat nor a floor support".to_string()
-    } else {
-        format!(
-            "no <code>{}</code> output (its outputs: {})",
-            plot::OUTPUT,
-            escape(&info.outputs.join(", "))
-        )
-    };
-    format!("<p class=\"note\">No transmissibility plot: the model has {reason}.</p>\n")
 }
 
 /// The summary line: name, number of coordinates, the first natural frequencies.
@@ -236,7 +179,7 @@ fn facts(system: &LinearSystem) -> String {
         ("outputs", list(info.outputs)),
         (
             "damping",
-            if plot::is_damped(system) {
+            if is_damped(system) {
                 "declared by the model".to_string()
             } else {
                 "none (undamped)".to_string()

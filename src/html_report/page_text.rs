@@ -36,6 +36,8 @@ figcaption { font-size: 0.85em; color: #555; max-width: 640px; }
 .modes figure { border: 1px solid #e4e4e4; border-radius: 4px; padding: 2px; background: #fff; }
 .modes figcaption { text-align: center; }
 svg { max-width: 100%; height: auto; }
+.responses { display: grid; grid-template-columns: repeat(auto-fit, minmax(520px, 1fr)); gap: 1em; }
+.responses figcaption { max-width: none; }
 svg text { font-family: "DejaVu Sans", Arial, sans-serif; }
 svg .mass { fill: #4a78a8; stroke: #1f3b5a; stroke-width: 1.5; }
 svg .rest { fill: #ddd; stroke: #bbb; }
@@ -67,8 +69,12 @@ dashpots, supports as hatched lines; positions are schematic); its natural frequ
 the thesis's printed values beside them where the thesis gives them; its mode shapes (the \
 stick figure at rest in grey, displaced by the mode in red: x coordinates move bodies \
 horizontally, z vertically, angles rotate the arms; the displacement is scaled for \
-visibility); and the transmissibility of the head's vertical motion (<code>head_z</code>) \
-from the seat (alone, and with the backrest) and from the floor, moving vertically. The \
+visibility); and its frequency responses under vertical motion of its supports, modulus and \
+phase: the transmissibility of the head's vertical motion (<code>head_z</code>, or the \
+model's vertical output) from the seat (alone, and with the backrest) and from the floor, \
+beside the apparent mass at those supports. Each plot's title names the damping it is \
+computed with: the model's own dampers, or, for an undamped model, a light modal damping of \
+5 % added for the plot (<code>humanvib frf</code> adds none unless asked). The \
 last section compares the \
 anthropometric chain's springs, masses and frequencies with the thesis's tables and lists \
 where the thesis contradicts itself.</p>\n";

@@ -95,9 +95,9 @@ impl Figure {
         }
     }
 
-    /// Whether the model has dampers.
-    pub fn has_dampers(&self) -> bool {
-        !self.d.dampers.is_empty()
+    /// The names of the model's dampers, each drawn as a dashpot.
+    pub fn damper_names(&self) -> Vec<&str> {
+        self.d.dampers.iter().map(|c| c.name.as_str()).collect()
     }
 
     /// The element's description (its spring's, else its damper's).

@@ -1,0 +1,184 @@
+//! A model's frequency-response figures: the transmissibility beside the apparent mass, each
+//! modulus and phase, captioned with what they show, where they peak and the damping used.
+
+use std::fmt::Write as _;
+
+use humanvib::{LinearSystem, Model, ModelInfo};
+
+use super::markup::escape;
+use super::plot::{self, Chart, Curve, Points};
+use super::responses::{self, ADDED_DAMPING, F_MAX, F_MIN, PlotDamping, Responses};
+
+/// The section's HTML: its heading, then the figures or why there are none.
+pub fn responses_html(
+    model: &dyn Model,
+    system: &LinearSystem,
+    measured: &Measured,
+) -> Result<String, String> {
+    let info = model.info();
+    let mut s = String::from("<h3>Frequency response</h3>\n");
+    let Some(r) = responses::responses(model, system)? else {
+        s.push_str(
+            "<p class=\"note\">No frequency response: the model has no support to move.</p>\n",
+        );
+        return Ok(s);
+    };
+    s.push_str("<div class=\"responses\">\n");
+    match r.output {
+        Some(output) if !r.transmissibility.is_empty() || !r.zero.is_empty() => {
+            s.push_str(&transmissibility_figure(info, output, &r, measured)?);
+        }
+        _ => {
+            let _ = writeln!(
+                s,
+                "<p class=\"note\">No transmissibility plot: the model has no vertical output \
+                 (<code>head_z</code> or a name ending in <code>_z</code>; its outputs: {}).</p>",
+                escape(&list(info.outputs))
+            );
+        }
+    }
+    s.push_str(&apparent_mass_figure(info, &r, measured)?);
+    s.push_str("</div>\n");
+    Ok(s)
+}
+
+/// Measured points to overlay, by quantity.
+#[derive(Default)]
+pub struct Measured {
+    /// Transmissibility sets (a ratio).
+    pub transmissibility: Vec<Points>,
+    /// Apparent-mass sets (kg).
+    pub apparent_mass: Vec<Points>,
+}
+
+/// The transmissibility plot and its caption.
+fn transmissibility_figure(
+    info: &ModelInfo,
+    output: &str,
+    r: &Responses,
+    measured: &Measured,
+) -> Result<String, String> {
+    let mut s = String::from("<figure class=\"transmissibility\">");
+    if !r.transmissibility.is_empty() {
+        s.push_str(&plot::svg(&Chart {
+            title: &format!("{}: {output} transmissibility", info.name),
+            damping: &r.damping.label,
+            modulus: &format!("transmissibility |{output} / support_z|"),
+            curves: &r.transmissibility,
+            measured: &measured.transmissibility,
+        })?);
+    }
+    let labels: Vec<&str> = r
+        .transmissibility
+        .iter()
+        .map(|c| c.label.as_str())
+        .collect();
+    let mut caption = format!(
+        "Transmissibility of {output} (its vertical motion over the vertical motion of the \
+         supports named), modulus and phase (positive: a lead): {}; logarithmic frequency \
+         axis, {F_MIN}-{F_MAX} Hz. ",
+        labels.join(", ")
+    );
+    if labels.iter().any(|l| l.starts_with("seat to")) && info.supports.contains(&"backrest") {
+        caption.push_str(
+            "Seat to head moves the seat alone, the backrest held still (so it stays \
+             below 1 at low frequency); seat and backrest to head moves both together. ",
+        );
+    }
+    for label in &r.zero {
+        let why = if info.springs.contains(&"k21") {
+            ": the legs join the pelvis only fore-and-aft (k21)"
+        } else {
+            ""
+        };
+        let _ = write!(
+            caption,
+            "{label}: zero at every frequency, not drawn (vertical motion of that \
+             support does not reach {output} in this model{why}). "
+        );
+    }
+    caption.push_str(&damping_words(&r.damping));
+    caption.push_str(&peaks(&r.transmissibility, ""));
+    let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
+    Ok(s)
+}
+
+/// The apparent-mass plot and its caption.
+fn apparent_mass_figure(
+    info: &ModelInfo,
+    r: &Responses,
+    measured: &Measured,
+) -> Result<String, String> {
+    let mut s = String::from("<figure class=\"apparent-mass\">");
+    s.push_str(&plot::svg(&Chart {
+        title: &format!("{}: apparent mass", info.name),
+        damping: &r.damping.label,
+        modulus: "apparent mass |F / a| (kg)",
+        curves: &r.apparent_mass,
+        measured: &measured.apparent_mass,
+    })?);
+    let low: Vec<String> = r
+        .apparent_mass
+        .iter()
+        .map(|c| format!("{} {:.2} kg", c.label, c.modulus[0]))
+        .collect();
+    let mut caption = format!(
+        "Apparent mass: the total vertical force the moving supports exert on the body over \
+         their vertical acceleration, modulus (kg) and phase (positive: a lead); supports \
+         moving: {}; logarithmic frequency axis, {F_MIN}-{F_MAX} Hz. At {F_MIN} Hz (near the \
+         mass the supports carry): {}. ",
+        r.apparent_mass
+            .iter()
+            .map(|c| c.label.as_str())
+            .collect::<Vec<_>>()
+            .join("; "),
+        low.join(", ")
+    );
+    if info.supports.contains(&"backrest") && info.supports.contains(&"seat") {
+        caption.push_str(
+            "The seat alone (the backrest held still) is not shown: its force is mostly the \
+             backrest springs' resisting the seat's motion, not the body's apparent mass. ",
+        );
+    }
+    caption.push_str(&damping_words(&r.damping));
+    caption.push_str(&peaks(&r.apparent_mass, " kg"));
+    let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
+    Ok(s)
+}
+
+/// The damping in a caption's words.
+fn damping_words(d: &PlotDamping) -> String {
+    if d.added {
+        format!(
+            "The model is undamped: a light modal damping of {} % in every mode is added for \
+             this plot (not part of the model; humanvib frf adds none by default). ",
+            ADDED_DAMPING * 100.0
+        )
+    } else {
+        format!("With {}. ", d.label)
+    }
+}
+
+/// Each curve's peak, `Peaks: LABEL M at F Hz, ...`.
+fn peaks(curves: &[Curve], unit: &str) -> String {
+    if curves.is_empty() {
+        return String::new();
+    }
+    let peaks: Vec<String> = curves
+        .iter()
+        .map(|c| {
+            let (m, f) = responses::peak(c);
+            format!("{} {m:.2}{unit} at {f:.1} Hz", c.label)
+        })
+        .collect();
+    format!("Peaks: {}.", peaks.join(", "))
+}
+
+/// Items joined by commas, or `none`.
+fn list(items: &[&str]) -> String {
+    if items.is_empty() {
+        "none".to_string()
+    } else {
+        items.join(", ")
+    }
+}
