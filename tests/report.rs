@@ -528,3 +528,102 @@ fn the_plots_name_the_damping_as_frf_does_and_fairley_griffin_gets_its_apparent_
         "the dashpot named"
     );
 }
+
+/// Writes measured data into `dir`: the same apparent mass, M = 60 kg at 2 Hz (phase 0) and
+/// 30 kg at 8 Hz (phase -60 degrees), once as an apparent mass and once as the impedance
+/// Z = i w M (|Z| = 2 pi f |M|, phase 90 degrees more). Returns both paths.
+fn measured_files(dir: &Path) -> (PathBuf, PathBuf) {
+    let tau = std::f64::consts::TAU;
+    let am = dir.join("am.csv");
+    fs::write(
+        &am,
+        "# two points\nfrequency_hz,modulus_kg,phase_deg,sd_kg\n2,60,0,4\n8,30,-60,3\n",
+    )
+    .unwrap();
+    let imp = dir.join("imp.csv");
+    fs::write(
+        &imp,
+        format!(
+            "frequency_hz,modulus_N_s_per_m,phase_deg\n2,{},90\n8,{},30\n",
+            60.0 * tau * 2.0,
+            30.0 * tau * 8.0
+        ),
+    )
+    .unwrap();
+    (am, imp)
+}
+
+/// The centres of an SVG's circles, grouped by their fill.
+fn circles_by_fill(svg: &str) -> std::collections::BTreeMap<String, Vec<(String, String)>> {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    let mut by_fill = std::collections::BTreeMap::<String, Vec<(String, String)>>::new();
+    for n in doc.descendants().filter(|n| n.has_tag_name("circle")) {
+        let at = (
+            n.attribute("cx").unwrap().into(),
+            n.attribute("cy").unwrap().into(),
+        );
+        by_fill
+            .entry(n.attribute("fill").unwrap_or("").to_string())
+            .or_default()
+            .push(at);
+    }
+    by_fill
+}
+
+#[test]
+fn measured_data_is_overlaid_on_the_plot_of_its_quantity() {
+    let dir = scratch("measured");
+    let (am, imp) = measured_files(&dir);
+    let target = dir.join("out");
+    humanvib(
+        &[
+            "report",
+            "fairley-griffin-1989",
+            "--measured",
+            am.to_str().unwrap(),
+            "--measured",
+            imp.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    let s = section(&html, "fairley-griffin-1989");
+    assert!(
+        s.contains("measured: am.csv (2 points)"),
+        "the caption names it"
+    );
+    let svg = figure_svgs(s, "apparent-mass")[0];
+    let by_fill = circles_by_fill(svg);
+    assert_eq!(by_fill.len(), 2, "two sets: {by_fill:?}");
+    let sets: Vec<&Vec<(String, String)>> = by_fill.values().collect();
+    // Each: 2 points on the modulus, 2 on the phase, 1 in the legend.
+    assert!(sets.iter().all(|v| v.len() == 5), "{by_fill:?}");
+    let same = sets[0].iter().filter(|p| sets[1].contains(p)).count();
+    assert_eq!(
+        same, 4,
+        "the impedance lands on the apparent mass: {by_fill:?}"
+    );
+    // No measured transmissibility: none on the transmissibility plot.
+    assert!(circles_by_fill(figure_svgs(s, "transmissibility")[0]).is_empty());
+}
+
+#[test]
+fn a_bad_measured_file_exits_2_naming_its_line_and_writes_nothing() {
+    let dir = scratch("measured-bad");
+    let bad = dir.join("bad.csv");
+    fs::write(&bad, "frequency_hz,modulus_kg\n2,-60\n").unwrap();
+    let target = dir.join("out");
+    let out = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(["report", "fairley-griffin-1989", "--measured"])
+        .arg(&bad)
+        .arg("--out")
+        .arg(&target)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("bad.csv:2:3"), "{stderr}");
+    assert!(!target.exists(), "nothing is written");
+}

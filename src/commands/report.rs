@@ -5,15 +5,22 @@ use std::io::Write;
 
 use crate::args::ReportArgs;
 use crate::error::CliError;
-use crate::html_report::{Report, write_report};
+use crate::html_report::{Measured, Report, write_report};
 use crate::lookup::lookup;
 use crate::options::Options;
 
 /// Writes the report, then prints its summary lines (unless `--quiet`) and its path last.
-/// Every model is looked up before anything is written: an unknown name or a bad model file
-/// is an error naming it, and no page is written.
+/// Every model is looked up and every measured file read before anything is written: an
+/// unknown name, a bad model file or a bad measured file is an error naming it, and no page
+/// is written.
 pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
-    let report = if args.names.is_empty() {
+    let sets = args
+        .measured
+        .iter()
+        .map(humanvib::measured::read)
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| CliError::Failed(e.to_string()))?;
+    let mut report = if args.names.is_empty() {
         Report::builtin()
     } else {
         let mut models = Vec::with_capacity(args.names.len());
@@ -33,9 +40,10 @@ pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<
         Report {
             models,
             builtin: false,
-            measured: Default::default(),
+            measured: Measured::default(),
         }
     };
+    report.measured = Measured::from_sets(&sets);
     let summary = write_report(&args.out, &report, options.quiet)
         .map_err(|e| CliError::Failed(e.to_string()))?;
     if !options.quiet {

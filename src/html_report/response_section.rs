@@ -3,6 +3,7 @@
 
 use std::fmt::Write as _;
 
+use humanvib::measured::{MeasuredSet, Quantity};
 use humanvib::{LinearSystem, Model, ModelInfo};
 
 use super::markup::escape;
@@ -47,8 +48,53 @@ pub fn responses_html(
 pub struct Measured {
     /// Transmissibility sets (a ratio).
     pub transmissibility: Vec<Points>,
-    /// Apparent-mass sets (kg).
+    /// Apparent-mass sets (kg), impedances among them as apparent masses.
     pub apparent_mass: Vec<Points>,
+}
+
+impl Measured {
+    /// The sets read by `humanvib::measured`, each on the plot of its quantity: a
+    /// transmissibility on the transmissibility, an apparent mass on the apparent mass, and a
+    /// mechanical impedance Z on the apparent mass as Z / (i w) (modulus |Z| / w, phase
+    /// 90 degrees less, its standard deviation over w).
+    pub fn from_sets(sets: &[MeasuredSet]) -> Measured {
+        let mut m = Measured::default();
+        for set in sets {
+            let name = set.path.file_name().map_or_else(
+                || set.path.display().to_string(),
+                |n| n.to_string_lossy().into(),
+            );
+            let points = |scale: &dyn Fn(f64) -> f64, shift: f64| {
+                set.points
+                    .iter()
+                    .map(|p| {
+                        let s = scale(p.frequency_hz);
+                        (
+                            p.frequency_hz,
+                            p.modulus * s,
+                            p.phase_deg.map(|d| d + shift),
+                            p.sd.map(|sd| sd * s),
+                        )
+                    })
+                    .collect()
+            };
+            match set.quantity {
+                Quantity::Transmissibility => m.transmissibility.push(Points {
+                    label: format!("measured: {name}"),
+                    points: points(&|_| 1.0, 0.0),
+                }),
+                Quantity::ApparentMass => m.apparent_mass.push(Points {
+                    label: format!("measured: {name}"),
+                    points: points(&|_| 1.0, 0.0),
+                }),
+                Quantity::Impedance => m.apparent_mass.push(Points {
+                    label: format!("measured impedance / (i w): {name}"),
+                    points: points(&|f| 1.0 / (std::f64::consts::TAU * f), -90.0),
+                }),
+            }
+        }
+        m
+    }
 }
 
 /// The transmissibility plot and its caption.
@@ -98,6 +144,7 @@ fn transmissibility_figure(
         );
     }
     caption.push_str(&damping_words(&r.damping));
+    caption.push_str(&measured_words(&measured.transmissibility));
     caption.push_str(&peaks(&r.transmissibility, ""));
     let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
     Ok(s)
@@ -141,6 +188,7 @@ fn apparent_mass_figure(
         );
     }
     caption.push_str(&damping_words(&r.damping));
+    caption.push_str(&measured_words(&measured.apparent_mass));
     caption.push_str(&peaks(&r.apparent_mass, " kg"));
     let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
     Ok(s)
@@ -157,6 +205,21 @@ fn damping_words(d: &PlotDamping) -> String {
     } else {
         format!("With {}. ", d.label)
     }
+}
+
+/// The measured sets overlaid, in a caption's words.
+fn measured_words(sets: &[Points]) -> String {
+    if sets.is_empty() {
+        return String::new();
+    }
+    let names: Vec<String> = sets
+        .iter()
+        .map(|p| format!("{} ({} points)", p.label, p.points.len()))
+        .collect();
+    format!(
+        "Dots: {}, with their standard deviations as bars where given. ",
+        names.join(", ")
+    )
 }
 
 /// Each curve's peak, `Peaks: LABEL M at F Hz, ...`.
