@@ -627,3 +627,90 @@ fn a_bad_measured_file_exits_2_naming_its_line_and_writes_nothing() {
     assert!(stderr.contains("bad.csv:2:3"), "{stderr}");
     assert!(!target.exists(), "nothing is written");
 }
+
+/// The plot of `docs/` that the report also holds.
+const PEOPLE_SVG: &str = "docs/apparent-mass-vs-people.svg";
+
+/// The numbers of a table row's numeric cells, the row found by its first cell's text.
+fn row_numbers(html: &str, first: &str) -> Vec<f64> {
+    let start = html.find(first).unwrap_or_else(|| panic!("no row {first}"));
+    let row = &html[start..start + html[start..].find("</tr>").unwrap()];
+    row.split("<td class=\"num\">")
+        .skip(1)
+        .map(|c| c[..c.find('<').unwrap()].parse().unwrap())
+        .collect()
+}
+
+/// The thesis's models against people: the 17.1 Hz lowest vertical mode (the thesis's printed
+/// matrices' first eigenvalue, 17.123 Hz), the 4-6 Hz of measurements, the sources, and
+/// Fairley and Griffin's apparent-mass peak where its closed form has it; the plot in `docs/`
+/// is the report's (`HUMANVIB_BLESS=1` rewrites it).
+#[test]
+fn the_report_says_where_the_thesis_models_stand_against_people() {
+    let dir = scratch("people");
+    let (_, html, _) = write_report(&dir);
+    let start = html
+        .find("<section id=\"against-people\">")
+        .expect("the section");
+    let s = &html[start..start + html[start..].find("</section>").unwrap()];
+    for words in [
+        "lowest vertical mode is at 17.1 Hz",
+        "near 4-6 Hz",
+        "Journal of Biomechanics</i> 22(2), 81-94",
+        "ISO 5982:2001",
+        "Handbook of Human Vibration",
+    ] {
+        assert!(s.contains(words), "{words}");
+    }
+    assert!(html.contains("href=\"#against-people\""), "in the contents");
+    // |M(f)| = |m_r + m_s (1 + 2 i zeta r) / (1 - r^2 + 2 i zeta r)|, r = f / 5 Hz, scanned
+    // in 1e-4 Hz steps for its maximum.
+    let modulus = |f: f64| {
+        let (r, zeta) = (f / 5.0, 0.475);
+        let (a, b, c, d) = (1.0, 2.0 * zeta * r, 1.0 - r * r, 2.0 * zeta * r);
+        let den = c * c + d * d;
+        let (re, im) = ((a * c + b * d) / den, (b * c - a * d) / den);
+        ((6.0 + 45.6 * re).powi(2) + (45.6 * im).powi(2)).sqrt()
+    };
+    let (m, f) = (10_000..100_000)
+        .map(|i| f64::from(i) * 1e-4)
+        .map(|f| (modulus(f), f))
+        .fold((0.0, 0.0), |best, p| if p.0 > best.0 { p } else { best });
+    let table = &s[s.find("<table class=\"against-people\">").expect("a table")..];
+    let fg = row_numbers(table, "<code>fairley-griffin-1989</code>");
+    assert_eq!(fg.len(), 3, "{fg:?}");
+    assert!((fg[0] - 5.0).abs() < 1e-9, "its natural frequency, 5 Hz");
+    assert!((fg[1] - f).abs() < 0.03, "peak at {f} Hz: {fg:?}");
+    assert!((fg[2] - m).abs() < 0.06, "peak {m} kg: {fg:?}");
+    let nine = row_numbers(table, "<code>thesis-9dof</code>");
+    assert!((nine[0] - 17.12).abs() < 0.006, "{nine:?}");
+    // docs/validation.md says the same figures.
+    let doc = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/validation.md"))
+        .unwrap();
+    assert!(doc.contains("lowest vertical mode at 17.1 Hz") && doc.contains("near 4-6 Hz"));
+    for name in [
+        "thesis-9dof",
+        "seated-lumped-backrest-damped",
+        "seated-lumped-free",
+    ] {
+        let peak = row_numbers(table, &format!("<code>{name}</code>"))[1];
+        assert!(
+            doc.contains(&format!("at {peak:.1} Hz")),
+            "{name}: {peak:.1} Hz"
+        );
+    }
+    assert!(doc.contains(&format!("peak at {:.2} Hz ({:.1} kg)", fg[1], fg[2])));
+
+    let svg = figure_svgs(&html, "against-people")[0];
+    roxmltree::Document::parse(svg).expect("well-formed");
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join(PEOPLE_SVG);
+    if env::var_os("HUMANVIB_BLESS").is_some_and(|v| v == "1") {
+        fs::write(&docs, svg).unwrap();
+    }
+    let kept = fs::read_to_string(&docs).unwrap_or_default();
+    assert!(
+        kept == svg,
+        "{PEOPLE_SVG} is not the report's plot: rewrite it with \
+         HUMANVIB_BLESS=1 cargo test --test report"
+    );
+}

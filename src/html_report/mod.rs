@@ -4,6 +4,7 @@
 //! printed ones, its mode shapes as pictures, and its frequency responses; for the built-in
 //! set, the validation of the anthropometric chain against the thesis's tables.
 
+mod against_people;
 mod error;
 mod figure;
 mod markup;
@@ -124,13 +125,18 @@ fn render(report: &Report) -> Result<(String, Vec<String>), ReportError> {
         );
     }
     if report.builtin {
-        s.push_str("<li><a href=\"#validation\">Validation of the anthropometric chain</a></li>\n");
+        s.push_str(
+            "<li><a href=\"#against-people\">Where the thesis's models stand against \
+             people</a></li>\n<li><a href=\"#validation\">Validation of the anthropometric \
+             chain</a></li>\n",
+        );
     }
     s.push_str("</ol></nav>\n");
     for p in &pages {
         s.push_str(&p.html);
     }
     if report.builtin {
+        s.push_str(&against_people::section_html()?);
         s.push_str("<section id=\"validation\"><h2>Validation of the anthropometric chain</h2>\n");
         s.push_str(&thesis::validation_html());
         s.push_str("</section>\n");
