@@ -162,8 +162,7 @@ fn row(model: &'static dyn Model, index: usize) -> Result<Row, ReportError> {
         .map_err(|e| plot_error(e.to_string()))?;
     let drive = responses::drives(&system)
         .into_iter()
-        .filter(|d| d.supports.contains(&"seat"))
-        .last()
+        .rfind(|d| d.supports.contains(&"seat"))
         .ok_or_else(|| plot_error("no seat".into()))?;
     let curve = responses::curve(
         &damped,
