@@ -286,10 +286,12 @@ fn chromium() -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
-/// Renders the page in headless Chromium (Debian's `chromium`, which `.ci/run` installs).
-/// A machine without Chromium fails this test, so that a missing browser never passes for a
-/// clean page; to run the suite there anyway, opt out explicitly with
-/// `HUMANVIB_SKIP_BROWSER=1`, which skips this check with a printed note.
+/// Renders the pages in headless Chromium (Debian's `chromium`, which `.ci/run` installs):
+/// the default report, whose screenshot becomes `docs/report-screenshot.png` (the README's
+/// picture, kept current by this test), and a report of a user model file and a built-in
+/// model with measured data overlaid. A machine without Chromium fails this test, so that a
+/// missing browser never passes for a clean page; to run the suite there anyway, opt out
+/// explicitly with `HUMANVIB_SKIP_BROWSER=1`, which skips this check with a printed note.
 #[test]
 fn headless_chromium_renders_the_page_without_console_errors() {
     let skip = env::var_os("HUMANVIB_SKIP_BROWSER").is_some_and(|v| v == "1");
@@ -309,8 +311,43 @@ fn headless_chromium_renders_the_page_without_console_errors() {
     };
     let dir = scratch("chromium");
     let (page, _, _) = write_report(&dir);
-    let profile = dir.join("profile");
-    let shot = dir.join("shot.png");
+    let shot = render(&chromium, &page, &dir.join("default"));
+    fs::copy(
+        &shot,
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/report-screenshot.png"),
+    )
+    .expect("the screenshot is copied into docs/");
+
+    let file = two_mass_file(&dir);
+    let (am, imp) = measured_files(&dir);
+    let target = dir.join("user");
+    let mut args = vec!["report", file.to_str().unwrap(), "fairley-griffin-1989"];
+    args.extend([
+        "--measured",
+        am.to_str().unwrap(),
+        "--measured",
+        imp.to_str().unwrap(),
+    ]);
+    args.extend(["--out", target.to_str().unwrap()]);
+    humanvib(&args, &dir);
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    assert!(html.contains("data-model=\"two-mass-test\"") && html.contains("measured: am.csv"));
+    for svg in svgs(&html) {
+        roxmltree::Document::parse(svg).expect("every SVG parses");
+    }
+    render(
+        &chromium,
+        &target.join("index.html"),
+        &dir.join("user-page"),
+    );
+}
+
+/// Renders `page` in headless Chromium with a fresh profile under `work`, requires no console
+/// message and a screenshot with content, and returns the screenshot's path.
+fn render(chromium: &Path, page: &Path, work: &Path) -> PathBuf {
+    fs::create_dir_all(work).unwrap();
+    let profile = work.join("profile");
+    let shot = work.join("shot.png");
     let url = format!("file://{}", page.canonicalize().unwrap().display());
     let mut child = Command::new(chromium)
         .args([
@@ -324,7 +361,7 @@ fn headless_chromium_renders_the_page_without_console_errors() {
             "--disable-sync",
             "--enable-logging=stderr",
             "--v=0",
-            "--window-size=1280,2400",
+            "--window-size=1280,3400",
         ])
         .arg(format!("--user-data-dir={}", profile.display()))
         .arg(format!("--screenshot={}", shot.display()))
@@ -364,6 +401,7 @@ fn headless_chromium_renders_the_page_without_console_errors() {
         .unwrap_or_else(|e| panic!("no screenshot {}: {e}\n{stderr}", shot.display()))
         .len();
     assert!(size > 10_000, "the screenshot has content ({size} bytes)");
+    shot
 }
 
 /// A user model file the report is asked for: two masses stacked on springs over a shaker

@@ -75,7 +75,9 @@ model's vertical output) from the seat (alone, and with the backrest) and from t
 beside the apparent mass at those supports. Each plot's title names the damping it is \
 computed with: the model's own dampers, or, for an undamped model, a light modal damping of \
 5 % added for the plot (<code>humanvib frf</code> adds none unless asked). The \
-last section compares the \
+last two sections say where the thesis's models stand against measurements of seated people \
+(their lowest vertical mode at 17.1 Hz, against a principal resonance near 4-6 Hz), and \
+compare the \
 anthropometric chain's springs, masses and frequencies with the thesis's tables and lists \
 where the thesis contradicts itself.</p>\n";
 
