@@ -201,8 +201,10 @@ pub struct ReportArgs {
     /// without any, every built-in model
     #[arg(value_name = "NAME")]
     pub names: Vec<String>,
-    /// Measured data to overlay on the plots of its quantity (apparent mass,
-    /// transmissibility or impedance, told by the file's unit); repeatable
+    /// Measured data to overlay on the plots of its quantity, told by the unit of its modulus
+    /// column: `frequency_hz,modulus_UNIT[,phase_deg][,sd_UNIT|weight]`, UNIT `kg` (apparent
+    /// mass), `1` or `ratio` (transmissibility), `N*s/m` (impedance, drawn on the apparent
+    /// mass as Z / (i w)); repeatable
     #[arg(long, value_name = "FILE.csv")]
     pub measured: Vec<PathBuf>,
     /// The directory to write the report into (created if missing)
