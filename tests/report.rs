@@ -549,18 +549,15 @@ fn the_plots_name_the_damping_as_frf_does_and_fairley_griffin_gets_its_apparent_
             );
         }
     }
-    // Fairley and Griffin: a mass m_s on a spring and a damper (5 Hz, zeta 0.475) and a rigid
-    // mass m_r on the seat: M(w) = m_r + m_s (1 + 2 i zeta r) / (1 - r^2 + 2 i zeta r),
-    // r = f / 5 Hz; at 0.5 Hz, the plot's first frequency:
-    let (m_s, m_r, zeta, r): (f64, f64, f64, f64) = (45.6, 6.0, 0.475, 0.5 / 5.0);
-    let (a, b) = (1.0, 2.0 * zeta * r);
-    let (c, d) = (1.0 - r * r, 2.0 * zeta * r);
-    let den = c * c + d * d;
-    let (re, im) = ((a * c + b * d) / den, (b * c - a * d) / den);
-    let low = ((m_r + m_s * re).powi(2) + (m_s * im).powi(2)).sqrt();
+    // Fairley and Griffin's apparent mass at 0.5 Hz, the plot's first frequency.
+    let low = fairley_griffin_apparent_mass(0.5);
     let fg = section(&html, "fairley-griffin-1989");
     assert!(fg.contains(&format!("seat {low:.2} kg")), "{low:.2} kg");
     assert!(!fg.contains("No transmissibility plot"));
+    assert!(
+        fg.contains("<title>spring k, dashpot (damper) c</title>"),
+        "the dashpot says what it is"
+    );
     assert!(
         fg.contains("dashpots: the dampers (c)"),
         "the dashpot named"
@@ -666,6 +663,18 @@ fn a_bad_measured_file_exits_2_naming_its_line_and_writes_nothing() {
     assert!(!target.exists(), "nothing is written");
 }
 
+/// Fairley and Griffin's apparent mass at `f` Hz by hand: a mass m_s = 45.6 kg on a spring
+/// and a damper (5 Hz, zeta = 0.475) and a rigid mass m_r = 6 kg on the seat,
+/// |M| = |m_r + m_s (1 + 2 i zeta r) / (1 - r^2 + 2 i zeta r)|, r = f / 5 Hz.
+fn fairley_griffin_apparent_mass(f: f64) -> f64 {
+    let (m_s, m_r, zeta, r) = (45.6, 6.0, 0.475, f / 5.0);
+    let (a, b) = (1.0, 2.0 * zeta * r);
+    let (c, d) = (1.0 - r * r, 2.0 * zeta * r);
+    let den = c * c + d * d;
+    let (re, im) = ((a * c + b * d) / den, (b * c - a * d) / den);
+    ((m_r + m_s * re).powi(2) + (m_s * im).powi(2)).sqrt()
+}
+
 /// The plot of `docs/` that the report also holds.
 const PEOPLE_SVG: &str = "docs/apparent-mass-vs-people.svg";
 
@@ -701,15 +710,8 @@ fn the_report_says_where_the_thesis_models_stand_against_people() {
         assert!(s.contains(words), "{words}");
     }
     assert!(html.contains("href=\"#against-people\""), "in the contents");
-    // |M(f)| = |m_r + m_s (1 + 2 i zeta r) / (1 - r^2 + 2 i zeta r)|, r = f / 5 Hz, scanned
-    // in 1e-4 Hz steps for its maximum.
-    let modulus = |f: f64| {
-        let (r, zeta) = (f / 5.0, 0.475);
-        let (a, b, c, d) = (1.0, 2.0 * zeta * r, 1.0 - r * r, 2.0 * zeta * r);
-        let den = c * c + d * d;
-        let (re, im) = ((a * c + b * d) / den, (b * c - a * d) / den);
-        ((6.0 + 45.6 * re).powi(2) + (45.6 * im).powi(2)).sqrt()
-    };
+    // Fairley and Griffin's apparent mass scanned in 1e-4 Hz steps for its maximum.
+    let modulus = fairley_griffin_apparent_mass;
     let (m, f) = (10_000..100_000)
         .map(|i| f64::from(i) * 1e-4)
         .map(|f| (modulus(f), f))

@@ -216,7 +216,18 @@ impl Figure {
                 escape(&self.d.dampers[c].name)
             );
         }
-        let _ = write!(s, "<g{open}>");
+        // What the element is, in words, for a reader hovering over it: a zigzag is a spring,
+        // a dashpot a damper.
+        let what: Vec<String> = [
+            e.spring
+                .map(|k| format!("spring {}", self.d.springs[k].name)),
+            e.damper
+                .map(|c| format!("dashpot (damper) {}", self.d.dampers[c].name)),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        let _ = write!(s, "<g{open}><title>{}</title>", escape(&what.join(", ")));
         let ends = desc.ends();
         let torsional =
             desc.kind == ElementKind::Torsional || desc.component() == Some(Component::Angle);
