@@ -38,7 +38,16 @@ pub fn responses_html(
             );
         }
     }
-    s.push_str(&apparent_mass_figure(info, &r, measured)?);
+    if r.apparent_mass.is_empty() {
+        let _ = writeln!(
+            s,
+            "<p class=\"note\">No apparent-mass plot: vertical motion of {} needs no vertical \
+             force in this model (zero at every frequency).</p>",
+            escape(&r.zero_mass.join(", "))
+        );
+    } else {
+        s.push_str(&apparent_mass_figure(info, &r, measured)?);
+    }
     s.push_str("</div>\n");
     Ok(s)
 }
@@ -119,12 +128,16 @@ fn transmissibility_figure(
         .iter()
         .map(|c| c.label.as_str())
         .collect();
-    let mut caption = format!(
-        "Transmissibility of {output} (its vertical motion over the vertical motion of the \
-         supports named), modulus and phase (positive: a lead): {}; logarithmic frequency \
-         axis, {F_MIN}-{F_MAX} Hz. ",
-        labels.join(", ")
-    );
+    let mut caption = if labels.is_empty() {
+        format!("Transmissibility of {output} under vertical motion of the supports: no curve. ")
+    } else {
+        format!(
+            "Transmissibility of {output} (its vertical motion over the vertical motion of the \
+             supports named), modulus and phase (positive: a lead): {}; logarithmic frequency \
+             axis, {F_MIN}-{F_MAX} Hz. ",
+            labels.join(", ")
+        )
+    };
     if labels.iter().any(|l| l.starts_with("seat to")) && info.supports.contains(&"backrest") {
         caption.push_str(
             "Seat to head moves the seat alone, the backrest held still (so it stays \

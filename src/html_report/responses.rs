@@ -63,8 +63,11 @@ pub struct Responses {
     pub transmissibility: Vec<Curve>,
     /// The drives whose transmissibility is zero at every frequency.
     pub zero: Vec<String>,
-    /// One apparent-mass curve per drive, except the seat alone beside a backrest.
+    /// One apparent-mass curve per drive, except the seat alone beside a backrest and those
+    /// zero at every frequency.
     pub apparent_mass: Vec<Curve>,
+    /// The drives whose apparent mass is zero at every frequency (no vertical force).
+    pub zero_mass: Vec<String>,
     /// The damping used.
     pub damping: PlotDamping,
 }
@@ -151,6 +154,7 @@ pub fn responses(model: &dyn Model, system: &LinearSystem) -> Result<Option<Resp
     let mut transmissibility = Vec::new();
     let mut zero = Vec::new();
     let mut apparent_mass = Vec::new();
+    let mut zero_mass = Vec::new();
     for (i, drive) in drives.iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
         if let Some(output) = output {
@@ -168,19 +172,25 @@ pub fn responses(model: &dyn Model, system: &LinearSystem) -> Result<Option<Resp
         if holds_a_seat_part_still(drive, system) {
             continue;
         }
-        apparent_mass.push(curve(
+        let mass = curve(
             &damped,
             drive,
             &Quantity::ApparentMass,
             drive.name.clone(),
             colour,
-        )?);
+        )?;
+        if mass.modulus.iter().all(|m| *m < 1e-12) {
+            zero_mass.push(mass.label);
+        } else {
+            apparent_mass.push(mass);
+        }
     }
     Ok(Some(Responses {
         output,
         transmissibility,
         zero,
         apparent_mass,
+        zero_mass,
         damping,
     }))
 }
