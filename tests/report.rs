@@ -642,6 +642,33 @@ fn measured_data_is_overlaid_on_the_plot_of_its_quantity() {
     );
     // No measured transmissibility: none on the transmissibility plot.
     assert!(circles_by_fill(figure_svgs(s, "transmissibility")[0]).is_empty());
+
+    // A transmissibility goes on the transmissibility: one point without phase and its
+    // legend's dot.
+    let tr = dir.join("tr.csv");
+    fs::write(
+        &tr,
+        "frequency_hz,modulus_ratio
+2,1.1
+",
+    )
+    .unwrap();
+    humanvib(
+        &[
+            "report",
+            "fairley-griffin-1989",
+            "--measured",
+            tr.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    let s = section(&html, "fairley-griffin-1989");
+    let on_t = circles_by_fill(figure_svgs(s, "transmissibility")[0]);
+    assert_eq!(on_t.values().map(Vec::len).sum::<usize>(), 2, "{on_t:?}");
+    assert!(circles_by_fill(figure_svgs(s, "apparent-mass")[0]).is_empty());
 }
 
 #[test]
