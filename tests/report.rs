@@ -65,6 +65,22 @@ fn svgs(html: &str) -> Vec<&str> {
     found
 }
 
+/// The texts of an SVG document, trimmed.
+fn svg_texts(doc: &roxmltree::Document) -> Vec<String> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| n.text().unwrap_or("").trim().to_string())
+        .collect()
+}
+
+/// The SVG documents of one figure class in `html` (`transmissibility`, `apparent-mass`).
+fn figure_svgs<'a>(html: &'a str, class: &str) -> Vec<&'a str> {
+    let open = format!("<figure class=\"{class}\">");
+    html.match_indices(&open)
+        .filter_map(|(i, _)| svgs(&html[i..]).first().copied())
+        .collect()
+}
+
 /// The model's section of the page.
 fn section<'a>(html: &'a str, name: &str) -> &'a str {
     let open = format!("data-model=\"{name}\"");
@@ -131,17 +147,22 @@ fn report_writes_a_page_with_a_section_per_model() {
         );
         let modes = model.linear_system().modes().unwrap();
         assert!(table.contains(&format!("{:.3}", modes.modes[0].frequency_hz)));
-        let plotted = info.outputs.contains(&"head_z")
-            && (info.supports.contains(&"seat") || info.supports.contains(&"floor"));
+        let vertical = info.outputs.iter().any(|o| o.ends_with("_z"));
+        let supported = !info.supports.is_empty();
         assert_eq!(
             s.contains("<figure class=\"transmissibility\">"),
-            plotted,
+            vertical && supported,
             "{name}: transmissibility plot"
         );
-        if plotted && info.supports.contains(&"seat") {
-            assert!(s.contains("seat to head"), "{name}: seat curve");
+        assert_eq!(
+            s.contains("<figure class=\"apparent-mass\">"),
+            supported,
+            "{name}: apparent-mass plot"
+        );
+        if vertical && info.supports.contains(&"seat") {
+            assert!(s.contains("seat to "), "{name}: seat curve");
         }
-        if plotted && info.supports.contains(&"floor") {
+        if info.outputs.contains(&"head_z") && info.supports.contains(&"floor") {
             assert!(s.contains("foot (floor) to head"), "{name}: floor curve");
         }
     }
@@ -193,14 +214,27 @@ fn every_inline_svg_is_well_formed_xml() {
         assert!(root.attribute("viewBox").is_some(), "SVG {i} has a viewBox");
         assert!(root.descendants().count() > 3, "SVG {i} draws something");
     }
-    // The transmissibility plots draw curves: long polylines or paths.
+    // The response plots draw curves, long polylines or paths, under a title naming the
+    // damping, on a frequency axis labelled at 1, 2 and 5 of each decade.
     let plots: Vec<&&str> = all
         .iter()
-        .filter(|s| s.contains("transmissibility |head_z"))
+        .filter(|s| s.contains("transmissibility |") || s.contains("apparent mass |F / a|"))
         .collect();
-    assert!(!plots.is_empty());
+    assert!(
+        plots.len() >= 2 * humanvib_models::builtin().len() - 4,
+        "{}",
+        plots.len()
+    );
     for p in plots {
         let doc = roxmltree::Document::parse(p).unwrap();
+        let texts = svg_texts(&doc);
+        assert!(
+            texts.iter().any(|t| t.starts_with("damping: ")),
+            "the title names the damping: {texts:?}"
+        );
+        for tick in ["0.5", "1", "2", "5", "10", "20", "50"] {
+            assert!(texts.iter().any(|t| t == tick), "tick {tick}: {texts:?}");
+        }
         let longest = doc
             .descendants()
             .filter_map(|n| n.attribute("points").or_else(|| n.attribute("d")))
@@ -252,10 +286,12 @@ fn chromium() -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
-/// Renders the page in headless Chromium (Debian's `chromium`, which `.ci/run` installs).
-/// A machine without Chromium fails this test, so that a missing browser never passes for a
-/// clean page; to run the suite there anyway, opt out explicitly with
-/// `HUMANVIB_SKIP_BROWSER=1`, which skips this check with a printed note.
+/// Renders the pages in headless Chromium (Debian's `chromium`, which `.ci/run` installs):
+/// the default report, whose screenshot becomes `docs/report-screenshot.png` (the README's
+/// picture, kept current by this test), and a report of a user model file and a built-in
+/// model with measured data overlaid. A machine without Chromium fails this test, so that a
+/// missing browser never passes for a clean page; to run the suite there anyway, opt out
+/// explicitly with `HUMANVIB_SKIP_BROWSER=1`, which skips this check with a printed note.
 #[test]
 fn headless_chromium_renders_the_page_without_console_errors() {
     let skip = env::var_os("HUMANVIB_SKIP_BROWSER").is_some_and(|v| v == "1");
@@ -275,8 +311,43 @@ fn headless_chromium_renders_the_page_without_console_errors() {
     };
     let dir = scratch("chromium");
     let (page, _, _) = write_report(&dir);
-    let profile = dir.join("profile");
-    let shot = dir.join("shot.png");
+    let shot = render(&chromium, &page, &dir.join("default"));
+    fs::copy(
+        &shot,
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/report-screenshot.png"),
+    )
+    .expect("the screenshot is copied into docs/");
+
+    let file = two_mass_file(&dir);
+    let (am, imp) = measured_files(&dir);
+    let target = dir.join("user");
+    let mut args = vec!["report", file.to_str().unwrap(), "fairley-griffin-1989"];
+    args.extend([
+        "--measured",
+        am.to_str().unwrap(),
+        "--measured",
+        imp.to_str().unwrap(),
+    ]);
+    args.extend(["--out", target.to_str().unwrap()]);
+    humanvib(&args, &dir);
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    assert!(html.contains("data-model=\"two-mass-test\"") && html.contains("measured: am.csv"));
+    for svg in svgs(&html) {
+        roxmltree::Document::parse(svg).expect("every SVG parses");
+    }
+    render(
+        &chromium,
+        &target.join("index.html"),
+        &dir.join("user-page"),
+    );
+}
+
+/// Renders `page` in headless Chromium with a fresh profile under `work`, requires no console
+/// message and a screenshot with content, and returns the screenshot's path.
+fn render(chromium: &Path, page: &Path, work: &Path) -> PathBuf {
+    fs::create_dir_all(work).unwrap();
+    let profile = work.join("profile");
+    let shot = work.join("shot.png");
     let url = format!("file://{}", page.canonicalize().unwrap().display());
     let mut child = Command::new(chromium)
         .args([
@@ -290,7 +361,7 @@ fn headless_chromium_renders_the_page_without_console_errors() {
             "--disable-sync",
             "--enable-logging=stderr",
             "--v=0",
-            "--window-size=1280,2400",
+            "--window-size=1280,3400",
         ])
         .arg(format!("--user-data-dir={}", profile.display()))
         .arg(format!("--screenshot={}", shot.display()))
@@ -330,4 +401,383 @@ fn headless_chromium_renders_the_page_without_console_errors() {
         .unwrap_or_else(|e| panic!("no screenshot {}: {e}\n{stderr}", shot.display()))
         .len();
     assert!(size > 10_000, "the screenshot has content ({size} bytes)");
+    shot
+}
+
+/// A user model file the report is asked for: two masses stacked on springs over a shaker
+/// table, M = diag(10, 5) kg, K = [[60, -20], [-20, 20]] kN/m, whose eigenvalues
+/// det(K - w^2 M) = 0 are w^2 = 2000 and 8000 s^-2 by hand: 7.118 and 14.235 Hz.
+const TWO_MASS: &str = "\
+/// Two masses on springs over a shaker table.
+#[name = \"two-mass-test\"]
+pub model TwoMass {
+    parameters { m1 = 10 kg; m2 = 5 kg; }
+    gravity 9.81 m/s^2 along -z;
+    coordinates { z1, z2 }
+    supports { table }
+    bodies {
+        lower: point(m1) at (0 m, z1);
+        upper: point(m2) at (0 m, z2);
+    }
+    springs {
+        k1: lower.z - table.z, stiffness 40 kN/m;
+        k2: upper.z - lower.z, stiffness 20 kN/m;
+    }
+    outputs { top_z: upper.z; }
+}
+";
+
+/// Writes the two-mass model file into `dir` and returns its path.
+fn two_mass_file(dir: &Path) -> PathBuf {
+    let path = dir.join("two-mass.hvm");
+    fs::write(&path, TWO_MASS).unwrap();
+    path
+}
+
+#[test]
+fn named_models_and_a_model_file_get_a_page_of_their_own() {
+    let dir = scratch("named");
+    let file = two_mass_file(&dir);
+    let target = dir.join("out");
+    let out = humanvib(
+        &[
+            "report",
+            file.to_str().unwrap(),
+            "fairley-griffin-1989",
+            "--out",
+            target.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), 3, "two summary lines and the path: {stdout}");
+    let (w1, w2) = (2000f64.sqrt(), 8000f64.sqrt());
+    let tau = std::f64::consts::TAU;
+    assert_eq!(
+        lines[0],
+        format!("two-mass-test: 2 dof, {:.2}, {:.2} Hz", w1 / tau, w2 / tau)
+    );
+    assert!(
+        lines[1].starts_with("fairley-griffin-1989: 1 dof"),
+        "{}",
+        lines[1]
+    );
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    let s = section(&html, "two-mass-test");
+    assert!(s.contains("Two masses on springs over a shaker table."));
+    assert_eq!(s.matches("<figure class=\"mode\">").count(), 2);
+    assert!(s.contains(&format!("{:.3}", w2 / tau)), "the second mode");
+    section(&html, "fairley-griffin-1989");
+    assert_eq!(
+        html.matches("<section class=\"model\"").count(),
+        2,
+        "only those"
+    );
+    assert!(!html.contains("id=\"validation\""), "no thesis validation");
+}
+
+#[test]
+fn an_unknown_model_or_a_bad_file_exits_2_naming_it_and_writes_nothing() {
+    let dir = scratch("bad-names");
+    let bad = dir.join("bad.hvm");
+    fs::write(&bad, "model {\n").unwrap();
+    let good = two_mass_file(&dir);
+    for (name, named) in [
+        ("no-such-model", "no-such-model".to_string()),
+        (bad.to_str().unwrap(), "bad.hvm:1:".to_string()),
+    ] {
+        let target = dir.join("out");
+        let out = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+            .args(["report", good.to_str().unwrap(), name, "--out"])
+            .arg(&target)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(&named), "{name}: {stderr}");
+        assert!(!target.exists(), "{name}: nothing is written");
+    }
+}
+
+#[test]
+fn the_plots_name_the_damping_as_frf_does_and_fairley_griffin_gets_its_apparent_mass() {
+    let dir = scratch("responses");
+    let target = dir.join("out");
+    let names = [
+        "seated-lumped-backrest-damped",
+        "fairley-griffin-1989",
+        "thesis-9dof",
+    ];
+    let mut args = vec!["report"];
+    args.extend(names);
+    args.extend(["--out", target.to_str().unwrap()]);
+    humanvib(&args, &dir);
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    for name in names {
+        let s = section(&html, name);
+        // frf's damping label for this model, from frf itself.
+        let frf = humanvib(
+            &[
+                "frf",
+                name,
+                "--input",
+                "seat",
+                "--quantity",
+                "apparent-mass",
+                "--json",
+            ],
+            &dir,
+        );
+        let json: serde_json::Value = serde_json::from_slice(&frf.stdout).unwrap();
+        let label = json["damping_label"].as_str().unwrap();
+        for class in ["transmissibility", "apparent-mass"] {
+            let svg = figure_svgs(s, class);
+            assert_eq!(svg.len(), 1, "{name}: one {class} plot");
+            let doc = roxmltree::Document::parse(svg[0]).unwrap();
+            let texts = svg_texts(&doc);
+            let expected = if name == "thesis-9dof" {
+                assert!(label.starts_with("none"), "{label}");
+                "damping: 5 % modal damping added (the model has no dampers)".to_string()
+            } else {
+                format!("damping: {label}")
+            };
+            assert!(texts.contains(&expected), "{name} {class}: {texts:?}");
+            assert!(
+                texts.iter().any(|t| t == "phase (degrees)"),
+                "{name}: phase"
+            );
+        }
+    }
+    // Fairley and Griffin's apparent mass at 0.5 Hz, the plot's first frequency.
+    let low = fairley_griffin_apparent_mass(0.5);
+    let fg = section(&html, "fairley-griffin-1989");
+    assert!(fg.contains(&format!("seat {low:.2} kg")), "{low:.2} kg");
+    assert!(!fg.contains("No transmissibility plot"));
+    assert!(
+        fg.contains("<title>spring k, dashpot (damper) c</title>"),
+        "the dashpot says what it is"
+    );
+    assert!(
+        fg.contains("dashpots: the dampers (c)"),
+        "the dashpot named"
+    );
+}
+
+/// Writes measured data into `dir`: the same apparent mass, M = 60 kg at 2 Hz (phase 0) and
+/// 30 kg at 8 Hz (phase -60 degrees), once as an apparent mass and once as the impedance
+/// Z = i w M (|Z| = 2 pi f |M|, phase 90 degrees more). Returns both paths.
+fn measured_files(dir: &Path) -> (PathBuf, PathBuf) {
+    let tau = std::f64::consts::TAU;
+    let am = dir.join("am.csv");
+    fs::write(
+        &am,
+        "# two points\nfrequency_hz,modulus_kg,phase_deg,sd_kg\n2,60,0,4\n8,30,-60,3\n",
+    )
+    .unwrap();
+    let imp = dir.join("imp.csv");
+    fs::write(
+        &imp,
+        format!(
+            "frequency_hz,modulus_N_s_per_m,phase_deg\n2,{},90\n8,{},30\n",
+            60.0 * tau * 2.0,
+            30.0 * tau * 8.0
+        ),
+    )
+    .unwrap();
+    (am, imp)
+}
+
+/// The centres of an SVG's circles, grouped by their fill.
+fn circles_by_fill(svg: &str) -> std::collections::BTreeMap<String, Vec<(String, String)>> {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    let mut by_fill = std::collections::BTreeMap::<String, Vec<(String, String)>>::new();
+    for n in doc.descendants().filter(|n| n.has_tag_name("circle")) {
+        let at = (
+            n.attribute("cx").unwrap().into(),
+            n.attribute("cy").unwrap().into(),
+        );
+        by_fill
+            .entry(n.attribute("fill").unwrap_or("").to_string())
+            .or_default()
+            .push(at);
+    }
+    by_fill
+}
+
+#[test]
+fn measured_data_is_overlaid_on_the_plot_of_its_quantity() {
+    let dir = scratch("measured");
+    let (am, imp) = measured_files(&dir);
+    let target = dir.join("out");
+    humanvib(
+        &[
+            "report",
+            "fairley-griffin-1989",
+            "--measured",
+            am.to_str().unwrap(),
+            "--measured",
+            imp.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    let s = section(&html, "fairley-griffin-1989");
+    assert!(
+        s.contains("measured: am.csv (2 points)"),
+        "the caption names it"
+    );
+    let svg = figure_svgs(s, "apparent-mass")[0];
+    let by_fill = circles_by_fill(svg);
+    assert_eq!(by_fill.len(), 2, "two sets: {by_fill:?}");
+    let sets: Vec<&Vec<(String, String)>> = by_fill.values().collect();
+    // Each: 2 points on the modulus, 2 on the phase, 1 in the legend.
+    assert!(sets.iter().all(|v| v.len() == 5), "{by_fill:?}");
+    let same = sets[0].iter().filter(|p| sets[1].contains(p)).count();
+    assert_eq!(
+        same, 4,
+        "the impedance lands on the apparent mass: {by_fill:?}"
+    );
+    // No measured transmissibility: none on the transmissibility plot.
+    assert!(circles_by_fill(figure_svgs(s, "transmissibility")[0]).is_empty());
+
+    // A transmissibility goes on the transmissibility: one point without phase and its
+    // legend's dot.
+    let tr = dir.join("tr.csv");
+    fs::write(
+        &tr,
+        "frequency_hz,modulus_ratio
+2,1.1
+",
+    )
+    .unwrap();
+    humanvib(
+        &[
+            "report",
+            "fairley-griffin-1989",
+            "--measured",
+            tr.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    let s = section(&html, "fairley-griffin-1989");
+    let on_t = circles_by_fill(figure_svgs(s, "transmissibility")[0]);
+    assert_eq!(on_t.values().map(Vec::len).sum::<usize>(), 2, "{on_t:?}");
+    assert!(circles_by_fill(figure_svgs(s, "apparent-mass")[0]).is_empty());
+}
+
+#[test]
+fn a_bad_measured_file_exits_2_naming_its_line_and_writes_nothing() {
+    let dir = scratch("measured-bad");
+    let bad = dir.join("bad.csv");
+    fs::write(&bad, "frequency_hz,modulus_kg\n2,-60\n").unwrap();
+    let target = dir.join("out");
+    let out = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(["report", "fairley-griffin-1989", "--measured"])
+        .arg(&bad)
+        .arg("--out")
+        .arg(&target)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("bad.csv:2:3"), "{stderr}");
+    assert!(!target.exists(), "nothing is written");
+}
+
+/// Fairley and Griffin's apparent mass at `f` Hz by hand: a mass m_s = 45.6 kg on a spring
+/// and a damper (5 Hz, zeta = 0.475) and a rigid mass m_r = 6 kg on the seat,
+/// |M| = |m_r + m_s (1 + 2 i zeta r) / (1 - r^2 + 2 i zeta r)|, r = f / 5 Hz.
+fn fairley_griffin_apparent_mass(f: f64) -> f64 {
+    let (m_s, m_r, zeta, r) = (45.6, 6.0, 0.475, f / 5.0);
+    let (a, b) = (1.0, 2.0 * zeta * r);
+    let (c, d) = (1.0 - r * r, 2.0 * zeta * r);
+    let den = c * c + d * d;
+    let (re, im) = ((a * c + b * d) / den, (b * c - a * d) / den);
+    ((m_r + m_s * re).powi(2) + (m_s * im).powi(2)).sqrt()
+}
+
+/// The plot of `docs/` that the report also holds.
+const PEOPLE_SVG: &str = "docs/apparent-mass-vs-people.svg";
+
+/// The numbers of a table row's numeric cells, the row found by its first cell's text.
+fn row_numbers(html: &str, first: &str) -> Vec<f64> {
+    let start = html.find(first).unwrap_or_else(|| panic!("no row {first}"));
+    let row = &html[start..start + html[start..].find("</tr>").unwrap()];
+    row.split("<td class=\"num\">")
+        .skip(1)
+        .map(|c| c[..c.find('<').unwrap()].parse().unwrap())
+        .collect()
+}
+
+/// The thesis's models against people: the 17.1 Hz lowest vertical mode (the thesis's printed
+/// matrices' first eigenvalue, 17.123 Hz), the 4-6 Hz of measurements, the sources, and
+/// Fairley and Griffin's apparent-mass peak where its closed form has it; the plot in `docs/`
+/// is the report's (`HUMANVIB_BLESS=1` rewrites it).
+#[test]
+fn the_report_says_where_the_thesis_models_stand_against_people() {
+    let dir = scratch("people");
+    let (_, html, _) = write_report(&dir);
+    let start = html
+        .find("<section id=\"against-people\">")
+        .expect("the section");
+    let s = &html[start..start + html[start..].find("</section>").unwrap()];
+    for words in [
+        "lowest vertical mode is at 17.1 Hz",
+        "near 4-6 Hz",
+        "Journal of Biomechanics</i> 22(2), 81-94",
+        "ISO 5982:2001",
+        "Handbook of Human Vibration",
+    ] {
+        assert!(s.contains(words), "{words}");
+    }
+    assert!(html.contains("href=\"#against-people\""), "in the contents");
+    // Fairley and Griffin's apparent mass scanned in 1e-4 Hz steps for its maximum.
+    let modulus = fairley_griffin_apparent_mass;
+    let (m, f) = (10_000..100_000)
+        .map(|i| f64::from(i) * 1e-4)
+        .map(|f| (modulus(f), f))
+        .fold((0.0, 0.0), |best, p| if p.0 > best.0 { p } else { best });
+    let table = &s[s.find("<table class=\"against-people\">").expect("a table")..];
+    let fg = row_numbers(table, "<code>fairley-griffin-1989</code>");
+    assert_eq!(fg.len(), 3, "{fg:?}");
+    assert!((fg[0] - 5.0).abs() < 1e-9, "its natural frequency, 5 Hz");
+    assert!((fg[1] - f).abs() < 0.03, "peak at {f} Hz: {fg:?}");
+    assert!((fg[2] - m).abs() < 0.06, "peak {m} kg: {fg:?}");
+    let nine = row_numbers(table, "<code>thesis-9dof</code>");
+    assert!((nine[0] - 17.12).abs() < 0.006, "{nine:?}");
+    // docs/validation.md says the same figures.
+    let doc = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/validation.md"))
+        .unwrap();
+    assert!(doc.contains("lowest vertical mode at 17.1 Hz") && doc.contains("near 4-6 Hz"));
+    for name in [
+        "thesis-9dof",
+        "seated-lumped-backrest-damped",
+        "seated-lumped-free",
+    ] {
+        let peak = row_numbers(table, &format!("<code>{name}</code>"))[1];
+        assert!(
+            doc.contains(&format!("at {peak:.1} Hz")),
+            "{name}: {peak:.1} Hz"
+        );
+    }
+    assert!(doc.contains(&format!("peak at {:.2} Hz ({:.1} kg)", fg[1], fg[2])));
+
+    let svg = figure_svgs(&html, "against-people")[0];
+    roxmltree::Document::parse(svg).expect("well-formed");
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join(PEOPLE_SVG);
+    if env::var_os("HUMANVIB_BLESS").is_some_and(|v| v == "1") {
+        fs::write(&docs, svg).unwrap();
+    }
+    let kept = fs::read_to_string(&docs).unwrap_or_default();
+    assert!(
+        kept == svg,
+        "{PEOPLE_SVG} is not the report's plot: rewrite it with \
+         HUMANVIB_BLESS=1 cargo test --test report"
+    );
 }

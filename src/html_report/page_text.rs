@@ -36,6 +36,8 @@ figcaption { font-size: 0.85em; color: #555; max-width: 640px; }
 .modes figure { border: 1px solid #e4e4e4; border-radius: 4px; padding: 2px; background: #fff; }
 .modes figcaption { text-align: center; }
 svg { max-width: 100%; height: auto; }
+.responses { display: grid; grid-template-columns: repeat(auto-fit, minmax(520px, 1fr)); gap: 1em; }
+.responses figcaption { max-width: none; }
 svg text { font-family: "DejaVu Sans", Arial, sans-serif; }
 svg .mass { fill: #4a78a8; stroke: #1f3b5a; stroke-width: 1.5; }
 svg .rest { fill: #ddd; stroke: #bbb; }
@@ -67,8 +69,31 @@ dashpots, supports as hatched lines; positions are schematic); its natural frequ
 the thesis's printed values beside them where the thesis gives them; its mode shapes (the \
 stick figure at rest in grey, displaced by the mode in red: x coordinates move bodies \
 horizontally, z vertically, angles rotate the arms; the displacement is scaled for \
-visibility); and the transmissibility of the head's vertical motion (<code>head_z</code>) \
-from the seat (alone, and with the backrest) and from the floor, moving vertically. The \
-last section compares the \
+visibility); and its frequency responses under vertical motion of its supports, modulus and \
+phase: the transmissibility of the head's vertical motion (<code>head_z</code>, or the \
+model's vertical output) from the seat (alone, and with the backrest) and from the floor, \
+beside the apparent mass at those supports. Each plot's title names the damping it is \
+computed with: the model's own dampers, or, for an undamped model, a light modal damping of \
+5 % added for the plot (<code>humanvib frf</code> adds none unless asked). The \
+last two sections say where the thesis's models stand against measurements of seated people \
+(their lowest vertical mode at 17.1 Hz, against a principal resonance near 4-6 Hz), and \
+compare the \
 anthropometric chain's springs, masses and frequencies with the thesis's tables and lists \
 where the thesis contradicts itself.</p>\n";
+
+/// The introduction of a page about the models named on the command line.
+pub fn chosen_introduction(models: &[&'static dyn humanvib::Model]) -> String {
+    let names: Vec<String> = models
+        .iter()
+        .map(|m| format!("<code>{}</code>", super::markup::escape(m.info().name)))
+        .collect();
+    format!(
+        "<p>This page describes the models named on the command line: {}. For each model: \
+         its description; a diagram (masses as circles, springs as zigzags, dampers as \
+         dashpots, supports as hatched lines; positions are schematic); its natural \
+         frequencies; its mode shapes (at rest in grey, displaced by the mode in red, the \
+         displacement scaled for visibility); and, where it has a support, its frequency \
+         responses under vertical support motion.</p>\n",
+        names.join(", ")
+    )
+}
