@@ -93,7 +93,7 @@ impl ModesJson {
 
 /// The damped modes with the model's dampers; without dampers, or where the state
 /// matrix's eigenvalues cannot be had, the undamped modes (ratio 0).
-fn damped(system: &LinearSystem, modes: &Modes) -> Vec<DampedMode> {
+pub fn damped(system: &LinearSystem, modes: &Modes) -> Vec<DampedMode> {
     let undamped = || {
         modes
             .frequencies_hz()

@@ -1,12 +1,15 @@
 //! The text summary of one model (`humanvib summary`, `humanvib modes`): heading,
-//! description, coordinates, natural frequencies and the mode-shape table.
+//! description, coordinates, supports and outputs, natural frequencies, the damped modes
+//! of a model with dampers, and the mode-shape table.
 
 use std::io::Write;
 
+use humanvib::damped_modes::DampedMode;
 use humanvib::modal::{ModalError, Modes};
 use humanvib::{Model, ModelInfo};
 
 use crate::error::CliError;
+use crate::json::damped;
 use crate::table::mode_table;
 use crate::text::{WIDTH, fixed3, wrap_items, wrap_text};
 
@@ -16,7 +19,23 @@ const INDENT: &str = "  ";
 /// Writes the whole text summary of `model`. The heading and coordinates are written even
 /// when the modes cannot be computed; then the error is returned.
 pub fn write_model(out: &mut dyn Write, model: &dyn Model) -> Result<(), CliError> {
-    write_summary(out, model.info(), model.linear_system().modes())
+    let system = model.linear_system();
+    let modes = system.modes();
+    let dampers: Vec<String> = model
+        .describe()
+        .dampers
+        .into_iter()
+        .map(|d| d.name)
+        .collect();
+    let damped_modes = match &modes {
+        Ok(modes) if !dampers.is_empty() => Some((dampers, damped(&system, modes))),
+        _ => None,
+    };
+    write_summary(out, model.info(), modes)?;
+    match damped_modes {
+        Some((dampers, modes)) => write_damped_modes(out, &dampers, &modes),
+        None => Ok(()),
+    }
 }
 
 /// Writes the text summary of a model described by `info` with the outcome of its modal
@@ -28,11 +47,56 @@ fn write_summary(
 ) -> Result<(), CliError> {
     write_heading(out, info)?;
     write_coordinates(out, info)?;
+    write_names(out, "Supports:", info.supports)?;
+    write_names(out, "Outputs:", info.outputs)?;
     let modes = modes.map_err(|source| CliError::Modal {
         model: info.name,
         source,
     })?;
     write_modes(out, info, &modes)
+}
+
+/// A section of names (the supports, the outputs), wrapped; `none` when there are none.
+fn write_names(out: &mut dyn Write, title: &str, names: &[&str]) -> Result<(), CliError> {
+    writeln!(out)?;
+    writeln!(out, "{title}")?;
+    if names.is_empty() {
+        writeln!(out, "{INDENT}none")?;
+    }
+    for line in wrap_items(names, INDENT, ", ", WIDTH) {
+        writeln!(out, "{line}")?;
+    }
+    Ok(())
+}
+
+/// The damped modes with the model's own dampers (named): each mode's natural frequency,
+/// damping ratio and damped natural frequency.
+fn write_damped_modes(
+    out: &mut dyn Write,
+    dampers: &[String],
+    modes: &[DampedMode],
+) -> Result<(), CliError> {
+    writeln!(out)?;
+    writeln!(out, "Damped modes, with the model's own dampers:")?;
+    for line in wrap_text(&format!("dampers: {}", dampers.join(", ")), INDENT, WIDTH) {
+        writeln!(out, "{line}")?;
+    }
+    writeln!(
+        out,
+        "{INDENT}{:>4}  {:>12}  {:>13}  {:>11}",
+        "mode", "natural (Hz)", "damping ratio", "damped (Hz)"
+    )?;
+    for (i, m) in modes.iter().enumerate() {
+        writeln!(
+            out,
+            "{INDENT}{:>4}  {:>12}  {:>13}  {:>11}",
+            i + 1,
+            fixed3(m.natural_frequency_hz),
+            fixed3(m.damping_ratio),
+            fixed3(m.damped_frequency_hz)
+        )?;
+    }
+    Ok(())
 }
 
 /// The name with the number of coordinates, underlined, then the description.

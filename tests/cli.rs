@@ -317,6 +317,49 @@ fn list_prints_one_line_per_model() {
     assert!(line("thesis-11dof").contains(" 11 dof "));
 }
 
+/// The lines of the section under `title` in `text`, up to the next empty line.
+fn section<'a>(text: &'a str, title: &str) -> Vec<&'a str> {
+    text.lines()
+        .skip_while(|l| *l != title)
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .collect()
+}
+
+/// `modes` text names the model's supports and outputs, and for a damped model gives each
+/// mode's damping ratio and damped natural frequency. Fairley and Griffin's model is
+/// published as 5 Hz and a damping ratio of 0.475 on a seat, output `upper_body_z`: damped,
+/// 5 sqrt(1 - 0.475^2) = 4.39990 Hz. `list` text names each model's supports and outputs
+/// under its line.
+#[test]
+fn modes_and_list_text_show_supports_outputs_and_damped_modes() {
+    let text = ok(&["modes", "fairley-griffin-1989"]);
+    assert_eq!(section(&text, "Supports:"), ["  seat"], "{text}");
+    assert_eq!(section(&text, "Outputs:"), ["  upper_body_z"], "{text}");
+    let damped = section(&text, "Damped modes, with the model's own dampers:");
+    assert_eq!(damped[0].trim(), "dampers: c", "{text}");
+    let row: Vec<&str> = damped[2].split_whitespace().collect();
+    assert_eq!(row, ["1", "5.000", "0.475", "4.400"], "{text}");
+    let text = ok(&["modes", "thesis-9dof"]);
+    assert_eq!(
+        section(&text, "Supports:"),
+        ["  seat, backrest, floor"],
+        "{text}"
+    );
+    assert!(!text.contains("Damped modes"), "no dampers: {text}");
+    let text = ok(&["list"]);
+    let lines: Vec<&str> = text.lines().collect();
+    let at = lines
+        .iter()
+        .position(|l| l.starts_with("fairley-griffin-1989 "))
+        .expect("listed");
+    assert_eq!(
+        lines[at + 1].trim(),
+        "supports: seat; outputs: upper_body_z",
+        "{text}"
+    );
+}
+
 #[test]
 fn an_unknown_model_exits_2_naming_it_and_the_known_ones() {
     for args in [

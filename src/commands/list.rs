@@ -1,4 +1,5 @@
-//! `humanvib list [--json]`: the built-in models, one line each or as a JSON array.
+//! `humanvib list [--json]`: the built-in models, one line each (and an indented line of
+//! their supports and outputs) or as a JSON array.
 
 use std::io::{self, Write};
 
@@ -25,7 +26,7 @@ pub fn run(args: &ListArgs, out: &mut dyn Write) -> Result<(), CliError> {
 }
 
 /// Writes one line per model: name, number of coordinates and description, in aligned
-/// columns.
+/// columns; under it, indented, the model's supports and outputs.
 fn write_list(out: &mut dyn Write, models: &[&ModelInfo]) -> io::Result<()> {
     let name_width = models.iter().map(|m| m.name.len()).max().unwrap_or(0);
     let dof_width = models
@@ -41,6 +42,22 @@ fn write_list(out: &mut dyn Write, models: &[&ModelInfo]) -> io::Result<()> {
             m.dof(),
             one_line(m.description)
         )?;
+        writeln!(
+            out,
+            "{:name_width$}  supports: {}; outputs: {}",
+            "",
+            names(m.supports),
+            names(m.outputs)
+        )?;
     }
     Ok(())
+}
+
+/// `a, b, c`, or `none`.
+fn names(list: &[&str]) -> String {
+    if list.is_empty() {
+        "none".into()
+    } else {
+        list.join(", ")
+    }
 }
