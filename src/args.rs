@@ -490,9 +490,11 @@ pub struct TimeArgs {
     /// The r.m.s. values and the evaluation use the response from this time on, s
     #[arg(long, value_name = "S", default_value = "0", value_parser = parse_finite)]
     pub settle: f64,
-    /// Time step, s [default: automatic: 1/20 of the shortest natural period, 1/100 of the
-    /// sine's period or the record's sampling interval, whichever is smallest, and at most
-    /// 0.5 ms with --weighting]
+    /// Time step, s [default: a record's own sampling interval (its samples as they are,
+    /// not resampled); for a sine, 1/20 of the shortest natural period or 1/100 of the
+    /// sine's period, whichever is smaller, and at most 0.5 ms with --weighting]. A step
+    /// longer than the duration, than 1/10 of the sine's period or than the record's
+    /// sampling interval, or one that leaves no step after --settle, is an error (exit 2)
     #[arg(long, value_name = "DT", value_parser = parse_finite)]
     pub dt: Option<f64>,
     /// Evaluate the output's acceleration with this ISO 2631-1 weighting (a_w, MTVV, VDV,

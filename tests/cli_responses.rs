@@ -677,3 +677,105 @@ fn frf_csv_headers_carry_the_units() {
         assert_eq!(header, format!("frequency_hz,magnitude_{unit},phase_deg"));
     }
 }
+
+/// Writes a record of `sqrt(2) sin(2 pi 100 t)` (r.m.s. 1 m/s^2) sampled at 1 kHz over
+/// 2 s into `dir`, and returns its path.
+fn unit_rms_record(dir: &std::path::Path) -> String {
+    std::fs::create_dir_all(dir).expect("temp dir");
+    let path = dir.join("sine-1khz.csv");
+    let mut text = String::from("time_s,accel_m_s2\n");
+    for i in 0..=2000 {
+        let t = i as f64 / 1000.0;
+        text.push_str(&format!("{t},{}\n", 2f64.sqrt() * (TAU * 100.0 * t).sin()));
+    }
+    std::fs::write(&path, text).expect("write");
+    path.to_str().unwrap().to_string()
+}
+
+/// `time --record` steps at the record's own interval: the r.m.s. of the input is that of
+/// its samples. By hand: the trapezoidal mean square over T = 2 s with dt = 1 ms is
+/// (dt / T) sum 2 sin^2(2 pi k / 10) (both ends are at sin 0 = 0), and sin^2 over the 2000
+/// equally spaced phases of 200 whole periods sums to 2000 / 2, so it is
+/// (1e-3 / 2) 2 (1000) = 1. The old step, 1/20 of thesis-9dof's shortest period (0.47 ms),
+/// resampled the record by linear interpolation and reported 0.968. With `--weighting` the
+/// step stays the record's too.
+#[test]
+fn time_record_keeps_its_own_time_step() {
+    let dir = std::env::temp_dir().join(format!("humanvib-cli-rec-{}", std::process::id()));
+    let record = unit_rms_record(&dir);
+    let base = [
+        "time",
+        "thesis-9dof",
+        "--input",
+        "seat",
+        "--output",
+        "head_z",
+        "--record",
+        &record,
+        "--duration",
+        "2",
+        "--json",
+    ];
+    for extra in [&[][..], &["--weighting", "Wk"]] {
+        let v = json(&[&base[..], extra].concat());
+        let dt = v["time_step_s"].as_f64().unwrap();
+        assert!((dt - 1e-3).abs() < 1e-15, "{extra:?}: {dt}");
+        let rms = v["rms"]["input_m_s2"].as_f64().unwrap();
+        assert!((rms - 1.0).abs() < 1e-9, "{extra:?}: {rms}");
+        assert_eq!(numbers(&v["time_s"]).len(), 2001);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A `--dt` longer than the duration, than the record's interval, than 1/10 of the sine's
+/// period, or leaving no step after `--settle` is exit 2 naming the value and the limit,
+/// where it used to be clamped to the duration (one step, an r.m.s. of 0) or to skip the
+/// record's samples.
+#[test]
+fn time_refuses_a_too_coarse_dt() {
+    let dir = std::env::temp_dir().join(format!("humanvib-cli-dt-{}", std::process::id()));
+    let record = unit_rms_record(&dir);
+    let run = |signal: [&str; 2], extra: &[&str], needles: &[&str]| {
+        let args = [
+            &["time", FG, "--input", "seat", "--output", "upper_body_z"][..],
+            &signal,
+            &["--duration", "2"],
+            extra,
+        ]
+        .concat();
+        fails(&args, needles);
+    };
+    let rec = ["--record", record.as_str()];
+    run(
+        rec,
+        &["--dt", "3"],
+        &["time step 3 s", "at most 2 s", "duration"],
+    );
+    run(
+        rec,
+        &["--dt", "0.002"],
+        &["0.002 s", "at most 0.001 s", "record"],
+    );
+    run(
+        rec,
+        &["--dt", "0.001", "--settle", "1.9995"],
+        &["0.001 s", "at most 0.0005 s", "settle"],
+    );
+    run(
+        ["--sine", "10,1"],
+        &["--dt", "0.011"],
+        &["0.011 s", "at most 0.01 s", "sine"],
+    );
+    // At the limits the steps are taken.
+    for (signal, dt, samples) in [(rec, "0.001", 2001), (["--sine", "10,1"], "0.01", 201)] {
+        let args = [
+            &["time", FG, "--input", "seat", "--output", "upper_body_z"][..],
+            &signal,
+            &["--duration", "2", "--dt", dt, "--json"],
+        ]
+        .concat();
+        let v = json(&args);
+        assert_eq!(numbers(&v["time_s"]).len(), samples, "{dt}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -601,3 +601,56 @@ fn newmark_is_second_order_on_a_two_dof_chain() {
         assert!((p - 2.0).abs() < 0.1, "order {p}: errors {errors:?}");
     }
 }
+
+/// A record without a time step is integrated at its own interval, even one coarser than
+/// 1/20 of the shortest natural period (chain2's upper mode is 18 Hz: 2.8 ms); a time step
+/// given is refused, not clamped, when it exceeds the duration, the record's interval, 1/10
+/// of the fastest sine's period, or leaves no step after `settle`.
+#[test]
+fn a_record_keeps_its_interval_and_a_coarse_step_is_refused() {
+    let damped = DampedSystem::new(&chain2(), Damping::Modal(0.1)).unwrap();
+    let dt = 0.004;
+    let time: Vec<f64> = (0..=250).map(|k| k as f64 * dt).collect();
+    let values: Vec<f64> = time.iter().map(|t| (TAU * 5.0 * t).sin()).collect();
+    let record = TimeInput::Support {
+        excitation: base_z(),
+        acceleration: Signal::Record(Record::new(time, values).unwrap()),
+    };
+    let run = |input: &TimeInput, options: TimeOptions| {
+        damped.time_response(input, &["m2_z".into()], &options)
+    };
+    let out = run(&record, TimeOptions::new(1.0)).unwrap();
+    assert!((out.time_step - dt).abs() < 1e-15, "{}", out.time_step);
+    let coarse = |input: &TimeInput, time_step: f64, settle: f64| {
+        let options = TimeOptions {
+            duration: 1.0,
+            time_step: Some(time_step),
+            settle,
+        };
+        match run(input, options) {
+            Err(ResponseError::TimeStepTooCoarse {
+                time_step, limit, ..
+            }) => (time_step, limit),
+            other => panic!("{other:?}"),
+        }
+    };
+    assert_eq!(coarse(&record, 2.0, 0.0), (2.0, 1.0));
+    let (given, limit) = coarse(&record, 0.005, 0.0);
+    assert_eq!(given, 0.005);
+    assert!((limit - dt).abs() < 1e-15);
+    assert_eq!(coarse(&record, 0.004, 0.999), (0.004, 1.0 - 0.999));
+    assert_eq!(
+        coarse(&support_sine(10.0, 1.0), 0.0101, 0.0),
+        (0.0101, 0.01)
+    );
+    assert!(
+        run(
+            &record,
+            TimeOptions {
+                time_step: Some(0.004),
+                ..TimeOptions::new(1.0)
+            }
+        )
+        .is_ok()
+    );
+}

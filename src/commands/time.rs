@@ -4,9 +4,7 @@
 use std::io::Write;
 
 use humanvib::iso2631::{Evaluation, comfort_reactions, evaluate};
-use humanvib::response::{
-    DampedSystem, Excitation, Record, Signal, TimeInput, TimeOptions, TimeResponse,
-};
+use humanvib::response::{DampedSystem, Excitation, Record, Signal, TimeInput, TimeOptions};
 use serde::Serialize;
 
 use crate::args::TimeArgs;
@@ -15,8 +13,8 @@ use crate::lookup::lookup;
 use crate::options::Options;
 use crate::output::{write_csv, write_json};
 
-/// The longest time step with `--weighting` (2 kHz: the digital weighting within about 1 %
-/// up to 80 Hz).
+/// The longest automatic time step of a sine with `--weighting` (2 kHz: the digital
+/// weighting within about 1 % up to 80 Hz). A record keeps its own sampling interval.
 const WEIGHTING_TIME_STEP: f64 = 5e-4;
 
 /// The signal, in the JSON.
@@ -129,7 +127,18 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
     let mut response = system
         .time_response(&input, &outputs, &time_options)
         .map_err(&err)?;
-    if args.weighting.is_some() && args.dt.is_none() && response.time_step > WEIGHTING_TIME_STEP {
+    let record = matches!(
+        input,
+        TimeInput::Support {
+            acceleration: Signal::Record(_),
+            ..
+        }
+    );
+    if args.weighting.is_some()
+        && args.dt.is_none()
+        && !record
+        && response.time_step > WEIGHTING_TIME_STEP
+    {
         time_options.time_step = Some(WEIGHTING_TIME_STEP);
         response = system
             .time_response(&input, &outputs, &time_options)
@@ -138,7 +147,7 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
     let evaluation = match args.weighting {
         None => None,
         Some(w) => {
-            let first = first_settled(&response);
+            let first = response.first_settled();
             let history = &response.outputs[0].acceleration[first..];
             let e = evaluate(w, history, response.time_step).map_err(CliError::Weighting)?;
             Some(evaluation_json(&e)?)
@@ -174,13 +183,6 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
     } else {
         write_text(out, options, &json)
     }
-}
-
-/// The index of the first sample at or after the settling time (as the runtime counts it).
-fn first_settled(response: &TimeResponse) -> usize {
-    let dt = response.time_step;
-    let first = (response.settle / dt * (1.0 - 1e-9)).ceil().max(0.0) as usize;
-    first.min(response.time.len().saturating_sub(2))
 }
 
 /// The evaluation with its comfort reactions.

@@ -137,6 +137,20 @@ pub enum ResponseError {
         /// What it must be.
         requirement: &'static str,
     },
+    /// A time step given that is too coarse for the duration, the signal or the r.m.s.
+    /// window: it would be clamped, or would skip or blur the input.
+    #[error(
+        "the time step {time_step} s is too coarse: it must be at most {} s, {reason}",
+        significant(*.limit)
+    )]
+    TimeStepTooCoarse {
+        /// The time step given, s.
+        time_step: f64,
+        /// The longest it may be, s.
+        limit: f64,
+        /// Why (what the limit is).
+        reason: &'static str,
+    },
     /// The time step and duration ask for more steps than the limit.
     #[error(
         "the time response would take {steps:.0} steps, more than the limit of {limit}; \
@@ -185,4 +199,9 @@ fn or_none(known: &[&str]) -> String {
     } else {
         known.join(", ")
     }
+}
+
+/// `x` to 10 significant digits, printed shortest (`0.001`, not `0.0009999999999998899`).
+fn significant(x: f64) -> f64 {
+    format!("{x:.9e}").parse().unwrap_or(x)
 }

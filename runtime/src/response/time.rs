@@ -8,6 +8,11 @@ use std::f64::consts::TAU;
 /// Most time steps a response may take.
 const MAX_STEPS: usize = 10_000_000;
 
+/// The fewest time steps a given time step may leave in a period of the fastest sine: at
+/// 10, Newmark's period error `(ω dt)² / 12` is 3 %, and below it the input is no longer
+/// resolved (at 2 a sine is sampled at its zeros).
+pub const MIN_STEPS_PER_PERIOD: f64 = 10.0;
+
 /// A sine `amplitude · sin(2π frequency_hz · t + phase)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sine {
@@ -115,14 +120,15 @@ impl Signal {
     fn time_step(&self) -> f64 {
         match self {
             Signal::Record(r) => r.min_time_step(),
-            _ => {
-                let f = self
-                    .sines()
-                    .iter()
-                    .fold(0.0_f64, |a, s| a.max(s.frequency_hz));
-                1.0 / (100.0 * f)
-            }
+            _ => 1.0 / (100.0 * self.fastest_hz()),
         }
+    }
+
+    /// The frequency of the fastest sine, Hz (0 for a record).
+    fn fastest_hz(&self) -> f64 {
+        self.sines()
+            .iter()
+            .fold(0.0_f64, |a, s| a.max(s.frequency_hz))
     }
 }
 
@@ -172,10 +178,16 @@ pub enum TimeInput {
 pub struct TimeOptions {
     /// Simulated time from 0, s (finite, > 0).
     pub duration: f64,
-    /// Time step, s; `None` chooses the smaller of 1/20 of the shortest natural period and
-    /// the signal's own step (1/100 of its fastest sine's period, or the record's smallest
-    /// sampling interval). The step is shortened so that a whole number of steps fills
+    /// Time step, s. `None` chooses, for a record, the record's own (smallest) sampling
+    /// interval, so that its samples are integrated as they are and not resampled; for
+    /// sines, the smaller of 1/20 of the shortest natural period and 1/100 of the fastest
+    /// sine's period. The step is shortened so that a whole number of steps fills
     /// `duration`.
+    ///
+    /// A step given must not exceed the duration, nor 1/[`MIN_STEPS_PER_PERIOD`] of the
+    /// fastest sine's period, nor a record's smallest sampling interval (a coarser step
+    /// would skip samples), and it must leave at least one step after `settle`; otherwise
+    /// the response is refused with [`ResponseError::TimeStepTooCoarse`], not clamped.
     pub time_step: Option<f64>,
     /// The r.m.s. values use the part of the response from this time on, s (`0 <= settle <
     /// duration`), so that the start-up transient can be left out.
@@ -223,6 +235,13 @@ pub struct TimeResponse {
     pub rms_input: f64,
     /// The chosen outputs, in the order asked for.
     pub outputs: Vec<OutputHistory>,
+}
+
+impl TimeResponse {
+    /// The index of the first sample of the r.m.s. window, at or after `settle`.
+    pub fn first_settled(&self) -> usize {
+        first_settled(self.settle, self.time_step)
+    }
 }
 
 impl DampedSystem {
@@ -281,8 +300,7 @@ impl DampedSystem {
         drive.signal.check()?;
         let (steps, dt) = self.steps(drive.signal, options)?;
         let histories = self.newmark(&drive, &outputs, steps, dt)?;
-        let first = (options.settle / dt * (1.0 - 1e-9)).ceil().max(0.0) as usize;
-        let first = first.min(steps);
+        let first = first_settled(options.settle, dt).min(steps);
         let rms_input = trapezoidal_rms(&histories.input[first..], dt);
         let outputs = outputs
             .iter()
@@ -447,8 +465,12 @@ impl DampedSystem {
             );
         }
         let wanted = match options.time_step {
-            Some(dt) if dt.is_finite() && dt > 0.0 => dt,
+            Some(dt) if dt.is_finite() && dt > 0.0 => {
+                check_time_step(dt, signal, duration)?;
+                dt
+            }
             Some(dt) => return invalid("time_step", dt, "must be finite and > 0"),
+            None if matches!(signal, Signal::Record(_)) => signal.time_step().min(duration),
             None => {
                 let f_max = self
                     .modes()
@@ -473,8 +495,64 @@ impl DampedSystem {
             });
         }
         let steps = steps as usize;
-        Ok((steps, duration / steps as f64))
+        let dt = duration / steps as f64;
+        // The r.m.s. window [settle, duration] must hold two samples at least.
+        if first_settled(options.settle, dt) >= steps {
+            return match options.time_step {
+                Some(given) => Err(ResponseError::TimeStepTooCoarse {
+                    time_step: given,
+                    limit: duration - options.settle,
+                    reason: "the time from `settle` to the duration, so that the r.m.s. \
+                             window holds a step",
+                }),
+                None => invalid(
+                    "settle",
+                    options.settle,
+                    "must leave a time step before the duration",
+                ),
+            };
+        }
+        Ok((steps, dt))
     }
+}
+
+/// The index of the first sample at or after `settle` on steps of `dt` (a sample within
+/// rounding of `settle` counts as at it).
+fn first_settled(settle: f64, dt: f64) -> usize {
+    (settle / dt * (1.0 - 1e-9)).ceil().max(0.0) as usize
+}
+
+/// Refuses a given time step `dt` that exceeds the duration, 1/[`MIN_STEPS_PER_PERIOD`]
+/// of the fastest sine's period or a record's smallest sampling interval.
+fn check_time_step(dt: f64, signal: &Signal, duration: f64) -> Result<(), ResponseError> {
+    let (limit, reason) = match signal {
+        Signal::Record(r) => (
+            r.min_time_step(),
+            "the record's smallest sampling interval (a coarser step would skip samples)",
+        ),
+        _ => (
+            1.0 / (MIN_STEPS_PER_PERIOD * signal.fastest_hz()),
+            "1/10 of the fastest sine's period",
+        ),
+    };
+    // A relative slack of 1e-9 accepts a step equal to the limit up to rounding (a record's
+    // intervals written in decimal).
+    let too_coarse = |limit: f64| dt > limit * (1.0 + 1e-9);
+    if too_coarse(duration) {
+        return Err(ResponseError::TimeStepTooCoarse {
+            time_step: dt,
+            limit: duration,
+            reason: "the duration",
+        });
+    }
+    if too_coarse(limit) {
+        return Err(ResponseError::TimeStepTooCoarse {
+            time_step: dt,
+            limit,
+            reason,
+        });
+    }
+    Ok(())
 }
 
 /// The forcing `g(t) = -(me a + ce v + ke d)` of support motion (with the quasi-static
