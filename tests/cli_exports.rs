@@ -2,9 +2,8 @@
 //! error paths of the exports.
 
 mod common;
-use common::{humanvib, json, matrix, ok, strings};
+use common::{humanvib, json, matrix, octave, ok, strings};
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -99,72 +98,135 @@ fn matrices_json_equals_modes_json() {
     assert!((c[0][0] - 2.0 * 0.475 * 45.6 * w).abs() < 1e-9, "{c:?}");
 }
 
-/// One labelled block of the CSV export: column names, row names, values.
-type CsvBlock = (Vec<String>, Vec<String>, Vec<Vec<f64>>);
+/// One line of the tidy CSV export: matrix, row, column, value, unit.
+type CsvEntry = (String, String, String, f64, String);
 
-/// The labelled blocks of the CSV export, by name.
-fn parse_csv(text: &str) -> BTreeMap<String, CsvBlock> {
-    let mut blocks = BTreeMap::new();
-    for block in text.split("\n\n") {
-        let mut lines = block.lines();
-        let title = lines.next().expect("a title");
-        let name = title
-            .strip_prefix("# ")
-            .and_then(|t| t.split_whitespace().next())
-            .unwrap_or_else(|| panic!("not a block title: {title}"))
-            .to_string();
-        let header: Vec<String> = lines
-            .next()
-            .expect("a header")
-            .split(',')
-            .map(String::from)
-            .collect();
-        assert_eq!(header[0], "row");
-        let mut rows = Vec::new();
-        let mut values = Vec::new();
-        for line in lines {
-            let mut fields = line.split(',');
-            rows.push(fields.next().expect("a row name").to_string());
-            values.push(
-                fields
-                    .map(|x| x.parse::<f64>().expect("a number"))
-                    .collect(),
-            );
-        }
-        blocks.insert(name, (header[1..].to_vec(), rows, values));
-    }
-    blocks
+/// The lines of the tidy CSV export after its header, which is checked.
+fn parse_tidy_csv(text: &str) -> Vec<CsvEntry> {
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("matrix,row,column,value,unit"));
+    lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            assert_eq!(f.len(), 5, "{l}");
+            let value = f[3]
+                .parse::<f64>()
+                .unwrap_or_else(|_| panic!("a number: {l}"));
+            (f[0].into(), f[1].into(), f[2].into(), value, f[4].into())
+        })
+        .collect()
 }
 
+/// `matrices --format csv` is one tidy table, `matrix,row,column,value,unit`, with every
+/// entry of every matrix the JSON export has, by row and column name, in row-major order,
+/// and each entry's unit: by hand, M's entries are kg between two lengths, kg*m between a
+/// length and an angle and kg*m^2 between two angles; K's N/m, N/rad, N*m/rad; C's N*s/m,
+/// N*s/rad, N*m*s/rad; the support variables are lengths.
 #[test]
-fn matrices_csv_reads_back_equal() {
+fn matrices_csv_is_one_tidy_table_with_units() {
     for model in MODELS {
-        let modes = json(&["modes", model, "--json"]);
         let m = json(&["matrices", model]);
-        let blocks = parse_csv(&ok(&["matrices", model, "--format", "csv"]));
-        let coordinates = strings(&modes["coordinates"]);
+        let entries = parse_tidy_csv(&ok(&["matrices", model, "--format", "csv"]));
+        let coordinates = strings(&m["coordinates"]);
+        let units = strings(&m["coordinate_units"]);
         let vars = strings(&m["support_variables"]);
-        for (key, columns) in [
-            ("mass", &coordinates),
-            ("stiffness", &coordinates),
-            ("damping", &coordinates),
-            ("support_mass", &vars),
-            ("support_stiffness", &vars),
-            ("support_damping", &vars),
+        let angle = |names: &[String], i: usize| names == coordinates && units[i] == "rad";
+        let mut at = 0;
+        for key in [
+            "mass",
+            "stiffness",
+            "damping",
+            "support_mass",
+            "support_stiffness",
+            "support_damping",
+            "support_mass_uu",
+            "support_stiffness_uu",
+            "support_damping_uu",
         ] {
-            let (cols, rows, values) = blocks
-                .get(key)
-                .unwrap_or_else(|| panic!("{model}: no block {key}"));
-            assert_eq!(cols, columns, "{model} {key}");
-            assert_eq!(rows, &coordinates, "{model} {key}");
-            let expected = if key == "mass" || key == "stiffness" {
-                matrix(&modes[key])
+            let rows = if key.ends_with("_uu") {
+                &vars
             } else {
-                matrix(&m[key])
+                &coordinates
             };
-            assert_same(values, &expected, &format!("{model} {key}"));
+            let columns = if key.starts_with("support") {
+                &vars
+            } else {
+                &coordinates
+            };
+            let values = matrix(&m[key]);
+            let family = ["mass", "stiffness", "damping"]
+                .into_iter()
+                .find(|f| key.contains(f))
+                .unwrap();
+            for (r, row) in rows.iter().enumerate() {
+                for (c, column) in columns.iter().enumerate() {
+                    let (k, er, ec, v, unit) = &entries[at];
+                    at += 1;
+                    assert_eq!((k.as_str(), er, ec), (key, row, column), "{model}");
+                    // To 1 ulp: the JSON side went through serde_json's float parser.
+                    let ulp = f64::EPSILON * values[r][c].abs();
+                    let what = format!("{model} {key} {row} {column}");
+                    assert!((v - values[r][c]).abs() <= ulp, "{what}: {v}");
+                    let angles = usize::from(angle(rows, r)) + usize::from(angle(columns, c));
+                    let expected = match family {
+                        "mass" => ["kg", "kg*m", "kg*m^2"],
+                        "stiffness" => ["N/m", "N/rad", "N*m/rad"],
+                        _ => ["N*s/m", "N*s/rad", "N*m*s/rad"],
+                    }[angles];
+                    assert_eq!(unit, expected, "{model} {key} {row} {column}");
+                }
+            }
         }
+        assert_eq!(at, entries.len(), "{model}: nothing else in the table");
     }
+    // The 11-DOF model's arm angles: th1 is an angle, z1 a length.
+    let entries = parse_tidy_csv(&ok(&["matrices", "thesis-11dof", "--format", "csv"]));
+    let unit = |key: &str, row: &str, column: &str| {
+        let e = entries
+            .iter()
+            .find(|e| e.0 == key && e.1 == row && e.2 == column)
+            .unwrap_or_else(|| panic!("{key} {row} {column}"));
+        e.4.clone()
+    };
+    assert_eq!(unit("mass", "th1", "th1"), "kg*m^2");
+    assert_eq!(unit("mass", "x4", "th1"), "kg*m");
+    assert_eq!(unit("stiffness", "th1", "th1"), "N*m/rad");
+}
+
+/// pandas reads the CSV export in one call, `pd.read_csv`, into the five columns with the
+/// values as floats. Skipped with a note where python3 with pandas is not installed.
+#[test]
+fn matrices_csv_reads_in_one_pandas_call() {
+    let has_pandas = Command::new("python3")
+        .args(["-c", "import pandas"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !has_pandas {
+        eprintln!("note: python3 with pandas is not installed: the CSV is not read by pandas");
+        return;
+    }
+    let dir = temp_dir("pandas");
+    let path = dir.join("m.csv");
+    export("thesis-9dof", "csv", &path);
+    let script = "import sys, pandas as pd\n\
+                  t = pd.read_csv(sys.argv[1])\n\
+                  assert list(t.columns) == ['matrix', 'row', 'column', 'value', 'unit']\n\
+                  assert t['value'].dtype == 'float64'\n\
+                  m = t[(t.matrix == 'mass') & (t.row == 'z1') & (t.column == 'z1')]\n\
+                  print(repr(float(m.value.iloc[0])), m.unit.iloc[0])\n";
+    let out = Command::new("python3")
+        .args(["-c", script, path.to_str().unwrap()])
+        .output()
+        .expect("python3 runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Thesis Table 3.7: the legs, 18.13 kg.
+    assert_eq!(stdout.trim(), "18.13 kg");
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// A minimal .npy (format 1.0) reader: magic, version, header dict, little-endian f64s.
@@ -277,21 +339,6 @@ fn matrices_matlab_reads_back_equal_and_computes_the_frequencies() {
     let script = ok(&["matrices", "thesis-9dof", "--format", "matlab"]);
     assert!(script.contains("\n  18.129999999999999 0 "), "{script}");
     std::fs::remove_dir_all(&dir).ok();
-}
-
-/// Octave's command-line program, if installed (`octave-cli`, or `octave` without its GUI).
-fn octave() -> Option<Command> {
-    let path = std::env::var_os("PATH")?;
-    let has = |name: &str| std::env::split_paths(&path).any(|d| d.join(name).is_file());
-    if has("octave-cli") {
-        Some(Command::new("octave-cli"))
-    } else if has("octave") {
-        let mut c = Command::new("octave");
-        c.args(["--no-gui", "--no-window-system"]);
-        Some(c)
-    } else {
-        None
-    }
 }
 
 /// The MATLAB script runs: Octave solves `eig(K, M)` with its own LAPACK and prints the

@@ -58,3 +58,19 @@ pub fn strings(v: &Value) -> Vec<String> {
         .map(|x| x.as_str().expect("a string").to_string())
         .collect()
 }
+
+/// Octave's command-line program, if installed (`octave-cli`, or `octave` without its GUI).
+#[allow(dead_code)]
+pub fn octave() -> Option<Command> {
+    let path = std::env::var_os("PATH")?;
+    let has = |name: &str| std::env::split_paths(&path).any(|d| d.join(name).is_file());
+    if has("octave-cli") {
+        Some(Command::new("octave-cli"))
+    } else if has("octave") {
+        let mut c = Command::new("octave");
+        c.args(["--no-gui", "--no-window-system"]);
+        Some(c)
+    } else {
+        None
+    }
+}
