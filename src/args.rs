@@ -73,6 +73,17 @@ Print exactly one JSON object instead of the table. Keys:
 Extra keys: label, method (modal or direct), damping_label (the damping
 in words: the model's own dampers by name for `none`).";
 
+/// Long help of `frf --damping`: what replaced damping couples to the supports.
+const FRF_DAMPING_HELP: &str = "\
+Damping: `none` (the model's own dampers only, C, Cu, Cuu as linearized; the thesis's
+models have none), `rayleigh:ALPHA,BETA` (C = ALPHA M + BETA K) or `modal:ZETA` (every mode;
+`modal:Z1,Z2,...` one per mode). Rayleigh and modal damping replace the model's dampers,
+and act on the motion relative to the supports' quasi-static motion q_s = S u
+(S = -K^+ Ku): a rigid motion of the supports is not damped, and the support coupling is
+Cu = -C S, Cuu = S^T C S. The BETA K part is a damper BETA k beside every spring k, to
+the supports too: Cu = BETA Ku, Cuu = BETA Kuu. So for one mass on a spring to the seat,
+C = c acts as a damper c between the mass and the seat.";
+
 /// Long help of `time --json`.
 const TIME_JSON_HELP: &str = "\
 Print exactly one JSON object instead of the table. Keys: model, input (array), axis,
@@ -459,7 +470,8 @@ pub struct FrfArgs {
     pub points: usize,
     /// Damping: `none` (the model's own dampers only; the thesis's models have none),
     /// `rayleigh:ALPHA,BETA` (C = ALPHA M + BETA K) or `modal:ZETA` (every mode)
-    #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping)]
+    #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping,
+          long_help = FRF_DAMPING_HELP)]
     pub damping: DampingArg,
     /// The quantity
     #[arg(long, value_enum, default_value = "transmissibility")]
