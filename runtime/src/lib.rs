@@ -41,6 +41,7 @@ pub mod model_file;
 pub mod motion;
 pub mod response;
 pub mod simulate;
+pub mod snapshot;
 pub mod state_space;
 mod system;
 

@@ -16,6 +16,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use humanvib::CoordinateKind;
+use humanvib::snapshot::MatrixFamily;
 use nalgebra::DMatrix;
 
 use crate::args::{MatricesArgs, MatrixFormat};
@@ -37,35 +38,9 @@ struct Block<'a> {
     units: Vec<String>,
 }
 
-/// What an entry of M, K or C is per pair of coordinates, for its unit.
-#[derive(Clone, Copy)]
-enum Family {
-    Mass,
-    Stiffness,
-    Damping,
-}
-
-impl Family {
-    /// The unit of an entry between a row of kind `row` and a column of kind `column`: the
-    /// conventions of the JSON help (kg, kg*m, kg*m^2; N/m, N/rad, N*m/rad; N*s/m, N*s/rad,
-    /// N*m*s/rad), by the number of angles among the two.
-    fn unit(self, row: CoordinateKind, column: CoordinateKind) -> &'static str {
-        let angles = [row, column]
-            .iter()
-            .filter(|k| **k == CoordinateKind::Angle)
-            .count();
-        let units = match self {
-            Family::Mass => ["kg", "kg*m", "kg*m^2"],
-            Family::Stiffness => ["N/m", "N/rad", "N*m/rad"],
-            Family::Damping => ["N*s/m", "N*s/rad", "N*m*s/rad"],
-        };
-        units[angles]
-    }
-}
-
 /// The units of an `rows x columns` block of `family`, row-major.
 fn family_units(
-    family: Family,
+    family: MatrixFamily,
     rows: &[CoordinateKind],
     columns: &[CoordinateKind],
 ) -> Vec<String> {
@@ -93,7 +68,7 @@ pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let variables = support_variables(&info);
     let kinds = info.kinds;
     let lengths = vec![CoordinateKind::Length; variables.len()];
-    let block = |key, matlab, what, matrix, family: Family, uu: bool, support: bool| {
+    let block = |key, matlab, what, matrix, family: MatrixFamily, uu: bool, support: bool| {
         let (rows, row_kinds) = if uu {
             (&variables, &lengths[..])
         } else {
@@ -114,7 +89,7 @@ pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
             units: family_units(family, row_kinds, column_kinds),
         }
     };
-    use Family::{Damping, Mass, Stiffness};
+    use MatrixFamily::{Damping, Mass, Stiffness};
     let blocks = [
         block(
             "mass",
