@@ -158,3 +158,47 @@ fn every_link_points_inside_the_repository() {
     }
     assert!(checked > 0);
 }
+
+/// What replaced damping couples to the supports is in `frf --help` and in the language
+/// reference, not only in `docs/architecture.md`: the quasi-static motion it is relative
+/// to, and the beta K part as a damper beside every spring, to the supports too.
+#[test]
+fn the_rayleigh_damping_of_support_motion_is_documented_where_it_is_used() {
+    let help = common_help(&["frf", "--help"]);
+    for needle in [
+        "quasi-static",
+        "Cu = -C S",
+        "Cu = BETA Ku",
+        "rigid motion of the supports",
+    ] {
+        assert!(
+            help.contains(needle),
+            "frf --help lacks `{needle}`:\n{help}"
+        );
+    }
+    let language = std::fs::read_to_string(root().join("docs/language.md")).expect("read");
+    for needle in [
+        "quasi-static",
+        "`Cu = -C S`",
+        "`Cu = beta Ku`",
+        "Damping chosen at run time",
+    ] {
+        assert!(
+            language.contains(needle),
+            "docs/language.md lacks `{needle}`"
+        );
+    }
+}
+
+/// The help text of `args`, its lines joined.
+fn common_help(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    assert!(out.status.success());
+    String::from_utf8_lossy(&out.stdout)
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+}
