@@ -313,12 +313,7 @@ impl DampingArg {
         if self.damping != Damping::Model {
             return self.text.clone();
         }
-        let dampers: Vec<String> = model
-            .describe()
-            .dampers
-            .into_iter()
-            .map(|d| d.name)
-            .collect();
+        let dampers = crate::model_text::damper_names(model);
         if dampers.is_empty() {
             "none: the model has no dampers".into()
         } else {

@@ -21,12 +21,7 @@ const INDENT: &str = "  ";
 pub fn write_model(out: &mut dyn Write, model: &dyn Model) -> Result<(), CliError> {
     let system = model.linear_system();
     let modes = system.modes();
-    let dampers: Vec<String> = model
-        .describe()
-        .dampers
-        .into_iter()
-        .map(|d| d.name)
-        .collect();
+    let dampers = damper_names(model);
     let damped_modes = match &modes {
         Ok(modes) if !dampers.is_empty() => Some((dampers, damped(&system, modes))),
         _ => None,
@@ -36,6 +31,16 @@ pub fn write_model(out: &mut dyn Write, model: &dyn Model) -> Result<(), CliErro
         Some((dampers, modes)) => write_damped_modes(out, &dampers, &modes),
         None => Ok(()),
     }
+}
+
+/// The names of the model's own dampers, in its order.
+pub fn damper_names(model: &dyn Model) -> Vec<String> {
+    model
+        .describe()
+        .dampers
+        .into_iter()
+        .map(|d| d.name)
+        .collect()
 }
 
 /// Writes the text summary of a model described by `info` with the outcome of its modal

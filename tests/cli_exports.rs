@@ -132,17 +132,12 @@ fn matrices_csv_is_one_tidy_table_with_units() {
         let vars = strings(&m["support_variables"]);
         let angle = |names: &[String], i: usize| names == coordinates && units[i] == "rad";
         let mut at = 0;
-        for key in [
-            "mass",
-            "stiffness",
-            "damping",
-            "support_mass",
-            "support_stiffness",
-            "support_damping",
+        let uu = [
             "support_mass_uu",
             "support_stiffness_uu",
             "support_damping_uu",
-        ] {
+        ];
+        for key in MATRIX_KEYS.into_iter().chain(uu) {
             let rows = if key.ends_with("_uu") {
                 &vars
             } else {

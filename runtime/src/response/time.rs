@@ -11,7 +11,7 @@ const MAX_STEPS: usize = 10_000_000;
 /// The fewest time steps a given time step may leave in a period of the fastest sine: at
 /// 10, Newmark's period error `(ω dt)² / 12` is 3 %, and below it the input is no longer
 /// resolved (at 2 a sine is sampled at its zeros).
-pub const MIN_STEPS_PER_PERIOD: f64 = 10.0;
+const MIN_STEPS_PER_PERIOD: f64 = 10.0;
 
 /// A sine `amplitude · sin(2π frequency_hz · t + phase)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -184,7 +184,7 @@ pub struct TimeOptions {
     /// sine's period. The step is shortened so that a whole number of steps fills
     /// `duration`.
     ///
-    /// A step given must not exceed the duration, nor 1/[`MIN_STEPS_PER_PERIOD`] of the
+    /// A step given must not exceed the duration, nor 1/10 of the
     /// fastest sine's period, nor a record's smallest sampling interval (a coarser step
     /// would skip samples), and it must leave at least one step after `settle`; otherwise
     /// the response is refused with [`ResponseError::TimeStepTooCoarse`], not clamped.
@@ -522,7 +522,7 @@ fn first_settled(settle: f64, dt: f64) -> usize {
     (settle / dt * (1.0 - 1e-9)).ceil().max(0.0) as usize
 }
 
-/// Refuses a given time step `dt` that exceeds the duration, 1/[`MIN_STEPS_PER_PERIOD`]
+/// Refuses a given time step `dt` that exceeds the duration, 1/`MIN_STEPS_PER_PERIOD`
 /// of the fastest sine's period or a record's smallest sampling interval.
 fn check_time_step(dt: f64, signal: &Signal, duration: f64) -> Result<(), ResponseError> {
     let (limit, reason) = match signal {

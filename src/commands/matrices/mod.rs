@@ -15,8 +15,8 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use humanvib::CoordinateKind;
 use humanvib::snapshot::MatrixFamily;
+use humanvib::{CoordinateKind, LinearSystem};
 use nalgebra::DMatrix;
 
 use crate::args::{MatricesArgs, MatrixFormat};
@@ -66,7 +66,52 @@ pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let info = system.info;
     let coordinates: Vec<String> = info.coordinates.iter().map(|c| c.to_string()).collect();
     let variables = support_variables(&info);
+    let blocks = blocks(&system, &coordinates, &variables);
     let kinds = info.kinds;
+    let units: Vec<String> = kinds.iter().map(|k| k.unit().to_string()).collect();
+    let path = args.out.as_deref();
+    match args.format {
+        MatrixFormat::Json => emit(out, path, json_text(&MatricesJson::new(&system)).as_bytes()),
+        MatrixFormat::Csv => emit(out, path, csv(&blocks).as_bytes()),
+        MatrixFormat::Matlab => {
+            let mut text = matlab_preamble(
+                info.name,
+                "matrices",
+                &[
+                    "Rows are the coordinates; the columns of Mu, Ku, Cu are the support variables.",
+                    "Equations of motion: M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u).",
+                ],
+            );
+            let names = [
+                ("coordinates", &coordinates),
+                ("coordinate_units", &units),
+                ("support_variables", &variables),
+            ];
+            matlab_body(&mut text, &names, &blocks);
+            text.push_str("[V, D] = eig(K, M);\n");
+            text.push_str("f = sqrt(diag(D)) / (2*pi);\n");
+            text.push_str("disp('Natural frequencies (Hz):');\n");
+            text.push_str("fprintf('%.6f\\n', f);\n");
+            emit(out, path, text.as_bytes())
+        }
+        MatrixFormat::Npy => {
+            let names = [
+                ("coordinates", &coordinates),
+                ("support_variables", &variables),
+            ];
+            write_npy(path, &blocks, &names)
+        }
+    }
+}
+
+/// M, K, C, the support couplings and the supports' own blocks, with their names and the
+/// units of their entries.
+fn blocks<'a>(
+    system: &'a LinearSystem,
+    coordinates: &'a [String],
+    variables: &'a [String],
+) -> [Block<'a>; 9] {
+    let kinds = system.info.kinds;
     let lengths = vec![CoordinateKind::Length; variables.len()];
     let block = |key, matlab, what, matrix, family: MatrixFamily, uu: bool, support: bool| {
         let (rows, row_kinds) = if uu {
@@ -90,7 +135,7 @@ pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
         }
     };
     use MatrixFamily::{Damping, Mass, Stiffness};
-    let blocks = [
+    [
         block(
             "mass",
             "M",
@@ -172,41 +217,7 @@ pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
             true,
             true,
         ),
-    ];
-    let units: Vec<String> = kinds.iter().map(|k| k.unit().to_string()).collect();
-    let path = args.out.as_deref();
-    match args.format {
-        MatrixFormat::Json => emit(out, path, json_text(&MatricesJson::new(&system)).as_bytes()),
-        MatrixFormat::Csv => emit(out, path, csv(&blocks).as_bytes()),
-        MatrixFormat::Matlab => {
-            let mut text = matlab_preamble(
-                info.name,
-                "matrices",
-                &[
-                    "Rows are the coordinates; the columns of Mu, Ku, Cu are the support variables.",
-                    "Equations of motion: M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u).",
-                ],
-            );
-            let names = [
-                ("coordinates", &coordinates),
-                ("coordinate_units", &units),
-                ("support_variables", &variables),
-            ];
-            matlab_body(&mut text, &names, &blocks);
-            text.push_str("[V, D] = eig(K, M);\n");
-            text.push_str("f = sqrt(diag(D)) / (2*pi);\n");
-            text.push_str("disp('Natural frequencies (Hz):');\n");
-            text.push_str("fprintf('%.6f\\n', f);\n");
-            emit(out, path, text.as_bytes())
-        }
-        MatrixFormat::Npy => {
-            let names = [
-                ("coordinates", &coordinates),
-                ("support_variables", &variables),
-            ];
-            write_npy(path, &blocks, &names)
-        }
-    }
+    ]
 }
 
 /// Writes every block as `KEY.npy` (lower case) and every list of names as `NAME.txt` into the
