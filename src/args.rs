@@ -185,13 +185,17 @@ pub enum Command {
     /// Every built-in model: coordinates, natural frequencies and mode shapes, as text
     ///
     /// For each built-in model: its name and description, its coordinates (name, kind, SI
-    /// unit), its natural frequencies in Hz and its mode shapes as a table (rows are
-    /// coordinates, columns are modes; each mode scaled so that its largest entry is +1).
+    /// unit), its supports and outputs, its natural frequencies in Hz and its mode shapes as
+    /// a table (rows are coordinates, columns are modes; each mode scaled so that its
+    /// largest entry is +1), and for a model with dampers each mode's damping ratio and
+    /// damped natural frequency.
     Summary,
-    /// One model's coordinates, natural frequencies and mode shapes, as a table or as JSON
+    /// One model's coordinates, supports, outputs, natural frequencies, mode shapes (and
+    /// damped modes), as a table or as JSON
     #[command(after_help = known_models_help())]
     Modes(ModesArgs),
-    /// The built-in models: name, number of coordinates and description, one per line
+    /// The built-in models: name, number of coordinates and description, one per line, and
+    /// under it the model's supports and outputs
     List(ListArgs),
     /// Frequency response under support motion: transmissibility, apparent mass, impedance
     #[command(after_help = known_models_help())]
@@ -206,8 +210,8 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// ISO 2631-1 frequency weighting (Wk, Wd, Wc, We, Wj, Wf) at given frequencies
     Weighting(WeightingArgs),
-    /// Export a model's matrices (M, K, C and the support couplings) as JSON, CSV, MATLAB
-    /// or NumPy
+    /// Export a model's matrices (M, K, C and the support couplings), or its state-space
+    /// form A, B, C, D (--state-space), as JSON, CSV, MATLAB or NumPy
     #[command(after_help = known_models_help())]
     Matrices(MatricesArgs),
     /// The thesis's anthropometric chain for one subject: every intermediate table and
