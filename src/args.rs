@@ -73,6 +73,17 @@ Print exactly one JSON object instead of the table. Keys:
 Extra keys: label, method (modal or direct), damping_label (the damping
 in words: the model's own dampers by name for `none`).";
 
+/// Long help of `frf --damping`: what replaced damping couples to the supports.
+const FRF_DAMPING_HELP: &str = "\
+Damping: `none` (the model's own dampers only, C, Cu, Cuu as linearized; the thesis's
+models have none), `rayleigh:ALPHA,BETA` (C = ALPHA M + BETA K) or `modal:ZETA` (every mode;
+`modal:Z1,Z2,...` one per mode). Rayleigh and modal damping replace the model's dampers,
+and act on the motion relative to the supports' quasi-static motion q_s = S u
+(S = -K^+ Ku): a rigid motion of the supports is not damped, and the support coupling is
+Cu = -C S, Cuu = S^T C S. The BETA K part is a damper BETA k beside every spring k, to
+the supports too: Cu = BETA Ku, Cuu = BETA Kuu. So for one mass on a spring to the seat,
+C = c acts as a damper c between the mass and the seat.";
+
 /// Long help of `time --json`.
 const TIME_JSON_HELP: &str = "\
 Print exactly one JSON object instead of the table. Keys: model, input (array), axis,
@@ -103,9 +114,11 @@ The export format:
           support_stiffness, support_damping (arrays of rows, SI units), and
           support_mass_uu, support_stiffness_uu, support_damping_uu (the
           supports' own blocks, support variables x support variables)
-  csv     one labelled block per matrix: a line `# NAME (ROWS x COLS)`, a header
-          row `row,COL1,COL2,...`, then one line per row; blocks separated by an
-          empty line
+  csv     one tidy long table (pandas: pd.read_csv(FILE)): the header
+          `matrix,row,column,value,unit`, then one line per entry of every matrix
+          (mass, stiffness, damping, support_mass, ..., support_damping_uu), rows
+          and columns by coordinate or support-variable name, each entry's SI
+          unit (kg, kg*m, kg*m^2; N/m, N/rad, N*m/rad; N*s/m, N*s/rad, N*m*s/rad)
   matlab  a runnable .m script assigning M, K, C, Mu, Ku, Cu, Muu, Kuu, Cuu (and
           the names) with
           17 significant digits (%.17g), then [V, D] = eig(K, M);
@@ -118,6 +131,22 @@ The export format:
           support_variables.txt (one name per line)
 Rows are coordinates; the support matrices' columns are the support variables
 (SUPPORT.x, SUPPORT.z for each support, in order). SI units.";
+
+/// Long help of `matrices --state-space`.
+const STATE_SPACE_HELP: &str = "\
+Export the state-space form x' = A x + B w, y = C x + D w instead of M, K, C, in the
+format of --format (json: model, states, inputs, outputs, a, b, c, d; csv: the tidy table
+with matrix A, B, C or D; matlab: a script assigning A, B, C, D and the names; npy: a.npy,
+b.npy, c.npy, d.npy, states.txt, inputs.txt, outputs.txt). Needs --input.
+  states   x = [q; q'; u; u']: the coordinates, their rates, then each input's support
+           displacement u[SUPPORT.z] and velocity u'[SUPPORT.z] along --axis (the support
+           motion enters through Ku u and Cu u' as well as Mu u'')
+  inputs   w: each input's support acceleration a[SUPPORT.z], m/s^2
+  outputs  y: each output's acceleration acc[OUTPUT] (D holds the part fed through
+           from the support acceleration)
+So A = [[0, I, 0, 0], [-M^-1 K, -M^-1 C, -M^-1 Ku e, -M^-1 Cu e], [0, 0, 0, I],
+[0, 0, 0, 0]] and B = [0; -M^-1 Mu e; 0; I], with e the influence vector of each input
+(1 on its supports' variables along the axis).";
 
 /// The directory `humanvib report` writes to by default.
 pub const DEFAULT_REPORT_DIR: &str = "humanvib-report";
@@ -160,13 +189,17 @@ pub enum Command {
     /// Every built-in model: coordinates, natural frequencies and mode shapes, as text
     ///
     /// For each built-in model: its name and description, its coordinates (name, kind, SI
-    /// unit), its natural frequencies in Hz and its mode shapes as a table (rows are
-    /// coordinates, columns are modes; each mode scaled so that its largest entry is +1).
+    /// unit), its supports and outputs, its natural frequencies in Hz and its mode shapes as
+    /// a table (rows are coordinates, columns are modes; each mode scaled so that its
+    /// largest entry is +1), and for a model with dampers each mode's damping ratio and
+    /// damped natural frequency.
     Summary,
-    /// One model's coordinates, natural frequencies and mode shapes, as a table or as JSON
+    /// One model's coordinates, supports, outputs, natural frequencies, mode shapes (and
+    /// damped modes), as a table or as JSON
     #[command(after_help = known_models_help())]
     Modes(ModesArgs),
-    /// The built-in models: name, number of coordinates and description, one per line
+    /// The built-in models: name, number of coordinates and description, one per line, and
+    /// under it the model's supports and outputs
     List(ListArgs),
     /// Frequency response under support motion: transmissibility, apparent mass, impedance
     #[command(after_help = known_models_help())]
@@ -181,8 +214,8 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// ISO 2631-1 frequency weighting (Wk, Wd, Wc, We, Wj, Wf) at given frequencies
     Weighting(WeightingArgs),
-    /// Export a model's matrices (M, K, C and the support couplings) as JSON, CSV, MATLAB
-    /// or NumPy
+    /// Export a model's matrices (M, K, C and the support couplings), or its state-space
+    /// form A, B, C, D (--state-space), as JSON, CSV, MATLAB or NumPy
     #[command(after_help = known_models_help())]
     Matrices(MatricesArgs),
     /// The thesis's anthropometric chain for one subject: every intermediate table and
@@ -299,12 +332,7 @@ impl DampingArg {
         if self.damping != Damping::Model {
             return self.text.clone();
         }
-        let dampers: Vec<String> = model
-            .describe()
-            .dampers
-            .into_iter()
-            .map(|d| d.name)
-            .collect();
+        let dampers = crate::model_text::damper_names(model);
         if dampers.is_empty() {
             "none: the model has no dampers".into()
         } else {
@@ -456,7 +484,8 @@ pub struct FrfArgs {
     pub points: usize,
     /// Damping: `none` (the model's own dampers only; the thesis's models have none),
     /// `rayleigh:ALPHA,BETA` (C = ALPHA M + BETA K) or `modal:ZETA` (every mode)
-    #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping)]
+    #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping,
+          long_help = FRF_DAMPING_HELP)]
     pub damping: DampingArg,
     /// The quantity
     #[arg(long, value_enum, default_value = "transmissibility")]
@@ -505,9 +534,11 @@ pub struct TimeArgs {
     /// The r.m.s. values and the evaluation use the response from this time on, s
     #[arg(long, value_name = "S", default_value = "0", value_parser = parse_finite)]
     pub settle: f64,
-    /// Time step, s [default: automatic: 1/20 of the shortest natural period, 1/100 of the
-    /// sine's period or the record's sampling interval, whichever is smallest, and at most
-    /// 0.5 ms with --weighting]
+    /// Time step, s [default: a record's own sampling interval (its samples as they are,
+    /// not resampled); for a sine, 1/20 of the shortest natural period or 1/100 of the
+    /// sine's period, whichever is smaller, and at most 0.5 ms with --weighting]. A step
+    /// longer than the duration, than 1/10 of the sine's period or than the record's
+    /// sampling interval, or one that leaves no step after --settle, is an error (exit 2)
     #[arg(long, value_name = "DT", value_parser = parse_finite)]
     pub dt: Option<f64>,
     /// Evaluate the output's acceleration with this ISO 2631-1 weighting (a_w, MTVV, VDV,
@@ -686,7 +717,7 @@ pub struct WeightingArgs {
 pub enum MatrixFormat {
     /// One JSON object
     Json,
-    /// Labelled CSV blocks
+    /// One tidy CSV table: matrix,row,column,value,unit
     Csv,
     /// A runnable MATLAB/Octave script
     Matlab,
@@ -707,6 +738,25 @@ pub struct MatricesArgs {
     /// Write to this file (a directory for npy) instead of standard output
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    /// Export the state-space form x' = A x + B w, y = C x + D w instead (A, B, C, D and
+    /// the names of states, inputs and outputs, in the same format); needs --input
+    #[arg(long, requires = "input", long_help = STATE_SPACE_HELP)]
+    pub state_space: bool,
+    /// The inputs of --state-space: each SUPPORT is one input, its acceleration along
+    /// --axis (m/s^2); `seat+floor` is one input of supports moving together
+    #[arg(long, value_name = "SUPPORT[,SUPPORT...]", value_delimiter = ',')]
+    pub input: Vec<String>,
+    /// The outputs of --state-space: each model OUTPUT's acceleration [default: every
+    /// output of the model]
+    #[arg(long, value_name = "OUTPUT[,OUTPUT...]", value_delimiter = ',')]
+    pub output: Vec<String>,
+    /// The direction of the inputs' support motion (--state-space)
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// Damping of --state-space: `none` (the model's own dampers), `rayleigh:ALPHA,BETA`
+    /// or `modal:ZETA`
+    #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping)]
+    pub damping: DampingArg,
 }
 
 /// Which subject: a preset or a dimension file.
