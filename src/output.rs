@@ -76,10 +76,7 @@ fn write_files_with(
             Some(p) if !p.as_os_str().is_empty() => p,
             _ => Path::new("."),
         };
-        let mut temp = tempfile::Builder::new()
-            .prefix(".humanvib-")
-            .tempfile_in(dir)
-            .map_err(fail(path))?;
+        let mut temp = temp_beside(path, dir).map_err(fail(path))?;
         write(temp.as_file_mut(), content)
             .and_then(|()| temp.as_file().sync_all())
             .map_err(fail(path))?;
@@ -89,6 +86,24 @@ fn write_files_with(
         temp.persist(path).map_err(|e| fail(path)(e.error))?;
     }
     Ok(())
+}
+
+/// A temporary file in `dir` that will have the permissions `path` has, or a new file's
+/// (read-write for all, less the umask), not the owner-only ones temporary files are made
+/// with: an export is not private just because it was written atomically.
+fn temp_beside(path: &Path, dir: &Path) -> std::io::Result<tempfile::NamedTempFile> {
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".humanvib-");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let temp = builder.tempfile_in(dir)?;
+    if let Ok(old) = std::fs::metadata(path) {
+        temp.as_file().set_permissions(old.permissions())?;
+    }
+    Ok(temp)
 }
 
 /// `header`, then one line per row of `columns` (all of one length), every number exact
@@ -126,6 +141,26 @@ mod tests {
             .collect();
         v.sort();
         v
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_new_file_has_the_usual_permissions_and_an_old_one_keeps_its_own() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = scratch("modes");
+        let mode = |p: &Path| std::fs::metadata(p).expect("a file").permissions().mode() & 0o777;
+        // What the umask makes of a new file, as `std::fs::write` creates one.
+        let usual = dir.join("usual");
+        std::fs::write(&usual, b"x").expect("write");
+        let new = dir.join("new.json");
+        write_file(&new, b"{}").expect("write");
+        assert_eq!(mode(&new), mode(&usual));
+        let old = dir.join("old.json");
+        std::fs::write(&old, b"{}").expect("write");
+        std::fs::set_permissions(&old, std::fs::Permissions::from_mode(0o640)).expect("chmod");
+        write_file(&old, b"[]").expect("write");
+        assert_eq!(mode(&old), 0o640);
+        std::fs::remove_dir_all(&dir).expect("clean up");
     }
 
     #[test]

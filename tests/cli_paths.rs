@@ -426,6 +426,74 @@ fn weighting_far_above_its_band_prints_finite_numbers() {
     }
 }
 
+/// The shape a `.npy` file's header declares and whether the file holds exactly that many
+/// doubles: a file cut short (or still empty) says so.
+fn npy_whole(bytes: &[u8]) -> Option<Vec<usize>> {
+    let header_len = u16::from_le_bytes([*bytes.get(8)?, *bytes.get(9)?]) as usize;
+    let header = std::str::from_utf8(bytes.get(10..10 + header_len)?).ok()?;
+    let shape = header.split("'shape': (").nth(1)?.split(')').next()?;
+    let dims: Vec<usize> = shape
+        .split(',')
+        .filter(|d| !d.trim().is_empty())
+        .map(|d| d.trim().parse().ok())
+        .collect::<Option<_>>()?;
+    let doubles: usize = dims.iter().product();
+    (bytes.len() == 10 + header_len + 8 * doubles).then_some(dims)
+}
+
+/// Writers killed (SIGKILL) at every moment of an export never leave a file cut short: each
+/// matrix file is whole, the old model's (9 coordinates) or the new one's (11), and no
+/// file of the old set is lost.
+#[test]
+fn a_killed_writer_leaves_every_file_whole() {
+    let base = std::env::temp_dir().join(format!("humanvib-killed-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    std::fs::create_dir_all(&base).expect("scratch directory");
+    let out = base.join("npy");
+    let export = |model: &str| {
+        Command::new(env!("CARGO_BIN_EXE_humanvib"))
+            .args(["matrices", model, "--format", "npy", "--out"])
+            .arg(&out)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("the binary runs")
+    };
+    assert!(export("thesis-9dof").wait().expect("it ends").success());
+    let names = |dir: &Path| -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .expect("the directory")
+            .map(|e| {
+                e.expect("an entry")
+                    .file_name()
+                    .to_string_lossy()
+                    .into_owned()
+            })
+            .filter(|n| !n.starts_with('.'))
+            .collect();
+        v.sort();
+        v
+    };
+    let old_names = names(&out);
+    for delay_ms in (0..40).map(|i| i * 5) {
+        let mut run = export("thesis-11dof");
+        std::thread::sleep(std::time::Duration::from_millis(delay_ms));
+        let _ = run.kill();
+        let _ = run.wait();
+        assert_eq!(names(&out), old_names, "killed after {delay_ms} ms");
+        for name in old_names.iter().filter(|n| n.ends_with(".npy")) {
+            let bytes = std::fs::read(out.join(name)).expect("a matrix file");
+            let dims = npy_whole(&bytes)
+                .unwrap_or_else(|| panic!("{name} cut short, killed after {delay_ms} ms"));
+            assert!(
+                dims.iter().all(|&d| [1, 2, 4, 6, 9, 11].contains(&d)),
+                "{name}: {dims:?}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&base).expect("clean up");
+}
+
 /// Several runs exporting into the same new directory at once all succeed, and leave
 /// complete files and no temporary ones (each file is written beside its path and renamed).
 #[test]
