@@ -43,49 +43,79 @@ pub fn eval<D: DualNum<Primitive = f64>>(
     params: &[f64],
     s: &State<'_, D>,
 ) -> Vec<Option<Val<D>>> {
-    eval_dropping(tape, need, None, params, s)
+    let order: Vec<NodeId> = (0..tape.len() as NodeId)
+        .filter(|&i| need[i as usize])
+        .collect();
+    eval_in(tape, &order, None, params, s)
 }
 
-/// The values of `roots` alone. Every other node's value is dropped after its last use, so
-/// that what is alive at once stays small: a dual number over w variables holds a w x w
-/// Hessian, and a model with many coordinates has many such nodes.
+/// The values of `roots` alone, keeping few dual numbers alive at once: a dual number over
+/// w variables holds a w x w Hessian, and a model with many coordinates has many nodes.
+/// The nodes are evaluated depth first from the roots (so a chain's link is used up by its
+/// energy terms before the next link is made, where the tape's order would make every
+/// link's position first), and each value is dropped after its last use.
 pub fn eval_roots<D: DualNum<Primitive = f64>>(
     tape: &Tape,
     roots: &[NodeId],
     params: &[f64],
     s: &State<'_, D>,
 ) -> Vec<Option<Val<D>>> {
-    let need = tape.needed(roots);
-    let mut last_use: Vec<usize> = (0..tape.len()).collect();
-    for (i, op) in tape.ops().iter().enumerate() {
-        if need[i] {
-            for o in op.operands() {
-                last_use[o as usize] = i;
-            }
+    let order = depth_first(tape, roots);
+    let mut last_use = vec![usize::MAX; tape.len()];
+    for (step, &i) in order.iter().enumerate() {
+        for o in tape.ops()[i as usize].operands() {
+            last_use[o as usize] = step;
         }
     }
     for &r in roots {
         last_use[r as usize] = usize::MAX;
     }
-    let vals = eval_dropping(tape, &need, Some(&last_use), params, s);
+    let vals = eval_in(tape, &order, Some(&last_use), params, s);
     // Cloned, not taken: two roots can be one node (the tape shares equal expressions).
     roots.iter().map(|&r| vals[r as usize].clone()).collect()
 }
 
-/// [`eval`], dropping each node's value once `last_use` says no later node reads it.
-fn eval_dropping<D: DualNum<Primitive = f64>>(
+/// The nodes `roots` need, each after its operands, depth first (without recursion: a
+/// long chain is deep).
+fn depth_first(tape: &Tape, roots: &[NodeId]) -> Vec<NodeId> {
+    let mut seen = vec![false; tape.len()];
+    let mut order = Vec::new();
+    let mut stack: Vec<(NodeId, usize)> = Vec::new();
+    for &r in roots {
+        if std::mem::replace(&mut seen[r as usize], true) {
+            continue;
+        }
+        stack.push((r, 0));
+        while let Some(&mut (n, ref mut next)) = stack.last_mut() {
+            match tape.ops()[n as usize].operands().nth(*next) {
+                Some(o) => {
+                    *next += 1;
+                    if !std::mem::replace(&mut seen[o as usize], true) {
+                        stack.push((o, 0));
+                    }
+                }
+                None => {
+                    order.push(n);
+                    stack.pop();
+                }
+            }
+        }
+    }
+    order
+}
+
+/// Evaluates the nodes of `order` (each after its operands), dropping a value once
+/// `last_use` (a step of `order`, per node) says no later node reads it.
+fn eval_in<D: DualNum<Primitive = f64>>(
     tape: &Tape,
-    need: &[bool],
+    order: &[NodeId],
     last_use: Option<&[usize]>,
     params: &[f64],
     s: &State<'_, D>,
 ) -> Vec<Option<Val<D>>> {
-    let mut vals: Vec<Option<Val<D>>> = Vec::with_capacity(tape.len());
-    for (i, op) in tape.ops().iter().enumerate() {
-        if !need[i] {
-            vals.push(None);
-            continue;
-        }
+    let mut vals: Vec<Option<Val<D>>> = (0..tape.len()).map(|_| None).collect();
+    for (step, &i) in order.iter().enumerate() {
+        let op = &tape.ops()[i as usize];
         let v = |n: NodeId| vals[n as usize].as_ref().expect("operand evaluated first");
         let out = match *op {
             Op::Const(bits) => Val::C(f64::from_bits(bits)),
@@ -129,10 +159,10 @@ fn eval_dropping<D: DualNum<Primitive = f64>>(
             Op::Sqrt(a) => unary(v(a), f64::sqrt, |d| d.sqrt()),
             Op::Powi(a, n) => unary(v(a), |x| x.powi(n), |d| d.powi(n)),
         };
-        vals.push(Some(out));
+        vals[i as usize] = Some(out);
         if let Some(last) = last_use {
             for o in op.operands() {
-                if last[o as usize] == i {
+                if last[o as usize] == step {
                     vals[o as usize] = None;
                 }
             }
