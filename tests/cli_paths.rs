@@ -426,6 +426,136 @@ fn weighting_far_above_its_band_prints_finite_numbers() {
     }
 }
 
+/// Where `v` holds a `null` (what serde_json writes for a NaN or an infinity), by path.
+fn nulls(v: &Value, at: &str, out: &mut Vec<String>) {
+    match v {
+        Value::Null => out.push(at.to_string()),
+        Value::Array(a) => a.iter().for_each(|x| nulls(x, &format!("{at}[]"), out)),
+        Value::Object(o) => o
+            .iter()
+            .for_each(|(k, x)| nulls(x, &format!("{at}.{k}"), out)),
+        _ => {}
+    }
+}
+
+/// Every command given values at the edges of what it accepts either prints finite numbers
+/// (no `null` in its JSON but where a value was not asked for) or exits 2 naming what could
+/// not be computed; none succeeds with a NaN. A log grid from 1e-300 to 1e300 Hz is built
+/// (its ends' ratio overflows) and refused at the first frequency where the dynamic
+/// stiffness overflows, named in a readable form.
+#[test]
+fn commands_at_the_edges_print_finite_numbers_or_name_what_failed() {
+    let cases: [(&[&str], Option<&str>); 7] = [
+        (
+            &[
+                "frf",
+                "thesis-9dof",
+                "--input",
+                "seat",
+                "--output",
+                "head_z",
+                "--from",
+                "1e-300",
+                "--to",
+                "1e300",
+                "--points",
+                "5",
+                "--json",
+            ],
+            Some("not finite at 1e300 Hz"),
+        ),
+        (
+            &[
+                "frf",
+                "fairley-griffin-1989",
+                "--input",
+                "seat",
+                "--quantity",
+                "apparent-mass",
+                "--from",
+                "1e-300",
+                "--to",
+                "1e300",
+                "--points",
+                "5",
+                "--json",
+            ],
+            Some("e150 Hz: the dynamic stiffness"),
+        ),
+        (
+            &[
+                "frf",
+                "fairley-griffin-1989",
+                "--input",
+                "seat",
+                "--quantity",
+                "impedance",
+                "--from",
+                "1e-9",
+                "--to",
+                "1e9",
+                "--points",
+                "7",
+                "--json",
+            ],
+            None,
+        ),
+        (
+            &[
+                "time",
+                "fairley-griffin-1989",
+                "--input",
+                "seat",
+                "--output",
+                "upper_body_z",
+                "--sine",
+                "4,1e300",
+                "--duration",
+                "1",
+                "--json",
+            ],
+            Some("must stay finite"),
+        ),
+        (
+            &[
+                "time",
+                "fairley-griffin-1989",
+                "--input",
+                "seat",
+                "--output",
+                "upper_body_z",
+                "--sine",
+                "4,1e-300",
+                "--duration",
+                "0.5",
+                "--json",
+            ],
+            None,
+        ),
+        (&["weighting", "wk", "--at", "1e-300,1e300", "--json"], None),
+        (&["modes", "thesis-11dof", "--json"], None),
+    ];
+    for (args, refused) in cases {
+        let o = humanvib(args);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        match refused {
+            Some(why) => {
+                assert_eq!(o.status.code(), Some(2), "{args:?}: {stderr}");
+                assert!(stderr.contains(why), "{args:?}: {stderr}");
+            }
+            None => {
+                assert!(o.status.success(), "{args:?}: {stderr}");
+                let v: Value = serde_json::from_slice(&o.stdout).expect("JSON");
+                let mut found = Vec::new();
+                nulls(&v, "", &mut found);
+                // Not asked for: no weighting, no output of an apparent mass or impedance.
+                found.retain(|p| p != ".evaluation" && p != ".output");
+                assert!(found.is_empty(), "{args:?}: null at {found:?}");
+            }
+        }
+    }
+}
+
 /// The shape a `.npy` file's header declares and whether the file holds exactly that many
 /// doubles: a file cut short (or still empty) says so.
 fn npy_whole(bytes: &[u8]) -> Option<Vec<usize>> {

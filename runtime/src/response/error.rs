@@ -101,8 +101,10 @@ pub enum ResponseError {
     /// The response is not finite at a frequency: the dynamic stiffness is singular there
     /// (an undamped resonance hit exactly, or a free mode at 0 Hz).
     #[error(
-        "the response is not finite at {frequency_hz} Hz: the dynamic stiffness is singular \
-         there (an undamped resonance, or a free mode at 0 Hz); add damping or move the grid"
+        "the response is not finite at {} Hz: the dynamic stiffness is singular there (an \
+         undamped resonance, or a free mode at 0 Hz) or too large for double precision; add \
+         damping or move the grid",
+        compact(.frequency_hz)
     )]
     Singular {
         /// The frequency, Hz.
@@ -204,4 +206,15 @@ fn or_none(known: &[&str]) -> String {
 /// `x` to 10 significant digits, printed shortest (`0.001`, not `0.0009999999999998899`).
 fn significant(x: f64) -> f64 {
     format!("{x:.9e}").parse().unwrap_or(x)
+}
+
+/// A number as `{}` prints it, but in exponent form where that would run to dozens of
+/// digits (1e150, 1e-300).
+fn compact(x: &f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && !(1e-6..1e15).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }

@@ -39,9 +39,11 @@ impl FrequencyGrid {
     /// Needs finite `0 < f0 < f1` and `2 <= n <= 10^7`.
     pub fn log(f0: f64, f1: f64, n: usize) -> Result<Self, ResponseError> {
         check_ends(f0, f1, n, true)?;
-        let ratio = (f1 / f0).ln() / (n - 1) as f64;
-        let mut frequencies_hz: Vec<f64> = (0..n).map(|k| f0 * (ratio * k as f64).exp()).collect();
-        frequencies_hz[n - 1] = f1;
+        // Through the logarithms: f1 / f0 overflows for a grid from 1e-300 to 1e300 Hz.
+        let (l0, l1) = (f0.ln(), f1.ln());
+        let step = (l1 - l0) / (n - 1) as f64;
+        let mut frequencies_hz: Vec<f64> = (0..n).map(|k| (l0 + step * k as f64).exp()).collect();
+        (frequencies_hz[0], frequencies_hz[n - 1]) = (f0, f1);
         ascending(frequencies_hz, f0, f1)
     }
 
@@ -101,7 +103,7 @@ fn ascending(frequencies_hz: Vec<f64>, f0: f64, f1: f64) -> Result<FrequencyGrid
     if frequencies_hz.windows(2).any(|w| w[1] <= w[0]) {
         return Err(ResponseError::InvalidGrid {
             reason: format!(
-                "{} points between {f0} and {f1} Hz are closer than double precision resolves",
+                "{} points between {f0:e} and {f1:e} Hz are closer than double precision resolves",
                 frequencies_hz.len()
             ),
         });
