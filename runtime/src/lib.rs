@@ -35,6 +35,7 @@ pub mod damped_modes;
 mod file_energies;
 pub mod input;
 pub mod iso2631;
+pub mod measured;
 pub mod modal;
 #[cfg(feature = "model-files")]
 pub mod model_file;

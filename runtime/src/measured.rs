@@ -1,0 +1,491 @@
+//! Measured frequency responses read from CSV: what a model is calibrated against.
+//!
+//! ```text
+//! # comment lines start with '#' (source, subjects, conditions)
+//! frequency_hz,modulus_kg,phase_deg,sd_kg
+//! 0.5,52.1,-1.2,0.8
+//! 1.0,53.4,-2.9,0.8
+//! ```
+//!
+//! * The first column is `frequency_hz` (Hz, positive, strictly increasing).
+//! * The second is `modulus_UNIT` (or `magnitude_UNIT`, so that `humanvib frf --csv` output
+//!   reads back); the unit names the quantity: `kg` apparent mass, `1` or `ratio`
+//!   transmissibility, `N*s/m` or `N_s_per_m` mechanical impedance. Moduli are finite and
+//!   not negative.
+//! * Then, in any order and each at most once: `phase_deg` (degrees, any finite value), and
+//!   either `sd_UNIT` (the standard deviation of the modulus, in a unit of the same
+//!   quantity, positive) or `weight` (a relative weight, not negative, not all zero).
+//! * Blank lines and lines starting with `#` are skipped; the comments are kept.
+//!
+//! Every error names the file, the line and the column (`file:line:column: problem`).
+//!
+//! ```
+//! use humanvib::measured::{self, Quantity};
+//!
+//! let set = measured::parse("# seat 1\nfrequency_hz,modulus_kg,phase_deg\n2,60,-5\n4,71.5,-20\n", "am.csv")?;
+//! assert_eq!(set.quantity, Quantity::ApparentMass);
+//! assert_eq!(set.points[1].modulus, 71.5);
+//! assert_eq!(set.points[1].phase_deg, Some(-20.0));
+//! assert_eq!(set.comments, ["seat 1"]);
+//!
+//! let e = measured::parse("frequency_hz,modulus_kg\n2,-60\n", "am.csv").unwrap_err();
+//! assert_eq!(e.to_string(), "am.csv:2:3: modulus_kg -60 is negative");
+//! # Ok::<(), humanvib::measured::MeasuredError>(())
+//! ```
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// The quantity a measured set holds, named by the unit of its modulus.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Quantity {
+    /// Apparent mass, kg.
+    ApparentMass,
+    /// Transmissibility, dimensionless.
+    Transmissibility,
+    /// Mechanical impedance, N·s/m.
+    Impedance,
+}
+
+impl Quantity {
+    /// The quantity a unit written in a column name stands for (`kg`, `1`, `ratio`,
+    /// `N*s/m`, `N_s_per_m`), if any.
+    pub fn from_unit(unit: &str) -> Option<Quantity> {
+        match unit {
+            "kg" => Some(Quantity::ApparentMass),
+            "1" | "ratio" => Some(Quantity::Transmissibility),
+            "N*s/m" | "N_s_per_m" => Some(Quantity::Impedance),
+            _ => None,
+        }
+    }
+
+    /// The SI unit of the modulus: `kg`, `1` or `N*s/m`.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::ApparentMass => "kg",
+            Quantity::Transmissibility => "1",
+            Quantity::Impedance => "N*s/m",
+        }
+    }
+
+    /// The quantity's name: `apparent mass`, `transmissibility` or `mechanical impedance`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::ApparentMass => "apparent mass",
+            Quantity::Transmissibility => "transmissibility",
+            Quantity::Impedance => "mechanical impedance",
+        }
+    }
+}
+
+impl fmt::Display for Quantity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One measured frequency.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeasuredPoint {
+    /// The frequency, Hz.
+    pub frequency_hz: f64,
+    /// The modulus, in the set's [`Quantity::unit`].
+    pub modulus: f64,
+    /// The phase, degrees, if measured.
+    pub phase_deg: Option<f64>,
+    /// The standard deviation of the modulus, same unit, if given.
+    pub sd: Option<f64>,
+    /// A relative weight, if given instead of a standard deviation.
+    pub weight: Option<f64>,
+}
+
+/// A measured frequency response: one quantity at increasing frequencies.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeasuredSet {
+    /// Where it was read from (the origin given to [`parse`]).
+    pub path: PathBuf,
+    /// The quantity, from the modulus column's unit.
+    pub quantity: Quantity,
+    /// The points, by increasing frequency.
+    pub points: Vec<MeasuredPoint>,
+    /// The comment lines, without their `#` and surrounding spaces.
+    pub comments: Vec<String>,
+}
+
+impl MeasuredSet {
+    /// Whether every point has a phase.
+    pub fn has_phase(&self) -> bool {
+        self.points.iter().all(|p| p.phase_deg.is_some())
+    }
+}
+
+/// What is wrong at a place in a measured-data file.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Problem {
+    /// No header line (the file is empty or only comments).
+    #[error("no header: expected `frequency_hz,modulus_UNIT[,phase_deg][,sd_UNIT|weight]`")]
+    Empty,
+    /// A header but no data line.
+    #[error("no data lines after the header")]
+    NoPoints,
+    /// The first column is not `frequency_hz`.
+    #[error("the first column must be `frequency_hz`, not `{0}`")]
+    FirstColumn(String),
+    /// No modulus column after the frequency.
+    #[error(
+        "the second column must be the modulus, `modulus_UNIT` with UNIT kg, 1, ratio, N*s/m \
+         or N_s_per_m{}", found_text(.0)
+    )]
+    MissingModulus(Option<String>),
+    /// A modulus or standard-deviation column with an unknown unit.
+    #[error("unknown unit `{unit}` in `{column}`; the units are kg, 1, ratio, N*s/m, N_s_per_m")]
+    UnknownUnit {
+        /// The column's name.
+        column: String,
+        /// The unit read.
+        unit: String,
+    },
+    /// A column this format does not have.
+    #[error("unknown column `{0}`; after frequency and modulus: phase_deg, sd_UNIT or weight")]
+    UnknownColumn(String),
+    /// A column given twice, or both a standard deviation and a weight.
+    #[error("column `{0}` repeats a column already given (phase once; sd or weight, once)")]
+    DuplicateColumn(String),
+    /// A standard deviation in a unit of another quantity than the modulus.
+    #[error("`{column}` is in {found}, but the modulus is {expected}")]
+    SdUnit {
+        /// The column's name.
+        column: String,
+        /// The quantity of its unit.
+        found: Quantity,
+        /// The quantity of the modulus.
+        expected: Quantity,
+    },
+    /// A data line with another number of fields than the header.
+    #[error("{found} fields, but the header has {expected}")]
+    FieldCount {
+        /// The header's number of columns.
+        expected: usize,
+        /// This line's.
+        found: usize,
+    },
+    /// A field that is not a number.
+    #[error("{column} `{text}` is not a number")]
+    NotANumber {
+        /// The column's name.
+        column: String,
+        /// The field.
+        text: String,
+    },
+    /// A field that is infinite or NaN.
+    #[error("{column} {text} is not finite")]
+    NotFinite {
+        /// The column's name.
+        column: String,
+        /// The field.
+        text: String,
+    },
+    /// A negative modulus or weight.
+    #[error("{column} {text} is negative")]
+    Negative {
+        /// The column's name.
+        column: String,
+        /// The field.
+        text: String,
+    },
+    /// A frequency that is zero or negative, or a standard deviation that is zero.
+    #[error("{column} {text} must be positive")]
+    NotPositive {
+        /// The column's name.
+        column: String,
+        /// The field.
+        text: String,
+    },
+    /// A frequency not above the one before it.
+    #[error(
+        "frequency {found} Hz does not exceed the previous {previous} Hz; frequencies must be strictly increasing"
+    )]
+    NotIncreasing {
+        /// The previous line's frequency, Hz.
+        previous: f64,
+        /// This line's, Hz.
+        found: f64,
+    },
+    /// Weights that are all zero.
+    #[error("every weight is zero")]
+    AllWeightsZero,
+}
+
+fn found_text(found: &Option<String>) -> String {
+    match found {
+        Some(c) => format!(", not `{c}`"),
+        None => String::new(),
+    }
+}
+
+/// Why a measured-data file was refused.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MeasuredError {
+    /// The file could not be read (missing, not UTF-8, over the size cap).
+    #[error("cannot read measured data `{}`: {message}", .path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The system's message.
+        message: String,
+    },
+    /// A mistake in the file's text.
+    #[error("{}:{line}:{column}: {problem}", .path.display())]
+    At {
+        /// The file.
+        path: PathBuf,
+        /// The line, from 1.
+        line: usize,
+        /// The column (character), from 1.
+        column: usize,
+        /// What is wrong.
+        problem: Problem,
+    },
+}
+
+impl MeasuredError {
+    /// The problem, for a mistake in the text.
+    pub fn problem(&self) -> Option<&Problem> {
+        match self {
+            MeasuredError::At { problem, .. } => Some(problem),
+            MeasuredError::Io { .. } => None,
+        }
+    }
+}
+
+/// Reads the measured-data file at `path` (at most [`crate::input::DATA_FILE_LIMIT`]
+/// bytes); see the [module](self) for the format.
+pub fn read(path: impl AsRef<Path>) -> Result<MeasuredSet, MeasuredError> {
+    let path = path.as_ref();
+    let limit = crate::input::DATA_FILE_LIMIT;
+    let text = crate::input::read_capped(path, limit, "a measured-data file").map_err(|e| {
+        MeasuredError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        }
+    })?;
+    parse(&text, path)
+}
+
+/// What a column holds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Column {
+    Frequency,
+    Modulus,
+    Phase,
+    Sd,
+    Weight,
+}
+
+/// A line's fields with the column (character, from 1) each starts at, trimmed.
+fn fields(line: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for piece in line.split(',') {
+        let lead = piece.len() - piece.trim_start().len();
+        let column = line[..start + lead].chars().count() + 1;
+        out.push((column, piece.trim()));
+        start += piece.len() + 1;
+    }
+    out
+}
+
+/// Parses measured data from `text`; `origin` names it in errors and in the result.
+pub fn parse(text: &str, origin: impl AsRef<Path>) -> Result<MeasuredSet, MeasuredError> {
+    let path = origin.as_ref().to_path_buf();
+    let at = |line: usize, column: usize, problem: Problem| MeasuredError::At {
+        path: path.clone(),
+        line,
+        column,
+        problem,
+    };
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut comments = Vec::new();
+    let mut header: Option<(Quantity, Vec<(Column, String)>)> = None;
+    let mut points: Vec<MeasuredPoint> = Vec::new();
+    let mut last_line = 1;
+    for (i, raw) in text.lines().enumerate() {
+        let line_no = i + 1;
+        last_line = line_no;
+        let line = raw.trim_end_matches('\r');
+        let trimmed = line.trim();
+        if trimmed.is_empty() {
+            continue;
+        }
+        if let Some(c) = trimmed.strip_prefix('#') {
+            comments.push(c.trim().to_string());
+            continue;
+        }
+        let f = fields(line);
+        match &header {
+            None => header = Some(read_header(&f).map_err(|(c, p)| at(line_no, c, p))?),
+            Some((_, columns)) => {
+                let point =
+                    read_point(&f, columns, points.last()).map_err(|(c, p)| at(line_no, c, p))?;
+                points.push(point);
+            }
+        }
+    }
+    let Some((quantity, columns)) = header else {
+        return Err(at(last_line, 1, Problem::Empty));
+    };
+    if points.is_empty() {
+        return Err(at(last_line, 1, Problem::NoPoints));
+    }
+    if columns.iter().any(|c| c.0 == Column::Weight) && points.iter().all(|p| p.weight == Some(0.0))
+    {
+        return Err(at(last_line, 1, Problem::AllWeightsZero));
+    }
+    Ok(MeasuredSet {
+        path,
+        quantity,
+        points,
+        comments,
+    })
+}
+
+type Located = (usize, Problem);
+
+fn read_header(f: &[(usize, &str)]) -> Result<(Quantity, Vec<(Column, String)>), Located> {
+    let (c0, first) = f[0];
+    if first != "frequency_hz" {
+        return Err((c0, Problem::FirstColumn(first.to_string())));
+    }
+    let Some(&(c1, second)) = f.get(1) else {
+        return Err((c0 + first.len(), Problem::MissingModulus(None)));
+    };
+    let unit = second
+        .strip_prefix("modulus_")
+        .or_else(|| second.strip_prefix("magnitude_"))
+        .ok_or_else(|| (c1, Problem::MissingModulus(Some(second.to_string()))))?;
+    let quantity = Quantity::from_unit(unit).ok_or_else(|| {
+        let p = Problem::UnknownUnit {
+            column: second.to_string(),
+            unit: unit.to_string(),
+        };
+        (c1, p)
+    })?;
+    let mut columns = vec![
+        (Column::Frequency, first.to_string()),
+        (Column::Modulus, second.to_string()),
+    ];
+    for &(c, name) in &f[2..] {
+        let kind = if name == "phase_deg" {
+            Column::Phase
+        } else if name == "weight" {
+            Column::Weight
+        } else if let Some(unit) = name.strip_prefix("sd_") {
+            let found = Quantity::from_unit(unit).ok_or_else(|| {
+                let p = Problem::UnknownUnit {
+                    column: name.to_string(),
+                    unit: unit.to_string(),
+                };
+                (c, p)
+            })?;
+            if found != quantity {
+                let p = Problem::SdUnit {
+                    column: name.to_string(),
+                    found,
+                    expected: quantity,
+                };
+                return Err((c, p));
+            }
+            Column::Sd
+        } else {
+            return Err((c, Problem::UnknownColumn(name.to_string())));
+        };
+        let clash = |k: Column| match kind {
+            Column::Sd | Column::Weight => matches!(k, Column::Sd | Column::Weight),
+            _ => k == kind,
+        };
+        if columns.iter().any(|(k, _)| clash(*k)) {
+            return Err((c, Problem::DuplicateColumn(name.to_string())));
+        }
+        columns.push((kind, name.to_string()));
+    }
+    Ok((quantity, columns))
+}
+
+fn read_point(
+    f: &[(usize, &str)],
+    columns: &[(Column, String)],
+    previous: Option<&MeasuredPoint>,
+) -> Result<MeasuredPoint, Located> {
+    if f.len() != columns.len() {
+        let p = Problem::FieldCount {
+            expected: columns.len(),
+            found: f.len(),
+        };
+        return Err((f.get(columns.len()).map_or(1, |x| x.0), p));
+    }
+    let mut point = MeasuredPoint {
+        frequency_hz: 0.0,
+        modulus: 0.0,
+        phase_deg: None,
+        sd: None,
+        weight: None,
+    };
+    for (&(c, text), (kind, name)) in f.iter().zip(columns) {
+        let value = number(text, name).map_err(|p| (c, p))?;
+        let check = |bad: bool, p: fn(String, String) -> Problem| {
+            if bad {
+                Err((c, p(name.clone(), text.to_string())))
+            } else {
+                Ok(())
+            }
+        };
+        let negative = |column, text| Problem::Negative { column, text };
+        let not_positive = |column, text| Problem::NotPositive { column, text };
+        match kind {
+            Column::Frequency => {
+                check(value <= 0.0, not_positive)?;
+                if let Some(prev) = previous
+                    && value <= prev.frequency_hz
+                {
+                    let p = Problem::NotIncreasing {
+                        previous: prev.frequency_hz,
+                        found: value,
+                    };
+                    return Err((c, p));
+                }
+                point.frequency_hz = value;
+            }
+            Column::Modulus => {
+                check(value < 0.0, negative)?;
+                point.modulus = value;
+            }
+            Column::Phase => point.phase_deg = Some(value),
+            Column::Sd => {
+                check(value <= 0.0, not_positive)?;
+                point.sd = Some(value);
+            }
+            Column::Weight => {
+                check(value < 0.0, negative)?;
+                point.weight = Some(value);
+            }
+        }
+    }
+    Ok(point)
+}
+
+fn number(text: &str, column: &str) -> Result<f64, Problem> {
+    let v: f64 = text.parse().map_err(|_| Problem::NotANumber {
+        column: column.to_string(),
+        text: text.to_string(),
+    })?;
+    if !v.is_finite() {
+        return Err(Problem::NotFinite {
+            column: column.to_string(),
+            text: text.to_string(),
+        });
+    }
+    Ok(v)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,276 @@
+use super::*;
+
+fn problem(text: &str) -> (usize, usize, Problem) {
+    match parse(text, "m.csv").unwrap_err() {
+        MeasuredError::At {
+            line,
+            column,
+            problem,
+            ..
+        } => (line, column, problem),
+        e => panic!("not a text error: {e}"),
+    }
+}
+
+#[test]
+fn a_full_file_reads_with_comments_phase_and_sd() {
+    let text = "\u{feff}# source: made up\r\n\n frequency_hz , modulus_kg,phase_deg,sd_kg\r\n0.5,52.1,-1.2,0.8\n# mid\n1,53,-3,0.9\n";
+    let set = parse(text, "a.csv").unwrap();
+    assert_eq!(set.path, PathBuf::from("a.csv"));
+    assert_eq!(set.quantity, Quantity::ApparentMass);
+    assert_eq!(set.comments, ["source: made up", "mid"]);
+    assert_eq!(
+        set.points,
+        [
+            MeasuredPoint {
+                frequency_hz: 0.5,
+                modulus: 52.1,
+                phase_deg: Some(-1.2),
+                sd: Some(0.8),
+                weight: None
+            },
+            MeasuredPoint {
+                frequency_hz: 1.0,
+                modulus: 53.0,
+                phase_deg: Some(-3.0),
+                sd: Some(0.9),
+                weight: None
+            },
+        ]
+    );
+    assert!(set.has_phase());
+}
+
+#[test]
+fn every_unit_names_its_quantity_and_frf_csv_reads_back() {
+    for (unit, q) in [
+        ("kg", Quantity::ApparentMass),
+        ("1", Quantity::Transmissibility),
+        ("ratio", Quantity::Transmissibility),
+        ("N*s/m", Quantity::Impedance),
+        ("N_s_per_m", Quantity::Impedance),
+    ] {
+        for prefix in ["modulus", "magnitude"] {
+            let set = parse(&format!("frequency_hz,{prefix}_{unit}\n1,2\n"), "x").unwrap();
+            assert_eq!(set.quantity, q);
+            assert!(!set.has_phase());
+        }
+    }
+    // What `frf --csv` writes for a transmissibility.
+    let set = parse("frequency_hz,magnitude_ratio,phase_deg\n1,1.01,-0.5\n", "t").unwrap();
+    assert_eq!(set.quantity, Quantity::Transmissibility);
+    let w = parse("frequency_hz,modulus_1,weight\n1,1,0\n2,1,3\n", "w").unwrap();
+    assert_eq!(w.points[1].weight, Some(3.0));
+    let sd = parse("frequency_hz,modulus_1,sd_ratio\n1,1,0.1\n", "s").unwrap();
+    assert_eq!(sd.points[0].sd, Some(0.1));
+}
+
+#[test]
+fn an_empty_file_or_only_comments_is_refused() {
+    assert_eq!(problem("").2, Problem::Empty);
+    assert_eq!(problem("# a\n\n# b\n"), (3, 1, Problem::Empty));
+}
+
+#[test]
+fn a_header_without_data_is_refused() {
+    assert_eq!(
+        problem("frequency_hz,modulus_kg\n# none\n"),
+        (2, 1, Problem::NoPoints)
+    );
+}
+
+#[test]
+fn header_mistakes_are_named_at_their_column() {
+    assert_eq!(
+        problem("freq,modulus_kg\n"),
+        (1, 1, Problem::FirstColumn("freq".into()))
+    );
+    assert_eq!(
+        problem("frequency_hz\n1\n").2,
+        Problem::MissingModulus(None)
+    );
+    assert_eq!(
+        problem("frequency_hz,phase_deg\n"),
+        (1, 14, Problem::MissingModulus(Some("phase_deg".into())))
+    );
+    assert_eq!(
+        problem("frequency_hz,modulus_lb\n"),
+        (
+            1,
+            14,
+            Problem::UnknownUnit {
+                column: "modulus_lb".into(),
+                unit: "lb".into()
+            }
+        )
+    );
+    assert_eq!(
+        problem("frequency_hz,modulus_kg,coherence\n"),
+        (1, 25, Problem::UnknownColumn("coherence".into()))
+    );
+    assert_eq!(
+        problem("frequency_hz,modulus_kg,phase_deg,phase_deg\n").2,
+        Problem::DuplicateColumn("phase_deg".into())
+    );
+    assert_eq!(
+        problem("frequency_hz,modulus_kg,sd_kg,weight\n").2,
+        Problem::DuplicateColumn("weight".into())
+    );
+    assert_eq!(
+        problem("frequency_hz,modulus_kg,sd_1\n").2,
+        Problem::SdUnit {
+            column: "sd_1".into(),
+            found: Quantity::Transmissibility,
+            expected: Quantity::ApparentMass
+        }
+    );
+    assert_eq!(
+        problem("frequency_hz,modulus_kg,sd_g\n").2,
+        Problem::UnknownUnit {
+            column: "sd_g".into(),
+            unit: "g".into()
+        }
+    );
+}
+
+#[test]
+fn data_mistakes_are_named_at_their_line_and_column() {
+    let h = "frequency_hz,modulus_kg,phase_deg,sd_kg\n";
+    assert_eq!(
+        problem(&format!("{h}1,2,3\n")),
+        (
+            2,
+            1,
+            Problem::FieldCount {
+                expected: 4,
+                found: 3
+            }
+        )
+    );
+    assert_eq!(
+        problem(&format!("{h}1,2,3,4,5\n")).1,
+        9,
+        "the first extra field"
+    );
+    assert_eq!(
+        problem(&format!("{h}1,x,3,4\n")),
+        (
+            2,
+            3,
+            Problem::NotANumber {
+                column: "modulus_kg".into(),
+                text: "x".into()
+            }
+        )
+    );
+    assert_eq!(
+        problem(&format!("{h}1,2,NaN,4\n")),
+        (
+            2,
+            5,
+            Problem::NotFinite {
+                column: "phase_deg".into(),
+                text: "NaN".into()
+            }
+        )
+    );
+    assert_eq!(
+        problem(&format!("{h}1,inf,3,4\n")).2,
+        Problem::NotFinite {
+            column: "modulus_kg".into(),
+            text: "inf".into()
+        }
+    );
+    assert_eq!(
+        problem(&format!("{h}1,-2,3,4\n")).2,
+        Problem::Negative {
+            column: "modulus_kg".into(),
+            text: "-2".into()
+        }
+    );
+    assert_eq!(
+        problem(&format!("{h}0,2,3,4\n")).2,
+        Problem::NotPositive {
+            column: "frequency_hz".into(),
+            text: "0".into()
+        }
+    );
+    assert_eq!(
+        problem(&format!("{h}-1,2,3,4\n")).2,
+        Problem::NotPositive {
+            column: "frequency_hz".into(),
+            text: "-1".into()
+        }
+    );
+    assert_eq!(
+        problem(&format!("{h}1,2,3,0\n")).2,
+        Problem::NotPositive {
+            column: "sd_kg".into(),
+            text: "0".into()
+        }
+    );
+    assert_eq!(
+        problem("frequency_hz,modulus_kg,weight\n1,2,-1\n").2,
+        Problem::Negative {
+            column: "weight".into(),
+            text: "-1".into()
+        }
+    );
+    assert_eq!(
+        problem("frequency_hz,modulus_kg,weight\n1,2,0\n2,2,0\n").2,
+        Problem::AllWeightsZero
+    );
+}
+
+#[test]
+fn frequencies_must_increase_strictly() {
+    let h = "frequency_hz,modulus_1\n";
+    assert_eq!(
+        problem(&format!("{h}1,1\n2,1\n2,1\n")),
+        (
+            4,
+            1,
+            Problem::NotIncreasing {
+                previous: 2.0,
+                found: 2.0
+            }
+        )
+    );
+    assert_eq!(
+        problem(&format!("{h}3,1\n2,1\n")).2,
+        Problem::NotIncreasing {
+            previous: 3.0,
+            found: 2.0
+        }
+    );
+}
+
+#[test]
+fn the_message_names_file_line_and_column() {
+    let e = parse("frequency_hz,modulus_kg\n1,  z\n", "data/am.csv").unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "data/am.csv:2:5: modulus_kg `z` is not a number"
+    );
+}
+
+#[test]
+fn a_missing_file_and_a_file_over_the_cap_are_refused_by_name() {
+    let e = read("no/such/measured.csv").unwrap_err();
+    assert!(matches!(e, MeasuredError::Io { .. }));
+    assert!(e.to_string().contains("no/such/measured.csv"), "{e}");
+    #[cfg(unix)]
+    {
+        let e = read("/dev/zero").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "cannot read measured data `/dev/zero`: larger than the 16 MiB a measured-data file may be"
+        );
+    }
+    let dir = std::env::temp_dir().join(format!("humanvib-measured-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("am.csv");
+    std::fs::write(&path, "frequency_hz,modulus_kg\n1,2\n").unwrap();
+    assert_eq!(read(&path).unwrap().path, path);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
