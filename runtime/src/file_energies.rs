@@ -3,7 +3,7 @@
 //! `FileModel` is), with the nodes each energy needs found once.
 
 use humanvib_core::{Energies, State};
-use humanvib_engine::eval::{Val, eval, eval_constants};
+use humanvib_engine::eval::{Val, eval, eval_all, eval_constants};
 use humanvib_engine::model::Model;
 use humanvib_engine::tape::{NodeId, Tape};
 use num_dual::DualNum;
@@ -32,7 +32,25 @@ pub(crate) struct FileEnergies {
     gravity: Roots,
     stretches: Roots,
     constants: Vec<NodeId>,
+    constant_roots: Roots,
     outputs: Roots,
+}
+
+/// The roots of one energy function, for [`FileEnergies::all_dual`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Part {
+    /// T.
+    Kinetic,
+    /// D.
+    Dissipation,
+    /// V_g.
+    Gravity,
+    /// The springs' stretches.
+    Stretches,
+    /// The springs' constants.
+    Constants,
+    /// The outputs.
+    Outputs,
 }
 
 impl FileEnergies {
@@ -45,6 +63,7 @@ impl FileEnergies {
             gravity: Roots::new(tape, vec![m.gravity_potential]),
             stretches: Roots::new(tape, m.springs.iter().map(|e| e.stretch).collect()),
             constants: m.springs.iter().map(|e| e.constant).collect(),
+            constant_roots: Roots::new(tape, m.springs.iter().map(|e| e.constant).collect()),
             outputs: Roots::new(tape, m.outputs.iter().map(|o| o.node).collect()),
             tape: m.tape.clone(),
         }
@@ -60,6 +79,43 @@ impl FileEnergies {
                     .clone()
                     .map_or(D::from(0.0), Val::into_dual)
             })
+            .collect()
+    }
+
+    /// The written parameter values, SI.
+    pub(crate) fn params(&self) -> &[f64] {
+        &self.params
+    }
+
+    /// The same energies with other parameter values (SI, in declaration order).
+    pub(crate) fn with_params(&self, params: Vec<f64>) -> FileEnergies {
+        FileEnergies {
+            params,
+            ..self.clone()
+        }
+    }
+
+    /// `part`'s roots with every node of type `D`, the parameters `params` too: for
+    /// derivatives with respect to parameters (`crate::sensitivity`).
+    pub(crate) fn all_dual<D: DualNum<Primitive = f64>>(
+        &self,
+        part: Part,
+        params: &[D],
+        s: &State<'_, D>,
+    ) -> Vec<D> {
+        let roots = match part {
+            Part::Kinetic => &self.kinetic,
+            Part::Dissipation => &self.dissipation,
+            Part::Gravity => &self.gravity,
+            Part::Stretches => &self.stretches,
+            Part::Constants => &self.constant_roots,
+            Part::Outputs => &self.outputs,
+        };
+        let vals = eval_all(&self.tape, &roots.need, params, s);
+        roots
+            .nodes
+            .iter()
+            .map(|&r| vals[r as usize].clone().unwrap_or_else(|| D::from(0.0)))
             .collect()
     }
 

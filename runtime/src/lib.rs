@@ -41,6 +41,8 @@ pub mod modal;
 pub mod model_file;
 pub mod motion;
 pub mod response;
+#[cfg(feature = "model-files")]
+pub mod sensitivity;
 pub mod simulate;
 pub mod state_space;
 mod system;

@@ -42,6 +42,108 @@ pub struct FileModel {
     /// Its equations of motion derived on the graph, and its parameter values; `None` for
     /// a model too large to derive them (then the energies' dual numbers do).
     motion: Option<Arc<(MotionCode, Vec<f64>)>>,
+    /// Its parameters as written.
+    parameters: Arc<[Parameter]>,
+}
+
+/// A parameter of a model file, as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parameter {
+    /// Its name.
+    pub name: &'static str,
+    /// Its value, SI.
+    pub value: f64,
+    /// Its SI unit (`kg`, `N/m`, ...).
+    pub unit: &'static str,
+    /// Whether it must be positive (a mass, a length, a stiffness, a damping constant...).
+    pub positive: bool,
+}
+
+impl FileModel {
+    /// The model's parameters as written, in declaration order.
+    ///
+    /// ```
+    /// let text = "pub model B { parameters { m = 70 kg; k = 35 kN/m; } coordinates { z } \
+    ///     supports { floor } bodies { body: point(m) at (0 m, z); } springs { k: body.z - floor.z; } }";
+    /// let model = &humanvib::model_file::load_text("b.hvm", text).unwrap()[0];
+    /// let k = &model.parameters()[1];
+    /// assert_eq!((k.name, k.value, k.unit, k.positive), ("k", 35_000.0, "N/m", true));
+    /// ```
+    pub fn parameters(&self) -> &[Parameter] {
+        &self.parameters
+    }
+
+    /// The index of the parameter called `name`.
+    pub fn parameter_index(&self, name: &str) -> Option<usize> {
+        self.parameters.iter().position(|p| p.name == name)
+    }
+
+    /// The model linearized with the parameter values `values` (SI, one per parameter in
+    /// declaration order), checked as the compiler checks the written ones: its operating
+    /// point found again when the model settles. `info` keeps the names (and the written
+    /// operating point); the matrices are those at `values`.
+    ///
+    /// ```
+    /// use humanvib::Model;
+    /// let text = "pub model B { parameters { m = 70 kg; k = 35 kN/m; } coordinates { z } \
+    ///     supports { floor } bodies { body: point(m) at (0 m, z); } springs { k: body.z - floor.z; } }";
+    /// let model = &humanvib::model_file::load_text("b.hvm", text).unwrap()[0];
+    /// let s = model.linear_system_with(&[80.0, 40_000.0]).unwrap();
+    /// assert_eq!((s.mass[(0, 0)], s.stiffness[(0, 0)]), (80.0, 40_000.0));
+    /// assert!(model.linear_system_with(&[-1.0, 40_000.0]).is_err());
+    /// ```
+    pub fn linear_system_with(&self, values: &[f64]) -> Result<LinearSystem, ModelError> {
+        self.linear_system_at(values).map(|(system, _)| system)
+    }
+
+    /// [`linear_system_with`](Self::linear_system_with), with the operating point (SI).
+    pub(crate) fn linear_system_at(
+        &self,
+        values: &[f64],
+    ) -> Result<(LinearSystem, Vec<f64>), ModelError> {
+        assert_eq!(
+            values.len(),
+            self.parameters.len(),
+            "one value per parameter of {}",
+            self.info.name
+        );
+        let checks: Vec<(&'static str, f64, bool)> = self
+            .parameters
+            .iter()
+            .zip(values)
+            .map(|(p, &v)| (p.name, v, p.positive))
+            .collect();
+        crate::system::check_parameters(self.info, &checks)?;
+        let energies = self.energies.with_params(values.to_vec());
+        crate::system::linearize_checked_at(&energies, self.info)
+    }
+
+    /// The model with other parameter values: its linear system at them, and its energies
+    /// and equations of motion evaluated with them. Errors as
+    /// [`linear_system_with`](Self::linear_system_with).
+    pub fn with_parameters(&self, values: &[f64]) -> Result<FileModel, ModelError> {
+        let system = self.linear_system_with(values)?;
+        let mut parameters: Vec<Parameter> = self.parameters.to_vec();
+        for (p, &v) in parameters.iter_mut().zip(values) {
+            p.value = v;
+        }
+        Ok(FileModel {
+            info: self.info,
+            system,
+            description: self.description.clone(),
+            energies: Arc::new(self.energies.with_params(values.to_vec())),
+            motion: self
+                .motion
+                .as_ref()
+                .map(|m| Arc::new((m.0.clone(), values.to_vec()))),
+            parameters: parameters.into(),
+        })
+    }
+
+    /// Its energies, for the derivatives with respect to parameters.
+    pub(crate) fn energies(&self) -> &FileEnergies {
+        &self.energies
+    }
 }
 
 impl Model for FileModel {
@@ -230,6 +332,16 @@ fn file_model(c: &Compiled) -> FileModel {
         energies: Arc::new(FileEnergies::new(m)),
         motion: motion_code(m)
             .map(|code| Arc::new((code, m.params.iter().map(|p| p.si).collect()))),
+        parameters: m
+            .params
+            .iter()
+            .map(|p| Parameter {
+                name: leak(&p.id.name),
+                value: p.si,
+                unit: leak(&p.unit),
+                positive: p.dim.must_be_positive(),
+            })
+            .collect(),
     }
 }
 

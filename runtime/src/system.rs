@@ -318,6 +318,14 @@ pub fn linearize_checked<E: Energies>(
     energies: &E,
     info: &'static ModelInfo,
 ) -> Result<LinearSystem, ModelError> {
+    linearize_checked_at(energies, info).map(|(system, _)| system)
+}
+
+/// [`linearize_checked`], with the operating point it linearized at (SI).
+pub(crate) fn linearize_checked_at<E: Energies>(
+    energies: &E,
+    info: &'static ModelInfo,
+) -> Result<(LinearSystem, Vec<f64>), ModelError> {
     let names = Names {
         coordinates: info.coordinates,
         kinds: info.kinds,
@@ -342,7 +350,7 @@ pub fn linearize_checked<E: Energies>(
     let lin = humanvib_core::linearize(energies, &layout);
     let diagnostics = checks::check(&lin, &names);
     if diagnostics.is_empty() {
-        Ok(LinearSystem::from_linearization(info, lin))
+        Ok((LinearSystem::from_linearization(info, lin), layout.q0))
     } else {
         Err(ModelError {
             model: info.name,

@@ -124,3 +124,44 @@ pub fn eval_constants(tape: &Tape, params: &[f64], roots: &[NodeId]) -> Vec<f64>
         .map(|&r| vals[r as usize].as_ref().map_or(f64::NAN, Val::re))
         .collect()
 }
+
+/// Evaluates the nodes marked in `need` with every node of the number type `D`, the
+/// parameters included (`params` as `D`): what derivatives with respect to parameters need
+/// (`humanvib::sensitivity`, which nests a dual number in a parameter's direction inside
+/// the second-order dual numbers over the state). No node is kept as a plain `f64`.
+pub fn eval_all<D: DualNum<Primitive = f64>>(
+    tape: &Tape,
+    need: &[bool],
+    params: &[D],
+    s: &State<'_, D>,
+) -> Vec<Option<D>> {
+    let mut vals: Vec<Option<D>> = Vec::with_capacity(tape.len());
+    for (i, op) in tape.ops().iter().enumerate() {
+        if !need[i] {
+            vals.push(None);
+            continue;
+        }
+        let v = |n: NodeId| vals[n as usize].as_ref().expect("operand evaluated first");
+        let out = match *op {
+            Op::Const(bits) => D::from(f64::from_bits(bits)),
+            Op::Param(p) => params[p as usize].clone(),
+            Op::Coord(k) => s.q[k as usize].clone(),
+            Op::Rate(k) => s.qd[k as usize].clone(),
+            Op::Support(k) => s.u[k as usize].clone(),
+            Op::SupportRate(k) => s.ud[k as usize].clone(),
+            Op::SupportAccel(_) => unreachable!("a support acceleration in an energy"),
+            Op::Add(a, b) => v(a).clone() + v(b),
+            Op::Sub(a, b) => v(a).clone() - v(b),
+            Op::Mul(a, b) => v(a).clone() * v(b),
+            Op::Div(a, b) => v(a).clone() / v(b),
+            Op::Neg(a) => -v(a).clone(),
+            Op::Sin(a) => v(a).sin(),
+            Op::Cos(a) => v(a).cos(),
+            Op::Tan(a) => v(a).tan(),
+            Op::Sqrt(a) => v(a).sqrt(),
+            Op::Powi(a, n) => v(a).powi(n),
+        };
+        vals.push(Some(out));
+    }
+    vals
+}

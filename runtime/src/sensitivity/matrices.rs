@@ -1,0 +1,168 @@
+//! The derivatives of a model's matrices with respect to one parameter, exactly: the tape
+//! is evaluated with a first-order dual number in the parameter's direction nested inside
+//! the second-order dual numbers over the state, so that every Hessian entry carries its
+//! derivative. Through the equilibrium: where the model settles, the operating point moves
+//! with the parameter, `dq*/dp = -K^-1 d(dV/dq)/dp` (the implicit function theorem on
+//! `dV/dq (q*(p), p) = 0`), and the second evaluation seeds the coordinates' inner parts
+//! with `dq*/dp`, which adds the matrices' derivatives along q times `dq*/dp`.
+
+use crate::file_energies::{FileEnergies, Part};
+use humanvib_core::{Matrices, State};
+use nalgebra::{DMatrix, DVector, Dyn, U1};
+use num_dual::{Derivative, Dual2Vec, Dual64};
+
+/// A second-order dual over the state whose parts are dual in one parameter.
+type H = Dual2Vec<Dual64, Dyn>;
+
+/// Lifts a parameter-dual number into a constant over the state.
+fn lift(v: Dual64) -> H {
+    H::from_re(v)
+}
+
+/// `values` as variables `offset..` of `w`.
+fn seeded(values: &[Dual64], w: usize, offset: usize) -> Vec<H> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            let mut d = lift(v);
+            d.v1 = Derivative::derivative_generic(U1, Dyn(w), offset + i);
+            d
+        })
+        .collect()
+}
+
+/// Gradient and Hessian over `w` variables, each entry dual in the parameter.
+fn split(d: H, w: usize) -> (DVector<Dual64>, DMatrix<Dual64>) {
+    (
+        d.v1.unwrap_generic(U1, Dyn(w)).transpose(),
+        d.v2.unwrap_generic(Dyn(w), Dyn(w)),
+    )
+}
+
+/// The parameter derivative of the entries of `m`, symmetrized when `symmetric`.
+fn eps(m: &DMatrix<Dual64>, symmetric: bool) -> DMatrix<f64> {
+    let d = m.map(|x| x.eps);
+    if symmetric {
+        (&d + d.transpose()) * 0.5
+    } else {
+        d
+    }
+}
+
+/// What one evaluation gives.
+pub(crate) struct Directional {
+    /// The derivatives of all matrices along the direction.
+    pub matrices: Matrices,
+    /// The derivative of dV/dq (n) along it.
+    pub force: DVector<f64>,
+    /// K at the point (n x n).
+    pub stiffness: DMatrix<f64>,
+}
+
+/// The energies' matrices differentiated along parameter `j` with the coordinates moving
+/// at `dq` per unit of it, at the operating point `q0`; `potential_only` skips T, D and the
+/// outputs (for the first pass, which only needs dV/dq).
+pub(crate) fn directional(
+    e: &FileEnergies,
+    j: usize,
+    (n, s): (usize, usize),
+    q0: &[f64],
+    dq: &[f64],
+    potential_only: bool,
+) -> Directional {
+    let w = n + s;
+    let params: Vec<H> = e
+        .params()
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| lift(Dual64::new(v, if i == j { 1.0 } else { 0.0 })))
+        .collect();
+    let mut x: Vec<Dual64> = q0
+        .iter()
+        .zip(dq)
+        .map(|(&q, &d)| Dual64::new(q, d))
+        .collect();
+    x.extend(std::iter::repeat_n(Dual64::from(0.0), s));
+    let pos = seeded(&x, w, 0);
+    let (qv, uv) = pos.split_at(n);
+    let none: Vec<H> = Vec::new();
+    let at = State {
+        q: qv,
+        qd: &none,
+        u: uv,
+        ud: &none,
+    };
+    let gravity = e.all_dual(Part::Gravity, &params, &at).remove(0);
+    let stretches = e.all_dual(Part::Stretches, &params, &at);
+    let empty = State {
+        q: &none,
+        qd: &none,
+        u: &none,
+        ud: &none,
+    };
+    let k = e.all_dual(Part::Constants, &params, &empty);
+    let mut v = gravity;
+    for (ki, si) in k.into_iter().zip(stretches) {
+        v = v + ki * si.clone() * si * 0.5;
+    }
+    let (gv, hv) = split(v, w);
+    let force = gv.rows(0, n).map(|x| x.eps);
+    let stiffness = hv.view((0, 0), (n, n)).map(|x| x.re);
+    let blk = |m: &DMatrix<f64>, r0: usize, c0: usize, r: usize, c: usize| {
+        m.view((r0, c0), (r, c)).into_owned()
+    };
+    let kd = eps(&hv, true);
+    let (mut ht, mut hd) = (DMatrix::zeros(w, w), DMatrix::zeros(w, w));
+    let outputs = if potential_only {
+        Vec::new()
+    } else {
+        let q: Vec<H> = x[..n].iter().map(|&v| lift(v)).collect();
+        let u: Vec<H> = x[n..].iter().map(|&v| lift(v)).collect();
+        let rates = seeded(&vec![Dual64::from(0.0); w], w, 0);
+        let st = State {
+            q: &q,
+            qd: &rates[..n],
+            u: &u,
+            ud: &rates[n..],
+        };
+        ht = eps(
+            &split(e.all_dual(Part::Kinetic, &params, &st).remove(0), w).1,
+            true,
+        );
+        hd = eps(
+            &split(e.all_dual(Part::Dissipation, &params, &st).remove(0), w).1,
+            true,
+        );
+        e.all_dual(Part::Outputs, &params, &at)
+    };
+    let o = outputs.len();
+    let mut output_coordinates = DMatrix::zeros(o, n);
+    let mut output_supports = DMatrix::zeros(o, s);
+    for (i, y) in outputs.into_iter().enumerate() {
+        let g = split(y, w).0;
+        for c in 0..n {
+            output_coordinates[(i, c)] = g[c].eps;
+        }
+        for c in 0..s {
+            output_supports[(i, c)] = g[n + c].eps;
+        }
+    }
+    Directional {
+        matrices: Matrices {
+            mass: blk(&ht, 0, 0, n, n),
+            stiffness: blk(&kd, 0, 0, n, n),
+            damping: blk(&hd, 0, 0, n, n),
+            support_mass: blk(&ht, 0, n, n, s),
+            support_stiffness: blk(&kd, 0, n, n, s),
+            support_damping: blk(&hd, 0, n, n, s),
+            support_mass_uu: blk(&ht, n, n, s, s),
+            support_stiffness_uu: blk(&kd, n, n, s, s),
+            support_damping_uu: blk(&hd, n, n, s, s),
+            output_coordinates,
+            output_supports,
+        },
+        force,
+        stiffness,
+    }
+}

@@ -1,0 +1,186 @@
+//! Exact sensitivities: derivatives, with respect to any of a model's parameters, of its
+//! matrices, natural frequencies and mode shapes, and frequency responses.
+//!
+//! Nothing here is a finite difference. The model's energies are evaluated with a dual
+//! number in the parameter's direction nested inside the second-order dual numbers of the
+//! linearization, which gives every matrix entry's derivative ([`Linearized`]); where the
+//! model settles, the operating point's own motion (`dq*/dp = -K^-1 d(dV/dq)/dp`) is
+//! carried through. From the matrices' derivatives:
+//!
+//! * a natural frequency: `dλ = φᵀ (dK - λ dM) φ` for the mass-normalized shape `φ`, and
+//!   `df = dλ / (8π² f)` (a simple eigenvalue; repeated ones have no derivative);
+//! * a mode shape: the full modal expansion (exact, since every mode is kept),
+//!   `dφᵢ = Σ_{j≠i} φⱼ φⱼᵀ (dK - λᵢ dM) φᵢ / (λᵢ - λⱼ) - ½ (φᵢᵀ dM φᵢ) φᵢ`;
+//! * a frequency response `v = l·Q + h` with `Z Q = R`: `dQ = Z⁻¹ (dR - dZ Q)` and
+//!   `dv = dl·Q + l·dQ + dh`; its modulus `d|v| = Re(v̄ dv) / |v|` and phase
+//!   `d arg v = Im(dv / v)`.
+//!
+//! The models are model files ([`FileModel`]); a built-in model is the model file it is
+//! compiled from, and a `human_model!(file = "...")` model in a user's crate is its file,
+//! read with [`crate::model_file::load_text`] (e.g. from `include_str!`).
+//!
+//! ```
+//! use humanvib::sensitivity;
+//!
+//! let text = "pub model B { parameters { m = 70 kg; k = 35 kN/m; } coordinates { z } \
+//!     supports { floor } bodies { body: point(m) at (0 m, z); } springs { k: body.z - floor.z; } }";
+//! let model = &humanvib::model_file::load_text("b.hvm", text).unwrap()[0];
+//! let values = [70.0, 35_000.0];
+//! let lin = sensitivity::Linearized::new(model, &values, &[0, 1])?;
+//! let f = sensitivity::frequencies(&lin)?;
+//! // f = sqrt(k/m) / 2π: df/dm = -f / 2m, df/dk = f / 2k.
+//! let f0 = f.frequencies_hz[0];
+//! assert!((f.derivatives[(0, 0)] + f0 / 140.0).abs() < 1e-12 * f0);
+//! assert!((f.derivatives[(0, 1)] - f0 / 70_000.0).abs() < 1e-12 * f0);
+//! # Ok::<(), humanvib::sensitivity::SensitivityError>(())
+//! ```
+
+mod matrices;
+mod modal;
+mod response;
+
+pub use modal::{FrequencySensitivity, frequencies};
+pub use response::{ResponseSensitivity, response};
+
+use crate::modal::ModalError;
+use crate::model_file::FileModel;
+use crate::response::ResponseError;
+use crate::{LinearSystem, Matrices, ModelError};
+use nalgebra::DVector;
+
+/// Why a sensitivity could not be computed.
+#[derive(Clone, Debug, thiserror::Error)]
+pub enum SensitivityError {
+    /// The model cannot be linearized at these parameter values.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The modes cannot be computed.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
+    /// The response cannot be computed (an unknown support or output, a singular system at
+    /// a frequency, a quantity that does not go with the input).
+    #[error(transparent)]
+    Response(#[from] ResponseError),
+    /// A parameter the model does not have.
+    #[error("the model {model} has no parameter `{name}`; its parameters are: {}", .known.join(", "))]
+    UnknownParameter {
+        /// The model.
+        model: &'static str,
+        /// The name given.
+        name: String,
+        /// The model's parameters.
+        known: Vec<&'static str>,
+    },
+    /// The operating point moves with the parameters but its stiffness is singular, so how
+    /// it moves is not determined.
+    #[error(
+        "the equilibrium of {model} is not isolated (its stiffness is singular), so its motion with `{parameter}` is not determined"
+    )]
+    SingularEquilibrium {
+        /// The model.
+        model: &'static str,
+        /// The parameter.
+        parameter: &'static str,
+    },
+    /// Two natural frequencies coincide: neither has a derivative.
+    #[error(
+        "modes {first} and {second} have the same frequency ({frequency_hz} Hz): a repeated eigenvalue has no derivative"
+    )]
+    RepeatedFrequency {
+        /// The first mode, from 1.
+        first: usize,
+        /// The second mode, from 1.
+        second: usize,
+        /// Their frequency, Hz.
+        frequency_hz: f64,
+    },
+}
+
+/// The indices of the parameters called `names` in `model`, or the first unknown one named.
+pub fn parameter_indices<S: AsRef<str>>(
+    model: &FileModel,
+    names: &[S],
+) -> Result<Vec<usize>, SensitivityError> {
+    use crate::Model;
+    names
+        .iter()
+        .map(|n| {
+            model
+                .parameter_index(n.as_ref())
+                .ok_or_else(|| SensitivityError::UnknownParameter {
+                    model: model.info().name,
+                    name: n.as_ref().to_string(),
+                    known: model.parameters().iter().map(|p| p.name).collect(),
+                })
+        })
+        .collect()
+}
+
+/// A model linearized at some parameter values, with the derivatives of all its matrices
+/// with respect to some of its parameters.
+#[derive(Clone, Debug)]
+pub struct Linearized {
+    /// The linear system at the values.
+    pub system: LinearSystem,
+    /// The parameter values, SI.
+    pub values: Vec<f64>,
+    /// The parameters differentiated, as indices into the model's parameters.
+    pub params: Vec<usize>,
+    /// Their names.
+    pub names: Vec<&'static str>,
+    /// The operating point, SI.
+    pub operating_point: Vec<f64>,
+    /// How the operating point moves per unit of each parameter (one vector per parameter).
+    pub operating_point_derivatives: Vec<DVector<f64>>,
+    /// The derivatives of every matrix, one [`Matrices`] per parameter.
+    pub derivatives: Vec<Matrices>,
+}
+
+impl Linearized {
+    /// Linearizes `model` at `values` (SI, one per parameter) and differentiates its
+    /// matrices with respect to the parameters `params` (indices).
+    pub fn new(
+        model: &FileModel,
+        values: &[f64],
+        params: &[usize],
+    ) -> Result<Linearized, SensitivityError> {
+        use crate::Model;
+        let (system, q0) = model.linear_system_at(values)?;
+        let info = model.info();
+        let sizes = (info.dof(), info.support_vars());
+        let e = model.energies().with_params(values.to_vec());
+        let zero = vec![0.0; sizes.0];
+        let mut derivatives = Vec::with_capacity(params.len());
+        let mut moves = Vec::with_capacity(params.len());
+        for &j in params {
+            let dq = if info.settle {
+                let first = matrices::directional(&e, j, sizes, &q0, &zero, true);
+                let lu = first.stiffness.lu();
+                let dq = lu
+                    .solve(&-first.force)
+                    .filter(|d| d.iter().all(|x| x.is_finite()));
+                dq.ok_or(SensitivityError::SingularEquilibrium {
+                    model: info.name,
+                    parameter: model.parameters()[j].name,
+                })?
+            } else {
+                DVector::zeros(sizes.0)
+            };
+            let d = matrices::directional(&e, j, sizes, &q0, dq.as_slice(), false);
+            derivatives.push(d.matrices);
+            moves.push(dq);
+        }
+        Ok(Linearized {
+            system,
+            values: values.to_vec(),
+            params: params.to_vec(),
+            names: params.iter().map(|&j| model.parameters()[j].name).collect(),
+            operating_point: q0,
+            operating_point_derivatives: moves,
+            derivatives,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests;

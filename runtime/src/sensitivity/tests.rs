@@ -1,0 +1,183 @@
+//! The exact derivatives against central finite differences of the public computations
+//! (`linear_system_with`, `modes`, `frequency_response`), on models whose equilibrium moves
+//! with the parameters.
+
+use super::*;
+use crate::model_file::load_text;
+use crate::response::{
+    Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity,
+};
+
+/// A mass hanging on a spring under gravity beside a pendulum with a torsional spring:
+/// the spring's stretch at rest, so the operating point, depends on m1, k1, l and g; the
+/// pendulum's angle is balanced by its torsional spring with an offset.
+pub(crate) const HANGING: &str = r#"
+pub model Hanging {
+    parameters { m1 = 12 kg; k1 = 9 kN/m; c1 = 150 N*s/m; m2 = 3 kg; l = 0.4 m;
+                 kt = 400 N*m/rad; ct = 2 N*m*s/rad; k2 = 5 kN/m; c2 = 40 N*s/m; }
+    gravity 9.81 m/s^2 along -z;
+    coordinates { z, a: angle }
+    supports { seat }
+    bodies {
+        body: point(m1) at (0 m, z);
+        bob: point(m2) at (l * sin(a), z + 0.3 m + l * cos(a));
+    }
+    springs { k1: body.z - seat.z; k2: bob.x - seat.x; kt: a - 0.05 rad; }
+    dampers { c1: body.z - seat.z; c2: bob.x - seat.x; ct: a; }
+    outputs { body_z: body.z; bob_x: bob.x; }
+}
+"#;
+
+pub(crate) fn model(text: &str) -> FileModel {
+    load_text("m.hvm", text).unwrap().remove(0)
+}
+
+/// The relative difference, against the larger of the two and a floor.
+fn close(a: f64, b: f64, floor: f64) -> bool {
+    (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(floor)
+}
+
+fn fd<F: Fn(&[f64]) -> Vec<f64>>(values: &[f64], j: usize, f: F) -> Vec<f64> {
+    let h = 1e-5 * values[j].abs().max(1e-8);
+    let (mut up, mut down) = (values.to_vec(), values.to_vec());
+    up[j] += h;
+    down[j] -= h;
+    f(&up)
+        .iter()
+        .zip(f(&down))
+        .map(|(a, b)| (a - b) / (2.0 * h))
+        .collect()
+}
+
+#[test]
+fn the_operating_point_moves_with_the_parameters() {
+    let m = model(HANGING);
+    let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
+    let all: Vec<usize> = (0..values.len()).collect();
+    let lin = Linearized::new(&m, &values, &all).unwrap();
+    // The hung mass sits at -(m1 + m2) g / k1 below the seat: dz/dk1 = (m1 + m2) g / k1^2.
+    let expected = (12.0 + 3.0) * 9.81 / 9000f64.powi(2);
+    let dz = lin.operating_point_derivatives[1][0];
+    assert!(close(dz, expected, 0.0), "{dz} vs {expected}");
+    assert!(
+        lin.operating_point_derivatives[4][1] != 0.0,
+        "the angle moves with l"
+    );
+}
+
+#[test]
+fn frequencies_and_shapes_match_central_differences() {
+    let m = model(HANGING);
+    let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
+    let all: Vec<usize> = (0..values.len()).collect();
+    let exact = frequencies(&Linearized::new(&m, &values, &all).unwrap()).unwrap();
+    let freqs = |v: &[f64]| {
+        m.linear_system_with(v)
+            .unwrap()
+            .modes()
+            .unwrap()
+            .frequencies_hz()
+    };
+    for j in all {
+        let numeric = fd(&values, j, freqs);
+        for (i, d) in numeric.iter().enumerate() {
+            let scale = exact.frequencies_hz[i] / values[j];
+            assert!(
+                close(exact.derivatives[(i, j)], *d, scale),
+                "f{i} / p{j}: {} vs {d}",
+                exact.derivatives[(i, j)]
+            );
+        }
+        let shape = |v: &[f64]| {
+            let modes = m.linear_system_with(v).unwrap().modes().unwrap();
+            modes
+                .modes
+                .iter()
+                .flat_map(|m| m.shape.iter().copied().collect::<Vec<_>>())
+                .collect()
+        };
+        let numeric = fd(&values, j, shape);
+        let ds = &exact.shape_derivatives[j];
+        let scale = exact.shapes.abs().max() / values[j];
+        for (k, d) in numeric.iter().enumerate() {
+            let (mode, entry) = (k / ds.nrows(), k % ds.nrows());
+            assert!(
+                close(ds[(entry, mode)], *d, scale),
+                "shape {mode}[{entry}] / p{j}"
+            );
+        }
+    }
+}
+
+fn public_response(
+    m: &FileModel,
+    v: &[f64],
+    q: &Quantity,
+    f: &[f64],
+) -> Vec<nalgebra::Complex<f64>> {
+    let system = DampedSystem::new(&m.linear_system_with(v).unwrap(), Damping::Model).unwrap();
+    let input = Input::Support(Excitation::new(["seat"], Axis::Z));
+    let grid = FrequencyGrid::from_frequencies(f.to_vec()).unwrap();
+    system
+        .frequency_response(&input, q, &grid, Method::Direct)
+        .unwrap()
+        .values
+}
+
+#[test]
+fn responses_match_central_differences_in_modulus_and_phase() {
+    let m = model(HANGING);
+    let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
+    let all: Vec<usize> = (0..values.len()).collect();
+    let lin = Linearized::new(&m, &values, &all).unwrap();
+    let at = [0.7, 3.0, 4.4, 9.0, 25.0];
+    let excitation = Excitation::new(["seat"], Axis::Z);
+    for q in [
+        Quantity::ApparentMass,
+        Quantity::Impedance,
+        Quantity::Transmissibility {
+            output: "body_z".into(),
+        },
+        Quantity::Transmissibility {
+            output: "bob_x".into(),
+        },
+    ] {
+        let exact = response(&lin, &excitation, &q, &at).unwrap();
+        let public = public_response(&m, &values, &q, &at);
+        for (a, b) in exact.values.iter().zip(&public) {
+            assert!((a - b).norm() <= 1e-10 * b.norm(), "{q:?}: {a} vs {b}");
+        }
+        let (dm, dphase) = (exact.modulus_derivatives(), exact.phase_derivatives_deg());
+        for &j in &all {
+            let modulus = |v: &[f64]| {
+                public_response(&m, v, &q, &at)
+                    .iter()
+                    .map(|z| z.norm())
+                    .collect()
+            };
+            let phase = |v: &[f64]| {
+                public_response(&m, v, &q, &at)
+                    .iter()
+                    .map(|&z| crate::response::phase_degrees(z))
+                    .collect()
+            };
+            for (i, d) in fd(&values, j, modulus).iter().enumerate() {
+                let scale = exact.values[i].norm() / values[j];
+                assert!(
+                    close(dm[(i, j)], *d, scale),
+                    "{q:?} |v| at {} Hz / p{j}: {} vs {d}",
+                    at[i],
+                    dm[(i, j)]
+                );
+            }
+            for (i, d) in fd(&values, j, phase).iter().enumerate() {
+                assert!(
+                    close(dphase[(i, j)], *d, 1.0 / values[j]),
+                    "{q:?} phase at {} Hz / p{j}: {} vs {d}",
+                    at[i],
+                    dphase[(i, j)]
+                );
+            }
+        }
+    }
+}
