@@ -187,6 +187,126 @@ pub enum Command {
     /// Natural frequencies of a sampled population of subjects: mean, standard deviation,
     /// 5th and 95th percentiles per mode
     Population(PopulationArgs),
+    /// Exact derivatives of the natural frequencies or of a frequency response (modulus and
+    /// phase) with respect to the model's parameters
+    #[command(after_help = known_models_help())]
+    Sensitivity(SensitivityArgs),
+    /// Fit chosen parameters of a model to measured frequency responses (CSV), by
+    /// Levenberg-Marquardt with exact derivatives
+    #[command(after_help = known_models_help())]
+    Fit(FitArgs),
+}
+
+/// What `humanvib sensitivity` differentiates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum OfArg {
+    /// The natural frequencies (Hz)
+    Frequencies,
+    /// An output's acceleration over the support acceleration (1)
+    Transmissibility,
+    /// The moving supports' total force over their acceleration (kg)
+    ApparentMass,
+    /// The moving supports' total force over their velocity (N*s/m)
+    Impedance,
+}
+
+impl OfArg {
+    /// The command-line spelling, also the JSON `of`.
+    pub fn name(self) -> &'static str {
+        match self {
+            OfArg::Frequencies => "frequencies",
+            OfArg::Transmissibility => "transmissibility",
+            OfArg::ApparentMass => "apparent-mass",
+            OfArg::Impedance => "impedance",
+        }
+    }
+}
+
+/// Options of `humanvib sensitivity`.
+#[derive(Debug, Args)]
+pub struct SensitivityArgs {
+    /// A built-in model (`humanvib list`), or a model file `FILE.hvm` (`FILE.hvm:VARIANT` for
+    /// one variant of a file that declares several)
+    #[arg(value_name = "NAME")]
+    pub name: String,
+    /// What to differentiate
+    #[arg(long, value_enum)]
+    pub of: OfArg,
+    /// The moving supports, for a response (e.g. `seat`)
+    #[arg(long, value_name = "SUPPORT[,SUPPORT...]", value_delimiter = ',')]
+    pub input: Vec<String>,
+    /// The output, for the transmissibility (e.g. `head_z`)
+    #[arg(long, value_name = "OUTPUT")]
+    pub output: Option<String>,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// The frequencies of a response, Hz
+    #[arg(long, value_name = "F1,F2,...", value_delimiter = ',', value_parser = parse_finite)]
+    pub at: Vec<f64>,
+    /// The parameters to differentiate by, or `all`
+    #[arg(
+        long,
+        value_name = "P1,P2,...|all",
+        value_delimiter = ',',
+        default_value = "all"
+    )]
+    pub params: Vec<String>,
+    /// Report (p / y) dy/dp instead of dy/dp (for a phase, p dy/dp in degrees)
+    #[arg(long)]
+    pub normalized: bool,
+    /// Print one JSON object (model, of, params, frequency_hz, rows, values, normalized,
+    /// units) instead of the table
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Options of `humanvib fit`.
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    /// A built-in model (`humanvib list`), or a model file `FILE.hvm` (`FILE.hvm:VARIANT` for
+    /// one variant of a file that declares several)
+    #[arg(value_name = "NAME")]
+    pub name: String,
+    /// A measured-data CSV file (`docs/calibration.md`); repeat for several data sets, each
+    /// followed by its `--quantity`
+    #[arg(long, value_name = "FILE.csv", required = true)]
+    pub data: Vec<PathBuf>,
+    /// The quantity of each data set, in the order of `--data`
+    #[arg(long, value_enum, required = true)]
+    pub quantity: Vec<QuantityArg>,
+    /// The moving supports (e.g. `seat`)
+    #[arg(
+        long,
+        value_name = "SUPPORT[,SUPPORT...]",
+        value_delimiter = ',',
+        required = true
+    )]
+    pub input: Vec<String>,
+    /// The output of a transmissibility (e.g. `head_z`)
+    #[arg(long, value_name = "OUTPUT")]
+    pub output: Option<String>,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// The parameters to fit
+    #[arg(long, value_name = "P1,P2,...", value_delimiter = ',', required = true)]
+    pub free: Vec<String>,
+    /// Bounds on fitted parameters, SI: `p=LO:HI` (either side may be empty)
+    #[arg(long, value_name = "P=LO:HI,...", value_delimiter = ',')]
+    pub bounds: Vec<String>,
+    /// The weight of a phase residual (in radians) against a relative modulus residual
+    #[arg(long, value_name = "W", default_value = "1", value_parser = parse_finite)]
+    pub phase_weight: f64,
+    /// Print one JSON object instead of the text report
+    #[arg(long)]
+    pub json: bool,
+    /// Write the model file with the fitted values as its parameters' values
+    #[arg(long, value_name = "FITTED.hvm")]
+    pub out: Option<PathBuf>,
+    /// Write an HTML page of measured against fitted responses into this directory
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
 }
 
 /// Options of `humanvib report`.

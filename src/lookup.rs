@@ -1,6 +1,7 @@
 //! Finding the model a command names: a built-in model or a model file.
 
 use humanvib::Model;
+use humanvib::model_file::FileModel;
 
 use crate::error::CliError;
 
@@ -10,6 +11,24 @@ pub fn lookup(name: &str) -> Result<&'static dyn Model, CliError> {
     if let Some(m) = humanvib_models::find(name) {
         return Ok(m);
     }
+    let (path, variant) = file_name(name)?;
+    // The process lives as long as the command; the model with it.
+    file_variant(path, variant).map(|m| &*Box::leak(Box::new(m)) as &'static dyn Model)
+}
+
+/// The model called `name` as a model file, whose parameters can change: a built-in model
+/// compiled from the model file it is written in, or a model file (`path.hvm[:VARIANT]`).
+pub fn lookup_file_model(name: &str) -> Result<FileModel, CliError> {
+    if let Some(m) = humanvib_models::file_model(name) {
+        return Ok(m);
+    }
+    let (path, variant) = file_name(name)?;
+    file_variant(path, variant)
+}
+
+/// A model file's path and variant in `name` (`path.hvm[:VARIANT]`), or the error of a
+/// name that is neither a built-in model nor a file.
+fn file_name(name: &str) -> Result<(&str, Option<&str>), CliError> {
     let (path, variant) = match name.rsplit_once(':') {
         Some((p, v)) if p.ends_with(".hvm") => (p, Some(v)),
         _ => (name, None),
@@ -20,6 +39,11 @@ pub fn lookup(name: &str) -> Result<&'static dyn Model, CliError> {
             known: humanvib_models::names(),
         });
     }
+    Ok((path, variant))
+}
+
+/// The variant `variant` of the model file at `path` (its only model when `None`).
+fn file_variant(path: &str, variant: Option<&str>) -> Result<FileModel, CliError> {
     let models = humanvib::model_file::load_file(path).map_err(CliError::ModelFile)?;
     let names: Vec<&'static str> = models.iter().map(|m| m.info().name).collect();
     let chosen = match variant {
@@ -33,8 +57,7 @@ pub fn lookup(name: &str) -> Result<&'static dyn Model, CliError> {
         }
     };
     match chosen {
-        // The process lives as long as the command; the model with it.
-        Some(m) => Ok(Box::leak(Box::new(m))),
+        Some(m) => Ok(m),
         None => Err(CliError::UnknownVariant {
             path: path.to_string(),
             variant: variant.unwrap_or_default().to_string(),

@@ -7,6 +7,7 @@
 //! program quietly.
 
 mod args;
+mod calibration;
 mod commands;
 mod error;
 mod html_report;

@@ -3,12 +3,14 @@
 //! this folder, so nothing here is imported back by the code it calls.
 
 mod anthropometry;
+mod fit;
 mod frf;
 mod list;
 mod matrices;
 mod modes;
 mod population;
 mod report;
+mod sensitivity;
 mod simulate;
 mod summary;
 mod time;
@@ -34,5 +36,7 @@ pub fn run(command: Command, options: &Options, out: &mut dyn Write) -> Result<(
         Command::Matrices(args) => matrices::run(&args, out),
         Command::Anthropometry(args) => anthropometry::run(&args, out),
         Command::Population(args) => population::run(&args, options, out),
+        Command::Sensitivity(args) => sensitivity::run(&args, out),
+        Command::Fit(args) => fit::run(&args, options, out),
     }
 }

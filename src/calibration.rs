@@ -1,0 +1,69 @@
+//! What `sensitivity` and `fit` share: the parameters named on the command line, the
+//! response asked for, and their errors.
+
+use humanvib::Model;
+use humanvib::model_file::FileModel;
+use humanvib::response::{Excitation, Quantity};
+use humanvib::sensitivity::{SensitivityError, parameter_indices};
+
+use crate::args::{AxisArg, QuantityArg};
+use crate::error::CliError;
+
+/// The indices of the parameters `names` (`all` for every one), each named once.
+pub fn parameters(model: &FileModel, names: &[String]) -> Result<Vec<usize>, CliError> {
+    if names.len() == 1 && names[0] == "all" {
+        return Ok((0..model.parameters().len()).collect());
+    }
+    let indices = parameter_indices(model, names).map_err(|e| CliError::Usage(e.to_string()))?;
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            return Err(CliError::Usage(format!("parameter `{n}` is named twice")));
+        }
+    }
+    Ok(indices)
+}
+
+/// The response `quantity` of `model`, with `output` for a transmissibility.
+pub fn quantity(
+    model: &FileModel,
+    quantity: QuantityArg,
+    output: Option<&str>,
+) -> Result<Quantity, CliError> {
+    Ok(match quantity {
+        QuantityArg::Transmissibility => {
+            let output = output.ok_or_else(|| {
+                CliError::Usage(format!(
+                    "--output is required for the transmissibility; the outputs of `{}` are: {}",
+                    model.info().name,
+                    model.info().outputs.join(", ")
+                ))
+            })?;
+            Quantity::Transmissibility {
+                output: output.into(),
+            }
+        }
+        QuantityArg::ApparentMass => Quantity::ApparentMass,
+        QuantityArg::Impedance => Quantity::Impedance,
+    })
+}
+
+/// The support motion of `input` along `axis`, refused when no support is named.
+pub fn excitation(
+    model: &FileModel,
+    input: &[String],
+    axis: AxisArg,
+) -> Result<Excitation, CliError> {
+    if input.is_empty() {
+        return Err(CliError::Usage(format!(
+            "--input is required for a response; the supports of `{}` are: {}",
+            model.info().name,
+            model.info().supports.join(", ")
+        )));
+    }
+    Ok(Excitation::new(input, axis.into()))
+}
+
+/// A sensitivity's error as the command's, naming the model (exit 2).
+pub fn sensitivity_error(model: &'static str) -> impl Fn(SensitivityError) -> CliError {
+    move |e| CliError::Failed(format!("{model}: {e}"))
+}
