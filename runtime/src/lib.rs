@@ -33,6 +33,8 @@ extern crate self as humanvib;
 pub mod damped_modes;
 #[cfg(feature = "model-files")]
 mod file_energies;
+#[cfg(feature = "model-files")]
+pub mod fit;
 pub mod input;
 pub mod iso2631;
 pub mod measured;

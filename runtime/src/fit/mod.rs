@@ -1,0 +1,601 @@
+//! Fitting a model's parameters to measured frequency responses: Levenberg-Marquardt with
+//! the exact Jacobian of [`crate::sensitivity`].
+//!
+//! # The residuals
+//!
+//! For every measured point of every data set, the modulus residual is
+//! `(|H| - y) / sd` when the point has a standard deviation, else the relative
+//! `√w (|H| - y) / max(y, 1e-3 · max y)` (`w` its weight, 1 when none is given): data sets of
+//! different units (kg, 1) then weigh alike. A data set with phases adds, per point,
+//! `W √w (arg H - φ)` in radians, the difference folded into (-π, π], `W` the phase weight.
+//!
+//! # The parameters
+//!
+//! A positive parameter is fitted in `ln p`; a bounded one through a logistic map onto its
+//! bounds (see [`Bounds`]): every trial value is allowed, and nothing is clipped.
+//!
+//! # What is reported
+//!
+//! At the optimum, with `J` the Jacobian in the parameters themselves: the covariance
+//! `s² (JᵀJ)⁻¹`, with `s²` the residuals' mean square `|r|² / (m - n)` (or 1 when every
+//! point has a standard deviation, whose residuals are then in standard deviations), the
+//! standard errors, the 95 % intervals `p ± t(0.975, m - n) · se` and the correlations.
+//! Parameters the data cannot determine (no effect on the residuals, or groups that act
+//! only together, such as two that enter as a product) are an error naming them, at the
+//! start and at the optimum, never numbers.
+//!
+//! ```
+//! use humanvib::fit::{fit, DataSet, FitOptions};
+//! use humanvib::measured::{MeasuredPoint, MeasuredSet, Quantity as Measured};
+//! use humanvib::response::{Axis, Excitation, Quantity};
+//!
+//! let text = "pub model S { parameters { m = 50 kg; k = 40 kN/m; c = 800 N*s/m; }
+//!     coordinates { z } supports { seat } bodies { body: point(m) at (0 m, z); }
+//!     springs { k: body.z - seat.z; } dampers { c: body.z - seat.z; } }";
+//! let model = &humanvib::model_file::load_text("s.hvm", text).unwrap()[0];
+//! // The apparent mass m (k + iωc) / (k - ω²m + iωc) of k = 50 kN/m, c = 1 kN*s/m.
+//! let (m, k, c) = (50.0, 50e3, 1e3);
+//! let points = (1..=40).map(|i| {
+//!     let w = std::f64::consts::TAU * 0.5 * i as f64;
+//!     let h = humanvib::nalgebra::Complex::new(k, w * c) * m
+//!         / humanvib::nalgebra::Complex::new(k - w * w * m, w * c);
+//!     MeasuredPoint { frequency_hz: 0.5 * i as f64, modulus: h.norm(),
+//!         phase_deg: Some(h.arg().to_degrees()), sd: None, weight: None }
+//! }).collect();
+//! let data = DataSet {
+//!     measured: MeasuredSet { path: "am.csv".into(), quantity: Measured::ApparentMass, points, comments: vec![] },
+//!     input: Excitation::new(["seat"], Axis::Z),
+//!     quantity: Quantity::ApparentMass,
+//! };
+//! let result = fit(model, &["k", "c"], &[], &[data], &FitOptions::default())?;
+//! assert!((result.fitted[0] - k).abs() < 1e-8 * k);
+//! assert!((result.fitted[1] - c).abs() < 1e-8 * c);
+//! # Ok::<(), humanvib::fit::FitError>(())
+//! ```
+
+mod lm;
+mod statistics;
+mod transform;
+
+pub use lm::{Stop, Tolerances};
+pub use statistics::t975;
+pub use transform::Bounds;
+
+use crate::ModelError;
+use crate::measured::{MeasuredSet, Quantity as Measured};
+use crate::model_file::FileModel;
+use crate::response::{Excitation, Quantity};
+use crate::sensitivity::{Linearized, SensitivityError, parameter_indices, response};
+use nalgebra::{DMatrix, DVector};
+use std::f64::consts::PI;
+use transform::Map;
+
+/// One measured data set and what it measures.
+#[derive(Clone, Debug)]
+pub struct DataSet {
+    /// The measurements.
+    pub measured: MeasuredSet,
+    /// The support motion they were made under.
+    pub input: Excitation,
+    /// The quantity (its output, for a transmissibility).
+    pub quantity: Quantity,
+}
+
+/// How the Jacobian is computed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Jacobian {
+    /// Exact ([`crate::sensitivity`]).
+    #[default]
+    Exact,
+    /// Forward differences in the optimizer's variables (for comparison): one evaluation
+    /// more per free parameter.
+    ForwardDifference,
+}
+
+/// The options of a fit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FitOptions {
+    /// The weight of a phase residual (radians) against a modulus residual.
+    pub phase_weight: f64,
+    /// The optimizer's tolerances.
+    pub tolerances: Tolerances,
+    /// The Jacobian.
+    pub jacobian: Jacobian,
+}
+
+impl Default for FitOptions {
+    fn default() -> Self {
+        FitOptions {
+            phase_weight: 1.0,
+            tolerances: Tolerances::default(),
+            jacobian: Jacobian::Exact,
+        }
+    }
+}
+
+/// The residual summary of one data set at the optimum.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SetResidual {
+    /// The r.m.s. of `|H| - y`, in the data's unit.
+    pub modulus_rms: f64,
+    /// The r.m.s. of the relative `(|H| - y) / y`.
+    pub relative_rms: f64,
+    /// The r.m.s. of the phase difference, degrees, when the data have phases.
+    pub phase_rms_deg: Option<f64>,
+    /// The fitted model's modulus at each measured frequency.
+    pub modulus: Vec<f64>,
+    /// Its phase, degrees.
+    pub phase_deg: Vec<f64>,
+}
+
+/// A fit's result.
+#[derive(Clone, Debug)]
+pub struct FitResult {
+    /// The free parameters' names.
+    pub names: Vec<&'static str>,
+    /// Their SI units.
+    pub units: Vec<&'static str>,
+    /// Their starting values.
+    pub start: Vec<f64>,
+    /// Their fitted values.
+    pub fitted: Vec<f64>,
+    /// Every parameter's value after the fit (the free ones fitted), in declaration order.
+    pub values: Vec<f64>,
+    /// Their standard errors.
+    pub standard_errors: Vec<f64>,
+    /// Their 95 % intervals (low, high).
+    pub intervals: Vec<(f64, f64)>,
+    /// Their correlation matrix.
+    pub correlation: DMatrix<f64>,
+    /// The residuals' mean square `s²` the covariance is scaled by (1 with standard
+    /// deviations).
+    pub residual_variance: f64,
+    /// The number of residuals and the degrees of freedom `m - n`.
+    pub residuals: usize,
+    /// `m - n`.
+    pub degrees_of_freedom: usize,
+    /// Per data set.
+    pub sets: Vec<SetResidual>,
+    /// Optimizer iterations (accepted and rejected steps).
+    pub iterations: usize,
+    /// Model evaluations (residuals, each with its Jacobian when exact).
+    pub evaluations: usize,
+    /// Why it stopped.
+    pub stop: Stop,
+}
+
+/// Why a fit could not be done.
+#[derive(Clone, Debug, thiserror::Error)]
+pub enum FitError {
+    /// An unknown parameter or a model that cannot be evaluated.
+    #[error(transparent)]
+    Sensitivity(#[from] SensitivityError),
+    /// The model cannot be linearized at the starting values.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// No parameter to fit, or one named twice.
+    #[error("{0}")]
+    Parameters(String),
+    /// A data set whose unit says another quantity than it is fitted as.
+    #[error("`{path}` holds {found} (its modulus column's unit), but it is fitted as {expected}")]
+    QuantityMismatch {
+        /// The data's file.
+        path: String,
+        /// What its unit says.
+        found: Measured,
+        /// What it is fitted as.
+        expected: &'static str,
+    },
+    /// A starting value outside its bounds, or bounds that are empty.
+    #[error(
+        "parameter `{name}` starts at {value}, which is not strictly inside its bounds {lo}..{hi}"
+    )]
+    OutsideBounds {
+        /// The parameter.
+        name: &'static str,
+        /// Its starting value.
+        value: f64,
+        /// Its lower bound (or -inf, 0 for a positive parameter).
+        lo: f64,
+        /// Its upper bound (or inf).
+        hi: f64,
+    },
+    /// Fewer residuals than parameters.
+    #[error("{residuals} residuals cannot determine {params} parameters")]
+    TooFewData {
+        /// Residuals.
+        residuals: usize,
+        /// Free parameters.
+        params: usize,
+    },
+    /// Parameters the data do not determine.
+    #[error("{}", not_identifiable(.unused, .groups))]
+    NotIdentifiable {
+        /// Parameters with no effect on the data.
+        unused: Vec<&'static str>,
+        /// Groups of parameters that act only together.
+        groups: Vec<Vec<&'static str>>,
+    },
+}
+
+fn not_identifiable(unused: &[&str], groups: &[Vec<&str>]) -> String {
+    let mut parts = Vec::new();
+    if !unused.is_empty() {
+        parts.push(format!(
+            "the data do not depend on {}",
+            unused
+                .iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    for g in groups {
+        parts.push(format!(
+            "{} act only together (the data determine a combination of them, not each)",
+            g.iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    format!(
+        "parameters not identifiable: {}; fix some of them or add data",
+        parts.join("; ")
+    )
+}
+
+/// The weights of one data set's points.
+struct Weights {
+    /// Divides the modulus residual.
+    scale: Vec<f64>,
+    /// Multiplies the phase residual (`√w · W`), 0 when there is no phase.
+    phase: Vec<f64>,
+    /// Whether every point has a standard deviation.
+    sd: bool,
+}
+
+fn weights(set: &MeasuredSet, phase_weight: f64) -> Weights {
+    let top = set.points.iter().map(|p| p.modulus).fold(0.0, f64::max);
+    let has_phase = set.has_phase();
+    let mut w = Weights {
+        scale: Vec::new(),
+        phase: Vec::new(),
+        sd: set.points.iter().all(|p| p.sd.is_some()),
+    };
+    for p in &set.points {
+        let root = p.weight.unwrap_or(1.0).sqrt();
+        let scale = match p.sd {
+            Some(sd) => sd,
+            None if root == 0.0 => f64::INFINITY,
+            None => p.modulus.max(1e-3 * top).max(1e-300) / root,
+        };
+        w.scale.push(scale);
+        w.phase
+            .push(if has_phase { phase_weight * root } else { 0.0 });
+    }
+    w
+}
+
+/// The model and data of a fit, evaluated at the optimizer's variables.
+struct Problem<'a> {
+    model: &'a FileModel,
+    values: Vec<f64>,
+    free: Vec<usize>,
+    maps: Vec<Map>,
+    data: &'a [DataSet],
+    weights: Vec<Weights>,
+    evaluations: usize,
+}
+
+impl Problem<'_> {
+    fn params(&self, x: &DVector<f64>) -> Vec<f64> {
+        let mut v = self.values.clone();
+        for (i, &j) in self.free.iter().enumerate() {
+            v[j] = self.maps[i].value(x[i]);
+        }
+        v
+    }
+
+    /// The residuals and their Jacobian in the parameters (not in x).
+    fn residuals(
+        &mut self,
+        values: &[f64],
+        jacobian: bool,
+    ) -> Result<(DVector<f64>, DMatrix<f64>), SensitivityError> {
+        self.evaluations += 1;
+        let params = if jacobian {
+            self.free.clone()
+        } else {
+            Vec::new()
+        };
+        let lin = Linearized::new(self.model, values, &params)?;
+        let mut r = Vec::new();
+        let mut rows: Vec<Vec<f64>> = Vec::new();
+        for (set, w) in self.data.iter().zip(&self.weights) {
+            let f: Vec<f64> = set.measured.points.iter().map(|p| p.frequency_hz).collect();
+            let s = response(&lin, &set.input, &set.quantity, &f)?;
+            let (dm, dp) = (s.modulus_derivatives(), s.phase_derivatives_deg());
+            for (i, p) in set.measured.points.iter().enumerate() {
+                let h = s.values[i];
+                r.push((h.norm() - p.modulus) / w.scale[i]);
+                rows.push((0..params.len()).map(|c| dm[(i, c)] / w.scale[i]).collect());
+                if let Some(phase) = p.phase_deg {
+                    let d = (h.arg() - phase.to_radians() + PI).rem_euclid(2.0 * PI) - PI;
+                    r.push(w.phase[i] * d);
+                    rows.push(
+                        (0..params.len())
+                            .map(|c| w.phase[i] * dp[(i, c)].to_radians())
+                            .collect(),
+                    );
+                }
+            }
+        }
+        let j = DMatrix::from_fn(r.len(), params.len(), |i, c| rows[i][c]);
+        Ok((DVector::from_vec(r), j))
+    }
+
+    /// Residuals and the Jacobian in x, or `None` where the model cannot be evaluated.
+    fn at(&mut self, x: &DVector<f64>, kind: Jacobian) -> Option<(DVector<f64>, DMatrix<f64>)> {
+        let values = self.params(x);
+        if values.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        match kind {
+            Jacobian::Exact => {
+                let (r, mut j) = self.residuals(&values, true).ok()?;
+                for c in 0..self.free.len() {
+                    let s = self.maps[c].slope(x[c]);
+                    j.column_mut(c).scale_mut(s);
+                }
+                Some((r, j))
+            }
+            Jacobian::ForwardDifference => {
+                let (r, _) = self.residuals(&values, false).ok()?;
+                let mut j = DMatrix::zeros(r.len(), self.free.len());
+                for c in 0..self.free.len() {
+                    let h = f64::EPSILON.sqrt() * x[c].abs().max(1.0);
+                    let mut xh = x.clone();
+                    xh[c] += h;
+                    let (rh, _) = self.residuals(&self.params(&xh), false).ok()?;
+                    j.set_column(c, &((rh - &r) / h));
+                }
+                Some((r, j))
+            }
+        }
+    }
+}
+
+/// Fits the parameters `free` of `model` to `data`, from the model's written values;
+/// `bounds` as `(name, bounds)`. See the [module](self).
+pub fn fit<S: AsRef<str>>(
+    model: &FileModel,
+    free: &[S],
+    bounds: &[(S, Bounds)],
+    data: &[DataSet],
+    options: &FitOptions,
+) -> Result<FitResult, FitError> {
+    let start: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
+    fit_from(model, &start, free, bounds, data, options)
+}
+
+/// [`fit`] from the parameter values `start` (SI, every parameter in declaration order).
+pub fn fit_from<S: AsRef<str>>(
+    model: &FileModel,
+    start: &[f64],
+    free: &[S],
+    bounds: &[(S, Bounds)],
+    data: &[DataSet],
+    options: &FitOptions,
+) -> Result<FitResult, FitError> {
+    let free_idx = parameter_indices(model, free)?;
+    if free_idx.is_empty() {
+        return Err(FitError::Parameters("no parameter to fit".into()));
+    }
+    for (i, j) in free_idx.iter().enumerate() {
+        if free_idx[..i].contains(j) {
+            return Err(FitError::Parameters(format!(
+                "parameter `{}` is named twice",
+                model.parameters()[*j].name
+            )));
+        }
+    }
+    for set in data {
+        let expected = match set.quantity {
+            Quantity::ApparentMass => Measured::ApparentMass,
+            Quantity::Impedance => Measured::Impedance,
+            _ => Measured::Transmissibility,
+        };
+        if set.measured.quantity != expected {
+            return Err(FitError::QuantityMismatch {
+                path: set.measured.path.display().to_string(),
+                found: set.measured.quantity,
+                expected: set.quantity.name(),
+            });
+        }
+    }
+    let maps = maps(model, start, &free_idx, bounds)?;
+    let mut problem = Problem {
+        model,
+        values: start.to_vec(),
+        free: free_idx.clone(),
+        maps: maps.clone(),
+        data,
+        weights: data
+            .iter()
+            .map(|d| weights(&d.measured, options.phase_weight))
+            .collect(),
+        evaluations: 0,
+    };
+    // The start must evaluate: its error is the user's to see.
+    let (r0, j0) = problem.residuals(start, true)?;
+    if r0.len() <= free_idx.len() {
+        return Err(FitError::TooFewData {
+            residuals: r0.len(),
+            params: free_idx.len(),
+        });
+    }
+    identifiable(model, &free_idx, &j0, start)?;
+    let x0 = DVector::from_iterator(
+        free_idx.len(),
+        free_idx
+            .iter()
+            .zip(&maps)
+            .map(|(&j, m)| m.inverse(start[j]).expect("checked inside")),
+    );
+    let kind = options.jacobian;
+    let mut eval = |x: &DVector<f64>| problem.at(x, kind);
+    let out = lm::minimize(x0, options.tolerances, &mut eval).expect("the start evaluated");
+    let values = problem.params(&out.x);
+    let (r, j) = problem.residuals(&values, true)?;
+    identifiable(model, &free_idx, &j, &values)?;
+    let evaluations = problem.evaluations - 1;
+    report(
+        model,
+        &free_idx,
+        start,
+        values,
+        &r,
+        &j,
+        data,
+        &problem.weights,
+        out.iterations,
+        evaluations,
+        out.stop,
+    )
+}
+
+fn maps(
+    model: &FileModel,
+    start: &[f64],
+    free: &[usize],
+    bounds: &[(impl AsRef<str>, Bounds)],
+) -> Result<Vec<Map>, FitError> {
+    let named = parameter_indices(
+        model,
+        &bounds.iter().map(|b| b.0.as_ref()).collect::<Vec<_>>(),
+    )?;
+    free.iter()
+        .map(|&j| {
+            let p = &model.parameters()[j];
+            let b = named
+                .iter()
+                .position(|&k| k == j)
+                .map_or_else(Bounds::default, |i| bounds[i].1);
+            let map = Map::new(b, p.positive);
+            map.inverse(start[j])
+                .map(|_| map)
+                .ok_or(FitError::OutsideBounds {
+                    name: p.name,
+                    value: start[j],
+                    lo: b
+                        .lo
+                        .unwrap_or(if p.positive { 0.0 } else { f64::NEG_INFINITY }),
+                    hi: b.hi.unwrap_or(f64::INFINITY),
+                })
+        })
+        .collect()
+}
+
+fn identifiable(
+    model: &FileModel,
+    free: &[usize],
+    j: &DMatrix<f64>,
+    values: &[f64],
+) -> Result<(), FitError> {
+    let p: Vec<f64> = free.iter().map(|&k| values[k]).collect();
+    let (unused, groups) = statistics::unidentified(j, &p);
+    if unused.is_empty() && groups.is_empty() {
+        return Ok(());
+    }
+    let name = |i: usize| model.parameters()[free[i]].name;
+    Err(FitError::NotIdentifiable {
+        unused: unused.into_iter().map(name).collect(),
+        groups: groups
+            .into_iter()
+            .map(|g| g.into_iter().map(name).collect())
+            .collect(),
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn report(
+    model: &FileModel,
+    free: &[usize],
+    start: &[f64],
+    values: Vec<f64>,
+    r: &DVector<f64>,
+    j: &DMatrix<f64>,
+    data: &[DataSet],
+    weights: &[Weights],
+    iterations: usize,
+    evaluations: usize,
+    stop: Stop,
+) -> Result<FitResult, FitError> {
+    let (m, n) = (r.len(), free.len());
+    let dof = m - n;
+    let all_sd = weights.iter().all(|w| w.sd);
+    let s2 = if all_sd {
+        1.0
+    } else {
+        r.norm_squared() / dof as f64
+    };
+    let cov = statistics::covariance(j, s2).ok_or_else(|| {
+        FitError::Parameters("the fitted parameters' covariance is singular".into())
+    })?;
+    let se: Vec<f64> = (0..n).map(|i| cov[(i, i)].max(0.0).sqrt()).collect();
+    let t = t975(dof);
+    let fitted: Vec<f64> = free.iter().map(|&k| values[k]).collect();
+    let intervals = fitted
+        .iter()
+        .zip(&se)
+        .map(|(&p, &s)| (p - t * s, p + t * s))
+        .collect();
+    let correlation = DMatrix::from_fn(n, n, |a, b| cov[(a, b)] / (se[a] * se[b]).max(1e-300));
+    let lin = Linearized::new(model, &values, &[])?;
+    let mut sets = Vec::with_capacity(data.len());
+    for set in data {
+        let f: Vec<f64> = set.measured.points.iter().map(|p| p.frequency_hz).collect();
+        let s = response(&lin, &set.input, &set.quantity, &f)?;
+        let (modulus, phase_deg) = (s.modulus(), s.phase_deg());
+        let pts = &set.measured.points;
+        let k = pts.len() as f64;
+        let rms = |f: &dyn Fn(usize) -> f64| {
+            ((0..pts.len()).map(|i| f(i).powi(2)).sum::<f64>() / k).sqrt()
+        };
+        let modulus_rms = rms(&|i| modulus[i] - pts[i].modulus);
+        let relative_rms = rms(&|i| (modulus[i] - pts[i].modulus) / pts[i].modulus.max(1e-300));
+        let phase_rms_deg = set.measured.has_phase().then(|| {
+            rms(&|i| {
+                (phase_deg[i] - pts[i].phase_deg.unwrap_or(0.0) + 180.0).rem_euclid(360.0) - 180.0
+            })
+        });
+        sets.push(SetResidual {
+            modulus_rms,
+            relative_rms,
+            phase_rms_deg,
+            modulus,
+            phase_deg,
+        });
+    }
+    Ok(FitResult {
+        names: free.iter().map(|&k| model.parameters()[k].name).collect(),
+        units: free.iter().map(|&k| model.parameters()[k].unit).collect(),
+        start: free.iter().map(|&k| start[k]).collect(),
+        fitted,
+        values,
+        standard_errors: se,
+        intervals,
+        correlation,
+        residual_variance: s2,
+        residuals: m,
+        degrees_of_freedom: dof,
+        sets,
+        iterations,
+        evaluations,
+        stop,
+    })
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,109 @@
+//! What the Jacobian at the optimum says about the fitted values: covariance, standard
+//! errors, 95 % intervals, correlations, and which parameters the data cannot tell apart.
+
+use nalgebra::{DMatrix, DVector};
+
+/// The 97.5 % quantile of Student's t with `nu` degrees of freedom, by the Cornish-Fisher
+/// expansion around the normal quantile (Abramowitz and Stegun 26.7.5; better than 1e-4
+/// relative from 5 degrees of freedom on, 1e-7 from 50).
+pub fn t975(nu: usize) -> f64 {
+    let z: f64 = 1.959_963_984_540_054;
+    let n = nu as f64;
+    let (z3, z5, z7, z9) = (z.powi(3), z.powi(5), z.powi(7), z.powi(9));
+    z + (z3 + z) / (4.0 * n)
+        + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * n * n)
+        + (3.0 * z7 + 19.0 * z5 + 17.0 * z3 - 15.0 * z) / (384.0 * n.powi(3))
+        + (79.0 * z9 + 776.0 * z7 + 1482.0 * z5 - 1920.0 * z3 - 945.0 * z) / (92160.0 * n.powi(4))
+}
+
+/// The parameters the residuals do not determine: those with no effect at all, and groups
+/// acting together (a direction in which the residuals do not change, to 1e-8 relative of
+/// the best-determined one), as indices. `j` is the Jacobian in the parameters, `p` their
+/// values (the columns are compared as relative sensitivities `p ∂r/∂p`).
+pub(crate) fn unidentified(j: &DMatrix<f64>, p: &[f64]) -> (Vec<usize>, Vec<Vec<usize>>) {
+    let n = j.ncols();
+    let mut scaled = j.clone();
+    let mut norms = vec![0.0; n];
+    for c in 0..n {
+        let scale = if p[c] != 0.0 { p[c].abs() } else { 1.0 };
+        let mut col = scaled.column_mut(c);
+        col *= scale;
+        norms[c] = col.norm();
+    }
+    let largest = norms.iter().cloned().fold(0.0, f64::max);
+    let unused: Vec<usize> = (0..n)
+        .filter(|&c| norms[c] <= 1e-12 * largest || largest == 0.0)
+        .collect();
+    let used: Vec<usize> = (0..n).filter(|c| !unused.contains(c)).collect();
+    let mut groups = Vec::new();
+    if used.len() > 1 {
+        let m = DMatrix::from_fn(j.nrows(), used.len(), |r, c| {
+            scaled[(r, used[c])] / norms[used[c]]
+        });
+        let svd = m.svd(false, true);
+        let vt = svd.v_t.expect("asked for V");
+        let smax = svd.singular_values.max();
+        for (k, &s) in svd.singular_values.iter().enumerate() {
+            if s <= 1e-8 * smax {
+                let v = vt.row(k);
+                let group: Vec<usize> = (0..used.len())
+                    .filter(|&i| v[i].abs() > 0.05)
+                    .map(|i| used[i])
+                    .collect();
+                if !group.is_empty() {
+                    groups.push(group);
+                }
+            }
+        }
+    }
+    (unused, groups)
+}
+
+/// The covariance `s² (JᵀJ)⁻¹` of parameters with Jacobian `j`, or `None` when `JᵀJ` is
+/// singular.
+pub(crate) fn covariance(j: &DMatrix<f64>, s2: f64) -> Option<DMatrix<f64>> {
+    let a = j.transpose() * j;
+    let scale = DVector::from_fn(a.nrows(), |i, _| a[(i, i)].sqrt().max(1e-300));
+    // Equilibrated, for a well-scaled inverse: (D A D)^-1 = D^-1 A^-1 D^-1.
+    let b = DMatrix::from_fn(a.nrows(), a.ncols(), |r, c| {
+        a[(r, c)] / (scale[r] * scale[c])
+    });
+    let inv = b.cholesky()?.inverse();
+    Some(DMatrix::from_fn(a.nrows(), a.ncols(), |r, c| {
+        s2 * inv[(r, c)] / (scale[r] * scale[c])
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn t_quantiles_match_the_tables() {
+        // Printed two-sided 95 % values of Student's t.
+        for (nu, t) in [
+            (10, 2.228139),
+            (30, 2.042272),
+            (100, 1.983972),
+            (1000, 1.962339),
+        ] {
+            assert!((t975(nu) - t).abs() < 2e-4 * t, "{nu}: {}", t975(nu));
+        }
+    }
+
+    #[test]
+    fn a_product_and_an_unused_parameter_are_found() {
+        // r_i = a b x_i: a and b act only as a product; c not at all; d alone.
+        let (a, b, d) = (2.0, 3.0, 0.5f64);
+        let xs = [1.0f64, 2.0, 3.0, 4.0];
+        let j = DMatrix::from_fn(4, 4, |r, c| match c {
+            0 => b * xs[r],
+            1 => a * xs[r],
+            2 => 0.0,
+            _ => (xs[r] * d).sin(),
+        });
+        let (unused, groups) = unidentified(&j, &[a, b, 1.0, d]);
+        assert_eq!(unused, [2]);
+        assert_eq!(groups, [vec![0, 1]]);
+    }
+}

@@ -1,0 +1,318 @@
+//! Recovery of known parameters from data computed by closed forms written here, the
+//! coverage of the reported intervals under noise, and the refusals.
+
+use super::*;
+use crate::measured::MeasuredPoint;
+use crate::model_file::load_text;
+use crate::response::Axis;
+use nalgebra::Complex;
+
+/// A mass m0 moving with the seat and two masses each on its own spring and damper to the
+/// seat (a two-degree-of-freedom seated model); its apparent mass is, in closed form,
+/// `m0 + Σ m_i (k_i + iω c_i) / (k_i - ω² m_i + iω c_i)`.
+const TWO_MASS: &str = r#"
+pub model TwoMass {
+    parameters { m0 = 6 kg; m1 = 30 kg; k1 = 35 kN/m; c1 = 900 N*s/m;
+                 m2 = 15 kg; k2 = 120 kN/m; c2 = 700 N*s/m; }
+    gravity 9.81 m/s^2 along -z;
+    coordinates { z1, z2 }
+    supports { seat }
+    bodies {
+        pelvis: point(m0) at (0 m, seat.z);
+        torso: point(m1) at (0 m, z1);
+        viscera: point(m2) at (0.1 m, z2);
+    }
+    springs { k1: torso.z - seat.z; k2: viscera.z - seat.z; }
+    dampers { c1: torso.z - seat.z; c2: viscera.z - seat.z; }
+    outputs { torso_z: torso.z; viscera_z: viscera.z; }
+}
+"#;
+
+/// The closed form.
+fn apparent_mass(p: &[f64; 7], f: f64) -> Complex<f64> {
+    let [m0, m1, k1, c1, m2, k2, c2] = *p;
+    let w = std::f64::consts::TAU * f;
+    let branch =
+        |m: f64, k: f64, c: f64| Complex::new(k, w * c) * m / Complex::new(k - w * w * m, w * c);
+    m0 + branch(m1, k1, c1) + branch(m2, k2, c2)
+}
+
+const TRUE: [f64; 7] = [6.0, 30.0, 35e3, 900.0, 15.0, 120e3, 700.0];
+
+fn data(points: Vec<MeasuredPoint>) -> DataSet {
+    DataSet {
+        measured: MeasuredSet {
+            path: "am.csv".into(),
+            quantity: Measured::ApparentMass,
+            points,
+            comments: vec![],
+        },
+        input: Excitation::new(["seat"], Axis::Z),
+        quantity: Quantity::ApparentMass,
+    }
+}
+
+/// 200 points from 0.5 to 20 Hz, with relative noise `noise(i)` on the modulus and
+/// `phase_noise(i)` radians on the phase.
+fn synthetic(noise: &mut dyn FnMut() -> (f64, f64)) -> DataSet {
+    let points = (0..200)
+        .map(|i| {
+            let f = 0.5 * (40.0f64).powf(i as f64 / 199.0);
+            let h = apparent_mass(&TRUE, f);
+            let (dm, dp) = noise();
+            MeasuredPoint {
+                frequency_hz: f,
+                modulus: h.norm() * (1.0 + dm),
+                phase_deg: Some((h.arg() + dp).to_degrees()),
+                sd: None,
+                weight: None,
+            }
+        })
+        .collect();
+    data(points)
+}
+
+fn model() -> FileModel {
+    load_text("two.hvm", TWO_MASS).unwrap().remove(0)
+}
+
+/// Every parameter at its true value except the free ones, 30 % off alternately up and
+/// down.
+fn start(free: &[usize]) -> Vec<f64> {
+    let mut v = TRUE.to_vec();
+    for (n, &j) in free.iter().enumerate() {
+        v[j] *= if n % 2 == 0 { 1.3 } else { 0.7 };
+    }
+    v
+}
+
+const FREE: [&str; 4] = ["k1", "k2", "c1", "c2"];
+const FREE_IDX: [usize; 4] = [2, 5, 3, 6];
+
+#[test]
+fn exact_data_give_back_the_parameters_from_30_percent_off() {
+    let m = model();
+    let set = synthetic(&mut || (0.0, 0.0));
+    let r = fit_from(
+        &m,
+        &start(&FREE_IDX),
+        &FREE,
+        &[],
+        &[set],
+        &FitOptions::default(),
+    )
+    .unwrap();
+    for (i, &j) in FREE_IDX.iter().enumerate() {
+        let rel = (r.fitted[i] - TRUE[j]).abs() / TRUE[j];
+        assert!(
+            rel < 1e-8,
+            "{}: {} vs {} ({rel:e}), {:?}",
+            r.names[i],
+            r.fitted[i],
+            TRUE[j],
+            r.stop
+        );
+    }
+    assert!(r.sets[0].relative_rms < 1e-9);
+    // The masses too, all seven from 30 % off.
+    let all = ["m0", "m1", "k1", "c1", "m2", "k2", "c2"];
+    let idx: Vec<usize> = (0..7).collect();
+    let set = synthetic(&mut || (0.0, 0.0));
+    let r = fit_from(&m, &start(&idx), &all, &[], &[set], &FitOptions::default()).unwrap();
+    for j in 0..7 {
+        assert!(
+            (r.fitted[j] - TRUE[j]).abs() < 1e-8 * TRUE[j],
+            "{}: {}",
+            all[j],
+            r.fitted[j]
+        );
+    }
+}
+
+#[test]
+fn a_finite_difference_jacobian_reaches_the_same_optimum() {
+    let m = model();
+    let set = synthetic(&mut || (0.0, 0.0));
+    let options = FitOptions {
+        jacobian: Jacobian::ForwardDifference,
+        ..FitOptions::default()
+    };
+    let r = fit_from(&m, &start(&FREE_IDX), &FREE, &[], &[set], &options).unwrap();
+    for (i, &j) in FREE_IDX.iter().enumerate() {
+        assert!(
+            (r.fitted[i] - TRUE[j]).abs() < 1e-5 * TRUE[j],
+            "{}",
+            r.names[i]
+        );
+    }
+}
+
+/// xorshift64* and Box-Muller: a seeded normal sequence.
+struct Normal(u64);
+
+impl Normal {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn next(&mut self) -> f64 {
+        let (u, v) = (self.uniform(), self.uniform());
+        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+    }
+}
+
+#[test]
+fn the_95_percent_intervals_hold_the_true_values_about_95_times_in_100() {
+    let m = model();
+    let mut inside = [0usize; 4];
+    for seed in 0..100u64 {
+        let mut rng =
+            Normal(0x9e37_79b9_7f4a_7c15 ^ (seed + 1).wrapping_mul(0xbf58_476d_1ce4_e5b9));
+        let set = synthetic(&mut || (0.02 * rng.next(), 0.02 * rng.next()));
+        let r = fit_from(
+            &m,
+            &start(&FREE_IDX),
+            &FREE,
+            &[],
+            &[set],
+            &FitOptions::default(),
+        )
+        .unwrap();
+        for (i, &j) in FREE_IDX.iter().enumerate() {
+            let (lo, hi) = r.intervals[i];
+            if lo <= TRUE[j] && TRUE[j] <= hi {
+                inside[i] += 1;
+            }
+        }
+    }
+    for (i, n) in inside.iter().enumerate() {
+        assert!(
+            (88..=99).contains(n),
+            "{}: {n} of 100 intervals hold the true value",
+            FREE[i]
+        );
+    }
+}
+
+#[test]
+fn a_parameter_the_data_do_not_see_is_named() {
+    let m = model();
+    // The torso's transmissibility does not depend on the viscera's spring.
+    let points = (1..=50)
+        .map(|i| {
+            let f = 0.4 * i as f64;
+            let w = std::f64::consts::TAU * f;
+            let (k, c, mm) = (35e3, 900.0, 30.0);
+            let h = Complex::new(k, w * c) / Complex::new(k - w * w * mm, w * c);
+            MeasuredPoint {
+                frequency_hz: f,
+                modulus: h.norm(),
+                phase_deg: None,
+                sd: None,
+                weight: None,
+            }
+        })
+        .collect();
+    let set = DataSet {
+        measured: MeasuredSet {
+            path: "t.csv".into(),
+            quantity: Measured::Transmissibility,
+            points,
+            comments: vec![],
+        },
+        input: Excitation::new(["seat"], Axis::Z),
+        quantity: Quantity::Transmissibility {
+            output: "torso_z".into(),
+        },
+    };
+    let e = fit(&m, &["k1", "k2"], &[], &[set], &FitOptions::default()).unwrap_err();
+    match &e {
+        FitError::NotIdentifiable { unused, groups } => {
+            assert_eq!(unused, &["k2"]);
+            assert!(groups.is_empty());
+        }
+        other => panic!("{other}"),
+    }
+    assert!(e.to_string().contains("`k2`"), "{e}");
+}
+
+#[test]
+fn two_parameters_acting_as_a_product_are_named() {
+    let text = TWO_MASS
+        .replace(
+            "k1: torso.z - seat.z;",
+            "ka: torso.z - seat.z, stiffness k1 * kb;",
+        )
+        .replace("m0 = 6 kg;", "m0 = 6 kg; kb = 100 %;");
+    let m = load_text("p.hvm", &text).unwrap().remove(0);
+    let set = synthetic(&mut || (0.0, 0.0));
+    let e = fit(&m, &["k1", "kb", "c1"], &[], &[set], &FitOptions::default()).unwrap_err();
+    match e {
+        FitError::NotIdentifiable { unused, groups } => {
+            assert!(unused.is_empty());
+            assert_eq!(groups, [vec!["k1", "kb"]]);
+        }
+        other => panic!("{other}"),
+    }
+}
+
+#[test]
+fn unknown_parameters_mismatched_data_and_bad_starts_are_refused() {
+    let m = model();
+    let set = synthetic(&mut || (0.0, 0.0));
+    let e = fit(
+        &m,
+        &["k9"],
+        &[],
+        std::slice::from_ref(&set),
+        &FitOptions::default(),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("no parameter `k9`"), "{e}");
+    let mut t = set.clone();
+    t.quantity = Quantity::Transmissibility {
+        output: "torso_z".into(),
+    };
+    let e = fit(&m, &["k1"], &[], &[t], &FitOptions::default()).unwrap_err();
+    assert!(matches!(e, FitError::QuantityMismatch { .. }), "{e}");
+    let b = [(
+        "k1",
+        Bounds {
+            lo: Some(40e3),
+            hi: Some(50e3),
+        },
+    )];
+    let e = fit(
+        &m,
+        &["k1"],
+        &b,
+        std::slice::from_ref(&set),
+        &FitOptions::default(),
+    )
+    .unwrap_err();
+    assert!(
+        matches!(e, FitError::OutsideBounds { name: "k1", .. }),
+        "{e}"
+    );
+}
+
+#[test]
+fn bounds_hold_the_fit_inside_them() {
+    let m = model();
+    let set = synthetic(&mut || (0.0, 0.0));
+    // The true k1 is 35 kN/m; bounded to 20..30 kN/m the fit ends inside, near 30.
+    let b = [(
+        "k1",
+        Bounds {
+            lo: Some(20e3),
+            hi: Some(30e3),
+        },
+    )];
+    let mut from = TRUE.to_vec();
+    from[2] = 25e3;
+    let r = fit_from(&m, &from, &["k1"], &b, &[set], &FitOptions::default()).unwrap();
+    assert!(r.fitted[0] > 20e3 && r.fitted[0] < 30e3, "{}", r.fitted[0]);
+    assert!(r.fitted[0] > 29e3, "{}", r.fitted[0]);
+}
