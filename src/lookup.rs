@@ -65,3 +65,16 @@ fn file_variant(path: &str, variant: Option<&str>) -> Result<FileModel, CliError
         }),
     }
 }
+
+/// The text of the model file `name` is written in, and the file's name: a built-in
+/// model's source, or the model file itself.
+pub fn model_source(name: &str) -> Result<(String, String), CliError> {
+    if let Some((file, text)) = humanvib_models::source(name) {
+        return Ok((file.to_string(), text.to_string()));
+    }
+    let (path, _) = file_name(name)?;
+    let text =
+        humanvib::input::read_capped(path, humanvib::input::MODEL_FILE_LIMIT, "a model file")
+            .map_err(|e| CliError::Failed(format!("cannot read {path}: {e}")))?;
+    Ok((path.to_string(), text))
+}

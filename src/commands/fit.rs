@@ -1,7 +1,244 @@
-pub fn run(
-    _a: &crate::args::FitArgs,
-    _o: &crate::options::Options,
-    _out: &mut dyn std::io::Write,
-) -> Result<(), crate::error::CliError> {
-    Err(crate::error::CliError::Failed("not yet".into()))
+//! `humanvib fit NAME --data FILE.csv --quantity QUANTITY --input SUPPORT --free P,...`:
+//! chosen parameters fitted to measured frequency responses.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use humanvib::Model;
+use humanvib::fit::{Bounds, DataSet, FitOptions, FitResult, fit};
+use humanvib::measured;
+use serde::Serialize;
+
+use crate::args::{FitArgs, QuantityArg};
+use crate::calibration::{excitation, quantity};
+use crate::error::CliError;
+use crate::lookup::{lookup_file_model, model_source};
+use crate::model_write::with_values;
+use crate::options::Options;
+use crate::output::{write_files, write_json};
+
+/// One fitted parameter in the JSON.
+#[derive(Debug, Serialize)]
+struct ParamJson {
+    name: &'static str,
+    unit: &'static str,
+    start: f64,
+    value: f64,
+    standard_error: f64,
+    interval_95: [f64; 2],
+}
+
+/// One data set in the JSON.
+#[derive(Debug, Serialize)]
+struct SetJson {
+    path: String,
+    quantity: &'static str,
+    unit: &'static str,
+    points: usize,
+    modulus_rms: f64,
+    relative_rms: f64,
+    phase_rms_deg: Option<f64>,
+}
+
+/// The JSON of `humanvib fit --json`. Keys are an interface: add, never rename.
+#[derive(Debug, Serialize)]
+struct FitJson {
+    model: &'static str,
+    params: Vec<ParamJson>,
+    correlation: Vec<Vec<f64>>,
+    data: Vec<SetJson>,
+    residuals: usize,
+    degrees_of_freedom: usize,
+    residual_variance: f64,
+    iterations: usize,
+    evaluations: usize,
+    stop: &'static str,
+}
+
+/// Parses `p=LO:HI` (either side may be empty).
+fn bounds(text: &str) -> Result<(String, Bounds), CliError> {
+    let bad = || {
+        CliError::Usage(format!(
+            "--bounds `{text}`: expected P=LO:HI, e.g. k1=10e3:80e3"
+        ))
+    };
+    let (name, range) = text.split_once('=').ok_or_else(bad)?;
+    let (lo, hi) = range.split_once(':').ok_or_else(bad)?;
+    let side = |s: &str| -> Result<Option<f64>, CliError> {
+        let s = s.trim();
+        if s.is_empty() {
+            return Ok(None);
+        }
+        match s.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(Some(v)),
+            _ => Err(bad()),
+        }
+    };
+    let b = Bounds {
+        lo: side(lo)?,
+        hi: side(hi)?,
+    };
+    if let (Some(l), Some(h)) = (b.lo, b.hi)
+        && l >= h
+    {
+        return Err(CliError::Usage(format!(
+            "--bounds `{text}`: LO must be below HI"
+        )));
+    }
+    Ok((name.trim().to_string(), b))
+}
+
+/// Reads the data, fits, prints, and writes what was asked for.
+pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
+    let model = lookup_file_model(&args.name)?;
+    let name = model.info().name;
+    if args.quantity.len() != args.data.len() && args.quantity.len() != 1 {
+        return Err(CliError::Usage(format!(
+            "{} --data but {} --quantity: give one --quantity for all, or one per --data",
+            args.data.len(),
+            args.quantity.len()
+        )));
+    }
+    let input = excitation(&model, &args.input, args.axis)?;
+    let mut data = Vec::with_capacity(args.data.len());
+    for (i, path) in args.data.iter().enumerate() {
+        let q: QuantityArg = args.quantity[i.min(args.quantity.len() - 1)];
+        let measured = measured::read(path).map_err(|e| CliError::Failed(e.to_string()))?;
+        data.push(DataSet {
+            measured,
+            input: input.clone(),
+            quantity: quantity(&model, q, args.output.as_deref())?,
+        });
+    }
+    let bounds: Vec<(String, Bounds)> = args
+        .bounds
+        .iter()
+        .map(|b| bounds(b))
+        .collect::<Result<_, _>>()?;
+    let options = FitOptions {
+        phase_weight: args.phase_weight,
+        ..FitOptions::default()
+    };
+    let result = fit(&model, &args.free, &bounds, &data, &options)
+        .map_err(|e| CliError::Failed(format!("{name}: {e}")))?;
+    // Everything that can fail is done before anything is written.
+    let fitted_text = match &args.out {
+        Some(_) => {
+            let (path, source) = model_source(&args.name)?;
+            Some(with_values(&path, &source, &model, &result.values)?)
+        }
+        None => None,
+    };
+    let report = match &args.report {
+        Some(_) => Some(crate::html_report::fit_page::page(name, &data, &result)?),
+        None => None,
+    };
+    // Whole or not at all: the model file and the page are renamed into place together.
+    let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+    if let (Some(path), Some(text)) = (&args.out, fitted_text) {
+        files.push((path.clone(), text.into_bytes()));
+    }
+    if let (Some(dir), Some(html)) = (&args.report, report) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| CliError::Failed(format!("cannot create {}: {e}", dir.display())))?;
+        files.push((dir.join("fit.html"), html.into_bytes()));
+    }
+    let refs: Vec<(&Path, &[u8])> = files
+        .iter()
+        .map(|(p, c)| (p.as_path(), c.as_slice()))
+        .collect();
+    write_files(&refs)?;
+    let json = to_json(name, &data, &result);
+    if args.json {
+        write_json(out, &json)
+    } else {
+        write_text(out, &json)
+    }
+}
+
+fn to_json(model: &'static str, data: &[DataSet], r: &FitResult) -> FitJson {
+    let n = r.names.len();
+    FitJson {
+        model,
+        params: (0..n)
+            .map(|i| ParamJson {
+                name: r.names[i],
+                unit: r.units[i],
+                start: r.start[i],
+                value: r.fitted[i],
+                standard_error: r.standard_errors[i],
+                interval_95: [r.intervals[i].0, r.intervals[i].1],
+            })
+            .collect(),
+        correlation: (0..n)
+            .map(|i| (0..n).map(|j| r.correlation[(i, j)]).collect())
+            .collect(),
+        data: data
+            .iter()
+            .zip(&r.sets)
+            .map(|(d, s)| SetJson {
+                path: d.measured.path.display().to_string(),
+                quantity: d.quantity.name(),
+                unit: d.quantity.unit(),
+                points: d.measured.points.len(),
+                modulus_rms: s.modulus_rms,
+                relative_rms: s.relative_rms,
+                phase_rms_deg: s.phase_rms_deg,
+            })
+            .collect(),
+        residuals: r.residuals,
+        degrees_of_freedom: r.degrees_of_freedom,
+        residual_variance: r.residual_variance,
+        iterations: r.iterations,
+        evaluations: r.evaluations,
+        stop: r.stop.describe(),
+    }
+}
+
+fn write_text(out: &mut dyn Write, j: &FitJson) -> Result<(), CliError> {
+    writeln!(
+        out,
+        "{}: fitted {} parameters to {} residuals",
+        j.model,
+        j.params.len(),
+        j.residuals
+    )?;
+    writeln!(
+        out,
+        "{:<12} {:>10} {:>14} {:>14} {:>12}  {:<29}",
+        "parameter", "unit", "start", "fitted", "std. error", "95 % interval"
+    )?;
+    for p in &j.params {
+        writeln!(
+            out,
+            "{:<12} {:>10} {:>14.6e} {:>14.6e} {:>12.3e}  [{:.6e}, {:.6e}]",
+            p.name, p.unit, p.start, p.value, p.standard_error, p.interval_95[0], p.interval_95[1]
+        )?;
+    }
+    writeln!(out, "correlation:")?;
+    for (p, row) in j.params.iter().zip(&j.correlation) {
+        let cells: Vec<String> = row.iter().map(|c| format!("{c:>7.3}")).collect();
+        writeln!(out, "  {:<12} {}", p.name, cells.join(" "))?;
+    }
+    for d in &j.data {
+        let phase = d
+            .phase_rms_deg
+            .map_or(String::new(), |p| format!(", phase r.m.s. {p:.3} deg"));
+        writeln!(
+            out,
+            "{} ({}, {} points): modulus r.m.s. {:.4e} {} ({:.3} %){phase}",
+            d.path,
+            d.quantity,
+            d.points,
+            d.modulus_rms,
+            d.unit,
+            100.0 * d.relative_rms
+        )?;
+    }
+    writeln!(
+        out,
+        "{} iterations, {} evaluations; stopped: {}",
+        j.iterations, j.evaluations, j.stop
+    )?;
+    Ok(())
 }

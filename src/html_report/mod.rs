@@ -6,6 +6,7 @@
 
 mod error;
 mod figure;
+pub mod fit_page;
 mod markup;
 mod model_section;
 mod page_text;
