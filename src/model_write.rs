@@ -74,7 +74,7 @@ fn value_range(text: &str, name: &str) -> Option<(usize, usize)> {
 
 /// `value` in SI written with `unit` as the model language reads it.
 fn literal(value: f64, unit: &str) -> String {
-    if unit == "1" {
+    if unit == "1" || unit.starts_with("1 ") {
         format!(" {:?} %", value * 100.0)
     } else {
         format!(" {value:?} {unit}")
