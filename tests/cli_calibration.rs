@@ -1,0 +1,338 @@
+//! `humanvib sensitivity` and `humanvib fit` from the command line: the tutorial's commands
+//! run as written, its data file is its formula, the JSON keys are the interface, and user
+//! mistakes exit 2 with the problem named and nothing written.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use common::{humanvib, json, strings};
+
+const DOC: &str = include_str!("../docs/calibration.md");
+
+/// A fresh directory holding the tutorial's files.
+fn tutorial_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("humanvib-cal-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/calibration");
+    for f in ["seated-2dof.hvm", "seated-am.csv"] {
+        std::fs::copy(src.join(f), dir.join(f)).unwrap();
+    }
+    dir
+}
+
+/// The `humanvib ...` lines of the tutorial's `sh` blocks.
+fn tutorial_commands() -> Vec<Vec<String>> {
+    let mut out = Vec::new();
+    let mut inside = false;
+    for line in DOC.lines() {
+        if line.starts_with("```") {
+            inside = line == "```sh";
+            continue;
+        }
+        if inside && let Some(rest) = line.strip_prefix("humanvib ") {
+            out.push(rest.split_whitespace().map(str::to_string).collect());
+        }
+    }
+    out
+}
+
+#[test]
+fn the_tutorials_commands_run_as_written() {
+    let dir = tutorial_dir("tutorial");
+    let commands = tutorial_commands();
+    assert!(commands.len() >= 5, "{commands:?}");
+    for args in &commands {
+        let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "humanvib {}: {}",
+            args.join(" "),
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    assert!(dir.join("fitted.hvm").is_file());
+    let page = std::fs::read_to_string(dir.join("fit-report/fit.html")).unwrap();
+    assert!(page.contains("<svg") && page.contains("95 % interval"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The file is the tutorial's formula, to its six written digits.
+#[test]
+fn the_tutorials_data_are_its_formula() {
+    let text = include_str!("../docs/calibration/seated-am.csv");
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("frequency"))
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 79);
+    for (i, row) in rows.iter().enumerate() {
+        let f = 0.5 + 0.25 * i as f64;
+        let w = std::f64::consts::TAU * f;
+        let (mut re, mut im) = (9.0, 0.0);
+        for (m, k, c) in [(36.0, 40e3, 1.1e3), (12.0, 150e3, 0.9e3)] {
+            // m (k + iwc) / (k - w^2 m + iwc)
+            let (a, b, d, e) = (k * m, w * c * m, k - w * w * m, w * c);
+            let den = d * d + e * e;
+            re += (a * d + b * e) / den;
+            im += (b * d - a * e) / den;
+        }
+        let modulus = re.hypot(im) * (1.0 + 0.015 * (2.3 * f).sin());
+        let phase = im.atan2(re).to_degrees() + 0.5 * (1.7 * f).cos();
+        assert_eq!(row[0], f);
+        assert!(
+            (row[1] - modulus).abs() <= 5e-6 * modulus,
+            "{f} Hz: {} vs {modulus}",
+            row[1]
+        );
+        assert!(
+            (row[2] - phase).abs() <= 5e-6 * phase.abs().max(1.0),
+            "{f} Hz: {} vs {phase}",
+            row[2]
+        );
+        assert!((row[3] - 0.02 * row[1]).abs() <= 1e-5 * row[1]);
+    }
+}
+
+#[test]
+fn sensitivity_json_has_the_interface_keys() {
+    let v = json(&[
+        "sensitivity",
+        "fairley-griffin-1989",
+        "--of",
+        "apparent-mass",
+        "--input",
+        "seat",
+        "--at",
+        "2,5",
+        "--json",
+    ]);
+    for key in [
+        "model",
+        "of",
+        "params",
+        "frequency_hz",
+        "values",
+        "normalized",
+        "rows",
+    ] {
+        assert!(v.get(key).is_some(), "{key} missing: {v}");
+    }
+    assert_eq!(v["of"], "apparent-mass");
+    assert_eq!(v["normalized"], false);
+    let params = strings(&v["params"]);
+    let values = v["values"].as_array().unwrap();
+    assert_eq!(values.len(), 4, "modulus and phase at two frequencies");
+    assert_eq!(values[0].as_array().unwrap().len(), params.len());
+    assert_eq!(v["rows"][1]["quantity"], "phase_deg");
+    let f = json(&[
+        "sensitivity",
+        "thesis-9dof",
+        "--of",
+        "frequencies",
+        "--params",
+        "m1,k2v",
+        "--json",
+    ]);
+    assert!(f.get("frequency_hz").is_none());
+    assert_eq!(f["values"].as_array().unwrap().len(), 9);
+    assert_eq!(strings(&f["params"]), ["m1", "k2v"]);
+}
+
+/// A pure mass on a spring, its frequency exactly 1 Hz: k = (2 pi)^2 m, the value the
+/// response's `(2 pi f)^2` computes, so that the undamped system is singular there.
+const RESONANT: &str = "pub model R { parameters { m = 1 kg; k = 39.47841760435743 N/m; c = 1 N*s/m; } \
+    coordinates { z } supports { seat } bodies { body: point(m) at (0 m, z); } \
+    springs { k: body.z - seat.z; } outputs { body_z: body.z; } }";
+
+#[test]
+fn user_mistakes_exit_2_naming_the_problem_and_write_nothing() {
+    let dir = tutorial_dir("mistakes");
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_humanvib"))
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    std::fs::write(dir.join("bad.csv"), "frequency_hz,modulus_kg\n1,2\n2,x\n").unwrap();
+    std::fs::write(dir.join("empty.csv"), "# nothing\n").unwrap();
+    let mut one = std::fs::read_to_string(dir.join("seated-am.csv")).unwrap();
+    one = one.lines().take(4).collect::<Vec<_>>().join("\n") + "\n1,1,0,0.1\n";
+    std::fs::write(
+        dir.join("at-1hz.csv"),
+        one.replace("modulus_kg", "modulus_1")
+            .replace("sd_kg", "sd_1"),
+    )
+    .unwrap();
+    std::fs::write(dir.join("r.hvm"), RESONANT.replace("c = 1 N*s/m; ", "")).unwrap();
+    let base = [
+        "fit",
+        "seated-2dof.hvm",
+        "--quantity",
+        "apparent-mass",
+        "--input",
+        "seat",
+        "--out",
+        "out.hvm",
+        "--report",
+        "rep",
+    ];
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["--data", "seated-am.csv", "--free", "k1,kx"],
+            "no parameter `kx`",
+        ),
+        (vec!["--data", "bad.csv", "--free", "k1"], "bad.csv:3:3"),
+        (vec!["--data", "empty.csv", "--free", "k1"], "no header"),
+        (vec!["--data", "missing.csv", "--free", "k1"], "missing.csv"),
+        (
+            vec![
+                "--data",
+                "seated-am.csv",
+                "--free",
+                "k1",
+                "--bounds",
+                "k1=1:2",
+            ],
+            "k1",
+        ),
+    ];
+    for (extra, expected) in cases {
+        let mut args: Vec<&str> = base.to_vec();
+        args.extend(extra);
+        let o = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(expected), "{args:?}: {err}");
+        assert!(
+            !dir.join("out.hvm").exists() && !dir.join("rep").exists(),
+            "{args:?} wrote"
+        );
+    }
+    let o = run(&[
+        "fit",
+        "r.hvm",
+        "--data",
+        "at-1hz.csv",
+        "--quantity",
+        "transmissibility",
+        "--output",
+        "body_z",
+        "--input",
+        "seat",
+        "--free",
+        "k",
+        "--out",
+        "out.hvm",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("1 Hz"), "{err}");
+    assert!(!dir.join("out.hvm").exists());
+    let o = humanvib(&[
+        "sensitivity",
+        "thesis-9dof",
+        "--of",
+        "frequencies",
+        "--params",
+        "k_nope",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("k_nope"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn parameters_acting_only_as_a_product_are_named_not_fitted() {
+    let dir = tutorial_dir("product");
+    let text = std::fs::read_to_string(dir.join("seated-2dof.hvm"))
+        .unwrap()
+        .replace(
+            "k1: upper.z - seat.z;",
+            "ka: upper.z - seat.z, stiffness k1 * kb;",
+        )
+        .replace("m0 = 8 kg;", "m0 = 8 kg; kb = 100 %;");
+    std::fs::write(dir.join("p.hvm"), text).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args([
+            "fit",
+            "p.hvm",
+            "--data",
+            "seated-am.csv",
+            "--quantity",
+            "apparent-mass",
+            "--input",
+            "seat",
+            "--free",
+            "k1,kb,c1",
+            "--out",
+            "out.hvm",
+        ])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("`k1`, `kb` act only together"), "{err}");
+    assert!(!dir.join("out.hvm").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_fitted_model_file_reads_back_with_the_fitted_values() {
+    let dir = tutorial_dir("readback");
+    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args([
+            "fit",
+            "seated-2dof.hvm",
+            "--data",
+            "seated-am.csv",
+            "--quantity",
+            "apparent-mass",
+            "--input",
+            "seat",
+            "--free",
+            "k1,c1",
+            "--json",
+            "--out",
+            "f.hvm",
+        ])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let k1 = v["params"][0]["value"].as_f64().unwrap();
+    let back = json(&[
+        "matrices",
+        dir.join("f.hvm").to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let text = std::fs::read_to_string(dir.join("f.hvm")).unwrap();
+    assert!(text.contains(&format!("k1 = {k1:?} N/m;")), "{text}");
+    assert!(
+        back.get("stiffness").is_some() || back.get("K").is_some(),
+        "{back}"
+    );
+    for key in [
+        "model",
+        "params",
+        "correlation",
+        "data",
+        "iterations",
+        "evaluations",
+        "stop",
+    ] {
+        assert!(v.get(key).is_some(), "{key}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
