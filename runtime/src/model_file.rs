@@ -92,6 +92,10 @@ impl FileModel {
     /// assert_eq!((s.mass[(0, 0)], s.stiffness[(0, 0)]), (80.0, 40_000.0));
     /// assert!(model.linear_system_with(&[-1.0, 40_000.0]).is_err());
     /// ```
+    ///
+    /// # Panics
+    ///
+    /// If `values` does not hold one value per parameter.
     pub fn linear_system_with(&self, values: &[f64]) -> Result<LinearSystem, ModelError> {
         self.linear_system_at(values).map(|(system, _)| system)
     }

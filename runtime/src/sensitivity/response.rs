@@ -3,7 +3,7 @@
 use super::{Linearized, SensitivityError};
 use crate::Matrices;
 use crate::response::{Excitation, ItemKind, Quantity, ResponseError, phase_degrees};
-use nalgebra::{Complex, DMatrix};
+use nalgebra::{Complex, DMatrix, DVector};
 
 type C = Complex<f64>;
 
@@ -51,47 +51,78 @@ impl ResponseSensitivity {
     }
 }
 
-/// `a + iω b - ω² c` of three matrices (or vectors, or numbers through 1 x 1).
-fn poly(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>, omega: f64) -> DMatrix<C> {
-    DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| {
-        C::new(a[(i, j)] - omega * omega * c[(i, j)], omega * b[(i, j)])
-    })
+/// What a response is made of, independent of the frequency, for one set of matrices (the
+/// system's or their derivatives along a parameter): `Z(ω) = K - ω² M + iω C`, the forcing
+/// `R = -(ke + iω ce - ω² me)`, and the value `v = l(ω)·Q + h(ω)`.
+struct Parts<'a> {
+    m: &'a Matrices,
+    /// `Ku e`, `Cu e`, `Mu e`.
+    ke: DVector<f64>,
+    ce: DVector<f64>,
+    me: DVector<f64>,
+    /// The output row `Yq` (transmissibility), or `None` for the supports' force, whose
+    /// `l` is the forcing's negative.
+    row: Option<DVector<f64>>,
+    /// `h = h0 + iω h1 - ω² h2`.
+    h: [f64; 3],
 }
 
-/// What a response is made of at one frequency: `Z Q = R`, `v = (l·Q + h) / scale`.
-struct Parts {
-    z: DMatrix<C>,
-    r: DMatrix<C>,
-    l: DMatrix<C>,
-    h: C,
-}
+impl<'a> Parts<'a> {
+    fn new(m: &'a Matrices, target: &Target, e: &DVector<f64>) -> Parts<'a> {
+        let (row, h) = match target {
+            Target::Output(o) => (
+                Some(m.output_coordinates.row(*o).transpose()),
+                [m.output_supports.row(*o).dot(&e.transpose()), 0.0, 0.0],
+            ),
+            Target::Support => {
+                let quad = |k: &nalgebra::DMatrix<f64>| e.dot(&(k * e));
+                (
+                    None,
+                    [
+                        quad(&m.support_stiffness_uu),
+                        quad(&m.support_damping_uu),
+                        quad(&m.support_mass_uu),
+                    ],
+                )
+            }
+        };
+        Parts {
+            m,
+            ke: &m.support_stiffness * e,
+            ce: &m.support_damping * e,
+            me: &m.support_mass * e,
+            row,
+            h,
+        }
+    }
 
-/// The parts of `quantity` from matrices `m` (the system's or their derivatives), with the
-/// model's damping, at `omega`; `e` the influence vector (2s x 1).
-fn parts(m: &Matrices, quantity: &Target, e: &DMatrix<f64>, omega: f64) -> Parts {
-    let z = poly(&m.stiffness, &m.damping, &m.mass, omega);
-    let ke = &m.support_stiffness * e;
-    let ce = &m.support_damping * e;
-    let me = &m.support_mass * e;
-    let forcing = poly(&ke, &ce, &me, omega);
-    let r = -&forcing;
-    let (l, h) = match quantity {
-        Target::Output(o) => {
-            let row = m.output_coordinates.rows(*o, 1).into_owned();
-            let zero = DMatrix::zeros(1, row.ncols());
-            let hy = (m.output_supports.row(*o) * e)[(0, 0)];
-            (poly(&row, &zero, &zero, omega), C::new(hy, 0.0))
+    /// The forcing's entry `ke + iω ce - ω² me` at `i` (`R = -` this).
+    fn forcing(&self, i: usize, omega: f64) -> C {
+        C::new(self.ke[i] - omega * omega * self.me[i], omega * self.ce[i])
+    }
+
+    /// `Z` at `omega`.
+    fn z(&self, omega: f64) -> DMatrix<C> {
+        let m = self.m;
+        DMatrix::from_fn(m.mass.nrows(), m.mass.ncols(), |i, j| {
+            C::new(
+                m.stiffness[(i, j)] - omega * omega * m.mass[(i, j)],
+                omega * m.damping[(i, j)],
+            )
+        })
+    }
+
+    /// `l·Q + h` at `omega`.
+    fn value(&self, q: &DVector<C>, omega: f64) -> C {
+        let mut v = C::new(self.h[0] - omega * omega * self.h[2], omega * self.h[1]);
+        for i in 0..q.len() {
+            v += match &self.row {
+                Some(row) => q[i] * row[i],
+                None => q[i] * self.forcing(i, omega),
+            };
         }
-        Target::Support => {
-            let quad = |k: &DMatrix<f64>| (e.transpose() * k * e)[(0, 0)];
-            let h = C::new(
-                quad(&m.support_stiffness_uu) - omega * omega * quad(&m.support_mass_uu),
-                omega * quad(&m.support_damping_uu),
-            );
-            (forcing.transpose(), h)
-        }
-    };
-    Parts { z, r, l, h }
+        v
+    }
 }
 
 /// What the response reads: an output (transmissibility) or the supports' force.
@@ -113,7 +144,7 @@ pub fn response(
     frequencies_hz: &[f64],
 ) -> Result<ResponseSensitivity, SensitivityError> {
     let s = &lin.system;
-    let e = DMatrix::from_column_slice(s.info.support_vars(), 1, &input.vector(s)?);
+    let e = input.vector(s)?;
     let (target, per) = match quantity {
         Quantity::Transmissibility { output } => (
             Target::Output(output.resolve(ItemKind::Output, s.info.outputs)?),
@@ -130,6 +161,14 @@ pub fn response(
         }
     };
     let p = lin.params.len();
+    let e = DVector::from_column_slice(e.as_slice());
+    let base = Parts::new(&s.matrices, &target, &e);
+    let along: Vec<Parts<'_>> = lin
+        .derivatives
+        .iter()
+        .map(|d| Parts::new(d, &target, &e))
+        .collect();
+    let n = s.dof();
     let mut values = Vec::with_capacity(frequencies_hz.len());
     let mut derivatives = DMatrix::zeros(frequencies_hz.len(), p);
     for (i, &f) in frequencies_hz.iter().enumerate() {
@@ -145,19 +184,37 @@ pub fn response(
             Some(true) => C::new(-omega * omega, 0.0),
             Some(false) => C::new(0.0, omega),
         };
-        let base = parts(&s.matrices, &target, &e, omega);
-        let lu = base.z.clone().lu();
         let singular = || ResponseError::Singular { frequency_hz: f };
-        let q = lu.solve(&base.r).ok_or_else(singular)?;
-        let v = ((&base.l * &q)[(0, 0)] + base.h) / scale;
+        let lu = base.z(omega).lu();
+        let mut q = DVector::from_fn(n, |k, _| -base.forcing(k, omega));
+        if !lu.solve_mut(&mut q) {
+            return Err(singular().into());
+        }
+        let v = base.value(&q, omega) / scale;
         if !(v.re.is_finite() && v.im.is_finite()) {
             return Err(singular().into());
         }
         values.push(v);
-        for (j, d) in lin.derivatives.iter().enumerate() {
-            let dp = parts(d, &target, &e, omega);
-            let dq = lu.solve(&(&dp.r - &dp.z * &q)).ok_or_else(singular)?;
-            let dv = (&dp.l * &q)[(0, 0)] + (&base.l * &dq)[(0, 0)] + dp.h;
+        for (j, d) in along.iter().enumerate() {
+            // dQ = Z^-1 (dR - dZ Q), dR = -(dke + iω dce - ω² dme).
+            let dm = d.m;
+            let mut dq = DVector::from_fn(n, |r, _| {
+                let mut x = -d.forcing(r, omega);
+                for c in 0..n {
+                    let dz = C::new(
+                        dm.stiffness[(r, c)] - omega * omega * dm.mass[(r, c)],
+                        omega * dm.damping[(r, c)],
+                    );
+                    x -= dz * q[c];
+                }
+                x
+            });
+            if !lu.solve_mut(&mut dq) {
+                return Err(singular().into());
+            }
+            // dv = dl·Q + l·dQ + dh: `d.value(q)` is dl·Q + dh, `base.value(dq)` is l·dQ + h.
+            let h = C::new(base.h[0] - omega * omega * base.h[2], omega * base.h[1]);
+            let dv = d.value(&q, omega) + base.value(&dq, omega) - h;
             derivatives[(i, j)] = dv / scale;
         }
     }
