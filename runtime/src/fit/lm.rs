@@ -73,12 +73,15 @@ pub(crate) struct Outcome {
     pub stop: Stop,
 }
 
+/// The residuals and their Jacobian at a point.
+pub(crate) type Evaluation = (DVector<f64>, DMatrix<f64>);
+
 /// Minimizes from `x0`; `eval` gives the residuals and their Jacobian, or `None` where the
 /// model cannot be evaluated (a rejected step). `None` when it cannot be evaluated at `x0`.
 pub(crate) fn minimize(
     x0: DVector<f64>,
     tol: Tolerances,
-    eval: &mut dyn FnMut(&DVector<f64>) -> Option<(DVector<f64>, DMatrix<f64>)>,
+    eval: &mut dyn FnMut(&DVector<f64>) -> Option<Evaluation>,
 ) -> Option<Outcome> {
     let (mut r, mut j) = eval(&x0)?;
     let mut x = x0;

@@ -104,7 +104,7 @@ pub(crate) fn directional(
     let k = e.all_dual(Part::Constants, &params, &empty);
     let mut v = gravity;
     for (ki, si) in k.into_iter().zip(stretches) {
-        v = v + ki * si.clone() * si * 0.5;
+        v += ki * si.clone() * si * 0.5;
     }
     let (gv, hv) = split(v, w);
     let force = gv.rows(0, n).map(|x| x.eps);
