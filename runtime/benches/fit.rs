@@ -19,22 +19,8 @@ use humanvib::response::{
 };
 use std::hint::black_box;
 
-const TWO_MASS: &str = r#"
-pub model TwoMass {
-    parameters { m0 = 6 kg; m1 = 30 kg; k1 = 35 kN/m; c1 = 900 N*s/m;
-                 m2 = 15 kg; k2 = 120 kN/m; c2 = 700 N*s/m; }
-    gravity 9.81 m/s^2 along -z;
-    coordinates { z1, z2 }
-    supports { seat }
-    bodies {
-        pelvis: point(m0) at (0 m, seat.z);
-        torso: point(m1) at (0 m, z1);
-        viscera: point(m2) at (0.1 m, z2);
-    }
-    springs { k1: torso.z - seat.z; k2: viscera.z - seat.z; }
-    dampers { c1: torso.z - seat.z; c2: viscera.z - seat.z; }
-}
-"#;
+/// The model of `runtime/src/fit/tests.rs`.
+const TWO_MASS: &str = include_str!("../tests/data/two-mass.hvm");
 
 fn set(path: &str, quantity: Quantity, points: Vec<MeasuredPoint>) -> DataSet {
     let measured = match quantity {

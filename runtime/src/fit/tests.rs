@@ -10,23 +10,7 @@ use nalgebra::Complex;
 /// A mass m0 moving with the seat and two masses each on its own spring and damper to the
 /// seat (a two-degree-of-freedom seated model); its apparent mass is, in closed form,
 /// `m0 + Σ m_i (k_i + iω c_i) / (k_i - ω² m_i + iω c_i)`.
-const TWO_MASS: &str = r#"
-pub model TwoMass {
-    parameters { m0 = 6 kg; m1 = 30 kg; k1 = 35 kN/m; c1 = 900 N*s/m;
-                 m2 = 15 kg; k2 = 120 kN/m; c2 = 700 N*s/m; }
-    gravity 9.81 m/s^2 along -z;
-    coordinates { z1, z2 }
-    supports { seat }
-    bodies {
-        pelvis: point(m0) at (0 m, seat.z);
-        torso: point(m1) at (0 m, z1);
-        viscera: point(m2) at (0.1 m, z2);
-    }
-    springs { k1: torso.z - seat.z; k2: viscera.z - seat.z; }
-    dampers { c1: torso.z - seat.z; c2: viscera.z - seat.z; }
-    outputs { torso_z: torso.z; viscera_z: viscera.z; }
-}
-"#;
+const TWO_MASS: &str = include_str!("../../tests/data/two-mass.hvm");
 
 /// The closed form.
 fn apparent_mass(p: &[f64; 7], f: f64) -> Complex<f64> {
