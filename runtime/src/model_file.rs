@@ -125,6 +125,10 @@ impl FileModel {
     /// The model with other parameter values: its linear system at them, and its energies
     /// and equations of motion evaluated with them. Errors as
     /// [`linear_system_with`](Self::linear_system_with).
+    ///
+    /// # Panics
+    ///
+    /// If `values` does not hold one value per parameter.
     pub fn with_parameters(&self, values: &[f64]) -> Result<FileModel, ModelError> {
         let system = self.linear_system_with(values)?;
         let mut parameters: Vec<Parameter> = self.parameters.to_vec();

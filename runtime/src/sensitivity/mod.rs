@@ -139,6 +139,10 @@ pub struct Linearized {
 impl Linearized {
     /// Linearizes `model` at `values` (SI, one per parameter) and differentiates its
     /// matrices with respect to the parameters `params` (indices).
+    ///
+    /// # Panics
+    ///
+    /// If `values` does not hold one value per parameter, or an index is out of range.
     pub fn new(
         model: &FileModel,
         values: &[f64],
