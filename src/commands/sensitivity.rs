@@ -131,6 +131,19 @@ pub fn run(args: &SensitivityArgs, out: &mut dyn Write) -> Result<(), CliError> 
                 .collect()
         })
         .collect::<Result<_, _>>()?;
+    // A modulus of exactly 0 has no derivative (nor a phase): named, never printed as NaN.
+    for (row, values) in rows.iter().zip(&table) {
+        if let Some(j) = values.iter().position(|v| !v.is_finite()) {
+            let at = row
+                .frequency_hz
+                .map_or(String::new(), |f| format!(" at {f} Hz"));
+            return Err(CliError::Failed(format!(
+                "{name}: the derivative of the {}{at} with respect to `{}` is not finite \
+                 (the {} is {})",
+                row.quantity, lin.names[j], row.quantity, row.value
+            )));
+        }
+    }
     let json = SensitivityJson {
         model: name,
         of: args.of.name(),
