@@ -247,6 +247,26 @@ fn user_mistakes_exit_2_naming_the_problem_and_write_nothing() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("k_nope"));
+    // The seat's vertical motion does not move the torso fore and aft: a modulus of 0 has
+    // no derivative, and that is said, not printed as NaN.
+    let o = humanvib(&[
+        "sensitivity",
+        "thesis-9dof",
+        "--of",
+        "transmissibility",
+        "--input",
+        "seat",
+        "--output",
+        "upper_torso_x",
+        "--at",
+        "3",
+        "--params",
+        "k2v",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(o.stdout.is_empty());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("the modulus is 0"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
