@@ -7,12 +7,14 @@
 //! program quietly.
 
 mod args;
+mod calibration;
 mod commands;
 mod error;
 mod html_report;
 mod json;
 mod lookup;
 mod model_text;
+mod model_write;
 mod options;
 mod output;
 mod stdout;

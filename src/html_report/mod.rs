@@ -7,6 +7,7 @@
 mod against_people;
 mod error;
 mod figure;
+pub mod fit_page;
 mod markup;
 mod model_section;
 mod page_text;
