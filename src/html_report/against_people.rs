@@ -10,7 +10,8 @@ use humanvib::{LinearSystem, Model};
 use super::error::{ErrorKind, ReportError};
 use super::markup::escape;
 use super::plot::{self, Chart, Curve};
-use super::responses::{self, COLOURS, F_MAX, F_MIN};
+use super::plot::{F_MAX, F_MIN};
+use super::responses::{self, COLOURS};
 
 /// The models compared: the thesis's two, its family's damped and backrest-free variants, and
 /// Fairley and Griffin's.

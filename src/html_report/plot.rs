@@ -7,7 +7,10 @@ use plotters::coord::combinators::{BindKeyPoints, LogCoord, WithKeyPoints};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::responses::{F_MAX, F_MIN};
+/// The frequency axis of every response plot, Hz: its lowest frequency.
+pub const F_MIN: f64 = 0.5;
+/// The highest frequency, Hz.
+pub const F_MAX: f64 = 80.0;
 
 /// The plot's size in pixels: wide, the modulus above the phase.
 const SIZE: (u32, u32) = (960, 640);

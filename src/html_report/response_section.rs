@@ -8,7 +8,8 @@ use humanvib::{LinearSystem, Model, ModelInfo};
 
 use super::markup::escape;
 use super::plot::{self, Chart, Curve, Points};
-use super::responses::{self, ADDED_DAMPING, F_MAX, F_MIN, PlotDamping, Responses};
+use super::plot::{F_MAX, F_MIN};
+use super::responses::{self, ADDED_DAMPING, PlotDamping, Responses};
 
 /// The section's HTML: its heading, then the figures or why there are none.
 pub fn responses_html(

@@ -8,14 +8,11 @@ use humanvib::response::{
 use humanvib::{LinearSystem, Model};
 use plotters::style::RGBColor;
 
-use super::plot::Curve;
+use super::plot::{Curve, F_MAX, F_MIN};
 
 /// The preferred output of the transmissibility: the head's vertical motion.
 pub const OUTPUT: &str = "head_z";
-/// The frequency range, Hz, and the number of frequencies (logarithmically spaced).
-pub const F_MIN: f64 = 0.5;
-/// The highest frequency, Hz.
-pub const F_MAX: f64 = 80.0;
+/// The number of frequencies (logarithmically spaced over the plots' axis).
 const POINTS: usize = 500;
 /// The modal damping ratio given to undamped models.
 pub const ADDED_DAMPING: f64 = 0.05;
