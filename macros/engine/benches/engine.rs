@@ -89,8 +89,10 @@ fn configure(g: &mut BenchmarkGroup<'_, WallTime>, slow: bool) {
 fn stages(c: &mut Criterion, group: &str, id: &str, toks: &TokenStream, slow: bool) {
     let mut cx = Diagnostics::new();
     let ast = parse::parse(toks.clone(), &mut cx).expect("the model parses");
-    let model = resolve::resolve(&ast, &mut cx).expect("the model resolves");
+    let mut model = resolve::resolve(&ast, &mut cx).expect("the model resolves");
     cx.check().expect("no problem");
+    // Linearized where the pipeline linearizes it: at its equilibrium.
+    humanvib_engine::settle(&mut model).expect("the model settles");
     let energies = TapeEnergies::new(&model);
     let layout = energies.layout();
     let lin = linearize(&energies, &layout);
