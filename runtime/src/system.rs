@@ -65,6 +65,13 @@ pub trait Model {
     fn info(&self) -> &'static ModelInfo;
     /// Its bodies, springs, dampers and supports, where they sit and what they join.
     fn describe(&self) -> crate::Description;
+    /// The declaration's text, for a model `human_model!` generated: it compiles at run time
+    /// to the same model ([`model_file::of_model`](crate::model_file::of_model)), which is
+    /// how such a model is fitted or differentiated by its parameters ([`crate::fit`],
+    /// [`crate::sensitivity`]). `None` for other implementations.
+    fn source(&self) -> Option<&str> {
+        None
+    }
     /// The matrices computed at compile time.
     fn linear_system(&self) -> LinearSystem;
     /// The same matrices computed at run time from the default parameters, through the

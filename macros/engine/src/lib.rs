@@ -84,6 +84,10 @@ pub struct Family {
     pub has_options: bool,
     /// The variants, each its own type.
     pub members: Vec<Compiled>,
+    /// The declaration as text (its tokens printed), which compiles at run time to the same
+    /// models: what `humanvib::model_file::of_model` reads back to fit or differentiate a
+    /// `human_model!` model by its parameters.
+    pub source: String,
 }
 
 /// How far the pipeline goes.
@@ -100,6 +104,7 @@ pub enum Goal {
 /// of every variant is returned at once, each spanning its culprit; one that shows in some
 /// variants only says which.
 pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>> {
+    let source = tokens.to_string();
     let mut cx = Diagnostics::new();
     let ast = parse::parse(tokens, &mut cx);
     let combos = ast
@@ -165,6 +170,7 @@ pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>>
         vis: ast.vis.clone(),
         has_options: !ast.options.is_empty(),
         members: members.into_iter().map(|(_, m)| m).collect(),
+        source,
     })
 }
 

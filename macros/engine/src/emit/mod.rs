@@ -23,8 +23,19 @@ use quote::{format_ident, quote};
 /// The items of every variant of a declaration, and for a family, the family's type.
 pub fn emit_family(f: &Family) -> TokenStream {
     let mut out = TokenStream::new();
+    // The declaration's text once, on the family's type (or the model's own).
+    let home = ident(&f.ident.to_string());
+    let source = &f.source;
+    out.extend(quote! {
+        impl #home {
+            /// The declaration as text: what `humanvib::model_file::of_model` compiles at
+            /// run time into the same models, to fit or differentiate them by their
+            /// parameters.
+            pub const SOURCE: &'static str = #source;
+        }
+    });
     for m in &f.members {
-        out.extend(emit(m));
+        out.extend(emit(m, &home));
         out.extend(crate::emit_description::emit(
             &m.model.type_name,
             &m.description,
@@ -56,8 +67,9 @@ pub fn emit_family(f: &Family) -> TokenStream {
     out
 }
 
-/// The items of a model that passed every check.
-pub fn emit(c: &Compiled) -> TokenStream {
+/// The items of a model that passed every check; `home` is the type whose `SOURCE` holds
+/// its declaration's text.
+pub fn emit(c: &Compiled, home: &Ident) -> TokenStream {
     let names = Names {
         ty: ident(&c.model.type_name),
         params_ty: format_ident!("{}Params", c.model.type_name),
@@ -65,7 +77,7 @@ pub fn emit(c: &Compiled) -> TokenStream {
     let mut out = constants::items(c);
     out.extend(params::items(c, &names));
     out.extend(energies::items(&c.model, &names));
-    out.extend(model_impl::items(&names));
+    out.extend(model_impl::items(&names, home));
     out
 }
 

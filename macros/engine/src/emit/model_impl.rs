@@ -1,17 +1,20 @@
 //! The runtime's `Model` trait for the model's unit type.
 
 use super::Names;
-use proc_macro2::TokenStream;
+use proc_macro2::{Ident, TokenStream};
 use quote::quote;
 
 /// `impl ::humanvib::Model for Name`: its constants, its default linearization and
 /// its nonlinear equations of motion, outputs and energy with the default parameters.
-pub(super) fn items(names: &Names) -> TokenStream {
+pub(super) fn items(names: &Names, home: &Ident) -> TokenStream {
     let Names { ty, params_ty } = names;
     quote! {
         impl ::humanvib::Model for #ty {
             fn info(&self) -> &'static ::humanvib::ModelInfo {
                 &#ty::INFO
+            }
+            fn source(&self) -> ::core::option::Option<&str> {
+                ::core::option::Option::Some(#home::SOURCE)
             }
             fn describe(&self) -> ::humanvib::Description { #ty::describe() }
             fn linear_system(&self) -> ::humanvib::LinearSystem {
