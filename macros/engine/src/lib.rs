@@ -86,7 +86,8 @@ pub struct Family {
     pub members: Vec<Compiled>,
     /// The declaration as text (its tokens printed), which compiles at run time to the same
     /// models: what `humanvib::model_file::of_model` reads back to fit or differentiate a
-    /// `human_model!` model by its parameters.
+    /// `human_model!` model by its parameters. Empty unless the pipeline ran for
+    /// [`Goal::Emit`].
     pub source: String,
 }
 
@@ -104,13 +105,16 @@ pub enum Goal {
 /// of every variant is returned at once, each spanning its culprit; one that shows in some
 /// variants only says which.
 pub fn pipeline(tokens: TokenStream, goal: Goal) -> Result<Family, Vec<Problem>> {
-    let source = tokens.to_string();
+    // Printed only once parsed (printing recurses into groups, which the parser first checks
+    // are not nested too deep), and only for the macro, whose output keeps it.
+    let tokens_kept = (goal == Goal::Emit).then(|| tokens.clone());
     let mut cx = Diagnostics::new();
     let ast = parse::parse(tokens, &mut cx);
     let combos = ast
         .as_ref()
         .and_then(|ast| family::combinations(ast, &mut cx));
     cx.check()?;
+    let source = tokens_kept.map(|t| t.to_string()).unwrap_or_default();
     let (ast, combos) = (ast.expect("parsed"), combos.expect("options checked"));
     let mut members: Vec<(usize, Compiled)> = Vec::new();
     let mut found = VariantProblems::default();
