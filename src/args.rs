@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use clap::builder::RangedU64ValueParser;
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use humanvib::iso2631::Weighting;
-use humanvib::response::{Axis, Damping, Sine};
+use humanvib::response::{Axis, Damping, Quantity, Sine};
 use humanvib::simulate::{Initial, Method, Pulse};
 use humanvib_models::anthropometry::{ChainModel, GirthRadii, Truncation};
 
@@ -406,6 +406,32 @@ impl QuantityArg {
             QuantityArg::ApparentMass => "apparent-mass",
             QuantityArg::Impedance => "impedance",
         }
+    }
+
+    /// The runtime's quantity of `model`, with `output` for a transmissibility (required
+    /// there: refused naming the model's outputs).
+    pub fn quantity(
+        self,
+        model: &dyn humanvib::Model,
+        output: Option<&str>,
+    ) -> Result<Quantity, crate::error::CliError> {
+        Ok(match self {
+            QuantityArg::Transmissibility => {
+                let output = output.ok_or_else(|| {
+                    crate::error::CliError::Usage(format!(
+                        "--output is required for the transmissibility; the outputs of `{}` \
+                         are: {}",
+                        model.info().name,
+                        model.info().outputs.join(", ")
+                    ))
+                })?;
+                Quantity::Transmissibility {
+                    output: output.into(),
+                }
+            }
+            QuantityArg::ApparentMass => Quantity::ApparentMass,
+            QuantityArg::Impedance => Quantity::Impedance,
+        })
     }
 }
 

@@ -1,12 +1,13 @@
 //! What `sensitivity` and `fit` share: the parameters named on the command line, the
-//! response asked for, and their errors.
+//! support motion asked for, and their errors (the quantity is `QuantityArg::quantity`, as
+//! for `frf`).
 
 use humanvib::Model;
 use humanvib::model_file::FileModel;
-use humanvib::response::{Excitation, Quantity};
+use humanvib::response::Excitation;
 use humanvib::sensitivity::{SensitivityError, parameter_indices};
 
-use crate::args::{AxisArg, QuantityArg};
+use crate::args::AxisArg;
 use crate::error::CliError;
 
 /// The indices of the parameters `names` (`all` for every one), each named once.
@@ -21,30 +22,6 @@ pub fn parameters(model: &FileModel, names: &[String]) -> Result<Vec<usize>, Cli
         }
     }
     Ok(indices)
-}
-
-/// The response `quantity` of `model`, with `output` for a transmissibility.
-pub fn quantity(
-    model: &FileModel,
-    quantity: QuantityArg,
-    output: Option<&str>,
-) -> Result<Quantity, CliError> {
-    Ok(match quantity {
-        QuantityArg::Transmissibility => {
-            let output = output.ok_or_else(|| {
-                CliError::Usage(format!(
-                    "--output is required for the transmissibility; the outputs of `{}` are: {}",
-                    model.info().name,
-                    model.info().outputs.join(", ")
-                ))
-            })?;
-            Quantity::Transmissibility {
-                output: output.into(),
-            }
-        }
-        QuantityArg::ApparentMass => Quantity::ApparentMass,
-        QuantityArg::Impedance => Quantity::Impedance,
-    })
 }
 
 /// The support motion of `input` along `axis`, refused when no support is named.

@@ -556,6 +556,17 @@ fn commands_at_the_edges_print_finite_numbers_or_name_what_failed() {
     }
 }
 
+/// `humanvib matrices MODEL --format npy --out OUT`, started (its stderr kept).
+fn export_npy(model: &str, out: &Path) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(["matrices", model, "--format", "npy", "--out"])
+        .arg(out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs")
+}
+
 /// The shape a `.npy` file's header declares and whether the file holds exactly that many
 /// doubles: a file cut short (or still empty) says so.
 fn npy_whole(bytes: &[u8]) -> Option<Vec<usize>> {
@@ -580,15 +591,7 @@ fn a_killed_writer_leaves_every_file_whole() {
     let _ = std::fs::remove_dir_all(&base);
     std::fs::create_dir_all(&base).expect("scratch directory");
     let out = base.join("npy");
-    let export = |model: &str| {
-        Command::new(env!("CARGO_BIN_EXE_humanvib"))
-            .args(["matrices", model, "--format", "npy", "--out"])
-            .arg(&out)
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("the binary runs")
-    };
+    let export = |model: &str| export_npy(model, &out);
     assert!(export("thesis-9dof").wait().expect("it ends").success());
     let names = |dir: &Path| -> Vec<String> {
         let mut v: Vec<String> = std::fs::read_dir(dir)
@@ -632,17 +635,7 @@ fn concurrent_exports_into_one_new_directory_all_succeed() {
     let _ = std::fs::remove_dir_all(&base);
     std::fs::create_dir_all(&base).expect("scratch directory");
     let out = base.join("npy");
-    let runs: Vec<_> = (0..4)
-        .map(|_| {
-            Command::new(env!("CARGO_BIN_EXE_humanvib"))
-                .args(["matrices", "thesis-9dof", "--format", "npy", "--out"])
-                .arg(&out)
-                .stdout(Stdio::null())
-                .stderr(Stdio::piped())
-                .spawn()
-                .expect("the binary runs")
-        })
-        .collect();
+    let runs: Vec<_> = (0..4).map(|_| export_npy("thesis-9dof", &out)).collect();
     for run in runs {
         let o = run.wait_with_output().expect("it ends");
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

@@ -77,6 +77,35 @@ pub struct Linearization {
     pub stretch_gradients: DMatrix<f64>,
 }
 
+impl Matrices {
+    /// The blocks of the Hessians of T, V and D over the n coordinates then the s support
+    /// variables (each `(n + s) x (n + s)`), and the outputs' gradients.
+    pub fn from_hessians(
+        [t, v, d]: [&DMatrix<f64>; 3],
+        n: usize,
+        s: usize,
+        output_coordinates: DMatrix<f64>,
+        output_supports: DMatrix<f64>,
+    ) -> Matrices {
+        let blk = |m: &DMatrix<f64>, r0: usize, c0: usize, r: usize, c: usize| {
+            m.view((r0, c0), (r, c)).into_owned()
+        };
+        Matrices {
+            mass: blk(t, 0, 0, n, n),
+            stiffness: blk(v, 0, 0, n, n),
+            damping: blk(d, 0, 0, n, n),
+            support_mass: blk(t, 0, n, n, s),
+            support_stiffness: blk(v, 0, n, n, s),
+            support_damping: blk(d, 0, n, n, s),
+            support_mass_uu: blk(t, n, n, s, s),
+            support_stiffness_uu: blk(v, n, n, s, s),
+            support_damping_uu: blk(d, n, n, s, s),
+            output_coordinates,
+            output_supports,
+        }
+    }
+}
+
 impl Deref for Linearization {
     type Target = Matrices;
     fn deref(&self) -> &Matrices {
@@ -190,23 +219,14 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
     }
     // (`written` gives K symmetric already.)
     let (ht, hd) = (symmetric_part(&ht), symmetric_part(&hd));
-    let blk = |m: &DMatrix<f64>, r0: usize, c0: usize, r: usize, c: usize| {
-        m.view((r0, c0), (r, c)).into_owned()
-    };
     Linearization {
-        matrices: Matrices {
-            mass: blk(&ht, 0, 0, n, n),
-            stiffness: blk(&kfull, 0, 0, n, n),
-            damping: blk(&hd, 0, 0, n, n),
-            support_mass: blk(&ht, 0, n, n, s),
-            support_stiffness: blk(&kfull, 0, n, n, s),
-            support_damping: blk(&hd, 0, n, n, s),
-            support_mass_uu: blk(&ht, n, n, s, s),
-            support_stiffness_uu: blk(&kfull, n, n, s, s),
-            support_damping_uu: blk(&hd, n, n, s, s),
+        matrices: Matrices::from_hessians(
+            [&ht, &kfull, &hd],
+            n,
+            s,
             output_coordinates,
             output_supports,
-        },
+        ),
         gradient,
         gravity_force: -gq,
         force_scale,

@@ -10,7 +10,7 @@ use humanvib::measured;
 use serde::Serialize;
 
 use crate::args::{FitArgs, QuantityArg};
-use crate::calibration::{excitation, quantity};
+use crate::calibration::excitation;
 use crate::error::CliError;
 use crate::lookup::{lookup_file_model, model_source};
 use crate::model_write::with_values;
@@ -107,7 +107,7 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
         data.push(DataSet {
             measured,
             input: input.clone(),
-            quantity: quantity(&model, q, args.output.as_deref())?,
+            quantity: q.quantity(&model, args.output.as_deref())?,
         });
     }
     let bounds: Vec<(String, Bounds)> = args

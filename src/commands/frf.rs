@@ -3,7 +3,7 @@
 use std::io::Write;
 
 use humanvib::response::{
-    DampedSystem, Excitation, FrequencyGrid, FrequencyResponse, Input, Method, Quantity,
+    DampedSystem, Excitation, FrequencyGrid, FrequencyResponse, Input, Method,
 };
 use serde::Serialize;
 
@@ -36,22 +36,7 @@ struct FrfJson<'a> {
 pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup(&args.driven.name)?;
     let name = model.info().name;
-    let quantity = match args.quantity {
-        QuantityArg::Transmissibility => {
-            let output = args.output.as_ref().ok_or_else(|| {
-                CliError::Usage(format!(
-                    "--output is required for the transmissibility; the outputs of `{name}` \
-                     are: {}",
-                    model.info().outputs.join(", ")
-                ))
-            })?;
-            Quantity::Transmissibility {
-                output: output.into(),
-            }
-        }
-        QuantityArg::ApparentMass => Quantity::ApparentMass,
-        QuantityArg::Impedance => Quantity::Impedance,
-    };
+    let quantity = args.quantity.quantity(model, args.output.as_deref())?;
     let err = response_error(name);
     let grid = match args.grid {
         GridArg::Log => FrequencyGrid::log(args.from, args.to, args.points),

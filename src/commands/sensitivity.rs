@@ -8,7 +8,7 @@ use humanvib::sensitivity::{Linearized, frequencies, response};
 use serde::Serialize;
 
 use crate::args::{OfArg, QuantityArg, SensitivityArgs};
-use crate::calibration::{excitation, parameters, quantity, sensitivity_error};
+use crate::calibration::{excitation, parameters, sensitivity_error};
 use crate::error::CliError;
 use crate::lookup::lookup_file_model;
 use crate::output::write_json;
@@ -78,7 +78,7 @@ pub fn run(args: &SensitivityArgs, out: &mut dyn Write) -> Result<(), CliError> 
                 OfArg::ApparentMass => QuantityArg::ApparentMass,
                 _ => QuantityArg::Impedance,
             };
-            let q = quantity(&model, q, args.output.as_deref())?;
+            let q = q.quantity(&model, args.output.as_deref())?;
             let input = excitation(&model, &args.input, args.axis)?;
             if args.at.is_empty() {
                 return Err(CliError::Usage(

@@ -109,9 +109,6 @@ pub(crate) fn directional(
     let (gv, hv) = split(v, w);
     let force = gv.rows(0, n).map(|x| x.eps);
     let stiffness = hv.view((0, 0), (n, n)).map(|x| x.re);
-    let blk = |m: &DMatrix<f64>, r0: usize, c0: usize, r: usize, c: usize| {
-        m.view((r0, c0), (r, c)).into_owned()
-    };
     let kd = eps(&hv, true);
     let (mut ht, mut hd) = (DMatrix::zeros(w, w), DMatrix::zeros(w, w));
     let outputs = if potential_only {
@@ -149,19 +146,13 @@ pub(crate) fn directional(
         }
     }
     Directional {
-        matrices: Matrices {
-            mass: blk(&ht, 0, 0, n, n),
-            stiffness: blk(&kd, 0, 0, n, n),
-            damping: blk(&hd, 0, 0, n, n),
-            support_mass: blk(&ht, 0, n, n, s),
-            support_stiffness: blk(&kd, 0, n, n, s),
-            support_damping: blk(&hd, 0, n, n, s),
-            support_mass_uu: blk(&ht, n, n, s, s),
-            support_stiffness_uu: blk(&kd, n, n, s, s),
-            support_damping_uu: blk(&hd, n, n, s, s),
+        matrices: Matrices::from_hessians(
+            [&ht, &kd, &hd],
+            n,
+            s,
             output_coordinates,
             output_supports,
-        },
+        ),
         force,
         stiffness,
     }
