@@ -320,9 +320,10 @@ pub struct FitArgs {
         required = true
     )]
     pub input: Vec<String>,
-    /// The output of a transmissibility (e.g. `head_z`)
+    /// The output of a transmissibility (e.g. `head_z`): one for every transmissibility data
+    /// set, or one each, in the order of their `--data`
     #[arg(long, value_name = "OUTPUT")]
-    pub output: Option<String>,
+    pub output: Vec<String>,
     /// The direction of the support motion
     #[arg(long, value_enum, default_value = "z")]
     pub axis: AxisArg,
@@ -335,6 +336,10 @@ pub struct FitArgs {
     /// The weight of a phase residual (in radians) against a relative modulus residual
     #[arg(long, value_name = "W", default_value = "1", value_parser = parse_finite)]
     pub phase_weight: f64,
+    /// Do not try frequency continuation when the direct fit does not match the data
+    /// (`docs/calibration.md`)
+    #[arg(long)]
+    pub no_continuation: bool,
     /// Print one JSON object instead of the text report
     #[arg(long)]
     pub json: bool,

@@ -53,6 +53,11 @@ struct FitJson {
     iterations: usize,
     evaluations: usize,
     stop: &'static str,
+    /// 1 for the direct fit, more when frequency continuation found a lower minimum.
+    bands: usize,
+    /// The r.m.s. of the weighted residuals the direct fit stopped at, when continuation
+    /// was tried after it.
+    direct_rms: Option<f64>,
 }
 
 /// Parses `p=LO:HI` (either side may be empty).
@@ -88,6 +93,33 @@ fn bounds(text: &str) -> Result<(String, Bounds), CliError> {
     Ok((name.trim().to_string(), b))
 }
 
+/// Each data set's `--output`: the one given for all, or the transmissibilities' in order.
+fn outputs<'a>(
+    quantities: &[QuantityArg],
+    given: &'a [String],
+) -> Result<Vec<Option<&'a str>>, CliError> {
+    let wanted = quantities
+        .iter()
+        .filter(|q| matches!(q, QuantityArg::Transmissibility))
+        .count();
+    if given.len() > 1 && given.len() != wanted {
+        return Err(CliError::Usage(format!(
+            "{} --output for {wanted} transmissibility data sets: give one --output for all, \
+             or one per transmissibility --data",
+            given.len()
+        )));
+    }
+    let mut next = given.iter();
+    Ok(quantities
+        .iter()
+        .map(|q| match q {
+            QuantityArg::Transmissibility if given.len() == 1 => Some(given[0].as_str()),
+            QuantityArg::Transmissibility => next.next().map(String::as_str),
+            _ => None,
+        })
+        .collect())
+}
+
 /// Reads the data, fits, prints, and writes what was asked for.
 pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup_file_model(&args.name)?;
@@ -100,14 +132,17 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
         )));
     }
     let input = excitation(&model, &args.input, args.axis)?;
+    let quantities: Vec<QuantityArg> = (0..args.data.len())
+        .map(|i| args.quantity[i.min(args.quantity.len() - 1)])
+        .collect();
+    let outputs = outputs(&quantities, &args.output)?;
     let mut data = Vec::with_capacity(args.data.len());
-    for (i, path) in args.data.iter().enumerate() {
-        let q: QuantityArg = args.quantity[i.min(args.quantity.len() - 1)];
+    for ((path, q), output) in args.data.iter().zip(&quantities).zip(outputs) {
         let measured = measured::read(path).map_err(|e| CliError::Failed(e.to_string()))?;
         data.push(DataSet {
             measured,
             input: input.clone(),
-            quantity: q.quantity(&model, args.output.as_deref())?,
+            quantity: q.quantity(&model, output)?,
         });
     }
     let bounds: Vec<(String, Bounds)> = args
@@ -117,6 +152,7 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
         .collect::<Result<_, _>>()?;
     let options = FitOptions {
         phase_weight: args.phase_weight,
+        continuation: !args.no_continuation,
         ..FitOptions::default()
     };
     let result = fit(&model, &args.free, &bounds, &data, &options)
@@ -192,6 +228,8 @@ fn to_json(model: &'static str, data: &[DataSet], r: &FitResult) -> FitJson {
         iterations: r.iterations,
         evaluations: r.evaluations,
         stop: r.stop.describe(),
+        bands: r.bands,
+        direct_rms: r.direct_rms,
     }
 }
 
@@ -240,5 +278,17 @@ fn write_text(out: &mut dyn Write, j: &FitJson) -> Result<(), CliError> {
         "{} iterations, {} evaluations; stopped: {}",
         j.iterations, j.evaluations, j.stop
     )?;
+    if let Some(rms) = j.direct_rms {
+        let outcome = if j.bands > 1 {
+            format!("found a lower minimum over {} growing bands", j.bands)
+        } else {
+            "found no lower minimum".to_string()
+        };
+        writeln!(
+            out,
+            "the direct fit stopped at r.m.s. {rms:.3e} of the weighted residuals; frequency \
+             continuation {outcome}"
+        )?;
+    }
     Ok(())
 }

@@ -83,6 +83,17 @@ pub(crate) fn minimize(
     tol: Tolerances,
     eval: &mut dyn FnMut(&DVector<f64>) -> Option<Evaluation>,
 ) -> Option<Outcome> {
+    minimize_to(x0, tol, 0.0, eval)
+}
+
+/// [`minimize`], stopping too (as [`Stop::ZeroResidual`]) once the cost `½ |r|²` is at or
+/// below `enough`.
+pub(crate) fn minimize_to(
+    x0: DVector<f64>,
+    tol: Tolerances,
+    enough: f64,
+    eval: &mut dyn FnMut(&DVector<f64>) -> Option<Evaluation>,
+) -> Option<Outcome> {
     let (mut r, mut j) = eval(&x0)?;
     let mut x = x0;
     let mut cost = 0.5 * r.norm_squared();
@@ -91,7 +102,7 @@ pub(crate) fn minimize(
     let mut nu = 2.0;
     let mut iterations = 0;
     let stop = loop {
-        if cost == 0.0 {
+        if cost <= enough {
             break Stop::ZeroResidual;
         }
         let g = j.transpose() * &r;

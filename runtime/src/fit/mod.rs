@@ -14,6 +14,17 @@
 //! A positive parameter is fitted in `ln p`; a bounded one through a logistic map onto its
 //! bounds (see [`Bounds`]): every trial value is allowed, and nothing is clipped.
 //!
+//! # Frequency continuation
+//!
+//! A fit whose weighted residuals end above 1e-6 r.m.s. (it does not match its data) is
+//! tried again from the same start over growing frequency bands, the data up to
+//! `f_max / 1.1^k` Hz for k down to 1, each band from where the one below ended, then over
+//! all the data; it is reported when its residuals' norm is lower by more than 0.1 %
+//! ([`FitResult::bands`] > 1). It brings a model whose resonances start on the wrong side
+//! of the measured ones across them, from the lowest up, where the direct fit stops in
+//! front of the wall of residual a lightly damped resonance raises between them.
+//! [`FitOptions::continuation`] turns it off.
+//!
 //! # What is reported
 //!
 //! At the optimum, with `J` the Jacobian in the parameters themselves: the covariance
@@ -53,6 +64,7 @@
 //! # Ok::<(), humanvib::fit::FitError>(())
 //! ```
 
+mod continuation;
 mod lm;
 mod statistics;
 mod transform;
@@ -101,6 +113,9 @@ pub struct FitOptions {
     pub tolerances: Tolerances,
     /// The Jacobian.
     pub jacobian: Jacobian,
+    /// Whether a fit that does not match the data is tried again by frequency continuation
+    /// (see the [module](self)).
+    pub continuation: bool,
 }
 
 impl Default for FitOptions {
@@ -109,6 +124,7 @@ impl Default for FitOptions {
             phase_weight: 1.0,
             tolerances: Tolerances::default(),
             jacobian: Jacobian::Exact,
+            continuation: true,
         }
     }
 }
@@ -156,12 +172,19 @@ pub struct FitResult {
     pub degrees_of_freedom: usize,
     /// Per data set.
     pub sets: Vec<SetResidual>,
-    /// Optimizer iterations (accepted and rejected steps).
+    /// Optimizer iterations (accepted and rejected steps), of the direct fit and of the
+    /// frequency continuation when it was tried.
     pub iterations: usize,
-    /// Model evaluations (residuals, each with its Jacobian when exact).
+    /// Model evaluations (residuals, each with its Jacobian when exact), of both fits.
     pub evaluations: usize,
     /// Why it stopped.
     pub stop: Stop,
+    /// The frequency bands the reported fit went through: 1 for the direct fit over all
+    /// the data, more when frequency continuation found the lower cost.
+    pub bands: usize,
+    /// The relative r.m.s. of the residuals the direct fit stopped at, when frequency
+    /// continuation was tried after it.
+    pub direct_rms: Option<f64>,
 }
 
 /// Why a fit could not be done.
@@ -277,6 +300,15 @@ fn weights(set: &MeasuredSet, phase_weight: f64) -> Weights {
     w
 }
 
+/// What every band of a frequency continuation shares with the fit.
+struct Band<'a> {
+    model: &'a FileModel,
+    start: &'a [f64],
+    free: &'a [usize],
+    maps: &'a [Map],
+    options: &'a FitOptions,
+}
+
 /// The model and data of a fit, evaluated at the optimizer's variables.
 struct Problem<'a> {
     model: &'a FileModel,
@@ -288,7 +320,29 @@ struct Problem<'a> {
     evaluations: usize,
 }
 
-impl Problem<'_> {
+impl<'a> Problem<'a> {
+    fn new(
+        model: &'a FileModel,
+        values: &[f64],
+        free: &[usize],
+        maps: &[Map],
+        data: &'a [DataSet],
+        phase_weight: f64,
+    ) -> Self {
+        Problem {
+            model,
+            values: values.to_vec(),
+            free: free.to_vec(),
+            maps: maps.to_vec(),
+            data,
+            weights: data
+                .iter()
+                .map(|d| weights(&d.measured, phase_weight))
+                .collect(),
+            evaluations: 0,
+        }
+    }
+
     fn params(&self, x: &DVector<f64>) -> Vec<f64> {
         let mut v = self.values.clone();
         for (i, &j) in self.free.iter().enumerate() {
@@ -415,18 +469,7 @@ pub fn fit_from<S: AsRef<str>>(
         }
     }
     let maps = maps(model, start, &free_idx, bounds)?;
-    let mut problem = Problem {
-        model,
-        values: start.to_vec(),
-        free: free_idx.clone(),
-        maps: maps.clone(),
-        data,
-        weights: data
-            .iter()
-            .map(|d| weights(&d.measured, options.phase_weight))
-            .collect(),
-        evaluations: 0,
-    };
+    let mut problem = Problem::new(model, start, &free_idx, &maps, data, options.phase_weight);
     // The start must evaluate: its error is the user's to see.
     let (r0, j0) = problem.residuals(start, true)?;
     if r0.len() <= free_idx.len() {
@@ -444,13 +487,41 @@ pub fn fit_from<S: AsRef<str>>(
             .map(|(&j, m)| m.inverse(start[j]).expect("checked inside")),
     );
     let kind = options.jacobian;
-    let mut eval = |x: &DVector<f64>| problem.at(x, kind);
-    let out = lm::minimize(x0, options.tolerances, &mut eval).expect("the start evaluated");
-    let values = problem.params(&out.x);
-    let (r, j) = problem.residuals(&values, true)?;
+    let direct = lm::minimize(x0.clone(), options.tolerances, &mut |x| problem.at(x, kind))
+        .expect("the start evaluated");
+    let mut values = problem.params(&direct.x);
+    let (mut r, mut j) = problem.residuals(&values, true)?;
+    let (mut iterations, mut stop, mut bands, mut direct_rms) =
+        (direct.iterations, direct.stop, 1, None);
+    let mut evaluations = problem.evaluations - 1;
+    let rms = |r: &DVector<f64>| r.norm() / (r.len() as f64).sqrt();
+    let cuts = continuation::cuts(data);
+    if options.continuation && rms(&r) > MATCHED && !cuts.is_empty() {
+        direct_rms = Some(rms(&r));
+        let band = Band {
+            model,
+            start,
+            free: &free_idx,
+            maps: &maps,
+            options,
+        };
+        let (x, stage_iterations, stage_evaluations) =
+            continuation::approach(&band, &cuts, data, x0);
+        evaluations += stage_evaluations;
+        let before = problem.evaluations;
+        if let Some(out) = lm::minimize(x, options.tolerances, &mut |x| problem.at(x, kind)) {
+            let v = problem.params(&out.x);
+            let (rc, jc) = problem.residuals(&v, true)?;
+            evaluations += problem.evaluations - before - 1;
+            iterations += stage_iterations + out.iterations;
+            // Kept only when it found another minimum, not the same one more closely.
+            if rc.norm() < (1.0 - SAME_MINIMUM) * r.norm() {
+                (values, r, j, stop, bands) = (v, rc, jc, out.stop, cuts.len() + 1);
+            }
+        }
+    }
     identifiable(model, &free_idx, &j, &values)?;
-    let evaluations = problem.evaluations - 1;
-    report(
+    let mut result = report(
         model,
         &free_idx,
         start,
@@ -459,11 +530,22 @@ pub fn fit_from<S: AsRef<str>>(
         &j,
         data,
         &problem.weights,
-        out.iterations,
+        iterations,
         evaluations,
-        out.stop,
-    )
+        stop,
+    )?;
+    result.bands = bands;
+    result.direct_rms = direct_rms;
+    Ok(result)
 }
+
+/// The relative difference of the residuals' norms below which two fits found the same
+/// minimum.
+const SAME_MINIMUM: f64 = 1e-3;
+
+/// The r.m.s. of the weighted residuals below which a fit matches its data and no other
+/// start is tried.
+const MATCHED: f64 = 1e-6;
 
 fn maps(
     model: &FileModel,
@@ -594,6 +676,8 @@ fn report(
         iterations,
         evaluations,
         stop,
+        bands: 1,
+        direct_rms: None,
     })
 }
 
