@@ -6,7 +6,9 @@
 //!   modulus and phase, computed by its closed form;
 //! * 9-DOF: the thesis's 9-DOF model with its dampers (`seated-lumped-backrest-damped`),
 //!   five springs fitted to its own pelvis, torso and head transmissibilities (120 points
-//!   each, modulus and phase).
+//!   each, modulus and phase);
+//! * 9-DOF undamped: the same with `thesis-9dof`, whose direct fit stops in a local minimum
+//!   and whose frequency continuation converges.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use humanvib::Model;
@@ -73,13 +75,13 @@ fn two_mass() -> (FileModel, Vec<DataSet>, Vec<f64>, [&'static str; 4]) {
     (model, data, start, ["k1", "k2", "c1", "c2"])
 }
 
-/// The damped 9-DOF model, its own transmissibilities and the start.
-fn nine_dof() -> (FileModel, Vec<DataSet>, Vec<f64>, [&'static str; 5]) {
+/// The 9-DOF model `name`, its own transmissibilities and the start.
+fn nine_dof(name: &str) -> (FileModel, Vec<DataSet>, Vec<f64>, [&'static str; 5]) {
     let text = include_str!("../../examples/models/thesis-seated.hvm");
     let model = load_text("thesis-seated.hvm", text)
         .unwrap()
         .into_iter()
-        .find(|m| m.info().name == "seated-lumped-backrest-damped")
+        .find(|m| m.info().name == name)
         .unwrap();
     let system = DampedSystem::new(&model.linear_system(), Damping::Model).unwrap();
     let grid = FrequencyGrid::log(1.0, 60.0, 120).unwrap();
@@ -113,7 +115,7 @@ fn nine_dof() -> (FileModel, Vec<DataSet>, Vec<f64>, [&'static str; 5]) {
 fn bench_fit(c: &mut Criterion) {
     let mut group = c.benchmark_group("fit");
     let (m2, d2, s2, f2) = two_mass();
-    let (m9, d9, s9, f9) = nine_dof();
+    let (m9, d9, s9, f9) = nine_dof("seated-lumped-backrest-damped");
     for (kind, jac) in [
         ("exact", Jacobian::Exact),
         ("fd", Jacobian::ForwardDifference),
@@ -139,6 +141,19 @@ fn bench_fit(c: &mut Criterion) {
             b.iter(|| fit_from(black_box(&m9), &s9, &f9, &[], &d9, &options).unwrap())
         });
     }
+    // The undamped model: the direct fit stops in a local minimum, the frequency
+    // continuation gets there.
+    let (mu, du, su, fu) = nine_dof("thesis-9dof");
+    let options = FitOptions::default();
+    let r = fit_from(&mu, &su, &fu, &[], &du, &options).unwrap();
+    eprintln!(
+        "9-DOF undamped: {} iterations, {} evaluations, {} bands, {:?}",
+        r.iterations, r.evaluations, r.bands, r.stop
+    );
+    group.sample_size(10);
+    group.bench_function("9dof-undamped-5-springs/exact", |b| {
+        b.iter(|| fit_from(black_box(&mu), &su, &fu, &[], &du, &options).unwrap())
+    });
     group.finish();
 }
 

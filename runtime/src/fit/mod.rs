@@ -318,6 +318,9 @@ struct Problem<'a> {
     data: &'a [DataSet],
     weights: Vec<Weights>,
     evaluations: usize,
+    /// The last exact evaluation: the optimizer's first point is the start, checked
+    /// before, and its last accepted one is evaluated again for the report.
+    last: Option<(Vec<f64>, DVector<f64>, DMatrix<f64>)>,
 }
 
 impl<'a> Problem<'a> {
@@ -340,6 +343,7 @@ impl<'a> Problem<'a> {
                 .map(|d| weights(&d.measured, phase_weight))
                 .collect(),
             evaluations: 0,
+            last: None,
         }
     }
 
@@ -357,6 +361,12 @@ impl<'a> Problem<'a> {
         values: &[f64],
         jacobian: bool,
     ) -> Result<(DVector<f64>, DMatrix<f64>), SensitivityError> {
+        if let Some((v, r, j)) = &self.last
+            && jacobian
+            && v.as_slice() == values
+        {
+            return Ok((r.clone(), j.clone()));
+        }
         self.evaluations += 1;
         let params = if jacobian {
             self.free.clone()
@@ -364,29 +374,41 @@ impl<'a> Problem<'a> {
             Vec::new()
         };
         let lin = Linearized::new(self.model, values, &params)?;
-        let mut r = Vec::new();
-        let mut rows: Vec<Vec<f64>> = Vec::new();
+        let rows: usize = self
+            .data
+            .iter()
+            .map(|d| continuation::residual_count(std::slice::from_ref(d)))
+            .sum();
+        let mut r = DVector::zeros(rows);
+        let mut j = DMatrix::zeros(rows, params.len());
+        let mut row = 0;
         for (set, w) in self.data.iter().zip(&self.weights) {
             let f: Vec<f64> = set.measured.points.iter().map(|p| p.frequency_hz).collect();
             let s = response(&lin, &set.input, &set.quantity, &f)?;
             let (dm, dp) = (s.modulus_derivatives(), s.phase_derivatives_deg());
+            let phases = set.measured.has_phase();
             for (i, p) in set.measured.points.iter().enumerate() {
                 let h = s.values[i];
-                r.push((h.norm() - p.modulus) / w.scale[i]);
-                rows.push((0..params.len()).map(|c| dm[(i, c)] / w.scale[i]).collect());
-                if let Some(phase) = p.phase_deg {
+                r[row] = (h.norm() - p.modulus) / w.scale[i];
+                for c in 0..params.len() {
+                    j[(row, c)] = dm[(i, c)] / w.scale[i];
+                }
+                row += 1;
+                if phases {
+                    let phase = p.phase_deg.unwrap_or(0.0);
                     let d = (h.arg() - phase.to_radians() + PI).rem_euclid(2.0 * PI) - PI;
-                    r.push(w.phase[i] * d);
-                    rows.push(
-                        (0..params.len())
-                            .map(|c| w.phase[i] * dp[(i, c)].to_radians())
-                            .collect(),
-                    );
+                    r[row] = w.phase[i] * d;
+                    for c in 0..params.len() {
+                        j[(row, c)] = w.phase[i] * dp[(i, c)].to_radians();
+                    }
+                    row += 1;
                 }
             }
         }
-        let j = DMatrix::from_fn(r.len(), params.len(), |i, c| rows[i][c]);
-        Ok((DVector::from_vec(r), j))
+        if jacobian {
+            self.last = Some((values.to_vec(), r.clone(), j.clone()));
+        }
+        Ok((r, j))
     }
 
     /// Residuals and the Jacobian in x, or `None` where the model cannot be evaluated.
@@ -470,15 +492,6 @@ pub fn fit_from<S: AsRef<str>>(
     }
     let maps = maps(model, start, &free_idx, bounds)?;
     let mut problem = Problem::new(model, start, &free_idx, &maps, data, options.phase_weight);
-    // The start must evaluate: its error is the user's to see.
-    let (r0, j0) = problem.residuals(start, true)?;
-    if r0.len() <= free_idx.len() {
-        return Err(FitError::TooFewData {
-            residuals: r0.len(),
-            params: free_idx.len(),
-        });
-    }
-    identifiable(model, &free_idx, &j0, start)?;
     let x0 = DVector::from_iterator(
         free_idx.len(),
         free_idx
@@ -486,6 +499,17 @@ pub fn fit_from<S: AsRef<str>>(
             .zip(&maps)
             .map(|(&j, m)| m.inverse(start[j]).expect("checked inside")),
     );
+    // The start must evaluate: its error is the user's to see. (Evaluated where the
+    // optimizer starts, the start to rounding, so that its first evaluation is this one.)
+    let at_x0 = problem.params(&x0);
+    let (r0, j0) = problem.residuals(&at_x0, true)?;
+    if r0.len() <= free_idx.len() {
+        return Err(FitError::TooFewData {
+            residuals: r0.len(),
+            params: free_idx.len(),
+        });
+    }
+    identifiable(model, &free_idx, &j0, &at_x0)?;
     let kind = options.jacobian;
     let direct = lm::minimize(x0.clone(), options.tolerances, &mut |x| problem.at(x, kind))
         .expect("the start evaluated");
@@ -493,7 +517,7 @@ pub fn fit_from<S: AsRef<str>>(
     let (mut r, mut j) = problem.residuals(&values, true)?;
     let (mut iterations, mut stop, mut bands, mut direct_rms) =
         (direct.iterations, direct.stop, 1, None);
-    let mut evaluations = problem.evaluations - 1;
+    let mut stage_evaluations = 0;
     let rms = |r: &DVector<f64>| r.norm() / (r.len() as f64).sqrt();
     let cuts = continuation::cuts(data);
     if options.continuation && rms(&r) > MATCHED && !cuts.is_empty() {
@@ -505,14 +529,11 @@ pub fn fit_from<S: AsRef<str>>(
             maps: &maps,
             options,
         };
-        let (x, stage_iterations, stage_evaluations) =
-            continuation::approach(&band, &cuts, data, x0);
-        evaluations += stage_evaluations;
-        let before = problem.evaluations;
+        let (x, stage_iterations, evaluated) = continuation::approach(&band, &cuts, data, x0);
+        stage_evaluations = evaluated;
         if let Some(out) = lm::minimize(x, options.tolerances, &mut |x| problem.at(x, kind)) {
             let v = problem.params(&out.x);
             let (rc, jc) = problem.residuals(&v, true)?;
-            evaluations += problem.evaluations - before - 1;
             iterations += stage_iterations + out.iterations;
             // Kept only when it found another minimum, not the same one more closely.
             if rc.norm() < (1.0 - SAME_MINIMUM) * r.norm() {
@@ -521,6 +542,8 @@ pub fn fit_from<S: AsRef<str>>(
         }
     }
     identifiable(model, &free_idx, &j, &values)?;
+    // Besides the start's.
+    let evaluations = problem.evaluations - 1 + stage_evaluations;
     let mut result = report(
         model,
         &free_idx,

@@ -101,24 +101,31 @@ impl<'a> Parts<'a> {
         C::new(self.ke[i] - omega * omega * self.me[i], omega * self.ce[i])
     }
 
-    /// `Z` at `omega`.
-    fn z(&self, omega: f64) -> DMatrix<C> {
+    /// `Z` at `omega`, into `z`.
+    fn z_into(&self, omega: f64, z: &mut DMatrix<C>) {
         let m = self.m;
-        DMatrix::from_fn(m.mass.nrows(), m.mass.ncols(), |i, j| {
-            C::new(
-                m.stiffness[(i, j)] - omega * omega * m.mass[(i, j)],
-                omega * m.damping[(i, j)],
-            )
-        })
+        for c in 0..z.ncols() {
+            for r in 0..z.nrows() {
+                z[(r, c)] = C::new(
+                    m.stiffness[(r, c)] - omega * omega * m.mass[(r, c)],
+                    omega * m.damping[(r, c)],
+                );
+            }
+        }
     }
 
     /// `l·Q + h` at `omega`.
     fn value(&self, q: &DVector<C>, omega: f64) -> C {
+        self.value_of(q.iter().copied(), omega)
+    }
+
+    /// `l·Q + h` at `omega`, `Q` given by its entries.
+    fn value_of(&self, q: impl Iterator<Item = C>, omega: f64) -> C {
         let mut v = C::new(self.h[0] - omega * omega * self.h[2], omega * self.h[1]);
-        for i in 0..q.len() {
+        for (i, qi) in q.enumerate() {
             v += match &self.row {
-                Some(row) => q[i] * row[i],
-                None => q[i] * self.forcing(i, omega),
+                Some(row) => qi * row[i],
+                None => qi * self.forcing(i, omega),
             };
         }
         v
@@ -171,6 +178,10 @@ pub fn response(
     let n = s.dof();
     let mut values = Vec::with_capacity(frequencies_hz.len());
     let mut derivatives = DMatrix::zeros(frequencies_hz.len(), p);
+    // Reused across the frequencies: Z, Q and the derivatives' right-hand sides.
+    let mut z = DMatrix::<C>::zeros(n, n);
+    let mut q = DVector::<C>::zeros(n);
+    let mut dq = DMatrix::<C>::zeros(n, p);
     for (i, &f) in frequencies_hz.iter().enumerate() {
         if !(f > 0.0 && f.is_finite()) {
             return Err(ResponseError::InvalidGrid {
@@ -185,8 +196,11 @@ pub fn response(
             Some(false) => C::new(0.0, omega),
         };
         let singular = || ResponseError::Singular { frequency_hz: f };
-        let lu = base.z(omega).lu();
-        let mut q = DVector::from_fn(n, |k, _| -base.forcing(k, omega));
+        base.z_into(omega, &mut z);
+        let lu = z.clone().lu();
+        for k in 0..n {
+            q[k] = -base.forcing(k, omega);
+        }
         if !lu.solve_mut(&mut q) {
             return Err(singular().into());
         }
@@ -195,10 +209,10 @@ pub fn response(
             return Err(singular().into());
         }
         values.push(v);
+        // dQ = Z^-1 (dR - dZ Q), dR = -(dke + iω dce - ω² dme), all parameters at once.
         for (j, d) in along.iter().enumerate() {
-            // dQ = Z^-1 (dR - dZ Q), dR = -(dke + iω dce - ω² dme).
             let dm = d.m;
-            let mut dq = DVector::from_fn(n, |r, _| {
+            for r in 0..n {
                 let mut x = -d.forcing(r, omega);
                 for c in 0..n {
                     let dz = C::new(
@@ -207,14 +221,18 @@ pub fn response(
                     );
                     x -= dz * q[c];
                 }
-                x
-            });
-            if !lu.solve_mut(&mut dq) {
-                return Err(singular().into());
+                dq[(r, j)] = x;
             }
-            // dv = dl·Q + l·dQ + dh: `d.value(q)` is dl·Q + dh, `base.value(dq)` is l·dQ + h.
-            let h = C::new(base.h[0] - omega * omega * base.h[2], omega * base.h[1]);
-            let dv = d.value(&q, omega) + base.value(&dq, omega) - h;
+        }
+        if p > 0 && !lu.solve_mut(&mut dq) {
+            return Err(singular().into());
+        }
+        // dv = dl·Q + l·dQ + dh: `d.value(q)` is dl·Q + dh, `base.value(dq)` is l·dQ + h.
+        let h = C::new(base.h[0] - omega * omega * base.h[2], omega * base.h[1]);
+        for (j, d) in along.iter().enumerate() {
+            let dv = d.value_of(q.iter().copied(), omega)
+                + base.value_of(dq.column(j).iter().copied(), omega)
+                - h;
             derivatives[(i, j)] = dv / scale;
         }
     }
