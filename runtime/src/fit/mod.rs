@@ -321,6 +321,8 @@ struct Problem<'a> {
     /// The last exact evaluation: the optimizer's first point is the start, checked
     /// before, and its last accepted one is evaluated again for the report.
     last: Option<(Vec<f64>, DVector<f64>, DMatrix<f64>)>,
+    /// The optimizer's variables at the start, whose values are `values`.
+    start: Option<DVector<f64>>,
 }
 
 impl<'a> Problem<'a> {
@@ -344,10 +346,16 @@ impl<'a> Problem<'a> {
                 .collect(),
             evaluations: 0,
             last: None,
+            start: None,
         }
     }
 
     fn params(&self, x: &DVector<f64>) -> Vec<f64> {
+        // The optimizer's start is the user's start exactly, not its round trip through
+        // the maps.
+        if self.start.as_ref() == Some(x) {
+            return self.values.clone();
+        }
         let mut v = self.values.clone();
         for (i, &j) in self.free.iter().enumerate() {
             v[j] = self.maps[i].value(x[i]);
@@ -499,17 +507,16 @@ pub fn fit_from<S: AsRef<str>>(
             .zip(&maps)
             .map(|(&j, m)| m.inverse(start[j]).expect("checked inside")),
     );
-    // The start must evaluate: its error is the user's to see. (Evaluated where the
-    // optimizer starts, the start to rounding, so that its first evaluation is this one.)
-    let at_x0 = problem.params(&x0);
-    let (r0, j0) = problem.residuals(&at_x0, true)?;
+    // The start must evaluate: its error is the user's to see.
+    let (r0, j0) = problem.residuals(start, true)?;
     if r0.len() <= free_idx.len() {
         return Err(FitError::TooFewData {
             residuals: r0.len(),
             params: free_idx.len(),
         });
     }
-    identifiable(model, &free_idx, &j0, &at_x0)?;
+    identifiable(model, &free_idx, &j0, start)?;
+    problem.start = Some(x0.clone());
     let kind = options.jacobian;
     let direct = lm::minimize(x0.clone(), options.tolerances, &mut |x| problem.at(x, kind))
         .expect("the start evaluated");
