@@ -333,6 +333,9 @@ pub struct FitArgs {
     /// Bounds on fitted parameters, SI: `p=LO:HI` (either side may be empty)
     #[arg(long, value_name = "P=LO:HI,...", value_delimiter = ',')]
     pub bounds: Vec<String>,
+    /// Starting values, SI, in place of the model's written ones: `p=VALUE`
+    #[arg(long, value_name = "P=VALUE,...", value_delimiter = ',')]
+    pub start: Vec<String>,
     /// The weight of a phase residual (in radians) against a relative modulus residual
     #[arg(long, value_name = "W", default_value = "1", value_parser = parse_finite)]
     pub phase_weight: f64,

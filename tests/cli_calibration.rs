@@ -356,3 +356,92 @@ fn the_fitted_model_file_reads_back_with_the_fitted_values() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// What a user does with the thesis's undamped 9-DOF model: its own transmissibilities
+/// written by `frf --csv`, read back by `fit` with five springs started 30 % off
+/// (`--start`) and one `--output` per data set, return the springs of Table 3.6 to 1e-6.
+#[test]
+fn the_undamped_9dof_model_comes_back_from_its_own_frf_csv_files() {
+    let dir = tutorial_dir("refit");
+    let outputs = ["head_z", "pelvis_z", "upper_torso_z"];
+    for o in outputs {
+        let args = [
+            "frf",
+            "thesis-9dof",
+            "--input",
+            "seat",
+            "--output",
+            o,
+            "--from",
+            "1",
+            "--to",
+            "60",
+            "--points",
+            "120",
+            "--csv",
+            "-q",
+        ];
+        let out = humanvib(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::write(dir.join(format!("{o}.csv")), out.stdout).unwrap();
+    }
+    // Table 3.6, N/m.
+    let printed = [
+        ("k2v", 2140.37e3),
+        ("k32", 578.66e3),
+        ("k42", 714.77e3),
+        ("k54", 261.90e3),
+        ("k4v", 793.07e3),
+    ];
+    let start: Vec<String> = printed
+        .iter()
+        .enumerate()
+        .map(|(i, (n, v))| format!("{n}={}", v * if i % 2 == 0 { 1.3 } else { 0.7 }))
+        .collect();
+    let paths: Vec<String> = outputs
+        .iter()
+        .map(|o| dir.join(format!("{o}.csv")).display().to_string())
+        .collect();
+    let start = start.join(",");
+    let mut args = vec![
+        "fit",
+        "thesis-9dof",
+        "--input",
+        "seat",
+        "--quantity",
+        "transmissibility",
+        "--free",
+        "k2v,k32,k42,k54,k4v",
+        "--start",
+        &start,
+        "--json",
+    ];
+    for (p, o) in paths.iter().zip(outputs) {
+        args.extend(["--data", p.as_str(), "--output", o]);
+    }
+    let j = json(&args);
+    for (p, (name, truth)) in j["params"].as_array().unwrap().iter().zip(printed) {
+        assert_eq!(p["name"], name);
+        assert!(
+            (p["start"].as_f64().unwrap() / truth - 1.0).abs() > 0.29,
+            "{p}"
+        );
+        let rel = (p["value"].as_f64().unwrap() / truth - 1.0).abs();
+        assert!(rel < 1e-6, "{name}: {rel:e}");
+    }
+    assert!(j["bands"].as_u64().unwrap() > 1, "{j}");
+    assert!(j["direct_rms"].as_f64().unwrap() > 1e-3, "{j}");
+    // A --start that names no parameter, or is no number, is the user's to see.
+    for bad in ["kx=1", "k2v=abc", "k2v"] {
+        let mut a = args.clone();
+        let i = a.iter().position(|s| *s == start.as_str()).unwrap();
+        a[i] = bad;
+        let o = humanvib(&a);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains(bad), "{bad}");
+    }
+}

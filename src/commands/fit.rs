@@ -5,8 +5,10 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use humanvib::Model;
-use humanvib::fit::{Bounds, DataSet, FitOptions, FitResult, fit};
+use humanvib::fit::{Bounds, DataSet, FitOptions, FitResult, fit_from};
 use humanvib::measured;
+use humanvib::model_file::FileModel;
+use humanvib::sensitivity::parameter_indices;
 use serde::Serialize;
 
 use crate::args::{FitArgs, QuantityArg};
@@ -93,6 +95,23 @@ fn bounds(text: &str) -> Result<(String, Bounds), CliError> {
     Ok((name.trim().to_string(), b))
 }
 
+/// The starting values: the model's, with `--start p=VALUE` in place.
+fn starting_values(model: &FileModel, given: &[String]) -> Result<Vec<f64>, CliError> {
+    let mut values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
+    for text in given {
+        let bad = || CliError::Usage(format!("--start `{text}`: expected P=VALUE, e.g. k1=40e3"));
+        let (name, value) = text.split_once('=').ok_or_else(bad)?;
+        let value: f64 = value.trim().parse().map_err(|_| bad())?;
+        if !value.is_finite() {
+            return Err(bad());
+        }
+        let j = parameter_indices(model, &[name.trim()])
+            .map_err(|e| CliError::Usage(format!("--start `{text}`: {e}")))?[0];
+        values[j] = value;
+    }
+    Ok(values)
+}
+
 /// Each data set's `--output`: the one given for all, or the transmissibilities' in order.
 fn outputs<'a>(
     quantities: &[QuantityArg],
@@ -155,7 +174,8 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
         continuation: !args.no_continuation,
         ..FitOptions::default()
     };
-    let result = fit(&model, &args.free, &bounds, &data, &options)
+    let start = starting_values(&model, &args.start)?;
+    let result = fit_from(&model, &start, &args.free, &bounds, &data, &options)
         .map_err(|e| CliError::Failed(format!("{name}: {e}")))?;
     // Everything that can fail is done before anything is written.
     let fitted_text = match &args.out {

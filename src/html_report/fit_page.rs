@@ -165,6 +165,19 @@ pub fn page(model: &str, data: &[DataSet], r: &FitResult) -> Result<String, CliE
         r.evaluations,
         escape(r.stop.describe())
     );
+    if let Some(rms) = r.direct_rms {
+        body += &format!(
+            "<p>The direct fit stopped at r.m.s. {rms:.3e} of the weighted residuals; {}.</p>\n",
+            if r.bands > 1 {
+                format!(
+                    "this is the fit by frequency continuation over {} growing bands, which found a lower minimum",
+                    r.bands
+                )
+            } else {
+                "frequency continuation found no lower minimum, and this is the direct fit".into()
+            }
+        );
+    }
     for (set, s) in data.iter().zip(&r.sets) {
         body += &set_section(set, s).map_err(fail)?;
     }
