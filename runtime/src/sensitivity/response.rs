@@ -3,7 +3,10 @@
 use super::{Linearized, SensitivityError};
 use crate::Matrices;
 use crate::response::{Excitation, ItemKind, Quantity, ResponseError, phase_degrees};
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{
+    Complex, Const, DMatrix, DVector, DefaultAllocator, Dim, DimMin, Dyn, OMatrix, OVector, U1,
+};
 
 type C = Complex<f64>;
 
@@ -102,7 +105,10 @@ impl<'a> Parts<'a> {
     }
 
     /// `Z` at `omega`, into `z`.
-    fn z_into(&self, omega: f64, z: &mut DMatrix<C>) {
+    fn z_into<D: Dim>(&self, omega: f64, z: &mut OMatrix<C, D, D>)
+    where
+        DefaultAllocator: Allocator<D, D>,
+    {
         let m = self.m;
         for c in 0..z.ncols() {
             for r in 0..z.nrows() {
@@ -112,11 +118,6 @@ impl<'a> Parts<'a> {
                 );
             }
         }
-    }
-
-    /// `l·Q + h` at `omega`.
-    fn value(&self, q: &DVector<C>, omega: f64) -> C {
-        self.value_of(q.iter().copied(), omega)
     }
 
     /// `l·Q + h` at `omega`, `Q` given by its entries.
@@ -129,6 +130,90 @@ impl<'a> Parts<'a> {
             };
         }
         v
+    }
+}
+
+/// The response and its derivatives over the frequencies.
+struct Sweep<'a, 'b> {
+    base: &'a Parts<'b>,
+    along: &'a [Parts<'b>],
+    /// `None` for a transmissibility, `Some(true)` for an apparent mass (the force over
+    /// `-ω²`), `Some(false)` for an impedance (over `iω`).
+    per: Option<bool>,
+}
+
+impl Sweep<'_, '_> {
+    /// At every frequency, with `n` (the system's size) as `D`.
+    fn run<D: DimMin<D, Output = D>>(
+        &self,
+        n: D,
+        frequencies_hz: &[f64],
+    ) -> Result<(Vec<C>, DMatrix<C>), SensitivityError>
+    where
+        DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<D, Dyn>,
+    {
+        let (base, p) = (self.base, self.along.len());
+        let mut values = Vec::with_capacity(frequencies_hz.len());
+        let mut derivatives = DMatrix::zeros(frequencies_hz.len(), p);
+        let mut z = OMatrix::<C, D, D>::zeros_generic(n, n);
+        let mut q = OVector::<C, D>::zeros_generic(n, U1);
+        let mut dq = OMatrix::<C, D, Dyn>::zeros_generic(n, Dyn(p));
+        let n = n.value();
+        for (i, &f) in frequencies_hz.iter().enumerate() {
+            if !(f > 0.0 && f.is_finite()) {
+                return Err(ResponseError::InvalidGrid {
+                    reason: format!("frequency {f} Hz is not positive"),
+                }
+                .into());
+            }
+            let omega = std::f64::consts::TAU * f;
+            let scale = match self.per {
+                None => C::new(1.0, 0.0),
+                Some(true) => C::new(-omega * omega, 0.0),
+                Some(false) => C::new(0.0, omega),
+            };
+            let singular = || ResponseError::Singular { frequency_hz: f };
+            base.z_into(omega, &mut z);
+            let lu = z.clone().lu();
+            for k in 0..n {
+                q[k] = -base.forcing(k, omega);
+            }
+            if !lu.solve_mut(&mut q) {
+                return Err(singular().into());
+            }
+            let v = base.value_of(q.iter().copied(), omega) / scale;
+            if !(v.re.is_finite() && v.im.is_finite()) {
+                return Err(singular().into());
+            }
+            values.push(v);
+            // dQ = Z^-1 (dR - dZ Q), dR = -(dke + iω dce - ω² dme), all parameters at once.
+            for (j, d) in self.along.iter().enumerate() {
+                let dm = d.m;
+                for r in 0..n {
+                    let mut x = -d.forcing(r, omega);
+                    for c in 0..n {
+                        let dz = C::new(
+                            dm.stiffness[(r, c)] - omega * omega * dm.mass[(r, c)],
+                            omega * dm.damping[(r, c)],
+                        );
+                        x -= dz * q[c];
+                    }
+                    dq[(r, j)] = x;
+                }
+            }
+            if p > 0 && !lu.solve_mut(&mut dq) {
+                return Err(singular().into());
+            }
+            // dv = dl·Q + l·dQ + dh: `d.value(q)` is dl·Q + dh, `base.value(dq)` is l·dQ + h.
+            let h = C::new(base.h[0] - omega * omega * base.h[2], omega * base.h[1]);
+            for (j, d) in self.along.iter().enumerate() {
+                let dv = d.value_of(q.iter().copied(), omega)
+                    + base.value_of(dq.column(j).iter().copied(), omega)
+                    - h;
+                derivatives[(i, j)] = dv / scale;
+            }
+        }
+        Ok((values, derivatives))
     }
 }
 
@@ -167,7 +252,6 @@ pub fn response(
             .into());
         }
     };
-    let p = lin.params.len();
     let e = DVector::from_column_slice(e.as_slice());
     let base = Parts::new(&s.matrices, &target, &e);
     let along: Vec<Parts<'_>> = lin
@@ -176,66 +260,21 @@ pub fn response(
         .map(|d| Parts::new(d, &target, &e))
         .collect();
     let n = s.dof();
-    let mut values = Vec::with_capacity(frequencies_hz.len());
-    let mut derivatives = DMatrix::zeros(frequencies_hz.len(), p);
-    // Reused across the frequencies: Z, Q and the derivatives' right-hand sides.
-    let mut z = DMatrix::<C>::zeros(n, n);
-    let mut q = DVector::<C>::zeros(n);
-    let mut dq = DMatrix::<C>::zeros(n, p);
-    for (i, &f) in frequencies_hz.iter().enumerate() {
-        if !(f > 0.0 && f.is_finite()) {
-            return Err(ResponseError::InvalidGrid {
-                reason: format!("frequency {f} Hz is not positive"),
-            }
-            .into());
-        }
-        let omega = std::f64::consts::TAU * f;
-        let scale = match per {
-            None => C::new(1.0, 0.0),
-            Some(true) => C::new(-omega * omega, 0.0),
-            Some(false) => C::new(0.0, omega),
-        };
-        let singular = || ResponseError::Singular { frequency_hz: f };
-        base.z_into(omega, &mut z);
-        let lu = z.clone().lu();
-        for k in 0..n {
-            q[k] = -base.forcing(k, omega);
-        }
-        if !lu.solve_mut(&mut q) {
-            return Err(singular().into());
-        }
-        let v = base.value(&q, omega) / scale;
-        if !(v.re.is_finite() && v.im.is_finite()) {
-            return Err(singular().into());
-        }
-        values.push(v);
-        // dQ = Z^-1 (dR - dZ Q), dR = -(dke + iω dce - ω² dme), all parameters at once.
-        for (j, d) in along.iter().enumerate() {
-            let dm = d.m;
-            for r in 0..n {
-                let mut x = -d.forcing(r, omega);
-                for c in 0..n {
-                    let dz = C::new(
-                        dm.stiffness[(r, c)] - omega * omega * dm.mass[(r, c)],
-                        omega * dm.damping[(r, c)],
-                    );
-                    x -= dz * q[c];
-                }
-                dq[(r, j)] = x;
-            }
-        }
-        if p > 0 && !lu.solve_mut(&mut dq) {
-            return Err(singular().into());
-        }
-        // dv = dl·Q + l·dQ + dh: `d.value(q)` is dl·Q + dh, `base.value(dq)` is l·dQ + h.
-        let h = C::new(base.h[0] - omega * omega * base.h[2], omega * base.h[1]);
-        for (j, d) in along.iter().enumerate() {
-            let dv = d.value_of(q.iter().copied(), omega)
-                + base.value_of(dq.column(j).iter().copied(), omega)
-                - h;
-            derivatives[(i, j)] = dv / scale;
-        }
-    }
+    // Small systems on the stack: a Z and its LU per frequency allocate nothing.
+    let sweep = Sweep {
+        base: &base,
+        along: &along,
+        per,
+    };
+    let (values, derivatives) = match n {
+        1 => sweep.run(Const::<1>, frequencies_hz),
+        2 => sweep.run(Const::<2>, frequencies_hz),
+        3 => sweep.run(Const::<3>, frequencies_hz),
+        4 => sweep.run(Const::<4>, frequencies_hz),
+        5 => sweep.run(Const::<5>, frequencies_hz),
+        6 => sweep.run(Const::<6>, frequencies_hz),
+        _ => sweep.run(Dyn(n), frequencies_hz),
+    }?;
     Ok(ResponseSensitivity {
         frequency_hz: frequencies_hz.to_vec(),
         values,
