@@ -445,3 +445,53 @@ fn the_undamped_9dof_model_comes_back_from_its_own_frf_csv_files() {
         assert!(String::from_utf8_lossy(&o.stderr).contains(bad), "{bad}");
     }
 }
+
+/// The tutorial's pictures are the fit report's: its modulus and phase plot, and its
+/// residuals, of the fit with the masses free (`HUMANVIB_BLESS=1` rewrites them).
+#[test]
+fn the_tutorials_pictures_are_the_fit_reports() {
+    let dir = tutorial_dir("pictures");
+    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args([
+            "fit",
+            "seated-2dof.hvm",
+            "--data",
+            "seated-am.csv",
+            "--quantity",
+            "apparent-mass",
+            "--input",
+            "seat",
+            "--free",
+            "m0,m1,k1,c1,m2,k2,c2",
+            "--report",
+            "rep",
+            "-q",
+        ])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(dir.join("rep/fit.html")).unwrap();
+    let svgs: Vec<&str> = html
+        .match_indices("<svg")
+        .map(|(i, _)| &html[i..i + html[i..].find("</svg>").unwrap() + "</svg>".len()])
+        .collect();
+    assert_eq!(svgs.len(), 2, "modulus and phase, residual");
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/calibration");
+    for (svg, name) in svgs.iter().zip(["fit.svg", "fit-residual.svg"]) {
+        assert!(
+            DOC.contains(&format!("(calibration/{name})")),
+            "{name} is shown"
+        );
+        let path = docs.join(name);
+        if std::env::var_os("HUMANVIB_BLESS").is_some_and(|v| v == "1") {
+            std::fs::write(&path, svg).unwrap();
+        }
+        let kept = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            kept == *svg,
+            "docs/calibration/{name} is not the fit report's plot: rewrite it with \
+             HUMANVIB_BLESS=1 cargo test --test cli_calibration"
+        );
+    }
+}

@@ -57,6 +57,7 @@ pub fn section_html() -> Result<String, ReportError> {
         modulus: "apparent mass |F / a| (kg)",
         curves: &curves,
         measured: &[],
+        frequency_hz: (F_MIN, F_MAX),
     })
     .map_err(|message| {
         ReportError(ErrorKind::Plot {

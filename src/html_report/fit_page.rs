@@ -5,82 +5,60 @@ use humanvib::fit::{DataSet, FitResult};
 use plotters::prelude::*;
 
 use super::markup::escape;
+use super::plot::{self, Chart, Curve, Points};
 use crate::error::CliError;
 
-const MEASURED: RGBColor = RGBColor(0xc0, 0x39, 0x2b);
 const FITTED: RGBColor = RGBColor(0x1f, 0x5f, 0xa8);
 
-/// A series: label, colour, whether drawn as points, (Hz, value).
-type Series<'a> = (&'a str, RGBColor, bool, Vec<(f64, f64)>);
-
-/// One chart over a logarithmic frequency axis, as SVG.
-fn chart(title: &str, y: &str, log_y: bool, series: &[Series<'_>]) -> Result<String, String> {
-    let xs = series.iter().flat_map(|s| s.3.iter().map(|p| p.0));
-    let (x0, x1) = xs.fold((f64::INFINITY, 0.0f64), |(a, b), x| (a.min(x), b.max(x)));
-    let ys: Vec<f64> = series
-        .iter()
-        .flat_map(|s| s.3.iter().map(|p| p.1))
-        .collect();
-    let (mut y0, mut y1) = ys
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-            (a.min(v), b.max(v))
-        });
-    if log_y {
-        y0 = (y0 * 0.8).max(1e-12);
-        y1 = (y1 * 1.25).max(y0 * 10.0);
+/// The residuals over a logarithmic frequency axis, as points, as SVG.
+fn residual_chart(points: &[(f64, f64)]) -> Result<String, String> {
+    let (x0, x1) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| {
+        (a.min(p.0), b.max(p.0))
+    });
+    let (x0, x1) = if x1 > x0 {
+        (x0, x1)
     } else {
-        let pad = ((y1 - y0) * 0.08).max(1e-9);
-        (y0, y1) = (y0 - pad, y1 + pad);
-    }
+        (x0 / 1.5, x1 * 1.5)
+    };
+    let (y0, y1) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let pad = ((y1 - y0) * 0.08).max(1e-9);
+    let (y0, y1) = (y0 - pad, y1 + pad);
+    let (labelled, light) = plot::log_ticks(x0, x1);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (640, 320)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (960, 320)).into_drawing_area();
         let e = |e: &dyn std::fmt::Display| e.to_string();
         root.fill(&WHITE).map_err(|x| e(&x))?;
-        let mut b = ChartBuilder::on(&root);
-        b.caption(title, ("sans-serif", 16))
+        let mut c = ChartBuilder::on(&root)
+            .caption("residual", ("sans-serif", 17))
             .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(60);
-        macro_rules! draw {
-            ($chart:expr) => {{
-                let mut c = $chart.map_err(|x| e(&x))?;
-                c.configure_mesh()
-                    .x_desc("frequency (Hz)")
-                    .y_desc(y)
-                    .light_line_style(RGBColor(0xee, 0xee, 0xee))
-                    .draw()
-                    .map_err(|x| e(&x))?;
-                for (label, colour, points, data) in series {
-                    let colour = *colour;
-                    let drawn = if *points {
-                        c.draw_series(data.iter().map(|&p| Circle::new(p, 2, colour.filled())))
-                    } else {
-                        c.draw_series(LineSeries::new(
-                            data.iter().copied(),
-                            colour.stroke_width(2),
-                        ))
-                    };
-                    drawn
-                        .map_err(|x| e(&x))?
-                        .label(*label)
-                        .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-                        });
-                }
-                c.configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(RGBColor(0x99, 0x99, 0x99))
-                    .draw()
-                    .map_err(|x| e(&x))?;
-            }};
-        }
-        if log_y {
-            draw!(b.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()));
-        } else {
-            draw!(b.build_cartesian_2d((x0..x1).log_scale(), y0..y1));
-        }
+            .margin_right(24)
+            .x_label_area_size(44)
+            .y_label_area_size(70)
+            .build_cartesian_2d(
+                (x0..x1)
+                    .log_scale()
+                    .with_key_points(labelled)
+                    .with_light_points(light),
+                y0..y1,
+            )
+            .map_err(|x| e(&x))?;
+        c.configure_mesh()
+            .x_desc("frequency (Hz)")
+            .y_desc("fitted - measured (% of measured)")
+            .x_label_formatter(&|v| plot::format_tick(*v))
+            .light_line_style(RGBColor(0xe8, 0xe8, 0xe8))
+            .bold_line_style(RGBColor(0xc8, 0xc8, 0xc8))
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(|x| e(&x))?;
+        c.draw_series(points.iter().map(|&p| Circle::new(p, 3, FITTED.filled())))
+            .map_err(|x| e(&x))?;
         root.present().map_err(|x| e(&x))?;
     }
     Ok(svg)
@@ -98,33 +76,40 @@ fn set_section(set: &DataSet, fitted: &humanvib::fit::SetResidual) -> Result<Str
         escape(&set.measured.path.display().to_string()),
         escape(set.quantity.name())
     );
-    let modulus = [
-        ("measured", MEASURED, true, zip(&measured)),
-        ("fitted", FITTED, false, zip(&fitted.modulus)),
-    ];
-    html += &chart(
-        "modulus",
-        &format!("|{}| ({unit})", set.quantity.name()),
-        true,
-        &modulus,
-    )?;
-    if set.measured.has_phase() {
-        let phase: Vec<f64> = pts.iter().map(|p| p.phase_deg.unwrap_or(0.0)).collect();
-        let series = [
-            ("measured", MEASURED, true, zip(&phase)),
-            ("fitted", FITTED, false, zip(&fitted.phase_deg)),
-        ];
-        html += &chart("phase", "phase (deg)", false, &series)?;
-    }
+    // Modulus and phase as the report draws responses, over the data's frequencies.
+    let lo = f.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = f.iter().copied().fold(0.0, f64::max);
+    let frequency_hz = if hi > lo {
+        (lo, hi)
+    } else {
+        (lo / 1.5, hi * 1.5)
+    };
+    let curve = Curve {
+        label: "fitted".into(),
+        colour: FITTED,
+        frequency_hz: f.clone(),
+        modulus: fitted.modulus.clone(),
+        phase_deg: fitted.phase_deg.clone(),
+    };
+    let points = Points {
+        label: "measured".into(),
+        points: pts
+            .iter()
+            .map(|p| (p.frequency_hz, p.modulus, p.phase_deg, p.sd))
+            .collect(),
+    };
+    html += &plot::svg(&Chart {
+        title: &format!("{}: {}", set.measured.path.display(), set.quantity.name()),
+        damping: "the model's own dampers",
+        modulus: &format!("|{}| ({unit})", set.quantity.name()),
+        curves: &[curve],
+        measured: &[points],
+        frequency_hz,
+    })?;
     let relative: Vec<f64> = (0..pts.len())
         .map(|i| 100.0 * (fitted.modulus[i] - measured[i]) / measured[i].max(1e-300))
         .collect();
-    html += &chart(
-        "residual",
-        "fitted - measured (% of measured)",
-        false,
-        &[("modulus", FITTED, true, zip(&relative))],
-    )?;
+    html += &residual_chart(&zip(&relative))?;
     Ok(html)
 }
 

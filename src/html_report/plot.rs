@@ -54,6 +54,8 @@ pub struct Chart<'a> {
     pub curves: &'a [Curve],
     /// The measured points.
     pub measured: &'a [Points],
+    /// The frequency axis's ends, Hz (the report's: [`F_MIN`], [`F_MAX`]).
+    pub frequency_hz: (f64, f64),
 }
 
 /// The chart as an SVG document.
@@ -170,10 +172,10 @@ fn phase_range(phases: &[Vec<f64>], chart: &Chart) -> (f64, f64) {
     }
 }
 
-/// The frequency axis: logarithmic, with its ticks.
-fn frequency_axis() -> WithKeyPoints<LogCoord<f64>> {
-    let (labelled, light) = log_ticks(F_MIN, F_MAX);
-    (F_MIN..F_MAX)
+/// The frequency axis from `lo` to `hi` Hz: logarithmic, with its ticks.
+fn frequency_axis((lo, hi): (f64, f64)) -> WithKeyPoints<LogCoord<f64>> {
+    let (labelled, light) = log_ticks(lo, hi);
+    (lo..hi)
         .log_scale()
         .with_key_points(labelled)
         .with_light_points(light)
@@ -212,7 +214,7 @@ where
         .x_label_area_size(36)
         .y_label_area_size(70)
         .build_cartesian_2d(
-            frequency_axis(),
+            frequency_axis(chart.frequency_hz),
             (y_min..y_max)
                 .log_scale()
                 .with_key_points(labelled)
@@ -284,7 +286,7 @@ where
         .margin_bottom(8)
         .x_label_area_size(44)
         .y_label_area_size(70)
-        .build_cartesian_2d(frequency_axis(), y)?;
+        .build_cartesian_2d(frequency_axis(chart.frequency_hz), y)?;
     c.configure_mesh()
         .x_desc("frequency (Hz)")
         .y_desc("phase (degrees)")

@@ -122,6 +122,7 @@ fn transmissibility_figure(
             modulus: &format!("transmissibility |{output} / support_z|"),
             curves: &r.transmissibility,
             measured: &measured.transmissibility,
+            frequency_hz: (F_MIN, F_MAX),
         })?);
     }
     let labels: Vec<&str> = r
@@ -177,6 +178,7 @@ fn apparent_mass_figure(
         modulus: "apparent mass |F / a| (kg)",
         curves: &r.apparent_mass,
         measured: &measured.apparent_mass,
+        frequency_hz: (F_MIN, F_MAX),
     })?);
     let low: Vec<String> = r
         .apparent_mass
