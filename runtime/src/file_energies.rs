@@ -5,8 +5,9 @@
 use humanvib_core::{Energies, State};
 use humanvib_engine::eval::{Val, eval, eval_all, eval_constants};
 use humanvib_engine::model::Model;
-use humanvib_engine::tape::{NodeId, Tape};
+use humanvib_engine::tape::{NodeId, Op, Tape};
 use num_dual::DualNum;
+use std::sync::Arc;
 
 /// Roots and the nodes they need.
 #[derive(Clone, Debug)]
@@ -25,7 +26,8 @@ impl Roots {
 /// A compiled model's energies with its written parameter values.
 #[derive(Clone, Debug)]
 pub(crate) struct FileEnergies {
-    tape: Tape,
+    /// Shared: the same energies at other parameter values copy no graph.
+    tape: Arc<Tape>,
     params: Vec<f64>,
     kinetic: Roots,
     dissipation: Roots,
@@ -65,7 +67,7 @@ impl FileEnergies {
             constants: m.springs.iter().map(|e| e.constant).collect(),
             constant_roots: Roots::new(tape, m.springs.iter().map(|e| e.constant).collect()),
             outputs: Roots::new(tape, m.outputs.iter().map(|o| o.node).collect()),
-            tape: m.tape.clone(),
+            tape: Arc::new(m.tape.clone()),
         }
     }
 
@@ -80,6 +82,15 @@ impl FileEnergies {
                     .map_or(D::from(0.0), Val::into_dual)
             })
             .collect()
+    }
+
+    /// Whether the potential (gravity's and the springs') reads parameter `j`: where it
+    /// does not, the equilibrium does not move with it.
+    pub(crate) fn potential_uses(&self, j: usize) -> bool {
+        let parts = [&self.gravity, &self.stretches, &self.constant_roots];
+        self.tape.ops().iter().enumerate().any(|(i, op)| {
+            matches!(op, Op::Param(k) if *k as usize == j) && parts.iter().any(|r| r.need[i])
+        })
     }
 
     /// The written parameter values, SI.

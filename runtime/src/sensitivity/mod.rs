@@ -157,7 +157,8 @@ impl Linearized {
         let mut derivatives = Vec::with_capacity(params.len());
         let mut moves = Vec::with_capacity(params.len());
         for &j in params {
-            let dq = if info.settle {
+            // A parameter the potential does not read does not move the equilibrium.
+            let dq = if info.settle && e.potential_uses(j) {
                 let first = matrices::directional(&e, j, sizes, &q0, &zero, true);
                 let lu = first.stiffness.lu();
                 let dq = lu

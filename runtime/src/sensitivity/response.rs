@@ -34,14 +34,14 @@ impl ResponseSensitivity {
 
     /// `d|v| / dp_j` (one row per frequency, one column per parameter).
     pub fn modulus_derivatives(&self) -> DMatrix<f64> {
-        DMatrix::from_fn(
-            self.derivatives.nrows(),
-            self.derivatives.ncols(),
-            |i, j| {
-                let v = self.values[i];
-                (v.conj() * self.derivatives[(i, j)]).re / v.norm()
-            },
-        )
+        let mut d = DMatrix::zeros(self.derivatives.nrows(), self.derivatives.ncols());
+        for (i, v) in self.values.iter().enumerate() {
+            let u = v.conj() / v.norm();
+            for j in 0..d.ncols() {
+                d[(i, j)] = (u * self.derivatives[(i, j)]).re;
+            }
+        }
+        d
     }
 
     /// `d arg v / dp_j` in degrees per SI unit of the parameter.
@@ -120,14 +120,26 @@ impl<'a> Parts<'a> {
         }
     }
 
-    /// `l·Q + h` at `omega`, `Q` given by its entries.
-    fn value_of(&self, q: impl Iterator<Item = C>, omega: f64) -> C {
+    /// `l·Q + h` at `omega`, `Q` given by its entries and `forcing` this set's forcing at
+    /// `omega` (the supports' force reads it).
+    fn value_with<'c>(
+        &self,
+        q: impl Iterator<Item = C>,
+        forcing: impl Iterator<Item = &'c C>,
+        omega: f64,
+    ) -> C {
         let mut v = C::new(self.h[0] - omega * omega * self.h[2], omega * self.h[1]);
-        for (i, qi) in q.enumerate() {
-            v += match &self.row {
-                Some(row) => qi * row[i],
-                None => qi * self.forcing(i, omega),
-            };
+        match &self.row {
+            Some(row) => {
+                for (qi, r) in q.zip(row.iter()) {
+                    v += qi * r;
+                }
+            }
+            None => {
+                for (qi, f) in q.zip(forcing) {
+                    v += qi * f;
+                }
+            }
         }
         v
     }
@@ -158,6 +170,9 @@ impl Sweep<'_, '_> {
         let mut z = OMatrix::<C, D, D>::zeros_generic(n, n);
         let mut q = OVector::<C, D>::zeros_generic(n, U1);
         let mut dq = OMatrix::<C, D, Dyn>::zeros_generic(n, Dyn(p));
+        // The forcing and its derivatives at the frequency, each computed once.
+        let mut forcing = OVector::<C, D>::zeros_generic(n, U1);
+        let mut d_forcing = OMatrix::<C, D, Dyn>::zeros_generic(n, Dyn(p));
         let n = n.value();
         for (i, &f) in frequencies_hz.iter().enumerate() {
             if !(f > 0.0 && f.is_finite()) {
@@ -176,12 +191,13 @@ impl Sweep<'_, '_> {
             base.z_into(omega, &mut z);
             let lu = z.clone().lu();
             for k in 0..n {
-                q[k] = -base.forcing(k, omega);
+                forcing[k] = base.forcing(k, omega);
+                q[k] = -forcing[k];
             }
             if !lu.solve_mut(&mut q) {
                 return Err(singular().into());
             }
-            let v = base.value_of(q.iter().copied(), omega) / scale;
+            let v = base.value_with(q.iter().copied(), forcing.iter(), omega) / scale;
             if !(v.re.is_finite() && v.im.is_finite()) {
                 return Err(singular().into());
             }
@@ -190,7 +206,8 @@ impl Sweep<'_, '_> {
             for (j, d) in self.along.iter().enumerate() {
                 let dm = d.m;
                 for r in 0..n {
-                    let mut x = -d.forcing(r, omega);
+                    d_forcing[(r, j)] = d.forcing(r, omega);
+                    let mut x = -d_forcing[(r, j)];
                     for c in 0..n {
                         let dz = C::new(
                             dm.stiffness[(r, c)] - omega * omega * dm.mass[(r, c)],
@@ -207,8 +224,8 @@ impl Sweep<'_, '_> {
             // dv = dl·Q + l·dQ + dh: `d.value(q)` is dl·Q + dh, `base.value(dq)` is l·dQ + h.
             let h = C::new(base.h[0] - omega * omega * base.h[2], omega * base.h[1]);
             for (j, d) in self.along.iter().enumerate() {
-                let dv = d.value_of(q.iter().copied(), omega)
-                    + base.value_of(dq.column(j).iter().copied(), omega)
+                let dv = d.value_with(q.iter().copied(), d_forcing.column(j).iter(), omega)
+                    + base.value_with(dq.column(j).iter().copied(), forcing.iter(), omega)
                     - h;
                 derivatives[(i, j)] = dv / scale;
             }
