@@ -191,6 +191,10 @@ fn user_mistakes_exit_2_naming_the_problem_and_write_nothing() {
             "no parameter `kx`",
         ),
         (vec!["--data", "bad.csv", "--free", "k1"], "bad.csv:3:3"),
+        (
+            vec!["--data", "seated-am.csv", "--free", "k1", "--input", "seat"],
+            "--input names `seat` twice",
+        ),
         (vec!["--data", "empty.csv", "--free", "k1"], "no header"),
         (vec!["--data", "missing.csv", "--free", "k1"], "missing.csv"),
         (

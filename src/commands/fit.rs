@@ -150,6 +150,13 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
             args.quantity.len()
         )));
     }
+    if let Some(i) = (1..args.input.len()).find(|&i| args.input[..i].contains(&args.input[i])) {
+        return Err(CliError::Usage(format!(
+            "--input names `{}` twice: the supports moving are one excitation for every data \
+             set, given once (e.g. `--input seat` or `--input seat,floor`)",
+            args.input[i]
+        )));
+    }
     let input = excitation(&model, &args.input, args.axis)?;
     let quantities: Vec<QuantityArg> = (0..args.data.len())
         .map(|i| args.quantity[i.min(args.quantity.len() - 1)])
