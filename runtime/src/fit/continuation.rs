@@ -20,8 +20,9 @@ const RATIO: f64 = 1.1;
 /// next.
 const CLOSE_ENOUGH: f64 = 1e-4;
 
-/// The upper frequencies of the bands below the full one: from the highest measured
-/// frequency down by [`RATIO`] each, while the band keeps more than its lowest frequency.
+/// The upper frequencies of the bands below the full one, lowest first: the highest
+/// measured frequency divided by [`RATIO`] once, twice, ..., while above [`RATIO`] times
+/// the lowest measured frequency.
 pub(super) fn cuts(data: &[DataSet]) -> Vec<f64> {
     let f = data
         .iter()
