@@ -5,9 +5,8 @@
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-use common::{humanvib, json, strings};
+use common::{humanvib, humanvib_in, json, strings};
 
 const DOC: &str = include_str!("../docs/calibration.md");
 
@@ -45,11 +44,7 @@ fn the_tutorials_commands_run_as_written() {
     let commands = tutorial_commands();
     assert!(commands.len() >= 5, "{commands:?}");
     for args in &commands {
-        let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
-            .args(args)
-            .current_dir(&dir)
-            .output()
-            .unwrap();
+        let o = humanvib_in(&dir, args);
         assert!(
             o.status.success(),
             "humanvib {}: {}",
@@ -155,13 +150,7 @@ const RESONANT: &str = "pub model R { parameters { m = 1 kg; k = 39.478417604357
 #[test]
 fn user_mistakes_exit_2_naming_the_problem_and_write_nothing() {
     let dir = tutorial_dir("mistakes");
-    let run = |args: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_humanvib"))
-            .args(args)
-            .current_dir(&dir)
-            .output()
-            .unwrap()
-    };
+    let run = |args: &[&str]| humanvib_in(&dir, args);
     std::fs::write(dir.join("bad.csv"), "frequency_hz,modulus_kg\n1,2\n2,x\n").unwrap();
     std::fs::write(dir.join("empty.csv"), "# nothing\n").unwrap();
     let mut one = std::fs::read_to_string(dir.join("seated-am.csv")).unwrap();
@@ -285,8 +274,9 @@ fn parameters_acting_only_as_a_product_are_named_not_fitted() {
         )
         .replace("m0 = 8 kg;", "m0 = 8 kg; kb = 100 %;");
     std::fs::write(dir.join("p.hvm"), text).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
-        .args([
+    let o = humanvib_in(
+        &dir,
+        [
             "fit",
             "p.hvm",
             "--data",
@@ -299,10 +289,8 @@ fn parameters_acting_only_as_a_product_are_named_not_fitted() {
             "k1,kb,c1",
             "--out",
             "out.hvm",
-        ])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+        ],
+    );
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("`k1`, `kb` act only together"), "{err}");
@@ -313,8 +301,9 @@ fn parameters_acting_only_as_a_product_are_named_not_fitted() {
 #[test]
 fn the_fitted_model_file_reads_back_with_the_fitted_values() {
     let dir = tutorial_dir("readback");
-    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
-        .args([
+    let o = humanvib_in(
+        &dir,
+        [
             "fit",
             "seated-2dof.hvm",
             "--data",
@@ -328,10 +317,8 @@ fn the_fitted_model_file_reads_back_with_the_fitted_values() {
             "--json",
             "--out",
             "f.hvm",
-        ])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+        ],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let k1 = v["params"][0]["value"].as_f64().unwrap();
@@ -455,8 +442,9 @@ fn the_undamped_9dof_model_comes_back_from_its_own_frf_csv_files() {
 #[test]
 fn the_tutorials_pictures_are_the_fit_reports() {
     let dir = tutorial_dir("pictures");
-    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
-        .args([
+    let o = humanvib_in(
+        &dir,
+        [
             "fit",
             "seated-2dof.hvm",
             "--data",
@@ -470,10 +458,8 @@ fn the_tutorials_pictures_are_the_fit_reports() {
             "--report",
             "rep",
             "-q",
-        ])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+        ],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let html = std::fs::read_to_string(dir.join("rep/fit.html")).unwrap();
     let svgs: Vec<&str> = html

@@ -36,6 +36,8 @@ pub(crate) struct FileEnergies {
     constants: Vec<NodeId>,
     constant_roots: Roots,
     outputs: Roots,
+    /// Per parameter, whether the potential reads it ([`FileEnergies::potential_uses`]).
+    potential_reads: Vec<bool>,
 }
 
 /// The roots of one energy function, for [`FileEnergies::all_dual`].
@@ -58,15 +60,29 @@ pub(crate) enum Part {
 impl FileEnergies {
     pub(crate) fn new(m: &Model) -> FileEnergies {
         let tape = &m.tape;
+        let gravity = Roots::new(tape, vec![m.gravity_potential]);
+        let stretches = Roots::new(tape, m.springs.iter().map(|e| e.stretch).collect());
+        let constant_roots = Roots::new(tape, m.springs.iter().map(|e| e.constant).collect());
+        let mut potential_reads = vec![false; m.params.len()];
+        for (i, op) in tape.ops().iter().enumerate() {
+            if let Op::Param(k) = op
+                && [&gravity, &stretches, &constant_roots]
+                    .iter()
+                    .any(|r| r.need[i])
+            {
+                potential_reads[*k as usize] = true;
+            }
+        }
         FileEnergies {
             params: m.params.iter().map(|p| p.si).collect(),
             kinetic: Roots::new(tape, vec![m.kinetic]),
             dissipation: Roots::new(tape, vec![m.dissipation]),
-            gravity: Roots::new(tape, vec![m.gravity_potential]),
-            stretches: Roots::new(tape, m.springs.iter().map(|e| e.stretch).collect()),
+            gravity,
+            stretches,
             constants: m.springs.iter().map(|e| e.constant).collect(),
-            constant_roots: Roots::new(tape, m.springs.iter().map(|e| e.constant).collect()),
+            constant_roots,
             outputs: Roots::new(tape, m.outputs.iter().map(|o| o.node).collect()),
+            potential_reads,
             tape: Arc::new(m.tape.clone()),
         }
     }
@@ -87,10 +103,7 @@ impl FileEnergies {
     /// Whether the potential (gravity's and the springs') reads parameter `j`: where it
     /// does not, the equilibrium does not move with it.
     pub(crate) fn potential_uses(&self, j: usize) -> bool {
-        let parts = [&self.gravity, &self.stretches, &self.constant_roots];
-        self.tape.ops().iter().enumerate().any(|(i, op)| {
-            matches!(op, Op::Param(k) if *k as usize == j) && parts.iter().any(|r| r.need[i])
-        })
+        self.potential_reads[j]
     }
 
     /// The written parameter values, SI.

@@ -10,16 +10,20 @@ use crate::error::CliError;
 
 const FITTED: RGBColor = RGBColor(0x1f, 0x5f, 0xa8);
 
-/// The residuals over a logarithmic frequency axis, as points, as SVG.
-fn residual_chart(points: &[(f64, f64)]) -> Result<String, String> {
-    let (x0, x1) = points.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| {
-        (a.min(p.0), b.max(p.0))
-    });
-    let (x0, x1) = if x1 > x0 {
-        (x0, x1)
+/// The frequency axis's ends for data at `f` Hz (widened around a single frequency).
+fn frequency_span(f: &[f64]) -> (f64, f64) {
+    let lo = f.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = f.iter().copied().fold(0.0, f64::max);
+    if hi > lo {
+        (lo, hi)
     } else {
-        (x0 / 1.5, x1 * 1.5)
-    };
+        (lo / 1.5, hi * 1.5)
+    }
+}
+
+/// The residuals `points` (Hz, %) over the logarithmic frequency axis `(x0, x1)`, as
+/// points, as SVG.
+fn residual_chart((x0, x1): (f64, f64), points: &[(f64, f64)]) -> Result<String, String> {
     let (y0, y1) = points
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
@@ -77,13 +81,7 @@ fn set_section(set: &DataSet, fitted: &humanvib::fit::SetResidual) -> Result<Str
         escape(set.quantity.name())
     );
     // Modulus and phase as the report draws responses, over the data's frequencies.
-    let lo = f.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = f.iter().copied().fold(0.0, f64::max);
-    let frequency_hz = if hi > lo {
-        (lo, hi)
-    } else {
-        (lo / 1.5, hi * 1.5)
-    };
+    let frequency_hz = frequency_span(&f);
     let curve = Curve {
         label: "fitted".into(),
         colour: FITTED,
@@ -109,7 +107,7 @@ fn set_section(set: &DataSet, fitted: &humanvib::fit::SetResidual) -> Result<Str
     let relative: Vec<f64> = (0..pts.len())
         .map(|i| 100.0 * (fitted.modulus[i] - measured[i]) / measured[i].max(1e-300))
         .collect();
-    html += &residual_chart(&zip(&relative))?;
+    html += &residual_chart(frequency_hz, &zip(&relative))?;
     Ok(html)
 }
 

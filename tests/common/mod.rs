@@ -1,5 +1,7 @@
 //! Helpers shared by the command-line tests: run the binary, check it succeeded, read JSON.
 
+use std::ffi::OsStr;
+use std::path::Path;
 use std::process::{Command, Output};
 
 use serde_json::Value;
@@ -8,6 +10,16 @@ use serde_json::Value;
 pub fn humanvib(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_humanvib"))
         .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// Runs `humanvib` with `args` in the directory `dir`.
+#[allow(dead_code)] // each test binary compiles this module; not all of them run in a directory
+pub fn humanvib_in<S: AsRef<OsStr>>(dir: &Path, args: impl IntoIterator<Item = S>) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(args)
+        .current_dir(dir)
         .output()
         .expect("the binary runs")
 }

@@ -10,7 +10,7 @@
 //! measured one, and so on up.
 
 use super::lm::{self, Tolerances};
-use super::{Band, DataSet, Problem};
+use super::{DataSet, FitOptions, Problem, residual_count};
 use nalgebra::DVector;
 
 /// The ratio between the upper frequencies of consecutive bands.
@@ -38,49 +38,34 @@ pub(super) fn cuts(data: &[DataSet]) -> Vec<f64> {
     cuts
 }
 
-/// Fits the bands below `cuts` in turn from `x0`, each to [`CLOSE_ENOUGH`] or a few
-/// iterations, and returns where the last ended, the iterations and the evaluations.
+/// Fits `fit`'s data below `cuts` in turn from `x0`, each band to [`CLOSE_ENOUGH`] or a
+/// few iterations, and returns where the last ended, the iterations and the evaluations.
 pub(super) fn approach(
-    band: &Band,
+    fit: &Problem,
+    options: &FitOptions,
     cuts: &[f64],
-    data: &[DataSet],
     x0: DVector<f64>,
 ) -> (DVector<f64>, usize, usize) {
     let tolerances = Tolerances {
         cost: 1e-10,
         step: 1e-8,
         max_iterations: 20,
-        ..band.options.tolerances
+        ..options.tolerances
     };
     let (mut x, mut iterations, mut evaluations) = (x0, 0, 0);
     for &cut in cuts {
-        let points = below(data, cut);
-        let mut stage = Problem::new(
-            band.model,
-            band.start,
-            band.free,
-            band.maps,
-            &points,
-            band.options.phase_weight,
-        );
+        let points = below(fit.data, cut);
+        let mut band = fit.on(&points);
         let enough = 0.5 * CLOSE_ENOUGH.powi(2) * residual_count(&points) as f64;
-        let kind = band.options.jacobian;
-        if let Some(out) =
-            lm::minimize_to(x.clone(), tolerances, enough, &mut |x| stage.at(x, kind))
+        let kind = options.jacobian;
+        if let Some(out) = lm::minimize_to(x.clone(), tolerances, enough, &mut |x| band.at(x, kind))
         {
             x = out.x;
             iterations += out.iterations;
         }
-        evaluations += stage.evaluations;
+        evaluations += band.evaluations;
     }
     (x, iterations, evaluations)
-}
-
-/// The number of residuals of `data`: one per point, two with a phase.
-pub(super) fn residual_count(data: &[DataSet]) -> usize {
-    data.iter()
-        .map(|s| s.measured.points.len() * if s.measured.has_phase() { 2 } else { 1 })
-        .sum()
 }
 
 /// The data's points at or below `cut` Hz (data sets left with none are dropped).

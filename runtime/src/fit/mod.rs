@@ -300,13 +300,11 @@ fn weights(set: &MeasuredSet, phase_weight: f64) -> Weights {
     w
 }
 
-/// What every band of a frequency continuation shares with the fit.
-struct Band<'a> {
-    model: &'a FileModel,
-    start: &'a [f64],
-    free: &'a [usize],
-    maps: &'a [Map],
-    options: &'a FitOptions,
+/// The number of residuals of `data`: one per point, two with a phase.
+fn residual_count(data: &[DataSet]) -> usize {
+    data.iter()
+        .map(|s| s.measured.points.len() * if s.measured.has_phase() { 2 } else { 1 })
+        .sum()
 }
 
 /// The model and data of a fit, evaluated at the optimizer's variables.
@@ -316,6 +314,7 @@ struct Problem<'a> {
     free: Vec<usize>,
     maps: Vec<Map>,
     data: &'a [DataSet],
+    phase_weight: f64,
     weights: Vec<Weights>,
     evaluations: usize,
     /// The last exact evaluation: the optimizer's first point is the start, checked
@@ -340,6 +339,7 @@ impl<'a> Problem<'a> {
             free: free.to_vec(),
             maps: maps.to_vec(),
             data,
+            phase_weight,
             weights: data
                 .iter()
                 .map(|d| weights(&d.measured, phase_weight))
@@ -348,6 +348,22 @@ impl<'a> Problem<'a> {
             last: None,
             start: None,
         }
+    }
+
+    /// The same fit on other data (a band of the frequency continuation), from the same
+    /// values.
+    fn on<'b>(&self, data: &'b [DataSet]) -> Problem<'b>
+    where
+        'a: 'b,
+    {
+        Problem::new(
+            self.model,
+            &self.values,
+            &self.free,
+            &self.maps,
+            data,
+            self.phase_weight,
+        )
     }
 
     fn params(&self, x: &DVector<f64>) -> Vec<f64> {
@@ -382,11 +398,7 @@ impl<'a> Problem<'a> {
             Vec::new()
         };
         let lin = Linearized::new(self.model, values, &params)?;
-        let rows: usize = self
-            .data
-            .iter()
-            .map(|d| continuation::residual_count(std::slice::from_ref(d)))
-            .sum();
+        let rows = residual_count(self.data);
         let mut r = DVector::zeros(rows);
         let mut j = DMatrix::zeros(rows, params.len());
         let mut row = 0;
@@ -529,14 +541,7 @@ pub fn fit_from<S: AsRef<str>>(
     let cuts = continuation::cuts(data);
     if options.continuation && rms(&r) > MATCHED && !cuts.is_empty() {
         direct_rms = Some(rms(&r));
-        let band = Band {
-            model,
-            start,
-            free: &free_idx,
-            maps: &maps,
-            options,
-        };
-        let (x, stage_iterations, evaluated) = continuation::approach(&band, &cuts, data, x0);
+        let (x, stage_iterations, evaluated) = continuation::approach(&problem, options, &cuts, x0);
         stage_evaluations = evaluated;
         if let Some(out) = lm::minimize(x, options.tolerances, &mut |x| problem.at(x, kind)) {
             let v = problem.params(&out.x);
