@@ -12,7 +12,9 @@
 //! * a mode shape: the full modal expansion (exact, since every mode is kept),
 //!   `dφᵢ = Σ_{j≠i} φⱼ φⱼᵀ (dK - λᵢ dM) φᵢ / (λᵢ - λⱼ) - ½ (φᵢᵀ dM φᵢ) φᵢ`;
 //! * a frequency response `v = l·Q + h` with `Z Q = R`: `dQ = Z⁻¹ (dR - dZ Q)` and
-//!   `dv = dl·Q + l·dQ + dh`; its modulus `d|v| = Re(v̄ dv) / |v|` and phase
+//!   `dv = dl·Q + l·dQ + dh`, where `l·dQ = aᵀ (dR - dZ Q)` with the adjoint `Zᵀ a = l`
+//!   (one solve per frequency, however many parameters; then each parameter costs only
+//!   its matrices' nonzero entries); its modulus `d|v| = Re(v̄ dv) / |v|` and phase
 //!   `d arg v = Im(dv / v)`.
 //!
 //! The models are model files ([`FileModel`]); a built-in model is the model file it is

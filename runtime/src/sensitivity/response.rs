@@ -4,9 +4,7 @@ use super::{Linearized, SensitivityError};
 use crate::Matrices;
 use crate::response::{Excitation, ItemKind, Quantity, ResponseError, phase_degrees};
 use nalgebra::allocator::Allocator;
-use nalgebra::{
-    Complex, Const, DMatrix, DVector, DefaultAllocator, Dim, DimMin, Dyn, OMatrix, OVector, U1,
-};
+use nalgebra::{Complex, Const, DMatrix, DVector, DefaultAllocator, DimMin, Dyn, OMatrix, U2};
 
 type C = Complex<f64>;
 
@@ -54,9 +52,8 @@ impl ResponseSensitivity {
     }
 }
 
-/// What a response is made of, independent of the frequency, for one set of matrices (the
-/// system's or their derivatives along a parameter): `Z(ω) = K - ω² M + iω C`, the forcing
-/// `R = -(ke + iω ce - ω² me)`, and the value `v = l(ω)·Q + h(ω)`.
+/// What a response is made of, independent of the frequency: `Z(ω) = K - ω² M + iω C`,
+/// the forcing `F = ke + iω ce - ω² me` (`Z Q = -F`), and the value `v = l(ω)·Q + h(ω)`.
 struct Parts<'a> {
     m: &'a Matrices,
     /// `Ku e`, `Cu e`, `Mu e`.
@@ -64,7 +61,7 @@ struct Parts<'a> {
     ce: DVector<f64>,
     me: DVector<f64>,
     /// The output row `Yq` (transmissibility), or `None` for the supports' force, whose
-    /// `l` is the forcing's negative.
+    /// `l` is the forcing `F`.
     row: Option<DVector<f64>>,
     /// `h = h0 + iω h1 - ω² h2`.
     h: [f64; 3],
@@ -99,81 +96,120 @@ impl<'a> Parts<'a> {
         }
     }
 
-    /// The forcing's entry `ke + iω ce - ω² me` at `i` (`R = -` this).
+    /// `F` at `i`.
     fn forcing(&self, i: usize, omega: f64) -> C {
         C::new(self.ke[i] - omega * omega * self.me[i], omega * self.ce[i])
     }
 
-    /// `Z` at `omega`, into `z`.
-    fn z_into<D: Dim>(&self, omega: f64, z: &mut OMatrix<C, D, D>)
-    where
-        DefaultAllocator: Allocator<D, D>,
-    {
+    /// `h` at `omega`.
+    fn h_at(&self, omega: f64) -> C {
+        C::new(self.h[0] - omega * omega * self.h[2], omega * self.h[1])
+    }
+
+    /// Whether `Z` is symmetric at every frequency (M, K and C are), so that `Zᵀ a = l` is
+    /// solved with `Z`'s own factors.
+    fn symmetric(&self) -> bool {
         let m = self.m;
-        for c in 0..z.ncols() {
-            for r in 0..z.nrows() {
-                z[(r, c)] = C::new(
-                    m.stiffness[(r, c)] - omega * omega * m.mass[(r, c)],
-                    omega * m.damping[(r, c)],
-                );
+        [&m.stiffness, &m.mass, &m.damping]
+            .iter()
+            .all(|x| **x == x.transpose())
+    }
+}
+
+/// One parameter's derivatives of a response's [`Parts`], as their nonzero entries: a
+/// spring or a damper touches a few entries of one matrix.
+struct Along {
+    /// `(r, c, dK, dM, dC)` where any is not zero.
+    z: Vec<(usize, usize, f64, f64, f64)>,
+    /// `(r, dke, dce, dme)` where any is not zero.
+    forcing: Vec<(usize, f64, f64, f64)>,
+    /// `(r, dYq)` where it is not zero (none for the supports' force).
+    row: Vec<(usize, f64)>,
+    /// `dh`.
+    h: [f64; 3],
+}
+
+impl Along {
+    fn new(d: &Parts<'_>) -> Along {
+        let m = d.m;
+        let n = m.stiffness.nrows();
+        let mut z = Vec::new();
+        for c in 0..n {
+            for r in 0..n {
+                let e = (m.stiffness[(r, c)], m.mass[(r, c)], m.damping[(r, c)]);
+                if e != (0.0, 0.0, 0.0) {
+                    z.push((r, c, e.0, e.1, e.2));
+                }
             }
+        }
+        let forcing = (0..n)
+            .filter(|&r| (d.ke[r], d.ce[r], d.me[r]) != (0.0, 0.0, 0.0))
+            .map(|r| (r, d.ke[r], d.ce[r], d.me[r]))
+            .collect();
+        let row = d.row.as_ref().map_or_else(Vec::new, |row| {
+            row.iter()
+                .enumerate()
+                .filter(|(_, x)| **x != 0.0)
+                .map(|(r, &x)| (r, x))
+                .collect()
+        });
+        Along {
+            z,
+            forcing,
+            row,
+            h: d.h,
         }
     }
 
-    /// `l·Q + h` at `omega`, `Q` given by its entries and `forcing` this set's forcing at
-    /// `omega` (the supports' force reads it).
-    fn value_with<'c>(
-        &self,
-        q: impl Iterator<Item = C>,
-        forcing: impl Iterator<Item = &'c C>,
-        omega: f64,
-    ) -> C {
-        let mut v = C::new(self.h[0] - omega * omega * self.h[2], omega * self.h[1]);
-        match &self.row {
-            Some(row) => {
-                for (qi, r) in q.zip(row.iter()) {
-                    v += qi * r;
-                }
-            }
-            None => {
-                for (qi, f) in q.zip(forcing) {
-                    v += qi * f;
-                }
-            }
+    /// `dv` (before the quantity's scale) at `omega`, from the solution `q` of `Z Q = -F`
+    /// and the adjoint `a` of `Zᵀ a = l`: `dv = dl·Q - aᵀ (dF + dZ Q) + dh`, where the
+    /// supports' force has `dl = dF`.
+    fn dv(&self, omega: f64, q: &[C], a: &[C], support: bool) -> C {
+        let w2 = omega * omega;
+        let mut dv = C::new(self.h[0] - w2 * self.h[2], omega * self.h[1]);
+        for &(r, c, k, m, d) in &self.z {
+            dv -= a[r] * q[c] * C::new(k - w2 * m, omega * d);
         }
-        v
+        for &(r, k, d, m) in &self.forcing {
+            let df = C::new(k - w2 * m, omega * d);
+            dv += df * if support { q[r] - a[r] } else { -a[r] };
+        }
+        for &(r, y) in &self.row {
+            dv += q[r] * y;
+        }
+        dv
     }
 }
 
 /// The response and its derivatives over the frequencies.
 struct Sweep<'a, 'b> {
     base: &'a Parts<'b>,
-    along: &'a [Parts<'b>],
+    along: &'a [Along],
     /// `None` for a transmissibility, `Some(true)` for an apparent mass (the force over
     /// `-ω²`), `Some(false)` for an impedance (over `iω`).
     per: Option<bool>,
 }
 
 impl Sweep<'_, '_> {
-    /// At every frequency, with `n` (the system's size) as `D`.
+    /// At every frequency, with `n` (the system's size) as `D`. Per frequency, `Z` is
+    /// factored once and solved for `Q` and for the adjoint `a` (`Zᵀ a = l`), so that each
+    /// parameter's derivative `l·dQ = -aᵀ (dF + dZ Q)` costs no solve, only the entries
+    /// its matrices have.
     fn run<D: DimMin<D, Output = D>>(
         &self,
         n: D,
         frequencies_hz: &[f64],
     ) -> Result<(Vec<C>, DMatrix<C>), SensitivityError>
     where
-        DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<D, Dyn>,
+        DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<D, U2>,
     {
         let (base, p) = (self.base, self.along.len());
+        let support = base.row.is_none();
+        let symmetric = base.symmetric();
         let mut values = Vec::with_capacity(frequencies_hz.len());
         let mut derivatives = DMatrix::zeros(frequencies_hz.len(), p);
-        let mut z = OMatrix::<C, D, D>::zeros_generic(n, n);
-        let mut q = OVector::<C, D>::zeros_generic(n, U1);
-        let mut dq = OMatrix::<C, D, Dyn>::zeros_generic(n, Dyn(p));
-        // The forcing and its derivatives at the frequency, each computed once.
-        let mut forcing = OVector::<C, D>::zeros_generic(n, U1);
-        let mut d_forcing = OMatrix::<C, D, Dyn>::zeros_generic(n, Dyn(p));
-        let n = n.value();
+        let (mut q, mut a) = (vec![C::default(); n.value()], vec![C::default(); n.value()]);
+        let m = base.m;
         for (i, &f) in frequencies_hz.iter().enumerate() {
             if !(f > 0.0 && f.is_finite()) {
                 return Err(ResponseError::InvalidGrid {
@@ -182,52 +218,57 @@ impl Sweep<'_, '_> {
                 .into());
             }
             let omega = std::f64::consts::TAU * f;
-            let scale = match self.per {
+            let w2 = omega * omega;
+            let inverse_scale = match self.per {
                 None => C::new(1.0, 0.0),
-                Some(true) => C::new(-omega * omega, 0.0),
-                Some(false) => C::new(0.0, omega),
+                Some(true) => C::new(-1.0 / w2, 0.0),
+                Some(false) => C::new(0.0, -1.0 / omega),
             };
             let singular = || ResponseError::Singular { frequency_hz: f };
-            base.z_into(omega, &mut z);
-            let lu = z.clone().lu();
-            for k in 0..n {
-                forcing[k] = base.forcing(k, omega);
-                q[k] = -forcing[k];
-            }
-            if !lu.solve_mut(&mut q) {
+            let z = OMatrix::<C, D, D>::from_fn_generic(n, n, |r, c| {
+                C::new(
+                    m.stiffness[(r, c)] - w2 * m.mass[(r, c)],
+                    omega * m.damping[(r, c)],
+                )
+            });
+            // Columns: -F, then l.
+            let mut rhs = OMatrix::<C, D, U2>::from_fn_generic(n, U2, |r, c| {
+                let f = base.forcing(r, omega);
+                match (c, &base.row) {
+                    (0, _) => -f,
+                    (_, Some(row)) => C::new(row[r], 0.0),
+                    (_, None) => f,
+                }
+            });
+            let solved = if symmetric {
+                z.lu().solve_mut(&mut rhs)
+            } else {
+                let mut l = rhs.column(1).into_owned();
+                let mut q = rhs.column(0).into_owned();
+                let ok = z.transpose().lu().solve_mut(&mut l) && z.lu().solve_mut(&mut q);
+                rhs.set_column(0, &q);
+                rhs.set_column(1, &l);
+                ok
+            };
+            if !solved {
                 return Err(singular().into());
             }
-            let v = base.value_with(q.iter().copied(), forcing.iter(), omega) / scale;
+            let mut v = base.h_at(omega);
+            for r in 0..n.value() {
+                (q[r], a[r]) = (rhs[(r, 0)], rhs[(r, 1)]);
+                v += q[r]
+                    * match &base.row {
+                        Some(row) => C::new(row[r], 0.0),
+                        None => base.forcing(r, omega),
+                    };
+            }
+            let v = v * inverse_scale;
             if !(v.re.is_finite() && v.im.is_finite()) {
                 return Err(singular().into());
             }
             values.push(v);
-            // dQ = Z^-1 (dR - dZ Q), dR = -(dke + iω dce - ω² dme), all parameters at once.
             for (j, d) in self.along.iter().enumerate() {
-                let dm = d.m;
-                for r in 0..n {
-                    d_forcing[(r, j)] = d.forcing(r, omega);
-                    let mut x = -d_forcing[(r, j)];
-                    for c in 0..n {
-                        let dz = C::new(
-                            dm.stiffness[(r, c)] - omega * omega * dm.mass[(r, c)],
-                            omega * dm.damping[(r, c)],
-                        );
-                        x -= dz * q[c];
-                    }
-                    dq[(r, j)] = x;
-                }
-            }
-            if p > 0 && !lu.solve_mut(&mut dq) {
-                return Err(singular().into());
-            }
-            // dv = dl·Q + l·dQ + dh: `d.value(q)` is dl·Q + dh, `base.value(dq)` is l·dQ + h.
-            let h = C::new(base.h[0] - omega * omega * base.h[2], omega * base.h[1]);
-            for (j, d) in self.along.iter().enumerate() {
-                let dv = d.value_with(q.iter().copied(), d_forcing.column(j).iter(), omega)
-                    + base.value_with(dq.column(j).iter().copied(), forcing.iter(), omega)
-                    - h;
-                derivatives[(i, j)] = dv / scale;
+                derivatives[(i, j)] = d.dv(omega, &q, &a, support) * inverse_scale;
             }
         }
         Ok((values, derivatives))
@@ -271,10 +312,10 @@ pub fn response(
     };
     let e = DVector::from_column_slice(e.as_slice());
     let base = Parts::new(&s.matrices, &target, &e);
-    let along: Vec<Parts<'_>> = lin
+    let along: Vec<Along> = lin
         .derivatives
         .iter()
-        .map(|d| Parts::new(d, &target, &e))
+        .map(|d| Along::new(&Parts::new(d, &target, &e)))
         .collect();
     let n = s.dof();
     // Small systems on the stack: a Z and its LU per frequency allocate nothing.

@@ -181,3 +181,66 @@ fn responses_match_central_differences_in_modulus_and_phase() {
         }
     }
 }
+
+/// `m + h d`, every matrix.
+fn shifted(m: &Matrices, d: &Matrices, h: f64) -> Matrices {
+    let s = |a: &nalgebra::DMatrix<f64>, b: &nalgebra::DMatrix<f64>| a + b * h;
+    Matrices {
+        mass: s(&m.mass, &d.mass),
+        stiffness: s(&m.stiffness, &d.stiffness),
+        damping: s(&m.damping, &d.damping),
+        support_mass: s(&m.support_mass, &d.support_mass),
+        support_stiffness: s(&m.support_stiffness, &d.support_stiffness),
+        support_damping: s(&m.support_damping, &d.support_damping),
+        support_mass_uu: s(&m.support_mass_uu, &d.support_mass_uu),
+        support_stiffness_uu: s(&m.support_stiffness_uu, &d.support_stiffness_uu),
+        support_damping_uu: s(&m.support_damping_uu, &d.support_damping_uu),
+        output_coordinates: s(&m.output_coordinates, &d.output_coordinates),
+        output_supports: s(&m.output_supports, &d.output_supports),
+    }
+}
+
+/// The response's derivative is the derivative of the response of the matrices
+/// `M + p dM` (and so on) at p = 0, also when Z is not symmetric (a hand-made system),
+/// where the adjoint needs Z's transpose factored on its own.
+#[test]
+fn a_hand_made_unsymmetric_system_differentiates_too() {
+    let m = model(HANGING);
+    let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
+    let mut lin = Linearized::new(&m, &values, &[1, 2, 7]).unwrap();
+    lin.system.matrices.stiffness[(0, 1)] += 900.0;
+    lin.system.matrices.damping[(1, 0)] -= 7.0;
+    lin.derivatives[0].stiffness[(1, 0)] = 0.4;
+    lin.derivatives[2].mass[(0, 1)] = 0.01;
+    lin.derivatives[1].support_stiffness[(1, 0)] = 0.2;
+    lin.derivatives[2].output_coordinates[(1, 0)] = 0.03;
+    let excitation = Excitation::new(["seat"], Axis::Z);
+    let at = [0.9, 4.0, 11.0];
+    for q in [
+        Quantity::ApparentMass,
+        Quantity::Transmissibility {
+            output: "bob_x".into(),
+        },
+    ] {
+        let exact = response(&lin, &excitation, &q, &at).unwrap();
+        for j in 0..3 {
+            let value = |h: f64| {
+                let mut p = lin.clone();
+                p.system.matrices = shifted(&lin.system.matrices, &lin.derivatives[j], h);
+                p.derivatives.clear();
+                response(&p, &excitation, &q, &at).unwrap().values
+            };
+            let h = 1e-4;
+            let (up, down) = (value(h), value(-h));
+            for i in 0..at.len() {
+                let numeric = (up[i] - down[i]) / (2.0 * h);
+                let d = exact.derivatives[(i, j)];
+                assert!(
+                    (d - numeric).norm() <= 1e-6 * numeric.norm().max(1e-9),
+                    "{q:?} at {} Hz / direction {j}: {d} vs {numeric}",
+                    at[i]
+                );
+            }
+        }
+    }
+}
