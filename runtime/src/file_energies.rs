@@ -119,27 +119,38 @@ impl FileEnergies {
         }
     }
 
-    /// `part`'s roots with every node of type `D`, the parameters `params` too: for
-    /// derivatives with respect to parameters (`crate::sensitivity`).
+    /// The roots of each of `parts` with every node of type `D`, the parameters `params`
+    /// too, in one walk of the tape: for derivatives with respect to parameters
+    /// (`crate::sensitivity`).
     pub(crate) fn all_dual<D: DualNum<Primitive = f64>>(
         &self,
-        part: Part,
+        parts: &[Part],
         params: &[D],
         s: &State<'_, D>,
-    ) -> Vec<D> {
-        let roots = match part {
-            Part::Kinetic => &self.kinetic,
-            Part::Dissipation => &self.dissipation,
-            Part::Gravity => &self.gravity,
-            Part::Stretches => &self.stretches,
-            Part::Constants => &self.constant_roots,
-            Part::Outputs => &self.outputs,
-        };
-        let vals = eval_all(&self.tape, &roots.need, params, s);
-        roots
-            .nodes
+    ) -> Vec<Vec<D>> {
+        let roots: Vec<&Roots> = parts
             .iter()
-            .map(|&r| vals[r as usize].clone().unwrap_or_else(|| D::from(0.0)))
+            .map(|part| match part {
+                Part::Kinetic => &self.kinetic,
+                Part::Dissipation => &self.dissipation,
+                Part::Gravity => &self.gravity,
+                Part::Stretches => &self.stretches,
+                Part::Constants => &self.constant_roots,
+                Part::Outputs => &self.outputs,
+            })
+            .collect();
+        let need: Vec<bool> = (0..self.tape.len())
+            .map(|i| roots.iter().any(|r| r.need[i]))
+            .collect();
+        let vals = eval_all(&self.tape, &need, params, s);
+        roots
+            .iter()
+            .map(|r| {
+                r.nodes
+                    .iter()
+                    .map(|&n| vals[n as usize].clone().unwrap_or_else(|| D::from(0.0)))
+                    .collect()
+            })
             .collect()
     }
 

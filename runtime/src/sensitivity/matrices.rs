@@ -1,23 +1,46 @@
-//! The derivatives of a model's matrices with respect to one parameter, exactly: the tape
-//! is evaluated with a first-order dual number in the parameter's direction nested inside
-//! the second-order dual numbers over the state, so that every Hessian entry carries its
-//! derivative. Through the equilibrium: where the model settles, the operating point moves
-//! with the parameter, `dq*/dp = -K^-1 d(dV/dq)/dp` (the implicit function theorem on
-//! `dV/dq (q*(p), p) = 0`), and the second evaluation seeds the coordinates' inner parts
-//! with `dq*/dp`, which adds the matrices' derivatives along q times `dq*/dp`.
+//! The derivatives of a model's matrices with respect to parameters, exactly: the tape is
+//! evaluated with first-order dual numbers in up to [`CHUNK`] parameters' directions at
+//! once nested inside the second-order dual numbers over the state, so that every Hessian
+//! entry carries its derivative along each. Through the equilibrium: where the model
+//! settles, the operating point moves with a parameter, `dq*/dp = -K^-1 d(dV/dq)/dp` (the
+//! implicit function theorem on `dV/dq (q*(p), p) = 0`), and the second evaluation seeds
+//! the coordinates' inner parts with `dq*/dp`, which adds the matrices' derivatives along q
+//! times `dq*/dp`.
 
 use crate::file_energies::{FileEnergies, Part};
 use humanvib_core::{Matrices, State};
 use nalgebra::allocator::Allocator;
-use nalgebra::{Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, U1};
-use num_dual::{Derivative, Dual2Vec, Dual64};
+use nalgebra::{Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, SVector, U1};
+use num_dual::{Derivative, Dual2Vec, DualSVec64};
 
-/// A second-order dual over the state (`W` variables) whose parts are dual in one
-/// parameter.
-type H<W> = Dual2Vec<Dual64, W>;
+/// The parameter directions one evaluation carries: as many parameters' derivatives for
+/// about the cost of two of the one-direction passes.
+pub(crate) const CHUNK: usize = 4;
+
+/// A number with its derivatives along the chunk's directions.
+type P = DualSVec64<CHUNK>;
+
+/// A second-order dual over the state (`W` variables) whose parts are dual in the chunk's
+/// parameters.
+type H<W> = Dual2Vec<P, W>;
+
+/// `re` with the derivatives `eps` along the directions.
+fn along(re: f64, eps: [f64; CHUNK]) -> P {
+    let eps = if eps == [0.0; CHUNK] {
+        Derivative::none()
+    } else {
+        Derivative::some(SVector::from(eps))
+    };
+    P::new(re, eps)
+}
+
+/// The derivative of `x` along direction `k`.
+fn lane(x: &P, k: usize) -> f64 {
+    x.eps.0.as_ref().map_or(0.0, |d| d[k])
+}
 
 /// Lifts a parameter-dual number into a constant over the state.
-fn lift<W: Dim>(v: Dual64) -> H<W>
+fn lift<W: Dim>(v: P) -> H<W>
 where
     DefaultAllocator: Allocator<U1, W> + Allocator<W, W>,
 {
@@ -25,7 +48,7 @@ where
 }
 
 /// `values` as variables `offset..` of `w`.
-fn seeded<W: Dim>(values: &[Dual64], w: W, offset: usize) -> Vec<H<W>>
+fn seeded<W: Dim>(values: &[P], w: W, offset: usize) -> Vec<H<W>>
 where
     DefaultAllocator: Allocator<U1, W> + Allocator<W, W>,
 {
@@ -40,8 +63,8 @@ where
         .collect()
 }
 
-/// Gradient and Hessian over `w` variables, each entry dual in the parameter.
-fn split<W: Dim>(d: H<W>, w: W) -> (DVector<Dual64>, DMatrix<Dual64>)
+/// Gradient and Hessian over `w` variables, each entry dual in the parameters.
+fn split<W: Dim>(d: H<W>, w: W) -> (DVector<P>, DMatrix<P>)
 where
     DefaultAllocator: Allocator<U1, W> + Allocator<W, W>,
 {
@@ -54,42 +77,41 @@ where
     )
 }
 
-/// The parameter derivative of the entries of `m`, symmetrized when `symmetric`.
-fn eps(m: &DMatrix<Dual64>, symmetric: bool) -> DMatrix<f64> {
-    let d = m.map(|x| x.eps);
-    if symmetric {
-        (&d + d.transpose()) * 0.5
-    } else {
-        d
-    }
+/// The derivative along direction `k` of the entries of `m`, symmetrized.
+fn symmetric_lane(m: &DMatrix<P>, k: usize) -> DMatrix<f64> {
+    DMatrix::from_fn(m.nrows(), m.ncols(), |r, c| {
+        0.5 * (lane(&m[(r, c)], k) + lane(&m[(c, r)], k))
+    })
 }
 
-/// What one evaluation gives.
+/// What one evaluation gives, per direction.
 pub(crate) struct Directional {
-    /// The derivatives of all matrices along the direction.
-    pub matrices: Matrices,
-    /// The derivative of dV/dq (n) along it.
-    pub force: DVector<f64>,
+    /// The derivatives of all matrices along each direction.
+    pub matrices: Vec<Matrices>,
+    /// The derivative of dV/dq (n) along each direction.
+    pub force: Vec<DVector<f64>>,
     /// K at the point (n x n).
     pub stiffness: DMatrix<f64>,
 }
 
-/// The energies' matrices differentiated along parameter `j` with the coordinates moving
-/// at `dq` per unit of it, at the operating point `q0`; `potential_only` skips T, D and the
+/// The energies' matrices differentiated along the parameters `params` (at most
+/// [`CHUNK`], one direction each) with the coordinates moving at `dq[k]` per unit of
+/// parameter `params[k]`, at the operating point `q0`; `potential_only` skips T, D and the
 /// outputs (for the first pass, which only needs dV/dq).
 pub(crate) fn directional(
     e: &FileEnergies,
-    j: usize,
+    params: &[usize],
     sizes: (usize, usize),
     q0: &[f64],
-    dq: &[f64],
+    dq: &[DVector<f64>],
     potential_only: bool,
 ) -> Directional {
+    assert!(params.len() <= CHUNK && dq.len() == params.len());
     // Small models' dual numbers on the stack: the interpreter then allocates nothing per
     // node.
     let at = Along {
         e,
-        j,
+        params,
         sizes,
         q0,
         dq,
@@ -109,10 +131,10 @@ pub(crate) fn directional(
 /// The arguments of [`directional`].
 struct Along<'a> {
     e: &'a FileEnergies,
-    j: usize,
+    params: &'a [usize],
     sizes: (usize, usize),
     q0: &'a [f64],
-    dq: &'a [f64],
+    dq: &'a [DVector<f64>],
     potential_only: bool,
 }
 
@@ -124,24 +146,38 @@ impl Along<'_> {
     {
         let Along {
             e,
-            j,
+            params: directions,
             sizes: (n, s),
             q0,
             dq,
             potential_only,
         } = *self;
+        let lanes = directions.len();
+        // A parameter named twice moves along each of its directions.
         let params: Vec<H<W>> = e
             .params()
             .iter()
             .enumerate()
-            .map(|(i, &v)| lift(Dual64::new(v, if i == j { 1.0 } else { 0.0 })))
+            .map(|(i, &v)| {
+                let mut eps = [0.0; CHUNK];
+                for (k, &j) in directions.iter().enumerate() {
+                    if j == i {
+                        eps[k] = 1.0;
+                    }
+                }
+                lift(along(v, eps))
+            })
             .collect();
-        let mut x: Vec<Dual64> = q0
-            .iter()
-            .zip(dq)
-            .map(|(&q, &d)| Dual64::new(q, d))
+        let mut x: Vec<P> = (0..n)
+            .map(|i| {
+                let mut eps = [0.0; CHUNK];
+                for (k, d) in dq.iter().enumerate() {
+                    eps[k] = d[i];
+                }
+                along(q0[i], eps)
+            })
             .collect();
-        x.extend(std::iter::repeat_n(Dual64::from(0.0), s));
+        x.extend(std::iter::repeat_n(P::from(0.0), s));
         let pos = seeded(&x, w, 0);
         let (qv, uv) = pos.split_at(n);
         let none: Vec<H<W>> = Vec::new();
@@ -151,66 +187,63 @@ impl Along<'_> {
             u: uv,
             ud: &none,
         };
-        let gravity = e.all_dual(Part::Gravity, &params, &at).remove(0);
-        let stretches = e.all_dual(Part::Stretches, &params, &at);
-        let empty = State {
-            q: &none,
-            qd: &none,
-            u: &none,
-            ud: &none,
-        };
-        let k = e.all_dual(Part::Constants, &params, &empty);
+        // The springs' constants depend on no state: evaluated with the positions.
+        let mut parts = vec![Part::Gravity, Part::Stretches, Part::Constants];
+        if !potential_only {
+            parts.push(Part::Outputs);
+        }
+        let mut evaluated = e.all_dual(&parts, &params, &at).into_iter();
+        let mut next = || evaluated.next().expect("one result per part");
+        let (gravity, stretches, k) = (next().remove(0), next(), next());
+        let outputs = if potential_only { Vec::new() } else { next() };
         let mut v = gravity;
         for (ki, si) in k.into_iter().zip(stretches) {
             v += ki * si.clone() * si * 0.5;
         }
         let (gv, hv) = split(v, w);
-        let force = gv.rows(0, n).map(|x| x.eps);
+        let force = (0..lanes)
+            .map(|k| DVector::from_fn(n, |i, _| lane(&gv[i], k)))
+            .collect();
         let stiffness = hv.view((0, 0), (n, n)).map(|x| x.re);
-        let kd = eps(&hv, true);
-        let (mut ht, mut hd) = (DMatrix::zeros(n + s, n + s), DMatrix::zeros(n + s, n + s));
-        let outputs = if potential_only {
-            Vec::new()
-        } else {
+        let (mut ht, mut hd) = (None, None);
+        if !potential_only {
             let q: Vec<H<W>> = x[..n].iter().map(|&v| lift(v)).collect();
             let u: Vec<H<W>> = x[n..].iter().map(|&v| lift(v)).collect();
-            let rates = seeded(&vec![Dual64::from(0.0); n + s], w, 0);
+            let rates = seeded(&vec![P::from(0.0); n + s], w, 0);
             let st = State {
                 q: &q,
                 qd: &rates[..n],
                 u: &u,
                 ud: &rates[n..],
             };
-            ht = eps(
-                &split(e.all_dual(Part::Kinetic, &params, &st).remove(0), w).1,
-                true,
-            );
-            hd = eps(
-                &split(e.all_dual(Part::Dissipation, &params, &st).remove(0), w).1,
-                true,
-            );
-            e.all_dual(Part::Outputs, &params, &at)
-        };
-        let o = outputs.len();
-        let mut output_coordinates = DMatrix::zeros(o, n);
-        let mut output_supports = DMatrix::zeros(o, s);
-        for (i, y) in outputs.into_iter().enumerate() {
-            let g = split(y, w).0;
-            for c in 0..n {
-                output_coordinates[(i, c)] = g[c].eps;
-            }
-            for c in 0..s {
-                output_supports[(i, c)] = g[n + c].eps;
-            }
+            let mut td = e
+                .all_dual(&[Part::Kinetic, Part::Dissipation], &params, &st)
+                .into_iter()
+                .map(|mut r| split(r.remove(0), w).1);
+            (ht, hd) = (td.next(), td.next());
         }
+        let outputs: Vec<DVector<P>> = outputs.into_iter().map(|y| split(y, w).0).collect();
+        let matrices = (0..lanes)
+            .map(|k| {
+                let zero = || DMatrix::zeros(n + s, n + s);
+                let o = outputs.len();
+                let output_coordinates = DMatrix::from_fn(o, n, |i, c| lane(&outputs[i][c], k));
+                let output_supports = DMatrix::from_fn(o, s, |i, c| lane(&outputs[i][n + c], k));
+                Matrices::from_hessians(
+                    [
+                        &ht.as_ref().map_or_else(zero, |h| symmetric_lane(h, k)),
+                        &symmetric_lane(&hv, k),
+                        &hd.as_ref().map_or_else(zero, |h| symmetric_lane(h, k)),
+                    ],
+                    n,
+                    s,
+                    output_coordinates,
+                    output_supports,
+                )
+            })
+            .collect();
         Directional {
-            matrices: Matrices::from_hessians(
-                [&ht, &kd, &hd],
-                n,
-                s,
-                output_coordinates,
-                output_supports,
-            ),
+            matrices,
             force,
             stiffness,
         }

@@ -155,27 +155,40 @@ impl Linearized {
         let info = model.info();
         let sizes = (info.dof(), info.support_vars());
         let e = model.energies().with_params(values.to_vec());
-        let zero = vec![0.0; sizes.0];
         let mut derivatives = Vec::with_capacity(params.len());
         let mut moves = Vec::with_capacity(params.len());
-        for &j in params {
+        for chunk in params.chunks(matrices::CHUNK) {
             // A parameter the potential does not read does not move the equilibrium.
-            let dq = if info.settle && e.potential_uses(j) {
-                let first = matrices::directional(&e, j, sizes, &q0, &zero, true);
+            let moving: Vec<bool> = chunk
+                .iter()
+                .map(|&j| info.settle && e.potential_uses(j))
+                .collect();
+            let still = vec![DVector::zeros(sizes.0); chunk.len()];
+            let dq = if moving.contains(&true) {
+                let first = matrices::directional(&e, chunk, sizes, &q0, &still, true);
                 let lu = first.stiffness.lu();
-                let dq = lu
-                    .solve(&-first.force)
-                    .filter(|d| d.iter().all(|x| x.is_finite()));
-                dq.ok_or(SensitivityError::SingularEquilibrium {
-                    model: info.name,
-                    parameter: model.parameters()[j].name,
-                })?
+                chunk
+                    .iter()
+                    .zip(&moving)
+                    .zip(&first.force)
+                    .map(|((&j, &moves), force)| {
+                        if !moves {
+                            return Ok(DVector::zeros(sizes.0));
+                        }
+                        lu.solve(&-force)
+                            .filter(|d| d.iter().all(|x| x.is_finite()))
+                            .ok_or(SensitivityError::SingularEquilibrium {
+                                model: info.name,
+                                parameter: model.parameters()[j].name,
+                            })
+                    })
+                    .collect::<Result<Vec<_>, _>>()?
             } else {
-                DVector::zeros(sizes.0)
+                still
             };
-            let d = matrices::directional(&e, j, sizes, &q0, dq.as_slice(), false);
-            derivatives.push(d.matrices);
-            moves.push(dq);
+            let d = matrices::directional(&e, chunk, sizes, &q0, &dq, false);
+            derivatives.extend(d.matrices);
+            moves.extend(dq);
         }
         Ok(Linearized {
             system,
