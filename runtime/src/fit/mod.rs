@@ -76,9 +76,10 @@ pub use transform::Bounds;
 use crate::ModelError;
 use crate::measured::{MeasuredSet, Quantity as Measured};
 use crate::model_file::FileModel;
+use crate::response::phase_degrees;
 use crate::response::{Excitation, Quantity};
-use crate::sensitivity::{Linearized, SensitivityError, parameter_indices, response};
-use nalgebra::{DMatrix, DVector};
+use crate::sensitivity::{Linearized, SensitivityError, parameter_indices, polar, response};
+use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
 use transform::Map;
 
@@ -307,6 +308,15 @@ fn residual_count(data: &[DataSet]) -> usize {
         .sum()
 }
 
+/// One exact evaluation of a [`Problem`].
+struct Evaluated {
+    values: Vec<f64>,
+    residuals: DVector<f64>,
+    jacobian: DMatrix<f64>,
+    /// The model's complex response at every point, per data set.
+    responses: Vec<Vec<Complex<f64>>>,
+}
+
 /// The model and data of a fit, evaluated at the optimizer's variables.
 struct Problem<'a> {
     model: &'a FileModel,
@@ -317,9 +327,10 @@ struct Problem<'a> {
     phase_weight: f64,
     weights: Vec<Weights>,
     evaluations: usize,
-    /// The last exact evaluation: the optimizer's first point is the start, checked
-    /// before, and its last accepted one is evaluated again for the report.
-    last: Option<(Vec<f64>, DVector<f64>, DMatrix<f64>)>,
+    /// The last two exact evaluations: the optimizer's first point is the start, checked
+    /// before, and the point it ends at (the last evaluated, or the one before when the
+    /// last step was rejected) is evaluated again for the report.
+    kept: Vec<Evaluated>,
     /// The optimizer's variables at the start, whose values are `values`.
     start: Option<DVector<f64>>,
 }
@@ -345,7 +356,7 @@ impl<'a> Problem<'a> {
                 .map(|d| weights(&d.measured, phase_weight))
                 .collect(),
             evaluations: 0,
-            last: None,
+            kept: Vec::new(),
             start: None,
         }
     }
@@ -385,11 +396,8 @@ impl<'a> Problem<'a> {
         values: &[f64],
         jacobian: bool,
     ) -> Result<(DVector<f64>, DMatrix<f64>), SensitivityError> {
-        if let Some((v, r, j)) = &self.last
-            && jacobian
-            && v.as_slice() == values
-        {
-            return Ok((r.clone(), j.clone()));
+        if jacobian && let Some(e) = self.kept.iter().find(|e| e.values == values) {
+            return Ok((e.residuals.clone(), e.jacobian.clone()));
         }
         self.evaluations += 1;
         let params = if jacobian {
@@ -402,33 +410,50 @@ impl<'a> Problem<'a> {
         let mut r = DVector::zeros(rows);
         let mut j = DMatrix::zeros(rows, params.len());
         let mut row = 0;
+        let mut responses = Vec::with_capacity(self.data.len());
         for (set, w) in self.data.iter().zip(&self.weights) {
             let f: Vec<f64> = set.measured.points.iter().map(|p| p.frequency_hz).collect();
             let s = response(&lin, &set.input, &set.quantity, &f)?;
-            let (dm, dp) = (s.modulus_derivatives(), s.phase_derivatives_deg());
             let phases = set.measured.has_phase();
             for (i, p) in set.measured.points.iter().enumerate() {
                 let h = s.values[i];
-                r[row] = (h.norm() - p.modulus) / w.scale[i];
-                for c in 0..params.len() {
-                    j[(row, c)] = dm[(i, c)] / w.scale[i];
-                }
-                row += 1;
+                let modulus = h.norm();
+                r[row] = (modulus - p.modulus) / w.scale[i];
                 if phases {
                     let phase = p.phase_deg.unwrap_or(0.0);
                     let d = (h.arg() - phase.to_radians() + PI).rem_euclid(2.0 * PI) - PI;
-                    r[row] = w.phase[i] * d;
-                    for c in 0..params.len() {
-                        j[(row, c)] = w.phase[i] * dp[(i, c)].to_radians();
-                    }
-                    row += 1;
+                    r[row + 1] = w.phase[i] * d;
                 }
+                for c in 0..params.len() {
+                    let (d_modulus, d_phase) = polar(h, modulus, s.derivatives[(i, c)]);
+                    j[(row, c)] = d_modulus / w.scale[i];
+                    if phases {
+                        j[(row + 1, c)] = w.phase[i] * d_phase;
+                    }
+                }
+                row += if phases { 2 } else { 1 };
             }
+            responses.push(s.values);
         }
         if jacobian {
-            self.last = Some((values.to_vec(), r.clone(), j.clone()));
+            if self.kept.len() == 2 {
+                self.kept.remove(0);
+            }
+            self.kept.push(Evaluated {
+                values: values.to_vec(),
+                residuals: r.clone(),
+                jacobian: j.clone(),
+                responses,
+            });
         }
         Ok((r, j))
+    }
+
+    /// The model's responses at `values`, per data set: kept from the evaluation there.
+    fn responses(&mut self, values: &[f64]) -> Result<Vec<Vec<Complex<f64>>>, SensitivityError> {
+        self.residuals(values, true)?;
+        let e = self.kept.iter().find(|e| e.values == values);
+        Ok(e.expect("just evaluated").responses.clone())
     }
 
     /// Residuals and the Jacobian in x, or `None` where the model cannot be evaluated.
@@ -556,6 +581,7 @@ pub fn fit_from<S: AsRef<str>>(
     identifiable(model, &free_idx, &j, &values)?;
     // Besides the start's.
     let evaluations = problem.evaluations - 1 + stage_evaluations;
+    let responses = problem.responses(&values)?;
     let mut result = report(
         model,
         &free_idx,
@@ -564,6 +590,7 @@ pub fn fit_from<S: AsRef<str>>(
         &r,
         &j,
         data,
+        &responses,
         &problem.weights,
         iterations,
         evaluations,
@@ -644,6 +671,7 @@ fn report(
     r: &DVector<f64>,
     j: &DMatrix<f64>,
     data: &[DataSet],
+    responses: &[Vec<Complex<f64>>],
     weights: &[Weights],
     iterations: usize,
     evaluations: usize,
@@ -669,12 +697,10 @@ fn report(
         .map(|(&p, &s)| (p - t * s, p + t * s))
         .collect();
     let correlation = DMatrix::from_fn(n, n, |a, b| cov[(a, b)] / (se[a] * se[b]).max(1e-300));
-    let lin = Linearized::new(model, &values, &[])?;
     let mut sets = Vec::with_capacity(data.len());
-    for set in data {
-        let f: Vec<f64> = set.measured.points.iter().map(|p| p.frequency_hz).collect();
-        let s = response(&lin, &set.input, &set.quantity, &f)?;
-        let (modulus, phase_deg) = (s.modulus(), s.phase_deg());
+    for (set, values_at) in data.iter().zip(responses) {
+        let modulus: Vec<f64> = values_at.iter().map(|v| v.norm()).collect();
+        let phase_deg: Vec<f64> = values_at.iter().map(|&v| phase_degrees(v)).collect();
         let pts = &set.measured.points;
         let k = pts.len() as f64;
         let rms = |f: &dyn Fn(usize) -> f64| {

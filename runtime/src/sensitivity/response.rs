@@ -32,24 +32,32 @@ impl ResponseSensitivity {
 
     /// `d|v| / dp_j` (one row per frequency, one column per parameter).
     pub fn modulus_derivatives(&self) -> DMatrix<f64> {
-        let mut d = DMatrix::zeros(self.derivatives.nrows(), self.derivatives.ncols());
-        for (i, v) in self.values.iter().enumerate() {
-            let u = v.conj() / v.norm();
-            for j in 0..d.ncols() {
-                d[(i, j)] = (u * self.derivatives[(i, j)]).re;
-            }
-        }
-        d
+        self.polar_derivatives(|(d_modulus, _)| d_modulus)
     }
 
     /// `d arg v / dp_j` in degrees per SI unit of the parameter.
     pub fn phase_derivatives_deg(&self) -> DMatrix<f64> {
+        self.polar_derivatives(|(_, d_phase)| d_phase.to_degrees())
+    }
+
+    fn polar_derivatives(&self, part: impl Fn((f64, f64)) -> f64) -> DMatrix<f64> {
         DMatrix::from_fn(
             self.derivatives.nrows(),
             self.derivatives.ncols(),
-            |i, j| (self.derivatives[(i, j)] / self.values[i]).im.to_degrees(),
+            |i, j| {
+                let v = self.values[i];
+                part(polar(v, v.norm(), self.derivatives[(i, j)]))
+            },
         )
     }
+}
+
+/// The derivatives of the modulus and of the phase (radians) of `v`, whose modulus is
+/// `modulus`, from the derivative `dv`: with `w = v̄ dv`, `d|v| = Re w / |v|` and
+/// `d arg v = Im(dv / v) = Im w / |v|²`.
+pub(crate) fn polar(v: C, modulus: f64, dv: C) -> (f64, f64) {
+    let w = v.conj() * dv;
+    (w.re / modulus, w.im / (modulus * modulus))
 }
 
 /// What a response is made of, independent of the frequency: `Z(ω) = K - ω² M + iω C`,
