@@ -101,11 +101,13 @@ pub(crate) fn minimize_to(
     let mut mu = 1e-3;
     let mut nu = 2.0;
     let mut iterations = 0;
+    // Jᵀr and JᵀJ, formed once per accepted point (a rejected step keeps them).
+    let normal = |j: &DMatrix<f64>, r: &DVector<f64>| (j.tr_mul(r), j.tr_mul(j));
+    let (mut g, mut a) = normal(&j, &r);
     let stop = loop {
         if cost <= enough {
             break Stop::ZeroResidual;
         }
-        let g = j.transpose() * &r;
         let rn = r.norm();
         let cosine = (0..x.len())
             .map(|i| g[i].abs() / (j.column(i).norm() * rn).max(1e-300))
@@ -117,7 +119,6 @@ pub(crate) fn minimize_to(
             break Stop::MaxIterations;
         }
         iterations += 1;
-        let a = j.transpose() * &j;
         for i in 0..x.len() {
             d[i] = d[i].max(a[(i, i)]);
         }
@@ -142,6 +143,7 @@ pub(crate) fn minimize_to(
                 let rho = (cost - new_cost) / predicted.max(1e-300);
                 let reduction = cost - new_cost;
                 (x, r, j) = (trial, rt, jt);
+                (g, a) = normal(&j, &r);
                 let old = cost;
                 cost = new_cost;
                 mu *= (1.0 - (2.0 * rho - 1.0).powi(3)).max(1.0 / 3.0);
