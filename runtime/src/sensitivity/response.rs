@@ -4,7 +4,7 @@ use super::{Linearized, SensitivityError};
 use crate::Matrices;
 use crate::response::{Excitation, ItemKind, Quantity, ResponseError, phase_degrees};
 use nalgebra::allocator::Allocator;
-use nalgebra::{Complex, Const, DMatrix, DVector, DefaultAllocator, DimMin, Dyn, OMatrix, U2};
+use nalgebra::{Complex, Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, OMatrix, U1, U2};
 
 type C = Complex<f64>;
 
@@ -203,7 +203,7 @@ impl Sweep<'_, '_> {
     /// factored once and solved for `Q` and for the adjoint `a` (`Zᵀ a = l`), so that each
     /// parameter's derivative `l·dQ = -aᵀ (dF + dZ Q)` costs no solve, only the entries
     /// its matrices have.
-    fn run<D: DimMin<D, Output = D>>(
+    fn run<D: Dim>(
         &self,
         n: D,
         frequencies_hz: &[f64],
@@ -217,7 +217,15 @@ impl Sweep<'_, '_> {
         let mut values = Vec::with_capacity(frequencies_hz.len());
         let mut derivatives = DMatrix::zeros(frequencies_hz.len(), p);
         let (mut q, mut a) = (vec![C::default(); n.value()], vec![C::default(); n.value()]);
-        let m = base.m;
+        // The matrices in `D`'s storage (on the stack for small systems), copied once.
+        let fixed =
+            |x: &DMatrix<f64>| OMatrix::<f64, D, D>::from_fn_generic(n, n, |r, c| x[(r, c)]);
+        let (k, m, c) = (
+            fixed(&base.m.stiffness),
+            fixed(&base.m.mass),
+            fixed(&base.m.damping),
+        );
+        let mut forcing = OMatrix::<C, D, U1>::zeros_generic(n, U1);
         for (i, &f) in frequencies_hz.iter().enumerate() {
             if !(f > 0.0 && f.is_finite()) {
                 return Err(ResponseError::InvalidGrid {
@@ -233,27 +241,25 @@ impl Sweep<'_, '_> {
                 Some(false) => C::new(0.0, -1.0 / omega),
             };
             let singular = || ResponseError::Singular { frequency_hz: f };
-            let z = OMatrix::<C, D, D>::from_fn_generic(n, n, |r, c| {
-                C::new(
-                    m.stiffness[(r, c)] - w2 * m.mass[(r, c)],
-                    omega * m.damping[(r, c)],
-                )
-            });
+            let mut z = k.zip_zip_map(&m, &c, |k, m, c| C::new(k - w2 * m, omega * c));
+            for r in 0..n.value() {
+                forcing[r] = base.forcing(r, omega);
+            }
+            let l = |r: usize| match &base.row {
+                Some(row) => C::new(row[r], 0.0),
+                None => forcing[r],
+            };
             // Columns: -F, then l.
             let mut rhs = OMatrix::<C, D, U2>::from_fn_generic(n, U2, |r, c| {
-                let f = base.forcing(r, omega);
-                match (c, &base.row) {
-                    (0, _) => -f,
-                    (_, Some(row)) => C::new(row[r], 0.0),
-                    (_, None) => f,
-                }
+                if c == 0 { -forcing[r] } else { l(r) }
             });
             let solved = if symmetric {
-                z.lu().solve_mut(&mut rhs)
+                solve(&mut z, &mut rhs)
             } else {
+                let mut zt = z.transpose();
                 let mut l = rhs.column(1).into_owned();
                 let mut q = rhs.column(0).into_owned();
-                let ok = z.transpose().lu().solve_mut(&mut l) && z.lu().solve_mut(&mut q);
+                let ok = solve(&mut zt, &mut l) && solve(&mut z, &mut q);
                 rhs.set_column(0, &q);
                 rhs.set_column(1, &l);
                 ok
@@ -264,11 +270,7 @@ impl Sweep<'_, '_> {
             let mut v = base.h_at(omega);
             for r in 0..n.value() {
                 (q[r], a[r]) = (rhs[(r, 0)], rhs[(r, 1)]);
-                v += q[r]
-                    * match &base.row {
-                        Some(row) => C::new(row[r], 0.0),
-                        None => base.forcing(r, omega),
-                    };
+                v += q[r] * l(r);
             }
             let v = v * inverse_scale;
             if !(v.re.is_finite() && v.im.is_finite()) {
@@ -281,6 +283,55 @@ impl Sweep<'_, '_> {
         }
         Ok((values, derivatives))
     }
+}
+
+/// Solves `z x = rhs` in place (`rhs` becomes `x`, `z` is overwritten) by Gaussian
+/// elimination with partial pivoting on `|re| + |im|` (LAPACK's choice for complex
+/// matrices), dividing once per pivot; `false` when a pivot is zero.
+fn solve<D: Dim, K: Dim>(z: &mut OMatrix<C, D, D>, rhs: &mut OMatrix<C, D, K>) -> bool
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D, K>,
+{
+    let (n, cols) = (z.nrows(), rhs.ncols());
+    let size = |x: C| x.re.abs() + x.im.abs();
+    for col in 0..n {
+        let pivot = (col..n)
+            .max_by(|&i, &j| size(z[(i, col)]).total_cmp(&size(z[(j, col)])))
+            .expect("a row");
+        if size(z[(pivot, col)]) == 0.0 {
+            return false;
+        }
+        if pivot != col {
+            z.swap_rows(pivot, col);
+            rhs.swap_rows(pivot, col);
+        }
+        let inverse = z[(col, col)].inv();
+        for r in col + 1..n {
+            let factor = z[(r, col)] * inverse;
+            if factor == C::default() {
+                continue;
+            }
+            for c in col + 1..n {
+                let above = z[(col, c)];
+                z[(r, c)] -= factor * above;
+            }
+            for c in 0..cols {
+                let above = rhs[(col, c)];
+                rhs[(r, c)] -= factor * above;
+            }
+        }
+    }
+    for col in (0..n).rev() {
+        let inverse = z[(col, col)].inv();
+        for c in 0..cols {
+            let mut x = rhs[(col, c)];
+            for j in col + 1..n {
+                x -= z[(col, j)] * rhs[(j, c)];
+            }
+            rhs[(col, c)] = x * inverse;
+        }
+    }
+    true
 }
 
 /// What the response reads: an output (transmissibility) or the supports' force.
@@ -346,4 +397,38 @@ pub fn response(
         values,
         derivatives,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix3, Matrix3x2};
+
+    /// Against nalgebra's LU, on a system whose first pivot is zero (so rows must swap).
+    #[test]
+    fn the_elimination_pivots_and_agrees_with_lu() {
+        let z = Matrix3::new(
+            C::new(0.0, 0.0),
+            C::new(2.0, 1.0),
+            C::new(-1.0, 0.5),
+            C::new(3.0, -2.0),
+            C::new(0.5, 0.0),
+            C::new(1.0, 1.0),
+            C::new(-4.0, 0.25),
+            C::new(1.0, -3.0),
+            C::new(2.0, 0.0),
+        );
+        let rhs = Matrix3x2::from_fn(|r, c| C::new(r as f64 + 1.0, c as f64 - 0.5));
+        let (mut zz, mut x) = (z, rhs);
+        assert!(solve(&mut zz, &mut x));
+        let expected = z.lu().solve(&rhs).unwrap();
+        assert!(
+            (x - expected).norm() < 1e-13 * expected.norm(),
+            "{x} vs {expected}"
+        );
+        assert!((z * x - rhs).norm() < 1e-13 * rhs.norm());
+        let mut singular = Matrix3::from_fn(|r, _| C::new(r as f64, 1.0));
+        let mut b = Matrix3x2::from_element(C::new(1.0, 0.0));
+        assert!(!solve(&mut singular, &mut b));
+    }
 }
