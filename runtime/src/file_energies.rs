@@ -5,9 +5,10 @@
 use humanvib_core::{Energies, State};
 use humanvib_engine::eval::{Val, eval, eval_all, eval_constants};
 use humanvib_engine::model::Model;
+use humanvib_engine::sensitivity_code::{EnergyRoots, SensitivityCode, sensitivity_code_of};
 use humanvib_engine::tape::{NodeId, Op, Tape};
 use num_dual::DualNum;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// Roots and the nodes they need.
 #[derive(Clone, Debug)]
@@ -38,6 +39,22 @@ pub(crate) struct FileEnergies {
     outputs: Roots,
     /// Per parameter, whether the potential reads it ([`FileEnergies::potential_uses`]).
     potential_reads: Vec<bool>,
+    /// The second derivatives as a graph over parameters and coordinates, with the nodes
+    /// all its entries need and those the potential's need; `None` for a model too large.
+    /// Made when first asked for (sensitivities), shared by the energies at other values.
+    code: Arc<OnceLock<Option<Code>>>,
+    /// The number of coordinates and of support variables.
+    sizes: (usize, usize),
+}
+
+/// A model's [`SensitivityCode`] and the nodes its parts need.
+#[derive(Debug)]
+pub(crate) struct Code {
+    pub(crate) code: SensitivityCode,
+    /// Every entry's nodes.
+    pub(crate) all: Vec<bool>,
+    /// The potential's gradient and Hessian's nodes.
+    pub(crate) potential: Vec<bool>,
 }
 
 /// The roots of one energy function, for [`FileEnergies::all_dual`].
@@ -83,6 +100,8 @@ impl FileEnergies {
             constant_roots,
             outputs: Roots::new(tape, m.outputs.iter().map(|o| o.node).collect()),
             potential_reads,
+            code: Arc::default(),
+            sizes: (m.dof(), m.support_vars()),
             tape: Arc::new(m.tape.clone()),
         }
     }
@@ -104,6 +123,36 @@ impl FileEnergies {
     /// does not, the equilibrium does not move with it.
     pub(crate) fn potential_uses(&self, j: usize) -> bool {
         self.potential_reads[j]
+    }
+
+    /// The model's [`SensitivityCode`], unless it is too large to have one.
+    pub(crate) fn code(&self) -> Option<&Code> {
+        self.code
+            .get_or_init(|| {
+                let code = sensitivity_code_of(EnergyRoots {
+                    tape: &self.tape,
+                    dof: self.sizes.0,
+                    support_vars: self.sizes.1,
+                    kinetic: self.kinetic.nodes[0],
+                    dissipation: self.dissipation.nodes[0],
+                    gravity: self.gravity.nodes[0],
+                    stretches: &self.stretches.nodes,
+                    constants: &self.constant_roots.nodes,
+                    outputs: &self.outputs.nodes,
+                })?;
+                let potential: Vec<NodeId> = code
+                    .potential_gradient
+                    .iter()
+                    .map(|e| e.1)
+                    .chain(code.potential_hessian.iter().map(|e| e.2))
+                    .collect();
+                Some(Code {
+                    all: code.tape.needed(&code.roots()),
+                    potential: code.tape.needed(&potential),
+                    code,
+                })
+            })
+            .as_ref()
     }
 
     /// The written parameter values, SI.

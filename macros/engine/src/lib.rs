@@ -12,6 +12,8 @@
 //! 5. [`checks`]: what makes a model wrong (mass not positive definite, no equilibrium, ...);
 //! 6. [`specialize`]: the mass and stiffness as straight-line code over the parameters;
 //!    [`motion_code`]: the nonlinear equations of motion as a derived graph;
+//!    [`sensitivity_code`]: every second derivative the matrices are made of, as a graph
+//!    over the parameters and coordinates (for exact sensitivities at run time);
 //! 7. [`emit`]: the Rust items, printed from what the stages above computed.
 //!
 //! [`expand`] is the macro (the pipeline, then emit); [`compile_text`] reads a model file
@@ -32,6 +34,7 @@ pub mod model;
 pub mod motion_code;
 pub mod parse;
 pub mod resolve;
+pub mod sensitivity_code;
 pub mod specialize;
 pub mod tape;
 pub mod units;

@@ -31,29 +31,38 @@ pub const BUDGET: usize = 20_000;
 /// A value with its gradient and Hessian (upper triangle, `i <= j`), each entry a node of the
 /// parameter-only graph; absent entries are zero.
 #[derive(Clone, Debug, Default)]
-struct Jet {
+pub(crate) struct Jet {
     /// The value.
-    v: NodeId,
+    pub(crate) v: NodeId,
     /// Non-zero gradient entries by variable.
-    g: BTreeMap<u32, NodeId>,
+    pub(crate) g: BTreeMap<u32, NodeId>,
     /// Non-zero Hessian entries by (i, j), i <= j.
-    h: BTreeMap<(u32, u32), NodeId>,
+    pub(crate) h: BTreeMap<(u32, u32), NodeId>,
 }
 
 /// Which leaves are the differentiation variables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Vars {
+pub(crate) enum Vars {
     /// The coordinates q (rates, supports and their rates zero).
     Positions,
     /// The rates q' (q at the operating point; supports and their rates zero).
     Rates,
 }
 
-/// Symbolic evaluation of a model's graph into a parameter-only graph.
-struct Specializer<'a> {
-    model: &'a Model,
-    out: Tape,
-    work: usize,
+/// Symbolic evaluation of a model's graph into a parameter-only graph, or, when
+/// `symbolic`, into a graph over the parameters and the coordinates (each coordinate a leaf
+/// of the new graph, not its number at the operating point) whose variables are the
+/// coordinates then the support displacements (or their rates).
+pub(crate) struct Specializer<'a> {
+    /// The model's graph.
+    pub(crate) tape: &'a Tape,
+    /// The operating point (unused when `symbolic`).
+    pub(crate) q0: &'a [f64],
+    /// The number of coordinates.
+    pub(crate) dof: usize,
+    pub(crate) out: Tape,
+    pub(crate) work: usize,
+    pub(crate) symbolic: bool,
 }
 
 /// Work (map entries touched) after which specialization gives up.
@@ -105,7 +114,7 @@ impl Specializer<'_> {
         out
     }
 
-    fn linear(&mut self, a: &Jet, b: &Jet, sub: bool) -> Jet {
+    pub(crate) fn linear(&mut self, a: &Jet, b: &Jet, sub: bool) -> Jet {
         let t = &mut self.out;
         let v = if sub {
             t.sub(a.v, b.v)
@@ -128,7 +137,7 @@ impl Specializer<'_> {
     }
 
     /// c * a for a parameter-only c.
-    fn scale(&mut self, a: &Jet, c: NodeId) -> Jet {
+    pub(crate) fn scale(&mut self, a: &Jet, c: NodeId) -> Jet {
         let v = self.out.mul(a.v, c);
         let mut out = self.constant(v);
         for (&k, &x) in &a.g {
@@ -180,7 +189,7 @@ impl Specializer<'_> {
         }
     }
 
-    fn mul(&mut self, a: &Jet, b: &Jet) -> Jet {
+    pub(crate) fn mul(&mut self, a: &Jet, b: &Jet) -> Jet {
         if a.g.is_empty() && a.h.is_empty() {
             return self.scale(b, a.v);
         }
@@ -305,8 +314,8 @@ impl Specializer<'_> {
     }
 
     /// Jets of `roots` with respect to `vars`, or `None` past the budget.
-    fn run(&mut self, roots: &[NodeId], vars: Vars) -> Option<Vec<Jet>> {
-        let tape = &self.model.tape;
+    pub(crate) fn run(&mut self, roots: &[NodeId], vars: Vars) -> Option<Vec<Jet>> {
+        let tape = self.tape;
         let need = tape.needed(roots);
         let mut vals: Vec<Option<Jet>> = vec![None; tape.len()];
         for (i, op) in tape.ops().iter().enumerate() {
@@ -326,7 +335,11 @@ impl Specializer<'_> {
                     self.constant(v)
                 }
                 Op::Coord(k) => {
-                    let v = self.out.num(self.model.q0[k as usize]);
+                    let v = if self.symbolic {
+                        self.out.leaf(Op::Coord(k))
+                    } else {
+                        self.out.num(self.q0[k as usize])
+                    };
                     let mut j = self.constant(v);
                     if vars == Vars::Positions {
                         j.g.insert(k, self.out.num(1.0));
@@ -341,7 +354,20 @@ impl Specializer<'_> {
                     }
                     j
                 }
-                Op::Support(_) | Op::SupportRate(_) | Op::SupportAccel(_) => {
+                // At rest; variables n + k when symbolic.
+                Op::Support(k) | Op::SupportRate(k) => {
+                    let v = self.out.num(0.0);
+                    let mut j = self.constant(v);
+                    let along = matches!(
+                        (op, vars),
+                        (Op::Support(_), Vars::Positions) | (Op::SupportRate(_), Vars::Rates)
+                    );
+                    if self.symbolic && along {
+                        j.g.insert(self.dof as u32 + k, self.out.num(1.0));
+                    }
+                    j
+                }
+                Op::SupportAccel(_) => {
                     let v = self.out.num(0.0);
                     self.constant(v)
                 }
@@ -532,9 +558,12 @@ fn upper(h: &BTreeMap<(u32, u32), NodeId>) -> Vec<(usize, usize, NodeId)> {
 /// ```
 pub fn mass_stiffness_code(model: &Model) -> Option<MassStiffnessCode> {
     let mut s = Specializer {
-        model,
+        tape: &model.tape,
+        q0: &model.q0,
+        dof: model.dof(),
         out: Tape::new(),
         work: 0,
+        symbolic: false,
     };
     let t = s.run(&[model.kinetic], Vars::Rates)?.remove(0);
     let d = s.run(&[model.dissipation], Vars::Rates)?.remove(0);

@@ -18,14 +18,14 @@ use num_dual::{Derivative, Dual2Vec, DualSVec64};
 pub(crate) const CHUNK: usize = 4;
 
 /// A number with its derivatives along the chunk's directions.
-type P = DualSVec64<CHUNK>;
+pub(crate) type P = DualSVec64<CHUNK>;
 
 /// A second-order dual over the state (`W` variables) whose parts are dual in the chunk's
 /// parameters.
 type H<W> = Dual2Vec<P, W>;
 
 /// `re` with the derivatives `eps` along the directions.
-fn along(re: f64, eps: [f64; CHUNK]) -> P {
+pub(crate) fn along(re: f64, eps: [f64; CHUNK]) -> P {
     let eps = if eps == [0.0; CHUNK] {
         Derivative::none()
     } else {
@@ -35,7 +35,7 @@ fn along(re: f64, eps: [f64; CHUNK]) -> P {
 }
 
 /// The derivative of `x` along direction `k`.
-fn lane(x: &P, k: usize) -> f64 {
+pub(crate) fn lane(x: &P, k: usize) -> f64 {
     x.eps.0.as_ref().map_or(0.0, |d| d[k])
 }
 
@@ -107,6 +107,23 @@ pub(crate) fn directional(
     potential_only: bool,
 ) -> Directional {
     assert!(params.len() <= CHUNK && dq.len() == params.len());
+    match e.code() {
+        Some(code) => super::code::directional(e, code, params, sizes, q0, dq, potential_only),
+        None => nested(e, params, sizes, q0, dq, potential_only),
+    }
+}
+
+/// [`directional`] with second-order dual numbers over the state nested around the
+/// parameters' (for models without sensitivity code, and the second method its tests
+/// compare with).
+pub(crate) fn nested(
+    e: &FileEnergies,
+    params: &[usize],
+    sizes: (usize, usize),
+    q0: &[f64],
+    dq: &[DVector<f64>],
+    potential_only: bool,
+) -> Directional {
     // Small models' dual numbers on the stack: the interpreter then allocates nothing per
     // node.
     let at = Along {

@@ -37,6 +37,7 @@
 //! # Ok::<(), humanvib::sensitivity::SensitivityError>(())
 //! ```
 
+mod code;
 mod matrices;
 mod modal;
 mod response;

@@ -244,3 +244,83 @@ fn a_hand_made_unsymmetric_system_differentiates_too() {
         }
     }
 }
+
+/// The sensitivity code's derivatives (first-order duals on the graph of second
+/// derivatives) equal the nested dual numbers' (second-order over the state, first-order
+/// in the parameters), for every parameter of every model file the project ships and of
+/// the test models, with the coordinates moving too.
+#[test]
+fn the_sensitivity_code_agrees_with_the_nested_dual_numbers() {
+    use crate::Model;
+    let mut texts = vec![
+        ("hanging", HANGING.to_string()),
+        (
+            "two-mass",
+            include_str!("../../tests/data/two-mass.hvm").to_string(),
+        ),
+    ];
+    for f in ["thesis-seated", "standing-15seg", "fairley-griffin-1989"] {
+        let path = format!("{}/../examples/models/{f}.hvm", env!("CARGO_MANIFEST_DIR"));
+        texts.push((f, std::fs::read_to_string(path).unwrap()));
+    }
+    let mut compared = 0;
+    for (file, text) in &texts {
+        for m in load_text("m.hvm", text).unwrap() {
+            let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
+            let (_, q0) = m.linear_system_at(&values).unwrap();
+            let info = m.info();
+            let sizes = (info.dof(), info.support_vars());
+            let e = m.energies().with_params(values.clone());
+            let code = e
+                .code()
+                .unwrap_or_else(|| panic!("{file}: {} has no code", info.name));
+            let all: Vec<usize> = (0..values.len()).collect();
+            for chunk in all.chunks(matrices::CHUNK) {
+                // Some motion of the coordinates along every direction.
+                let dq: Vec<DVector<f64>> = (0..chunk.len())
+                    .map(|k| DVector::from_fn(sizes.0, |i, _| 0.01 * (1.0 + i as f64 + k as f64)))
+                    .collect();
+                for potential_only in [true, false] {
+                    let a = code::directional(&e, code, chunk, sizes, &q0, &dq, potential_only);
+                    let b = matrices::nested(&e, chunk, sizes, &q0, &dq, potential_only);
+                    let same =
+                        |x: &nalgebra::DMatrix<f64>, y: &nalgebra::DMatrix<f64>, what: &str| {
+                            let scale = y.abs().max().max(1e-9);
+                            assert!(
+                                (x - y).abs().max() <= 1e-9 * scale,
+                                "{file}: {} {what} along {chunk:?}:\n{x}\nvs\n{y}",
+                                info.name
+                            );
+                        };
+                    same(&a.stiffness, &b.stiffness, "K");
+                    for (x, y) in a.force.iter().zip(&b.force) {
+                        let (x, y) = (
+                            nalgebra::DMatrix::from_column_slice(x.len(), 1, x.as_slice()),
+                            nalgebra::DMatrix::from_column_slice(y.len(), 1, y.as_slice()),
+                        );
+                        same(&x, &y, "d(dV/dq)");
+                    }
+                    if potential_only {
+                        continue;
+                    }
+                    assert_eq!(a.matrices.len(), b.matrices.len());
+                    for (x, y) in a.matrices.iter().zip(&b.matrices) {
+                        same(&x.mass, &y.mass, "dM");
+                        same(&x.stiffness, &y.stiffness, "dK");
+                        same(&x.damping, &y.damping, "dC");
+                        same(&x.support_mass, &y.support_mass, "dMu");
+                        same(&x.support_stiffness, &y.support_stiffness, "dKu");
+                        same(&x.support_damping, &y.support_damping, "dCu");
+                        same(&x.support_mass_uu, &y.support_mass_uu, "dMuu");
+                        same(&x.support_stiffness_uu, &y.support_stiffness_uu, "dKuu");
+                        same(&x.support_damping_uu, &y.support_damping_uu, "dCuu");
+                        same(&x.output_coordinates, &y.output_coordinates, "dYq");
+                        same(&x.output_supports, &y.output_supports, "dYu");
+                        compared += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(compared > 50, "{compared} directions compared");
+}
