@@ -89,9 +89,11 @@ pub fn potential<E: Energies>(e: &E, q: &[f64], support_vars: usize) -> Potentia
 
 /// `V = V_g + sum 1/2 k s^2` with its gradient and Hessian from gravity's and each
 /// stretch's value, gradient and Hessian (over the same variables, coordinates first): the
-/// one place the written potential is assembled, for [`potential`] and for
-/// [`linearize`](fn@crate::linearize), whose variables also hold the supports'.
-pub(crate) fn written(
+/// one place the written potential is assembled in numbers, for [`potential`], for
+/// [`assemble`](crate::linearize::assemble) (whose variables also hold the supports'), and
+/// so for a model's sensitivity code too, which assembles it once more on its symbolic
+/// jets only for the parameters' derivatives.
+pub fn written(
     gravity: (f64, DVector<f64>, DMatrix<f64>),
     k: &[f64],
     stretches: &[Sparse],
@@ -271,8 +273,18 @@ pub fn settle<E: Energies>(
     support_vars: usize,
     options: SettleOptions,
 ) -> Result<Settled, SettleError> {
+    settle_with(|q| potential(e, q, support_vars), q0, options)
+}
+
+/// [`settle`] with the potential at a configuration given by `potential` (the same
+/// quantities as [`potential`], computed another way).
+pub fn settle_with(
+    mut potential: impl FnMut(&[f64]) -> Potential,
+    q0: &[f64],
+    options: SettleOptions,
+) -> Result<Settled, SettleError> {
     let mut q = DVector::from_column_slice(q0);
-    let mut p = potential(e, q.as_slice(), support_vars);
+    let mut p = potential(q.as_slice());
     for iterations in 0..=options.max_iterations {
         if !finite(&p) {
             return Err(SettleError::NotFinite { iterations });
@@ -292,7 +304,7 @@ pub fn settle<E: Energies>(
         let mut next = None;
         for _ in 0..40 {
             let trial = &q + &dq * alpha;
-            let t = potential(e, trial.as_slice(), support_vars);
+            let t = potential(trial.as_slice());
             let falls = t.value <= p.value + 1e-4 * alpha * slope;
             let resolved = (t.value - p.value).abs() <= 1e-14 * p.value.abs().max(t.value.abs());
             if finite(&t) && (falls || (resolved && t.gradient.norm() < p.gradient.norm())) {

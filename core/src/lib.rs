@@ -21,5 +21,5 @@ pub mod motion;
 
 pub use coordinate::CoordinateKind;
 pub use energies::{Energies, State};
-pub use linearize::{Layout, Linearization, Matrices, linearize};
+pub use linearize::{Layout, Linearization, Matrices, Parts, assemble, linearize};
 pub use mass_stiffness::{MassStiffnessLinearization, MassStiffnessParts, assemble_mass_stiffness};

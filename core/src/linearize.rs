@@ -144,7 +144,7 @@ pub(crate) fn parts(d: Dual2DVec64, n: usize) -> (f64, DVector<f64>, DMatrix<f64
 /// Value, gradient and, unless it is zero, Hessian of a seeded result: num-dual stores no
 /// second derivative for what is linear in the variables (a lumped model's stretches), and
 /// a dense zero over w variables is w^2 numbers that a large model has no room for.
-pub(crate) type Sparse = (f64, DVector<f64>, Option<DMatrix<f64>>);
+pub type Sparse = (f64, DVector<f64>, Option<DMatrix<f64>>);
 
 /// [`parts`], with the Hessian left out where num-dual holds none.
 pub(crate) fn parts_lazy(d: Dual2DVec64, n: usize) -> Sparse {
@@ -157,6 +157,27 @@ pub(crate) fn parts_lazy(d: Dual2DVec64, n: usize) -> Sparse {
 
 pub(crate) fn consts(v: &[f64]) -> Vec<Dual2DVec64> {
     v.iter().map(|&x| Dual2DVec64::from_re(x)).collect()
+}
+
+/// What a linearization is assembled from, over the `n + s` variables (coordinates, then
+/// support variables) at the operating point: the Hessians of T and D over the rates,
+/// gravity's potential and each spring's stretch with their gradients and Hessians over
+/// the positions, the springs' constants, and the outputs' gradients. [`linearize`]
+/// computes them with dual numbers; a model's sensitivity code evaluates them too.
+#[derive(Clone, Debug)]
+pub struct Parts {
+    /// d2T/dx' dx'.
+    pub kinetic: DMatrix<f64>,
+    /// d2D/dx' dx'.
+    pub dissipation: DMatrix<f64>,
+    /// V_g, its gradient and Hessian.
+    pub gravity: (f64, DVector<f64>, DMatrix<f64>),
+    /// Each stretch, its gradient and (unless zero) Hessian.
+    pub stretches: Vec<Sparse>,
+    /// Each spring's constant.
+    pub spring_constants: Vec<f64>,
+    /// Each output's gradient.
+    pub outputs: Vec<DVector<f64>>,
 }
 
 /// Linearizes `e` at the operating point of `layout`.
@@ -176,8 +197,8 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
         u: &u0,
         ud: &rates[n..],
     };
-    let (_, _, ht) = parts(e.kinetic(&st), w);
-    let (_, _, hd) = parts(e.dissipation(&st), w);
+    let (_, _, kinetic) = parts(e.kinetic(&st), w);
+    let (_, _, dissipation) = parts(e.dissipation(&st), w);
 
     // Positions.
     let mut x0 = layout.q0.clone();
@@ -185,31 +206,50 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
     let pos = seed(&x0);
     let (qv, uv) = pos.split_at(n);
     let gravity = parts(e.gravity(qv, uv), w);
-    let gq = gravity.1.rows(0, n).into_owned();
-    let stretches: Vec<_> = e
+    let stretches = e
         .stretches(qv, uv)
         .into_iter()
         .map(|d| parts_lazy(d, w))
         .collect();
-    let mut stretch_gradients = DMatrix::zeros(stretches.len(), n);
-    for (i, (_, g, _)) in stretches.iter().enumerate() {
+    let outputs = e
+        .outputs(qv, uv)
+        .into_iter()
+        .map(|o| parts(o, w).1)
+        .collect();
+    assemble(
+        Parts {
+            kinetic,
+            dissipation,
+            gravity,
+            stretches,
+            spring_constants: e.spring_constants(),
+            outputs,
+        },
+        n,
+        s,
+    )
+}
+
+/// The linearization from its [`Parts`], for `n` coordinates and `s` support variables.
+pub fn assemble(p: Parts, n: usize, s: usize) -> Linearization {
+    let gq = p.gravity.1.rows(0, n).into_owned();
+    let mut stretch_gradients = DMatrix::zeros(p.stretches.len(), n);
+    for (i, (_, g, _)) in p.stretches.iter().enumerate() {
         stretch_gradients
             .row_mut(i)
             .copy_from(&g.rows(0, n).transpose());
     }
     // The written potential over coordinates and supports: each spring adds 1/2 k s^2, so
     // k (ds ds^T + s d2s) to K.
-    let v = crate::equilibrium::written(gravity, &e.spring_constants(), &stretches);
+    let v = crate::equilibrium::written(p.gravity, &p.spring_constants, &p.stretches);
     let (gradient, force_scale) = (
         v.gradient.rows(0, n).into_owned(),
         v.force_scale.rows(0, n).into_owned(),
     );
     let (kfull, spring_forces) = (v.hessian, v.spring_forces);
-    let outs = e.outputs(qv, uv);
-    let mut output_coordinates = DMatrix::zeros(outs.len(), n);
-    let mut output_supports = DMatrix::zeros(outs.len(), s);
-    for (i, o) in outs.into_iter().enumerate() {
-        let (_, g, _) = parts(o, w);
+    let mut output_coordinates = DMatrix::zeros(p.outputs.len(), n);
+    let mut output_supports = DMatrix::zeros(p.outputs.len(), s);
+    for (i, g) in p.outputs.iter().enumerate() {
         for j in 0..n {
             output_coordinates[(i, j)] = g[j];
         }
@@ -218,7 +258,7 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
         }
     }
     // (`written` gives K symmetric already.)
-    let (ht, hd) = (symmetric_part(&ht), symmetric_part(&hd));
+    let (ht, hd) = (symmetric_part(&p.kinetic), symmetric_part(&p.dissipation));
     Linearization {
         matrices: Matrices::from_hessians(
             [&ht, &kfull, &hd],

@@ -55,6 +55,8 @@ pub(crate) struct Code {
     pub(crate) all: Vec<bool>,
     /// The potential's gradient and Hessian's nodes.
     pub(crate) potential: Vec<bool>,
+    /// The potential's parts' nodes (gravity's, the stretches', the constants').
+    pub(crate) parts: Vec<bool>,
 }
 
 /// The roots of one energy function, for [`FileEnergies::all_dual`].
@@ -149,6 +151,7 @@ impl FileEnergies {
                 Some(Code {
                     all: code.tape.needed(&code.roots()),
                     potential: code.tape.needed(&potential),
+                    parts: code.tape.needed(&code.parts()),
                     code,
                 })
             })

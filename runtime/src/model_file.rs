@@ -105,6 +105,27 @@ impl FileModel {
         &self,
         values: &[f64],
     ) -> Result<(LinearSystem, Vec<f64>), ModelError> {
+        let energies = self.energies_at(values)?;
+        crate::system::linearize_checked_at(&energies, self.info)
+    }
+
+    /// [`linear_system_at`](Self::linear_system_at) through the model's sensitivity code
+    /// when it has one (the same system to rounding, for the many evaluations of the
+    /// sensitivities and fits), with the energies at `values`.
+    pub(crate) fn linear_system_coded(
+        &self,
+        values: &[f64],
+    ) -> Result<(LinearSystem, Vec<f64>, FileEnergies), ModelError> {
+        let energies = self.energies_at(values)?;
+        let (system, q0) = match energies.code() {
+            Some(code) => crate::sensitivity::code_system(&energies, code, self.info)?,
+            None => crate::system::linearize_checked_at(&energies, self.info)?,
+        };
+        Ok((system, q0, energies))
+    }
+
+    /// The energies at `values`, which must be one per parameter and allowed.
+    fn energies_at(&self, values: &[f64]) -> Result<FileEnergies, ModelError> {
         assert_eq!(
             values.len(),
             self.parameters.len(),
@@ -118,8 +139,7 @@ impl FileModel {
             .map(|(p, &v)| (p.name, v, p.positive))
             .collect();
         crate::system::check_parameters(self.info, &checks)?;
-        let energies = self.energies.with_params(values.to_vec());
-        crate::system::linearize_checked_at(&energies, self.info)
+        Ok(self.energies.with_params(values.to_vec()))
     }
 
     /// The model with other parameter values: its linear system at them, and its energies
@@ -148,7 +168,8 @@ impl FileModel {
         })
     }
 
-    /// Its energies, for the derivatives with respect to parameters.
+    /// Its energies (the sensitivities' tests compare their two methods on them).
+    #[cfg(test)]
     pub(crate) fn energies(&self) -> &FileEnergies {
         &self.energies
     }

@@ -333,19 +333,35 @@ pub(crate) fn linearize_checked_at<E: Energies>(
     energies: &E,
     info: &'static ModelInfo,
 ) -> Result<(LinearSystem, Vec<f64>), ModelError> {
+    linearize_checked_with(
+        info,
+        || {
+            operating_point(
+                energies,
+                info.declared_point,
+                info.support_vars(),
+                info.settle,
+            )
+        },
+        |layout| humanvib_core::linearize(energies, layout),
+    )
+}
+
+/// [`linearize_checked_at`] with the operating point found by `operating_point` and the
+/// model linearized there by `linearize` (the energies' dual numbers, or a model's
+/// sensitivity code): the same checks and errors.
+pub(crate) fn linearize_checked_with(
+    info: &'static ModelInfo,
+    operating_point: impl FnOnce() -> Result<Vec<f64>, humanvib_core::equilibrium::SettleError>,
+    linearize: impl FnOnce(&Layout) -> humanvib_core::Linearization,
+) -> Result<(LinearSystem, Vec<f64>), ModelError> {
     let names = Names {
         coordinates: info.coordinates,
         kinds: info.kinds,
         springs: info.springs,
         allow_free_modes: info.allow_free_modes,
     };
-    let found = operating_point(
-        energies,
-        info.declared_point,
-        info.support_vars(),
-        info.settle,
-    );
-    let q0 = found.map_err(|e| ModelError {
+    let q0 = operating_point().map_err(|e| ModelError {
         model: info.name,
         diagnostics: vec![checks::settle_failure(&e, &names)],
     })?;
@@ -354,7 +370,7 @@ pub(crate) fn linearize_checked_at<E: Energies>(
         support_vars: info.support_vars(),
         q0,
     };
-    let lin = humanvib_core::linearize(energies, &layout);
+    let lin = linearize(&layout);
     let diagnostics = checks::check(&lin, &names);
     if diagnostics.is_empty() {
         Ok((LinearSystem::from_linearization(info, lin), layout.q0))

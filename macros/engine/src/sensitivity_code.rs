@@ -20,6 +20,33 @@ use crate::tape::{NodeId, Tape};
 /// Entries `(i, j, node)` of a symmetric matrix, `i <= j`.
 pub type Upper = Vec<(usize, usize, NodeId)>;
 
+/// A value with its gradient's and Hessian's non-zero entries over the positions.
+#[derive(Clone, Debug)]
+pub struct Entries {
+    /// The value.
+    pub value: NodeId,
+    /// `(i, node)`.
+    pub gradient: Vec<(usize, NodeId)>,
+    /// `(i, j, node)`, `i <= j`.
+    pub hessian: Upper,
+}
+
+impl Entries {
+    fn of(j: &Jet, vars: usize) -> Entries {
+        Entries {
+            value: j.v,
+            gradient: gradient(j, vars),
+            hessian: upper(j),
+        }
+    }
+
+    fn nodes(&self) -> impl Iterator<Item = NodeId> + '_ {
+        std::iter::once(self.value)
+            .chain(self.gradient.iter().map(|e| e.1))
+            .chain(self.hessian.iter().map(|e| e.2))
+    }
+}
+
 /// The graph and where each matrix entry is in it. Variables are the `dof` coordinates then
 /// the `vars - dof` support variables.
 ///
@@ -60,6 +87,13 @@ pub struct SensitivityCode {
     pub potential_hessian: Upper,
     /// Per output, its gradient's non-zero entries `(i, node)` over the positions.
     pub outputs: Vec<Vec<(usize, NodeId)>>,
+    /// The potential's parts as the model writes them, for its equilibrium and the checks:
+    /// gravity's `V_g`,
+    pub gravity: Entries,
+    /// each spring's stretch,
+    pub stretches: Vec<Entries>,
+    /// and each spring's constant.
+    pub constants: Vec<NodeId>,
 }
 
 impl SensitivityCode {
@@ -77,6 +111,18 @@ impl SensitivityCode {
         for o in &self.outputs {
             r.extend(o.iter().map(|e| e.1));
         }
+        r.extend(self.parts());
+        r
+    }
+
+    /// The nodes of the potential's parts ([`SensitivityCode::gravity`], the stretches and
+    /// the constants).
+    pub fn parts(&self) -> Vec<NodeId> {
+        let mut r: Vec<NodeId> = self.gravity.nodes().collect();
+        for s in &self.stretches {
+            r.extend(s.nodes());
+        }
+        r.extend(&self.constants);
         r
     }
 
@@ -165,7 +211,8 @@ pub fn sensitivity_code_of(e: EnergyRoots<'_>) -> Option<SensitivityCode> {
     };
     let t = s.run(&[e.kinetic], Vars::Rates)?.remove(0);
     let d = s.run(&[e.dissipation], Vars::Rates)?.remove(0);
-    let mut v = s.run(&[e.gravity], Vars::Positions)?.remove(0);
+    let gravity = s.run(&[e.gravity], Vars::Positions)?.remove(0);
+    let mut v = gravity.clone();
     let stretches = s.run(e.stretches, Vars::Positions)?;
     let constants = s.run(e.constants, Vars::Positions)?;
     // The written potential, V_g + sum 1/2 k s^2.
@@ -189,6 +236,9 @@ pub fn sensitivity_code_of(e: EnergyRoots<'_>) -> Option<SensitivityCode> {
         potential_gradient: gradient(&v, e.dof),
         potential_hessian: upper(&v),
         outputs: outputs.iter().map(|o| gradient(o, vars)).collect(),
+        gravity: Entries::of(&gravity, vars),
+        stretches: stretches.iter().map(|j| Entries::of(j, vars)).collect(),
+        constants: constants.iter().map(|k| k.v).collect(),
         tape: s.out,
     })
 }

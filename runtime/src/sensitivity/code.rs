@@ -7,10 +7,122 @@
 
 use super::matrices::{CHUNK, Directional, P, along, lane};
 use crate::file_energies::{Code, FileEnergies};
+use crate::system::{LinearSystem, ModelError, ModelInfo, linearize_checked_with};
+use humanvib_core::equilibrium::{Potential, SettleOptions, settle_with, written};
+use humanvib_core::linearize::{Parts, Sparse, assemble};
 use humanvib_core::{Matrices, State};
-use humanvib_engine::eval::eval_all;
-use humanvib_engine::sensitivity_code::Upper;
+use humanvib_engine::eval::{eval, eval_all};
+use humanvib_engine::sensitivity_code::{Entries, Upper};
 use nalgebra::{DMatrix, DVector};
+
+/// The linear system at the energies' parameter values and where it is, as
+/// [`crate::system::linearize_checked_at`] finds them, from the code's `f64` values:
+/// Newton's equilibrium on the potential's parts, the linearization assembled from them
+/// (the core's [`assemble`], the same as the dual numbers'), the same checks.
+pub(crate) fn system(
+    e: &FileEnergies,
+    code: &Code,
+    info: &'static ModelInfo,
+) -> Result<(LinearSystem, Vec<f64>), ModelError> {
+    let n = info.dof();
+    linearize_checked_with(
+        info,
+        || {
+            if !info.settle {
+                return Ok(info.declared_point.to_vec());
+            }
+            let potential = |q: &[f64]| potential(e, code, q, n);
+            settle_with(potential, info.declared_point, SettleOptions::default()).map(|s| s.q)
+        },
+        |layout| {
+            let v = values(e, code, &code.all, &layout.q0);
+            let w = code.code.vars;
+            let c = &code.code;
+            let hessian = |entries: &Upper| symmetric(entries, &v, w);
+            assemble(
+                Parts {
+                    kinetic: hessian(&c.kinetic_hessian),
+                    dissipation: hessian(&c.dissipation_hessian),
+                    gravity: dense(&c.gravity, &v, w),
+                    stretches: c.stretches.iter().map(|s| sparse(s, &v, w)).collect(),
+                    spring_constants: c.constants.iter().map(|&k| v[k as usize]).collect(),
+                    outputs: c
+                        .outputs
+                        .iter()
+                        .map(|o| {
+                            let mut g = DVector::zeros(w);
+                            for &(i, node) in o {
+                                g[i] = v[node as usize];
+                            }
+                            g
+                        })
+                        .collect(),
+                },
+                layout.dof,
+                layout.support_vars,
+            )
+        },
+    )
+}
+
+/// The potential over the `n` coordinates at `q`, supports at rest.
+fn potential(e: &FileEnergies, code: &Code, q: &[f64], n: usize) -> Potential {
+    let v = values(e, code, &code.parts, q);
+    let c = &code.code;
+    let over_q = |s: &Entries| Entries {
+        value: s.value,
+        gradient: s.gradient.iter().filter(|g| g.0 < n).copied().collect(),
+        hessian: s.hessian.iter().filter(|h| h.1 < n).copied().collect(),
+    };
+    let stretches: Vec<Sparse> = c
+        .stretches
+        .iter()
+        .map(|s| sparse(&over_q(s), &v, n))
+        .collect();
+    let k: Vec<f64> = c.constants.iter().map(|&k| v[k as usize]).collect();
+    written(dense(&over_q(&c.gravity), &v, n), &k, &stretches)
+}
+
+/// The code's nodes that `need` marks, in `f64`, at the energies' parameter values and the
+/// coordinates `q` (NaN where not needed).
+fn values(e: &FileEnergies, code: &Code, need: &[bool], q: &[f64]) -> Vec<f64> {
+    let none: [f64; 0] = [];
+    let at = State {
+        q,
+        qd: &none,
+        u: &none,
+        ud: &none,
+    };
+    eval(&code.code.tape, need, e.params(), &at)
+        .into_iter()
+        .map(|v| v.map_or(f64::NAN, |v| v.re()))
+        .collect()
+}
+
+/// A symmetric `w x w` matrix from its upper entries.
+fn symmetric(entries: &Upper, v: &[f64], w: usize) -> DMatrix<f64> {
+    let mut m = DMatrix::zeros(w, w);
+    for &(i, j, node) in entries {
+        m[(i, j)] = v[node as usize];
+        m[(j, i)] = v[node as usize];
+    }
+    m
+}
+
+/// A value with its gradient and Hessian over `w` variables.
+fn dense(s: &Entries, v: &[f64], w: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
+    let mut g = DVector::zeros(w);
+    for &(i, node) in &s.gradient {
+        g[i] = v[node as usize];
+    }
+    (v[s.value as usize], g, symmetric(&s.hessian, v, w))
+}
+
+/// [`dense`], without a Hessian where it has no entry (a lumped model's stretches).
+fn sparse(s: &Entries, v: &[f64], w: usize) -> Sparse {
+    let (value, g, h) = dense(s, v, w);
+    (value, g, (!s.hessian.is_empty()).then_some(h))
+}
 
 /// [`super::matrices::directional`] through `code`.
 pub(crate) fn directional(

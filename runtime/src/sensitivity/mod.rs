@@ -38,6 +38,7 @@
 //! ```
 
 mod code;
+pub(crate) use code::system as code_system;
 mod matrices;
 mod modal;
 mod response;
@@ -153,10 +154,9 @@ impl Linearized {
         params: &[usize],
     ) -> Result<Linearized, SensitivityError> {
         use crate::Model;
-        let (system, q0) = model.linear_system_at(values)?;
+        let (system, q0, e) = model.linear_system_coded(values)?;
         let info = model.info();
         let sizes = (info.dof(), info.support_vars());
-        let e = model.energies().with_params(values.to_vec());
         let mut derivatives = Vec::with_capacity(params.len());
         let mut moves = Vec::with_capacity(params.len());
         for chunk in params.chunks(matrices::CHUNK) {

@@ -274,6 +274,34 @@ fn the_sensitivity_code_agrees_with_the_nested_dual_numbers() {
             let code = e
                 .code()
                 .unwrap_or_else(|| panic!("{file}: {} has no code", info.name));
+            // The linear system from the code's values, settled and checked the same way.
+            let (coded, q_coded) = code::system(&e, code, info).unwrap();
+            let (system, _) = m.linear_system_at(&values).unwrap();
+            for (x, y) in q_coded.iter().zip(&q0) {
+                assert!(
+                    (x - y).abs() <= 1e-9 * y.abs().max(1e-6),
+                    "{file}: q0 {x} vs {y}"
+                );
+            }
+            let same = |x: &nalgebra::DMatrix<f64>, y: &nalgebra::DMatrix<f64>| {
+                (x - y).abs().max() <= 1e-10 * y.abs().max().max(1e-9)
+            };
+            let (a, b) = (&coded.matrices, &system.matrices);
+            assert!(
+                same(&a.mass, &b.mass)
+                    && same(&a.stiffness, &b.stiffness)
+                    && same(&a.damping, &b.damping)
+                    && same(&a.support_mass, &b.support_mass)
+                    && same(&a.support_stiffness, &b.support_stiffness)
+                    && same(&a.support_damping, &b.support_damping)
+                    && same(&a.support_mass_uu, &b.support_mass_uu)
+                    && same(&a.support_stiffness_uu, &b.support_stiffness_uu)
+                    && same(&a.support_damping_uu, &b.support_damping_uu)
+                    && same(&a.output_coordinates, &b.output_coordinates)
+                    && same(&a.output_supports, &b.output_supports),
+                "{file}: {}'s system from the code differs",
+                info.name
+            );
             let all: Vec<usize> = (0..values.len()).collect();
             for chunk in all.chunks(matrices::CHUNK) {
                 // Some motion of the coordinates along every direction.
@@ -323,4 +351,26 @@ fn the_sensitivity_code_agrees_with_the_nested_dual_numbers() {
         }
     }
     assert!(compared > 50, "{compared} directions compared");
+}
+
+/// Where the model cannot be linearized, the code's system fails as the dual numbers' does,
+/// with the same diagnostics: an inverted pendulum whose torsional spring is weaker than
+/// gravity's pull (`kt < m g l`) is unstable at its equilibrium.
+#[test]
+fn the_code_system_fails_where_the_model_does() {
+    use crate::Model;
+    let m = model(
+        "pub model Inverted { parameters { m = 2 kg; l = 0.5 m; kt = 50 N*m/rad; }
+            gravity 9.81 m/s^2 along -z; coordinates { a: angle } supports { seat }
+            bodies { bob: point(m) at (l * sin(a), l * cos(a)); } springs { kt: a; } }",
+    );
+    let weak = [2.0, 0.5, 5.0];
+    let e = m.energies().with_params(weak.to_vec());
+    let coded = code::system(&e, e.code().unwrap(), m.info()).unwrap_err();
+    let dual = m.linear_system_at(&weak).unwrap_err();
+    assert_eq!(coded.to_string(), dual.to_string());
+    assert!(dual.to_string().contains("unstable"), "{dual}");
+    // And stable above m g l = 9.81 N*m/rad.
+    let stiff = e.with_params(vec![2.0, 0.5, 12.0]);
+    assert!(code::system(&stiff, stiff.code().unwrap(), m.info()).is_ok());
 }
