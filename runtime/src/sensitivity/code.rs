@@ -5,7 +5,7 @@
 //! [`super::matrices`], for a fraction of the work: the second derivatives over the state
 //! were taken once, symbolically, when the model was loaded.
 
-use super::matrices::{CHUNK, Directional, P, along, lane};
+use super::matrices::{Directional, P, lane, seeds};
 use crate::file_energies::{Code, FileEnergies};
 use crate::system::{LinearSystem, ModelError, ModelInfo, linearize_checked_with};
 use humanvib_core::equilibrium::{Potential, SettleOptions, settle_with, written};
@@ -136,29 +136,7 @@ pub(crate) fn directional(
 ) -> Directional {
     let (n, s) = sizes;
     let w = n + s;
-    let params: Vec<P> = e
-        .params()
-        .iter()
-        .enumerate()
-        .map(|(i, &v)| {
-            let mut eps = [0.0; CHUNK];
-            for (k, &j) in directions.iter().enumerate() {
-                if j == i {
-                    eps[k] = 1.0;
-                }
-            }
-            along(v, eps)
-        })
-        .collect();
-    let q: Vec<P> = (0..n)
-        .map(|i| {
-            let mut eps = [0.0; CHUNK];
-            for (k, d) in dq.iter().enumerate() {
-                eps[k] = d[i];
-            }
-            along(q0[i], eps)
-        })
-        .collect();
+    let (params, q) = seeds(e.params(), directions, q0, dq);
     let none: [P; 0] = [];
     let at = State {
         q: &q,

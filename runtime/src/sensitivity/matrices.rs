@@ -34,6 +34,40 @@ pub(crate) fn along(re: f64, eps: [f64; CHUNK]) -> P {
     P::new(re, eps)
 }
 
+/// The parameters, each moving along the directions `directions` names it in (a
+/// parameter named twice along each), and the `q0.len()` coordinates, moving at `dq[k]`
+/// along direction `k`.
+pub(crate) fn seeds(
+    params: &[f64],
+    directions: &[usize],
+    q0: &[f64],
+    dq: &[DVector<f64>],
+) -> (Vec<P>, Vec<P>) {
+    let params = params
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            let mut eps = [0.0; CHUNK];
+            for (k, &j) in directions.iter().enumerate() {
+                if j == i {
+                    eps[k] = 1.0;
+                }
+            }
+            along(v, eps)
+        })
+        .collect();
+    let q = (0..q0.len())
+        .map(|i| {
+            let mut eps = [0.0; CHUNK];
+            for (k, d) in dq.iter().enumerate() {
+                eps[k] = d[i];
+            }
+            along(q0[i], eps)
+        })
+        .collect();
+    (params, q)
+}
+
 /// The derivative of `x` along direction `k`.
 pub(crate) fn lane(x: &P, k: usize) -> f64 {
     x.eps.0.as_ref().map_or(0.0, |d| d[k])
@@ -170,30 +204,8 @@ impl Along<'_> {
             potential_only,
         } = *self;
         let lanes = directions.len();
-        // A parameter named twice moves along each of its directions.
-        let params: Vec<H<W>> = e
-            .params()
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| {
-                let mut eps = [0.0; CHUNK];
-                for (k, &j) in directions.iter().enumerate() {
-                    if j == i {
-                        eps[k] = 1.0;
-                    }
-                }
-                lift(along(v, eps))
-            })
-            .collect();
-        let mut x: Vec<P> = (0..n)
-            .map(|i| {
-                let mut eps = [0.0; CHUNK];
-                for (k, d) in dq.iter().enumerate() {
-                    eps[k] = d[i];
-                }
-                along(q0[i], eps)
-            })
-            .collect();
+        let (params, mut x) = seeds(e.params(), directions, q0, dq);
+        let params: Vec<H<W>> = params.into_iter().map(lift).collect();
         x.extend(std::iter::repeat_n(P::from(0.0), s));
         let pos = seeded(&x, w, 0);
         let (qv, uv) = pos.split_at(n);
