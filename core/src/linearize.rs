@@ -6,7 +6,9 @@
 //! exactly as written, `V_g + sum 1/2 k s^2`: each spring's stretch at the operating point,
 //! natural length and pretension included, gives its force `k s` and its geometric
 //! stiffness `k s d2s/dq2`. Where the operating point is, is decided before (see
-//! [`crate::equilibrium`]); the linearization only measures it.
+//! [`crate::equilibrium`]); the linearization only measures it. [`assemble`] makes the
+//! linearization from its [`Parts`], which [`linearize`] computes with dual numbers (and a
+//! model's sensitivity code, at run time, in numbers).
 
 use crate::energies::{Energies, State};
 use crate::linalg::symmetric_part;
