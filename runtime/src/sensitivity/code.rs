@@ -1,9 +1,11 @@
-//! The matrices' derivatives from the model's sensitivity code (see
-//! `humanvib_engine::sensitivity_code`): its graph of every second-derivative entry,
-//! evaluated with first-order dual numbers in the parameters' directions, the coordinates
-//! moving with the operating point. The same derivatives as the nested dual numbers of
-//! [`super::matrices`], for a fraction of the work: the second derivatives over the state
-//! were taken once, symbolically, when the model was loaded.
+//! The model at parameter values, and its matrices' derivatives, from the model's
+//! sensitivity code (see `humanvib_engine::sensitivity_code`): its graph of every
+//! second-derivative entry, evaluated in `f64` for the linear system ([`system`]) and with
+//! first-order dual numbers in the parameters' directions, the coordinates moving with the
+//! operating point, for the derivatives ([`directional`]). The same results as the dual
+//! numbers of `linear_system_with` and of [`super::matrices`], for a fraction of the work:
+//! the second derivatives over the state were taken once, symbolically, when the model was
+//! first asked for a sensitivity.
 
 use super::matrices::{Directional, P, lane, seeds};
 use crate::file_energies::{Code, FileEnergies};
@@ -38,7 +40,7 @@ pub(crate) fn system(
             let v = values(e, code, &code.all, &layout.q0);
             let w = code.code.vars;
             let c = &code.code;
-            let hessian = |entries: &Upper| symmetric(entries, &v, w);
+            let hessian = |entries: &Upper| symmetric(entries, w, |node| v[node as usize]);
             assemble(
                 Parts {
                     kinetic: hessian(&c.kinetic_hessian),
@@ -99,12 +101,16 @@ fn values(e: &FileEnergies, code: &Code, need: &[bool], q: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// A symmetric `w x w` matrix from its upper entries.
-fn symmetric(entries: &Upper, v: &[f64], w: usize) -> DMatrix<f64> {
-    let mut m = DMatrix::zeros(w, w);
+/// A symmetric `size x size` matrix from its upper entries (those inside it), each node's
+/// entry `of(node)`.
+fn symmetric(entries: &Upper, size: usize, of: impl Fn(u32) -> f64) -> DMatrix<f64> {
+    let mut m = DMatrix::zeros(size, size);
     for &(i, j, node) in entries {
-        m[(i, j)] = v[node as usize];
-        m[(j, i)] = v[node as usize];
+        if i < size && j < size {
+            let x = of(node);
+            m[(i, j)] = x;
+            m[(j, i)] = x;
+        }
     }
     m
 }
@@ -115,7 +121,11 @@ fn dense(s: &Entries, v: &[f64], w: usize) -> (f64, DVector<f64>, DMatrix<f64>) 
     for &(i, node) in &s.gradient {
         g[i] = v[node as usize];
     }
-    (v[s.value as usize], g, symmetric(&s.hessian, v, w))
+    (
+        v[s.value as usize],
+        g,
+        symmetric(&s.hessian, w, |node| v[node as usize]),
+    )
 }
 
 /// [`dense`], without a Hessian where it has no entry (a lumped model's stretches).
@@ -162,24 +172,13 @@ pub(crate) fn directional(
             f
         })
         .collect();
-    let symmetric = |entries: &Upper, size: usize, of: &dyn Fn(&P) -> f64| {
-        let mut m = DMatrix::zeros(size, size);
-        for &(i, j, node) in entries {
-            if i < size && j < size {
-                let x = of(&value(node));
-                m[(i, j)] = x;
-                m[(j, i)] = x;
-            }
-        }
-        m
-    };
-    let stiffness = symmetric(&c.potential_hessian, n, &|x| x.re);
+    let stiffness = symmetric(&c.potential_hessian, n, |node| value(node).re);
     let matrices = if potential_only {
         Vec::new()
     } else {
         (0..lanes)
             .map(|k| {
-                let of = |x: &P| lane(x, k);
+                let of = |node: u32| lane(&value(node), k);
                 let o = c.outputs.len();
                 let mut output_coordinates = DMatrix::zeros(o, n);
                 let mut output_supports = DMatrix::zeros(o, s);
@@ -195,9 +194,9 @@ pub(crate) fn directional(
                 }
                 Matrices::from_hessians(
                     [
-                        &symmetric(&c.kinetic_hessian, w, &of),
-                        &symmetric(&c.potential_hessian, w, &of),
-                        &symmetric(&c.dissipation_hessian, w, &of),
+                        &symmetric(&c.kinetic_hessian, w, of),
+                        &symmetric(&c.potential_hessian, w, of),
+                        &symmetric(&c.dissipation_hessian, w, of),
                     ],
                     n,
                     s,
