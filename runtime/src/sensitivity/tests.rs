@@ -374,3 +374,67 @@ fn the_code_system_fails_where_the_model_does() {
     let stiff = e.with_params(vec![2.0, 0.5, 12.0]);
     assert!(code::system(&stiff, stiff.code().unwrap(), m.info()).is_ok());
 }
+
+/// A chain of 40 links hanging from a pivot, torsional springs at its pins: past the
+/// sensitivity code's budget.
+fn long_chain() -> String {
+    let n = 40;
+    let params: String = (1..=n)
+        .map(|i| format!("m{i} = 1.5 kg; k{i} = 40 N*m/rad; "))
+        .collect();
+    let coords: Vec<String> = (1..=n).map(|i| format!("th{i}: angle")).collect();
+    let bodies: String = (1..=n)
+        .map(|i| format!("link{i}: rigid(m{i}, m{i} * l^2 / 12); "))
+        .collect();
+    let joints: String = (1..=n)
+        .map(|i| match i {
+            1 => "j1: pin(th1) from pivot to link1, centre (0 m, -l / 2); ".to_string(),
+            _ => format!(
+                "j{i}: pin(th{i}) from link{} at (0 m, -l) to link{i}, centre (0 m, -l / 2); ",
+                i - 1
+            ),
+        })
+        .collect();
+    let springs: String = (1..=n).map(|i| format!("k{i}: th{i}; ")).collect();
+    format!(
+        "pub model Chain {{ parameters {{ l = 0.5 m; {params} }} gravity 9.81 m/s^2 along -z;
+         coordinates {{ {} }} supports {{ pivot }} bodies {{ {bodies} }} joints {{ {joints} }}
+         springs {{ {springs} }} }}",
+        coords.join(", ")
+    )
+}
+
+/// A model past the sensitivity code's budget gets its sensitivities from the nested dual
+/// numbers and `linear_system_at`: its frequencies' derivatives still equal central
+/// differences.
+#[test]
+fn a_model_past_the_codes_budget_differentiates_by_the_nested_duals() {
+    use crate::Model;
+    let m = model(&long_chain());
+    let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
+    assert!(
+        m.energies().code().is_none(),
+        "the chain should be past the budget"
+    );
+    let params = [0, 1, 2];
+    let exact = frequencies(&Linearized::new(&m, &values, &params).unwrap()).unwrap();
+    let freqs = |v: &[f64]| {
+        let f = m
+            .linear_system_with(v)
+            .unwrap()
+            .modes()
+            .unwrap()
+            .frequencies_hz();
+        f[..3].to_vec()
+    };
+    for (c, &j) in params.iter().enumerate() {
+        for (i, d) in fd(&values, j, freqs).iter().enumerate() {
+            let scale = exact.frequencies_hz[i] / values[j];
+            assert!(
+                close(exact.derivatives[(i, c)], *d, scale),
+                "f{i} / p{j}: {} vs {d}",
+                exact.derivatives[(i, c)]
+            );
+        }
+    }
+}
