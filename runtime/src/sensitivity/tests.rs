@@ -409,7 +409,6 @@ fn long_chain() -> String {
 /// differences.
 #[test]
 fn a_model_past_the_codes_budget_differentiates_by_the_nested_duals() {
-    use crate::Model;
     let m = model(&long_chain());
     let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
     assert!(
