@@ -40,7 +40,12 @@ pub(crate) fn unidentified(j: &DMatrix<f64>, p: &[f64]) -> (Vec<usize>, Vec<Vec<
         let m = DMatrix::from_fn(j.nrows(), used.len(), |r, c| {
             scaled[(r, used[c])] / norms[used[c]]
         });
-        let svd = m.svd(false, true);
+        // The singular values and right vectors of m are R's, m = QR: a small SVD.
+        let svd = if m.nrows() > m.ncols() {
+            m.qr().r().svd(false, true)
+        } else {
+            m.svd(false, true)
+        };
         let vt = svd.v_t.expect("asked for V");
         let smax = svd.singular_values.max();
         for (k, &s) in svd.singular_values.iter().enumerate() {
