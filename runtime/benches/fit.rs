@@ -112,6 +112,20 @@ fn nine_dof(name: &str) -> (FileModel, Vec<DataSet>, Vec<f64>, [&'static str; 5]
     (model, data, start, free)
 }
 
+/// Seconds per call of `f`, the best of 5 runs of 200 calls: the statistic
+/// `fit_scipy.py` reports, for a comparison on equal terms on a machine whose speed varies.
+fn best_of_runs(mut f: impl FnMut()) -> f64 {
+    (0..5)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            for _ in 0..200 {
+                f();
+            }
+            t.elapsed().as_secs_f64() / 200.0
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 fn bench_fit(c: &mut Criterion) {
     let mut group = c.benchmark_group("fit");
     let (m2, d2, s2, f2) = two_mass();
@@ -126,8 +140,14 @@ fn bench_fit(c: &mut Criterion) {
         };
         let r = fit_from(&m2, &s2, &f2, &[], &d2, &options).unwrap();
         eprintln!(
-            "two-mass {kind}: {} iterations, {} evaluations, {:?}",
-            r.iterations, r.evaluations, r.stop
+            "two-mass {kind}: {} iterations, {} evaluations, {:?}; {:.3} ms a fit, the best of \
+             5 runs of 200 (what fit_scipy.py reports)",
+            r.iterations,
+            r.evaluations,
+            r.stop,
+            best_of_runs(|| {
+                black_box(fit_from(black_box(&m2), &s2, &f2, &[], &d2, &options).unwrap());
+            }) * 1e3
         );
         group.bench_function(format!("two-mass-4-params/{kind}"), |b| {
             b.iter(|| fit_from(black_box(&m2), &s2, &f2, &[], &d2, &options).unwrap())
