@@ -22,6 +22,29 @@ fn tutorial_dir(name: &str) -> PathBuf {
     dir
 }
 
+/// `humanvib fit` on the tutorial's model and apparent mass in `dir`, under seat motion,
+/// with `rest` after.
+fn fit_tutorial(dir: &Path, rest: &[&str]) -> std::process::Output {
+    fit_am(dir, "seated-2dof.hvm", rest)
+}
+
+/// `humanvib fit` on `model` and the tutorial's apparent mass in `dir`, under seat
+/// motion, with `rest` after.
+fn fit_am(dir: &Path, model: &str, rest: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "fit",
+        model,
+        "--data",
+        "seated-am.csv",
+        "--quantity",
+        "apparent-mass",
+        "--input",
+        "seat",
+    ];
+    args.extend_from_slice(rest);
+    humanvib_in(dir, args)
+}
+
 /// The `humanvib ...` lines of the tutorial's `sh` blocks.
 fn tutorial_commands() -> Vec<Vec<String>> {
     let mut out = Vec::new();
@@ -274,23 +297,7 @@ fn parameters_acting_only_as_a_product_are_named_not_fitted() {
         )
         .replace("m0 = 8 kg;", "m0 = 8 kg; kb = 100 %;");
     std::fs::write(dir.join("p.hvm"), text).unwrap();
-    let o = humanvib_in(
-        &dir,
-        [
-            "fit",
-            "p.hvm",
-            "--data",
-            "seated-am.csv",
-            "--quantity",
-            "apparent-mass",
-            "--input",
-            "seat",
-            "--free",
-            "k1,kb,c1",
-            "--out",
-            "out.hvm",
-        ],
-    );
+    let o = fit_am(&dir, "p.hvm", &["--free", "k1,kb,c1", "--out", "out.hvm"]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("`k1`, `kb` act only together"), "{err}");
@@ -301,24 +308,7 @@ fn parameters_acting_only_as_a_product_are_named_not_fitted() {
 #[test]
 fn the_fitted_model_file_reads_back_with_the_fitted_values() {
     let dir = tutorial_dir("readback");
-    let o = humanvib_in(
-        &dir,
-        [
-            "fit",
-            "seated-2dof.hvm",
-            "--data",
-            "seated-am.csv",
-            "--quantity",
-            "apparent-mass",
-            "--input",
-            "seat",
-            "--free",
-            "k1,c1",
-            "--json",
-            "--out",
-            "f.hvm",
-        ],
-    );
+    let o = fit_tutorial(&dir, &["--free", "k1,c1", "--json", "--out", "f.hvm"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let k1 = v["params"][0]["value"].as_f64().unwrap();
@@ -442,23 +432,9 @@ fn the_undamped_9dof_model_comes_back_from_its_own_frf_csv_files() {
 #[test]
 fn the_tutorials_pictures_are_the_fit_reports() {
     let dir = tutorial_dir("pictures");
-    let o = humanvib_in(
+    let o = fit_tutorial(
         &dir,
-        [
-            "fit",
-            "seated-2dof.hvm",
-            "--data",
-            "seated-am.csv",
-            "--quantity",
-            "apparent-mass",
-            "--input",
-            "seat",
-            "--free",
-            "m0,m1,k1,c1,m2,k2,c2",
-            "--report",
-            "rep",
-            "-q",
-        ],
+        &["--free", "m0,m1,k1,c1,m2,k2,c2", "--report", "rep", "-q"],
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let html = std::fs::read_to_string(dir.join("rep/fit.html")).unwrap();

@@ -47,16 +47,20 @@ pub(crate) struct FileEnergies {
     sizes: (usize, usize),
 }
 
-/// A model's [`SensitivityCode`] and the nodes its parts need.
+/// A model's [`SensitivityCode`] and the nodes each of its uses needs.
 #[derive(Debug)]
 pub(crate) struct Code {
     pub(crate) code: SensitivityCode,
-    /// Every entry's nodes.
-    pub(crate) all: Vec<bool>,
-    /// The potential's gradient and Hessian's nodes.
+    /// The matrices' derivatives: the potential's gradient and Hessian, T's and D's
+    /// Hessians, the outputs' gradients.
+    pub(crate) derivatives: Vec<bool>,
+    /// The equilibrium's motion: the potential's gradient and Hessian.
     pub(crate) potential: Vec<bool>,
-    /// The potential's parts' nodes (gravity's, the stretches', the constants').
+    /// Newton's equilibrium: the potential's parts (gravity's, the stretches', the
+    /// constants').
     pub(crate) parts: Vec<bool>,
+    /// The linear system: the parts, T's and D's Hessians, the outputs' gradients.
+    pub(crate) linear: Vec<bool>,
 }
 
 /// The roots of one energy function, for [`FileEnergies::all_dual`].
@@ -142,16 +146,14 @@ impl FileEnergies {
                     constants: &self.constant_roots.nodes,
                     outputs: &self.outputs.nodes,
                 })?;
-                let potential: Vec<NodeId> = code
-                    .potential_gradient
-                    .iter()
-                    .map(|e| e.1)
-                    .chain(code.potential_hessian.iter().map(|e| e.2))
-                    .collect();
+                let (potential, kinetics, parts) =
+                    (code.potential(), code.kinetics(), code.parts());
+                let needed = |a: &[NodeId], b: &[NodeId]| code.tape.needed(&[a, b].concat());
                 Some(Code {
-                    all: code.tape.needed(&code.roots()),
+                    derivatives: needed(&potential, &kinetics),
                     potential: code.tape.needed(&potential),
-                    parts: code.tape.needed(&code.parts()),
+                    parts: code.tape.needed(&parts),
+                    linear: needed(&parts, &kinetics),
                     code,
                 })
             })

@@ -14,7 +14,7 @@
 //! derivatives along parameters and along the operating point's motion.
 
 use crate::model::Model;
-use crate::specialize::{BUDGET, Jet, Specializer, Vars};
+use crate::specialize::{Jet, Specializer, Vars};
 use crate::tape::{NodeId, Tape};
 
 /// Entries `(i, j, node)` of a symmetric matrix, `i <= j`.
@@ -99,19 +99,28 @@ pub struct SensitivityCode {
 impl SensitivityCode {
     /// Every node the entries are read from.
     pub fn roots(&self) -> Vec<NodeId> {
+        let mut r = self.potential();
+        r.extend(self.kinetics());
+        r.extend(self.parts());
+        r
+    }
+
+    /// The nodes of the written potential's gradient and Hessian.
+    pub fn potential(&self) -> Vec<NodeId> {
+        let mut r: Vec<NodeId> = self.potential_gradient.iter().map(|e| e.1).collect();
+        r.extend(self.potential_hessian.iter().map(|e| e.2));
+        r
+    }
+
+    /// The nodes of T's and D's Hessians and of the outputs' gradients.
+    pub fn kinetics(&self) -> Vec<NodeId> {
         let mut r: Vec<NodeId> = Vec::new();
-        for h in [
-            &self.kinetic_hessian,
-            &self.dissipation_hessian,
-            &self.potential_hessian,
-        ] {
+        for h in [&self.kinetic_hessian, &self.dissipation_hessian] {
             r.extend(h.iter().map(|e| e.2));
         }
-        r.extend(self.potential_gradient.iter().map(|e| e.1));
         for o in &self.outputs {
             r.extend(o.iter().map(|e| e.1));
         }
-        r.extend(self.parts());
         r
     }
 
@@ -129,7 +138,12 @@ impl SensitivityCode {
     /// The value of every node at parameter values `params` (SI, declaration order) and
     /// coordinates `q` (see the example on [`SensitivityCode`]).
     pub fn evaluate(&self, params: &[f64], q: &[f64]) -> Vec<f64> {
-        let need = self.tape.needed(&self.roots());
+        self.evaluate_needed(&self.tape.needed(&self.roots()), params, q)
+    }
+
+    /// [`evaluate`](Self::evaluate), only the nodes `need` marks (see [`Tape::needed`]);
+    /// the others are NaN.
+    pub fn evaluate_needed(&self, need: &[bool], params: &[f64], q: &[f64]) -> Vec<f64> {
         let none: [f64; 0] = [];
         let s = crate::eval::State {
             q,
@@ -137,7 +151,7 @@ impl SensitivityCode {
             u: &none,
             ud: &none,
         };
-        crate::eval::eval::<f64>(&self.tape, &need, params, &s)
+        crate::eval::eval::<f64>(&self.tape, need, params, &s)
             .into_iter()
             .map(|v| v.map_or(f64::NAN, |v| v.re()))
             .collect()
@@ -180,7 +194,7 @@ pub struct EnergyRoots<'a> {
     pub outputs: &'a [NodeId],
 }
 
-/// The model's [`SensitivityCode`]; `None` past [`BUDGET`] (large chains), where the
+/// The model's [`SensitivityCode`]; `None` past [`BUDGET`](crate::specialize::BUDGET) (large chains), where the
 /// sensitivities keep the nested dual numbers.
 pub fn sensitivity_code(model: &Model) -> Option<SensitivityCode> {
     let stretches: Vec<NodeId> = model.springs.iter().map(|e| e.stretch).collect();
@@ -222,7 +236,7 @@ pub fn sensitivity_code_of(e: EnergyRoots<'_>) -> Option<SensitivityCode> {
         let half_k = s.out.mul(k.v, half);
         let term = s.scale(&squared, half_k);
         v = s.linear(&v, &term, false);
-        if s.out.len() > BUDGET {
+        if s.over() {
             return None;
         }
     }

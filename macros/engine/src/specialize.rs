@@ -69,7 +69,7 @@ pub(crate) struct Specializer<'a> {
 const WORK_BUDGET: usize = 4_000_000;
 
 impl Specializer<'_> {
-    fn over(&self) -> bool {
+    pub(crate) fn over(&self) -> bool {
         self.out.len() > BUDGET || self.work > WORK_BUDGET
     }
 

@@ -13,7 +13,7 @@ use crate::system::{LinearSystem, ModelError, ModelInfo, linearize_checked_with}
 use humanvib_core::equilibrium::{Potential, SettleOptions, settle_with, written};
 use humanvib_core::linearize::{Parts, Sparse, assemble};
 use humanvib_core::{Matrices, State};
-use humanvib_engine::eval::{eval, eval_all};
+use humanvib_engine::eval::eval_all;
 use humanvib_engine::sensitivity_code::{Entries, Upper};
 use nalgebra::{DMatrix, DVector};
 
@@ -37,7 +37,7 @@ pub(crate) fn system(
             settle_with(potential, info.declared_point, SettleOptions::default()).map(|s| s.q)
         },
         |layout| {
-            let v = values(e, code, &code.all, &layout.q0);
+            let v = values(e, code, &code.linear, &layout.q0);
             let w = code.code.vars;
             let c = &code.code;
             let hessian = |entries: &Upper| symmetric(entries, w, |node| v[node as usize]);
@@ -88,17 +88,7 @@ fn potential(e: &FileEnergies, code: &Code, q: &[f64], n: usize) -> Potential {
 /// The code's nodes that `need` marks, in `f64`, at the energies' parameter values and the
 /// coordinates `q` (NaN where not needed).
 fn values(e: &FileEnergies, code: &Code, need: &[bool], q: &[f64]) -> Vec<f64> {
-    let none: [f64; 0] = [];
-    let at = State {
-        q,
-        qd: &none,
-        u: &none,
-        ud: &none,
-    };
-    eval(&code.code.tape, need, e.params(), &at)
-        .into_iter()
-        .map(|v| v.map_or(f64::NAN, |v| v.re()))
-        .collect()
+    code.code.evaluate_needed(need, e.params(), q)
 }
 
 /// A symmetric `size x size` matrix from its upper entries (those inside it), each node's
@@ -157,7 +147,7 @@ pub(crate) fn directional(
     let need = if potential_only {
         &code.potential
     } else {
-        &code.all
+        &code.derivatives
     };
     let vals = eval_all(&code.code.tape, need, &params, &at);
     let value = |node: u32| vals[node as usize].unwrap_or(P::from(0.0));

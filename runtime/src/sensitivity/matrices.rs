@@ -120,7 +120,8 @@ fn symmetric_lane(m: &DMatrix<P>, k: usize) -> DMatrix<f64> {
 
 /// What one evaluation gives, per direction.
 pub(crate) struct Directional {
-    /// The derivatives of all matrices along each direction.
+    /// The derivatives of all matrices along each direction (none for the potential-only
+    /// pass).
     pub matrices: Vec<Matrices>,
     /// The derivative of dV/dq (n) along each direction.
     pub force: Vec<DVector<f64>>,
@@ -234,8 +235,10 @@ impl Along<'_> {
             .map(|k| DVector::from_fn(n, |i, _| lane(&gv[i], k)))
             .collect();
         let stiffness = hv.view((0, 0), (n, n)).map(|x| x.re);
-        let (mut ht, mut hd) = (None, None);
-        if !potential_only {
+        // The potential-only pass needs K and dV/dq alone.
+        let matrices = if potential_only {
+            Vec::new()
+        } else {
             let q: Vec<H<W>> = x[..n].iter().map(|&v| lift(v)).collect();
             let u: Vec<H<W>> = x[n..].iter().map(|&v| lift(v)).collect();
             let rates = seeded(&vec![P::from(0.0); n + s], w, 0);
@@ -245,32 +248,32 @@ impl Along<'_> {
                 u: &u,
                 ud: &rates[n..],
             };
-            let mut td = e
+            let td: Vec<DMatrix<P>> = e
                 .all_dual(&[Part::Kinetic, Part::Dissipation], &params, &st)
                 .into_iter()
-                .map(|mut r| split(r.remove(0), w).1);
-            (ht, hd) = (td.next(), td.next());
-        }
-        let outputs: Vec<DVector<P>> = outputs.into_iter().map(|y| split(y, w).0).collect();
-        let matrices = (0..lanes)
-            .map(|k| {
-                let zero = || DMatrix::zeros(n + s, n + s);
-                let o = outputs.len();
-                let output_coordinates = DMatrix::from_fn(o, n, |i, c| lane(&outputs[i][c], k));
-                let output_supports = DMatrix::from_fn(o, s, |i, c| lane(&outputs[i][n + c], k));
-                Matrices::from_hessians(
-                    [
-                        &ht.as_ref().map_or_else(zero, |h| symmetric_lane(h, k)),
-                        &symmetric_lane(&hv, k),
-                        &hd.as_ref().map_or_else(zero, |h| symmetric_lane(h, k)),
-                    ],
-                    n,
-                    s,
-                    output_coordinates,
-                    output_supports,
-                )
-            })
-            .collect();
+                .map(|mut r| split(r.remove(0), w).1)
+                .collect();
+            let outputs: Vec<DVector<P>> = outputs.into_iter().map(|y| split(y, w).0).collect();
+            (0..lanes)
+                .map(|k| {
+                    let o = outputs.len();
+                    let output_coordinates = DMatrix::from_fn(o, n, |i, c| lane(&outputs[i][c], k));
+                    let output_supports =
+                        DMatrix::from_fn(o, s, |i, c| lane(&outputs[i][n + c], k));
+                    Matrices::from_hessians(
+                        [
+                            &symmetric_lane(&td[0], k),
+                            &symmetric_lane(&hv, k),
+                            &symmetric_lane(&td[1], k),
+                        ],
+                        n,
+                        s,
+                        output_coordinates,
+                        output_supports,
+                    )
+                })
+                .collect()
+        };
         Directional {
             matrices,
             force,
