@@ -169,23 +169,44 @@ impl Along {
         }
     }
 
-    /// `dv` (before the quantity's scale) at `omega`, from the solution `q` of `Z Q = -F`
-    /// and the adjoint `a` of `Zᵀ a = l`: `dv = dl·Q - aᵀ (dF + dZ Q) + dh`, where the
-    /// supports' force has `dl = dF`.
-    fn dv(&self, omega: f64, q: &[C], a: &[C], support: bool) -> C {
-        let w2 = omega * omega;
-        let mut dv = C::new(self.h[0] - w2 * self.h[2], omega * self.h[1]);
+    /// Adds `dv` (before the quantity's scale) at every frequency to `out`, from the
+    /// solutions `q` of `Z Q = -F` and the adjoints `a` of `Zᵀ a = l` (each a coordinate's
+    /// values over the frequencies): `dv = dl·Q - aᵀ (dF + dZ Q) + dh`, where the
+    /// supports' force has `dl = dF`. Term by term over the frequencies, so that each
+    /// inner loop is the same few operations on contiguous values.
+    fn dv(&self, omega: &[f64], q: &[Vec<C>], a: &[Vec<C>], support: bool, out: &mut [C]) {
+        // `out += x (k - ω² m + iω d)`; a spring's or a damper's term has one of the three.
+        fn terms(out: &mut [C], omega: &[f64], (k, m, d): (f64, f64, f64), x: impl Fn(usize) -> C) {
+            let pairs = out.iter_mut().zip(omega).enumerate();
+            match (k != 0.0, m != 0.0, d != 0.0) {
+                (_, false, false) => pairs.for_each(|(i, (o, _))| *o += x(i) * k),
+                (false, false, true) => pairs.for_each(|(i, (o, &w))| {
+                    let x = x(i) * (w * d);
+                    *o += C::new(-x.im, x.re);
+                }),
+                _ => pairs.for_each(|(i, (o, &w))| *o += x(i) * C::new(k - w * w * m, w * d)),
+            }
+        }
+        for (o, &w) in out.iter_mut().zip(omega) {
+            *o += C::new(self.h[0] - w * w * self.h[2], w * self.h[1]);
+        }
         for &(r, c, k, m, d) in &self.z {
-            dv -= a[r] * q[c] * C::new(k - w2 * m, omega * d);
+            let (ar, qc) = (&a[r], &q[c]);
+            terms(out, omega, (k, m, d), |i| -(ar[i] * qc[i]));
         }
         for &(r, k, d, m) in &self.forcing {
-            let df = C::new(k - w2 * m, omega * d);
-            dv += df * if support { q[r] - a[r] } else { -a[r] };
+            let (ar, qr) = (&a[r], &q[r]);
+            if support {
+                terms(out, omega, (k, m, d), |i| qr[i] - ar[i]);
+            } else {
+                terms(out, omega, (k, m, d), |i| -ar[i]);
+            }
         }
         for &(r, y) in &self.row {
-            dv += q[r] * y;
+            for (o, x) in out.iter_mut().zip(&q[r]) {
+                *o += x * y;
+            }
         }
-        dv
     }
 }
 
@@ -205,34 +226,42 @@ impl Sweep<'_, '_> {
     /// its matrices have.
     fn run<D: Dim>(
         &self,
-        n: D,
+        dim: D,
         frequencies_hz: &[f64],
     ) -> Result<(Vec<C>, DMatrix<C>), SensitivityError>
     where
         DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<D, U2>,
     {
-        let (base, p) = (self.base, self.along.len());
+        let (base, nf, n) = (self.base, frequencies_hz.len(), dim.value());
         let support = base.row.is_none();
         let symmetric = base.symmetric();
-        let mut values = Vec::with_capacity(frequencies_hz.len());
-        let mut derivatives = DMatrix::zeros(frequencies_hz.len(), p);
-        let (mut q, mut a) = (vec![C::default(); n.value()], vec![C::default(); n.value()]);
+        let mut values = Vec::with_capacity(nf);
+        // Per coordinate, its values over the frequencies.
+        let (mut q, mut a) = (
+            vec![vec![C::default(); nf]; n],
+            vec![vec![C::default(); nf]; n],
+        );
+        let mut omegas = Vec::with_capacity(nf);
+        let mut scales = Vec::with_capacity(nf);
         // The matrices in `D`'s storage (on the stack for small systems), copied once.
         let fixed =
-            |x: &DMatrix<f64>| OMatrix::<f64, D, D>::from_fn_generic(n, n, |r, c| x[(r, c)]);
+            |x: &DMatrix<f64>| OMatrix::<f64, D, D>::from_fn_generic(dim, dim, |r, c| x[(r, c)]);
         let (k, m, c) = (
             fixed(&base.m.stiffness),
             fixed(&base.m.mass),
             fixed(&base.m.damping),
         );
-        let mut forcing = OMatrix::<C, D, U1>::zeros_generic(n, U1);
-        for (i, &f) in frequencies_hz.iter().enumerate() {
-            if !(f > 0.0 && f.is_finite()) {
-                return Err(ResponseError::InvalidGrid {
-                    reason: format!("frequency {f} Hz is not positive"),
-                }
-                .into());
+        let mut forcing = OMatrix::<C, D, U1>::zeros_generic(dim, U1);
+        if let Some(f) = frequencies_hz
+            .iter()
+            .find(|f| !(**f > 0.0 && f.is_finite()))
+        {
+            return Err(ResponseError::InvalidGrid {
+                reason: format!("frequency {f} Hz is not positive"),
             }
+            .into());
+        }
+        for (i, &f) in frequencies_hz.iter().enumerate() {
             let omega = std::f64::consts::TAU * f;
             let w2 = omega * omega;
             let inverse_scale = match self.per {
@@ -242,43 +271,61 @@ impl Sweep<'_, '_> {
             };
             let singular = || ResponseError::Singular { frequency_hz: f };
             let mut z = k.zip_zip_map(&m, &c, |k, m, c| C::new(k - w2 * m, omega * c));
-            for r in 0..n.value() {
+            for r in 0..n {
                 forcing[r] = base.forcing(r, omega);
             }
             let l = |r: usize| match &base.row {
                 Some(row) => C::new(row[r], 0.0),
                 None => forcing[r],
             };
-            // Columns: -F, then l.
-            let mut rhs = OMatrix::<C, D, U2>::from_fn_generic(n, U2, |r, c| {
-                if c == 0 { -forcing[r] } else { l(r) }
-            });
-            let solved = if symmetric {
-                solve(&mut z, &mut rhs)
+            let solved = if symmetric && support {
+                // `l = F`, so `a = -q`: one solve.
+                let mut x = -&forcing;
+                let ok = solve(&mut z, &mut x);
+                for r in 0..n {
+                    (q[r][i], a[r][i]) = (x[r], -x[r]);
+                }
+                ok
             } else {
-                let mut zt = z.transpose();
-                let mut l = rhs.column(1).into_owned();
-                let mut q = rhs.column(0).into_owned();
-                let ok = solve(&mut zt, &mut l) && solve(&mut z, &mut q);
-                rhs.set_column(0, &q);
-                rhs.set_column(1, &l);
+                let mut x = OMatrix::<C, D, U2>::from_fn_generic(dim, U2, |r, c| {
+                    if c == 0 { -forcing[r] } else { l(r) }
+                });
+                let ok = if symmetric {
+                    solve(&mut z, &mut x)
+                } else {
+                    let mut zt = z.transpose();
+                    let (mut q, mut l) = (x.column(0).into_owned(), x.column(1).into_owned());
+                    let ok = solve(&mut zt, &mut l) && solve(&mut z, &mut q);
+                    x.set_column(0, &q);
+                    x.set_column(1, &l);
+                    ok
+                };
+                for r in 0..n {
+                    (q[r][i], a[r][i]) = (x[(r, 0)], x[(r, 1)]);
+                }
                 ok
             };
             if !solved {
                 return Err(singular().into());
             }
             let mut v = base.h_at(omega);
-            for r in 0..n.value() {
-                (q[r], a[r]) = (rhs[(r, 0)], rhs[(r, 1)]);
-                v += q[r] * l(r);
+            for r in 0..n {
+                v += q[r][i] * l(r);
             }
             let v = v * inverse_scale;
             if !(v.re.is_finite() && v.im.is_finite()) {
                 return Err(singular().into());
             }
             values.push(v);
-            for (j, d) in self.along.iter().enumerate() {
-                derivatives[(i, j)] = d.dv(omega, &q, &a, support) * inverse_scale;
+            omegas.push(omega);
+            scales.push(inverse_scale);
+        }
+        let mut derivatives = DMatrix::zeros(nf, self.along.len());
+        for (j, d) in self.along.iter().enumerate() {
+            let out = derivatives.column_mut(j).data.into_slice_mut();
+            d.dv(&omegas, &q, &a, support, out);
+            for (o, s) in out.iter_mut().zip(&scales) {
+                *o *= s;
             }
         }
         Ok((values, derivatives))
