@@ -78,9 +78,8 @@ use crate::measured::{MeasuredSet, Quantity as Measured};
 use crate::model_file::FileModel;
 use crate::response::phase_degrees;
 use crate::response::{Excitation, Quantity};
-use crate::sensitivity::{Linearized, SensitivityError, parameter_indices, polar, response};
+use crate::sensitivity::{Linearized, SensitivityError, parameter_indices, response};
 use nalgebra::{Complex, DMatrix, DVector};
-use std::f64::consts::PI;
 use transform::Map;
 
 /// One measured data set and what it measures.
@@ -271,8 +270,11 @@ fn not_identifiable(unused: &[&str], groups: &[Vec<&str>]) -> String {
 
 /// The weights of one data set's points.
 struct Weights {
-    /// Divides the modulus residual.
-    scale: Vec<f64>,
+    /// Multiplies the modulus residual: one over its scale (0 for a point of weight 0).
+    inverse_scale: Vec<f64>,
+    /// `e^{-iφ}` of each measured phase `φ`, so that the phase residual is
+    /// `arg(v e^{-iφ})`, already in `(-π, π]` (1 without a phase).
+    unwound: Vec<Complex<f64>>,
     /// Multiplies the phase residual (`√w · W`), 0 when there is no phase.
     phase: Vec<f64>,
     /// Whether every point has a standard deviation.
@@ -283,7 +285,8 @@ fn weights(set: &MeasuredSet, phase_weight: f64) -> Weights {
     let top = set.points.iter().map(|p| p.modulus).fold(0.0, f64::max);
     let has_phase = set.has_phase();
     let mut w = Weights {
-        scale: Vec::new(),
+        inverse_scale: Vec::new(),
+        unwound: Vec::new(),
         phase: Vec::new(),
         sd: set.points.iter().all(|p| p.sd.is_some()),
     };
@@ -294,7 +297,10 @@ fn weights(set: &MeasuredSet, phase_weight: f64) -> Weights {
             None if root == 0.0 => f64::INFINITY,
             None => p.modulus.max(1e-3 * top).max(1e-300) / root,
         };
-        w.scale.push(scale);
+        w.inverse_scale.push(1.0 / scale);
+        let phase = p.phase_deg.filter(|_| has_phase).unwrap_or(0.0);
+        w.unwound
+            .push(Complex::from_polar(1.0, -phase.to_radians()));
         w.phase
             .push(if has_phase { phase_weight * root } else { 0.0 });
     }
@@ -417,18 +423,21 @@ impl<'a> Problem<'a> {
             let phases = set.measured.has_phase();
             for (i, p) in set.measured.points.iter().enumerate() {
                 let h = s.values[i];
-                let modulus = h.norm();
-                r[row] = (modulus - p.modulus) / w.scale[i];
+                // Not `norm()`'s overflow-safe hypot: a response's square is far from the
+                // floating-point range's ends.
+                let modulus = h.norm_sqr().sqrt();
+                let (scale, phase) = (w.inverse_scale[i], w.phase[i]);
+                r[row] = (modulus - p.modulus) * scale;
                 if phases {
-                    let phase = p.phase_deg.unwrap_or(0.0);
-                    let d = (h.arg() - phase.to_radians() + PI).rem_euclid(2.0 * PI) - PI;
-                    r[row + 1] = w.phase[i] * d;
+                    r[row + 1] = phase * (h * w.unwound[i]).arg();
                 }
+                let (d_modulus, d_phase) = (scale / modulus, phase / (modulus * modulus));
                 for c in 0..params.len() {
-                    let (d_modulus, d_phase) = polar(h, modulus, s.derivatives[(i, c)]);
-                    j[(row, c)] = d_modulus / w.scale[i];
+                    // `d|v| = Re(v̄ dv) / |v|`, `d arg v = Im(v̄ dv) / |v|²`, scaled.
+                    let dv = h.conj() * s.derivatives[(i, c)];
+                    j[(row, c)] = dv.re * d_modulus;
                     if phases {
-                        j[(row + 1, c)] = w.phase[i] * d_phase;
+                        j[(row + 1, c)] = dv.im * d_phase;
                     }
                 }
                 row += if phases { 2 } else { 1 };

@@ -44,7 +44,6 @@ mod modal;
 mod response;
 
 pub use modal::{FrequencySensitivity, frequencies};
-pub(crate) use response::polar;
 pub use response::{ResponseSensitivity, response};
 
 use crate::modal::ModalError;

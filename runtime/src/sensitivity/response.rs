@@ -55,7 +55,7 @@ impl ResponseSensitivity {
 /// The derivatives of the modulus and of the phase (radians) of `v`, whose modulus is
 /// `modulus`, from the derivative `dv`: with `w = v̄ dv`, `d|v| = Re w / |v|` and
 /// `d arg v = Im(dv / v) = Im w / |v|²`.
-pub(crate) fn polar(v: C, modulus: f64, dv: C) -> (f64, f64) {
+fn polar(v: C, modulus: f64, dv: C) -> (f64, f64) {
     let w = v.conj() * dv;
     (w.re / modulus, w.im / (modulus * modulus))
 }
