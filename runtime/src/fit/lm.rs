@@ -102,7 +102,7 @@ pub(crate) fn minimize_to(
     let mut nu = 2.0;
     let mut iterations = 0;
     // Jᵀr and JᵀJ, formed once per accepted point (a rejected step keeps them).
-    let normal = |j: &DMatrix<f64>, r: &DVector<f64>| (j.tr_mul(r), j.tr_mul(j));
+    let normal = |j: &DMatrix<f64>, r: &DVector<f64>| (j.tr_mul(r), gram(j));
     let (mut g, mut a) = normal(&j, &r);
     let stop = loop {
         if cost <= enough {
@@ -168,6 +168,19 @@ pub(crate) fn minimize_to(
     })
 }
 
+/// `JᵀJ`, each entry of the upper triangle one dot product of two columns, mirrored.
+fn gram(j: &DMatrix<f64>) -> DMatrix<f64> {
+    let p = j.ncols();
+    let mut a = DMatrix::zeros(p, p);
+    for c in 0..p {
+        for r in 0..=c {
+            let x = j.column(r).dot(&j.column(c));
+            (a[(r, c)], a[(c, r)]) = (x, x);
+        }
+    }
+    a
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,6 +207,13 @@ mod tests {
             out.x
         );
         assert!(out.iterations < 100);
+    }
+
+    /// The upper triangle mirrored: nalgebra's `JᵀJ` on an unsymmetric-looking J.
+    #[test]
+    fn the_gram_matrix_is_jt_j() {
+        let j = DMatrix::from_fn(7, 3, |r, c| ((r * 3 + c) as f64).sin() + c as f64);
+        assert!((gram(&j) - j.tr_mul(&j)).norm() < 1e-13 * j.norm_squared());
     }
 
     /// A point where the residuals cannot be evaluated is a rejected step.
