@@ -104,13 +104,13 @@ pub fn written(
     for (ki, (s, g, h)) in k.iter().zip(stretches) {
         let force = ki * s;
         value += 0.5 * ki * s * s;
-        gradient += g * force;
+        gradient.axpy(force, g, 1.0);
         // In place: a model with many coordinates has no room for a w x w temporary per spring.
         hessian.ger(*ki, g, g, 1.0);
         if let Some(h) = h {
             hessian.zip_apply(h, |a, b| *a += force * b);
         }
-        force_scale = force_scale.zip_map(g, |m, gi| m.max((force * gi).abs()));
+        force_scale.zip_apply(g, |m, gi| *m = m.max((force * gi).abs()));
         spring_forces.push(force);
     }
     Potential {

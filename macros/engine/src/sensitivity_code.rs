@@ -151,9 +151,9 @@ impl SensitivityCode {
             u: &none,
             ud: &none,
         };
-        crate::eval::eval::<f64>(&self.tape, need, params, &s)
+        crate::eval::eval_all::<f64>(&self.tape, need, params, &s)
             .into_iter()
-            .map(|v| v.map_or(f64::NAN, |v| v.re()))
+            .map(|v| v.unwrap_or(f64::NAN))
             .collect()
     }
 }

@@ -71,18 +71,10 @@ pub(crate) fn system(
 fn potential(e: &FileEnergies, code: &Code, q: &[f64], n: usize) -> Potential {
     let v = values(e, code, &code.parts, q);
     let c = &code.code;
-    let over_q = |s: &Entries| Entries {
-        value: s.value,
-        gradient: s.gradient.iter().filter(|g| g.0 < n).copied().collect(),
-        hessian: s.hessian.iter().filter(|h| h.1 < n).copied().collect(),
-    };
-    let stretches: Vec<Sparse> = c
-        .stretches
-        .iter()
-        .map(|s| sparse(&over_q(s), &v, n))
-        .collect();
+    // Over the first `n` variables: the supports' entries are left out.
+    let stretches: Vec<Sparse> = c.stretches.iter().map(|s| sparse(s, &v, n)).collect();
     let k: Vec<f64> = c.constants.iter().map(|&k| v[k as usize]).collect();
-    written(dense(&over_q(&c.gravity), &v, n), &k, &stretches)
+    written(dense(&c.gravity, &v, n), &k, &stretches)
 }
 
 /// The code's nodes that `need` marks, in `f64`, at the energies' parameter values and the
@@ -105,23 +97,22 @@ fn symmetric(entries: &Upper, size: usize, of: impl Fn(u32) -> f64) -> DMatrix<f
     m
 }
 
-/// A value with its gradient and Hessian over `w` variables.
+/// A value with its gradient and Hessian over the first `w` variables (the entries of
+/// those past them left out).
 fn dense(s: &Entries, v: &[f64], w: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
-    let mut g = DVector::zeros(w);
-    for &(i, node) in &s.gradient {
-        g[i] = v[node as usize];
-    }
-    (
-        v[s.value as usize],
-        g,
-        symmetric(&s.hessian, w, |node| v[node as usize]),
-    )
+    let (value, g, h) = sparse(s, v, w);
+    (value, g, h.unwrap_or_else(|| DMatrix::zeros(w, w)))
 }
 
-/// [`dense`], without a Hessian where it has no entry (a lumped model's stretches).
+/// [`dense`], without a Hessian where it has no entry inside (a lumped model's stretches).
 fn sparse(s: &Entries, v: &[f64], w: usize) -> Sparse {
-    let (value, g, h) = dense(s, v, w);
-    (value, g, (!s.hessian.is_empty()).then_some(h))
+    let mut g = DVector::zeros(w);
+    for &(i, node) in s.gradient.iter().filter(|g| g.0 < w) {
+        g[i] = v[node as usize];
+    }
+    let inside = s.hessian.iter().any(|&(i, j, _)| i < w && j < w);
+    let h = inside.then(|| symmetric(&s.hessian, w, |node| v[node as usize]));
+    (v[s.value as usize], g, h)
 }
 
 /// [`super::matrices::directional`] through `code`.
