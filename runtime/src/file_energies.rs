@@ -27,9 +27,16 @@ impl Roots {
 /// A compiled model's energies with its written parameter values.
 #[derive(Clone, Debug)]
 pub(crate) struct FileEnergies {
-    /// Shared: the same energies at other parameter values copy no graph.
-    tape: Arc<Tape>,
     params: Vec<f64>,
+    /// Shared: the same energies at other parameter values copy nothing else.
+    graph: Arc<Graph>,
+}
+
+/// What [`FileEnergies`] at any parameter values share: the graph, its roots and the
+/// nodes they need.
+#[derive(Debug)]
+struct Graph {
+    tape: Tape,
     kinetic: Roots,
     dissipation: Roots,
     gravity: Roots,
@@ -41,8 +48,8 @@ pub(crate) struct FileEnergies {
     potential_reads: Vec<bool>,
     /// The second derivatives as a graph over parameters and coordinates, with the nodes
     /// all its entries need and those the potential's need; `None` for a model too large.
-    /// Made when first asked for (sensitivities), shared by the energies at other values.
-    code: Arc<OnceLock<Option<Code>>>,
+    /// Made when first asked for (sensitivities).
+    code: OnceLock<Option<Code>>,
     /// The number of coordinates and of support variables.
     sizes: (usize, usize),
 }
@@ -98,22 +105,24 @@ impl FileEnergies {
         }
         FileEnergies {
             params: m.params.iter().map(|p| p.si).collect(),
-            kinetic: Roots::new(tape, vec![m.kinetic]),
-            dissipation: Roots::new(tape, vec![m.dissipation]),
-            gravity,
-            stretches,
-            constants: m.springs.iter().map(|e| e.constant).collect(),
-            constant_roots,
-            outputs: Roots::new(tape, m.outputs.iter().map(|o| o.node).collect()),
-            potential_reads,
-            code: Arc::default(),
-            sizes: (m.dof(), m.support_vars()),
-            tape: Arc::new(m.tape.clone()),
+            graph: Arc::new(Graph {
+                kinetic: Roots::new(tape, vec![m.kinetic]),
+                dissipation: Roots::new(tape, vec![m.dissipation]),
+                gravity,
+                stretches,
+                constants: m.springs.iter().map(|e| e.constant).collect(),
+                constant_roots,
+                outputs: Roots::new(tape, m.outputs.iter().map(|o| o.node).collect()),
+                potential_reads,
+                code: OnceLock::new(),
+                sizes: (m.dof(), m.support_vars()),
+                tape: m.tape.clone(),
+            }),
         }
     }
 
     fn run<D: DualNum<Primitive = f64>>(&self, roots: &Roots, s: &State<'_, D>) -> Vec<D> {
-        let vals = eval(&self.tape, &roots.need, &self.params, s);
+        let vals = eval(&self.graph.tape, &roots.need, &self.params, s);
         roots
             .nodes
             .iter()
@@ -128,23 +137,24 @@ impl FileEnergies {
     /// Whether the potential (gravity's and the springs') reads parameter `j`: where it
     /// does not, the equilibrium does not move with it.
     pub(crate) fn potential_uses(&self, j: usize) -> bool {
-        self.potential_reads[j]
+        self.graph.potential_reads[j]
     }
 
     /// The model's [`SensitivityCode`], unless it is too large to have one.
     pub(crate) fn code(&self) -> Option<&Code> {
-        self.code
+        self.graph
+            .code
             .get_or_init(|| {
                 let code = sensitivity_code_of(EnergyRoots {
-                    tape: &self.tape,
-                    dof: self.sizes.0,
-                    support_vars: self.sizes.1,
-                    kinetic: self.kinetic.nodes[0],
-                    dissipation: self.dissipation.nodes[0],
-                    gravity: self.gravity.nodes[0],
-                    stretches: &self.stretches.nodes,
-                    constants: &self.constant_roots.nodes,
-                    outputs: &self.outputs.nodes,
+                    tape: &self.graph.tape,
+                    dof: self.graph.sizes.0,
+                    support_vars: self.graph.sizes.1,
+                    kinetic: self.graph.kinetic.nodes[0],
+                    dissipation: self.graph.dissipation.nodes[0],
+                    gravity: self.graph.gravity.nodes[0],
+                    stretches: &self.graph.stretches.nodes,
+                    constants: &self.graph.constant_roots.nodes,
+                    outputs: &self.graph.outputs.nodes,
                 })?;
                 let (potential, kinetics, parts) =
                     (code.potential(), code.kinetics(), code.parts());
@@ -169,7 +179,7 @@ impl FileEnergies {
     pub(crate) fn with_params(&self, params: Vec<f64>) -> FileEnergies {
         FileEnergies {
             params,
-            ..self.clone()
+            graph: Arc::clone(&self.graph),
         }
     }
 
@@ -185,18 +195,18 @@ impl FileEnergies {
         let roots: Vec<&Roots> = parts
             .iter()
             .map(|part| match part {
-                Part::Kinetic => &self.kinetic,
-                Part::Dissipation => &self.dissipation,
-                Part::Gravity => &self.gravity,
-                Part::Stretches => &self.stretches,
-                Part::Constants => &self.constant_roots,
-                Part::Outputs => &self.outputs,
+                Part::Kinetic => &self.graph.kinetic,
+                Part::Dissipation => &self.graph.dissipation,
+                Part::Gravity => &self.graph.gravity,
+                Part::Stretches => &self.graph.stretches,
+                Part::Constants => &self.graph.constant_roots,
+                Part::Outputs => &self.graph.outputs,
             })
             .collect();
-        let need: Vec<bool> = (0..self.tape.len())
+        let need: Vec<bool> = (0..self.graph.tape.len())
             .map(|i| roots.iter().any(|r| r.need[i]))
             .collect();
-        let vals = eval_all(&self.tape, &need, params, s);
+        let vals = eval_all(&self.graph.tape, &need, params, s);
         roots
             .iter()
             .map(|r| {
@@ -222,21 +232,21 @@ impl FileEnergies {
 
 impl Energies for FileEnergies {
     fn kinetic<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D {
-        self.run(&self.kinetic, s).remove(0)
+        self.run(&self.graph.kinetic, s).remove(0)
     }
     fn dissipation<D: DualNum<Primitive = f64>>(&self, s: &State<'_, D>) -> D {
-        self.run(&self.dissipation, s).remove(0)
+        self.run(&self.graph.dissipation, s).remove(0)
     }
     fn gravity<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> D {
-        self.positions(&self.gravity, q, u).remove(0)
+        self.positions(&self.graph.gravity, q, u).remove(0)
     }
     fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
-        self.positions(&self.stretches, q, u)
+        self.positions(&self.graph.stretches, q, u)
     }
     fn spring_constants(&self) -> Vec<f64> {
-        eval_constants(&self.tape, &self.params, &self.constants)
+        eval_constants(&self.graph.tape, &self.params, &self.graph.constants)
     }
     fn outputs<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
-        self.positions(&self.outputs, q, u)
+        self.positions(&self.graph.outputs, q, u)
     }
 }
