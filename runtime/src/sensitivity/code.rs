@@ -97,6 +97,24 @@ fn symmetric(entries: &Upper, size: usize, of: impl Fn(u32) -> f64) -> DMatrix<f
     m
 }
 
+/// The blocks of a symmetric `(n + s) x (n + s)` matrix given by its upper entries, as
+/// [`Matrices::from_hessians`] cuts them (`n x n`, `n x s`, `s x s`), filled directly.
+fn blocks(entries: &Upper, n: usize, s: usize, of: impl Fn(u32) -> f64) -> [DMatrix<f64>; 3] {
+    let [mut qq, mut qu, mut uu] = [(n, n), (n, s), (s, s)].map(|(r, c)| DMatrix::zeros(r, c));
+    for &(i, j, node) in entries {
+        let (i, j) = (i.min(j), i.max(j));
+        let x = of(node);
+        if j < n {
+            (qq[(i, j)], qq[(j, i)]) = (x, x);
+        } else if i < n {
+            qu[(i, j - n)] = x;
+        } else {
+            (uu[(i - n, j - n)], uu[(j - n, i - n)]) = (x, x);
+        }
+    }
+    [qq, qu, uu]
+}
+
 /// A value with its gradient and Hessian over the first `w` variables (the entries of
 /// those past them left out).
 fn dense(s: &Entries, v: &[f64], w: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
@@ -126,7 +144,6 @@ pub(crate) fn directional(
     potential_only: bool,
 ) -> Directional {
     let (n, s) = sizes;
-    let w = n + s;
     let (params, q) = seeds(e.params(), directions, q0, dq);
     let none: [P; 0] = [];
     let at = State {
@@ -173,17 +190,24 @@ pub(crate) fn directional(
                         }
                     }
                 }
-                Matrices::from_hessians(
-                    [
-                        &symmetric(&c.kinetic_hessian, w, of),
-                        &symmetric(&c.potential_hessian, w, of),
-                        &symmetric(&c.dissipation_hessian, w, of),
-                    ],
-                    n,
-                    s,
+                let [mass, support_mass, support_mass_uu] = blocks(&c.kinetic_hessian, n, s, of);
+                let [stiffness, support_stiffness, support_stiffness_uu] =
+                    blocks(&c.potential_hessian, n, s, of);
+                let [damping, support_damping, support_damping_uu] =
+                    blocks(&c.dissipation_hessian, n, s, of);
+                Matrices {
+                    mass,
+                    stiffness,
+                    damping,
+                    support_mass,
+                    support_stiffness,
+                    support_damping,
+                    support_mass_uu,
+                    support_stiffness_uu,
+                    support_damping_uu,
                     output_coordinates,
                     output_supports,
-                )
+                }
             })
             .collect()
     };
