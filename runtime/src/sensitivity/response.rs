@@ -83,7 +83,13 @@ impl<'a> Parts<'a> {
                 [m.output_supports.row(*o).dot(&e.transpose()), 0.0, 0.0],
             ),
             Target::Support => {
-                let quad = |k: &nalgebra::DMatrix<f64>| e.dot(&(k * e));
+                // `eᵀ k e`, a column at a time (no product vector).
+                let quad = |k: &DMatrix<f64>| -> f64 {
+                    k.column_iter()
+                        .zip(e.iter())
+                        .map(|(c, x)| x * c.dot(e))
+                        .sum()
+                };
                 (
                     None,
                     [
@@ -102,11 +108,6 @@ impl<'a> Parts<'a> {
             row,
             h,
         }
-    }
-
-    /// `F` at `i`.
-    fn forcing(&self, i: usize, omega: f64) -> C {
-        C::new(self.ke[i] - omega * omega * self.me[i], omega * self.ce[i])
     }
 
     /// `h` at `omega`.
@@ -251,7 +252,10 @@ impl Sweep<'_, '_> {
             fixed(&base.m.mass),
             fixed(&base.m.damping),
         );
-        let mut forcing = OMatrix::<C, D, U1>::zeros_generic(dim, U1);
+        let column =
+            |x: &DVector<f64>| OMatrix::<f64, D, U1>::from_fn_generic(dim, U1, |r, _| x[r]);
+        let (ke, ce, me) = (column(&base.ke), column(&base.ce), column(&base.me));
+        let row = base.row.as_ref().map(column);
         if let Some(f) = frequencies_hz
             .iter()
             .find(|f| !(**f > 0.0 && f.is_finite()))
@@ -270,11 +274,10 @@ impl Sweep<'_, '_> {
                 Some(false) => C::new(0.0, -1.0 / omega),
             };
             let singular = || ResponseError::Singular { frequency_hz: f };
-            let mut z = k.zip_zip_map(&m, &c, |k, m, c| C::new(k - w2 * m, omega * c));
-            for r in 0..n {
-                forcing[r] = base.forcing(r, omega);
-            }
-            let l = |r: usize| match &base.row {
+            let dynamic = |k: f64, m: f64, c: f64| C::new(k - w2 * m, omega * c);
+            let mut z = k.zip_zip_map(&m, &c, dynamic);
+            let forcing = ke.zip_zip_map(&me, &ce, dynamic);
+            let l = |r: usize| match &row {
                 Some(row) => C::new(row[r], 0.0),
                 None => forcing[r],
             };
