@@ -37,9 +37,15 @@ pub(crate) fn unidentified(j: &DMatrix<f64>, p: &[f64]) -> (Vec<usize>, Vec<Vec<
     let used: Vec<usize> = (0..n).filter(|c| !unused.contains(c)).collect();
     let mut groups = Vec::new();
     if used.len() > 1 {
-        let m = DMatrix::from_fn(j.nrows(), used.len(), |r, c| {
-            scaled[(r, used[c])] / norms[used[c]]
-        });
+        // Each used column scaled to unit norm, in place when every column is used.
+        for &c in &used {
+            scaled.column_mut(c).unscale_mut(norms[c]);
+        }
+        let m = if used.len() == n {
+            scaled
+        } else {
+            scaled.select_columns(&used)
+        };
         // The singular values and right vectors of m are R's, m = QR: a small SVD.
         let svd = if m.nrows() > m.ncols() {
             m.qr().r().svd(false, true)
