@@ -9,6 +9,7 @@
 //! the model cannot be evaluated (unstable, no equilibrium) must be a rejected step, not an
 //! error.
 
+use super::statistics::gram;
 use nalgebra::{DMatrix, DVector};
 
 /// Why the iteration stopped.
@@ -168,19 +169,6 @@ pub(crate) fn minimize_to(
     })
 }
 
-/// `JᵀJ`, each entry of the upper triangle one dot product of two columns, mirrored.
-fn gram(j: &DMatrix<f64>) -> DMatrix<f64> {
-    let p = j.ncols();
-    let mut a = DMatrix::zeros(p, p);
-    for c in 0..p {
-        for r in 0..=c {
-            let x = j.column(r).dot(&j.column(c));
-            (a[(r, c)], a[(c, r)]) = (x, x);
-        }
-    }
-    a
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -207,13 +195,6 @@ mod tests {
             out.x
         );
         assert!(out.iterations < 100);
-    }
-
-    /// The upper triangle mirrored: nalgebra's `JᵀJ` on an unsymmetric-looking J.
-    #[test]
-    fn the_gram_matrix_is_jt_j() {
-        let j = DMatrix::from_fn(7, 3, |r, c| ((r * 3 + c) as f64).sin() + c as f64);
-        assert!((gram(&j) - j.tr_mul(&j)).norm() < 1e-13 * j.norm_squared());
     }
 
     /// A point where the residuals cannot be evaluated is a rejected step.

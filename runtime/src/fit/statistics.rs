@@ -70,10 +70,23 @@ pub(crate) fn unidentified(j: &DMatrix<f64>, p: &[f64]) -> (Vec<usize>, Vec<Vec<
     (unused, groups)
 }
 
+/// `JᵀJ`, each entry of the upper triangle one dot product of two columns, mirrored.
+pub(crate) fn gram(j: &DMatrix<f64>) -> DMatrix<f64> {
+    let p = j.ncols();
+    let mut a = DMatrix::zeros(p, p);
+    for c in 0..p {
+        for r in 0..=c {
+            let x = j.column(r).dot(&j.column(c));
+            (a[(r, c)], a[(c, r)]) = (x, x);
+        }
+    }
+    a
+}
+
 /// The covariance `s² (JᵀJ)⁻¹` of parameters with Jacobian `j`, or `None` when `JᵀJ` is
 /// singular.
 pub(crate) fn covariance(j: &DMatrix<f64>, s2: f64) -> Option<DMatrix<f64>> {
-    let a = j.transpose() * j;
+    let a = gram(j);
     let scale = DVector::from_fn(a.nrows(), |i, _| a[(i, i)].sqrt().max(1e-300));
     // Equilibrated, for a well-scaled inverse: (D A D)^-1 = D^-1 A^-1 D^-1.
     let b = DMatrix::from_fn(a.nrows(), a.ncols(), |r, c| {
@@ -88,6 +101,13 @@ pub(crate) fn covariance(j: &DMatrix<f64>, s2: f64) -> Option<DMatrix<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The upper triangle mirrored: nalgebra's `JᵀJ` on an unsymmetric-looking J.
+    #[test]
+    fn the_gram_matrix_is_jt_j() {
+        let j = DMatrix::from_fn(7, 3, |r, c| ((r * 3 + c) as f64).sin() + c as f64);
+        assert!((gram(&j) - j.tr_mul(&j)).norm() < 1e-13 * j.norm_squared());
+    }
 
     #[test]
     fn t_quantiles_match_the_tables() {
