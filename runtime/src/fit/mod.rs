@@ -429,7 +429,10 @@ impl<'a> Problem<'a> {
                 let (scale, phase) = (w.inverse_scale[i], w.phase[i]);
                 r[row] = (modulus - p.modulus) * scale;
                 if phases {
-                    r[row + 1] = phase * (h * w.unwound[i]).arg();
+                    // musl's atan2 (the `libm` crate): within an ulp, as the system's, in
+                    // two thirds of its instructions.
+                    let z = h * w.unwound[i];
+                    r[row + 1] = phase * libm::atan2(z.im, z.re);
                 }
                 let (d_modulus, d_phase) = (scale / modulus, phase / (modulus * modulus));
                 for c in 0..params.len() {
