@@ -5,6 +5,7 @@ use crate::Matrices;
 use crate::response::{Excitation, ItemKind, Quantity, ResponseError, phase_degrees};
 use nalgebra::allocator::Allocator;
 use nalgebra::{Complex, Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, OMatrix, U1, U2};
+use std::f64::consts::TAU;
 
 type C = Complex<f64>;
 
@@ -242,8 +243,6 @@ impl Sweep<'_, '_> {
             vec![vec![C::default(); nf]; n],
             vec![vec![C::default(); nf]; n],
         );
-        let mut omegas = Vec::with_capacity(nf);
-        let mut scales = Vec::with_capacity(nf);
         // The matrices in `D`'s storage (on the stack for small systems), copied once.
         let fixed =
             |x: &DMatrix<f64>| OMatrix::<f64, D, D>::from_fn_generic(dim, dim, |r, c| x[(r, c)]);
@@ -265,14 +264,19 @@ impl Sweep<'_, '_> {
             }
             .into());
         }
-        for (i, &f) in frequencies_hz.iter().enumerate() {
-            let omega = std::f64::consts::TAU * f;
-            let w2 = omega * omega;
-            let inverse_scale = match self.per {
+        // Before the loop, so that the divisions pipeline.
+        let omegas: Vec<f64> = frequencies_hz.iter().map(|f| TAU * f).collect();
+        let scales: Vec<C> = omegas
+            .iter()
+            .map(|&omega| match self.per {
                 None => C::new(1.0, 0.0),
-                Some(true) => C::new(-1.0 / w2, 0.0),
+                Some(true) => C::new(-1.0 / (omega * omega), 0.0),
                 Some(false) => C::new(0.0, -1.0 / omega),
-            };
+            })
+            .collect();
+        for (i, &f) in frequencies_hz.iter().enumerate() {
+            let (omega, inverse_scale) = (omegas[i], scales[i]);
+            let w2 = omega * omega;
             let singular = || ResponseError::Singular { frequency_hz: f };
             let dynamic = |k: f64, m: f64, c: f64| C::new(k - w2 * m, omega * c);
             let mut z = k.zip_zip_map(&m, &c, dynamic);
@@ -320,8 +324,6 @@ impl Sweep<'_, '_> {
                 return Err(singular().into());
             }
             values.push(v);
-            omegas.push(omega);
-            scales.push(inverse_scale);
         }
         let mut derivatives = DMatrix::zeros(nf, self.along.len());
         for (j, d) in self.along.iter().enumerate() {
@@ -355,7 +357,10 @@ where
             z.swap_rows(pivot, col);
             rhs.swap_rows(pivot, col);
         }
-        let inverse = z[(col, col)].inv();
+        // Kept on the diagonal for the back-substitution: one division per pivot.
+        let d = z[(col, col)];
+        let inverse = d.conj() * (1.0 / d.norm_sqr());
+        z[(col, col)] = inverse;
         for r in col + 1..n {
             let factor = z[(r, col)] * inverse;
             if factor == C::default() {
@@ -372,7 +377,7 @@ where
         }
     }
     for col in (0..n).rev() {
-        let inverse = z[(col, col)].inv();
+        let inverse = z[(col, col)];
         for c in 0..cols {
             let mut x = rhs[(col, c)];
             for j in col + 1..n {
