@@ -113,10 +113,11 @@ pub fn written(
         force_scale.zip_apply(g, |m, gi| *m = m.max((force * gi).abs()));
         spring_forces.push(force);
     }
+    crate::linalg::symmetrize(&mut hessian);
     Potential {
         value,
         gradient,
-        hessian: crate::linalg::symmetric_part(&hessian),
+        hessian,
         force_scale,
         spring_forces,
     }
@@ -182,8 +183,7 @@ impl Default for SettleOptions {
 /// at least 1e-3 of the largest of any coordinate (so that one no term loads, where
 /// rounding is all there is, is not held to zero).
 fn unbalanced(p: &Potential, tolerance: f64) -> Option<(usize, f64)> {
-    unbalanced_forces(&p.gradient, &p.force_scale, tolerance)
-        .into_iter()
+    forces(&p.gradient, &p.force_scale, tolerance)
         .max_by(|a, b| a.2.total_cmp(&b.2))
         .map(|(i, f, _)| (i, f))
 }
@@ -207,19 +207,26 @@ pub fn unbalanced_forces(
     force_scale: &DVector<f64>,
     tolerance: f64,
 ) -> Vec<(usize, f64, f64)> {
+    forces(gradient, force_scale, tolerance).collect()
+}
+
+/// [`unbalanced_forces`], as they come (Newton's test allocates nothing).
+fn forces<'a>(
+    gradient: &'a DVector<f64>,
+    force_scale: &'a DVector<f64>,
+    tolerance: f64,
+) -> impl Iterator<Item = (usize, f64, f64)> + 'a {
     let largest = force_scale.amax();
-    let scale = |i: usize| (force_scale[i].max(1e-3 * largest)).max(f64::MIN_POSITIVE);
+    let scale = move |i: usize| (force_scale[i].max(1e-3 * largest)).max(f64::MIN_POSITIVE);
     (0..gradient.len())
-        .map(|i| (i, -gradient[i], gradient[i].abs() / scale(i)))
-        .filter(|&(_, f, r)| r > tolerance && f != 0.0)
-        .collect()
+        .map(move |i| (i, -gradient[i], gradient[i].abs() / scale(i)))
+        .filter(move |&(_, f, r)| r > tolerance && f != 0.0)
 }
 
 /// The largest `|dV/dq_i|` relative to its coordinate's scale (as [`unbalanced_forces`]
 /// measures it).
 fn worst(p: &Potential) -> f64 {
-    unbalanced_forces(&p.gradient, &p.force_scale, 0.0)
-        .into_iter()
+    forces(&p.gradient, &p.force_scale, 0.0)
         .map(|(_, _, r)| r)
         .fold(0.0, f64::max)
 }

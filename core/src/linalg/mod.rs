@@ -14,7 +14,7 @@ pub mod triangular;
 pub use cholesky::{CholeskyError, cholesky, cholesky_solve_in_place, inverse_cholesky_factor};
 pub use lu::{row_major, solve_complex_in_place};
 pub use product::{Factor, matmul};
-pub use symmetric::{symmetric_part, symmetrized};
+pub use symmetric::{symmetric_part, symmetrize, symmetrized};
 pub use triangular::{lower_inverse, lower_inverse_transposed};
 
 /// Whether every entry of a contiguous matrix is finite. Without early exit, so that it

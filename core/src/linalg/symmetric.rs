@@ -13,7 +13,30 @@ use std::borrow::Cow;
 /// assert_eq!(symmetric_part(&a), DMatrix::from_row_slice(2, 2, &[1.0, 3.0, 3.0, 3.0]));
 /// ```
 pub fn symmetric_part(a: &DMatrix<f64>) -> DMatrix<f64> {
-    (a + a.transpose()) * 0.5
+    let mut s = a.clone();
+    symmetrize(&mut s);
+    s
+}
+
+/// Replaces the square `a` by its [`symmetric_part`] in place, entry for entry the same
+/// numbers.
+///
+/// ```
+/// use humanvib_core::linalg::{symmetric_part, symmetrize};
+/// use nalgebra::DMatrix;
+///
+/// let a = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 4.0, 3.0]);
+/// let mut b = a.clone();
+/// symmetrize(&mut b);
+/// assert_eq!(b, symmetric_part(&a));
+/// ```
+pub fn symmetrize(a: &mut DMatrix<f64>) {
+    for j in 0..a.ncols() {
+        for i in j + 1..a.nrows() {
+            let x = (a[(i, j)] + a[(j, i)]) * 0.5;
+            (a[(i, j)], a[(j, i)]) = (x, x);
+        }
+    }
 }
 
 /// [`symmetric_part`], borrowed when `A` is exactly symmetric (the usual case for assembled

@@ -120,9 +120,10 @@ impl<'a> Parts<'a> {
     /// solved with `Z`'s own factors.
     fn symmetric(&self) -> bool {
         let m = self.m;
+        let n = m.stiffness.nrows();
         [&m.stiffness, &m.mass, &m.damping]
             .iter()
-            .all(|x| **x == x.transpose())
+            .all(|x| (0..n).all(|c| (c + 1..n).all(|r| x[(r, c)] == x[(c, r)])))
     }
 }
 
@@ -143,7 +144,7 @@ impl Along {
     fn new(d: &Parts<'_>) -> Along {
         let m = d.m;
         let n = m.stiffness.nrows();
-        let mut z = Vec::new();
+        let mut z = Vec::with_capacity(n);
         for c in 0..n {
             for r in 0..n {
                 let e = (m.stiffness[(r, c)], m.mass[(r, c)], m.damping[(r, c)]);
