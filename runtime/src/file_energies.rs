@@ -68,6 +68,10 @@ pub(crate) struct Code {
     pub(crate) parts: Vec<bool>,
     /// The linear system: the parts, T's and D's Hessians, the outputs' gradients.
     pub(crate) linear: Vec<bool>,
+    /// Whether no entry of the matrices (V's, T's and D's Hessians, the outputs'
+    /// gradients) reads a coordinate, as in a lumped model: then they do not move with
+    /// the equilibrium, and their derivatives at a fixed operating point are the total ones.
+    pub(crate) fixed_matrices: bool,
 }
 
 /// The roots of one energy function, for [`FileEnergies::all_dual`].
@@ -159,7 +163,16 @@ impl FileEnergies {
                 let (potential, kinetics, parts) =
                     (code.potential(), code.kinetics(), code.parts());
                 let needed = |a: &[NodeId], b: &[NodeId]| code.tape.needed(&[a, b].concat());
+                let hessian: Vec<NodeId> = code.potential_hessian.iter().map(|e| e.2).collect();
+                let matrices = needed(&hessian, &kinetics);
+                let fixed_matrices = code
+                    .tape
+                    .ops()
+                    .iter()
+                    .zip(&matrices)
+                    .all(|(op, &need)| !(need && matches!(op, Op::Coord(_))));
                 Some(Code {
+                    fixed_matrices,
                     derivatives: needed(&potential, &kinetics),
                     potential: code.tape.needed(&potential),
                     parts: code.tape.needed(&parts),

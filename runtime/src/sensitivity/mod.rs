@@ -165,9 +165,16 @@ impl Linearized {
                 .map(|&j| info.settle && e.potential_uses(j))
                 .collect();
             let still = vec![DVector::zeros(sizes.0); chunk.len()];
-            let dq = if moving.contains(&true) {
-                let first = matrices::directional(&e, chunk, sizes, &q0, &still, true);
-                let lu = first.stiffness.lu();
+            // Matrices that do not read the coordinates need no second pass with them
+            // moving: one pass gives both the forces that move the equilibrium and them.
+            let (moves_any, fixed) = (
+                moving.contains(&true),
+                e.code().is_some_and(|c| c.fixed_matrices),
+            );
+            let first = (moves_any || fixed)
+                .then(|| matrices::directional(&e, chunk, sizes, &q0, &still, !fixed));
+            let dq = if let Some(first) = first.as_ref().filter(|_| moves_any) {
+                let lu = first.stiffness.clone().lu();
                 chunk
                     .iter()
                     .zip(&moving)
@@ -187,7 +194,10 @@ impl Linearized {
             } else {
                 still
             };
-            let d = matrices::directional(&e, chunk, sizes, &q0, &dq, false);
+            let d = match first {
+                Some(first) if fixed => first,
+                _ => matrices::directional(&e, chunk, sizes, &q0, &dq, false),
+            };
             derivatives.extend(d.matrices);
             moves.extend(dq);
         }
