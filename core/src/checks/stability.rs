@@ -19,7 +19,17 @@ pub(super) fn unstable_or_free(
     else {
         return out;
     };
-    let Some(eig) = nalgebra::SymmetricEigen::try_new(symmetric_part(&a), 1e-14, 10_000) else {
+    let a = symmetric_part(&a);
+    // The usual case, every eigenvalue far above the thresholds below (1e-6 of the largest
+    // against 1e-9), is shown by the eigenvalues alone, without the modes' vectors.
+    if a.iter().all(|x| x.is_finite()) {
+        let values = a.symmetric_eigenvalues();
+        let scale = values.amax().max(f64::MIN_POSITIVE);
+        if values.iter().all(|&lambda| lambda > 1e-6 * scale) {
+            return out;
+        }
+    }
+    let Some(eig) = nalgebra::SymmetricEigen::try_new(a, 1e-14, 10_000) else {
         out.push(diag(
             Culprit::Model,
             "the eigenvalue iteration did not converge while checking stability".into(),
