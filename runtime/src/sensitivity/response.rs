@@ -78,36 +78,16 @@ struct Parts<'a> {
 
 impl<'a> Parts<'a> {
     fn new(m: &'a Matrices, target: &Target, e: &DVector<f64>) -> Parts<'a> {
-        let (row, h) = match target {
-            Target::Output(o) => (
-                Some(m.output_coordinates.row(*o).transpose()),
-                [m.output_supports.row(*o).dot(&e.transpose()), 0.0, 0.0],
-            ),
-            Target::Support => {
-                // `eᵀ k e`, a column at a time (no product vector).
-                let quad = |k: &DMatrix<f64>| -> f64 {
-                    k.column_iter()
-                        .zip(e.iter())
-                        .map(|(c, x)| x * c.dot(e))
-                        .sum()
-                };
-                (
-                    None,
-                    [
-                        quad(&m.support_stiffness_uu),
-                        quad(&m.support_damping_uu),
-                        quad(&m.support_mass_uu),
-                    ],
-                )
-            }
-        };
         Parts {
             m,
             ke: &m.support_stiffness * e,
             ce: &m.support_damping * e,
             me: &m.support_mass * e,
-            row,
-            h,
+            row: match target {
+                Target::Output(o) => Some(m.output_coordinates.row(*o).transpose()),
+                Target::Support => None,
+            },
+            h: h_of(m, target, e),
         }
     }
 
@@ -127,6 +107,32 @@ impl<'a> Parts<'a> {
     }
 }
 
+/// Row `r` of `x e`, without the product vector.
+fn row_dot(x: &DMatrix<f64>, r: usize, e: &DVector<f64>) -> f64 {
+    x.row(r).iter().zip(e.iter()).map(|(a, b)| a * b).sum()
+}
+
+/// `h`'s coefficients `[h0, h1, h2]` of `m` for `target` under the support motion `e`.
+fn h_of(m: &Matrices, target: &Target, e: &DVector<f64>) -> [f64; 3] {
+    // `eᵀ k e` without a product vector.
+    match target {
+        Target::Output(o) => [row_dot(&m.output_supports, *o, e), 0.0, 0.0],
+        Target::Support => {
+            let quad = |k: &DMatrix<f64>| -> f64 {
+                k.column_iter()
+                    .zip(e.iter())
+                    .map(|(c, x)| x * c.dot(e))
+                    .sum()
+            };
+            [
+                quad(&m.support_stiffness_uu),
+                quad(&m.support_damping_uu),
+                quad(&m.support_mass_uu),
+            ]
+        }
+    }
+}
+
 /// One parameter's derivatives of a response's [`Parts`], as their nonzero entries: a
 /// spring or a damper touches a few entries of one matrix.
 struct Along {
@@ -141,8 +147,8 @@ struct Along {
 }
 
 impl Along {
-    fn new(d: &Parts<'_>) -> Along {
-        let m = d.m;
+    /// From the derivatives `m` of the matrices (read directly: no [`Parts`] of its own).
+    fn new(m: &Matrices, target: &Target, e: &DVector<f64>) -> Along {
         let n = m.stiffness.nrows();
         let mut z = Vec::with_capacity(n);
         for c in 0..n {
@@ -154,21 +160,28 @@ impl Along {
             }
         }
         let forcing = (0..n)
-            .filter(|&r| (d.ke[r], d.ce[r], d.me[r]) != (0.0, 0.0, 0.0))
-            .map(|r| (r, d.ke[r], d.ce[r], d.me[r]))
+            .map(|r| {
+                let (sk, sc, sm) = (&m.support_stiffness, &m.support_damping, &m.support_mass);
+                (r, row_dot(sk, r, e), row_dot(sc, r, e), row_dot(sm, r, e))
+            })
+            .filter(|&(_, k, c, m)| (k, c, m) != (0.0, 0.0, 0.0))
             .collect();
-        let row = d.row.as_ref().map_or_else(Vec::new, |row| {
-            row.iter()
+        let row = match target {
+            Target::Output(o) => m
+                .output_coordinates
+                .row(*o)
+                .iter()
                 .enumerate()
                 .filter(|(_, x)| **x != 0.0)
                 .map(|(r, &x)| (r, x))
-                .collect()
-        });
+                .collect(),
+            Target::Support => Vec::new(),
+        };
         Along {
             z,
             forcing,
             row,
-            h: d.h,
+            h: h_of(m, target, e),
         }
     }
 
@@ -430,7 +443,7 @@ pub fn response(
     let along: Vec<Along> = lin
         .derivatives
         .iter()
-        .map(|d| Along::new(&Parts::new(d, &target, &e)))
+        .map(|d| Along::new(d, &target, &e))
         .collect();
     let n = s.dof();
     // Small systems on the stack: a Z and its LU per frequency allocate nothing.
