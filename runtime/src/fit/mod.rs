@@ -425,7 +425,8 @@ impl<'a> Problem<'a> {
                 let h = s.values[i];
                 // Not `norm()`'s overflow-safe hypot: a response's square is far from the
                 // floating-point range's ends.
-                let modulus = h.norm_sqr().sqrt();
+                let (square, inverse) = (h.norm_sqr(), 1.0 / h.norm_sqr());
+                let modulus = square.sqrt();
                 let (scale, phase) = (w.inverse_scale[i], w.phase[i]);
                 r[row] = (modulus - p.modulus) * scale;
                 if phases {
@@ -434,7 +435,8 @@ impl<'a> Problem<'a> {
                     let z = h * w.unwound[i];
                     r[row + 1] = phase * libm::atan2(z.im, z.re);
                 }
-                let (d_modulus, d_phase) = (scale / modulus, phase / (modulus * modulus));
+                // One division, beside the square root rather than after it.
+                let (d_modulus, d_phase) = (scale * modulus * inverse, phase * inverse);
                 for c in 0..params.len() {
                     // `d|v| = Re(v̄ dv) / |v|`, `d arg v = Im(v̄ dv) / |v|²`, scaled.
                     let dv = h.conj() * s.derivatives[(i, c)];
