@@ -190,7 +190,8 @@ impl Along {
     /// values over the frequencies): `dv = dl·Q - aᵀ (dF + dZ Q) + dh`, where the
     /// supports' force has `dl = dF`. Term by term over the frequencies, so that each
     /// inner loop is the same few operations on contiguous values.
-    fn dv(&self, omega: &[f64], q: &[Vec<C>], a: &[Vec<C>], support: bool, out: &mut [C]) {
+    /// `a` is `None` for `a = -q` (the supports' force of a symmetric `Z`).
+    fn dv(&self, omega: &[f64], q: &[Vec<C>], a: Option<&[Vec<C>]>, support: bool, out: &mut [C]) {
         // `out += x (k - ω² m + iω d)`; a spring's or a damper's term has one of the three.
         fn terms(out: &mut [C], omega: &[f64], (k, m, d): (f64, f64, f64), x: impl Fn(usize) -> C) {
             let pairs = out.iter_mut().zip(omega).enumerate();
@@ -204,18 +205,21 @@ impl Along {
             }
         }
         for (o, &w) in out.iter_mut().zip(omega) {
-            *o += C::new(self.h[0] - w * w * self.h[2], w * self.h[1]);
+            *o = C::new(self.h[0] - w * w * self.h[2], w * self.h[1]);
         }
         for &(r, c, k, m, d) in &self.z {
-            let (ar, qc) = (&a[r], &q[c]);
-            terms(out, omega, (k, m, d), |i| -(ar[i] * qc[i]));
+            let (qr, qc) = (&q[r], &q[c]);
+            match a.map(|a| &a[r]) {
+                None => terms(out, omega, (k, m, d), |i| qr[i] * qc[i]),
+                Some(ar) => terms(out, omega, (k, m, d), |i| -(ar[i] * qc[i])),
+            }
         }
         for &(r, k, d, m) in &self.forcing {
-            let (ar, qr) = (&a[r], &q[r]);
-            if support {
-                terms(out, omega, (k, m, d), |i| qr[i] - ar[i]);
-            } else {
-                terms(out, omega, (k, m, d), |i| -ar[i]);
+            let qr = &q[r];
+            match a.map(|a| &a[r]) {
+                None => terms(out, omega, (k, m, d), |i| qr[i] + qr[i]),
+                Some(ar) if support => terms(out, omega, (k, m, d), |i| qr[i] - ar[i]),
+                Some(ar) => terms(out, omega, (k, m, d), |i| -ar[i]),
             }
         }
         for &(r, y) in &self.row {
@@ -253,10 +257,10 @@ impl Sweep<'_, '_> {
         let symmetric = base.symmetric();
         let mut values = Vec::with_capacity(nf);
         // Per coordinate, its values over the frequencies.
-        let (mut q, mut a) = (
-            vec![vec![C::default(); nf]; n],
-            vec![vec![C::default(); nf]; n],
-        );
+        // With `a = -q` (the supports' force of a symmetric `Z`), `a` is not kept.
+        let negated = symmetric && support;
+        let mut q = vec![vec![C::default(); nf]; n];
+        let mut a = vec![vec![C::default(); if negated { 0 } else { nf }]; n];
         // The matrices in `D`'s storage (on the stack for small systems), copied once.
         let fixed =
             |x: &DMatrix<f64>| OMatrix::<f64, D, D>::from_fn_generic(dim, dim, |r, c| x[(r, c)]);
@@ -299,12 +303,12 @@ impl Sweep<'_, '_> {
                 Some(row) => C::new(row[r], 0.0),
                 None => forcing[r],
             };
-            let solved = if symmetric && support {
+            let solved = if negated {
                 // `l = F`, so `a = -q`: one solve.
                 let mut x = -&forcing;
                 let ok = solve(&mut z, &mut x);
                 for r in 0..n {
-                    (q[r][i], a[r][i]) = (x[r], -x[r]);
+                    q[r][i] = x[r];
                 }
                 ok
             } else {
@@ -342,7 +346,7 @@ impl Sweep<'_, '_> {
         let mut derivatives = DMatrix::zeros(nf, self.along.len());
         for (j, d) in self.along.iter().enumerate() {
             let out = derivatives.column_mut(j).data.into_slice_mut();
-            d.dv(&omegas, &q, &a, support, out);
+            d.dv(&omegas, &q, (!negated).then_some(&a[..]), support, out);
             for (o, s) in out.iter_mut().zip(&scales) {
                 *o *= s;
             }
