@@ -91,11 +91,6 @@ impl<'a> Parts<'a> {
         }
     }
 
-    /// `h` at `omega`.
-    fn h_at(&self, omega: f64) -> C {
-        C::new(self.h[0] - omega * omega * self.h[2], omega * self.h[1])
-    }
-
     /// Whether `Z` is symmetric at every frequency (M, K and C are), so that `Zᵀ a = l` is
     /// solved with `Z`'s own factors.
     fn symmetric(&self) -> bool {
@@ -105,6 +100,11 @@ impl<'a> Parts<'a> {
             .iter()
             .all(|x| (0..n).all(|c| (c + 1..n).all(|r| x[(r, c)] == x[(c, r)])))
     }
+}
+
+/// `h = h0 + iω h1 - ω² h2` at `omega`.
+fn h_at(h: &[f64; 3], omega: f64) -> C {
+    C::new(h[0] - omega * omega * h[2], omega * h[1])
 }
 
 /// Row `r` of `x e`, without the product vector.
@@ -185,7 +185,7 @@ impl Along {
         }
     }
 
-    /// Adds `dv` (before the quantity's scale) at every frequency to `out`, from the
+    /// Adds `dv - dh` (before the quantity's scale) at every frequency to `out`, from the
     /// solutions `q` of `Z Q = -F` and the adjoints `a` of `Zᵀ a = l` (each a coordinate's
     /// values over the frequencies): `dv = dl·Q - aᵀ (dF + dZ Q) + dh`, where the
     /// supports' force has `dl = dF`. Term by term over the frequencies, so that each
@@ -203,9 +203,6 @@ impl Along {
                 }),
                 _ => pairs.for_each(|(i, (o, &w))| *o += x(i) * C::new(k - w * w * m, w * d)),
             }
-        }
-        for (o, &w) in out.iter_mut().zip(omega) {
-            *o = C::new(self.h[0] - w * w * self.h[2], w * self.h[1]);
         }
         for &(r, c, k, m, d) in &self.z {
             let (qr, qc) = (&q[r], &q[c]);
@@ -259,8 +256,13 @@ impl Sweep<'_, '_> {
         // Per coordinate, its values over the frequencies.
         // With `a = -q` (the supports' force of a symmetric `Z`), `a` is not kept.
         let negated = symmetric && support;
-        let mut q = vec![vec![C::default(); nf]; n];
-        let mut a = vec![vec![C::default(); if negated { 0 } else { nf }]; n];
+        // Filled frequency by frequency (not zeroed first).
+        let room = |k: usize| {
+            (0..n)
+                .map(|_| Vec::with_capacity(k))
+                .collect::<Vec<Vec<C>>>()
+        };
+        let (mut q, mut a) = (room(nf), room(if negated { 0 } else { nf }));
         // The matrices in `D`'s storage (on the stack for small systems), copied once.
         let fixed =
             |x: &DMatrix<f64>| OMatrix::<f64, D, D>::from_fn_generic(dim, dim, |r, c| x[(r, c)]);
@@ -308,7 +310,7 @@ impl Sweep<'_, '_> {
                 let mut x = -&forcing;
                 let ok = solve(&mut z, &mut x);
                 for r in 0..n {
-                    q[r][i] = x[r];
+                    q[r].push(x[r]);
                 }
                 ok
             } else {
@@ -326,14 +328,15 @@ impl Sweep<'_, '_> {
                     ok
                 };
                 for r in 0..n {
-                    (q[r][i], a[r][i]) = (x[(r, 0)], x[(r, 1)]);
+                    q[r].push(x[(r, 0)]);
+                    a[r].push(x[(r, 1)]);
                 }
                 ok
             };
             if !solved {
                 return Err(singular().into());
             }
-            let mut v = base.h_at(omega);
+            let mut v = h_at(&base.h, omega);
             for r in 0..n {
                 v += q[r][i] * l(r);
             }
@@ -343,14 +346,18 @@ impl Sweep<'_, '_> {
             }
             values.push(v);
         }
-        let mut derivatives = DMatrix::zeros(nf, self.along.len());
-        for (j, d) in self.along.iter().enumerate() {
-            let out = derivatives.column_mut(j).data.into_slice_mut();
+        // Column after column, each started by its h term.
+        let mut columns = Vec::with_capacity(nf * self.along.len());
+        for d in self.along {
+            let start = columns.len();
+            columns.extend(omegas.iter().map(|&w| h_at(&d.h, w)));
+            let out = &mut columns[start..];
             d.dv(&omegas, &q, (!negated).then_some(&a[..]), support, out);
             for (o, s) in out.iter_mut().zip(&scales) {
                 *o *= s;
             }
         }
+        let derivatives = DMatrix::from_vec(nf, self.along.len(), columns);
         Ok((values, derivatives))
     }
 }
