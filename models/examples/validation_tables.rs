@@ -151,26 +151,48 @@ fn main() {
     print!("{}", tables());
 }
 
+/// A line of the tables' markdown (writing to a `String` cannot fail).
+macro_rules! line {
+    ($o:expr, $($t:tt)*) => {{
+        let _ = writeln!($o, $($t)*);
+    }};
+}
+
 /// The tables of `docs/validation.md`, as markdown (a test holds the document to them).
 pub fn tables() -> String {
     let mut o = String::new();
-    // Every line of the tables goes to `o`.
-    macro_rules! println {
-        ($($t:tt)*) => {{
-            let _ = writeln!(o, $($t)*);
-        }};
-    }
     let subject = Anthropometry::indian_male_50();
     let c = Chain::new(&subject, Truncation::Printed);
-    let exact_radii = Chain::with(&subject, Truncation::Printed, GirthRadii::Exact);
+    parameters(&mut o, &subject, &c);
+    frequencies(&mut o, &subject, &c);
+    o
+}
 
-    println!("### Table 3.2: ellipsoid semi-axes (cm) and masses (kg)\n");
-    println!(
+/// Tables 3.2 to 3.7: the chain's segments, stiffnesses, springs and masses against the
+/// printed ones.
+fn parameters(o: &mut String, subject: &Anthropometry, c: &Chain) {
+    segments(o, subject, c);
+    springs_and_masses(o, c);
+}
+
+/// Table 3.2: the ellipsoid segments, with the printed and the exact girth radii.
+fn segments(o: &mut String, subject: &Anthropometry, c: &Chain) {
+    let exact_radii = Chain::with(subject, Truncation::Printed, GirthRadii::Exact);
+
+    line!(
+        o,
+        "### Table 3.2: ellipsoid semi-axes (cm) and masses (kg)\n"
+    );
+    line!(
+        o,
         "Computed: the girth radii L / 2 pi rounded to 0.01 cm as the table prints them (the \
          chain's default); the last two columns with them unrounded (`GirthRadii::Exact`).\n"
     );
-    println!("| segment | quantity | printed | computed | difference | exact radii | difference |");
-    println!("| --- | --- | ---: | ---: | ---: | ---: | ---: |");
+    line!(
+        o,
+        "| segment | quantity | printed | computed | difference | exact radii | difference |"
+    );
+    line!(o, "| --- | --- | ---: | ---: | ---: | ---: | ---: |");
     let mut printed_sum = 0.0;
     for (label, seg, axes, symbol, mass) in TABLE_3_2 {
         let p = c.segment(seg);
@@ -179,7 +201,8 @@ pub fn tables() -> String {
         let got = [e.a_m * 100.0, e.b_m * 100.0, e.c_m * 100.0];
         let got_exact = [ex.a_m * 100.0, ex.b_m * 100.0, ex.c_m * 100.0];
         for (i, axis) in ["a", "b", "c"].iter().enumerate() {
-            println!(
+            line!(
+                o,
                 "| {label} | {axis} | {} | {:.4} | {} | {:.4} | {} |",
                 axes[i],
                 got[i],
@@ -188,7 +211,8 @@ pub fn tables() -> String {
                 diff(got_exact[i], axes[i])
             );
         }
-        println!(
+        line!(
+            o,
             "| {label} | {symbol} | {mass} | {:.4} | {} | {:.4} | {} |",
             p.mass_kg,
             diff(p.mass_kg, mass),
@@ -199,51 +223,63 @@ pub fn tables() -> String {
     }
     let total = c.segment_mass_kg();
     let total_exact = exact_radii.segment_mass_kg();
-    println!(
+    line!(
+        o,
         "| all 15 | sum of masses | {printed_sum:.3} | {total:.4} | {} | {total_exact:.4} | {} |",
         diff(total, printed_sum),
         diff(total_exact, printed_sum)
     );
-    println!(
+    line!(
+        o,
         "| all 15 | stated body mass | 54 | {total:.4} | {} | {total_exact:.4} | {} |",
         diff(total, 54.0),
         diff(total_exact, 54.0)
     );
+}
 
-    println!("\n### Table 3.3: segment stiffness (kN/m)\n");
-    println!(
+/// Tables 3.3 to 3.7: stiffnesses, springs and masses.
+fn springs_and_masses(o: &mut String, c: &Chain) {
+    line!(o, "\n### Table 3.3: segment stiffness (kN/m)\n");
+    line!(
+        o,
         "| S_i | segment | S_v printed | S_v computed | difference | S_h printed | S_h computed | difference |"
     );
-    println!("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+    line!(o, "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |");
     for (i, sv, sh) in TABLE_3_3 {
         let s = Segment::from_number(i).expect("1 ... 15");
         let p = c.segment(s);
         let (v, h) = (p.sv_n_per_m / 1e3, p.sh_n_per_m / 1e3);
-        println!(
+        line!(
+            o,
             "| S{i} | {s} | {sv:.2} | {v:.2} | {} | {sh:.2} | {h:.2} | {} |",
             diff(v, sv),
             diff(h, sh)
         );
     }
 
-    println!("\n### Table 3.4: joint springs (kN/m)\n");
-    println!(
+    line!(o, "\n### Table 3.4: joint springs (kN/m)\n");
+    line!(
+        o,
         "| K | segments | vertical printed | computed | difference | horizontal printed | computed | difference |"
     );
-    println!("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+    line!(o, "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |");
     for (k, parts, pv, ph) in TABLE_3_4 {
         let j = c.joint_spring(k).expect("K1 ... K14");
         let (v, h) = (j.vertical_n_per_m / 1e3, j.horizontal_n_per_m / 1e3);
-        println!(
+        line!(
+            o,
             "| {k} | {parts} | {pv:.2} | {v:.2} | {} | {ph:.2} | {h:.2} | {} |",
             diff(v, pv),
             diff(h, ph)
         );
     }
 
-    println!("\n### Table 3.6 (= Table 4.2): model springs (kN/m)\n");
-    println!("| spring | combination | printed | computed | difference |");
-    println!("| --- | --- | ---: | ---: | ---: |");
+    line!(o, "\n### Table 3.6 (= Table 4.2): model springs (kN/m)\n");
+    line!(
+        o,
+        "| spring | combination | printed | computed | difference |"
+    );
+    line!(o, "| --- | --- | ---: | ---: | ---: |");
     let ms = c.model_springs;
     let value = |k: &str| match k {
         "k34" => ms.k34,
@@ -261,20 +297,25 @@ pub fn tables() -> String {
     };
     for (k, how, printed) in TABLE_3_6 {
         let v = value(k) / 1e3;
-        println!(
+        line!(
+            o,
             "| {k} | {how} | {printed:.2} | {v:.2} | {} |",
             diff(v, printed)
         );
     }
     let k8h = ms.k8h / 1e3;
-    println!(
+    line!(
+        o,
         "| k8h | K8h (Table 3.4), the variants without backrest | 996.42 | {k8h:.2} | {} |",
         diff(k8h, 996.42)
     );
 
-    println!("\n### Table 3.7 and Table 4.3: model masses (kg)\n");
-    println!("| mass | combination | printed | computed | difference |");
-    println!("| --- | --- | ---: | ---: | ---: |");
+    line!(o, "\n### Table 3.7 and Table 4.3: model masses (kg)\n");
+    line!(
+        o,
+        "| mass | combination | printed | computed | difference |"
+    );
+    line!(o, "| --- | --- | ---: | ---: | ---: |");
     let m = c.model_masses;
     for (name, how, printed, got) in [
         ("m5", "M1 + M2", 2.80, m.m5),
@@ -298,12 +339,16 @@ pub fn tables() -> String {
         ("m6", "M4 + M5 (2 x 1.046, Table 3.2)", 2.092, m.m6),
         ("m7", "M6 + M7 (2 x 1.138, Table 3.2)", 2.276, m.m7),
     ] {
-        println!(
+        line!(
+            o,
             "| {name} | {how} | {printed} | {got:.4} | {} |",
             diff(got, printed)
         );
     }
+}
 
+/// The 9-DOF, 11-DOF and standing models' natural frequencies against the printed ones.
+fn frequencies(o: &mut String, subject: &Anthropometry, c: &Chain) {
     // The printed 9-DOF matrices, solved by the runtime's modal solver.
     let mass = DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(&MASS_9));
     let stiffness = DMatrix::from_row_slice(9, 9, &STIFFNESS_9);
@@ -316,19 +361,24 @@ pub fn tables() -> String {
         .expect("sound")
         .frequencies_hz();
     let f9 = ChainModel::Thesis9Dof
-        .frequencies_hz(&c)
+        .frequencies_hz(c)
         .expect("the chain gives a sound model");
     let f9_exact = ChainModel::Thesis9Dof
-        .frequencies_hz(&Chain::new(&subject, Truncation::Exact))
+        .frequencies_hz(&Chain::new(subject, Truncation::Exact))
         .expect("sound");
-    println!("\n### The 9-DOF model's natural frequencies (Hz)\n");
-    println!(
+    line!(o, "\n### The 9-DOF model's natural frequencies (Hz)\n");
+    line!(
+        o,
         "| mode | printed matrices (sec. 3.8) | thesis-9dof, printed parameters | difference | thesis-9dof, chain I = 3.66 | difference | chain I = ln 39 | difference |"
     );
-    println!("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+    line!(
+        o,
+        "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+    );
     for i in 0..9 {
         let p = printed_matrices[i];
-        println!(
+        line!(
+            o,
             "| {} | {p:.3} | {:.3} | {} | {:.3} | {} | {:.3} | {} |",
             i + 1,
             compile_time[i],
@@ -340,13 +390,15 @@ pub fn tables() -> String {
         );
     }
 
-    println!("\n### Table 6.1: LPM (9-DOF) frequencies (Hz)\n");
-    println!(
+    line!(o, "\n### Table 6.1: LPM (9-DOF) frequencies (Hz)\n");
+    line!(
+        o,
         "| mode | Table 6.1 | sec. 6.1.1 | thesis-9dof, chain | difference to Table 6.1 | difference to sec. 6.1.1 |"
     );
-    println!("| ---: | ---: | ---: | ---: | ---: | ---: |");
+    line!(o, "| ---: | ---: | ---: | ---: | ---: | ---: |");
     for i in 0..9 {
-        println!(
+        line!(
+            o,
             "| {} | {} | {} | {:.3} | {} | {} |",
             i + 1,
             LPM_TABLE_6_1[i],
@@ -358,20 +410,22 @@ pub fn tables() -> String {
     }
 
     let f11 = ChainModel::Thesis11Dof
-        .frequencies_hz(&c)
+        .frequencies_hz(c)
         .expect("the chain gives a sound model");
     let f11_printed = Thesis11Dof
         .linear_system()
         .modes()
         .expect("sound")
         .frequencies_hz();
-    println!("\n### Table 6.1: multibody (11-DOF) frequencies (Hz)\n");
-    println!(
+    line!(o, "\n### Table 6.1: multibody (11-DOF) frequencies (Hz)\n");
+    line!(
+        o,
         "| mode | Table 6.1 | sec. 6.2.1 | thesis-11dof, printed parameters | thesis-11dof, chain | difference to Table 6.1 | difference to sec. 6.2.1 |"
     );
-    println!("| ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+    line!(o, "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
     for (i, (t, s)) in [(1.129, 1.129), (1.163, 1.163)].iter().enumerate() {
-        println!(
+        line!(
+            o,
             "| {} (arms) | theta{} = {t} | theta{} = {s} | {:.3} | {:.3} | (unit not stated) | |",
             i + 1,
             i + 1,
@@ -382,7 +436,8 @@ pub fn tables() -> String {
     }
     for i in 0..9 {
         let f = f11[i + 2];
-        println!(
+        line!(
+            o,
             "| {} | {} | {} | {:.3} | {f:.3} | {} | {} |",
             i + 3,
             MB_TABLE_6_1[i],
@@ -394,21 +449,24 @@ pub fn tables() -> String {
     }
 
     // The standing body has no printed frequencies; its parameters are Tables 3.2 and 3.4.
-    println!("\n### standing-15seg: the printed parameters against the chain (Hz)\n");
-    println!(
+    line!(
+        o,
+        "\n### standing-15seg: the printed parameters against the chain (Hz)\n"
+    );
+    line!(
+        o,
         "The thesis prints no frequencies for the standing body; its parameters are Table \
          3.2's masses and Table 3.4's springs, printed or from the chain.\n"
     );
-    println!("| mode | printed parameters | chain | difference |");
-    println!("| ---: | ---: | ---: | ---: |");
+    line!(o, "| mode | printed parameters | chain | difference |");
+    line!(o, "| ---: | ---: | ---: | ---: |");
     let standing_printed = humanvib_models::standing::Standing15Seg
         .linear_system()
         .modes()
         .expect("sound")
         .frequencies_hz();
-    let standing = ChainModel::Standing15Seg.frequencies_hz(&c).expect("sound");
+    let standing = ChainModel::Standing15Seg.frequencies_hz(c).expect("sound");
     for (i, (p, f)) in standing_printed.iter().zip(&standing).enumerate() {
-        println!("| {} | {p:.3} | {f:.3} | {} |", i + 1, diff(*f, *p));
+        line!(o, "| {} | {p:.3} | {f:.3} | {} |", i + 1, diff(*f, *p));
     }
-    o
 }
