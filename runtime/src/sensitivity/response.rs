@@ -256,13 +256,15 @@ impl Sweep<'_, '_> {
         // Per coordinate, its values over the frequencies.
         // With `a = -q` (the supports' force of a symmetric `Z`), `a` is not kept.
         let negated = symmetric && support;
+        // Without parameters (a forward-difference fit's evaluations) no adjoint is needed.
+        let single = negated || self.along.is_empty();
         // Filled frequency by frequency (not zeroed first).
         let room = |k: usize| {
             (0..n)
                 .map(|_| Vec::with_capacity(k))
                 .collect::<Vec<Vec<C>>>()
         };
-        let (mut q, mut a) = (room(nf), room(if negated { 0 } else { nf }));
+        let (mut q, mut a) = (room(nf), room(if single { 0 } else { nf }));
         // The matrices in `D`'s storage (on the stack for small systems), copied once.
         let fixed =
             |x: &DMatrix<f64>| OMatrix::<f64, D, D>::from_fn_generic(dim, dim, |r, c| x[(r, c)]);
@@ -305,8 +307,8 @@ impl Sweep<'_, '_> {
                 Some(row) => C::new(row[r], 0.0),
                 None => forcing[r],
             };
-            let solved = if negated {
-                // `l = F`, so `a = -q`: one solve.
+            let solved = if single {
+                // `a = -q` (`l = F`), or no `a` at all: one solve.
                 let mut x = -&forcing;
                 let ok = solve(&mut z, &mut x);
                 for r in 0..n {
