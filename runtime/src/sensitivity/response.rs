@@ -253,12 +253,12 @@ impl Sweep<'_, '_> {
         let support = base.row.is_none();
         let symmetric = base.symmetric();
         let mut values = Vec::with_capacity(nf);
-        // Per coordinate, its values over the frequencies.
         // With `a = -q` (the supports' force of a symmetric `Z`), `a` is not kept.
         let negated = symmetric && support;
         // Without parameters (a forward-difference fit's evaluations) no adjoint is needed.
         let single = negated || self.along.is_empty();
-        // Filled frequency by frequency (not zeroed first).
+        // `q` and `a`: per coordinate, its values over the frequencies, filled frequency by
+        // frequency (not zeroed first).
         let room = |k: usize| {
             (0..n)
                 .map(|_| Vec::with_capacity(k))
