@@ -402,8 +402,18 @@ pub fn operating_point<E: Energies>(
     support_vars: usize,
     settle_from_it: bool,
 ) -> Result<Vec<f64>, SettleError> {
+    operating_point_with(|q| potential(e, q, support_vars), declared, settle_from_it)
+}
+
+/// [`operating_point`] with the potential at a configuration given by `potential` (as for
+/// [`settle_with`]).
+pub fn operating_point_with(
+    potential: impl FnMut(&[f64]) -> Potential,
+    declared: &[f64],
+    settle_from_it: bool,
+) -> Result<Vec<f64>, SettleError> {
     if settle_from_it {
-        settle(e, declared, support_vars, SettleOptions::default()).map(|s| s.q)
+        settle_with(potential, declared, SettleOptions::default()).map(|s| s.q)
     } else {
         Ok(declared.to_vec())
     }

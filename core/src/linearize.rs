@@ -11,7 +11,6 @@
 //! model's sensitivity code, at run time, in numbers).
 
 use crate::energies::{Energies, State};
-use crate::linalg::symmetric_part;
 use nalgebra::{DMatrix, DVector, Dyn, U1};
 use num_dual::{Derivative, Dual2DVec64};
 use std::ops::{Deref, DerefMut};
@@ -260,7 +259,9 @@ pub fn assemble(p: Parts, n: usize, s: usize) -> Linearization {
         }
     }
     // (`written` gives K symmetric already.)
-    let (ht, hd) = (symmetric_part(&p.kinetic), symmetric_part(&p.dissipation));
+    let (mut ht, mut hd) = (p.kinetic, p.dissipation);
+    crate::linalg::symmetrize(&mut ht);
+    crate::linalg::symmetrize(&mut hd);
     Linearization {
         matrices: Matrices::from_hessians(
             [&ht, &kfull, &hd],

@@ -1,7 +1,6 @@
 //! Stability and free modes, from the generalized eigenvalues of (K, M).
 
 use super::{Culprit, Diagnostic, Names, diag, dominant, list, sig};
-use crate::linalg::symmetric_part;
 use crate::linearize::Linearization;
 use nalgebra::DMatrix;
 
@@ -19,7 +18,8 @@ pub(super) fn unstable_or_free(
     else {
         return out;
     };
-    let a = symmetric_part(&a);
+    let mut a = a;
+    crate::linalg::symmetrize(&mut a);
     // The usual case, every eigenvalue far above the thresholds below (1e-6 of the largest
     // against 1e-9), is shown by the eigenvalues alone, without the modes' vectors.
     if a.iter().all(|x| x.is_finite()) {

@@ -425,8 +425,8 @@ impl<'a> Problem<'a> {
                 let h = s.values[i];
                 // Not `norm()`'s overflow-safe hypot: a response's square is far from the
                 // floating-point range's ends.
-                let (square, inverse) = (h.norm_sqr(), 1.0 / h.norm_sqr());
-                let modulus = square.sqrt();
+                let square = h.norm_sqr();
+                let (modulus, inverse) = (square.sqrt(), 1.0 / square);
                 let (scale, phase) = (w.inverse_scale[i], w.phase[i]);
                 r[row] = (modulus - p.modulus) * scale;
                 if phases {

@@ -10,7 +10,7 @@
 use super::matrices::{Directional, P, lane, seeds};
 use crate::file_energies::{Code, FileEnergies};
 use crate::system::{LinearSystem, ModelError, ModelInfo, linearize_checked_with};
-use humanvib_core::equilibrium::{Potential, SettleOptions, settle_with, written};
+use humanvib_core::equilibrium::{Potential, operating_point_with, written};
 use humanvib_core::linearize::{Parts, Sparse, assemble};
 use humanvib_core::{Matrices, State};
 use humanvib_engine::eval::eval_all;
@@ -30,11 +30,8 @@ pub(crate) fn system(
     linearize_checked_with(
         info,
         || {
-            if !info.settle {
-                return Ok(info.declared_point.to_vec());
-            }
             let potential = |q: &[f64]| potential(e, code, q, n);
-            settle_with(potential, info.declared_point, SettleOptions::default()).map(|s| s.q)
+            operating_point_with(potential, info.declared_point, info.settle)
         },
         |layout| {
             let v = values(e, code, &code.linear, &layout.q0);
@@ -48,17 +45,7 @@ pub(crate) fn system(
                     gravity: dense(&c.gravity, &v, w),
                     stretches: c.stretches.iter().map(|s| sparse(s, &v, w)).collect(),
                     spring_constants: c.constants.iter().map(|&k| v[k as usize]).collect(),
-                    outputs: c
-                        .outputs
-                        .iter()
-                        .map(|o| {
-                            let mut g = DVector::zeros(w);
-                            for &(i, node) in o {
-                                g[i] = v[node as usize];
-                            }
-                            g
-                        })
-                        .collect(),
+                    outputs: c.outputs.iter().map(|o| gradient(o, &v, w)).collect(),
                 },
                 layout.dof,
                 layout.support_vars,
@@ -115,6 +102,16 @@ fn blocks(entries: &Upper, n: usize, s: usize, of: impl Fn(u32) -> f64) -> [DMat
     [qq, qu, uu]
 }
 
+/// A gradient over the first `w` variables from its entries `(i, node)` (those past them
+/// left out).
+fn gradient(entries: &[(usize, u32)], v: &[f64], w: usize) -> DVector<f64> {
+    let mut g = DVector::zeros(w);
+    for &(i, node) in entries.iter().filter(|e| e.0 < w) {
+        g[i] = v[node as usize];
+    }
+    g
+}
+
 /// A value with its gradient and Hessian over the first `w` variables (the entries of
 /// those past them left out).
 fn dense(s: &Entries, v: &[f64], w: usize) -> (f64, DVector<f64>, DMatrix<f64>) {
@@ -124,10 +121,7 @@ fn dense(s: &Entries, v: &[f64], w: usize) -> (f64, DVector<f64>, DMatrix<f64>) 
 
 /// [`dense`], without a Hessian where it has no entry inside (a lumped model's stretches).
 fn sparse(s: &Entries, v: &[f64], w: usize) -> Sparse {
-    let mut g = DVector::zeros(w);
-    for &(i, node) in s.gradient.iter().filter(|g| g.0 < w) {
-        g[i] = v[node as usize];
-    }
+    let g = gradient(&s.gradient, v, w);
     let inside = s.hessian.iter().any(|&(i, j, _)| i < w && j < w);
     let h = inside.then(|| symmetric(&s.hessian, w, |node| v[node as usize]));
     (v[s.value as usize], g, h)

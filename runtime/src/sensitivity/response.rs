@@ -78,11 +78,12 @@ struct Parts<'a> {
 
 impl<'a> Parts<'a> {
     fn new(m: &'a Matrices, target: &Target, e: &DVector<f64>) -> Parts<'a> {
+        let times = |x: &DMatrix<f64>| DVector::from_fn(x.nrows(), |r, _| row_dot(x, r, e));
         Parts {
             m,
-            ke: &m.support_stiffness * e,
-            ce: &m.support_damping * e,
-            me: &m.support_mass * e,
+            ke: times(&m.support_stiffness),
+            ce: times(&m.support_damping),
+            me: times(&m.support_mass),
             row: match target {
                 Target::Output(o) => Some(m.output_coordinates.row(*o).transpose()),
                 Target::Support => None,
@@ -114,10 +115,10 @@ fn row_dot(x: &DMatrix<f64>, r: usize, e: &DVector<f64>) -> f64 {
 
 /// `h`'s coefficients `[h0, h1, h2]` of `m` for `target` under the support motion `e`.
 fn h_of(m: &Matrices, target: &Target, e: &DVector<f64>) -> [f64; 3] {
-    // `eᵀ k e` without a product vector.
     match target {
         Target::Output(o) => [row_dot(&m.output_supports, *o, e), 0.0, 0.0],
         Target::Support => {
+            // `eᵀ k e` without a product vector.
             let quad = |k: &DMatrix<f64>| -> f64 {
                 k.column_iter()
                     .zip(e.iter())
@@ -189,8 +190,8 @@ impl Along {
     /// solutions `q` of `Z Q = -F` and the adjoints `a` of `Zᵀ a = l` (each a coordinate's
     /// values over the frequencies): `dv = dl·Q - aᵀ (dF + dZ Q) + dh`, where the
     /// supports' force has `dl = dF`. Term by term over the frequencies, so that each
-    /// inner loop is the same few operations on contiguous values.
-    /// `a` is `None` for `a = -q` (the supports' force of a symmetric `Z`).
+    /// inner loop is the same few operations on contiguous values. `a` is `None` for
+    /// `a = -q` (the supports' force of a symmetric `Z`).
     fn dv(&self, omega: &[f64], q: &[Vec<C>], a: Option<&[Vec<C>]>, support: bool, out: &mut [C]) {
         // `out += x (k - ω² m + iω d)`; a spring's or a damper's term has one of the three.
         fn terms(out: &mut [C], omega: &[f64], (k, m, d): (f64, f64, f64), x: impl Fn(usize) -> C) {
@@ -249,6 +250,15 @@ impl Sweep<'_, '_> {
     where
         DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<D, U2>,
     {
+        if let Some(f) = frequencies_hz
+            .iter()
+            .find(|f| !(**f > 0.0 && f.is_finite()))
+        {
+            return Err(ResponseError::InvalidGrid {
+                reason: format!("frequency {f} Hz is not positive"),
+            }
+            .into());
+        }
         let (base, nf, n) = (self.base, frequencies_hz.len(), dim.value());
         let support = base.row.is_none();
         let symmetric = base.symmetric();
@@ -277,15 +287,6 @@ impl Sweep<'_, '_> {
             |x: &DVector<f64>| OMatrix::<f64, D, U1>::from_fn_generic(dim, U1, |r, _| x[r]);
         let (ke, ce, me) = (column(&base.ke), column(&base.ce), column(&base.me));
         let row = base.row.as_ref().map(column);
-        if let Some(f) = frequencies_hz
-            .iter()
-            .find(|f| !(**f > 0.0 && f.is_finite()))
-        {
-            return Err(ResponseError::InvalidGrid {
-                reason: format!("frequency {f} Hz is not positive"),
-            }
-            .into());
-        }
         // Before the loop, so that the divisions pipeline.
         let omegas: Vec<f64> = frequencies_hz.iter().map(|f| TAU * f).collect();
         let scales: Vec<C> = omegas
