@@ -407,6 +407,25 @@ pub fn operating_point<E: Energies>(
 
 /// [`operating_point`] with the potential at a configuration given by `potential` (as for
 /// [`settle_with`]).
+///
+/// ```
+/// use humanvib_core::equilibrium::{Potential, operating_point_with};
+/// use nalgebra::{DMatrix, DVector};
+///
+/// // A 70 kg mass on a 35 kN/m spring under gravity: V = k q^2 / 2 + m g q.
+/// let (m, g, k) = (70.0, 9.81, 35_000.0);
+/// let potential = |q: &[f64]| Potential {
+///     value: 0.5 * k * q[0] * q[0] + m * g * q[0],
+///     gradient: DVector::from_element(1, k * q[0] + m * g),
+///     hessian: DMatrix::from_element(1, 1, k),
+///     force_scale: DVector::from_element(1, (m * g).max((k * q[0]).abs())),
+///     spring_forces: vec![k * q[0]],
+/// };
+/// let q = operating_point_with(potential, &[0.0], true).unwrap();
+/// assert!((q[0] + m * g / k).abs() < 1e-12);
+/// // Not settling keeps the declared point.
+/// assert_eq!(operating_point_with(potential, &[0.0], false).unwrap(), vec![0.0]);
+/// ```
 pub fn operating_point_with(
     potential: impl FnMut(&[f64]) -> Potential,
     declared: &[f64],
