@@ -58,8 +58,9 @@ pub(super) fn approach(
         let mut band = fit.on(&points);
         let enough = 0.5 * CLOSE_ENOUGH.powi(2) * residual_count(&points) as f64;
         let kind = options.jacobian;
-        if let Some(out) = lm::minimize_to(x.clone(), tolerances, enough, &mut |x| band.at(x, kind))
-        {
+        if let Some(out) = lm::minimize_to(x.clone(), tolerances, enough, &mut |x, e| {
+            band.at(x, kind, e)
+        }) {
             x = out.x;
             iterations += out.iterations;
         }

@@ -74,16 +74,40 @@ pub(crate) struct Outcome {
     pub stop: Stop,
 }
 
-/// The residuals and their Jacobian at a point.
-pub(crate) type Evaluation = (DVector<f64>, DMatrix<f64>);
+/// The residuals and their Jacobian at a point, written in place by an evaluation (which
+/// sizes them), so that the iteration's evaluations reuse two sets of storage.
+pub(crate) struct Evaluation {
+    pub r: DVector<f64>,
+    pub j: DMatrix<f64>,
+}
 
-/// Minimizes from `x0`; `eval` gives the residuals and their Jacobian, or `None` where the
-/// model cannot be evaluated (a rejected step). `None` when it cannot be evaluated at `x0`.
-pub(crate) fn minimize(
-    x0: DVector<f64>,
-    tol: Tolerances,
-    eval: &mut dyn FnMut(&DVector<f64>) -> Option<Evaluation>,
-) -> Option<Outcome> {
+impl Evaluation {
+    /// Not sized yet.
+    pub fn empty() -> Evaluation {
+        Evaluation {
+            r: DVector::zeros(0),
+            j: DMatrix::zeros(0, 0),
+        }
+    }
+
+    /// Sized for `rows` residuals and `cols` variables (kept when it already is).
+    pub fn size(&mut self, rows: usize, cols: usize) {
+        if self.r.len() != rows {
+            self.r = DVector::zeros(rows);
+        }
+        if self.j.shape() != (rows, cols) {
+            self.j = DMatrix::zeros(rows, cols);
+        }
+    }
+}
+
+/// The evaluation at a point: `false` where the model cannot be evaluated (a rejected
+/// step).
+pub(crate) type Eval<'a> = dyn FnMut(&DVector<f64>, &mut Evaluation) -> bool + 'a;
+
+/// Minimizes from `x0`; `eval` writes the residuals and their Jacobian, or says the model
+/// cannot be evaluated there (a rejected step). `None` when it cannot be evaluated at `x0`.
+pub(crate) fn minimize(x0: DVector<f64>, tol: Tolerances, eval: &mut Eval) -> Option<Outcome> {
     minimize_to(x0, tol, 0.0, eval)
 }
 
@@ -93,25 +117,28 @@ pub(crate) fn minimize_to(
     x0: DVector<f64>,
     tol: Tolerances,
     enough: f64,
-    eval: &mut dyn FnMut(&DVector<f64>) -> Option<Evaluation>,
+    eval: &mut Eval,
 ) -> Option<Outcome> {
-    let (mut r, mut j) = eval(&x0)?;
+    let (mut here, mut there) = (Evaluation::empty(), Evaluation::empty());
+    if !eval(&x0, &mut here) {
+        return None;
+    }
     let mut x = x0;
-    let mut cost = 0.5 * r.norm_squared();
-    let mut d = DVector::from_fn(x.len(), |i, _| j.column(i).norm_squared().max(1e-300));
+    let mut cost = 0.5 * here.r.norm_squared();
+    let mut d = DVector::from_fn(x.len(), |i, _| here.j.column(i).norm_squared().max(1e-300));
     let mut mu = 1e-3;
     let mut nu = 2.0;
     let mut iterations = 0;
     // Jᵀr and JᵀJ, formed once per accepted point (a rejected step keeps them).
     let normal = |j: &DMatrix<f64>, r: &DVector<f64>| (j.tr_mul(r), gram(j));
-    let (mut g, mut a) = normal(&j, &r);
+    let (mut g, mut a) = normal(&here.j, &here.r);
     let stop = loop {
         if cost <= enough {
             break Stop::ZeroResidual;
         }
-        let rn = r.norm();
+        let rn = here.r.norm();
         let cosine = (0..x.len())
-            .map(|i| g[i].abs() / (j.column(i).norm() * rn).max(1e-300))
+            .map(|i| g[i].abs() / (here.j.column(i).norm() * rn).max(1e-300))
             .fold(0.0, f64::max);
         if cosine <= tol.gradient {
             break Stop::SmallGradient;
@@ -138,13 +165,14 @@ pub(crate) fn minimize_to(
         }
         let trial = &x + &step;
         let predicted = -(g.dot(&step) + 0.5 * step.dot(&(&a * &step)));
-        match eval(&trial) {
-            Some((rt, jt)) if 0.5 * rt.norm_squared() < cost => {
-                let new_cost = 0.5 * rt.norm_squared();
+        match eval(&trial, &mut there) {
+            true if 0.5 * there.r.norm_squared() < cost => {
+                let new_cost = 0.5 * there.r.norm_squared();
                 let rho = (cost - new_cost) / predicted.max(1e-300);
                 let reduction = cost - new_cost;
-                (x, r, j) = (trial, rt, jt);
-                (g, a) = normal(&j, &r);
+                x = trial;
+                std::mem::swap(&mut here, &mut there);
+                (g, a) = normal(&here.j, &here.r);
                 let old = cost;
                 cost = new_cost;
                 mu *= (1.0 - (2.0 * rho - 1.0).powi(3)).max(1.0 / 3.0);
@@ -177,11 +205,11 @@ mod tests {
     #[test]
     fn rosenbrock_is_solved_from_the_usual_start() {
         let mut evals = 0;
-        let mut eval = |x: &DVector<f64>| {
+        let mut eval = |x: &DVector<f64>, e: &mut Evaluation| {
             evals += 1;
-            let r = DVector::from_vec(vec![10.0 * (x[1] - x[0] * x[0]), 1.0 - x[0]]);
-            let j = DMatrix::from_row_slice(2, 2, &[-20.0 * x[0], 10.0, -1.0, 0.0]);
-            Some((r, j))
+            e.r = DVector::from_vec(vec![10.0 * (x[1] - x[0] * x[0]), 1.0 - x[0]]);
+            e.j = DMatrix::from_row_slice(2, 2, &[-20.0 * x[0], 10.0, -1.0, 0.0]);
+            true
         };
         let out = minimize(
             DVector::from_vec(vec![-1.2, 1.0]),
@@ -200,13 +228,10 @@ mod tests {
     /// A point where the residuals cannot be evaluated is a rejected step.
     #[test]
     fn an_unevaluable_trial_is_rejected_not_fatal() {
-        let mut eval = |x: &DVector<f64>| {
-            (x[0] > 0.5).then(|| {
-                (
-                    DVector::from_vec(vec![x[0] - 1.0]),
-                    DMatrix::from_element(1, 1, 1.0),
-                )
-            })
+        let mut eval = |x: &DVector<f64>, e: &mut Evaluation| {
+            e.r = DVector::from_vec(vec![x[0] - 1.0]);
+            e.j = DMatrix::from_element(1, 1, 1.0);
+            x[0] > 0.5
         };
         let out = minimize(
             DVector::from_vec(vec![3.0]),

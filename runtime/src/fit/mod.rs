@@ -78,7 +78,8 @@ use crate::measured::{MeasuredSet, Quantity as Measured};
 use crate::model_file::FileModel;
 use crate::response::phase_degrees;
 use crate::response::{Excitation, Quantity};
-use crate::sensitivity::{Linearized, SensitivityError, parameter_indices, response};
+use crate::sensitivity::{Linearized, SensitivityError, Sweeps, parameter_indices, response_into};
+use lm::Evaluation;
 use nalgebra::{Complex, DMatrix, DVector};
 use transform::Map;
 
@@ -314,14 +315,30 @@ fn residual_count(data: &[DataSet]) -> usize {
         .sum()
 }
 
-/// One exact evaluation of a [`Problem`].
+/// One evaluation of a [`Problem`]; its storage is reused by the next.
 struct Evaluated {
+    /// The parameter values (empty before the first, or after a failed one).
     values: Vec<f64>,
     residuals: DVector<f64>,
+    /// In the parameters (not in x); no columns without the exact Jacobian.
     jacobian: DMatrix<f64>,
-    /// The model's complex response at every point, per data set.
-    responses: Vec<Vec<Complex<f64>>>,
+    /// The model's response and its derivatives, per data set.
+    sweeps: Vec<Sweeps>,
 }
+
+impl Evaluated {
+    fn empty(sets: usize) -> Evaluated {
+        Evaluated {
+            values: Vec::new(),
+            residuals: DVector::zeros(0),
+            jacobian: DMatrix::zeros(0, 0),
+            sweeps: (0..sets).map(|_| Sweeps::default()).collect(),
+        }
+    }
+}
+
+/// The slot of [`Problem::slots`] a forward difference's evaluations use.
+const SCRATCH: usize = 2;
 
 /// The model and data of a fit, evaluated at the optimizer's variables.
 struct Problem<'a> {
@@ -332,11 +349,15 @@ struct Problem<'a> {
     data: &'a [DataSet],
     phase_weight: f64,
     weights: Vec<Weights>,
+    /// Each data set's frequencies, Hz.
+    frequencies: Vec<Vec<f64>>,
     evaluations: usize,
-    /// The last two exact evaluations: the optimizer's first point is the start, checked
-    /// before, and the point it ends at (the last evaluated, or the one before when the
-    /// last step was rejected) is evaluated again for the report.
-    kept: Vec<Evaluated>,
+    /// The last two exact evaluations, the newer at `newest`, and the forward
+    /// differences' at [`SCRATCH`]. Two are kept because the optimizer's first point is
+    /// the start, evaluated before, and the point it ends at (the last evaluated, or the
+    /// one before when the last step was rejected) is evaluated again for the report.
+    slots: [Evaluated; 3],
+    newest: usize,
     /// The optimizer's variables at the start, whose values are `values`.
     start: Option<DVector<f64>>,
 }
@@ -361,8 +382,13 @@ impl<'a> Problem<'a> {
                 .iter()
                 .map(|d| weights(&d.measured, phase_weight))
                 .collect(),
+            frequencies: data
+                .iter()
+                .map(|d| d.measured.points.iter().map(|p| p.frequency_hz).collect())
+                .collect(),
             evaluations: 0,
-            kept: Vec::new(),
+            slots: [0, 1, 2].map(|_| Evaluated::empty(data.len())),
+            newest: 0,
             start: None,
         }
     }
@@ -396,109 +422,149 @@ impl<'a> Problem<'a> {
         v
     }
 
-    /// The residuals and their Jacobian in the parameters (not in x).
-    fn residuals(
-        &mut self,
-        values: &[f64],
-        jacobian: bool,
-    ) -> Result<(DVector<f64>, DMatrix<f64>), SensitivityError> {
-        if jacobian && let Some(e) = self.kept.iter().find(|e| e.values == values) {
-            return Ok((e.residuals.clone(), e.jacobian.clone()));
+    /// Evaluates the residuals at `values`, and their Jacobian in the parameters (not in
+    /// x) when `jacobian`, and gives the slot that holds them.
+    fn residuals(&mut self, values: &[f64], jacobian: bool) -> Result<usize, SensitivityError> {
+        if jacobian && let Some(k) = (0..2).find(|&k| self.slots[k].values == values) {
+            return Ok(k);
         }
         self.evaluations += 1;
-        let params = if jacobian {
-            self.free.clone()
-        } else {
-            Vec::new()
-        };
-        let lin = Linearized::new(self.model, values, &params)?;
-        let rows = residual_count(self.data);
-        let mut r = DVector::zeros(rows);
-        let mut j = DMatrix::zeros(rows, params.len());
-        let mut row = 0;
-        let mut responses = Vec::with_capacity(self.data.len());
-        for (set, w) in self.data.iter().zip(&self.weights) {
-            let f: Vec<f64> = set.measured.points.iter().map(|p| p.frequency_hz).collect();
-            let s = response(&lin, &set.input, &set.quantity, &f)?;
-            let phases = set.measured.has_phase();
-            for (i, p) in set.measured.points.iter().enumerate() {
-                let h = s.values[i];
-                // Not `norm()`'s overflow-safe hypot: a response's square is far from the
-                // floating-point range's ends.
-                let square = h.norm_sqr();
-                let (modulus, inverse) = (square.sqrt(), 1.0 / square);
-                let (scale, phase) = (w.inverse_scale[i], w.phase[i]);
-                r[row] = (modulus - p.modulus) * scale;
-                if phases {
-                    // musl's atan2 (the `libm` crate): within an ulp, as the system's, in
-                    // two thirds of its instructions.
-                    let z = h * w.unwound[i];
-                    r[row + 1] = phase * libm::atan2(z.im, z.re);
-                }
-                // One division, beside the square root rather than after it.
-                let (d_modulus, d_phase) = (scale * modulus * inverse, phase * inverse);
-                for c in 0..params.len() {
-                    // `d|v| = Re(v̄ dv) / |v|`, `d arg v = Im(v̄ dv) / |v|²`, scaled.
-                    let dv = h.conj() * s.derivatives[(i, c)];
-                    j[(row, c)] = dv.re * d_modulus;
-                    if phases {
-                        j[(row + 1, c)] = dv.im * d_phase;
-                    }
-                }
-                row += if phases { 2 } else { 1 };
-            }
-            responses.push(s.values);
-        }
+        // Over the older of the two kept; it becomes the newer once it holds an evaluation.
+        let k = if jacobian { 1 - self.newest } else { SCRATCH };
+        let params = if jacobian { &self.free[..] } else { &[] };
+        let slot = &mut self.slots[k];
+        slot.values.clear();
+        evaluate(
+            self.model,
+            values,
+            params,
+            self.data,
+            &self.weights,
+            &self.frequencies,
+            slot,
+        )?;
+        slot.values.extend_from_slice(values);
         if jacobian {
-            if self.kept.len() == 2 {
-                self.kept.remove(0);
-            }
-            self.kept.push(Evaluated {
-                values: values.to_vec(),
-                residuals: r.clone(),
-                jacobian: j.clone(),
-                responses,
-            });
+            self.newest = k;
         }
-        Ok((r, j))
+        Ok(k)
     }
 
     /// The model's responses at `values`, per data set: kept from the evaluation there.
     fn responses(&mut self, values: &[f64]) -> Result<Vec<Vec<Complex<f64>>>, SensitivityError> {
-        self.residuals(values, true)?;
-        let e = self.kept.iter().find(|e| e.values == values);
-        Ok(e.expect("just evaluated").responses.clone())
+        let k = self.residuals(values, true)?;
+        Ok(self.slots[k]
+            .sweeps
+            .iter()
+            .map(|s| s.values.clone())
+            .collect())
     }
 
-    /// Residuals and the Jacobian in x, or `None` where the model cannot be evaluated.
-    fn at(&mut self, x: &DVector<f64>, kind: Jacobian) -> Option<(DVector<f64>, DMatrix<f64>)> {
+    /// The residuals and their Jacobian at `values`, copied out.
+    fn owned(&mut self, values: &[f64]) -> Result<(DVector<f64>, DMatrix<f64>), SensitivityError> {
+        let e = &self.slots[self.residuals(values, true)?];
+        Ok((e.residuals.clone(), e.jacobian.clone()))
+    }
+
+    /// Writes the residuals and the Jacobian in x at `x` into `out`; `false` where the
+    /// model cannot be evaluated.
+    fn at(&mut self, x: &DVector<f64>, kind: Jacobian, out: &mut Evaluation) -> bool {
         let values = self.params(x);
         if values.iter().any(|v| !v.is_finite()) {
-            return None;
+            return false;
         }
-        match kind {
-            Jacobian::Exact => {
-                let (r, mut j) = self.residuals(&values, true).ok()?;
-                for c in 0..self.free.len() {
-                    let s = self.maps[c].slope(x[c]);
-                    j.column_mut(c).scale_mut(s);
-                }
-                Some((r, j))
+        let exact = kind == Jacobian::Exact;
+        let Ok(k) = self.residuals(&values, exact) else {
+            return false;
+        };
+        let rows = self.slots[k].residuals.len();
+        out.size(rows, self.free.len());
+        out.r.copy_from(&self.slots[k].residuals);
+        // By columns, as slices: nalgebra's column iterators are strided.
+        let columns = out.j.as_mut_slice().chunks_exact_mut(rows.max(1));
+        if exact {
+            let jacobian = self.slots[k].jacobian.as_slice().chunks_exact(rows.max(1));
+            for (c, (o, d)) in columns.zip(jacobian).enumerate() {
+                let s = self.maps[c].slope(x[c]);
+                o.iter_mut().zip(d).for_each(|(o, d)| *o = d * s);
             }
-            Jacobian::ForwardDifference => {
-                let (r, _) = self.residuals(&values, false).ok()?;
-                let mut j = DMatrix::zeros(r.len(), self.free.len());
-                for c in 0..self.free.len() {
-                    let h = f64::EPSILON.sqrt() * x[c].abs().max(1.0);
-                    let mut xh = x.clone();
-                    xh[c] += h;
-                    let (rh, _) = self.residuals(&self.params(&xh), false).ok()?;
-                    j.set_column(c, &((rh - &r) / h));
-                }
-                Some((r, j))
+            return true;
+        }
+        for (c, o) in columns.enumerate() {
+            let h = f64::EPSILON.sqrt() * x[c].abs().max(1.0);
+            let mut xh = x.clone();
+            xh[c] += h;
+            if self.residuals(&self.params(&xh), false).is_err() {
+                return false;
             }
+            let rh = self.slots[SCRATCH].residuals.as_slice();
+            for ((o, a), b) in o.iter_mut().zip(rh).zip(out.r.as_slice()) {
+                *o = (a - b) / h;
+            }
+        }
+        true
+    }
+}
+
+/// Evaluates the residuals of `data` (weighted as `weights`, at the data sets'
+/// `frequencies`) at `values`, and their Jacobian in the parameters `params`, into `out`
+/// (its storage reused).
+fn evaluate(
+    model: &FileModel,
+    values: &[f64],
+    params: &[usize],
+    data: &[DataSet],
+    weights: &[Weights],
+    frequencies: &[Vec<f64>],
+    out: &mut Evaluated,
+) -> Result<(), SensitivityError> {
+    let lin = Linearized::new(model, values, params)?;
+    let rows = residual_count(data);
+    if out.residuals.len() != rows {
+        out.residuals = DVector::zeros(rows);
+    }
+    if out.jacobian.shape() != (rows, params.len()) {
+        out.jacobian = DMatrix::zeros(rows, params.len());
+    }
+    let (r, j) = (&mut out.residuals, &mut out.jacobian);
+    let mut row = 0;
+    for (((set, w), f), s) in data
+        .iter()
+        .zip(weights)
+        .zip(frequencies)
+        .zip(&mut out.sweeps)
+    {
+        response_into(&lin, &set.input, &set.quantity, f, s)?;
+        let nf = f.len();
+        let phases = set.measured.has_phase();
+        for (i, p) in set.measured.points.iter().enumerate() {
+            let h = s.values[i];
+            // Not `norm()`'s overflow-safe hypot: a response's square is far from the
+            // floating-point range's ends.
+            let square = h.norm_sqr();
+            let (modulus, inverse) = (square.sqrt(), 1.0 / square);
+            let (scale, phase) = (w.inverse_scale[i], w.phase[i]);
+            r[row] = (modulus - p.modulus) * scale;
+            if phases {
+                // musl's atan2 (the `libm` crate): within an ulp, as the system's, in
+                // two thirds of its instructions.
+                let z = h * w.unwound[i];
+                r[row + 1] = phase * libm::atan2(z.im, z.re);
+            }
+            // One division, beside the square root rather than after it.
+            let (d_modulus, d_phase) = (scale * modulus * inverse, phase * inverse);
+            for c in 0..params.len() {
+                // `d|v| = Re(v̄ dv) / |v|`, `d arg v = Im(v̄ dv) / |v|²`, scaled.
+                let dv = h.conj() * s.derivatives[c * nf + i];
+                j[(row, c)] = dv.re * d_modulus;
+                if phases {
+                    j[(row + 1, c)] = dv.im * d_phase;
+                }
+            }
+            row += if phases { 2 } else { 1 };
         }
     }
+    Ok(())
 }
 
 /// Fits the parameters `free` of `model` to `data`, from the model's written values;
@@ -559,20 +625,22 @@ pub fn fit_from<S: AsRef<str>>(
             .map(|(&j, m)| m.inverse(start[j]).expect("checked inside")),
     );
     // The start must evaluate: its error is the user's to see.
-    let (r0, j0) = problem.residuals(start, true)?;
-    if r0.len() <= free_idx.len() {
+    let first = &problem.slots[problem.residuals(start, true)?];
+    if first.residuals.len() <= free_idx.len() {
         return Err(FitError::TooFewData {
-            residuals: r0.len(),
+            residuals: first.residuals.len(),
             params: free_idx.len(),
         });
     }
-    identifiable(model, &free_idx, &j0, start)?;
+    identifiable(model, &free_idx, &first.jacobian, start)?;
     problem.start = Some(x0.clone());
     let kind = options.jacobian;
-    let direct = lm::minimize(x0.clone(), options.tolerances, &mut |x| problem.at(x, kind))
-        .expect("the start evaluated");
+    let direct = lm::minimize(x0.clone(), options.tolerances, &mut |x, out| {
+        problem.at(x, kind, out)
+    })
+    .expect("the start evaluated");
     let mut values = problem.params(&direct.x);
-    let (mut r, mut j) = problem.residuals(&values, true)?;
+    let (mut r, mut j) = problem.owned(&values)?;
     let (mut iterations, mut stop, mut bands, mut direct_rms) =
         (direct.iterations, direct.stop, 1, None);
     let mut stage_evaluations = 0;
@@ -582,9 +650,9 @@ pub fn fit_from<S: AsRef<str>>(
         direct_rms = Some(rms(&r));
         let (x, stage_iterations, evaluated) = continuation::approach(&problem, options, &cuts, x0);
         stage_evaluations = evaluated;
-        if let Some(out) = lm::minimize(x, options.tolerances, &mut |x| problem.at(x, kind)) {
+        if let Some(out) = lm::minimize(x, options.tolerances, &mut |x, e| problem.at(x, kind, e)) {
             let v = problem.params(&out.x);
-            let (rc, jc) = problem.residuals(&v, true)?;
+            let (rc, jc) = problem.owned(&v)?;
             iterations += stage_iterations + out.iterations;
             // Kept only when it found another minimum, not the same one more closely.
             if rc.norm() < (1.0 - SAME_MINIMUM) * r.norm() {

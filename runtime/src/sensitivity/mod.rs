@@ -45,6 +45,7 @@ mod response;
 
 pub use modal::{FrequencySensitivity, frequencies};
 pub use response::{ResponseSensitivity, response};
+pub(crate) use response::{Sweeps, response_into};
 
 use crate::modal::ModalError;
 use crate::model_file::FileModel;

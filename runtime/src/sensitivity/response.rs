@@ -136,6 +136,7 @@ fn h_of(m: &Matrices, target: &Target, e: &DVector<f64>) -> [f64; 3] {
 
 /// One parameter's derivatives of a response's [`Parts`], as their nonzero entries: a
 /// spring or a damper touches a few entries of one matrix.
+#[derive(Default)]
 struct Along {
     /// `(r, c, dK, dM, dC)` where any is not zero.
     z: Vec<(usize, usize, f64, f64, f64)>,
@@ -148,42 +149,38 @@ struct Along {
 }
 
 impl Along {
-    /// From the derivatives `m` of the matrices (read directly: no [`Parts`] of its own).
-    fn new(m: &Matrices, target: &Target, e: &DVector<f64>) -> Along {
+    /// Refilled from the derivatives `m` of the matrices (read directly: no [`Parts`] of
+    /// its own), its lists' storage kept.
+    fn fill(&mut self, m: &Matrices, target: &Target, e: &DVector<f64>) {
         let n = m.stiffness.nrows();
-        let mut z = Vec::with_capacity(n);
+        self.z.clear();
         for c in 0..n {
             for r in 0..n {
                 let e = (m.stiffness[(r, c)], m.mass[(r, c)], m.damping[(r, c)]);
                 if e != (0.0, 0.0, 0.0) {
-                    z.push((r, c, e.0, e.1, e.2));
+                    self.z.push((r, c, e.0, e.1, e.2));
                 }
             }
         }
-        let forcing = (0..n)
-            .map(|r| {
-                let (sk, sc, sm) = (&m.support_stiffness, &m.support_damping, &m.support_mass);
-                (r, row_dot(sk, r, e), row_dot(sc, r, e), row_dot(sm, r, e))
-            })
-            .filter(|&(_, k, c, m)| (k, c, m) != (0.0, 0.0, 0.0))
-            .collect();
-        let row = match target {
-            Target::Output(o) => m
-                .output_coordinates
-                .row(*o)
-                .iter()
-                .enumerate()
-                .filter(|(_, x)| **x != 0.0)
-                .map(|(r, &x)| (r, x))
-                .collect(),
-            Target::Support => Vec::new(),
-        };
-        Along {
-            z,
-            forcing,
-            row,
-            h: h_of(m, target, e),
+        self.forcing.clear();
+        let (sk, sc, sm) = (&m.support_stiffness, &m.support_damping, &m.support_mass);
+        self.forcing.extend(
+            (0..n)
+                .map(|r| (r, row_dot(sk, r, e), row_dot(sc, r, e), row_dot(sm, r, e)))
+                .filter(|&(_, k, c, m)| (k, c, m) != (0.0, 0.0, 0.0)),
+        );
+        self.row.clear();
+        if let Target::Output(o) = target {
+            self.row.extend(
+                m.output_coordinates
+                    .row(*o)
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, x)| **x != 0.0)
+                    .map(|(r, &x)| (r, x)),
+            );
         }
+        self.h = h_of(m, target, e);
     }
 
     /// Adds `dv - dh` (before the quantity's scale) at every frequency to `out`, from the
@@ -228,6 +225,23 @@ impl Along {
     }
 }
 
+/// A sweep's results and its working storage, kept from one sweep to the next so that
+/// repeated sweeps of the same size (a fit's evaluations) allocate nothing.
+#[derive(Default)]
+pub(crate) struct Sweeps {
+    /// The values, one per frequency, in the quantity's SI unit.
+    pub(crate) values: Vec<C>,
+    /// `dv / dp_j` by columns: frequency `i`, parameter `j` at `j * nf + i`.
+    pub(crate) derivatives: Vec<C>,
+    /// `q` and `a`: per coordinate, its values over the frequencies.
+    q: Vec<Vec<C>>,
+    a: Vec<Vec<C>>,
+    omegas: Vec<f64>,
+    /// `1`, `-1/ω²` or `-i/ω`: the quantity over the force.
+    scales: Vec<C>,
+    along: Vec<Along>,
+}
+
 /// The response and its derivatives over the frequencies.
 struct Sweep<'a, 'b> {
     base: &'a Parts<'b>,
@@ -238,15 +252,16 @@ struct Sweep<'a, 'b> {
 }
 
 impl Sweep<'_, '_> {
-    /// At every frequency, with `n` (the system's size) as `D`. Per frequency, `Z` is
-    /// factored once and solved for `Q` and for the adjoint `a` (`Zᵀ a = l`), so that each
-    /// parameter's derivative `l·dQ = -aᵀ (dF + dZ Q)` costs no solve, only the entries
-    /// its matrices have.
+    /// At every frequency, with `n` (the system's size) as `D`, into `out`. Per frequency,
+    /// `Z` is factored once and solved for `Q` and for the adjoint `a` (`Zᵀ a = l`), so
+    /// that each parameter's derivative `l·dQ = -aᵀ (dF + dZ Q)` costs no solve, only the
+    /// entries its matrices have.
     fn run<D: Dim>(
         &self,
         dim: D,
         frequencies_hz: &[f64],
-    ) -> Result<(Vec<C>, DMatrix<C>), SensitivityError>
+        out: &mut Sweeps,
+    ) -> Result<(), SensitivityError>
     where
         DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<D, U2>,
     {
@@ -262,19 +277,30 @@ impl Sweep<'_, '_> {
         let (base, nf, n) = (self.base, frequencies_hz.len(), dim.value());
         let support = base.row.is_none();
         let symmetric = base.symmetric();
-        let mut values = Vec::with_capacity(nf);
         // With `a = -q` (the supports' force of a symmetric `Z`), `a` is not kept.
         let negated = symmetric && support;
         // Without parameters (a forward-difference fit's evaluations) no adjoint is needed.
         let single = negated || self.along.is_empty();
-        // `q` and `a`: per coordinate, its values over the frequencies, filled frequency by
-        // frequency (not zeroed first).
-        let room = |k: usize| {
-            (0..n)
-                .map(|_| Vec::with_capacity(k))
-                .collect::<Vec<Vec<C>>>()
+        let Sweeps {
+            values,
+            derivatives,
+            q,
+            a,
+            omegas,
+            scales,
+            ..
+        } = out;
+        // Filled frequency by frequency (not zeroed first).
+        let room = |x: &mut Vec<Vec<C>>, k: usize| {
+            x.resize_with(n, Vec::new);
+            for v in x.iter_mut() {
+                v.clear();
+                v.reserve(k);
+            }
         };
-        let (mut q, mut a) = (room(nf), room(if single { 0 } else { nf }));
+        room(q, nf);
+        room(a, if single { 0 } else { nf });
+        values.clear();
         // The matrices in `D`'s storage (on the stack for small systems), copied once.
         let fixed =
             |x: &DMatrix<f64>| OMatrix::<f64, D, D>::from_fn_generic(dim, dim, |r, c| x[(r, c)]);
@@ -288,15 +314,14 @@ impl Sweep<'_, '_> {
         let (ke, ce, me) = (column(&base.ke), column(&base.ce), column(&base.me));
         let row = base.row.as_ref().map(column);
         // Before the loop, so that the divisions pipeline.
-        let omegas: Vec<f64> = frequencies_hz.iter().map(|f| TAU * f).collect();
-        let scales: Vec<C> = omegas
-            .iter()
-            .map(|&omega| match self.per {
-                None => C::new(1.0, 0.0),
-                Some(true) => C::new(-1.0 / (omega * omega), 0.0),
-                Some(false) => C::new(0.0, -1.0 / omega),
-            })
-            .collect();
+        omegas.clear();
+        omegas.extend(frequencies_hz.iter().map(|f| TAU * f));
+        scales.clear();
+        scales.extend(omegas.iter().map(|&omega| match self.per {
+            None => C::new(1.0, 0.0),
+            Some(true) => C::new(-1.0 / (omega * omega), 0.0),
+            Some(false) => C::new(0.0, -1.0 / omega),
+        }));
         for (i, &f) in frequencies_hz.iter().enumerate() {
             let (omega, inverse_scale) = (omegas[i], scales[i]);
             let w2 = omega * omega;
@@ -350,18 +375,18 @@ impl Sweep<'_, '_> {
             values.push(v);
         }
         // Column after column, each started by its h term.
-        let mut columns = Vec::with_capacity(nf * self.along.len());
+        derivatives.clear();
+        derivatives.reserve(nf * self.along.len());
         for d in self.along {
-            let start = columns.len();
-            columns.extend(omegas.iter().map(|&w| h_at(&d.h, w)));
-            let out = &mut columns[start..];
-            d.dv(&omegas, &q, (!negated).then_some(&a[..]), support, out);
-            for (o, s) in out.iter_mut().zip(&scales) {
+            let start = derivatives.len();
+            derivatives.extend(omegas.iter().map(|&w| h_at(&d.h, w)));
+            let column = &mut derivatives[start..];
+            d.dv(omegas, q, (!negated).then_some(&a[..]), support, column);
+            for (o, s) in column.iter_mut().zip(scales.iter()) {
                 *o *= s;
             }
         }
-        let derivatives = DMatrix::from_vec(nf, self.along.len(), columns);
-        Ok((values, derivatives))
+        Ok(())
     }
 }
 
@@ -435,6 +460,24 @@ pub fn response(
     quantity: &Quantity,
     frequencies_hz: &[f64],
 ) -> Result<ResponseSensitivity, SensitivityError> {
+    let mut out = Sweeps::default();
+    response_into(lin, input, quantity, frequencies_hz, &mut out)?;
+    let p = lin.derivatives.len();
+    Ok(ResponseSensitivity {
+        frequency_hz: frequencies_hz.to_vec(),
+        values: out.values,
+        derivatives: DMatrix::from_vec(frequencies_hz.len(), p, out.derivatives),
+    })
+}
+
+/// [`response`] into `out`, whose storage is reused.
+pub(crate) fn response_into(
+    lin: &Linearized,
+    input: &Excitation,
+    quantity: &Quantity,
+    frequencies_hz: &[f64],
+    out: &mut Sweeps,
+) -> Result<(), SensitivityError> {
     let s = &lin.system;
     let e = input.vector(s)?;
     let (target, per) = match quantity {
@@ -454,32 +497,30 @@ pub fn response(
     };
     let e = DVector::from_column_slice(e.as_slice());
     let base = Parts::new(&s.matrices, &target, &e);
-    let along: Vec<Along> = lin
-        .derivatives
-        .iter()
-        .map(|d| Along::new(d, &target, &e))
-        .collect();
-    let n = s.dof();
+    // Taken out while the sweep fills the rest of `out`.
+    let mut along = std::mem::take(&mut out.along);
+    along.resize_with(lin.derivatives.len(), Along::default);
+    for (a, d) in along.iter_mut().zip(&lin.derivatives) {
+        a.fill(d, &target, &e);
+    }
     // Small systems on the stack: a Z and its LU per frequency allocate nothing.
     let sweep = Sweep {
         base: &base,
         along: &along,
         per,
     };
-    let (values, derivatives) = match n {
-        1 => sweep.run(Const::<1>, frequencies_hz),
-        2 => sweep.run(Const::<2>, frequencies_hz),
-        3 => sweep.run(Const::<3>, frequencies_hz),
-        4 => sweep.run(Const::<4>, frequencies_hz),
-        5 => sweep.run(Const::<5>, frequencies_hz),
-        6 => sweep.run(Const::<6>, frequencies_hz),
-        _ => sweep.run(Dyn(n), frequencies_hz),
-    }?;
-    Ok(ResponseSensitivity {
-        frequency_hz: frequencies_hz.to_vec(),
-        values,
-        derivatives,
-    })
+    let f = frequencies_hz;
+    let done = match s.dof() {
+        1 => sweep.run(Const::<1>, f, out),
+        2 => sweep.run(Const::<2>, f, out),
+        3 => sweep.run(Const::<3>, f, out),
+        4 => sweep.run(Const::<4>, f, out),
+        5 => sweep.run(Const::<5>, f, out),
+        6 => sweep.run(Const::<6>, f, out),
+        n => sweep.run(Dyn(n), f, out),
+    };
+    out.along = along;
+    done
 }
 
 #[cfg(test)]
