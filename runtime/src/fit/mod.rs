@@ -285,10 +285,11 @@ struct Weights {
 fn weights(set: &MeasuredSet, phase_weight: f64) -> Weights {
     let top = set.points.iter().map(|p| p.modulus).fold(0.0, f64::max);
     let has_phase = set.has_phase();
+    let n = set.points.len();
     let mut w = Weights {
-        inverse_scale: Vec::new(),
-        unwound: Vec::new(),
-        phase: Vec::new(),
+        inverse_scale: Vec::with_capacity(n),
+        unwound: Vec::with_capacity(n),
+        phase: Vec::with_capacity(n),
         sd: set.points.iter().all(|p| p.sd.is_some()),
     };
     for p in &set.points {
@@ -324,6 +325,8 @@ struct Evaluated {
     jacobian: DMatrix<f64>,
     /// The model's response and its derivatives, per data set.
     sweeps: Vec<Sweeps>,
+    /// A data set's factors from a response's derivative to its rows' (modulus, phase).
+    factors: Vec<(f64, f64)>,
 }
 
 impl Evaluated {
@@ -333,6 +336,7 @@ impl Evaluated {
             residuals: DVector::zeros(0),
             jacobian: DMatrix::zeros(0, 0),
             sweeps: (0..sets).map(|_| Sweeps::default()).collect(),
+            factors: Vec::new(),
         }
     }
 }
@@ -526,7 +530,7 @@ fn evaluate(
     if out.jacobian.shape() != (rows, params.len()) {
         out.jacobian = DMatrix::zeros(rows, params.len());
     }
-    let (r, j) = (&mut out.residuals, &mut out.jacobian);
+    let (r, j, factors) = (&mut out.residuals, &mut out.jacobian, &mut out.factors);
     let mut row = 0;
     for (((set, w), f), s) in data
         .iter()
@@ -535,8 +539,10 @@ fn evaluate(
         .zip(&mut out.sweeps)
     {
         response_into(&lin, &set.input, &set.quantity, f, s)?;
-        let nf = f.len();
+        let (nf, first) = (f.len(), row);
         let phases = set.measured.has_phase();
+        // The residuals, and each point's factors from `dv` to the rows' derivatives.
+        factors.clear();
         for (i, p) in set.measured.points.iter().enumerate() {
             let h = s.values[i];
             // Not `norm()`'s overflow-safe hypot: a response's square is far from the
@@ -551,17 +557,29 @@ fn evaluate(
                 let z = h * w.unwound[i];
                 r[row + 1] = phase * libm::atan2(z.im, z.re);
             }
-            // One division, beside the square root rather than after it.
-            let (d_modulus, d_phase) = (scale * modulus * inverse, phase * inverse);
-            for c in 0..params.len() {
-                // `d|v| = Re(v̄ dv) / |v|`, `d arg v = Im(v̄ dv) / |v|²`, scaled.
-                let dv = h.conj() * s.derivatives[c * nf + i];
-                j[(row, c)] = dv.re * d_modulus;
-                if phases {
-                    j[(row + 1, c)] = dv.im * d_phase;
+            // `d|v| = Re(v̄ dv) / |v|`, `d arg v = Im(v̄ dv) / |v|²`, scaled; one division,
+            // beside the square root rather than after it.
+            factors.push((scale * modulus * inverse, phase * inverse));
+            row += if phases { 2 } else { 1 };
+        }
+        // The Jacobian column by column, as slices (no index arithmetic per entry).
+        let height = j.nrows();
+        for c in 0..params.len() {
+            let column = &mut j.as_mut_slice()[c * height + first..c * height + row];
+            let terms = s.derivatives[c * nf..(c + 1) * nf]
+                .iter()
+                .zip(&s.values)
+                .zip(factors.iter());
+            if phases {
+                for (o, ((dv, h), (m, a))) in column.chunks_exact_mut(2).zip(terms) {
+                    let w = h.conj() * dv;
+                    (o[0], o[1]) = (w.re * m, w.im * a);
+                }
+            } else {
+                for (o, ((dv, h), (m, _))) in column.iter_mut().zip(terms) {
+                    *o = (h.conj() * dv).re * m;
                 }
             }
-            row += if phases { 2 } else { 1 };
         }
     }
     Ok(())
