@@ -22,24 +22,19 @@ pub fn t975(nu: usize) -> f64 {
 /// values (the columns are compared as relative sensitivities `p ∂r/∂p`).
 pub(crate) fn unidentified(j: &DMatrix<f64>, p: &[f64]) -> (Vec<usize>, Vec<Vec<usize>>) {
     let n = j.ncols();
-    let mut scaled = j.clone();
-    let mut norms = vec![0.0; n];
-    for c in 0..n {
-        let scale = if p[c] != 0.0 { p[c].abs() } else { 1.0 };
-        let mut col = scaled.column_mut(c);
-        col *= scale;
-        norms[c] = col.norm();
-    }
+    let scale = |c: usize| if p[c] != 0.0 { p[c].abs() } else { 1.0 };
+    let norms: Vec<f64> = (0..n).map(|c| scale(c) * j.column(c).norm()).collect();
     let largest = norms.iter().cloned().fold(0.0, f64::max);
     let unused: Vec<usize> = (0..n)
         .filter(|&c| norms[c] <= 1e-12 * largest || largest == 0.0)
         .collect();
     let used: Vec<usize> = (0..n).filter(|c| !unused.contains(c)).collect();
     let mut groups = Vec::new();
-    if used.len() > 1 {
-        // Each used column scaled to unit norm, in place when every column is used.
+    if used.len() > 1 && !clearly_independent(j, &used) {
+        // Each used column scaled to unit norm (`p ∂r/∂p` over its norm).
+        let mut scaled = j.clone();
         for &c in &used {
-            scaled.column_mut(c).unscale_mut(norms[c]);
+            scaled.column_mut(c).scale_mut(scale(c) / norms[c]);
         }
         let m = if used.len() == n {
             scaled
@@ -68,6 +63,21 @@ pub(crate) fn unidentified(j: &DMatrix<f64>, p: &[f64]) -> (Vec<usize>, Vec<Vec<
         }
     }
     (unused, groups)
+}
+
+/// The usual case of [`unidentified`], decided without a QR: the cosines `G` between the
+/// columns `used` of `j` (the Gram matrix of the unit columns, which the scaling by `p`
+/// leaves alone) with `G - 1e-6 I` positive definite. Then every singular value of the
+/// unit columns is above 1e-3, far from the 1e-8 of the largest (at most `sqrt(n)`) that
+/// makes a group, and rounding in `G` (about `n m ε` for `m` residuals) cannot move it
+/// there. `false` sends the columns to the QR and SVD.
+fn clearly_independent(j: &DMatrix<f64>, used: &[usize]) -> bool {
+    let norms: Vec<f64> = used.iter().map(|&c| j.column(c).norm()).collect();
+    let g = DMatrix::from_fn(used.len(), used.len(), |a, b| {
+        let cosine = j.column(used[a]).dot(&j.column(used[b])) / (norms[a] * norms[b]);
+        cosine - if a == b { 1e-6 } else { 0.0 }
+    });
+    g.cholesky().is_some()
 }
 
 /// `JᵀJ`, each entry of the upper triangle one dot product of two columns, mirrored.
@@ -120,6 +130,22 @@ mod tests {
         ] {
             assert!((t975(nu) - t).abs() < 2e-4 * t, "{nu}: {}", t975(nu));
         }
+    }
+
+    /// Two columns `x` and `x + δ y` (`x`, `y` orthogonal unit vectors): singular values
+    /// about `sqrt(2)` and `δ / sqrt(2)`. A group only below 1e-8 of the largest, on
+    /// either side of the Gram matrix's shortcut (taken above 1e-3).
+    #[test]
+    fn a_group_is_a_singular_value_below_1e_8_of_the_largest() {
+        let x = [0.5, 0.5, 0.5, 0.5];
+        let y = [0.5, -0.5, 0.5, -0.5];
+        let j = |delta: f64| DMatrix::from_fn(4, 2, |r, c| x[r] + c as f64 * delta * y[r]);
+        let groups = |delta: f64| unidentified(&j(delta), &[1.0, 1.0]).1;
+        // Far above: the shortcut says so; between it and the threshold: the SVD does.
+        assert!(clearly_independent(&j(0.5), &[0, 1]) && groups(0.5).is_empty());
+        assert!(!clearly_independent(&j(1e-5), &[0, 1]) && groups(1e-5).is_empty());
+        assert!(groups(1e-7).is_empty());
+        assert_eq!(groups(1e-9), [vec![0, 1]]);
     }
 
     #[test]
