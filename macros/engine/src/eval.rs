@@ -209,7 +209,22 @@ pub fn eval_all<D: DualNum<Primitive = f64>>(
     params: &[D],
     s: &State<'_, D>,
 ) -> Vec<Option<D>> {
-    let mut vals: Vec<Option<D>> = Vec::with_capacity(tape.len());
+    let mut vals = Vec::with_capacity(tape.len());
+    eval_all_into(tape, need, params, s, &mut vals);
+    vals
+}
+
+/// [`eval_all`] into `vals`, cleared first and its storage kept: a caller that evaluates
+/// again and again (a fit) allocates once.
+pub fn eval_all_into<D: DualNum<Primitive = f64>>(
+    tape: &Tape,
+    need: &[bool],
+    params: &[D],
+    s: &State<'_, D>,
+    vals: &mut Vec<Option<D>>,
+) {
+    vals.clear();
+    vals.reserve(tape.len());
     for (i, op) in tape.ops().iter().enumerate() {
         if !need[i] {
             vals.push(None);
@@ -237,5 +252,4 @@ pub fn eval_all<D: DualNum<Primitive = f64>>(
         };
         vals.push(Some(out));
     }
-    vals
 }

@@ -144,6 +144,22 @@ impl SensitivityCode {
     /// [`evaluate`](Self::evaluate), only the nodes `need` marks (see [`Tape::needed`]);
     /// the others are NaN.
     pub fn evaluate_needed(&self, need: &[bool], params: &[f64], q: &[f64]) -> Vec<f64> {
+        let mut out = Vec::new();
+        self.evaluate_needed_into(need, params, q, &mut Vec::new(), &mut out);
+        out
+    }
+
+    /// [`evaluate_needed`](Self::evaluate_needed) into `out`, with `work` the evaluation's
+    /// own storage; both cleared first and their storage kept, so that a caller evaluating
+    /// again and again (a fit) allocates once.
+    pub fn evaluate_needed_into(
+        &self,
+        need: &[bool],
+        params: &[f64],
+        q: &[f64],
+        work: &mut Vec<Option<f64>>,
+        out: &mut Vec<f64>,
+    ) {
         let none: [f64; 0] = [];
         let s = crate::eval::State {
             q,
@@ -151,10 +167,9 @@ impl SensitivityCode {
             u: &none,
             ud: &none,
         };
-        crate::eval::eval_all::<f64>(&self.tape, need, params, &s)
-            .into_iter()
-            .map(|v| v.unwrap_or(f64::NAN))
-            .collect()
+        crate::eval::eval_all_into::<f64>(&self.tape, need, params, &s, work);
+        out.clear();
+        out.extend(work.iter().map(|v| v.unwrap_or(f64::NAN)));
     }
 }
 

@@ -16,6 +16,7 @@ use humanvib_core::{Matrices, State};
 use humanvib_engine::eval::eval_all;
 use humanvib_engine::sensitivity_code::{Entries, Upper};
 use nalgebra::{DMatrix, DVector};
+use std::cell::RefCell;
 
 /// The linear system at the energies' parameter values and where it is, as
 /// [`crate::system::linearize_checked_at`] finds them, from the code's `f64` values:
@@ -27,14 +28,17 @@ pub(crate) fn system(
     info: &'static ModelInfo,
 ) -> Result<(LinearSystem, Vec<f64>), ModelError> {
     let n = info.dof();
+    // The node values' storage, shared by Newton's potentials and the linearization.
+    let scratch = RefCell::new(Values::default());
     linearize_checked_with(
         info,
         || {
-            let potential = |q: &[f64]| potential(e, code, q, n);
+            let potential = |q: &[f64]| potential(e, code, q, n, &mut scratch.borrow_mut());
             operating_point_with(potential, info.declared_point, info.settle)
         },
         |layout| {
-            let v = values(e, code, &code.linear, &layout.q0);
+            let mut scratch = scratch.borrow_mut();
+            let v = scratch.at(e, code, &code.linear, &layout.q0);
             let w = code.code.vars;
             let c = &code.code;
             let hessian = |entries: &Upper| symmetric(entries, w, |node| v[node as usize]);
@@ -42,10 +46,10 @@ pub(crate) fn system(
                 Parts {
                     kinetic: hessian(&c.kinetic_hessian),
                     dissipation: hessian(&c.dissipation_hessian),
-                    gravity: dense(&c.gravity, &v, w),
-                    stretches: c.stretches.iter().map(|s| sparse(s, &v, w)).collect(),
+                    gravity: dense(&c.gravity, v, w),
+                    stretches: c.stretches.iter().map(|s| sparse(s, v, w)).collect(),
                     spring_constants: c.constants.iter().map(|&k| v[k as usize]).collect(),
-                    outputs: c.outputs.iter().map(|o| gradient(o, &v, w)).collect(),
+                    outputs: c.outputs.iter().map(|o| gradient(o, v, w)).collect(),
                 },
                 layout.dof,
                 layout.support_vars,
@@ -55,19 +59,36 @@ pub(crate) fn system(
 }
 
 /// The potential over the `n` coordinates at `q`, supports at rest.
-fn potential(e: &FileEnergies, code: &Code, q: &[f64], n: usize) -> Potential {
-    let v = values(e, code, &code.parts, q);
+fn potential(
+    e: &FileEnergies,
+    code: &Code,
+    q: &[f64],
+    n: usize,
+    scratch: &mut Values,
+) -> Potential {
+    let v = scratch.at(e, code, &code.parts, q);
     let c = &code.code;
     // Over the first `n` variables: the supports' entries are left out.
-    let stretches: Vec<Sparse> = c.stretches.iter().map(|s| sparse(s, &v, n)).collect();
+    let stretches: Vec<Sparse> = c.stretches.iter().map(|s| sparse(s, v, n)).collect();
     let k: Vec<f64> = c.constants.iter().map(|&k| v[k as usize]).collect();
-    written(dense(&c.gravity, &v, n), &k, &stretches)
+    written(dense(&c.gravity, v, n), &k, &stretches)
 }
 
-/// The code's nodes that `need` marks, in `f64`, at the energies' parameter values and the
-/// coordinates `q` (NaN where not needed).
-fn values(e: &FileEnergies, code: &Code, need: &[bool], q: &[f64]) -> Vec<f64> {
-    code.code.evaluate_needed(need, e.params(), q)
+/// The code's node values in `f64`, their storage kept from one evaluation to the next.
+#[derive(Default)]
+struct Values {
+    work: Vec<Option<f64>>,
+    values: Vec<f64>,
+}
+
+impl Values {
+    /// The nodes that `need` marks at the energies' parameter values and the coordinates
+    /// `q` (NaN where not needed).
+    fn at(&mut self, e: &FileEnergies, code: &Code, need: &[bool], q: &[f64]) -> &[f64] {
+        let params = e.params();
+        (code.code).evaluate_needed_into(need, params, q, &mut self.work, &mut self.values);
+        &self.values
+    }
 }
 
 /// A symmetric `size x size` matrix from its upper entries (those inside it), each node's
@@ -209,5 +230,38 @@ pub(crate) fn directional(
         matrices,
         force,
         stiffness,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Model;
+
+    /// Kept storage gives what a fresh evaluation gives, whatever was evaluated in it
+    /// before: the linearization's nodes after the potential's, at another point.
+    #[test]
+    fn reused_values_equal_fresh_ones() {
+        let text = include_str!("../../tests/data/two-mass.hvm");
+        let model = crate::model_file::load_text("two.hvm", text)
+            .unwrap()
+            .remove(0);
+        let values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
+        let (_, q0, e) = model.linear_system_coded(&values).unwrap();
+        let code = e.code().expect("a lumped model has code");
+        let mut kept = Values::default();
+        let moved: Vec<f64> = q0.iter().map(|q| q + 0.01).collect();
+        kept.at(&e, code, &code.parts, &moved);
+        let reused = kept.at(&e, code, &code.linear, &q0).to_vec();
+        let fresh = code.code.evaluate_needed(&code.linear, e.params(), &q0);
+        assert_eq!(reused.len(), fresh.len());
+        // NaN where not needed in both, the same bits elsewhere.
+        assert!(
+            reused
+                .iter()
+                .zip(&fresh)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        );
+        assert!(fresh.iter().any(|v| v.is_nan()) && fresh.iter().any(|v| !v.is_nan()));
     }
 }

@@ -157,8 +157,7 @@ impl Linearized {
         let (system, q0, e) = model.linear_system_coded(values)?;
         let info = model.info();
         let sizes = (info.dof(), info.support_vars());
-        let mut derivatives = Vec::with_capacity(params.len());
-        let mut moves = Vec::with_capacity(params.len());
+        let (mut derivatives, mut moves) = (Vec::new(), Vec::new());
         for chunk in params.chunks(matrices::CHUNK) {
             // A parameter the potential does not read does not move the equilibrium.
             let moving: Vec<bool> = chunk
@@ -199,8 +198,13 @@ impl Linearized {
                 Some(first) if fixed => first,
                 _ => matrices::directional(&e, chunk, sizes, &q0, &dq, false),
             };
-            derivatives.extend(d.matrices);
-            moves.extend(dq);
+            // Taken whole when it is the only chunk (the usual case): no second list.
+            if derivatives.is_empty() {
+                (derivatives, moves) = (d.matrices, dq);
+            } else {
+                derivatives.extend(d.matrices);
+                moves.extend(dq);
+            }
         }
         Ok(Linearized {
             system,
