@@ -236,7 +236,6 @@ pub(crate) fn directional(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Model;
 
     /// Kept storage gives what a fresh evaluation gives, whatever was evaluated in it
     /// before: the linearization's nodes after the potential's, at another point.
