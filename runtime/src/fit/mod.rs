@@ -522,7 +522,7 @@ fn evaluate(
     frequencies: &[Vec<f64>],
     out: &mut Evaluated,
 ) -> Result<(), SensitivityError> {
-    let lin = Linearized::new(model, values, params)?;
+    let lin = Linearized::for_fit(model, values, params)?;
     let rows = residual_count(data);
     if out.residuals.len() != rows {
         out.residuals = DVector::zeros(rows);

@@ -7,14 +7,14 @@
 //! the second derivatives over the state were taken once, symbolically, when the model was
 //! first asked for a sensitivity.
 
-use super::matrices::{Directional, P, lane, seeds};
+use super::matrices::{Directional, Form, P, lane, seeds};
 use crate::file_energies::{Code, FileEnergies};
 use crate::system::{LinearSystem, ModelError, ModelInfo, linearize_checked_with};
 use humanvib_core::equilibrium::{Potential, operating_point_with, written};
 use humanvib_core::linearize::{Parts, Sparse, assemble};
 use humanvib_core::{Matrices, State};
 use humanvib_engine::eval::eval_all;
-use humanvib_engine::sensitivity_code::{Entries, Upper};
+use humanvib_engine::sensitivity_code::{Entries, SensitivityCode, Upper};
 use nalgebra::{DMatrix, DVector};
 use std::cell::RefCell;
 
@@ -156,7 +156,7 @@ pub(crate) fn directional(
     sizes: (usize, usize),
     q0: &[f64],
     dq: &[DVector<f64>],
-    potential_only: bool,
+    form: Form,
 ) -> Directional {
     let (n, s) = sizes;
     let (params, q) = seeds(e.params(), directions, q0, dq);
@@ -167,7 +167,7 @@ pub(crate) fn directional(
         u: &none,
         ud: &none,
     };
-    let need = if potential_only {
+    let need = if form == Form::Potential {
         &code.potential
     } else {
         &code.derivatives
@@ -186,7 +186,16 @@ pub(crate) fn directional(
         })
         .collect();
     let stiffness = symmetric(&c.potential_hessian, n, |node| value(node).re);
-    let matrices = if potential_only {
+    let entries = if form == Form::Entries {
+        let mut d = Vec::with_capacity(lanes * entry_count(c));
+        for k in 0..lanes {
+            d.extend(entry_nodes(c).map(|node| lane(&value(node), k)));
+        }
+        d
+    } else {
+        Vec::new()
+    };
+    let matrices = if form != Form::Matrices {
         Vec::new()
     } else {
         (0..lanes)
@@ -228,9 +237,47 @@ pub(crate) fn directional(
     };
     Directional {
         matrices,
+        entries,
         force,
         stiffness,
     }
+}
+
+/// The number of the code's entries: those of T's, V's and D's Hessians and of the
+/// outputs' gradients.
+pub(crate) fn entry_count(c: &SensitivityCode) -> usize {
+    let o: usize = c.outputs.iter().map(Vec::len).sum();
+    c.potential_hessian.len() + c.kinetic_hessian.len() + c.dissipation_hessian.len() + o
+}
+
+/// The nodes of the code's entries in the order [`entries`] lists their derivatives.
+fn entry_nodes(c: &SensitivityCode) -> impl Iterator<Item = u32> + '_ {
+    c.potential_hessian
+        .iter()
+        .chain(&c.kinetic_hessian)
+        .chain(&c.dissipation_hessian)
+        .map(|e| e.2)
+        .chain(c.outputs.iter().flatten().map(|e| e.1))
+}
+
+/// One direction's derivatives of the code's entries, `d` (as [`Form::Entries`] gives
+/// them: V's Hessian's, T's, D's, then each output's gradient's), split into those lists.
+pub(crate) fn entries<'a>(c: &SensitivityCode, d: &'a [f64]) -> Entry<'a> {
+    let (v, rest) = d.split_at(c.potential_hessian.len());
+    let (t, rest) = rest.split_at(c.kinetic_hessian.len());
+    let (dd, outputs) = rest.split_at(c.dissipation_hessian.len());
+    Entry {
+        hessians: [v, t, dd],
+        outputs,
+    }
+}
+
+/// One direction's derivatives of the code's entries, as [`entries`] splits them.
+pub(crate) struct Entry<'a> {
+    /// `dV''`, `dT''`, `dD''` over the code's upper entries of each.
+    pub hessians: [&'a [f64]; 3],
+    /// The outputs' gradients' entries, one output after the other.
+    pub outputs: &'a [f64],
 }
 
 #[cfg(test)]

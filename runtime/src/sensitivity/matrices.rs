@@ -118,11 +118,25 @@ fn symmetric_lane(m: &DMatrix<P>, k: usize) -> DMatrix<f64> {
     })
 }
 
+/// What a pass gives besides the forces and the stiffness.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Form {
+    /// Nothing more: the first pass, which only needs dV/dq.
+    Potential,
+    /// The derivatives of all matrices.
+    Matrices,
+    /// The derivatives of the sensitivity code's entries (see [`super::code::entries`]):
+    /// a fit's form, for models with code only.
+    Entries,
+}
+
 /// What one evaluation gives, per direction.
 pub(crate) struct Directional {
-    /// The derivatives of all matrices along each direction (none for the potential-only
-    /// pass).
+    /// The derivatives of all matrices along each direction ([`Form::Matrices`] only).
     pub matrices: Vec<Matrices>,
+    /// The derivatives of the code's entries, one direction after the other
+    /// ([`Form::Entries`] only).
+    pub entries: Vec<f64>,
     /// The derivative of dV/dq (n) along each direction.
     pub force: Vec<DVector<f64>>,
     /// K at the point (n x n).
@@ -131,20 +145,23 @@ pub(crate) struct Directional {
 
 /// The energies' matrices differentiated along the parameters `params` (at most
 /// [`CHUNK`], one direction each) with the coordinates moving at `dq[k]` per unit of
-/// parameter `params[k]`, at the operating point `q0`; `potential_only` skips T, D and the
-/// outputs (for the first pass, which only needs dV/dq).
+/// parameter `params[k]`, at the operating point `q0`, in the form `form` (entries only
+/// for a model with code).
 pub(crate) fn directional(
     e: &FileEnergies,
     params: &[usize],
     sizes: (usize, usize),
     q0: &[f64],
     dq: &[DVector<f64>],
-    potential_only: bool,
+    form: Form,
 ) -> Directional {
     assert!(params.len() <= CHUNK && dq.len() == params.len());
     match e.code() {
-        Some(code) => super::code::directional(e, code, params, sizes, q0, dq, potential_only),
-        None => nested(e, params, sizes, q0, dq, potential_only),
+        Some(code) => super::code::directional(e, code, params, sizes, q0, dq, form),
+        None => {
+            assert!(form != Form::Entries, "entries are the code's");
+            nested(e, params, sizes, q0, dq, form == Form::Potential)
+        }
     }
 }
 
@@ -276,6 +293,7 @@ impl Along<'_> {
         };
         Directional {
             matrices,
+            entries: Vec::new(),
             force,
             stiffness,
         }

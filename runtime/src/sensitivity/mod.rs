@@ -47,10 +47,12 @@ pub use modal::{FrequencySensitivity, frequencies};
 pub use response::{ResponseSensitivity, response};
 pub(crate) use response::{Sweeps, response_into};
 
+use crate::file_energies::FileEnergies;
 use crate::modal::ModalError;
 use crate::model_file::FileModel;
 use crate::response::ResponseError;
 use crate::{LinearSystem, Matrices, ModelError};
+use matrices::Form;
 use nalgebra::DVector;
 
 /// Why a sensitivity could not be computed.
@@ -139,6 +141,19 @@ pub struct Linearized {
     pub operating_point_derivatives: Vec<DVector<f64>>,
     /// The derivatives of every matrix, one [`Matrices`] per parameter.
     pub derivatives: Vec<Matrices>,
+    /// A fit's form of the derivatives instead (`derivatives` is then empty).
+    pub(crate) entries: Option<CodeEntries>,
+}
+
+/// The derivatives of a model's sensitivity-code entries, per parameter (see
+/// `code::entries`): what a fit's response sweeps read, without a [`Matrices`] per
+/// parameter.
+#[derive(Clone, Debug)]
+pub(crate) struct CodeEntries {
+    /// The energies whose code lists the entries.
+    pub energies: FileEnergies,
+    /// One parameter's derivatives after the other's.
+    pub values: Vec<f64>,
 }
 
 impl Linearized {
@@ -153,10 +168,35 @@ impl Linearized {
         values: &[f64],
         params: &[usize],
     ) -> Result<Linearized, SensitivityError> {
+        Linearized::build(model, values, params, Form::Matrices)
+    }
+
+    /// [`Linearized::new`] with the derivatives as the code's entries where the model has
+    /// code (a fit's evaluations: the response reads them the same).
+    pub(crate) fn for_fit(
+        model: &FileModel,
+        values: &[f64],
+        params: &[usize],
+    ) -> Result<Linearized, SensitivityError> {
+        Linearized::build(model, values, params, Form::Entries)
+    }
+
+    fn build(
+        model: &FileModel,
+        values: &[f64],
+        params: &[usize],
+        form: Form,
+    ) -> Result<Linearized, SensitivityError> {
         use crate::Model;
         let (system, q0, e) = model.linear_system_coded(values)?;
         let info = model.info();
         let sizes = (info.dof(), info.support_vars());
+        let form = if e.code().is_none() {
+            Form::Matrices
+        } else {
+            form
+        };
+        let mut entries = Vec::new();
         let (mut derivatives, mut moves) = (Vec::new(), Vec::new());
         for chunk in params.chunks(matrices::CHUNK) {
             // A parameter the potential does not read does not move the equilibrium.
@@ -171,8 +211,10 @@ impl Linearized {
                 moving.contains(&true),
                 e.code().is_some_and(|c| c.fixed_matrices),
             );
-            let first = (moves_any || fixed)
-                .then(|| matrices::directional(&e, chunk, sizes, &q0, &still, !fixed));
+            let first = (moves_any || fixed).then(|| {
+                let first = if fixed { form } else { Form::Potential };
+                matrices::directional(&e, chunk, sizes, &q0, &still, first)
+            });
             let dq = if let Some(first) = first.as_ref().filter(|_| moves_any) {
                 let lu = first.stiffness.clone().lu();
                 chunk
@@ -196,8 +238,9 @@ impl Linearized {
             };
             let d = match first {
                 Some(first) if fixed => first,
-                _ => matrices::directional(&e, chunk, sizes, &q0, &dq, false),
+                _ => matrices::directional(&e, chunk, sizes, &q0, &dq, form),
             };
+            entries.extend(d.entries);
             // Taken whole when it is the only chunk (the usual case): no second list.
             if derivatives.is_empty() {
                 (derivatives, moves) = (d.matrices, dq);
@@ -214,6 +257,10 @@ impl Linearized {
             operating_point: q0,
             operating_point_derivatives: moves,
             derivatives,
+            entries: (form == Form::Entries).then(|| CodeEntries {
+                energies: e,
+                values: entries,
+            }),
         })
     }
 }

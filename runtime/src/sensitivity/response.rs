@@ -1,8 +1,10 @@
 //! Derivatives of frequency responses through their linear solve.
 
+use super::code::{self, Entry, entry_count};
 use super::{Linearized, SensitivityError};
 use crate::Matrices;
 use crate::response::{Excitation, ItemKind, Quantity, ResponseError, phase_degrees};
+use humanvib_engine::sensitivity_code::SensitivityCode;
 use nalgebra::allocator::Allocator;
 use nalgebra::{Complex, Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, OMatrix, U1, U2};
 use std::f64::consts::TAU;
@@ -181,6 +183,74 @@ impl Along {
             );
         }
         self.h = h_of(m, target, e);
+    }
+
+    /// Refilled from one parameter's derivatives of the code's entries `d` (see
+    /// [`code::entries`]) over `n` coordinates: the same lists as [`Along::fill`] reads
+    /// from the matrices, each entry where it falls (a coordinate's, a coordinate's and a
+    /// support's, two supports').
+    fn fill_entries(
+        &mut self,
+        c: &SensitivityCode,
+        d: Entry,
+        n: usize,
+        target: &Target,
+        e: &DVector<f64>,
+    ) {
+        self.z.clear();
+        self.row.clear();
+        self.forcing.clear();
+        self.forcing.extend((0..n).map(|r| (r, 0.0, 0.0, 0.0)));
+        self.h = [0.0; 3];
+        let support = matches!(target, Target::Support);
+        let lists = [
+            &c.potential_hessian,
+            &c.kinetic_hessian,
+            &c.dissipation_hessian,
+        ];
+        // K, M, C: their places in `z`'s (dK, dM, dC), the forcing's (dke, dce, dme) and
+        // `h`'s [h0, h1, h2] (K, C, M).
+        for (which, (list, values)) in lists.into_iter().zip(d.hessians).enumerate() {
+            for (&(i, j, _), &x) in list.iter().zip(values) {
+                if x == 0.0 {
+                    continue;
+                }
+                let (i, j) = (i.min(j), i.max(j));
+                let triple = |x: f64, slots: [usize; 3]| {
+                    let mut t = [0.0; 3];
+                    t[slots[which]] = x;
+                    (t[0], t[1], t[2])
+                };
+                if j < n {
+                    let (k, m, cc) = triple(x, [0, 1, 2]);
+                    self.z.push((i, j, k, m, cc));
+                    if i != j {
+                        self.z.push((j, i, k, m, cc));
+                    }
+                } else if i < n {
+                    let (k, cc, m) = triple(x * e[j - n], [0, 2, 1]);
+                    let f = &mut self.forcing[i];
+                    (f.1, f.2, f.3) = (f.1 + k, f.2 + cc, f.3 + m);
+                } else if support {
+                    let pair = if i == j { 1.0 } else { 2.0 };
+                    self.h[[0, 2, 1][which]] += pair * x * e[i - n] * e[j - n];
+                }
+            }
+        }
+        self.forcing
+            .retain(|&(_, k, c, m)| (k, c, m) != (0.0, 0.0, 0.0));
+        if let Target::Output(o) = target {
+            let start: usize = c.outputs[..*o].iter().map(Vec::len).sum();
+            for (&(i, _), &x) in c.outputs[*o].iter().zip(&d.outputs[start..]) {
+                if i < n {
+                    if x != 0.0 {
+                        self.row.push((i, x));
+                    }
+                } else {
+                    self.h[0] += x * e[i - n];
+                }
+            }
+        }
     }
 
     /// Adds `dv - dh` (before the quantity's scale) at every frequency to `out`, from the
@@ -462,7 +532,7 @@ pub fn response(
 ) -> Result<ResponseSensitivity, SensitivityError> {
     let mut out = Sweeps::default();
     response_into(lin, input, quantity, frequencies_hz, &mut out)?;
-    let p = lin.derivatives.len();
+    let p = lin.params.len();
     Ok(ResponseSensitivity {
         frequency_hz: frequencies_hz.to_vec(),
         values: out.values,
@@ -499,9 +569,25 @@ pub(crate) fn response_into(
     let base = Parts::new(&s.matrices, &target, &e);
     // Taken out while the sweep fills the rest of `out`.
     let mut along = std::mem::take(&mut out.along);
-    along.resize_with(lin.derivatives.len(), Along::default);
-    for (a, d) in along.iter_mut().zip(&lin.derivatives) {
-        a.fill(d, &target, &e);
+    along.resize_with(lin.params.len(), Along::default);
+    match &lin.entries {
+        Some(entries) => {
+            let c = &entries
+                .energies
+                .code()
+                .expect("entries are the code's")
+                .code;
+            let count = entry_count(c);
+            for (k, a) in along.iter_mut().enumerate() {
+                let d = code::entries(c, &entries.values[k * count..(k + 1) * count]);
+                a.fill_entries(c, d, s.dof(), &target, &e);
+            }
+        }
+        None => {
+            for (a, d) in along.iter_mut().zip(&lin.derivatives) {
+                a.fill(d, &target, &e);
+            }
+        }
     }
     // Small systems on the stack: a Z and its LU per frequency allocate nothing.
     let sweep = Sweep {

@@ -309,7 +309,12 @@ fn the_sensitivity_code_agrees_with_the_nested_dual_numbers() {
                     .map(|k| DVector::from_fn(sizes.0, |i, _| 0.01 * (1.0 + i as f64 + k as f64)))
                     .collect();
                 for potential_only in [true, false] {
-                    let a = code::directional(&e, code, chunk, sizes, &q0, &dq, potential_only);
+                    let form = if potential_only {
+                        matrices::Form::Potential
+                    } else {
+                        matrices::Form::Matrices
+                    };
+                    let a = code::directional(&e, code, chunk, sizes, &q0, &dq, form);
                     let b = matrices::nested(&e, chunk, sizes, &q0, &dq, potential_only);
                     let same =
                         |x: &nalgebra::DMatrix<f64>, y: &nalgebra::DMatrix<f64>, what: &str| {
@@ -436,4 +441,93 @@ fn a_model_past_the_codes_budget_differentiates_by_the_nested_duals() {
             );
         }
     }
+}
+
+/// A fit's form of the derivatives (the code's entries, no matrices per parameter) gives
+/// the response derivatives that the matrices give, on every model with code: lumped
+/// (one pass) and not, apparent mass and every output's transmissibility, each support
+/// and all together.
+/// To rounding: the terms are summed in another order, and at low frequencies they cancel
+/// to a few 1e-9 of the largest derivative over the frequencies (or of `|v| / p` where a
+/// parameter barely acts).
+#[test]
+fn a_fits_entries_give_the_matrices_response_derivatives() {
+    use crate::Model;
+    // A spring and a damper on two supports at once: cross terms between them.
+    let between = "pub model Between { parameters { m = 10 kg; k = 1 kN/m; c = 20 N*s/m; \
+        ks = 3 kN/m; cs = 30 N*s/m; r = 40 %; } coordinates { z } supports { floor, seat } \
+        bodies { body: point(m) at (0 m, z); } \
+        springs { k: body.z - floor.z; ks: body.z - 0.5 * seat.z - 0.5 * floor.z; } \
+        dampers { c: body.z - seat.z; cs: body.z - 0.3 * seat.z - 0.7 * floor.z; } \
+        outputs { body_z: body.z; lever: body.z - r * seat.z; } }";
+    let mut texts = vec![
+        HANGING.to_string(),
+        include_str!("../../tests/data/two-mass.hvm").to_string(),
+        between.to_string(),
+    ];
+    for f in ["thesis-seated", "fairley-griffin-1989"] {
+        let path = format!("{}/../examples/models/{f}.hvm", env!("CARGO_MANIFEST_DIR"));
+        texts.push(std::fs::read_to_string(path).unwrap());
+    }
+    let at = [0.7, 3.0, 9.0, 25.0];
+    let mut compared = 0;
+    for text in &texts {
+        for m in load_text("m.hvm", text).unwrap() {
+            let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
+            if m.energies().with_params(values.clone()).code().is_none() {
+                continue;
+            }
+            let all: Vec<usize> = (0..values.len()).collect();
+            let dense = Linearized::new(&m, &values, &all).unwrap();
+            let coded = Linearized::for_fit(&m, &values, &all).unwrap();
+            assert!(coded.derivatives.is_empty() && coded.entries.is_some());
+            let info = m.info();
+            let mut quantities = vec![Quantity::ApparentMass];
+            quantities.extend(info.outputs.iter().map(|o| Quantity::Transmissibility {
+                output: (*o).into(),
+            }));
+            // Each support alone, and all together (the supports' cross terms).
+            let mut inputs: Vec<Excitation> = (info.supports.iter())
+                .map(|s| Excitation::new([*s], Axis::Z))
+                .collect();
+            if info.supports.len() > 1 {
+                inputs.push(Excitation::new(info.supports.iter().copied(), Axis::Z));
+            }
+            for input in &inputs {
+                let support = &input.supports;
+                for q in &quantities {
+                    let Ok(a) = response(&dense, input, q, &at) else {
+                        continue;
+                    };
+                    let b = response(&coded, input, q, &at).unwrap();
+                    assert_eq!(a.values, b.values);
+                    for j in 0..all.len() {
+                        // The column's largest, or a relative sensitivity (p/|v|) dv/dp
+                        // of one where the parameter barely acts.
+                        let floor = a.values.iter().map(|v| v.norm()).fold(0.0, f64::max)
+                            / if values[j] != 0.0 {
+                                values[j].abs()
+                            } else {
+                                1.0
+                            };
+                        let scale = (0..at.len())
+                            .map(|i| a.derivatives[(i, j)].norm())
+                            .fold(floor, f64::max);
+                        for i in 0..at.len() {
+                            let (x, y) = (a.derivatives[(i, j)], b.derivatives[(i, j)]);
+                            assert!(
+                                (x - y).norm() <= 1e-10 * scale,
+                                "{} {q:?} from {support:?} at {} Hz / {}: {x} vs {y}",
+                                info.name,
+                                at[i],
+                                m.parameters()[j].name
+                            );
+                        }
+                    }
+                    compared += 1;
+                }
+            }
+        }
+    }
+    assert!(compared > 20, "{compared}");
 }
