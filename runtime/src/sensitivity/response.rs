@@ -239,6 +239,16 @@ impl Along {
         }
         self.forcing
             .retain(|&(_, k, c, m)| (k, c, m) != (0.0, 0.0, 0.0));
+        // One term per entry of Z: a parameter in both K and C (stiffness-proportional
+        // damping) makes one pass over the frequencies there, not two.
+        self.z.sort_unstable_by_key(|t| (t.1, t.0));
+        self.z.dedup_by(|later, kept| {
+            let same = (later.0, later.1) == (kept.0, kept.1);
+            if same {
+                (kept.2, kept.3, kept.4) = (kept.2 + later.2, kept.3 + later.3, kept.4 + later.4);
+            }
+            same
+        });
         if let Target::Output(o) = target {
             let start: usize = c.outputs[..*o].iter().map(Vec::len).sum();
             for (&(i, _), &x) in c.outputs[*o].iter().zip(&d.outputs[start..]) {
@@ -392,31 +402,51 @@ impl Sweep<'_, '_> {
             Some(true) => C::new(-1.0 / (omega * omega), 0.0),
             Some(false) => C::new(0.0, -1.0 / omega),
         }));
+        // Each frequency's Z, F and right-hand sides, overwritten: a large system's are on
+        // the heap, allocated once per sweep rather than per frequency.
+        let mut z = OMatrix::<C, D, D>::zeros_generic(dim, dim);
+        let mut forcing = OMatrix::<C, D, U1>::zeros_generic(dim, U1);
+        let mut x1 = OMatrix::<C, D, U1>::zeros_generic(dim, U1);
+        let mut x2 = OMatrix::<C, D, U2>::zeros_generic(dim, U2);
+        let fill = |out: &mut [C], (k, m, c): (&[f64], &[f64], &[f64]), w2: f64, omega: f64| {
+            for (o, ((k, m), c)) in out.iter_mut().zip(k.iter().zip(m).zip(c)) {
+                *o = C::new(k - w2 * m, omega * c);
+            }
+        };
         for (i, &f) in frequencies_hz.iter().enumerate() {
             let (omega, inverse_scale) = (omegas[i], scales[i]);
             let w2 = omega * omega;
             let singular = || ResponseError::Singular { frequency_hz: f };
-            let dynamic = |k: f64, m: f64, c: f64| C::new(k - w2 * m, omega * c);
-            let mut z = k.zip_zip_map(&m, &c, dynamic);
-            let forcing = ke.zip_zip_map(&me, &ce, dynamic);
+            fill(
+                z.as_mut_slice(),
+                (k.as_slice(), m.as_slice(), c.as_slice()),
+                w2,
+                omega,
+            );
+            let matrices = (ke.as_slice(), me.as_slice(), ce.as_slice());
+            fill(forcing.as_mut_slice(), matrices, w2, omega);
             let l = |r: usize| match &row {
                 Some(row) => C::new(row[r], 0.0),
                 None => forcing[r],
             };
             let solved = if single {
                 // `a = -q` (`l = F`), or no `a` at all: one solve.
-                let mut x = -&forcing;
-                let ok = solve(&mut z, &mut x);
+                let x = &mut x1;
+                for r in 0..n {
+                    x[r] = -forcing[r];
+                }
+                let ok = solve(&mut z, x);
                 for r in 0..n {
                     q[r].push(x[r]);
                 }
                 ok
             } else {
-                let mut x = OMatrix::<C, D, U2>::from_fn_generic(dim, U2, |r, c| {
-                    if c == 0 { -forcing[r] } else { l(r) }
-                });
+                let x = &mut x2;
+                for r in 0..n {
+                    (x[(r, 0)], x[(r, 1)]) = (-forcing[r], l(r));
+                }
                 let ok = if symmetric {
-                    solve(&mut z, &mut x)
+                    solve(&mut z, x)
                 } else {
                     let mut zt = z.transpose();
                     let (mut q, mut l) = (x.column(0).into_owned(), x.column(1).into_owned());
