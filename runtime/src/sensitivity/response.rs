@@ -474,21 +474,32 @@ impl Sweep<'_, '_> {
             }
             values.push(v);
         }
-        // Column after column, each started by its h term.
-        derivatives.clear();
-        derivatives.reserve(nf * self.along.len());
+        let adjoint = (!negated).then_some(&a[..]);
+        self.columns(omegas, scales, (q, adjoint), derivatives);
+        Ok(())
+    }
+
+    /// Each parameter's derivatives over the frequencies into `out`, column after column,
+    /// each started by its h term, from the solutions `q` and the adjoints `a` (`None` for
+    /// `a = -q`).
+    fn columns(&self, omegas: &[f64], scales: &[C], (q, a): Solved, out: &mut Vec<C>) {
+        let support = self.base.row.is_none();
+        out.clear();
+        out.reserve(omegas.len() * self.along.len());
         for d in self.along {
-            let start = derivatives.len();
-            derivatives.extend(omegas.iter().map(|&w| h_at(&d.h, w)));
-            let column = &mut derivatives[start..];
-            d.dv(omegas, q, (!negated).then_some(&a[..]), support, column);
-            for (o, s) in column.iter_mut().zip(scales.iter()) {
+            let start = out.len();
+            out.extend(omegas.iter().map(|&w| h_at(&d.h, w)));
+            let column = &mut out[start..];
+            d.dv(omegas, q, a, support, column);
+            for (o, s) in column.iter_mut().zip(scales) {
                 *o *= s;
             }
         }
-        Ok(())
     }
 }
+
+/// A sweep's solutions `q` and adjoints `a` (`None` for `a = -q`), per coordinate.
+type Solved<'a> = (&'a [Vec<C>], Option<&'a [Vec<C>]>);
 
 /// Solves `z x = rhs` in place (`rhs` becomes `x`, `z` is overwritten) by Gaussian
 /// elimination with partial pivoting on `|re| + |im|` (LAPACK's choice for complex
