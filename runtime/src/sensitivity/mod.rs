@@ -241,8 +241,8 @@ impl Linearized {
                 _ => matrices::directional(&e, chunk, sizes, &q0, &dq, form),
             };
             entries.extend(d.entries);
-            // Taken whole when it is the only chunk (the usual case): no second list.
-            if derivatives.is_empty() {
+            // The first chunk's lists taken whole (the only one, usually): no second list.
+            if moves.is_empty() {
                 (derivatives, moves) = (d.matrices, dq);
             } else {
                 derivatives.extend(d.matrices);

@@ -481,6 +481,11 @@ fn a_fits_entries_give_the_matrices_response_derivatives() {
             let dense = Linearized::new(&m, &values, &all).unwrap();
             let coded = Linearized::for_fit(&m, &values, &all).unwrap();
             assert!(coded.derivatives.is_empty() && coded.entries.is_some());
+            // The equilibrium's motion is the same too, over every chunk of parameters.
+            assert_eq!(
+                coded.operating_point_derivatives,
+                dense.operating_point_derivatives
+            );
             let info = m.info();
             let mut quantities = vec![Quantity::ApparentMass];
             quantities.extend(info.outputs.iter().map(|o| Quantity::Transmissibility {
