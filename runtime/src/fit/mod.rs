@@ -320,9 +320,9 @@ fn residual_count(data: &[DataSet]) -> usize {
 struct Evaluated {
     /// The parameter values (empty before the first, or after a failed one).
     values: Vec<f64>,
-    residuals: DVector<f64>,
-    /// In the parameters (not in x); no columns without the exact Jacobian.
-    jacobian: DMatrix<f64>,
+    /// The residuals and their Jacobian in the parameters (not in x; no columns without
+    /// the exact Jacobian).
+    at: Evaluation,
     /// The model's response and its derivatives, per data set.
     sweeps: Vec<Sweeps>,
     /// A data set's factors from a response's derivative to its rows' (modulus, phase).
@@ -333,8 +333,7 @@ impl Evaluated {
     fn empty(sets: usize) -> Evaluated {
         Evaluated {
             values: Vec::new(),
-            residuals: DVector::zeros(0),
-            jacobian: DMatrix::zeros(0, 0),
+            at: Evaluation::empty(),
             sweeps: (0..sets).map(|_| Sweeps::default()).collect(),
             factors: Vec::new(),
         }
@@ -467,7 +466,7 @@ impl<'a> Problem<'a> {
     /// The residuals and their Jacobian at `values`, copied out.
     fn owned(&mut self, values: &[f64]) -> Result<(DVector<f64>, DMatrix<f64>), SensitivityError> {
         let e = &self.slots[self.residuals(values, true)?];
-        Ok((e.residuals.clone(), e.jacobian.clone()))
+        Ok((e.at.r.clone(), e.at.j.clone()))
     }
 
     /// Writes the residuals and the Jacobian in x at `x` into `out`; `false` where the
@@ -481,13 +480,13 @@ impl<'a> Problem<'a> {
         let Ok(k) = self.residuals(&values, exact) else {
             return false;
         };
-        let rows = self.slots[k].residuals.len();
+        let rows = self.slots[k].at.r.len();
         out.size(rows, self.free.len());
-        out.r.copy_from(&self.slots[k].residuals);
+        out.r.copy_from(&self.slots[k].at.r);
         // By columns, as slices: nalgebra's column iterators are strided.
         let columns = out.j.as_mut_slice().chunks_exact_mut(rows.max(1));
         if exact {
-            let jacobian = self.slots[k].jacobian.as_slice().chunks_exact(rows.max(1));
+            let jacobian = self.slots[k].at.j.as_slice().chunks_exact(rows.max(1));
             for (c, (o, d)) in columns.zip(jacobian).enumerate() {
                 let s = self.maps[c].slope(x[c]);
                 o.iter_mut().zip(d).for_each(|(o, d)| *o = d * s);
@@ -501,7 +500,7 @@ impl<'a> Problem<'a> {
             if self.residuals(&self.params(&xh), false).is_err() {
                 return false;
             }
-            let rh = self.slots[SCRATCH].residuals.as_slice();
+            let rh = self.slots[SCRATCH].at.r.as_slice();
             for ((o, a), b) in o.iter_mut().zip(rh).zip(out.r.as_slice()) {
                 *o = (a - b) / h;
             }
@@ -523,14 +522,8 @@ fn evaluate(
     out: &mut Evaluated,
 ) -> Result<(), SensitivityError> {
     let lin = Linearized::for_fit(model, values, params)?;
-    let rows = residual_count(data);
-    if out.residuals.len() != rows {
-        out.residuals = DVector::zeros(rows);
-    }
-    if out.jacobian.shape() != (rows, params.len()) {
-        out.jacobian = DMatrix::zeros(rows, params.len());
-    }
-    let (r, j, factors) = (&mut out.residuals, &mut out.jacobian, &mut out.factors);
+    out.at.size(residual_count(data), params.len());
+    let (r, j, factors) = (&mut out.at.r, &mut out.at.j, &mut out.factors);
     let mut row = 0;
     for (((set, w), f), s) in data
         .iter()
@@ -643,14 +636,14 @@ pub fn fit_from<S: AsRef<str>>(
             .map(|(&j, m)| m.inverse(start[j]).expect("checked inside")),
     );
     // The start must evaluate: its error is the user's to see.
-    let first = &problem.slots[problem.residuals(start, true)?];
-    if first.residuals.len() <= free_idx.len() {
+    let first = &problem.slots[problem.residuals(start, true)?].at;
+    if first.r.len() <= free_idx.len() {
         return Err(FitError::TooFewData {
-            residuals: first.residuals.len(),
+            residuals: first.r.len(),
             params: free_idx.len(),
         });
     }
-    identifiable(model, &free_idx, &first.jacobian, start)?;
+    identifiable(model, &free_idx, &first.j, start)?;
     problem.start = Some(x0.clone());
     let kind = options.jacobian;
     let direct = lm::minimize(x0.clone(), options.tolerances, &mut |x, out| {

@@ -72,11 +72,13 @@ pub(crate) fn unidentified(j: &DMatrix<f64>, p: &[f64]) -> (Vec<usize>, Vec<Vec<
 /// makes a group, and rounding in `G` (about `n m ε` for `m` residuals) cannot move it
 /// there. `false` sends the columns to the QR and SVD.
 fn clearly_independent(j: &DMatrix<f64>, used: &[usize]) -> bool {
-    let norms: Vec<f64> = used.iter().map(|&c| j.column(c).norm()).collect();
-    let g = DMatrix::from_fn(used.len(), used.len(), |a, b| {
-        let cosine = j.column(used[a]).dot(&j.column(used[b])) / (norms[a] * norms[b]);
-        cosine - if a == b { 1e-6 } else { 0.0 }
-    });
+    let a = gram(j);
+    let (_, mut g) = equilibrated(&DMatrix::from_fn(used.len(), used.len(), |x, y| {
+        a[(used[x], used[y])]
+    }));
+    for i in 0..used.len() {
+        g[(i, i)] -= 1e-6;
+    }
     g.cholesky().is_some()
 }
 
@@ -93,17 +95,23 @@ pub(crate) fn gram(j: &DMatrix<f64>) -> DMatrix<f64> {
     a
 }
 
-/// The covariance `s² (JᵀJ)⁻¹` of parameters with Jacobian `j`, or `None` when `JᵀJ` is
-/// singular.
-pub(crate) fn covariance(j: &DMatrix<f64>, s2: f64) -> Option<DMatrix<f64>> {
-    let a = gram(j);
+/// `D A D` with `D = diag(a_ii)^-1/2` (unit diagonal: for a Gram matrix, its columns'
+/// cosines), and `diag(a_ii)^1/2`.
+fn equilibrated(a: &DMatrix<f64>) -> (DVector<f64>, DMatrix<f64>) {
     let scale = DVector::from_fn(a.nrows(), |i, _| a[(i, i)].sqrt().max(1e-300));
-    // Equilibrated, for a well-scaled inverse: (D A D)^-1 = D^-1 A^-1 D^-1.
     let b = DMatrix::from_fn(a.nrows(), a.ncols(), |r, c| {
         a[(r, c)] / (scale[r] * scale[c])
     });
+    (scale, b)
+}
+
+/// The covariance `s² (JᵀJ)⁻¹` of parameters with Jacobian `j`, or `None` when `JᵀJ` is
+/// singular.
+pub(crate) fn covariance(j: &DMatrix<f64>, s2: f64) -> Option<DMatrix<f64>> {
+    // Equilibrated, for a well-scaled inverse: (D A D)^-1 = D^-1 A^-1 D^-1.
+    let (scale, b) = equilibrated(&gram(j));
     let inv = b.cholesky()?.inverse();
-    Some(DMatrix::from_fn(a.nrows(), a.ncols(), |r, c| {
+    Some(DMatrix::from_fn(inv.nrows(), inv.ncols(), |r, c| {
         s2 * inv[(r, c)] / (scale[r] * scale[c])
     }))
 }

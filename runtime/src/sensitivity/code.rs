@@ -85,8 +85,9 @@ impl Values {
     /// The nodes that `need` marks at the energies' parameter values and the coordinates
     /// `q` (NaN where not needed).
     fn at(&mut self, e: &FileEnergies, code: &Code, need: &[bool], q: &[f64]) -> &[f64] {
-        let params = e.params();
-        (code.code).evaluate_needed_into(need, params, q, &mut self.work, &mut self.values);
+        let (work, values) = (&mut self.work, &mut self.values);
+        code.code
+            .evaluate_needed_into(need, e.params(), q, work, values);
         &self.values
     }
 }

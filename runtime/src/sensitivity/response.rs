@@ -208,32 +208,33 @@ impl Along {
             &c.kinetic_hessian,
             &c.dissipation_hessian,
         ];
-        // K, M, C: their places in `z`'s (dK, dM, dC), the forcing's (dke, dce, dme) and
-        // `h`'s [h0, h1, h2] (K, C, M).
         for (which, (list, values)) in lists.into_iter().zip(d.hessians).enumerate() {
             for (&(i, j, _), &x) in list.iter().zip(values) {
                 if x == 0.0 {
                     continue;
                 }
                 let (i, j) = (i.min(j), i.max(j));
-                let triple = |x: f64, slots: [usize; 3]| {
-                    let mut t = [0.0; 3];
-                    t[slots[which]] = x;
-                    (t[0], t[1], t[2])
-                };
+                // `(dK, dM, dC)`, the one of this list.
+                let mut t = [0.0; 3];
+                t[which] = x;
+                let [k, m, cc] = t;
                 if j < n {
-                    let (k, m, cc) = triple(x, [0, 1, 2]);
                     self.z.push((i, j, k, m, cc));
                     if i != j {
                         self.z.push((j, i, k, m, cc));
                     }
                 } else if i < n {
-                    let (k, cc, m) = triple(x * e[j - n], [0, 2, 1]);
-                    let f = &mut self.forcing[i];
-                    (f.1, f.2, f.3) = (f.1 + k, f.2 + cc, f.3 + m);
+                    // The forcing's `(dke, dce, dme)`.
+                    let (f, u) = (&mut self.forcing[i], e[j - n]);
+                    (f.1, f.2, f.3) = (f.1 + k * u, f.2 + cc * u, f.3 + m * u);
                 } else if support {
-                    let pair = if i == j { 1.0 } else { 2.0 };
-                    self.h[[0, 2, 1][which]] += pair * x * e[i - n] * e[j - n];
+                    // `h`'s `[K, C, M]` parts, both halves of an entry off the diagonal.
+                    let pair = if i == j { 1.0 } else { 2.0 } * e[i - n] * e[j - n];
+                    (self.h[0], self.h[1], self.h[2]) = (
+                        self.h[0] + pair * k,
+                        self.h[1] + pair * cc,
+                        self.h[2] + pair * m,
+                    );
                 }
             }
         }
@@ -423,8 +424,8 @@ impl Sweep<'_, '_> {
                 w2,
                 omega,
             );
-            let matrices = (ke.as_slice(), me.as_slice(), ce.as_slice());
-            fill(forcing.as_mut_slice(), matrices, w2, omega);
+            let columns = (ke.as_slice(), me.as_slice(), ce.as_slice());
+            fill(forcing.as_mut_slice(), columns, w2, omega);
             let l = |r: usize| match &row {
                 Some(row) => C::new(row[r], 0.0),
                 None => forcing[r],
