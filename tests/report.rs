@@ -781,3 +781,163 @@ fn the_report_says_where_the_thesis_models_stand_against_people() {
          HUMANVIB_BLESS=1 cargo test --test report"
     );
 }
+
+/// Two masses on springs and dampers over a shaker table: its top's transmissibility runs
+/// from 0 to -360 degrees through two resonances (7.1 and 14.2 Hz undamped), passing -180
+/// between them.
+const TWO_MASS_DAMPED: &str = "\
+/// Two damped masses over a shaker table.
+#[name = \"two-mass-damped\"]
+pub model TwoMassDamped {
+    parameters { m1 = 10 kg; m2 = 5 kg; }
+    coordinates { z1, z2 }
+    supports { table }
+    bodies {
+        lower: point(m1) at (0 m, z1);
+        upper: point(m2) at (0 m, z2);
+    }
+    springs {
+        k1: lower.z - table.z, stiffness 40 kN/m;
+        k2: upper.z - lower.z, stiffness 20 kN/m;
+    }
+    dampers {
+        c1: lower.z - table.z, damping 60 N*s/m;
+        c2: upper.z - lower.z, damping 30 N*s/m;
+    }
+    outputs { top_z: upper.z; }
+}
+";
+
+/// The top's transmissibility of [`TWO_MASS_DAMPED`] at `f` Hz by hand: with
+/// a = k1 + i w c1, b = k2 + i w c2, the equations
+/// (a + b - w^2 m1) Z1 - b Z2 = a U and -b Z1 + (b - w^2 m2) Z2 = 0 give
+/// Z2 / U = a b / ((a + b - w^2 m1)(b - w^2 m2) - b^2).
+fn two_mass_damped_transmissibility(f: f64) -> nalgebra::Complex<f64> {
+    use nalgebra::Complex;
+    let w = std::f64::consts::TAU * f;
+    let (m1, m2) = (10.0, 5.0);
+    let a = Complex::new(40e3, w * 60.0);
+    let b = Complex::new(20e3, w * 30.0);
+    a * b / ((a + b - w * w * m1) * (b - w * w * m2) - b * b)
+}
+
+/// The `points` attribute of a polyline as (x, y) pairs.
+fn polyline_points(points: &str) -> Vec<(f64, f64)> {
+    points
+        .split_whitespace()
+        .map(|p| {
+            let (x, y) = p.split_once(',').expect("x,y");
+            (x.parse().unwrap(), y.parse().unwrap())
+        })
+        .collect()
+}
+
+/// The y of the polyline `line` (x increasing) at `x`, linearly between its vertices.
+fn polyline_y(line: &[(f64, f64)], x: f64) -> f64 {
+    let i = line.partition_point(|p| p.0 < x).clamp(1, line.len() - 1);
+    let ((x0, y0), (x1, y1)) = (line[i - 1], line[i]);
+    if x1 > x0 {
+        y0 + (x - x0) / (x1 - x0) * (y1 - y0)
+    } else {
+        y1
+    }
+}
+
+/// A measured transmissibility whose phases, given in (-180, 180] as measurements are,
+/// run past -180 degrees: on the plot each point lies on the model's curve, which runs on
+/// continuously below -180 (the phases computed by hand, the curve by the program).
+#[test]
+fn measured_phases_lie_on_the_unwrapped_curve() {
+    let dir = scratch("phase-branch");
+    let model = dir.join("two-mass-damped.hvm");
+    fs::write(&model, TWO_MASS_DAMPED).unwrap();
+    let frequencies = [1.0, 3.0, 6.0, 9.0, 12.0, 16.0, 25.0, 40.0, 70.0];
+    let mut csv = String::from("frequency_hz,modulus_ratio,phase_deg\n");
+    let mut true_phase = Vec::new();
+    let mut unwrapped = 0.0f64;
+    for f in frequencies {
+        let h = two_mass_damped_transmissibility(f);
+        let wrapped = h.arg().to_degrees();
+        // Continuous from 0 at low frequency: the nearest of wrapped + 360 k to the last.
+        unwrapped = wrapped + 360.0 * ((unwrapped - wrapped) / 360.0).round();
+        true_phase.push(unwrapped);
+        csv += &format!("{f},{},{wrapped}\n", h.norm());
+    }
+    assert!(
+        true_phase[4] < -180.0 && true_phase[6] < -300.0,
+        "the phase passes -180 degrees: {true_phase:?}"
+    );
+    let data = dir.join("top.csv");
+    fs::write(&data, csv).unwrap();
+    let target = dir.join("out");
+    humanvib(
+        &[
+            "report",
+            model.to_str().unwrap(),
+            "--measured",
+            data.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    let html = fs::read_to_string(target.join("index.html")).unwrap();
+    let svg = figure_svgs(section(&html, "two-mass-damped"), "transmissibility")[0];
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    // The phase panel's scale from its tick labels: the y of "0" and "-180" (labels of one
+    // axis share their offset from the tick).
+    let label_y = |label: &str| {
+        doc.descendants()
+            .filter(|n| n.has_tag_name("text") && n.text().map(str::trim) == Some(label))
+            .map(|n| n.attribute("y").unwrap().parse::<f64>().unwrap())
+            .next_back()
+            .unwrap_or_else(|| panic!("no tick {label}: {:?}", svg_texts(&doc)))
+    };
+    let (y0, y180) = (label_y("0"), label_y("-180"));
+    let per_degree = (y180 - y0) / 180.0;
+    // The curve: the longest polylines, the modulus's first and the phase's second.
+    let mut lines: Vec<Vec<(f64, f64)>> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .map(|n| polyline_points(n.attribute("points").unwrap()))
+        .filter(|l| l.len() > 100)
+        .collect();
+    assert_eq!(lines.len(), 2, "modulus and phase curves");
+    let phase_curve = lines.pop().unwrap();
+    // The curve itself, at its right end (80 Hz), is on the branch below -180 degrees.
+    let end = phase_curve.last().unwrap().1;
+    let end_deg = -(end - y0) / per_degree;
+    let wrapped = two_mass_damped_transmissibility(80.0).arg().to_degrees();
+    let by_hand = wrapped + 360.0 * ((true_phase[8] - wrapped) / 360.0).round();
+    assert!(
+        (end_deg - by_hand).abs() < 3.0,
+        "the curve ends at {end_deg} degrees, {by_hand} by hand"
+    );
+    // The measured points: the circles after the modulus's and the legend's.
+    let circles: Vec<(f64, f64)> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("circle"))
+        .map(|n| {
+            let c = |a| n.attribute(a).unwrap().parse::<f64>().unwrap();
+            (c("cx"), c("cy"))
+        })
+        .collect();
+    let n = frequencies.len();
+    assert_eq!(circles.len(), 2 * n + 1, "{circles:?}");
+    for (i, &(x, y)) in circles[n + 1..].iter().enumerate() {
+        let off = (y - polyline_y(&phase_curve, x)) / per_degree;
+        assert!(
+            off.abs() < 3.0,
+            "{} Hz: {off:.1} degrees off the curve (by hand {:.1})",
+            frequencies[i],
+            true_phase[i]
+        );
+        let at = -(y - y0) / per_degree;
+        assert!(
+            (at - true_phase[i]).abs() < 3.0,
+            "{} Hz drawn at {at:.1} degrees, by hand {:.1}",
+            frequencies[i],
+            true_phase[i]
+        );
+    }
+}

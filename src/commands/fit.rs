@@ -193,7 +193,7 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
         None => None,
     };
     let report = match &args.report {
-        Some(_) => Some(crate::html_report::fit_page::page(name, &data, &result)?),
+        Some(_) => Some(crate::html_report::fit_page::page(&model, &data, &result)?),
         None => None,
     };
     // Whole or not at all: the model file and the page are renamed into place together.

@@ -1,7 +1,10 @@
 //! The page of `humanvib fit --report DIR`: per data set, measured against fitted modulus
 //! and phase, and the residuals; then the parameters' table and their correlations.
 
+use humanvib::Model;
 use humanvib::fit::{DataSet, FitResult};
+use humanvib::model_file::FileModel;
+use humanvib::response::{DampedSystem, Damping, FrequencyGrid, Input, Method};
 use plotters::prelude::*;
 
 use super::markup::escape;
@@ -68,8 +71,46 @@ fn residual_chart((x0, x1): (f64, f64), points: &[(f64, f64)]) -> Result<String,
     Ok(svg)
 }
 
+/// The number of frequencies of a fitted curve.
+const CURVE_POINTS: usize = 400;
+
+/// The fitted model's response to the data set's excitation over `(lo, hi)` Hz, densely,
+/// with the model's own dampers (as the fit computes it).
+fn fitted_curve(
+    model: &FileModel,
+    values: &[f64],
+    set: &DataSet,
+    (lo, hi): (f64, f64),
+) -> Result<Curve, String> {
+    let system = model
+        .linear_system_with(values)
+        .map_err(|e| e.to_string())?;
+    let damped = DampedSystem::new(&system, Damping::Model).map_err(|e| e.to_string())?;
+    let grid = FrequencyGrid::log(lo, hi, CURVE_POINTS).map_err(|e| e.to_string())?;
+    let response = damped
+        .frequency_response(
+            &Input::Support(set.input.clone()),
+            &set.quantity,
+            &grid,
+            Method::Auto,
+        )
+        .map_err(|e| e.to_string())?;
+    Ok(Curve {
+        label: "fitted".into(),
+        colour: FITTED,
+        modulus: response.magnitude(),
+        phase_deg: response.phase_deg(),
+        frequency_hz: response.frequency_hz,
+    })
+}
+
 /// The figures of one data set.
-fn set_section(set: &DataSet, fitted: &humanvib::fit::SetResidual) -> Result<String, String> {
+fn set_section(
+    model: &FileModel,
+    values: &[f64],
+    set: &DataSet,
+    fitted: &humanvib::fit::SetResidual,
+) -> Result<String, String> {
     let pts = &set.measured.points;
     let f: Vec<f64> = pts.iter().map(|p| p.frequency_hz).collect();
     let unit = set.quantity.unit();
@@ -82,13 +123,7 @@ fn set_section(set: &DataSet, fitted: &humanvib::fit::SetResidual) -> Result<Str
     );
     // Modulus and phase as the report draws responses, over the data's frequencies.
     let frequency_hz = frequency_span(&f);
-    let curve = Curve {
-        label: "fitted".into(),
-        colour: FITTED,
-        frequency_hz: f.clone(),
-        modulus: fitted.modulus.clone(),
-        phase_deg: fitted.phase_deg.clone(),
-    };
+    let curve = fitted_curve(model, values, set, frequency_hz)?;
     let points = Points {
         label: "measured".into(),
         points: pts
@@ -112,7 +147,7 @@ fn set_section(set: &DataSet, fitted: &humanvib::fit::SetResidual) -> Result<Str
 }
 
 /// The page, generated whole before anything is written.
-pub fn page(model: &str, data: &[DataSet], r: &FitResult) -> Result<String, CliError> {
+pub fn page(model: &FileModel, data: &[DataSet], r: &FitResult) -> Result<String, CliError> {
     let fail = |e: String| CliError::Failed(format!("the fit report: {e}"));
     let mut body = String::new();
     body += "<h2>Parameters</h2>\n<table>\n<tr><th>parameter</th><th>unit</th><th>start</th><th>fitted</th><th>standard error</th><th>95 % interval</th></tr>\n";
@@ -162,9 +197,9 @@ pub fn page(model: &str, data: &[DataSet], r: &FitResult) -> Result<String, CliE
         );
     }
     for (set, s) in data.iter().zip(&r.sets) {
-        body += &set_section(set, s).map_err(fail)?;
+        body += &set_section(model, &r.values, set, s).map_err(fail)?;
     }
-    let title = format!("Fit of {}", escape(model));
+    let title = format!("Fit of {}", escape(model.info().name));
     Ok(format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>body {{ font-family: sans-serif; max-width: 980px; margin: 2em auto; }} table {{ border-collapse: collapse; }} td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }}</style>\n</head>\n<body>\n<h1>{title}</h1>\n{body}</body>\n</html>\n"
     ))
