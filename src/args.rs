@@ -12,6 +12,11 @@ use humanvib::response::{Axis, Damping, Quantity, Sine};
 use humanvib::simulate::{Initial, Method, Pulse};
 use humanvib_models::anthropometry::{ChainModel, GirthRadii, Truncation};
 
+use crate::values::{
+    SineOrder, parse_finite, parse_frequency_bound, parse_positive_frequency, parse_sine,
+    parse_weighting_frequency,
+};
+
 /// Long description shown by `humanvib --help`.
 const LONG_ABOUT: &str = "\
 Natural frequencies, mode shapes, matrices, frequency and time responses of human-body \
@@ -87,7 +92,9 @@ C = c acts as a damper c between the mass and the seat.";
 /// Long help of `time --json`.
 const TIME_JSON_HELP: &str = "\
 Print exactly one JSON object instead of the table. Keys: model, input (array), axis,
-output, damping, signal, duration_s, time_step_s, settle_s, time_s, input_m_s2,
+output, damping, signal (kind \"sine\" with frequency_hz, amplitude_m_s2, phase_deg: the
+sine run, whatever order --sine was given in; or kind \"record\" with path, samples),
+duration_s, time_step_s, settle_s, time_s, input_m_s2,
 displacement_m, acceleration_m_s2 (arrays, one entry per time), rms (input_m_s2,
 displacement_m, acceleration_m_s2: from settle_s on), and evaluation (null without
 --weighting; else weighting, a_w_m_s2, mtvv_m_s2, vdv_m_s175, peak_m_s2, crest_factor,
@@ -102,7 +109,9 @@ Print exactly one JSON object instead of the table. Keys:
   coordinates  coordinate name -> its values at each time (absolute, SI)
   energy_j     the mechanical energy T + V at each time, J
 Extra keys: coordinate_units (name -> \"m\" or \"rad\"), rates (name -> the
-coordinate's rate at each time), input (array), axis, signal,
+coordinate's rate at each time), input (array), axis, signal (kind \"still\",
+\"sine\" with frequency_hz, amplitude_m_s2, phase_deg, \"record\" with path, samples, or
+\"pulse\" with amplitude_m_s2, duration_s),
 support_displacement_m and support_acceleration_m_s2 (arrays), duration_s,
 method, rtol, atol, stats (accepted, rejected, evaluations).";
 
@@ -278,8 +287,9 @@ pub struct SensitivityArgs {
     /// The direction of the support motion
     #[arg(long, value_enum, default_value = "z")]
     pub axis: AxisArg,
-    /// The frequencies of a response, Hz
-    #[arg(long, value_name = "F1,F2,...", value_delimiter = ',', value_parser = parse_finite)]
+    /// The frequencies of a response, Hz (each > 0)
+    #[arg(long, value_name = "F1,F2,...", value_delimiter = ',', allow_hyphen_values = true,
+          value_parser = parse_positive_frequency)]
     pub at: Vec<f64>,
     /// The parameters to differentiate by, or `all`
     #[arg(
@@ -337,7 +347,8 @@ pub struct FitArgs {
     #[arg(long, value_name = "P=VALUE,...", value_delimiter = ',')]
     pub start: Vec<String>,
     /// The weight of a phase residual (in radians) against a relative modulus residual
-    #[arg(long, value_name = "W", default_value = "1", value_parser = parse_finite)]
+    #[arg(long, value_name = "W", default_value = "1", allow_negative_numbers = true,
+          value_parser = parse_finite)]
     pub phase_weight: f64,
     /// Do not try frequency continuation when the direct fit does not match the data
     /// (`docs/calibration.md`)
@@ -522,38 +533,6 @@ pub fn parse_damping(text: &str) -> Result<DampingArg, String> {
     })
 }
 
-/// Parses a finite number.
-fn parse_finite(text: &str) -> Result<f64, String> {
-    let x: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number"))?;
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(format!("`{text}` is not finite"))
-    }
-}
-
-/// Parses `--sine F,A[,PHASE]`: frequency (Hz, > 0), amplitude (m/s^2), phase (degrees).
-fn parse_sine(text: &str) -> Result<Sine, String> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if !(2..=3).contains(&parts.len()) {
-        return Err("expected F,A (frequency in Hz, amplitude in m/s^2), or F,A,PHASE".into());
-    }
-    let f = parse_finite(parts[0])?;
-    if f <= 0.0 {
-        return Err(format!("the frequency must be > 0 Hz, not {f}"));
-    }
-    let a = parse_finite(parts[1])?;
-    let phase = parts.get(2).map_or(Ok(0.0), |p| parse_finite(p))?;
-    Ok(Sine {
-        frequency_hz: f,
-        amplitude: a,
-        phase_deg: phase,
-    })
-}
-
 /// Parses a weighting symbol (`Wk`, `wk` or `k`).
 fn parse_weighting(text: &str) -> Result<Weighting, String> {
     text.parse::<Weighting>()
@@ -627,15 +606,23 @@ pub struct FrfArgs {
     #[arg(long, value_name = "OUTPUT")]
     pub output: Option<String>,
     /// Lowest frequency, Hz
-    #[arg(long, value_name = "F0", default_value = "0.5", value_parser = parse_finite)]
+    #[arg(long, value_name = "F0", default_value = "0.5", allow_negative_numbers = true,
+          value_parser = parse_frequency_bound)]
     pub from: f64,
     /// Highest frequency, Hz
-    #[arg(long, value_name = "F1", default_value = "80", value_parser = parse_finite)]
+    #[arg(long, value_name = "F1", default_value = "80", allow_negative_numbers = true,
+          value_parser = parse_frequency_bound)]
     pub to: f64,
     /// Number of frequencies (2 or more)
-    #[arg(long, value_name = "N", default_value = "200",
+    #[arg(long, value_name = "N", default_value = "200", allow_negative_numbers = true,
           value_parser = RangedU64ValueParser::<usize>::new().range(2..=10_000_000))]
     pub points: usize,
+    /// Evaluate at exactly these frequencies, Hz (each > 0, ascending), instead of a grid
+    /// from --from to --to
+    #[arg(long, value_name = "F1,F2,...", value_delimiter = ',', allow_hyphen_values = true,
+          value_parser = parse_positive_frequency,
+          conflicts_with_all = ["from", "to", "points", "grid"])]
+    pub at: Vec<f64>,
     /// Damping: `none` (the model's own dampers only; the thesis's models have none),
     /// `rayleigh:ALPHA,BETA` (C = ALPHA M + BETA K) or `modal:ZETA` (every mode)
     #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping,
@@ -668,15 +655,17 @@ pub struct TimeArgs {
     #[arg(long, value_name = "OUTPUT")]
     pub output: String,
     /// A sine support acceleration: frequency in Hz and amplitude in m/s^2, optionally a
-    /// phase in degrees (F,A,PHASE)
-    #[arg(long, value_name = "F,A", value_parser = parse_sine)]
+    /// phase in degrees (F,A,PHASE); with units in either order (`5Hz,1m/s^2`,
+    /// `1m/s^2,5Hz`, a phase `30deg` or `0.5rad`)
+    #[arg(long, value_name = "F,A", allow_hyphen_values = true, value_parser = parse_time_sine)]
     pub sine: Option<Sine>,
     /// A recorded support acceleration: a CSV file of two columns, time in s and
     /// acceleration in m/s^2 (one header line allowed; `#` starts a comment)
     #[arg(long, value_name = "FILE.csv")]
     pub record: Option<PathBuf>,
     /// Simulated time, s
-    #[arg(long, value_name = "T", value_parser = parse_finite)]
+    #[arg(long, value_name = "T", allow_negative_numbers = true,
+          value_parser = parse_finite)]
     pub duration: f64,
     /// The direction of the support motion
     #[arg(long, value_enum, default_value = "z")]
@@ -686,14 +675,16 @@ pub struct TimeArgs {
     #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping)]
     pub damping: DampingArg,
     /// The r.m.s. values and the evaluation use the response from this time on, s
-    #[arg(long, value_name = "S", default_value = "0", value_parser = parse_finite)]
+    #[arg(long, value_name = "S", default_value = "0", allow_negative_numbers = true,
+          value_parser = parse_finite)]
     pub settle: f64,
     /// Time step, s [default: a record's own sampling interval (its samples as they are,
     /// not resampled); for a sine, 1/20 of the shortest natural period or 1/100 of the
     /// sine's period, whichever is smaller, and at most 0.5 ms with --weighting]. A step
     /// longer than the duration, than 1/10 of the sine's period or than the record's
     /// sampling interval, or one that leaves no step after --settle, is an error (exit 2)
-    #[arg(long, value_name = "DT", value_parser = parse_finite)]
+    #[arg(long, value_name = "DT", allow_negative_numbers = true,
+          value_parser = parse_finite)]
     pub dt: Option<f64>,
     /// Evaluate the output's acceleration with this ISO 2631-1 weighting (a_w, MTVV, VDV,
     /// comfort reactions)
@@ -708,26 +699,14 @@ pub struct TimeArgs {
     pub csv: bool,
 }
 
-/// Parses `--sine AMP,FREQ[,PHASE]` of `simulate`: amplitude (m/s^2), frequency (Hz, > 0),
-/// phase (degrees).
-fn parse_sine_amplitude_first(text: &str) -> Result<Sine, String> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if !(2..=3).contains(&parts.len()) {
-        return Err(
-            "expected AMP,FREQ (amplitude in m/s^2, frequency in Hz), or AMP,FREQ,PHASE".into(),
-        );
-    }
-    let a = parse_finite(parts[0])?;
-    let f = parse_finite(parts[1])?;
-    if f <= 0.0 {
-        return Err(format!("the frequency must be > 0 Hz, not {f}"));
-    }
-    let phase = parts.get(2).map_or(Ok(0.0), |p| parse_finite(p))?;
-    Ok(Sine {
-        frequency_hz: f,
-        amplitude: a,
-        phase_deg: phase,
-    })
+/// Parses `--sine` of `time`: plain numbers frequency first (`F,A[,PHASE]`).
+fn parse_time_sine(text: &str) -> Result<Sine, String> {
+    parse_sine(text, SineOrder::FrequencyFirst)
+}
+
+/// Parses `--sine` of `simulate`: plain numbers amplitude first (`AMP,FREQ[,PHASE]`).
+fn parse_simulate_sine(text: &str) -> Result<Sine, String> {
+    parse_sine(text, SineOrder::AmplitudeFirst)
 }
 
 /// Parses `--pulse AMP,DURATION`: peak acceleration (m/s^2) and length (s, > 0).
@@ -812,31 +791,38 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value = "z")]
     pub axis: AxisArg,
     /// A sine support acceleration: amplitude in m/s^2 and frequency in Hz, optionally a
-    /// phase in degrees (AMP,FREQ,PHASE); the support moves as in `time`
-    #[arg(long, value_name = "AMP,FREQ", value_parser = parse_sine_amplitude_first)]
+    /// phase in degrees (AMP,FREQ,PHASE); with units in either order (`1m/s^2,5Hz`,
+    /// `5Hz,1m/s^2`, a phase `30deg` or `0.5rad`); the support moves as in `time`
+    #[arg(long, value_name = "AMP,FREQ", allow_hyphen_values = true,
+          value_parser = parse_simulate_sine)]
     pub sine: Option<Sine>,
     /// A recorded support acceleration: a CSV file of two columns, time in s and
     /// acceleration in m/s^2 (as for `time`)
     #[arg(long, value_name = "FILE.csv")]
     pub record: Option<PathBuf>,
     /// A half-sine pulse of support acceleration: peak in m/s^2 and length in s
-    #[arg(long, value_name = "AMP,DURATION", value_parser = parse_pulse)]
+    #[arg(long, value_name = "AMP,DURATION", allow_hyphen_values = true,
+          value_parser = parse_pulse)]
     pub pulse: Option<Pulse>,
     /// Simulated time, s
-    #[arg(long, value_name = "T", value_parser = parse_finite)]
+    #[arg(long, value_name = "T", allow_negative_numbers = true,
+          value_parser = parse_finite)]
     pub duration: f64,
     /// Initial values: `COORD=VALUE` (SI: m or rad; `120deg` for degrees) or
     /// `COORD'=VALUE` for a rate; the others start at the equilibrium
     #[arg(long, value_name = "COORD=VALUE[,...]", value_delimiter = ',', value_parser = parse_initial)]
     pub initial: Vec<Initial>,
     /// Relative tolerance of each step
-    #[arg(long, value_name = "R", default_value = "1e-10", value_parser = parse_finite)]
+    #[arg(long, value_name = "R", default_value = "1e-10", allow_negative_numbers = true,
+          value_parser = parse_finite)]
     pub rtol: f64,
     /// Absolute tolerance of each step, SI
-    #[arg(long, value_name = "A", default_value = "1e-12", value_parser = parse_finite)]
+    #[arg(long, value_name = "A", default_value = "1e-12", allow_negative_numbers = true,
+          value_parser = parse_finite)]
     pub atol: f64,
     /// Spacing of the reported times, s [default: duration / 1000]
-    #[arg(long, value_name = "S", value_parser = parse_finite)]
+    #[arg(long, value_name = "S", allow_negative_numbers = true,
+          value_parser = parse_finite)]
     pub output_step: Option<f64>,
     /// The integration method
     #[arg(long, value_enum, default_value = "dormand-prince")]
@@ -858,7 +844,7 @@ pub struct WeightingArgs {
     pub name: Weighting,
     /// The frequencies, Hz (comma-separated, each >= 0)
     #[arg(long, value_name = "F1,F2,...", value_delimiter = ',', required = true,
-          value_parser = parse_finite)]
+          allow_hyphen_values = true, value_parser = parse_weighting_frequency)]
     pub at: Vec<f64>,
     /// Print one JSON object (weighting, frequency_hz, magnitude, phase_deg) instead of
     /// the table
@@ -948,11 +934,16 @@ pub struct AnthropometryArgs {
 #[derive(Debug, Args)]
 pub struct PopulationArgs {
     /// Number of subjects
-    #[arg(long, value_name = "N", default_value = "1000",
+    #[arg(long, value_name = "N", default_value = "1000", allow_negative_numbers = true,
           value_parser = RangedU64ValueParser::<usize>::new().range(1..=10_000_000))]
     pub subjects: usize,
     /// Seed of the sampling (the same seed gives the same subjects)
-    #[arg(long, value_name = "S", default_value = "0")]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value = "0",
+        allow_negative_numbers = true
+    )]
     pub seed: u64,
     /// The model, one of those the anthropometric chain builds: thesis-9dof, thesis-11dof,
     /// the eight seated-{lumped,pendulum}-{backrest,free}[-damped] variants, standing-15seg,
@@ -961,7 +952,8 @@ pub struct PopulationArgs {
     #[arg(long, value_name = "NAME", default_value = "thesis-11dof", value_parser = parse_variant)]
     pub model: ChainModel,
     /// Coefficient of variation of every dimension (normal, independent)
-    #[arg(long, value_name = "CV", default_value = "0.05", value_parser = parse_cv)]
+    #[arg(long, value_name = "CV", default_value = "0.05", allow_negative_numbers = true,
+          value_parser = parse_cv)]
     pub cv: f64,
     /// The subject the population spreads around.
     #[command(flatten)]

@@ -21,6 +21,7 @@ mod stdout;
 mod subject;
 mod table;
 mod text;
+mod values;
 
 use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;

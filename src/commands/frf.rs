@@ -38,9 +38,13 @@ pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(),
     let name = model.info().name;
     let quantity = args.quantity.quantity(model, args.output.as_deref())?;
     let err = response_error(name);
-    let grid = match args.grid {
-        GridArg::Log => FrequencyGrid::log(args.from, args.to, args.points),
-        GridArg::Linear => FrequencyGrid::linear(args.from, args.to, args.points),
+    let grid = if !args.at.is_empty() {
+        FrequencyGrid::from_frequencies(args.at.clone())
+    } else {
+        match args.grid {
+            GridArg::Log => FrequencyGrid::log(args.from, args.to, args.points),
+            GridArg::Linear => FrequencyGrid::linear(args.from, args.to, args.points),
+        }
     }
     .map_err(&err)?;
     let system =

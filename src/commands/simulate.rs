@@ -15,6 +15,7 @@ use crate::error::CliError;
 use crate::lookup::lookup;
 use crate::options::Options;
 use crate::output::{write_csv, write_json};
+use crate::values::sine_words;
 
 /// Named series in the model's order, as a JSON object `name -> [values]`.
 struct Named<'a, T: Serialize> {
@@ -208,7 +209,7 @@ fn describe(signal: &SignalJson) -> String {
             amplitude_m_s2,
             frequency_hz,
             phase_deg,
-        } => format!("sine {amplitude_m_s2} m/s^2 at {frequency_hz} Hz, phase {phase_deg} deg"),
+        } => sine_words(*frequency_hz, *amplitude_m_s2, *phase_deg),
         SignalJson::Record { path, samples } => format!("record {path} ({samples} samples)"),
         SignalJson::Pulse {
             amplitude_m_s2,

@@ -12,6 +12,7 @@ use crate::error::{CliError, response_error};
 use crate::lookup::lookup;
 use crate::options::Options;
 use crate::output::{write_csv, write_json};
+use crate::values::sine_words;
 
 /// The longest automatic time step of a sine with `--weighting` (2 kHz: the digital
 /// weighting within about 1 % up to 80 Hz). A record keeps its own sampling interval.
@@ -235,8 +236,8 @@ fn write_text(out: &mut dyn Write, options: &Options, json: &TimeJson) -> Result
             phase_deg,
         } => writeln!(
             out,
-            "  input: sine {frequency_hz} Hz, amplitude {amplitude_m_s2} m/s^2, phase \
-             {phase_deg} deg"
+            "  input: {}",
+            sine_words(*frequency_hz, *amplitude_m_s2, *phase_deg)
         )?,
         SignalJson::Record { path, samples } => {
             writeln!(out, "  input: record {path} ({samples} samples)")?
