@@ -8,6 +8,7 @@
 use humanvib::human_model;
 use humanvib::motion::MotionState;
 use humanvib_core::motion::motion;
+use humanvib_core::{Energies, State};
 use humanvib_engine::compile_text;
 use humanvib_engine::motion_code::motion_code;
 use humanvib_models::{literature, standing, thesis};
@@ -236,8 +237,101 @@ mod over_budget {
     humanvib::human_model!(file = "tests/data/chain-40.hvm");
 }
 
+/// The energies of `e` at the state `x`, as plain numbers.
+struct Plain<'a, E>(&'a E);
+
+impl<E: Energies> Plain<'_, E> {
+    fn kinetic(&self, q: &[f64], qd: &[f64], u: &[f64], ud: &[f64]) -> f64 {
+        self.0.kinetic(&State { q, qd, u, ud })
+    }
+    fn dissipation(&self, q: &[f64], qd: &[f64], u: &[f64], ud: &[f64]) -> f64 {
+        self.0.dissipation(&State { q, qd, u, ud })
+    }
+    fn potential(&self, q: &[f64], u: &[f64]) -> f64 {
+        let springs: f64 = (self.0.spring_constants().iter())
+            .zip(self.0.stretches(q, u))
+            .map(|(k, s)| 0.5 * k * s * s)
+            .sum();
+        self.0.gravity(q, u) + springs
+    }
+}
+
+/// `x` with `h` added to entry `i`.
+fn moved(x: &[f64], i: usize, h: f64) -> Vec<f64> {
+    let mut y = x.to_vec();
+    y[i] += h;
+    y
+}
+
+/// `x + h d`, entry by entry.
+fn along(x: &[f64], d: &[f64], h: f64) -> Vec<f64> {
+    x.iter().zip(d).map(|(x, d)| x + h * d).collect()
+}
+
+/// M and f of Lagrange's equations by central differences of the energies at `x`, a
+/// second method beside the dual numbers. T and D are quadratic in the rates, so their
+/// rate derivatives are exact by central differences of any step (here 1); the position
+/// derivatives take a step of 1e-5. With p_i = dT/dq'_i, f = dT/dq - dp/dt|_{q''=0} - dV/dq
+/// - dD/dq', where dp/dt|_{q''=0} is p's derivative along (q', u', u'') in (q, u, u').
+fn lagrange_by_differences<E: Energies>(e: &E, x: &Parts) -> (DMatrix<f64>, DVector<f64>) {
+    let e = Plain(e);
+    let [q, qd, u, ud, udd] = x;
+    let n = q.len();
+    let (rate, position) = (1.0, 1e-5);
+    let p = |i: usize, q: &[f64], qd: &[f64], u: &[f64], ud: &[f64]| {
+        (e.kinetic(q, &moved(qd, i, rate), u, ud) - e.kinetic(q, &moved(qd, i, -rate), u, ud))
+            / (2.0 * rate)
+    };
+    let mass = DMatrix::from_fn(n, n, |i, j| {
+        (p(i, q, &moved(qd, j, rate), u, ud) - p(i, q, &moved(qd, j, -rate), u, ud)) / (2.0 * rate)
+    });
+    let force = DVector::from_fn(n, |i, _| {
+        let h = position;
+        let dt_dq = (e.kinetic(&moved(q, i, h), qd, u, ud)
+            - e.kinetic(&moved(q, i, -h), qd, u, ud))
+            / (2.0 * h);
+        let dp_dt = (p(
+            i,
+            &along(q, qd, h),
+            qd,
+            &along(u, ud, h),
+            &along(ud, udd, h),
+        ) - p(
+            i,
+            &along(q, qd, -h),
+            qd,
+            &along(u, ud, -h),
+            &along(ud, udd, -h),
+        )) / (2.0 * h);
+        let dv_dq =
+            (e.potential(&moved(q, i, h), u) - e.potential(&moved(q, i, -h), u)) / (2.0 * h);
+        let dd_dqd = (e.dissipation(q, &moved(qd, i, rate), u, ud)
+            - e.dissipation(q, &moved(qd, i, -rate), u, ud))
+            / (2.0 * rate);
+        dt_dq - dp_dt - dv_dq - dd_dqd
+    });
+    (mass, force)
+}
+
 #[test]
-fn a_model_past_the_budget_falls_back_to_the_dual_numbers_with_the_same_numbers() {
+fn central_differences_of_the_energies_give_the_closed_forms_equations() {
+    // The second method itself, on the cart with a double pendulum, where the hand-derived
+    // equations are the truth.
+    let p = CartPendulumParams::default();
+    let mut r = Numbers(5);
+    let (mut mass, mut force) = (DMatrix::zeros(3, 3), DVector::zeros(3));
+    for _ in 0..4 {
+        let x = random_state(&[0.3 * r.next(), 2.0 * r.next(), 2.0 * r.next()], 2, &mut r);
+        p.motion_into(&view(&x), &mut mass, &mut force)
+            .expect("a valid state");
+        let (m, f) = lagrange_by_differences(&p, &x);
+        close("M", m.as_slice(), mass.as_slice(), 1e-14);
+        close("f", f.as_slice(), force.as_slice(), 1e-10);
+    }
+}
+
+#[test]
+fn a_model_past_the_budget_falls_back_to_the_dual_numbers_and_keeps_lagranges_equations() {
     let text = include_str!("data/chain-40.hvm");
     let family = compile_text(text).expect("the chain compiles");
     assert!(
@@ -247,11 +341,15 @@ fn a_model_past_the_budget_falls_back_to_the_dual_numbers_with_the_same_numbers(
     let p = over_budget::Chain40Params::default();
     let info = &over_budget::Chain40::INFO;
     let mut r = Numbers(3);
-    let x = random_state(info.operating_point, info.support_vars(), &mut r);
-    // Buffers of the wrong shape are replaced.
-    let (mut mass, mut force) = (DMatrix::zeros(2, 3), DVector::zeros(0));
-    p.motion_into(&view(&x), &mut mass, &mut force)
-        .expect("a valid state");
-    let want = motion(&p, &view(&x));
-    assert_eq!((mass, force), (want.mass, want.force));
+    for _ in 0..2 {
+        let x = random_state(info.operating_point, info.support_vars(), &mut r);
+        // Buffers of the wrong shape are replaced.
+        let (mut mass, mut force) = (DMatrix::zeros(2, 3), DVector::zeros(0));
+        p.motion_into(&view(&x), &mut mass, &mut force)
+            .expect("a valid state");
+        let (m, f) = lagrange_by_differences(&p, &x);
+        // Measured: 1.0e-15 and 7.1e-10.
+        close("chain-40 M", mass.as_slice(), m.as_slice(), 1e-14);
+        close("chain-40 f", force.as_slice(), f.as_slice(), 5e-9);
+    }
 }

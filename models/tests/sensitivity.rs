@@ -112,17 +112,48 @@ fn every_builtin_models_sensitivities_equal_central_differences() {
     }
 }
 
+/// The equilibrium the model settles to at `values`.
+fn equilibrium(m: &FileModel, values: &[f64]) -> Vec<f64> {
+    Linearized::new(m, values, &[]).unwrap().operating_point
+}
+
+/// dq*/dp, the equilibrium's motion with each parameter, against central differences of
+/// the equilibrium itself (found again by Newton's method at p +- h), for every seated
+/// model, which settles under gravity: lumped (linear) and with pendulum arms.
 #[test]
-fn the_seated_models_equilibrium_moves_with_their_parameters() {
-    let m = humanvib_models::file_model("thesis-9dof").unwrap();
-    assert!(m.info().settle);
-    let v = values(&m);
-    let all: Vec<usize> = (0..v.len()).collect();
-    let lin = Linearized::new(&m, &v, &all).unwrap();
-    let moved = lin
-        .operating_point_derivatives
-        .iter()
-        .filter(|d| d.iter().any(|x| *x != 0.0))
-        .count();
-    assert!(moved > 0, "some parameter moves the equilibrium");
+fn the_seated_models_equilibrium_moves_with_their_parameters_as_differences_say() {
+    for name in humanvib_models::names()
+        .into_iter()
+        .filter(|n| n.starts_with("seated-") || n.starts_with("thesis-"))
+    {
+        let m = humanvib_models::file_model(name).unwrap();
+        assert!(m.info().settle, "{name} settles");
+        let v = values(&m);
+        let all: Vec<usize> = (0..v.len()).collect();
+        let lin = Linearized::new(&m, &v, &all).unwrap();
+        let mut moved = 0;
+        for &j in &all {
+            let h = 1e-4 * v[j].abs();
+            let (mut up, mut down) = (v.clone(), v.clone());
+            up[j] += h;
+            down[j] -= h;
+            let (a, b) = (equilibrium(&m, &up), equilibrium(&m, &down));
+            let fd: Vec<f64> = a.iter().zip(&b).map(|(a, b)| (a - b) / (2.0 * h)).collect();
+            let got = &lin.operating_point_derivatives[j];
+            // Measured: within 1e-8 (the differences' h^2) of the largest entry. A
+            // parameter the potential reads moves some coordinate by a sizeable fraction
+            // of the sag; one it does not read moves none.
+            let largest = fd.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+            moved += usize::from(largest * v[j].abs() > 1e-7);
+            for (i, (g, d)) in got.iter().zip(&fd).enumerate() {
+                assert!(
+                    (g - d).abs() <= 1e-7 * largest + 1e-12 / v[j].abs(),
+                    "{name}: d{}/d{}: {g:e} vs {d:e}",
+                    m.info().coordinates[i],
+                    lin.names[j]
+                );
+            }
+        }
+        assert!(moved > 0, "{name}: some parameter moves the equilibrium");
+    }
 }

@@ -71,8 +71,9 @@ fn thesis_11dof_under_a_small_seat_sine_moves_as_its_linearization() {
             .enumerate()
             .map(|(k, t)| (run.outputs[o][k] - rest[o] - y_amp[o] * (w * t).sin()).abs())
             .fold(0.0, f64::max);
+        // Measured: 2.4e-8 (head_z) to 9.7e-8 (pelvis_z) of the amplitude.
         assert!(
-            worst <= 1e-3 * scale,
+            worst <= 3e-7 * scale,
             "{name}: differs by {worst:e} from the linear {scale:e}; {:?}",
             run.stats
         );
@@ -89,8 +90,8 @@ fn thesis_11dof_starts_at_its_equilibrium_and_stays_there() {
         &SimulateOptions::new(0.05),
     )
     .unwrap();
-    // The written potential sags the body by up to 0.85 mm from its operating point; the
-    // run starts there and nothing moves.
+    // The written potential's equilibrium is up to 0.85 mm below the declared
+    // configuration (the next test); the run starts there and nothing moves.
     for i in 0..info.dof() {
         for k in 0..run.time.len() {
             let d = run.coordinates[i][k] - eq[i];
@@ -102,4 +103,39 @@ fn thesis_11dof_starts_at_its_equilibrium_and_stays_there() {
             );
         }
     }
+}
+
+/// docs/validation.md's "up to 0.85 mm below its declared configuration": the written
+/// potential's equilibrium (Newton's method from the declared configuration) lowers every
+/// vertical coordinate, the legs most. They hang on k1v alone (k21 is horizontal), so
+/// they sink by m1 g / k1v = 18.13 kg 9.81 m/s^2 / 209.86 kN/m = 0.8475 mm; the others
+/// share their weight with stiffer springs and the backrest.
+#[test]
+fn thesis_11dof_sinks_by_up_to_0_85_mm_below_its_declared_configuration() {
+    let info = Thesis11Dof.info();
+    let p = Thesis11DofParams::default();
+    let settled = settle(
+        &p,
+        info.declared_point,
+        info.support_vars(),
+        SettleOptions::default(),
+    )
+    .expect("an equilibrium")
+    .q;
+    let sinks: Vec<(&str, f64)> = (info.coordinates.iter())
+        .zip(info.declared_point.iter().zip(&settled))
+        .filter(|(name, _)| name.starts_with('z'))
+        .map(|(name, (declared, q))| (*name, declared - q))
+        .collect();
+    assert_eq!(sinks.len(), 5, "{sinks:?}");
+    let legs = p.m1 * 9.81 / p.k1v;
+    assert!(
+        (sinks[0].1 / legs - 1.0).abs() < 1e-9,
+        "{sinks:?} vs {legs:e}"
+    );
+    assert!(
+        sinks[1..].iter().all(|(_, s)| *s > 0.0 && *s < legs),
+        "{sinks:?}"
+    );
+    assert_eq!(format!("{:.2} mm", 1e3 * legs), "0.85 mm");
 }

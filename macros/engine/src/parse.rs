@@ -937,7 +937,7 @@ fn shallow_enough(tokens: &TokenStream) -> syn::Result<()> {
     while let Some(top) = stack.last_mut() {
         match top.next() {
             Some(TokenTree::Group(g)) => {
-                if stack.len() >= MAX_BRACKETS {
+                if stack.len() > MAX_BRACKETS {
                     return Err(syn::Error::new(
                         g.span_open(),
                         format!(

@@ -142,9 +142,9 @@ fn an_else_if_chain_of_ten_thousand_branches_is_refused() {
     );
 }
 
-#[test]
-fn braces_thousands_deep_in_a_section_are_an_error() {
-    let text = format!(
+/// A model whose springs section holds `depth` braces around its spring.
+fn braces(depth: usize) -> String {
+    format!(
         "pub model Deep {{
             parameters {{ m = 1 kg; k = 1 kN/m; }}
             coordinates {{ z }}
@@ -152,8 +152,35 @@ fn braces_thousands_deep_in_a_section_are_an_error() {
             bodies {{ b: point(m) at (0 m, z); }}
             springs {{ {} k: b.z - floor.z; {} }}
         }}",
-        "{ ".repeat(5000),
-        "} ".repeat(5000)
+        "{ ".repeat(depth),
+        "} ".repeat(depth)
+    )
+}
+
+#[test]
+fn braces_thousands_deep_in_a_section_are_an_error_at_the_first_past_the_limit() {
+    // The model's braces and the section's are two levels, so the section's brace number
+    // MAX_BRACKETS - 1 is the first past the limit: the line's MAX_BRACKETS-th `{`.
+    let text = braces(5000);
+    let (line, column, message) = only_error(&text);
+    assert_eq!(
+        message,
+        format!(
+            "brackets nest more than {MAX_BRACKETS} deep here (parentheses, braces and square \
+             brackets together)"
+        )
     );
-    assert!(compile_text(&text).is_err());
+    assert_eq!(line, 6);
+    let spring_line = text.lines().nth(5).expect("six lines");
+    let (past, _) = (spring_line.char_indices())
+        .filter(|(_, c)| *c == '{')
+        .nth(MAX_BRACKETS - 1)
+        .expect("deep enough");
+    assert_eq!(column, past + 1, "{}", &spring_line[..past + 1]);
+    // At the limit itself the braces are only a syntax error, not too deep.
+    let e = compile_text(&braces(MAX_BRACKETS - 2)).expect_err("braces are no spring");
+    assert!(
+        e.iter().all(|e| !e.message.contains("brackets nest")),
+        "{e:?}"
+    );
 }
