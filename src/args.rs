@@ -50,9 +50,15 @@ Print exactly one JSON object instead of the table. Keys:
                   in tension: spring -> value, N (N*m for a
                   torsional spring, see spring_force_units)
   damping_ratios  each mode's damping ratio with the model's own
-                  dampers (0 without dampers)
+                  dampers (0 without dampers), entry i that of
+                  mode i of frequencies_hz; above 1 when overdamped
   damped_frequencies_hz
-                  each mode's damped natural frequency, Hz
+                  each mode's damped natural frequency, Hz (0 for
+                  an overdamped mode)
+  decay_rates_per_s
+                  each mode's decay rates, 1/s: [zeta w] for an
+                  underdamped mode, [slow, fast] (its two real
+                  rates) for an overdamped one
   outputs, supports
                   the model's output and support names
 Extra keys: description; coordinate_kinds (\"length\" or

@@ -2,7 +2,7 @@
 //!
 //! The key names are an interface that scripts rely on: keys may be added, never renamed.
 
-use humanvib::damped_modes::{DampedMode, damped_modes};
+use humanvib::damped_modes::{DampedMode, damped_modes_of};
 use humanvib::modal::Modes;
 use humanvib::{LinearSystem, ModelInfo};
 use nalgebra::DMatrix;
@@ -34,11 +34,16 @@ pub struct ModesJson {
     pub spring_force_units: ByName<&'static str>,
     /// Natural frequencies in Hz, ascending.
     pub frequencies_hz: Vec<f64>,
-    /// Each mode's damping ratio with the model's own dampers (0 without dampers), in the
-    /// order of its damped natural frequency (`humanvib::damped_modes`).
+    /// Each mode's damping ratio with the model's own dampers (0 without dampers), entry i
+    /// that of undamped mode i (`humanvib::damped_modes`, which says how a state eigenvalue
+    /// is given to an undamped mode); above 1 for an overdamped mode.
     pub damping_ratios: Vec<f64>,
-    /// Each mode's damped natural frequency, Hz (the natural frequencies without dampers).
+    /// Each mode's damped natural frequency, Hz (the natural frequencies without dampers),
+    /// 0 for an overdamped mode.
     pub damped_frequencies_hz: Vec<f64>,
+    /// Each mode's decay rates, 1/s: one (`zeta w`) for an underdamped mode, two (the
+    /// slower first) for an overdamped one; `[0]` without dampers.
+    pub decay_rates_per_s: Vec<Vec<f64>>,
     /// Output names.
     pub outputs: &'static [&'static str],
     /// Support names.
@@ -72,6 +77,7 @@ impl ModesJson {
             frequencies_hz: modes.frequencies_hz(),
             damping_ratios: damped.iter().map(|m| m.damping_ratio).collect(),
             damped_frequencies_hz: damped.iter().map(|m| m.damped_frequency_hz).collect(),
+            decay_rates_per_s: damped.iter().map(|m| m.decay_rates_per_s.clone()).collect(),
             outputs: info.outputs,
             supports: info.supports,
             mass: row_major(&system.mass),
@@ -91,8 +97,9 @@ impl ModesJson {
     }
 }
 
-/// The damped modes with the model's dampers; without dampers, or where the state
-/// matrix's eigenvalues cannot be had, the undamped modes (ratio 0).
+/// The damped modes with the model's dampers, entry i that of undamped mode i; without
+/// dampers, or where the state matrix's eigenvalues cannot be had, the undamped modes
+/// (ratio 0).
 pub fn damped(system: &LinearSystem, modes: &Modes) -> Vec<DampedMode> {
     let undamped = || {
         modes
@@ -102,13 +109,14 @@ pub fn damped(system: &LinearSystem, modes: &Modes) -> Vec<DampedMode> {
                 natural_frequency_hz: f,
                 damping_ratio: 0.0,
                 damped_frequency_hz: f,
+                decay_rates_per_s: vec![0.0],
             })
             .collect()
     };
     if system.damping.iter().all(|v| *v == 0.0) {
         return undamped();
     }
-    damped_modes(system).unwrap_or_else(undamped)
+    damped_modes_of(&system.damping, modes).unwrap_or_else(undamped)
 }
 
 /// One entry of `humanvib list --json`.

@@ -663,6 +663,67 @@ fn the_equilibrium_and_the_spring_forces_are_reported_by_name() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// `modes --json` gives each mode's decay rates beside its damping ratio, entry i that of
+/// undamped mode i: Fairley and Griffin's one mode decays at 0.475 (2 pi 5 Hz); of
+/// `seated-pendulum-backrest-damped`'s, the 68.3 Hz one (index 7) has ratio 0.80 and the top
+/// two are overdamped, 1.228 and 1.248 as the modal projection of its damping has them
+/// (`models/tests/damped_modes.rs`), with two real rates `r1`, `r2` each:
+/// `zeta = (r1 + r2) / (2 sqrt(r1 r2))`, no damped frequency. An underdamped mode's rate is
+/// `zeta w`, `w^2 = rate^2 + (2 pi f_d)^2`. Without dampers, every rate is 0.
+#[test]
+fn modes_json_gives_each_undamped_modes_decay_rates() {
+    let tau = std::f64::consts::TAU;
+    let v = json(&["modes", "fairley-griffin-1989", "--json"]);
+    let rate = v["decay_rates_per_s"][0][0].as_f64().unwrap();
+    assert!((rate - 0.475 * tau * 5.0).abs() < 1e-9, "{v}");
+    let v = json(&["modes", "seated-pendulum-backrest-damped", "--json"]);
+    let numbers = |key: &str| -> Vec<f64> {
+        v[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let (f, zeta, fd) = (
+        numbers("frequencies_hz"),
+        numbers("damping_ratios"),
+        numbers("damped_frequencies_hz"),
+    );
+    let rates = v["decay_rates_per_s"].as_array().unwrap();
+    assert_eq!(rates.len(), f.len(), "{v}");
+    for (i, rates) in rates.iter().enumerate() {
+        let r: Vec<f64> = rates
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let what = format!("mode {i}: {r:?}, zeta {}, f_d {}", zeta[i], fd[i]);
+        if zeta[i] > 1.0 {
+            assert_eq!((r.len(), fd[i]), (2, 0.0), "{what}");
+            let from_rates = (r[0] + r[1]) / (2.0 * (r[0] * r[1]).sqrt());
+            assert!((from_rates - zeta[i]).abs() < 1e-12 * zeta[i], "{what}");
+        } else {
+            assert_eq!(r.len(), 1, "{what}");
+            let from_rate = r[0] / (r[0] * r[0] + (tau * fd[i]).powi(2)).sqrt();
+            assert!((from_rate - zeta[i]).abs() < 1e-12, "{what}");
+        }
+    }
+    let n = f.len();
+    assert!(
+        (f[7] - 68.3).abs() < 0.05 && (zeta[7] - 0.798).abs() < 5e-4,
+        "{f:?} {zeta:?}"
+    );
+    assert!((zeta[n - 2] - 1.228).abs() < 5e-4, "{zeta:?}");
+    assert!((zeta[n - 1] - 1.248).abs() < 5e-4, "{zeta:?}");
+    assert!(zeta[..n - 2].iter().all(|z| *z < 1.0), "{zeta:?}");
+    let v = json(&["modes", "thesis-9dof", "--json"]);
+    let rates = v["decay_rates_per_s"].as_array().unwrap();
+    assert_eq!(rates.len(), 9);
+    assert!(rates.iter().all(|r| r.as_array().unwrap() == &[0.0]), "{v}");
+}
+
 /// `modes --json` gives each mode's damping ratio and damped natural frequency, and names
 /// the outputs and supports (as `list --json` does). Fairley and Griffin's model is
 /// published as 5 Hz with a damping ratio of 0.475: damped, 5 sqrt(1 - 0.475^2) Hz. A model
