@@ -42,8 +42,7 @@ fn chain_text(n: usize) -> String {
     )
 }
 
-/// Runs `f` once and prints its wall time: for runs too long for criterion's repetitions
-/// until the fast generated code lands.
+/// Runs `f` once and prints its wall time: for runs too long for criterion's repetitions.
 fn timed(what: &str, f: impl FnOnce() -> humanvib::simulate::Stats) {
     let start = std::time::Instant::now();
     let stats = f();
@@ -105,8 +104,8 @@ fn thesis(c: &mut Criterion) {
         atol: 1e-10,
         ..SimulateOptions::new(10.0)
     };
-    // Criterion's repetitions of this run take minutes until the fast generated code
-    // lands; `THESIS_CRITERION=1` runs them.
+    // Criterion's repetitions of this run (about 0.3 s each) are left out by default;
+    // `THESIS_CRITERION=1` runs them.
     timed("thesis-11dof 10 s seat sine at rtol 1e-8", || {
         simulate(&Thesis11Dof, &input, &options).unwrap().stats
     });
