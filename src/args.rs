@@ -114,6 +114,11 @@ Print exactly one JSON object instead of the table. Keys:
   outputs      output name -> its values y(q, u) at each time (nonlinear, SI)
   coordinates  coordinate name -> its values at each time (absolute, SI)
   energy_j     the mechanical energy T + V at each time, J
+  work_in_j    the work W the moving supports have done on the model
+               since the start (the integral of their power), J
+  dissipated_j the energy the dampers have dissipated since the start
+               (the integral of 2 D), J; energy_j - work_in_j +
+               dissipated_j stays at its start value
 Extra keys: coordinate_units (name -> \"m\" or \"rad\"), rates (name -> the
 coordinate's rate at each time), input (array), axis, signal (kind \"still\",
 \"sine\" with frequency_hz, amplitude_m_s2, phase_deg, \"record\" with path, samples, or
@@ -837,7 +842,8 @@ pub struct SimulateArgs {
     #[arg(long, long_help = SIMULATE_JSON_HELP, conflicts_with = "csv")]
     pub json: bool,
     /// Print CSV with the header `time_s`, then `coordinate.NAME` and `rate.NAME` for each
-    /// coordinate, `output.NAME` for each output, and `energy_j`
+    /// coordinate, `output.NAME` for each output, and `energy_j`, `work_in_j`,
+    /// `dissipated_j`
     #[arg(long)]
     pub csv: bool,
 }

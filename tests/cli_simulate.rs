@@ -73,15 +73,75 @@ fn simulate_csv_has_one_labelled_column_per_series() {
     assert_eq!(
         lines[0],
         "time_s,coordinate.x,coordinate.th1,coordinate.th2,rate.x,rate.th1,rate.th2,\
-         output.tip_x,output.tip_z,energy_j"
+         output.tip_x,output.tip_z,energy_j,work_in_j,dissipated_j"
     );
     assert_eq!(lines.len(), 1 + 5);
     for line in &lines[1..] {
         let row: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
-        assert_eq!(row.len(), 10);
+        assert_eq!(row.len(), 12);
+        // The wall is still and nothing is damped: no work, nothing dissipated.
+        assert_eq!((row[10], row[11]), (0.0, 0.0), "{line}");
         assert!(row.iter().all(|x| x.is_finite()));
     }
     assert!(lines[1].starts_with("0.0,0.0,0.5,"), "{}", lines[1]);
+}
+
+/// A damped model on a moving seat: `work_in_j` and `dissipated_j` beside `energy_j` in the
+/// JSON, the CSV and the text, and `energy_j - work_in_j + dissipated_j` constant (to 3e-10
+/// of the joules moved, measured 1.1e-10; Fairley and Griffin's one mode, 2 m/s^2 at 5 Hz for
+/// 1 s).
+#[test]
+fn simulate_reports_the_supports_work_and_the_dissipated_energy_in_every_form() {
+    let args = [
+        "simulate",
+        "fairley-griffin-1989",
+        "--input",
+        "seat",
+        "--axis",
+        "z",
+        "--sine",
+        "2,5",
+        "--duration",
+        "1",
+        "--output-step",
+        "0.05",
+    ];
+    let v = json(&[&args[..], &["--json"]].concat());
+    let (e, w, d) = (
+        numbers(&v["energy_j"]),
+        numbers(&v["work_in_j"]),
+        numbers(&v["dissipated_j"]),
+    );
+    assert_eq!((w.len(), d.len()), (e.len(), e.len()));
+    assert_eq!((w[0], d[0]), (0.0, 0.0));
+    let scale = w.iter().chain(&d).fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(scale > 0.1 && d[d.len() - 1] > 0.1, "{w:?} {d:?}");
+    for k in 0..e.len() {
+        let drift = (e[k] - w[k] + d[k]) - e[0];
+        assert!(drift.abs() < 3e-10 * scale, "{k}: {drift} of {scale}");
+    }
+    let csv = ok(&[&args[..], &["--csv"]].concat());
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(
+        header[header.len() - 3..],
+        ["energy_j", "work_in_j", "dissipated_j"]
+    );
+    let last: Vec<f64> = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(last[last.len() - 2..], [w[w.len() - 1], d[d.len() - 1]]);
+    let text = ok(&args);
+    let table_header = text.lines().find(|l| l.contains("time_s")).unwrap();
+    let columns: Vec<&str> = table_header.split_whitespace().collect();
+    assert_eq!(
+        columns[columns.len() - 3..],
+        ["energy_j", "work_in_j", "dissipated_j"],
+        "{text}"
+    );
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! The nonlinear simulation of `thesis-11dof` at a small seat sine against its linear
 //! steady state, solved here from the compile-time matrices: at small amplitude the two
-//! must agree, and what separates them is the nonlinearity (of order the amplitude).
+//! must agree, and what separates them is the nonlinearity (of order the amplitude). And the
+//! energy balance of its damped variant under a seat sine.
 
 use std::f64::consts::TAU;
 
@@ -8,7 +9,7 @@ use humanvib::Model;
 use humanvib::response::{Axis, Excitation, Sine};
 use humanvib::simulate::{Initial, SimulateOptions, SupportInput, SupportMotion, simulate};
 use humanvib_core::equilibrium::{SettleOptions, settle};
-use humanvib_models::thesis::{Thesis11Dof, Thesis11DofParams};
+use humanvib_models::thesis::{SeatedPendulumBackrestDamped, Thesis11Dof, Thesis11DofParams};
 use nalgebra::{DMatrix, DVector};
 
 /// The written potential's static equilibrium, found by Newton's method from the operating
@@ -138,4 +139,38 @@ fn thesis_11dof_sinks_by_up_to_0_85_mm_below_its_declared_configuration() {
         "{sinks:?}"
     );
     assert_eq!(format!("{:.2} mm", 1e3 * legs), "0.85 mm");
+}
+
+/// `seated-pendulum-backrest-damped` (thesis-11dof with a damper beside every spring) on a
+/// seat moving at 2 m/s^2, 5 Hz for 2 s: the seat's work and the dampers' dissipation are
+/// joules, and `T + V - W + E_d` stays at its start value to 1.2e-11 of them (measured 5.5e-12
+/// at the default rtol 1e-10).
+#[test]
+fn the_damped_11dof_model_under_a_seat_sine_keeps_its_energy_balance() {
+    let input = SupportInput {
+        excitation: Excitation::new(["seat"], Axis::Z),
+        motion: SupportMotion::Sine(Sine::new(5.0, 2.0)),
+    };
+    let run = simulate(
+        &SeatedPendulumBackrestDamped,
+        &input,
+        &SimulateOptions::new(2.0),
+    )
+    .unwrap();
+    let last = run.time.len() - 1;
+    let work = run.work_in.iter().map(|w| w.abs()).fold(0.0, f64::max);
+    assert!(
+        work > 1.0 && run.dissipated[last] > 1.0,
+        "{work} {}",
+        run.dissipated[last]
+    );
+    let balance: Vec<f64> = (0..=last)
+        .map(|k| run.energy[k] - run.work_in[k] + run.dissipated[k])
+        .collect();
+    let drift = balance
+        .iter()
+        .map(|b| (b - balance[0]).abs())
+        .fold(0.0, f64::max);
+    let scale = work.max(run.dissipated[last]);
+    assert!(drift < 1.2e-11 * scale, "{drift} of {scale}");
 }

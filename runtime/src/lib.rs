@@ -42,6 +42,7 @@ pub mod modal;
 #[cfg(feature = "model-files")]
 pub mod model_file;
 pub mod motion;
+pub mod power;
 pub mod response;
 #[cfg(feature = "model-files")]
 pub mod sensitivity;
@@ -66,6 +67,7 @@ pub mod __private {
     pub use crate::motion::{
         energy_checked, motion_arrays, motion_checked, motion_checked_into, outputs_checked,
     };
+    pub use crate::power::power_checked;
     pub use crate::system::{
         check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
     };

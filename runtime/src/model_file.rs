@@ -223,6 +223,13 @@ impl Model for FileModel {
     fn energy(&self, state: &MotionState<'_>) -> Result<Energy, StateError> {
         crate::motion::energy_checked(&*self.energies, self.info, state)
     }
+    fn power(
+        &self,
+        state: &MotionState<'_>,
+        qdd: &[f64],
+    ) -> Result<crate::power::Power, StateError> {
+        crate::power::power_checked(&*self.energies, self.info, state, qdd)
+    }
 }
 
 /// Why a model file was refused: every mistake, with its position and source line.

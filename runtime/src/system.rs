@@ -3,6 +3,7 @@
 use crate::CoordinateKind;
 use crate::modal::{self, ModalError, Modes};
 use crate::motion::{Energy, Motion, MotionState, StateError};
+use crate::power::Power;
 use humanvib_core::checks::{self, Diagnostic, Names};
 use humanvib_core::equilibrium::{CLAIM_TOLERANCE, operating_point, unbalanced_forces};
 use humanvib_core::linalg::{Factor, inverse_cholesky_factor};
@@ -194,6 +195,34 @@ pub trait Model {
     /// assert!((e.kinetic - 0.35).abs() < 1e-12 && (e.potential - 1.75).abs() < 1e-12);
     /// ```
     fn energy(&self, state: &MotionState<'_>) -> Result<Energy, StateError>;
+
+    /// The power flows at `state` with the coordinates' accelerations `qdd` (those of the
+    /// equations of motion): the moving supports' power on the model and the dampers'
+    /// dissipation, W; see [`crate::power`].
+    ///
+    /// ```
+    /// use humanvib::{human_model, Model};
+    /// use humanvib::motion::MotionState;
+    ///
+    /// human_model! {
+    ///     /// A mass on a damper to the floor.
+    ///     pub model Dashpot {
+    ///         parameters { m = 2 kg; k = 800 N/m; c = 40 N*s/m; }
+    ///         coordinates { z }
+    ///         supports { floor }
+    ///         bodies { body: point(m) at (0 m, z); }
+    ///         springs { k: body.z - floor.z; }
+    ///         dampers { c: body.z - floor.z; }
+    ///     }
+    /// }
+    ///
+    /// // The floor still, the body at 0.5 m/s: the damper takes c z'^2 = 10 W.
+    /// let rest = [0.0, 0.0];
+    /// let state = MotionState { q: &[0.0], qd: &[0.5], u: &rest, ud: &rest, udd: &rest };
+    /// let p = Dashpot.power(&state, &[-10.0]).unwrap();
+    /// assert_eq!((p.supports, p.dissipated), (0.0, 10.0));
+    /// ```
+    fn power(&self, state: &MotionState<'_>, qdd: &[f64]) -> Result<Power, StateError>;
 }
 
 /// The linearized equations of motion

@@ -69,6 +69,8 @@ struct SimulateJson<'a> {
     outputs: Named<'a, Vec<f64>>,
     coordinates: Named<'a, Vec<f64>>,
     energy_j: &'a [f64],
+    work_in_j: &'a [f64],
+    dissipated_j: &'a [f64],
     coordinate_units: Named<'a, &'static str>,
     rates: Named<'a, Vec<f64>>,
     input: &'a [String],
@@ -149,6 +151,8 @@ pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Resul
             values: &run.coordinates,
         },
         energy_j: &run.energy,
+        work_in_j: &run.work_in,
+        dissipated_j: &run.dissipated,
         coordinate_units: Named {
             names: info.coordinates,
             values: &units,
@@ -181,7 +185,8 @@ pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Resul
     }
 }
 
-/// `time_s,coordinate.NAME...,rate.NAME...,output.NAME...,energy_j`, one line per time.
+/// `time_s,coordinate.NAME...,rate.NAME...,output.NAME...,energy_j,work_in_j,dissipated_j`,
+/// one line per time.
 fn write_simulation_csv(
     out: &mut dyn Write,
     model: &dyn Model,
@@ -192,12 +197,12 @@ fn write_simulation_csv(
     header.extend(info.coordinates.iter().map(|c| format!("coordinate.{c}")));
     header.extend(info.coordinates.iter().map(|c| format!("rate.{c}")));
     header.extend(info.outputs.iter().map(|o| format!("output.{o}")));
-    header.push("energy_j".to_string());
+    header.extend(["energy_j", "work_in_j", "dissipated_j"].map(String::from));
     let mut columns: Vec<&[f64]> = vec![&run.time];
     columns.extend(run.coordinates.iter().map(Vec::as_slice));
     columns.extend(run.rates.iter().map(Vec::as_slice));
     columns.extend(run.outputs.iter().map(Vec::as_slice));
-    columns.push(&run.energy);
+    columns.extend([&run.energy, &run.work_in, &run.dissipated].map(Vec::as_slice));
     write_csv(out, &header.join(","), &columns)
 }
 
@@ -218,7 +223,7 @@ fn describe(signal: &SignalJson) -> String {
     }
 }
 
-/// The settings and the cost, then the coordinates and the energy as a table.
+/// The settings and the cost, then the coordinates and the energy balance as a table.
 fn write_text(
     out: &mut dyn Write,
     options: &Options,
@@ -258,14 +263,18 @@ fn write_text(
     for (c, unit) in info.coordinates.iter().zip(json.coordinate_units.values) {
         header.push_str(&format!("  {:>16}", format!("{c} ({unit})")));
     }
-    header.push_str(&format!("  {:>16}", "energy_j"));
+    for key in ["energy_j", "work_in_j", "dissipated_j"] {
+        header.push_str(&format!("  {key:>16}"));
+    }
     writeln!(out, "{}", options.bold(&header))?;
     for k in 0..run.time.len() {
         let mut line = format!("{:>12.6}", run.time[k]);
         for series in &run.coordinates {
             line.push_str(&format!("  {:>16.9e}", series[k]));
         }
-        line.push_str(&format!("  {:>16.9e}", run.energy[k]));
+        for series in [&run.energy, &run.work_in, &run.dissipated] {
+            line.push_str(&format!("  {:>16.9e}", series[k]));
+        }
         writeln!(out, "{line}")?;
     }
     Ok(())

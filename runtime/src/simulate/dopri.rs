@@ -82,9 +82,10 @@ fn initial_step(
     scratch: (&mut [f64], &mut [f64]),
 ) -> f64 {
     let (y1, f1) = scratch;
-    let zero = vec![0.0; y0.len()];
-    let d0 = error_norm(y0, y0, &zero, tol).0;
-    let d1 = error_norm(f0, y0, &zero, tol).0;
+    let c = sys.controlled(y0.len());
+    let zero = vec![0.0; c];
+    let d0 = error_norm(&y0[..c], &y0[..c], &zero, tol).0;
+    let d1 = error_norm(&f0[..c], &y0[..c], &zero, tol).0;
     let h0 = if d0 < 1e-5 || d1 < 1e-5 {
         1e-6
     } else {
@@ -100,7 +101,7 @@ fn initial_step(
     for i in 0..y0.len() {
         y1[i] = (f1[i] - f0[i]) / h0;
     }
-    let d2 = error_norm(y1, y0, &zero, tol).0;
+    let d2 = error_norm(&y1[..c], &y0[..c], &zero, tol).0;
     let big = d1.max(d2);
     let h1 = if big <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
@@ -203,6 +204,7 @@ pub(super) fn integrate(
     out: &mut dyn FnMut(f64, &[f64]),
 ) -> Result<Stats, Stop> {
     let n = y0.len();
+    let c = sys.controlled(n);
     let (t0, t_end) = (times[0], times[times.len() - 1]);
     let mut w = Work::new(n);
     let mut stats = Stats::default();
@@ -225,7 +227,7 @@ pub(super) fn integrate(
     while next < times.len() {
         let last = next_step(&stats, tol, t, &mut h, t_end)?;
         if h < min_step(t) {
-            let (_, at) = error_norm(&w.err, &w.y, &w.y_new, tol);
+            let (_, at) = error_norm(&w.err[..c], &w.y[..c], &w.y_new[..c], tol);
             return Err(Stop::StepTooSmall {
                 time: t,
                 step: h,
@@ -235,7 +237,7 @@ pub(super) fn integrate(
         let trial = w.stages(sys, t, h);
         stats.evaluations += 6;
         let err = match trial {
-            Ok(()) => error_norm(&w.err, &w.y, &w.y_new, tol).0,
+            Ok(()) => error_norm(&w.err[..c], &w.y[..c], &w.y_new[..c], tol).0,
             Err(failure) => {
                 // A trial state that fails is a rejected step, shortened hard.
                 stats.rejected += 1;

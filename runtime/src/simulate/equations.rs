@@ -1,5 +1,7 @@
-//! A model's equations of motion as a first-order system: `y = (q, q')`,
-//! `y' = (q', M(q)^-1 f)`, the supports moving as prescribed.
+//! A model's equations of motion as a first-order system: `y = (q, q', W, E_d)`,
+//! `y' = (q', M(q)^-1 f, P_supports, 2 D)`, the supports moving as prescribed: the
+//! supports' work and the dissipated energy are quadratures along the motion
+//! ([`crate::power`]).
 
 use super::support::Prepared;
 use super::system::{Failure, FirstOrder};
@@ -14,6 +16,9 @@ pub(super) struct Equations<'a> {
     pub model: &'a dyn Model,
     pub motion: &'a Prepared<'a>,
     pub e: Vec<f64>,
+    /// Whether the power flows are computed (a support moves or the model has dampers);
+    /// otherwise both are 0.
+    pub powers: bool,
     /// Support displacements, rates and accelerations at the time evaluated.
     pub u: [Vec<f64>; 3],
     mass: DMatrix<f64>,
@@ -21,12 +26,18 @@ pub(super) struct Equations<'a> {
 }
 
 impl<'a> Equations<'a> {
-    pub(super) fn new(model: &'a dyn Model, motion: &'a Prepared<'a>, e: Vec<f64>) -> Self {
+    pub(super) fn new(
+        model: &'a dyn Model,
+        motion: &'a Prepared<'a>,
+        e: Vec<f64>,
+        powers: bool,
+    ) -> Self {
         let (n, s) = (model.info().dof(), e.len());
         Equations {
             model,
             motion,
             e,
+            powers,
             u: std::array::from_fn(|_| vec![0.0; s]),
             mass: DMatrix::zeros(n, n),
             force: DVector::zeros(n),
@@ -48,36 +59,54 @@ impl<'a> Equations<'a> {
 
 impl FirstOrder for Equations<'_> {
     fn eval(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Failure> {
-        let n = y.len() / 2;
+        let n = self.force.len();
         self.supports_at(t);
         let state = MotionState {
             q: &y[..n],
-            qd: &y[n..],
+            qd: &y[n..2 * n],
             u: &self.u[0],
             ud: &self.u[1],
             udd: &self.u[2],
         };
-        match self
-            .model
+        self.model
             .motion_into(&state, &mut self.mass, &mut self.force)
-        {
-            Ok(()) => {}
-            Err(StateError::NotFinite { part, index, .. }) => {
-                return Err(match part {
-                    "q" => Failure::NotFinite(index),
-                    "qd" => Failure::NotFinite(n + index),
-                    _ => Failure::Support(index),
-                });
-            }
-            // The sizes are the model's own; only a non-finite support value is left.
-            Err(StateError::Length { .. }) => return Err(Failure::NotFinite(0)),
+            .map_err(|e| failure(e, n))?;
+        dy[..n].copy_from_slice(&y[n..2 * n]);
+        dy[n..2 * n].copy_from_slice(self.force.as_slice());
+        cholesky_solve_in_place(&mut self.mass, &mut dy[n..2 * n]).map_err(Failure::Singular)?;
+        if let Some(i) = super::system::first_non_finite(&dy[..2 * n]) {
+            return Err(Failure::NotFinite(i));
         }
-        dy[..n].copy_from_slice(&y[n..]);
-        dy[n..].copy_from_slice(self.force.as_slice());
-        cholesky_solve_in_place(&mut self.mass, &mut dy[n..]).map_err(Failure::Singular)?;
-        match super::system::first_non_finite(dy) {
-            Some(i) => Err(Failure::NotFinite(i)),
+        let (motion, power) = dy.split_at_mut(2 * n);
+        if self.powers {
+            let p = self
+                .model
+                .power(&state, &motion[n..])
+                .map_err(|e| failure(e, n))?;
+            power.copy_from_slice(&[p.supports, p.dissipated]);
+        } else {
+            power.fill(0.0);
+        }
+        match super::system::first_non_finite(power) {
+            Some(i) => Err(Failure::NotFinite(2 * n + i)),
             None => Ok(()),
         }
+    }
+
+    fn controlled(&self, _: usize) -> usize {
+        2 * self.force.len()
+    }
+}
+
+/// The failure of an evaluation at a state the model refused.
+fn failure(error: StateError, n: usize) -> Failure {
+    match error {
+        StateError::NotFinite { part, index, .. } => match part {
+            "q" => Failure::NotFinite(index),
+            "qd" | "qdd" => Failure::NotFinite(n + index),
+            _ => Failure::Support(index),
+        },
+        // The sizes are the model's own; only a non-finite support value is left.
+        StateError::Length { .. } => Failure::NotFinite(0),
     }
 }

@@ -122,8 +122,11 @@ pub fn simulate(
         vec![0.0; s]
     };
     let prepared = Prepared::new(&input.motion);
-    let mut eq = Equations::new(model, &prepared, e);
-    let y0 = initial_state(model, input, &mut eq, options)?;
+    let powers = moving || !model.describe().dampers.is_empty();
+    let mut eq = Equations::new(model, &prepared, e, powers);
+    let mut y0 = initial_state(model, input, &mut eq, options)?;
+    // The supports' work and the dissipated energy, from 0.
+    y0.extend([0.0, 0.0]);
     let mut states: Vec<Vec<f64>> = Vec::with_capacity(times.len());
     let mut record = |_: f64, y: &[f64]| states.push(y.to_vec());
     let stats = match options.method {
@@ -144,6 +147,8 @@ pub fn simulate(
         support_displacement: Vec::with_capacity(times.len()),
         support_acceleration: Vec::with_capacity(times.len()),
         energy: Vec::with_capacity(times.len()),
+        work_in: Vec::with_capacity(times.len()),
+        dissipated: Vec::with_capacity(times.len()),
         stats,
     };
     for (&t, y) in times.iter().zip(&states).skip(skip) {
@@ -159,12 +164,12 @@ fn record_state(
     t: f64,
     y: &[f64],
 ) -> Result<(), SimulateError> {
-    let n = y.len() / 2;
+    let n = run.coordinates.len();
     eq.supports_at(t);
     let k = eq.motion.at(t);
     let state = MotionState {
         q: &y[..n],
-        qd: &y[n..],
+        qd: &y[n..2 * n],
         u: &eq.u[0],
         ud: &eq.u[1],
         udd: &eq.u[2],
@@ -203,6 +208,8 @@ fn record_state(
     run.support_displacement.push(k.d);
     run.support_acceleration.push(k.a);
     run.energy.push(energy);
+    run.work_in.push(y[2 * n]);
+    run.dissipated.push(y[2 * n + 1]);
     Ok(())
 }
 
@@ -376,6 +383,10 @@ fn initial_state(
 /// The error of a run that stopped, naming the coordinate (`name'` for a rate).
 fn stopped(info: &crate::ModelInfo, method: Method, n: usize, stop: Stop) -> SimulateError {
     let component = |i: usize| {
+        if i >= 2 * n {
+            let what = ["the supports' work", "the dissipated energy"];
+            return what[(i - 2 * n).min(1)].to_string();
+        }
         let name = info.coordinates.get(i % n.max(1)).copied().unwrap_or("?");
         if i >= n {
             format!("{name}'")

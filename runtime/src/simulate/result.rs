@@ -1,4 +1,4 @@
-//! A computed simulation: the states, outputs and energy at the reported times.
+//! A computed simulation: the states, outputs and energy balance at the reported times.
 
 use super::system::Stats;
 
@@ -28,6 +28,13 @@ pub struct Simulation {
     pub support_acceleration: Vec<f64>,
     /// The mechanical energy `T + V` at each time, J (see [`crate::motion::Energy`]).
     pub energy: Vec<f64>,
+    /// The work `W` the moving supports have done on the model since the start, at each
+    /// time, J: the integral of their power `sum_j F_j u'_j` ([`crate::power`]), 0 when
+    /// no support moves.
+    pub work_in: Vec<f64>,
+    /// The energy the dampers have dissipated since the start, at each time, J: the
+    /// integral of `2 D`. `energy - work_in + dissipated` stays at its start value.
+    pub dissipated: Vec<f64>,
     /// Steps and evaluations.
     pub stats: Stats,
 }

@@ -5,6 +5,13 @@
 pub(super) trait FirstOrder {
     /// `dy = g(t, y)`.
     fn eval(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Failure>;
+
+    /// How many leading components of a state of `len` the step control weighs; the others
+    /// are quadratures (integrals along the solution, which `g` does not depend on),
+    /// integrated with the same stages and steps.
+    fn controlled(&self, len: usize) -> usize {
+        len
+    }
 }
 
 /// Why `g` could not be evaluated at a state: an integrator shortens the step and retries,

@@ -38,7 +38,8 @@ impl Solver {
     ) -> Result<(), Failure> {
         let n = y.len();
         self.trial.copy_from_slice(y);
-        for j in 0..n {
+        // g does not depend on the quadratures: their columns stay 0.
+        for j in 0..sys.controlled(n) {
             let delta = f64::EPSILON.sqrt() * y[j].abs().max(1e-5);
             self.trial[j] = y[j] + delta;
             sys.eval(t, &self.trial, &mut self.g)?;
@@ -65,6 +66,7 @@ impl Solver {
         stats: &mut Stats,
     ) -> Result<(), StepFailure> {
         let n = y0.len();
+        let c = sys.controlled(n);
         let iteration = DMatrix::identity(n, n) - &self.jac * (0.5 * h);
         let lu = iteration.lu();
         for i in 0..n {
@@ -78,13 +80,15 @@ impl Solver {
             let mut norm = 0.0;
             for i in 0..n {
                 y1[i] += delta[i];
-                let scale = tol.atol + tol.rtol * y1[i].abs();
-                norm += (delta[i] / scale).powi(2);
+                if i < c {
+                    let scale = tol.atol + tol.rtol * y1[i].abs();
+                    norm += (delta[i] / scale).powi(2);
+                }
             }
             if let Some(i) = first_non_finite(y1) {
                 return Err(StepFailure::Eval(Failure::NotFinite(i)));
             }
-            if (norm / n as f64).sqrt() < 1e-3 {
+            if (norm / c as f64).sqrt() < 1e-3 {
                 sys.eval(t + h, y1, g1).map_err(StepFailure::Eval)?;
                 stats.evaluations += 1;
                 if iter > 3 {
@@ -162,7 +166,10 @@ pub(super) fn integrate(
                 )
             });
         let (err, worst) = match trial {
-            Ok(()) => doubling_error(&ya, &yb, &y, tol),
+            Ok(()) => {
+                let c = sys.controlled(n);
+                doubling_error(&ya[..c], &yb[..c], &y[..c], tol)
+            }
             Err(e) => {
                 stats.rejected += 1;
                 h *= 0.25;

@@ -65,6 +65,13 @@ pub(super) fn items(names: &Names, home: &Ident) -> TokenStream {
             ) -> ::core::result::Result<::humanvib::motion::Energy, ::humanvib::motion::StateError> {
                 <#params_ty as ::core::default::Default>::default().energy(state)
             }
+            fn power(
+                &self,
+                state: &::humanvib::motion::MotionState<'_>,
+                qdd: &[f64],
+            ) -> ::core::result::Result<::humanvib::power::Power, ::humanvib::motion::StateError> {
+                <#params_ty as ::core::default::Default>::default().power(state, qdd)
+            }
         }
     }
 }

@@ -87,6 +87,16 @@ pub(super) fn items(c: &Compiled, names: &Names) -> TokenStream {
                 #p::energy_checked(self, &#ty::INFO, state)
             }
 
+            /// The power flows at `state` with the coordinates' accelerations `qdd`, with
+            /// these parameter values; see [`::humanvib::power::Power`].
+            pub fn power(
+                &self,
+                state: &::humanvib::motion::MotionState<'_>,
+                qdd: &[f64],
+            ) -> ::core::result::Result<::humanvib::power::Power, ::humanvib::motion::StateError> {
+                #p::power_checked(self, &#ty::INFO, state, qdd)
+            }
+
             /// The parameters as (name, value in SI), in the model's declaration order.
             pub fn values(&self) -> ::std::vec::Vec<(&'static str, f64)> {
                 ::std::vec![#(#param_values),*]
