@@ -30,7 +30,10 @@
 //! At the optimum, with `J` the Jacobian in the parameters themselves: the covariance
 //! `s² (JᵀJ)⁻¹`, with `s²` the residuals' mean square `|r|² / (m - n)` (or 1 when every
 //! point has a standard deviation, whose residuals are then in standard deviations), the
-//! standard errors, the 95 % intervals `p ± t(0.975, m - n) · se` and the correlations.
+//! standard errors, the 95 % intervals and the correlations. An interval is
+//! `x ± t(0.975, m - n) · se_x` in the variable `x` the parameter is fitted in (`ln p` for a
+//! positive one, the logistic's for a bounded one), `se_x = se / (dp/dx)`, mapped back: a
+//! positive parameter's is positive and asymmetric, a bounded one's inside its bounds.
 //! Parameters the data cannot determine (no effect on the residuals, or groups that act
 //! only together, such as two that enter as a product) are an error naming them, at the
 //! start and at the optimum, never numbers.
@@ -160,7 +163,8 @@ pub struct FitResult {
     pub values: Vec<f64>,
     /// Their standard errors.
     pub standard_errors: Vec<f64>,
-    /// Their 95 % intervals (low, high).
+    /// Their 95 % intervals (low, high), symmetric in the variable each is fitted in and
+    /// mapped back (see the [module](self)).
     pub intervals: Vec<(f64, f64)>,
     /// Their correlation matrix.
     pub correlation: DMatrix<f64>,
@@ -651,6 +655,7 @@ pub fn fit_from<S: AsRef<str>>(
     })
     .expect("the start evaluated");
     let mut values = problem.params(&direct.x);
+    let mut x_end = direct.x.clone();
     let (mut r, mut j) = problem.owned(&values)?;
     let (mut iterations, mut stop, mut bands, mut direct_rms) =
         (direct.iterations, direct.stop, 1, None);
@@ -668,6 +673,7 @@ pub fn fit_from<S: AsRef<str>>(
             // Kept only when it found another minimum, not the same one more closely.
             if rc.norm() < (1.0 - SAME_MINIMUM) * r.norm() {
                 (values, r, j, stop, bands) = (v, rc, jc, out.stop, cuts.len() + 1);
+                x_end = out.x;
             }
         }
     }
@@ -680,6 +686,7 @@ pub fn fit_from<S: AsRef<str>>(
         &free_idx,
         start,
         values,
+        (&maps, &x_end),
         &r,
         &j,
         data,
@@ -761,6 +768,7 @@ fn report(
     free: &[usize],
     start: &[f64],
     values: Vec<f64>,
+    (maps, x): (&[Map], &DVector<f64>),
     r: &DVector<f64>,
     j: &DMatrix<f64>,
     data: &[DataSet],
@@ -784,10 +792,10 @@ fn report(
     let se: Vec<f64> = (0..n).map(|i| cov[(i, i)].max(0.0).sqrt()).collect();
     let t = t975(dof);
     let fitted: Vec<f64> = free.iter().map(|&k| values[k]).collect();
-    let intervals = fitted
-        .iter()
-        .zip(&se)
-        .map(|(&p, &s)| (p - t * s, p + t * s))
+    // In the optimizer's variable x (ln p, or the logistic's), where the residuals are
+    // closer to linear, and mapped back: `se_x = se_p / (dp/dx)`.
+    let intervals = (0..n)
+        .map(|i| statistics::interval(maps[i], x[i], se[i], t))
         .collect();
     let correlation = DMatrix::from_fn(n, n, |a, b| cov[(a, b)] / (se[a] * se[b]).max(1e-300));
     let mut sets = Vec::with_capacity(data.len());

@@ -1,7 +1,22 @@
 //! What the Jacobian at the optimum says about the fitted values: covariance, standard
 //! errors, 95 % intervals, correlations, and which parameters the data cannot tell apart.
 
+use super::transform::Map;
 use nalgebra::{DMatrix, DVector};
+
+/// The interval `x ± t se_x` of a parameter fitted in the variable `x` (`p = map(x)`,
+/// `se_x = se_p / (dp/dx)`, the delta method), mapped back to `p`: for a positive
+/// parameter `[p e^{-t se_p / p}, p e^{t se_p / p}]`, positive and asymmetric; for a
+/// bounded one inside its bounds; for a free one `p ± t se_p`.
+pub(crate) fn interval(map: Map, x: f64, se_p: f64, t: f64) -> (f64, f64) {
+    let slope = map.slope(x);
+    let half = if slope > 0.0 {
+        t * se_p / slope
+    } else {
+        f64::INFINITY
+    };
+    (map.value(x - half), map.value(x + half))
+}
 
 /// The 97.5 % quantile of Student's t with `nu` degrees of freedom, by the Cornish-Fisher
 /// expansion around the normal quantile (Abramowitz and Stegun 26.7.5; better than 1e-4
@@ -119,6 +134,27 @@ pub(crate) fn covariance(j: &DMatrix<f64>, s2: f64) -> Option<DMatrix<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A positive parameter's interval is `p e^{±t se/p}` (so `sqrt(lo hi) = p`), a bounded
+    /// one's the logistic's `x ± t se_x` mapped back, and a free one's `p ± t se`.
+    #[test]
+    fn intervals_are_symmetric_in_the_fitted_variable() {
+        let (p, se, t) = (200.0f64, 300.0, 2.0);
+        let (lo, hi) = interval(Map::Above(0.0), p.ln(), se, t);
+        assert!((lo - p * (-t * se / p).exp()).abs() < 1e-12 * p, "{lo}");
+        assert!((hi - p * (t * se / p).exp()).abs() < 1e-12 * hi, "{hi}");
+        assert!(lo > 0.0 && ((lo * hi).sqrt() - p).abs() < 1e-12 * p);
+        // Bounded to 100..400: s = 1/3, x = ln(s / (1 - s)), dp/dx = 300 s (1 - s).
+        let (a, b) = (100.0, 400.0);
+        let s = (p - a) / (b - a);
+        let x = (s / (1.0 - s)).ln();
+        let half = t * se / ((b - a) * s * (1.0 - s));
+        let logistic = |x: f64| a + (b - a) / (1.0 + (-x).exp());
+        let (lo, hi) = interval(Map::Logistic { lo: a, hi: b }, x, se, t);
+        assert!((lo - logistic(x - half)).abs() < 1e-9 && (hi - logistic(x + half)).abs() < 1e-9);
+        assert!(lo > a && hi < b && lo < p && p < hi, "{lo} {hi}");
+        assert_eq!(interval(Map::Free, -3.0, 0.5, 2.0), (-4.0, -2.0));
+    }
 
     /// The upper triangle mirrored: nalgebra's `JᵀJ` on an unsymmetric-looking J.
     #[test]

@@ -166,6 +166,8 @@ fn the_95_percent_intervals_hold_the_true_values_about_95_times_in_100() {
         .unwrap();
         for (i, &j) in FREE_IDX.iter().enumerate() {
             let (lo, hi) = r.intervals[i];
+            // Symmetric in ln p: p is the interval's geometric mean.
+            assert!(lo > 0.0 && ((lo * hi).sqrt() / r.fitted[i] - 1.0).abs() < 1e-12);
             if lo <= TRUE[j] && TRUE[j] <= hi {
                 inside[i] += 1;
             }
