@@ -374,6 +374,9 @@ pub struct FitArgs {
     /// Write an HTML page of measured against fitted responses into this directory
     #[arg(long, value_name = "DIR")]
     pub report: Option<PathBuf>,
+    /// Write `--out` and `--report` even when the fit did not converge (it still exits 3)
+    #[arg(long)]
+    pub keep_unconverged: bool,
 }
 
 /// Options of `humanvib report`.

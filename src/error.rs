@@ -97,6 +97,10 @@ pub enum CliError {
     /// A computation of the anthropometric chain or the report failed.
     #[error("{0}")]
     Failed(String),
+    /// A fit that did not converge: its result was printed, its files held back unless
+    /// asked for (exit 3).
+    #[error("{0}")]
+    NotConverged(String),
     /// Writing the output failed.
     #[error("cannot write the output: {0}")]
     Io(#[from] io::Error),
@@ -106,7 +110,8 @@ pub enum CliError {
 }
 
 impl CliError {
-    /// The process exit status: 2 for a bad name or a failed analysis, 1 for output errors.
+    /// The process exit status: 2 for a bad name or a failed analysis, 1 for output errors,
+    /// 3 for a fit that did not converge.
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::UnknownModel { .. }
@@ -124,6 +129,7 @@ impl CliError {
             | CliError::Invalid { .. }
             | CliError::Failed(_) => 2,
             CliError::Io(_) => 1,
+            CliError::NotConverged(_) => 3,
             CliError::Several(errors) => errors.iter().map(CliError::exit_code).max().unwrap_or(1),
         }
     }

@@ -42,6 +42,14 @@ struct SetJson {
     phase_rms_deg: Option<f64>,
 }
 
+/// One finding of the verdict in the JSON.
+#[derive(Debug, Serialize)]
+struct WarningJson {
+    kind: &'static str,
+    parameters: Vec<&'static str>,
+    message: String,
+}
+
 /// The JSON of `humanvib fit --json`. Keys are an interface: add, never rename.
 #[derive(Debug, Serialize)]
 struct FitJson {
@@ -60,6 +68,11 @@ struct FitJson {
     /// The r.m.s. of the weighted residuals the direct fit stopped at, when continuation
     /// was tried after it.
     direct_rms: Option<f64>,
+    /// Whether the reported fit converged (exit 3 when not).
+    converged: bool,
+    /// One entry per finding: the iteration limit, a parameter at a bound or run off, two
+    /// parameters correlated above 0.999, parameters not identifiable at the optimum.
+    warnings: Vec<WarningJson>,
 }
 
 /// Parses `p=LO:HI` (either side may be empty).
@@ -184,17 +197,19 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
     let start = starting_values(&model, &args.start)?;
     let result = fit_from(&model, &start, &args.free, &bounds, &data, &options)
         .map_err(|e| CliError::Failed(format!("{name}: {e}")))?;
+    // A fit that did not converge writes nothing unless asked to.
+    let write = result.converged || args.keep_unconverged;
     // Everything that can fail is done before anything is written.
     let fitted_text = match &args.out {
-        Some(_) => {
+        Some(_) if write => {
             let (path, source) = model_source(&args.name)?;
             Some(with_values(&path, &source, &model, &result.values)?)
         }
-        None => None,
+        _ => None,
     };
     let report = match &args.report {
-        Some(_) => Some(crate::html_report::fit_page::page(&model, &data, &result)?),
-        None => None,
+        Some(_) if write => Some(crate::html_report::fit_page::page(&model, &data, &result)?),
+        _ => None,
     };
     // Whole or not at all: the model file and the page are renamed into place together.
     let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
@@ -213,10 +228,28 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
     write_files(&refs)?;
     let json = to_json(name, &data, &result);
     if args.json {
-        write_json(out, &json)
+        write_json(out, &json)?;
     } else {
-        write_text(out, &json)
+        write_text(out, &json)?;
     }
+    if result.converged {
+        return Ok(());
+    }
+    let held = match (&args.out, &args.report) {
+        (None, None) => "",
+        _ if args.keep_unconverged => "; the files were written as --keep-unconverged asks",
+        _ => "; nothing was written (--keep-unconverged writes the files anyway)",
+    };
+    Err(CliError::NotConverged(format!(
+        "{name}: the fit did not converge ({}){held}",
+        result
+            .warnings
+            .iter()
+            .filter(|w| w.finding.unconverged())
+            .map(|w| w.message.as_str())
+            .collect::<Vec<_>>()
+            .join("; ")
+    )))
 }
 
 fn to_json(model: &'static str, data: &[DataSet], r: &FitResult) -> FitJson {
@@ -257,6 +290,16 @@ fn to_json(model: &'static str, data: &[DataSet], r: &FitResult) -> FitJson {
         stop: r.stop.describe(),
         bands: r.bands,
         direct_rms: r.direct_rms,
+        converged: r.converged,
+        warnings: r
+            .warnings
+            .iter()
+            .map(|w| WarningJson {
+                kind: w.finding.name(),
+                parameters: w.parameters.clone(),
+                message: w.message.clone(),
+            })
+            .collect(),
     }
 }
 
@@ -316,6 +359,12 @@ fn write_text(out: &mut dyn Write, j: &FitJson) -> Result<(), CliError> {
             "the direct fit stopped at r.m.s. {rms:.3e} of the weighted residuals; frequency \
              continuation {outcome}"
         )?;
+    }
+    for w in &j.warnings {
+        writeln!(out, "warning: {}", w.message)?;
+    }
+    if !j.converged {
+        writeln!(out, "the fit did not converge")?;
     }
     Ok(())
 }

@@ -7,6 +7,7 @@ use std::process::{Command, Output};
 use serde_json::Value;
 
 /// Runs `humanvib` with `args`.
+#[allow(dead_code)] // each test binary compiles this module; not all of them use each helper
 pub fn humanvib(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_humanvib"))
         .args(args)
@@ -25,6 +26,7 @@ pub fn humanvib_in<S: AsRef<OsStr>>(dir: &Path, args: impl IntoIterator<Item = S
 }
 
 /// Runs `humanvib` and returns its stdout, asserting that it succeeded.
+#[allow(dead_code)]
 pub fn ok(args: &[&str]) -> String {
     let o = humanvib(args);
     assert!(
@@ -37,6 +39,7 @@ pub fn ok(args: &[&str]) -> String {
 }
 
 /// Runs `humanvib` and parses its stdout as one JSON value.
+#[allow(dead_code)]
 pub fn json(args: &[&str]) -> Value {
     serde_json::from_str(&ok(args)).expect("stdout is exactly one JSON value")
 }

@@ -34,6 +34,9 @@
 //! `x ± t(0.975, m - n) · se_x` in the variable `x` the parameter is fitted in (`ln p` for a
 //! positive one, the logistic's for a bounded one), `se_x = se / (dp/dx)`, mapped back: a
 //! positive parameter's is positive and asymmetric, a bounded one's inside its bounds.
+//! A fit that stopped on its iteration limit, or whose parameter ran off (to a bound, to
+//! 1e-6 or 1e6 times its start), did not converge ([`FitResult::converged`]); that and two
+//! parameters correlated above 0.999 are [`FitResult::warnings`], naming the parameters.
 //! Parameters the data cannot determine (no effect on the residuals, or groups that act
 //! only together, such as two that enter as a product) are an error naming them, at the
 //! start and at the optimum, never numbers.
@@ -71,10 +74,12 @@ mod continuation;
 mod lm;
 mod statistics;
 mod transform;
+mod verdict;
 
 pub use lm::{Stop, Tolerances};
 pub use statistics::t975;
 pub use transform::Bounds;
+pub use verdict::{CORRELATED, Finding, RUN_OFF, Warning};
 
 use crate::ModelError;
 use crate::measured::{MeasuredSet, Quantity as Measured};
@@ -190,6 +195,12 @@ pub struct FitResult {
     /// The relative r.m.s. of the residuals the direct fit stopped at, when frequency
     /// continuation was tried after it.
     pub direct_rms: Option<f64>,
+    /// What the numbers do not say by themselves, one entry per finding (see
+    /// [`Warning`]).
+    pub warnings: Vec<Warning>,
+    /// Whether the reported fit converged: it did not stop on its iteration limit, and no
+    /// parameter ran off or ended at a bound ([`Finding::unconverged`]).
+    pub converged: bool,
 }
 
 /// Why a fit could not be done.
@@ -698,6 +709,17 @@ pub fn fit_from<S: AsRef<str>>(
     )?;
     result.bands = bands;
     result.direct_rms = direct_rms;
+    let judged: Vec<verdict::Judged> = (0..free_idx.len())
+        .map(|i| verdict::Judged {
+            name: result.names[i],
+            unit: result.units[i],
+            map: maps[i],
+            start: result.start[i],
+            fitted: result.fitted[i],
+        })
+        .collect();
+    result.warnings = verdict::warnings(result.stop, &judged, &result.correlation);
+    result.converged = !result.warnings.iter().any(|w| w.finding.unconverged());
     Ok(result)
 }
 
@@ -840,6 +862,8 @@ fn report(
         stop,
         bands: 1,
         direct_rms: None,
+        warnings: Vec::new(),
+        converged: true,
     })
 }
 
