@@ -688,7 +688,14 @@ pub fn fit_from<S: AsRef<str>>(
             }
         }
     }
-    identifiable(model, &free_idx, &j, &values)?;
+    // What became non-identifiable during the fit is reported with the result, not
+    // refused after the work.
+    let fitted_p: Vec<f64> = free_idx.iter().map(|&k| values[k]).collect();
+    let (unused, groups) = statistics::unidentified(&j, &fitted_p);
+    let mut lost: Vec<usize> = unused.clone();
+    lost.extend(groups.iter().flatten().filter(|&&i| !unused.contains(&i)));
+    lost.sort_unstable();
+    lost.dedup();
     // Besides the start's.
     let evaluations = problem.evaluations - 1 + stage_evaluations;
     let responses = problem.responses(&values)?;
@@ -697,7 +704,7 @@ pub fn fit_from<S: AsRef<str>>(
         &free_idx,
         start,
         values,
-        (&maps, &x_end),
+        (&maps, &x_end, &lost),
         &r,
         &j,
         data,
@@ -719,6 +726,14 @@ pub fn fit_from<S: AsRef<str>>(
         })
         .collect();
     result.warnings = verdict::warnings(result.stop, &judged, &result.correlation);
+    let name = |i: usize| result.names[i];
+    result.warnings.extend(verdict::unidentified(
+        &unused.into_iter().map(name).collect::<Vec<_>>(),
+        &groups
+            .into_iter()
+            .map(|g| g.into_iter().map(name).collect())
+            .collect::<Vec<_>>(),
+    ));
     result.converged = !result.warnings.iter().any(|w| w.finding.unconverged());
     Ok(result)
 }
@@ -790,7 +805,7 @@ fn report(
     free: &[usize],
     start: &[f64],
     values: Vec<f64>,
-    (maps, x): (&[Map], &DVector<f64>),
+    (maps, x, lost): (&[Map], &DVector<f64>, &[usize]),
     r: &DVector<f64>,
     j: &DMatrix<f64>,
     data: &[DataSet],
@@ -808,9 +823,24 @@ fn report(
     } else {
         r.norm_squared() / dof as f64
     };
-    let cov = statistics::covariance(j, s2).ok_or_else(|| {
-        FitError::Parameters("the fitted parameters' covariance is singular".into())
-    })?;
+    // The parameters still determined, with those that are not held at their values.
+    let kept: Vec<usize> = (0..n).filter(|i| !lost.contains(i)).collect();
+    let part = if kept.len() == n {
+        statistics::covariance(j, s2)
+    } else {
+        statistics::covariance(&j.select_columns(&kept), s2)
+    }
+    .ok_or_else(|| FitError::Parameters("the fitted parameters' covariance is singular".into()))?;
+    let mut cov = DMatrix::zeros(n, n);
+    for (a, &i) in kept.iter().enumerate() {
+        for (b, &k) in kept.iter().enumerate() {
+            cov[(i, k)] = part[(a, b)];
+        }
+    }
+    // Unbounded for what the data do not determine, and correlated with nothing.
+    for &i in lost {
+        cov[(i, i)] = f64::INFINITY;
+    }
     let se: Vec<f64> = (0..n).map(|i| cov[(i, i)].max(0.0).sqrt()).collect();
     let t = t975(dof);
     let fitted: Vec<f64> = free.iter().map(|&k| values[k]).collect();
@@ -819,7 +849,11 @@ fn report(
     let intervals = (0..n)
         .map(|i| statistics::interval(maps[i], x[i], se[i], t))
         .collect();
-    let correlation = DMatrix::from_fn(n, n, |a, b| cov[(a, b)] / (se[a] * se[b]).max(1e-300));
+    let correlation = DMatrix::from_fn(n, n, |a, b| match (a == b, lost.contains(&a) || lost.contains(&b)) {
+        (true, _) => 1.0,
+        (false, true) => 0.0,
+        (false, false) => cov[(a, b)] / (se[a] * se[b]).max(1e-300),
+    });
     let mut sets = Vec::with_capacity(data.len());
     for (set, values_at) in data.iter().zip(responses) {
         let modulus: Vec<f64> = values_at.iter().map(|v| v.norm()).collect();

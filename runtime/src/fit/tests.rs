@@ -302,3 +302,39 @@ fn bounds_hold_the_fit_inside_them() {
     assert!(r.fitted[0] > 20e3 && r.fitted[0] < 30e3, "{}", r.fitted[0]);
     assert!(r.fitted[0] > 29e3, "{}", r.fitted[0]);
 }
+
+/// Exact data of a subject without the viscera's damper (c2 = 0): fitted from 700 N*s/m,
+/// c2 runs to zero, where the data no longer depend on it. The result is reported, with
+/// c2 named as run off and not identifiable, its standard error unbounded, and the others'
+/// intervals as with c2 held at its value.
+#[test]
+fn a_parameter_that_runs_to_zero_is_reported_with_warnings_not_refused() {
+    let m = model();
+    let mut truth = TRUE;
+    truth[6] = 0.0;
+    let points = (0..200)
+        .map(|i| {
+            let f = 0.5 * (40.0f64).powf(i as f64 / 199.0);
+            let h = apparent_mass(&truth, f);
+            MeasuredPoint {
+                frequency_hz: f,
+                modulus: h.norm(),
+                phase_deg: Some(h.arg().to_degrees()),
+                sd: None,
+                weight: None,
+            }
+        })
+        .collect();
+    let r = fit(&m, &["k1", "c1", "c2"], &[], &[data(points)], &FitOptions::default()).unwrap();
+    assert!(r.fitted[2] < 700e-6, "{}", r.fitted[2]);
+    assert!((r.fitted[0] / 35e3 - 1.0).abs() < 1e-6 && (r.fitted[1] / 900.0 - 1.0).abs() < 1e-6);
+    assert!(!r.converged);
+    let kinds: Vec<(Finding, Vec<&str>)> =
+        r.warnings.iter().map(|w| (w.finding, w.parameters.clone())).collect();
+    assert!(kinds.contains(&(Finding::RanOff, vec!["c2"])), "{:?}", r.warnings);
+    assert!(kinds.contains(&(Finding::NotIdentifiable, vec!["c2"])), "{:?}", r.warnings);
+    assert_eq!(r.standard_errors[2], f64::INFINITY);
+    assert_eq!(r.intervals[2], (0.0, f64::INFINITY));
+    assert!(r.standard_errors[..2].iter().all(|s| s.is_finite() && *s > 0.0));
+    assert_eq!((r.correlation[(0, 2)], r.correlation[(2, 2)]), (0.0, 1.0));
+}

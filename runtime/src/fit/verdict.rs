@@ -105,6 +105,32 @@ pub(crate) fn warnings(stop: Stop, params: &[Judged], correlation: &DMatrix<f64>
     out
 }
 
+/// The warnings of parameters not identifiable at the optimum: `unused`, on which the data
+/// no longer depend, and `groups` that act only together there.
+pub(crate) fn unidentified(unused: &[&'static str], groups: &[Vec<&'static str>]) -> Vec<Warning> {
+    let names = |g: &[&str]| g.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ");
+    let tail = "unbounded standard error and interval; the others' are those with it held at \
+                its fitted value";
+    let mut out: Vec<Warning> = unused
+        .iter()
+        .map(|&n| Warning {
+            finding: Finding::NotIdentifiable,
+            parameters: vec![n],
+            message: format!("the data do not depend on `{n}` at the optimum: {tail}"),
+        })
+        .collect();
+    out.extend(groups.iter().map(|g| Warning {
+        finding: Finding::NotIdentifiable,
+        parameters: g.clone(),
+        message: format!(
+            "{} act only together at the optimum (the data determine a combination of them, \
+             not each): {tail}",
+            names(g)
+        ),
+    }));
+    out
+}
+
 /// A parameter at a bound or run off, in words.
 fn ran_off(p: &Judged) -> Option<Warning> {
     let (v, s, u) = (p.fitted, p.start, p.unit);
