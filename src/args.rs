@@ -388,7 +388,7 @@ pub struct ReportArgs {
     #[arg(value_name = "NAME")]
     pub names: Vec<String>,
     /// Measured data to overlay on the plots of its quantity, told by the unit of its modulus
-    /// column: `frequency_hz,modulus_UNIT[,phase_deg][,sd_UNIT|weight]`, UNIT `kg` (apparent
+    /// column: `frequency_hz,modulus_UNIT[,phase_deg][,sd_UNIT|weight][,sd_phase_deg]`, UNIT `kg` (apparent
     /// mass), `1` or `ratio` (transmissibility), `N*s/m` (impedance, drawn on the apparent
     /// mass as Z / (i w)); repeatable
     #[arg(long, value_name = "FILE.csv")]

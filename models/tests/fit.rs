@@ -36,6 +36,7 @@ fn own(system: &DampedSystem, output: &str) -> DataSet {
             phase_deg: Some(p),
             sd: None,
             weight: None,
+            sd_phase_deg: None,
         })
         .collect();
     DataSet {

@@ -48,6 +48,7 @@ fn point(f: f64, h: Complex<f64>) -> MeasuredPoint {
         phase_deg: Some(h.arg().to_degrees()),
         sd: None,
         weight: None,
+        sd_phase_deg: None,
     }
 }
 

@@ -12,9 +12,11 @@
 //!   reads back); the unit names the quantity: `kg` apparent mass, `1` or `ratio`
 //!   transmissibility, `N*s/m` or `N_s_per_m` mechanical impedance. Moduli are finite and
 //!   not negative.
-//! * Then, in any order and each at most once: `phase_deg` (degrees, any finite value), and
+//! * Then, in any order and each at most once: `phase_deg` (degrees, any finite value),
 //!   either `sd_UNIT` (the standard deviation of the modulus, in a unit of the same
-//!   quantity, positive) or `weight` (a relative weight, not negative, not all zero).
+//!   quantity, positive) or `weight` (a relative weight, not negative, not all zero), and
+//!   with `phase_deg`, `sd_phase_deg` (the standard deviation of the phase, degrees,
+//!   positive).
 //! * Blank lines and lines starting with `#` are skipped; the comments are kept.
 //!
 //! Every error names the file, the line and the column (`file:line:column: problem`).
@@ -97,6 +99,8 @@ pub struct MeasuredPoint {
     pub sd: Option<f64>,
     /// A relative weight, if given instead of a standard deviation.
     pub weight: Option<f64>,
+    /// The standard deviation of the phase, degrees, if given.
+    pub sd_phase_deg: Option<f64>,
 }
 
 /// A measured frequency response: one quantity at increasing frequencies.
@@ -123,7 +127,9 @@ impl MeasuredSet {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum Problem {
     /// No header line (the file is empty or only comments).
-    #[error("no header: expected `frequency_hz,modulus_UNIT[,phase_deg][,sd_UNIT|weight]`")]
+    #[error(
+        "no header: expected `frequency_hz,modulus_UNIT[,phase_deg][,sd_UNIT|weight][,sd_phase_deg]`"
+    )]
     Empty,
     /// A header but no data line.
     #[error("no data lines after the header")]
@@ -146,7 +152,10 @@ pub enum Problem {
         unit: String,
     },
     /// A column this format does not have.
-    #[error("unknown column `{0}`; after frequency and modulus: phase_deg, sd_UNIT or weight")]
+    #[error(
+        "unknown column `{0}`; after frequency and modulus: phase_deg, sd_UNIT or weight, \
+         sd_phase_deg"
+    )]
     UnknownColumn(String),
     /// A column given twice, or both a standard deviation and a weight.
     #[error("column `{0}` repeats a column already given (phase once; sd or weight, once)")]
@@ -214,6 +223,11 @@ pub enum Problem {
     /// Weights that are all zero.
     #[error("every weight is zero")]
     AllWeightsZero,
+    /// A phase's standard deviation without a phase.
+    #[error(
+        "`sd_phase_deg` is the standard deviation of the phase, but there is no `phase_deg` column"
+    )]
+    SdPhaseWithoutPhase,
 }
 
 fn found_text(found: &Option<String>) -> String {
@@ -280,6 +294,7 @@ enum Column {
     Phase,
     Sd,
     Weight,
+    SdPhase,
 }
 
 /// A line's fields with the column (character, from 1) each starts at, trimmed.
@@ -379,6 +394,8 @@ fn read_header(f: &[(usize, &str)]) -> Result<(Quantity, Vec<(Column, String)>),
             Column::Phase
         } else if name == "weight" {
             Column::Weight
+        } else if name == "sd_phase_deg" {
+            Column::SdPhase
         } else if let Some(unit) = name.strip_prefix("sd_") {
             let found = Quantity::from_unit(unit).ok_or_else(|| {
                 let p = Problem::UnknownUnit {
@@ -408,6 +425,11 @@ fn read_header(f: &[(usize, &str)]) -> Result<(Quantity, Vec<(Column, String)>),
         }
         columns.push((kind, name.to_string()));
     }
+    if let Some(&(c, _)) = f.iter().find(|x| x.1 == "sd_phase_deg")
+        && !columns.iter().any(|k| k.0 == Column::Phase)
+    {
+        return Err((c, Problem::SdPhaseWithoutPhase));
+    }
     Ok((quantity, columns))
 }
 
@@ -429,6 +451,7 @@ fn read_point(
         phase_deg: None,
         sd: None,
         weight: None,
+        sd_phase_deg: None,
     };
     for (&(c, text), (kind, name)) in f.iter().zip(columns) {
         let value = number(text, name).map_err(|p| (c, p))?;
@@ -467,6 +490,10 @@ fn read_point(
             Column::Weight => {
                 check(value < 0.0, negative)?;
                 point.weight = Some(value);
+            }
+            Column::SdPhase => {
+                check(value <= 0.0, not_positive)?;
+                point.sd_phase_deg = Some(value);
             }
         }
     }

@@ -40,6 +40,7 @@ fn a_generated_model_is_fitted_by_its_parameters_from_30_percent_off() {
                 phase_deg: Some(h.arg().to_degrees()),
                 sd: None,
                 weight: None,
+                sd_phase_deg: None,
             }
         })
         .collect();

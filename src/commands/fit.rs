@@ -42,6 +42,26 @@ struct SetJson {
     phase_rms_deg: Option<f64>,
 }
 
+/// One stage of the fit in the JSON: the direct fit, or the frequency continuation.
+#[derive(Debug, Serialize)]
+struct StageJson {
+    bands: usize,
+    iterations: usize,
+    evaluations: usize,
+    stop: &'static str,
+}
+
+impl From<&humanvib::fit::Stage> for StageJson {
+    fn from(s: &humanvib::fit::Stage) -> Self {
+        StageJson {
+            bands: s.bands,
+            iterations: s.iterations,
+            evaluations: s.evaluations,
+            stop: s.stop.describe(),
+        }
+    }
+}
+
 /// One finding of the verdict in the JSON.
 #[derive(Debug, Serialize)]
 struct WarningJson {
@@ -60,9 +80,16 @@ struct FitJson {
     residuals: usize,
     degrees_of_freedom: usize,
     residual_variance: f64,
+    /// In all, of both stages.
     iterations: usize,
+    /// In all, of both stages.
     evaluations: usize,
+    /// Why the reported fit stopped.
     stop: &'static str,
+    /// The direct fit over all the data.
+    direct: StageJson,
+    /// The frequency continuation, when it was tried.
+    continuation: Option<StageJson>,
     /// 1 for the direct fit, more when frequency continuation found a lower minimum.
     bands: usize,
     /// The r.m.s. of the weighted residuals the direct fit stopped at, when continuation
@@ -288,6 +315,8 @@ fn to_json(model: &'static str, data: &[DataSet], r: &FitResult) -> FitJson {
         iterations: r.iterations,
         evaluations: r.evaluations,
         stop: r.stop.describe(),
+        direct: (&r.direct).into(),
+        continuation: r.continuation.as_ref().map(Into::into),
         bands: r.bands,
         direct_rms: r.direct_rms,
         converged: r.converged,
@@ -343,16 +372,22 @@ fn write_text(out: &mut dyn Write, j: &FitJson) -> Result<(), CliError> {
             100.0 * d.relative_rms
         )?;
     }
+    let d = &j.direct;
     writeln!(
         out,
-        "{} iterations, {} evaluations; stopped: {}",
-        j.iterations, j.evaluations, j.stop
+        "direct fit: {} iterations, {} evaluations; stopped: {}",
+        d.iterations, d.evaluations, d.stop
     )?;
-    if let Some(rms) = j.direct_rms {
+    if let (Some(c), Some(rms)) = (&j.continuation, j.direct_rms) {
+        writeln!(
+            out,
+            "frequency continuation over {} bands: {} iterations, {} evaluations; stopped: {}",
+            c.bands, c.iterations, c.evaluations, c.stop
+        )?;
         let outcome = if j.bands > 1 {
-            format!("found a lower minimum over {} growing bands", j.bands)
+            "found a lower minimum, reported here"
         } else {
-            "found no lower minimum".to_string()
+            "found no lower minimum: the direct fit is reported"
         };
         writeln!(
             out,

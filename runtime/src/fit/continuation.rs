@@ -99,6 +99,7 @@ mod tests {
                         phase_deg: None,
                         sd: None,
                         weight: None,
+                        sd_phase_deg: None,
                     })
                     .collect(),
                 comments: vec![],

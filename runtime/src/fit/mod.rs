@@ -7,6 +7,7 @@
 //! `(|H| - y) / sd` when the point has a standard deviation, else the relative
 //! `√w (|H| - y) / max(y, 1e-3 · max y)` (`w` its weight, 1 when none is given): data sets of
 //! different units (kg, 1) then weigh alike. A data set with phases adds, per point,
+//! `(arg H - φ) / sd_φ` when the point has a phase standard deviation, else
 //! `W √w (arg H - φ)` in radians, the difference folded into (-π, π], `W` the phase weight.
 //!
 //! # The parameters
@@ -29,7 +30,8 @@
 //!
 //! At the optimum, with `J` the Jacobian in the parameters themselves: the covariance
 //! `s² (JᵀJ)⁻¹`, with `s²` the residuals' mean square `|r|² / (m - n)` (or 1 when every
-//! point has a standard deviation, whose residuals are then in standard deviations), the
+//! residual has a standard deviation: every point's modulus, and its phase when the set has
+//! phases; the residuals are then in standard deviations), the
 //! standard errors, the 95 % intervals and the correlations. An interval is
 //! `x ± t(0.975, m - n) · se_x` in the variable `x` the parameter is fitted in (`ln p` for a
 //! positive one, the logistic's for a bounded one), `se_x = se / (dp/dx)`, mapped back: a
@@ -37,9 +39,10 @@
 //! A fit that stopped on its iteration limit, or whose parameter ran off (to a bound, to
 //! 1e-6 or 1e6 times its start), did not converge ([`FitResult::converged`]); that and two
 //! parameters correlated above 0.999 are [`FitResult::warnings`], naming the parameters.
-//! Parameters the data cannot determine (no effect on the residuals, or groups that act
-//! only together, such as two that enter as a product) are an error naming them, at the
-//! start and at the optimum, never numbers.
+//! Parameters the data cannot determine at the start (no effect on the residuals, or
+//! groups that act only together, such as two that enter as a product) are an error naming
+//! them, never numbers; those that become so during the fit are a warning with the result,
+//! their standard errors unbounded.
 //!
 //! ```
 //! use humanvib::fit::{fit, DataSet, FitOptions};
@@ -57,7 +60,7 @@
 //!     let h = humanvib::nalgebra::Complex::new(k, w * c) * m
 //!         / humanvib::nalgebra::Complex::new(k - w * w * m, w * c);
 //!     MeasuredPoint { frequency_hz: 0.5 * i as f64, modulus: h.norm(),
-//!         phase_deg: Some(h.arg().to_degrees()), sd: None, weight: None }
+//!         phase_deg: Some(h.arg().to_degrees()), sd: None, weight: None, sd_phase_deg: None }
 //! }).collect();
 //! let data = DataSet {
 //!     measured: MeasuredSet { path: "am.csv".into(), quantity: Measured::ApparentMass, points, comments: vec![] },
@@ -182,12 +185,16 @@ pub struct FitResult {
     pub degrees_of_freedom: usize,
     /// Per data set.
     pub sets: Vec<SetResidual>,
-    /// Optimizer iterations (accepted and rejected steps), of the direct fit and of the
-    /// frequency continuation when it was tried.
+    /// Optimizer iterations (accepted and rejected steps) in all: [`FitResult::direct`]'s
+    /// and [`FitResult::continuation`]'s.
     pub iterations: usize,
-    /// Model evaluations (residuals, each with its Jacobian when exact), of both fits.
+    /// Model evaluations (residuals, each with its Jacobian when exact) in all.
     pub evaluations: usize,
-    /// Why it stopped.
+    /// The direct fit over all the data.
+    pub direct: Stage,
+    /// The frequency continuation, when it was tried.
+    pub continuation: Option<Stage>,
+    /// Why the reported fit stopped.
     pub stop: Stop,
     /// The frequency bands the reported fit went through: 1 for the direct fit over all
     /// the data, more when frequency continuation found the lower cost.
@@ -201,6 +208,23 @@ pub struct FitResult {
     /// Whether the reported fit converged: it did not stop on its iteration limit, and no
     /// parameter ran off or ended at a bound ([`Finding::unconverged`]).
     pub converged: bool,
+}
+
+/// One stage of a fit: the direct fit over all the data (at most
+/// [`Tolerances::max_iterations`] iterations), or the frequency continuation (each band
+/// below the full one at most 20, then all the data at most
+/// [`Tolerances::max_iterations`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stage {
+    /// The frequency bands: 1 for the direct fit, the bands below the full one and the full
+    /// one for the continuation.
+    pub bands: usize,
+    /// Optimizer iterations (accepted and rejected steps), of every band.
+    pub iterations: usize,
+    /// Model evaluations, of every band.
+    pub evaluations: usize,
+    /// Why its last fit (over all the data) stopped.
+    pub stop: Stop,
 }
 
 /// Why a fit could not be done.
@@ -293,7 +317,8 @@ struct Weights {
     unwound: Vec<Complex<f64>>,
     /// Multiplies the phase residual (`√w · W`), 0 when there is no phase.
     phase: Vec<f64>,
-    /// Whether every point has a standard deviation.
+    /// Whether every residual has a standard deviation: every point's modulus, and its
+    /// phase when the set has phases.
     sd: bool,
 }
 
@@ -305,7 +330,10 @@ fn weights(set: &MeasuredSet, phase_weight: f64) -> Weights {
         inverse_scale: Vec::with_capacity(n),
         unwound: Vec::with_capacity(n),
         phase: Vec::with_capacity(n),
-        sd: set.points.iter().all(|p| p.sd.is_some()),
+        sd: set
+            .points
+            .iter()
+            .all(|p| p.sd.is_some() && (!has_phase || p.sd_phase_deg.is_some())),
     };
     for p in &set.points {
         let root = p.weight.unwrap_or(1.0).sqrt();
@@ -318,8 +346,12 @@ fn weights(set: &MeasuredSet, phase_weight: f64) -> Weights {
         let phase = p.phase_deg.filter(|_| has_phase).unwrap_or(0.0);
         w.unwound
             .push(Complex::from_polar(1.0, -phase.to_radians()));
-        w.phase
-            .push(if has_phase { phase_weight * root } else { 0.0 });
+        // In standard deviations when the phase has one, else weighted as the modulus.
+        w.phase.push(match p.sd_phase_deg {
+            _ if !has_phase => 0.0,
+            Some(sd) => 1.0 / sd.to_radians(),
+            None => phase_weight * root,
+        });
     }
     w
 }
@@ -668,25 +700,38 @@ pub fn fit_from<S: AsRef<str>>(
     let mut values = problem.params(&direct.x);
     let mut x_end = direct.x.clone();
     let (mut r, mut j) = problem.owned(&values)?;
-    let (mut iterations, mut stop, mut bands, mut direct_rms) =
-        (direct.iterations, direct.stop, 1, None);
-    let mut stage_evaluations = 0;
+    // Besides the start's.
+    let direct_stage = Stage {
+        bands: 1,
+        iterations: direct.iterations,
+        evaluations: problem.evaluations - 1,
+        stop: direct.stop,
+    };
+    let (mut stop, mut bands, mut direct_rms, mut continued) = (direct.stop, 1, None, None);
     let rms = |r: &DVector<f64>| r.norm() / (r.len() as f64).sqrt();
     let cuts = continuation::cuts(data);
     if options.continuation && rms(&r) > MATCHED && !cuts.is_empty() {
         direct_rms = Some(rms(&r));
-        let (x, stage_iterations, evaluated) = continuation::approach(&problem, options, &cuts, x0);
-        stage_evaluations = evaluated;
+        let before = problem.evaluations;
+        let (x, band_iterations, evaluated) = continuation::approach(&problem, options, &cuts, x0);
+        let mut stage = Stage {
+            bands: cuts.len() + 1,
+            iterations: band_iterations,
+            evaluations: evaluated,
+            stop: Stop::NoProgress,
+        };
         if let Some(out) = lm::minimize(x, options.tolerances, &mut |x, e| problem.at(x, kind, e)) {
             let v = problem.params(&out.x);
             let (rc, jc) = problem.owned(&v)?;
-            iterations += stage_iterations + out.iterations;
+            (stage.iterations, stage.stop) = (stage.iterations + out.iterations, out.stop);
             // Kept only when it found another minimum, not the same one more closely.
             if rc.norm() < (1.0 - SAME_MINIMUM) * r.norm() {
                 (values, r, j, stop, bands) = (v, rc, jc, out.stop, cuts.len() + 1);
                 x_end = out.x;
             }
         }
+        stage.evaluations += problem.evaluations - before;
+        continued = Some(stage);
     }
     // What became non-identifiable during the fit is reported with the result, not
     // refused after the work.
@@ -696,8 +741,6 @@ pub fn fit_from<S: AsRef<str>>(
     lost.extend(groups.iter().flatten().filter(|&&i| !unused.contains(&i)));
     lost.sort_unstable();
     lost.dedup();
-    // Besides the start's.
-    let evaluations = problem.evaluations - 1 + stage_evaluations;
     let responses = problem.responses(&values)?;
     let mut result = report(
         model,
@@ -710,12 +753,14 @@ pub fn fit_from<S: AsRef<str>>(
         data,
         &responses,
         &problem.weights,
-        iterations,
-        evaluations,
+        &direct_stage,
+        continued.as_ref(),
         stop,
     )?;
     result.bands = bands;
     result.direct_rms = direct_rms;
+    result.direct = direct_stage;
+    result.continuation = continued;
     let judged: Vec<verdict::Judged> = (0..free_idx.len())
         .map(|i| verdict::Judged {
             name: result.names[i],
@@ -811,10 +856,12 @@ fn report(
     data: &[DataSet],
     responses: &[Vec<Complex<f64>>],
     weights: &[Weights],
-    iterations: usize,
-    evaluations: usize,
+    direct: &Stage,
+    continued: Option<&Stage>,
     stop: Stop,
 ) -> Result<FitResult, FitError> {
+    let iterations = direct.iterations + continued.map_or(0, |s| s.iterations);
+    let evaluations = direct.evaluations + continued.map_or(0, |s| s.evaluations);
     let (m, n) = (r.len(), free.len());
     let dof = m - n;
     let all_sd = weights.iter().all(|w| w.sd);
@@ -849,10 +896,12 @@ fn report(
     let intervals = (0..n)
         .map(|i| statistics::interval(maps[i], x[i], se[i], t))
         .collect();
-    let correlation = DMatrix::from_fn(n, n, |a, b| match (a == b, lost.contains(&a) || lost.contains(&b)) {
-        (true, _) => 1.0,
-        (false, true) => 0.0,
-        (false, false) => cov[(a, b)] / (se[a] * se[b]).max(1e-300),
+    let correlation = DMatrix::from_fn(n, n, |a, b| {
+        match (a == b, lost.contains(&a) || lost.contains(&b)) {
+            (true, _) => 1.0,
+            (false, true) => 0.0,
+            (false, false) => cov[(a, b)] / (se[a] * se[b]).max(1e-300),
+        }
     });
     let mut sets = Vec::with_capacity(data.len());
     for (set, values_at) in data.iter().zip(responses) {
@@ -896,6 +945,8 @@ fn report(
         stop,
         bands: 1,
         direct_rms: None,
+        direct: *direct,
+        continuation: continued.copied(),
         warnings: Vec::new(),
         converged: true,
     })

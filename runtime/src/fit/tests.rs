@@ -50,6 +50,7 @@ fn synthetic(noise: &mut dyn FnMut() -> (f64, f64)) -> DataSet {
                 phase_deg: Some((h.arg() + dp).to_degrees()),
                 sd: None,
                 weight: None,
+                sd_phase_deg: None,
             }
         })
         .collect();
@@ -198,6 +199,7 @@ fn a_parameter_the_data_do_not_see_is_named() {
                 phase_deg: None,
                 sd: None,
                 weight: None,
+                sd_phase_deg: None,
             }
         })
         .collect();
@@ -322,19 +324,97 @@ fn a_parameter_that_runs_to_zero_is_reported_with_warnings_not_refused() {
                 phase_deg: Some(h.arg().to_degrees()),
                 sd: None,
                 weight: None,
+                sd_phase_deg: None,
             }
         })
         .collect();
-    let r = fit(&m, &["k1", "c1", "c2"], &[], &[data(points)], &FitOptions::default()).unwrap();
+    let r = fit(
+        &m,
+        &["k1", "c1", "c2"],
+        &[],
+        &[data(points)],
+        &FitOptions::default(),
+    )
+    .unwrap();
     assert!(r.fitted[2] < 700e-6, "{}", r.fitted[2]);
     assert!((r.fitted[0] / 35e3 - 1.0).abs() < 1e-6 && (r.fitted[1] / 900.0 - 1.0).abs() < 1e-6);
     assert!(!r.converged);
-    let kinds: Vec<(Finding, Vec<&str>)> =
-        r.warnings.iter().map(|w| (w.finding, w.parameters.clone())).collect();
-    assert!(kinds.contains(&(Finding::RanOff, vec!["c2"])), "{:?}", r.warnings);
-    assert!(kinds.contains(&(Finding::NotIdentifiable, vec!["c2"])), "{:?}", r.warnings);
+    let kinds: Vec<(Finding, Vec<&str>)> = r
+        .warnings
+        .iter()
+        .map(|w| (w.finding, w.parameters.clone()))
+        .collect();
+    assert!(
+        kinds.contains(&(Finding::RanOff, vec!["c2"])),
+        "{:?}",
+        r.warnings
+    );
+    assert!(
+        kinds.contains(&(Finding::NotIdentifiable, vec!["c2"])),
+        "{:?}",
+        r.warnings
+    );
     assert_eq!(r.standard_errors[2], f64::INFINITY);
     assert_eq!(r.intervals[2], (0.0, f64::INFINITY));
-    assert!(r.standard_errors[..2].iter().all(|s| s.is_finite() && *s > 0.0));
+    assert!(
+        r.standard_errors[..2]
+            .iter()
+            .all(|s| s.is_finite() && *s > 0.0)
+    );
     assert_eq!((r.correlation[(0, 2)], r.correlation[(2, 2)]), (0.0, 1.0));
+}
+
+/// The modulus noise is 2 % and the phase noise 0.02 rad. Without standard deviations the
+/// residuals are the relative modulus and the phase in radians, `s²` their mean square;
+/// with `sd` = 2 % of each modulus and `sd_phase_deg` = 0.02 rad every residual is the
+/// same divided by 0.02: the same fit, `s² = 1`, and standard errors in the ratio
+/// `0.02 / s`. With the modulus's `sd` alone the phase residuals stay in radians, so `s²`
+/// is estimated, not taken as 1.
+#[test]
+fn with_a_phase_standard_deviation_every_residual_is_in_standard_deviations() {
+    let m = model();
+    let mut rng = Normal(0x5851_f42d_4c95_7f2d);
+    let plain = synthetic(&mut || (0.02 * rng.next(), 0.02 * rng.next()));
+    let with = |phase: bool| {
+        let mut set = plain.clone();
+        for p in &mut set.measured.points {
+            p.sd = Some(0.02 * p.modulus);
+            p.sd_phase_deg = phase.then(|| 0.02f64.to_degrees());
+        }
+        set
+    };
+    let run = |set: DataSet| {
+        fit_from(
+            &m,
+            &start(&FREE_IDX),
+            &FREE,
+            &[],
+            &[set],
+            &FitOptions::default(),
+        )
+        .unwrap()
+    };
+    let (a, b, c) = (run(plain.clone()), run(with(true)), run(with(false)));
+    assert_eq!(b.residual_variance, 1.0);
+    let s = a.residual_variance.sqrt();
+    assert!((s / 0.02 - 1.0).abs() < 0.15, "{s}");
+    for i in 0..4 {
+        assert!(
+            (b.fitted[i] / a.fitted[i] - 1.0).abs() < 1e-9,
+            "{}",
+            FREE[i]
+        );
+        let ratio = b.standard_errors[i] / a.standard_errors[i];
+        assert!(
+            (ratio * s / 0.02 - 1.0).abs() < 1e-6,
+            "{}: {ratio}",
+            FREE[i]
+        );
+    }
+    // The modulus in standard deviations (about 1), the phase in radians (about 0.02).
+    assert!(
+        c.residual_variance > 0.4 && c.residual_variance < 0.6,
+        "{}",
+        c.residual_variance
+    );
 }

@@ -108,7 +108,12 @@ pub(crate) fn warnings(stop: Stop, params: &[Judged], correlation: &DMatrix<f64>
 /// The warnings of parameters not identifiable at the optimum: `unused`, on which the data
 /// no longer depend, and `groups` that act only together there.
 pub(crate) fn unidentified(unused: &[&'static str], groups: &[Vec<&'static str>]) -> Vec<Warning> {
-    let names = |g: &[&str]| g.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ");
+    let names = |g: &[&str]| {
+        g.iter()
+            .map(|n| format!("`{n}`"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     let tail = "unbounded standard error and interval; the others' are those with it held at \
                 its fitted value";
     let mut out: Vec<Warning> = unused

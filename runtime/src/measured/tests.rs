@@ -27,14 +27,16 @@ fn a_full_file_reads_with_comments_phase_and_sd() {
                 modulus: 52.1,
                 phase_deg: Some(-1.2),
                 sd: Some(0.8),
-                weight: None
+                weight: None,
+                sd_phase_deg: None
             },
             MeasuredPoint {
                 frequency_hz: 1.0,
                 modulus: 53.0,
                 phase_deg: Some(-3.0),
                 sd: Some(0.9),
-                weight: None
+                weight: None,
+                sd_phase_deg: None
             },
         ]
     );
@@ -273,4 +275,24 @@ fn a_missing_file_and_a_file_over_the_cap_are_refused_by_name() {
     std::fs::write(&path, "frequency_hz,modulus_kg\n1,2\n").unwrap();
     assert_eq!(read(&path).unwrap().path, path);
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_phase_standard_deviation_is_read_with_a_phase_only() {
+    let set = parse(
+        "frequency_hz,modulus_kg,phase_deg,sd_phase_deg,sd_kg\n2,60,-5,1.5,0.8\n",
+        "am.csv",
+    )
+    .unwrap();
+    assert_eq!(set.points[0].sd_phase_deg, Some(1.5));
+    assert_eq!(set.points[0].sd, Some(0.8));
+    let e = parse("frequency_hz,modulus_kg,sd_phase_deg\n2,60,1\n", "am.csv").unwrap_err();
+    assert_eq!(e.problem(), Some(&Problem::SdPhaseWithoutPhase));
+    assert!(e.to_string().starts_with("am.csv:1:25: "), "{e}");
+    let e = parse(
+        "frequency_hz,modulus_kg,phase_deg,sd_phase_deg\n2,60,-5,0\n",
+        "am.csv",
+    )
+    .unwrap_err();
+    assert_eq!(e.to_string(), "am.csv:2:9: sd_phase_deg 0 must be positive");
 }
