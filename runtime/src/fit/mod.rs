@@ -953,4 +953,6 @@ fn report(
 }
 
 #[cfg(test)]
+mod chain_tests;
+#[cfg(test)]
 mod tests;

@@ -148,11 +148,13 @@ impl Normal {
     }
 }
 
+/// Over 1,000 seeds the 95 % intervals hold the true values 930 to 970 times for every
+/// parameter (the binomial's 95 % range about 950 is 936 to 964).
 #[test]
-fn the_95_percent_intervals_hold_the_true_values_about_95_times_in_100() {
+fn the_95_percent_intervals_hold_the_true_values_about_950_times_in_1000() {
     let m = model();
     let mut inside = [0usize; 4];
-    for seed in 0..100u64 {
+    for seed in 0..1000u64 {
         let mut rng =
             Normal(0x9e37_79b9_7f4a_7c15 ^ (seed + 1).wrapping_mul(0xbf58_476d_1ce4_e5b9));
         let set = synthetic(&mut || (0.02 * rng.next(), 0.02 * rng.next()));
@@ -174,10 +176,11 @@ fn the_95_percent_intervals_hold_the_true_values_about_95_times_in_100() {
             }
         }
     }
+    eprintln!("two-mass coverage of 1000: {inside:?}");
     for (i, n) in inside.iter().enumerate() {
         assert!(
-            (88..=99).contains(n),
-            "{}: {n} of 100 intervals hold the true value",
+            (930..=970).contains(n),
+            "{}: {n} of 1000 intervals hold the true value",
             FREE[i]
         );
     }
