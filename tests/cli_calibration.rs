@@ -4,23 +4,11 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use common::{humanvib, humanvib_in, json, strings};
+use common::{humanvib, humanvib_in, json, strings, tutorial_dir};
 
 const DOC: &str = include_str!("../docs/calibration.md");
-
-/// A fresh directory holding the tutorial's files.
-fn tutorial_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("humanvib-cal-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/calibration");
-    for f in ["seated-2dof.hvm", "seated-am.csv"] {
-        std::fs::copy(src.join(f), dir.join(f)).unwrap();
-    }
-    dir
-}
 
 /// `humanvib fit` on the tutorial's model and apparent mass in `dir`, under seat motion,
 /// with `rest` after.

@@ -6,23 +6,11 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use common::humanvib_in;
+use common::{humanvib_in, tutorial_dir};
 
 const DOC: &str = include_str!("../docs/calibration.md");
-
-/// A fresh directory holding the tutorial's files.
-fn tutorial_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("humanvib-cal-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/calibration");
-    for f in ["seated-2dof.hvm", "seated-am.csv"] {
-        std::fs::copy(src.join(f), dir.join(f)).unwrap();
-    }
-    dir
-}
 
 /// The tutorial's commands, each with the output lines shown after it (none when no
 /// `text` block follows).
@@ -156,7 +144,9 @@ fn the_tutorials_prose_quotes_what_the_commands_print() {
     says(&format!("m0 against m1 is {:.2}", c(0, 1)));
     let (a, b, e) = (c(4, 5), c(4, 6), c(5, 6));
     let (least, most) = (a.min(b).min(e), a.max(b).max(e));
-    says(&format!("m2, k2, c2 are correlated {least:.2} to {most:.2}"));
+    says(&format!(
+        "m2, k2, c2 are correlated {least:.2} to {most:.2}"
+    ));
     let o = humanvib_in(&dir, ["modes", "fitted.hvm", "--json"]);
     let modes: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let f1 = modes["frequencies_hz"][0].as_f64().unwrap();

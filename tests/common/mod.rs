@@ -1,7 +1,7 @@
 //! Helpers shared by the command-line tests: run the binary, check it succeeded, read JSON.
 
 use std::ffi::OsStr;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use serde_json::Value;
@@ -88,4 +88,17 @@ pub fn octave() -> Option<Command> {
     } else {
         None
     }
+}
+
+/// A fresh directory holding `docs/calibration.md`'s tutorial files.
+#[allow(dead_code)]
+pub fn tutorial_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("humanvib-cal-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/calibration");
+    for f in ["seated-2dof.hvm", "seated-am.csv"] {
+        std::fs::copy(src.join(f), dir.join(f)).unwrap();
+    }
+    dir
 }

@@ -2,6 +2,7 @@
 //! head transmissibility by a closed form written here, its eight springs and dampers
 //! fitted to both under 3 % noise, and the coverage of the reported intervals.
 
+use super::tests::Normal;
 use super::*;
 use crate::measured::MeasuredPoint;
 use crate::model_file::load_text;
@@ -95,22 +96,6 @@ fn the_chain_is_its_closed_form() {
     );
     for (i, &j) in FREE_IDX.iter().enumerate() {
         assert!((r.fitted[i] / TRUE[j] - 1.0).abs() < 1e-9, "{}", FREE[i]);
-    }
-}
-
-/// xorshift64* and Box-Muller: a seeded normal sequence.
-struct Normal(u64);
-
-impl Normal {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn next(&mut self) -> f64 {
-        let (u, v) = (self.uniform(), self.uniform());
-        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
     }
 }
 

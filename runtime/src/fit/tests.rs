@@ -39,10 +39,15 @@ fn data(points: Vec<MeasuredPoint>) -> DataSet {
 /// 200 points from 0.5 to 20 Hz, with relative noise `noise(i)` on the modulus and
 /// `phase_noise(i)` radians on the phase.
 fn synthetic(noise: &mut dyn FnMut() -> (f64, f64)) -> DataSet {
+    synthetic_of(&TRUE, noise)
+}
+
+/// [`synthetic`] of the parameters `truth`.
+fn synthetic_of(truth: &[f64; 7], noise: &mut dyn FnMut() -> (f64, f64)) -> DataSet {
     let points = (0..200)
         .map(|i| {
             let f = 0.5 * (40.0f64).powf(i as f64 / 199.0);
-            let h = apparent_mass(&TRUE, f);
+            let h = apparent_mass(truth, f);
             let (dm, dp) = noise();
             MeasuredPoint {
                 frequency_hz: f,
@@ -133,7 +138,7 @@ fn a_finite_difference_jacobian_reaches_the_same_optimum() {
 }
 
 /// xorshift64* and Box-Muller: a seeded normal sequence.
-struct Normal(u64);
+pub(super) struct Normal(pub(super) u64);
 
 impl Normal {
     fn uniform(&mut self) -> f64 {
@@ -142,7 +147,7 @@ impl Normal {
         self.0 ^= self.0 >> 27;
         ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
     }
-    fn next(&mut self) -> f64 {
+    pub(super) fn next(&mut self) -> f64 {
         let (u, v) = (self.uniform(), self.uniform());
         (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
     }
@@ -317,28 +322,8 @@ fn a_parameter_that_runs_to_zero_is_reported_with_warnings_not_refused() {
     let m = model();
     let mut truth = TRUE;
     truth[6] = 0.0;
-    let points = (0..200)
-        .map(|i| {
-            let f = 0.5 * (40.0f64).powf(i as f64 / 199.0);
-            let h = apparent_mass(&truth, f);
-            MeasuredPoint {
-                frequency_hz: f,
-                modulus: h.norm(),
-                phase_deg: Some(h.arg().to_degrees()),
-                sd: None,
-                weight: None,
-                sd_phase_deg: None,
-            }
-        })
-        .collect();
-    let r = fit(
-        &m,
-        &["k1", "c1", "c2"],
-        &[],
-        &[data(points)],
-        &FitOptions::default(),
-    )
-    .unwrap();
+    let set = synthetic_of(&truth, &mut || (0.0, 0.0));
+    let r = fit(&m, &["k1", "c1", "c2"], &[], &[set], &FitOptions::default()).unwrap();
     assert!(r.fitted[2] < 700e-6, "{}", r.fitted[2]);
     assert!((r.fitted[0] / 35e3 - 1.0).abs() < 1e-6 && (r.fitted[1] / 900.0 - 1.0).abs() < 1e-6);
     assert!(!r.converged);
