@@ -16,6 +16,9 @@
 //!    over the parameters and coordinates (for exact sensitivities at run time);
 //! 7. [`emit`]: the Rust items, printed from what the stages above computed.
 //!
+//! [`symbolic`] reads the same graphs back as formulas (T, V, D, M, K, C, or M(q) and f) for
+//! `humanvib equations`.
+//!
 //! [`expand`] is the macro (the pipeline, then emit); [`compile_text`] reads a model file
 //! (the pipeline up to the checks, errors with line and column).
 
@@ -36,6 +39,7 @@ pub mod parse;
 pub mod resolve;
 pub mod sensitivity_code;
 pub mod specialize;
+pub mod symbolic;
 pub mod tape;
 pub mod units;
 
