@@ -252,6 +252,10 @@ pub enum Command {
     /// Levenberg-Marquardt with exact derivatives
     #[command(after_help = known_models_help())]
     Fit(FitArgs),
+    /// A model's equations for a paper: T, V, D and the linearized M, K, C (or the nonlinear
+    /// M(q) and generalized forces) as expressions in its parameters, as text or LaTeX
+    #[command(after_help = known_models_help())]
+    Equations(EquationsArgs),
 }
 
 /// What `humanvib sensitivity` differentiates.
@@ -409,6 +413,28 @@ pub struct ModesArgs {
     /// mode_shapes as unit-max shapes) instead of the table
     #[arg(long, long_help = MODES_JSON_HELP)]
     pub json: bool,
+}
+
+/// Options of `humanvib equations`.
+#[derive(Debug, Args)]
+pub struct EquationsArgs {
+    /// A built-in model (`humanvib list`), or a model file `FILE.hvm` (`FILE.hvm:VARIANT` for
+    /// one variant of a file that declares several)
+    #[arg(value_name = "NAME")]
+    pub name: String,
+    /// Print a LaTeX fragment (amsmath's align*) instead of text
+    #[arg(long, conflicts_with = "text")]
+    pub latex: bool,
+    /// Print text: one `NAME = EXPRESSION` line each, under `#` comments (the default)
+    #[arg(long)]
+    pub text: bool,
+    /// Print M, K and C linearized at the operating point (the default)
+    #[arg(long, conflicts_with = "nonlinear")]
+    pub linear: bool,
+    /// Print the nonlinear M(q) and f of M(q) q'' = f(q, q', u, u', u'') instead (models of
+    /// at most 12 coordinates)
+    #[arg(long)]
+    pub nonlinear: bool,
 }
 
 /// Options of `humanvib list`.

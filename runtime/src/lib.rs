@@ -32,6 +32,8 @@ extern crate self as humanvib;
 
 pub mod damped_modes;
 #[cfg(feature = "model-files")]
+pub mod equations;
+#[cfg(feature = "model-files")]
 mod file_energies;
 #[cfg(feature = "model-files")]
 pub mod fit;

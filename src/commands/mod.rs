@@ -3,6 +3,7 @@
 //! this folder, so nothing here is imported back by the code it calls.
 
 mod anthropometry;
+mod equations;
 mod fit;
 mod frf;
 mod list;
@@ -38,5 +39,6 @@ pub fn run(command: Command, options: &Options, out: &mut dyn Write) -> Result<(
         Command::Population(args) => population::run(&args, options, out),
         Command::Sensitivity(args) => sensitivity::run(&args, out),
         Command::Fit(args) => fit::run(&args, options, out),
+        Command::Equations(args) => equations::run(&args, out),
     }
 }
