@@ -81,11 +81,22 @@ fn write_files_with(
             .and_then(|()| temp.as_file().sync_all())
             .map_err(fail(path))?;
         written.push((temp, path));
+        stop_here_if_asked("temp", written.len());
     }
-    for (temp, path) in written {
+    for (i, (temp, path)) in written.into_iter().enumerate() {
         temp.persist(path).map_err(|e| fail(path)(e.error))?;
+        stop_here_if_asked("rename", i + 1);
     }
     Ok(())
+}
+
+/// The moment a test kills a writer at: `HUMANVIB_STOP_AFTER=temp:N` ends the program
+/// abruptly (as a kill does: nothing cleaned up) once N temporary files are written,
+/// `rename:N` once N of them are renamed into place (`tests/cli_paths.rs`).
+fn stop_here_if_asked(stage: &str, count: usize) {
+    if std::env::var("HUMANVIB_STOP_AFTER").is_ok_and(|v| v == format!("{stage}:{count}")) {
+        std::process::abort();
+    }
 }
 
 /// A temporary file in `dir` that will have the permissions `path` has, or a new file's

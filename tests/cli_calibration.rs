@@ -293,25 +293,77 @@ fn parameters_acting_only_as_a_product_are_named_not_fitted() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `fit --out` writes the model with the fitted values: its matrices, read back by
+/// `matrices`, are the tutorial model's by hand at them. With the upper body (m1, k1, c1)
+/// on its own spring and damper to the seat and the viscera (m2, k2, c2) likewise, the
+/// pelvis (m0) moving with the seat, x = (z1, z2), u = (seat.x, seat.z): M = diag(m1, m2),
+/// K = diag(k1, k2), C = diag(c1, c2), Ku = [0 -k1; 0 -k2], Kuu = [0 0; 0 k1 + k2] (and C's
+/// alike), Muu = [0 0; 0 m0], Mu = 0; each body sinks by its weight over its spring.
 #[test]
 fn the_fitted_model_file_reads_back_with_the_fitted_values() {
     let dir = tutorial_dir("readback");
-    let o = fit_tutorial(&dir, &["--free", "k1,c1", "--json", "--out", "f.hvm"]);
+    let o = fit_tutorial(&dir, &["--free", "m1,k1,c1", "--json", "--out", "f.hvm"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let k1 = v["params"][0]["value"].as_f64().unwrap();
+    let fitted = |name: &str| {
+        let p = v["params"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["name"] == name);
+        p.unwrap_or_else(|| panic!("{name} in {v}"))["value"]
+            .as_f64()
+            .unwrap()
+    };
+    let (m1, k1, c1) = (fitted("m1"), fitted("k1"), fitted("c1"));
+    // The fit moved them from the file's starting values.
+    for (value, start) in [(m1, 30.0), (k1, 30e3), (c1, 800.0)] {
+        assert!((value / start - 1.0).abs() > 1e-3, "{value} from {start}");
+    }
+    let (m0, m2, k2, c2, g) = (8.0, 15.0, 100e3, 600.0, 9.81);
     let back = json(&[
         "matrices",
         dir.join("f.hvm").to_str().unwrap(),
         "--format",
         "json",
     ]);
-    let text = std::fs::read_to_string(dir.join("f.hvm")).unwrap();
-    assert!(text.contains(&format!("k1 = {k1:?} N/m;")), "{text}");
-    assert!(
-        back.get("stiffness").is_some() || back.get("K").is_some(),
-        "{back}"
-    );
+    assert_eq!(strings(&back["coordinates"]), ["z1", "z2"]);
+    assert_eq!(strings(&back["support_variables"]), ["seat.x", "seat.z"]);
+    let expected: [(&str, Vec<Vec<f64>>); 9] = [
+        ("mass", vec![vec![m1, 0.0], vec![0.0, m2]]),
+        ("stiffness", vec![vec![k1, 0.0], vec![0.0, k2]]),
+        ("damping", vec![vec![c1, 0.0], vec![0.0, c2]]),
+        ("support_mass", vec![vec![0.0; 2]; 2]),
+        ("support_stiffness", vec![vec![0.0, -k1], vec![0.0, -k2]]),
+        ("support_damping", vec![vec![0.0, -c1], vec![0.0, -c2]]),
+        ("support_mass_uu", vec![vec![0.0; 2], vec![0.0, m0]]),
+        (
+            "support_stiffness_uu",
+            vec![vec![0.0; 2], vec![0.0, k1 + k2]],
+        ),
+        ("support_damping_uu", vec![vec![0.0; 2], vec![0.0, c1 + c2]]),
+    ];
+    let close = |got: f64, want: f64, what: &str| {
+        assert!(
+            (got - want).abs() <= 1e-12 * want.abs().max(1.0),
+            "{what}: {got} vs {want}"
+        );
+    };
+    for (key, want) in expected {
+        let got = common::matrix(&back[key]);
+        assert_eq!(got.len(), want.len(), "{key}");
+        for (r, (g, w)) in got.iter().zip(&want).enumerate() {
+            assert_eq!(g.len(), w.len(), "{key}[{r}]");
+            for (c, (g, w)) in g.iter().zip(w).enumerate() {
+                close(*g, *w, &format!("{key}[{r}][{c}]"));
+            }
+        }
+    }
+    let number = |key: &str, name: &str| back[key][name].as_f64().expect("a number");
+    close(number("equilibrium", "z1"), -m1 * g / k1, "z1 at rest");
+    close(number("equilibrium", "z2"), -m2 * g / k2, "z2 at rest");
+    close(number("spring_forces_n", "k1"), -m1 * g, "k1's force");
+    close(number("spring_forces_n", "k2"), -m2 * g, "k2's force");
     for key in [
         "model",
         "params",

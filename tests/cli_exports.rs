@@ -2,7 +2,7 @@
 //! error paths of the exports.
 
 mod common;
-use common::{humanvib, json, matrix, octave, ok, strings};
+use common::{humanvib, json, matrix, octave_or_skip, ok, read_npy, strings};
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -224,38 +224,6 @@ fn matrices_csv_reads_in_one_pandas_call() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// A minimal .npy (format 1.0) reader: magic, version, header dict, little-endian f64s.
-fn read_npy(path: &Path) -> (usize, usize, Vec<f64>) {
-    let bytes = std::fs::read(path).expect("the .npy file");
-    assert_eq!(&bytes[..6], b"\x93NUMPY", "{}", path.display());
-    assert_eq!((bytes[6], bytes[7]), (1, 0), "version 1.0");
-    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
-    assert_eq!((10 + len) % 64, 0, "header padded to 64 bytes");
-    let header = std::str::from_utf8(&bytes[10..10 + len]).expect("ASCII header");
-    assert!(header.ends_with('\n'), "{header:?}");
-    assert!(header.contains("'descr': '<f8'"), "{header}");
-    assert!(header.contains("'fortran_order': False"), "{header}");
-    let shape = header
-        .split("'shape': (")
-        .nth(1)
-        .and_then(|s| s.split(')').next())
-        .expect("a shape");
-    let dims: Vec<usize> = shape
-        .split(',')
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .map(|s| s.parse().expect("a dimension"))
-        .collect();
-    assert_eq!(dims.len(), 2, "{header}");
-    let data = &bytes[10 + len..];
-    assert_eq!(data.len(), 8 * dims[0] * dims[1]);
-    let values = data
-        .chunks_exact(8)
-        .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
-        .collect();
-    (dims[0], dims[1], values)
-}
-
 #[test]
 fn matrices_npy_reads_back_equal() {
     let dir = temp_dir("npy");
@@ -341,16 +309,15 @@ fn matrices_matlab_reads_back_equal_and_computes_the_frequencies() {
 /// note, where Octave is not installed (Debian's `octave`).
 #[test]
 fn matlab_export_runs_in_octave_and_prints_the_modes_frequencies() {
-    let Some(_) = octave() else {
-        eprintln!("note: Octave is not installed (apt-get install octave): the script is not run");
+    let Some(octave) = octave_or_skip("the MATLAB export") else {
         return;
     };
     let dir = temp_dir("octave");
     for model in MODELS {
         let path = dir.join(format!("{}.m", model.replace('-', "_")));
         std::fs::write(&path, ok(&["matrices", model, "--format", "matlab"])).expect("write");
-        let out = octave()
-            .unwrap()
+        let out = octave
+            .command()
             .args(["--norc", "--quiet"])
             .arg(&path)
             .output()

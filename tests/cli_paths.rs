@@ -408,6 +408,61 @@ fn endless_input_files_are_refused_at_their_cap() {
     }
 }
 
+/// A measured-data file of exactly 16 MiB is read whole (its mistake on the last line is
+/// named, line and column); one byte more is refused at the cap, before any of it is read.
+#[test]
+fn measured_data_is_read_up_to_16_mib_and_refused_past_it() {
+    let cap = 16 << 20;
+    let (header, last) = ("frequency_hz,modulus_kg\n1,2\n", "3,x\n");
+    let comment = format!("#{}\n", "-".repeat(1022));
+    let comments = (cap - header.len() - last.len()) / comment.len();
+    let pad = cap - header.len() - last.len() - comments * comment.len();
+    let mut text = String::with_capacity(cap + 1);
+    text.push_str(header);
+    for _ in 0..comments {
+        text.push_str(&comment);
+    }
+    text.push_str(&format!("#{}\n", "-".repeat(pad - 2)));
+    text.push_str(last);
+    assert_eq!(text.len(), cap);
+    let lines = text.lines().count();
+    let fit = |path: &Path| {
+        humanvib(&[
+            "fit",
+            "thesis-9dof",
+            "--data",
+            path.to_str().unwrap(),
+            "--quantity",
+            "apparent-mass",
+            "--input",
+            "seat",
+            "--free",
+            "k2v",
+        ])
+    };
+    let at_cap = scratch("at-cap.csv", &text);
+    let o = fit(&at_cap);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains(&format!("at-cap.csv:{lines}:3")),
+        "{stderr}"
+    );
+    text.insert(header.len(), '#');
+    let past = scratch("past-cap.csv", &text);
+    let o = fit(&past);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("larger than the 16 MiB a measured-data file may be"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("past-cap.csv"), "{stderr}");
+    for path in [at_cap, past] {
+        std::fs::remove_file(path).expect("clean up");
+    }
+}
+
 /// A frequency far above every weighting's band prints finite numbers (no `null`), for
 /// every weighting: the gain there has rolled off to (nearly) zero.
 #[test]
@@ -442,10 +497,11 @@ fn nulls(v: &Value, at: &str, out: &mut Vec<String>) {
 /// (no `null` in its JSON but where a value was not asked for) or exits 2 naming what could
 /// not be computed; none succeeds with a NaN. A log grid from 1e-300 to 1e300 Hz is built
 /// (its ends' ratio overflows) and refused at the first frequency where the dynamic
-/// stiffness overflows, named in a readable form.
+/// stiffness overflows, named in a readable form. `simulate` under a sine of 1e300 m/s^2,
+/// or of 1e-300 Hz (its displacement overflows), names the coordinate it failed on.
 #[test]
 fn commands_at_the_edges_print_finite_numbers_or_name_what_failed() {
-    let cases: [(&[&str], Option<&str>); 7] = [
+    let cases: [(&[&str], Option<&str>); 11] = [
         (
             &[
                 "frf",
@@ -534,6 +590,60 @@ fn commands_at_the_edges_print_finite_numbers_or_name_what_failed() {
         ),
         (&["weighting", "wk", "--at", "1e-300,1e300", "--json"], None),
         (&["modes", "thesis-11dof", "--json"], None),
+        (
+            &[
+                "simulate",
+                "fairley-griffin-1989",
+                "--input",
+                "seat",
+                "--sine",
+                "1e300,4",
+                "--duration",
+                "1",
+                "--json",
+            ],
+            Some("driven by `z`"),
+        ),
+        (
+            &[
+                "simulate",
+                "fairley-griffin-1989",
+                "--input",
+                "seat",
+                "--sine",
+                "1,1e-300",
+                "--duration",
+                "0.5",
+                "--json",
+            ],
+            Some("`z` became non-finite"),
+        ),
+        (
+            &[
+                "simulate",
+                "fairley-griffin-1989",
+                "--input",
+                "seat",
+                "--sine",
+                "1e-300,4",
+                "--duration",
+                "0.5",
+                "--json",
+            ],
+            None,
+        ),
+        (
+            &[
+                "simulate",
+                "fairley-griffin-1989",
+                "--initial",
+                "z=1e-300",
+                "--duration",
+                "0.5",
+                "--json",
+            ],
+            None,
+        ),
     ];
     for (args, refused) in cases {
         let o = humanvib(args);
@@ -623,6 +733,115 @@ fn a_killed_writer_leaves_every_file_whole() {
                 "{name}: {dims:?}"
             );
         }
+    }
+    std::fs::remove_dir_all(&base).expect("clean up");
+}
+
+/// The files of the directory `dir`, by name, with their bytes (temporary ones too).
+fn contents(dir: &Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .expect("the directory")
+        .map(|e| {
+            let e = e.expect("an entry");
+            let name = e.file_name().to_string_lossy().into_owned();
+            (name, std::fs::read(e.path()).expect("a file"))
+        })
+        .collect()
+}
+
+/// `humanvib matrices MODEL --format npy --out OUT`, stopped as a kill would stop it at
+/// `stop` (`temp:N`: after N temporary files are written; `rename:N`: after N are renamed
+/// into place), through the test hook `HUMANVIB_STOP_AFTER` of `src/output.rs`.
+fn export_stopped(model: &str, out: &Path, stop: &str) {
+    let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
+        .args(["matrices", model, "--format", "npy", "--out"])
+        .arg(out)
+        .env("HUMANVIB_STOP_AFTER", stop)
+        .output()
+        .expect("the binary runs");
+    assert!(!o.status.success(), "{stop}: it ran to the end");
+    assert!(o.stdout.is_empty(), "{stop}");
+}
+
+/// A multi-file export killed while it writes its temporary files leaves the old set
+/// untouched and its whole temporary files `.humanvib-*` (one per file written); killed
+/// between two renames, it leaves each file whole, the new ones renamed so far beside the
+/// old others, and the temporary files of the rest. No file is ever cut short.
+#[test]
+fn an_export_killed_between_its_files_leaves_each_file_whole_and_its_temporaries() {
+    let base = std::env::temp_dir().join(format!("humanvib-stopped-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&base);
+    std::fs::create_dir_all(&base).expect("scratch directory");
+    let (out, fresh) = (base.join("npy"), base.join("fresh"));
+    // Every one of the eleven files differs between the two models: 9 and 11 coordinates,
+    // three supports and two.
+    let (old_model, new_model) = ("thesis-9dof", "seated-pendulum-free");
+    assert!(
+        export_npy(new_model, &fresh)
+            .wait()
+            .expect("it ends")
+            .success()
+    );
+    let new = contents(&fresh);
+    let restore = || {
+        std::fs::remove_dir_all(&out).expect("clean up");
+        assert!(
+            export_npy(old_model, &out)
+                .wait()
+                .expect("it ends")
+                .success()
+        );
+        contents(&out)
+    };
+    std::fs::create_dir_all(&out).expect("the export directory");
+    let old = restore();
+    assert_eq!(old.len(), 11, "{:?}", old.keys());
+    assert!(old.iter().all(|(name, bytes)| new[name] != *bytes));
+    let temporaries = |now: &std::collections::BTreeMap<String, Vec<u8>>| -> Vec<Vec<u8>> {
+        (now.iter())
+            .filter(|(name, _)| name.starts_with(".humanvib-"))
+            .map(|(_, bytes)| bytes.clone())
+            .collect()
+    };
+    for n in 1..=old.len() {
+        export_stopped(new_model, &out, &format!("temp:{n}"));
+        let now = contents(&out);
+        let temps = temporaries(&now);
+        assert_eq!(temps.len(), n, "temp:{n}: {:?}", now.keys());
+        assert!(
+            temps.iter().all(|t| new.values().any(|b| b == t)),
+            "temp:{n}"
+        );
+        for (name, bytes) in &old {
+            assert!(now[name] == *bytes, "temp:{n}: {name} is not the old one");
+        }
+        assert_eq!(now.len(), old.len() + n, "temp:{n}: {:?}", now.keys());
+        restore();
+    }
+    for n in 1..old.len() {
+        export_stopped(new_model, &out, &format!("rename:{n}"));
+        let now = contents(&out);
+        let renamed: Vec<&String> = old.keys().filter(|name| now[*name] == new[*name]).collect();
+        assert_eq!(renamed.len(), n, "rename:{n}: {renamed:?}");
+        for (name, bytes) in &old {
+            assert!(
+                now[name] == *bytes || renamed.contains(&name),
+                "rename:{n}: {name} is neither old nor new"
+            );
+        }
+        // The rest are the temporary files, whole.
+        let mut rest: Vec<Vec<u8>> = (new.iter())
+            .filter(|(name, _)| !renamed.contains(name))
+            .map(|(_, bytes)| bytes.clone())
+            .collect();
+        let mut temps = temporaries(&now);
+        rest.sort();
+        temps.sort();
+        assert!(
+            temps == rest,
+            "rename:{n}: the temporaries are not the rest"
+        );
+        restore();
     }
     std::fs::remove_dir_all(&base).expect("clean up");
 }

@@ -2,7 +2,7 @@
 //! in every format (JSON, the tidy CSV, the MATLAB script run in Octave, NumPy files).
 
 mod common;
-use common::{humanvib, json, matrix, octave, ok, strings};
+use common::{humanvib, json, matrix, octave_or_skip, ok, read_npy, strings};
 
 use std::path::PathBuf;
 
@@ -162,19 +162,22 @@ fn state_space_csv_matlab_and_npy_hold_the_same_matrices() {
         &["--format", "npy", "--out", npy.to_str().unwrap()],
     ]
     .concat());
-    for name in [
-        "a.npy",
-        "b.npy",
-        "c.npy",
-        "d.npy",
-        "states.txt",
-        "inputs.txt",
-        "outputs.txt",
-    ] {
-        assert!(npy.join(name).is_file(), "{name}");
+    for (name, want) in ["a", "b", "c", "d"].iter().zip([&a, &b, &c, &d]) {
+        let (rows, columns, values) = read_npy(&npy.join(format!("{name}.npy")));
+        assert_eq!((rows, columns), (want.len(), want[0].len()), "{name}.npy");
+        let found: Vec<Vec<f64>> = values.chunks(columns).map(<[f64]>::to_vec).collect();
+        assert_close(&found, want, &format!("{name}.npy"));
     }
-    let states = std::fs::read_to_string(npy.join("states.txt")).unwrap();
-    assert_eq!(states.lines().count(), 6);
+    let names = |file: &str| -> Vec<String> {
+        let text = std::fs::read_to_string(npy.join(file)).expect(file);
+        text.lines().map(String::from).collect()
+    };
+    assert_eq!(
+        names("states.txt"),
+        ["z1", "z2", "z1'", "z2'", "u[base.z]", "u'[base.z]"]
+    );
+    assert_eq!(names("inputs.txt"), ["a[base.z]"]);
+    assert_eq!(names("outputs.txt"), ["acc[top]"]);
     // MATLAB: run in Octave, which prints the matrices back at full precision.
     let script = dir.join("chain_ss.m");
     ok(&[
@@ -182,8 +185,7 @@ fn state_space_csv_matlab_and_npy_hold_the_same_matrices() {
         &["--format", "matlab", "--out", script.to_str().unwrap()],
     ]
     .concat());
-    let Some(mut octave) = octave() else {
-        eprintln!("note: Octave is not installed (apt-get install octave): the script is not run");
+    let Some(octave) = octave_or_skip("the state-space MATLAB script") else {
         return;
     };
     let eval = format!(
@@ -191,6 +193,7 @@ fn state_space_csv_matlab_and_npy_hold_the_same_matrices() {
         script.display()
     );
     let out = octave
+        .command()
         .args(["--quiet", "--no-init-file", "--eval", &eval])
         .output()
         .expect("octave runs");

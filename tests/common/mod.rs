@@ -74,19 +74,17 @@ pub fn strings(v: &Value) -> Vec<String> {
         .collect()
 }
 
-/// Octave's command-line program, if installed (`octave-cli`, or `octave` without its GUI).
+/// Octave's command-line program: `octave-cli`, or `octave` without its GUI.
 #[allow(dead_code)]
-pub fn octave() -> Option<Command> {
-    let path = std::env::var_os("PATH")?;
-    let has = |name: &str| std::env::split_paths(&path).any(|d| d.join(name).is_file());
-    if has("octave-cli") {
-        Some(Command::new("octave-cli"))
-    } else if has("octave") {
-        let mut c = Command::new("octave");
-        c.args(["--no-gui", "--no-window-system"]);
-        Some(c)
-    } else {
-        None
+pub struct Octave(&'static str, &'static [&'static str]);
+
+#[allow(dead_code)]
+impl Octave {
+    /// A command running it.
+    pub fn command(&self) -> Command {
+        let mut c = Command::new(self.0);
+        c.args(self.1);
+        c
     }
 }
 
@@ -101,4 +99,62 @@ pub fn tutorial_dir(name: &str) -> PathBuf {
         std::fs::copy(src.join(f), dir.join(f)).unwrap();
     }
     dir
+}
+
+/// Octave, for a test that runs `what` in it. Where it is not installed: `None` and a
+/// note, but a failed test in CI (`CI=true`, where `.ci/run` installs Debian's `octave`):
+/// a test that needs it must not pass there unrun.
+#[allow(dead_code)]
+pub fn octave_or_skip(what: &str) -> Option<Octave> {
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    let has = |name: &str| std::env::split_paths(&path).any(|d| d.join(name).is_file());
+    let found = if has("octave-cli") {
+        Some(Octave("octave-cli", &[]))
+    } else if has("octave") {
+        Some(Octave("octave", &["--no-gui", "--no-window-system"]))
+    } else {
+        None
+    };
+    if found.is_none() {
+        let ci = std::env::var("CI").is_ok_and(|v| v == "true" || v == "1");
+        assert!(
+            !ci,
+            "CI=true but Octave is not installed (apt-get install octave): {what} must run"
+        );
+        eprintln!("note: Octave is not installed (apt-get install octave): {what} is not run");
+    }
+    found
+}
+
+/// A minimal .npy (format 1.0) reader: magic, version, header dict, little-endian f64s.
+#[allow(dead_code)]
+pub fn read_npy(path: &Path) -> (usize, usize, Vec<f64>) {
+    let bytes = std::fs::read(path).expect("the .npy file");
+    assert_eq!(&bytes[..6], b"\x93NUMPY", "{}", path.display());
+    assert_eq!((bytes[6], bytes[7]), (1, 0), "version 1.0");
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    assert_eq!((10 + len) % 64, 0, "header padded to 64 bytes");
+    let header = std::str::from_utf8(&bytes[10..10 + len]).expect("ASCII header");
+    assert!(header.ends_with('\n'), "{header:?}");
+    assert!(header.contains("'descr': '<f8'"), "{header}");
+    assert!(header.contains("'fortran_order': False"), "{header}");
+    let shape = header
+        .split("'shape': (")
+        .nth(1)
+        .and_then(|s| s.split(')').next())
+        .expect("a shape");
+    let dims: Vec<usize> = shape
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| s.parse().expect("a dimension"))
+        .collect();
+    assert_eq!(dims.len(), 2, "{header}");
+    let data = &bytes[10 + len..];
+    assert_eq!(data.len(), 8 * dims[0] * dims[1]);
+    let values = data
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+        .collect();
+    (dims[0], dims[1], values)
 }
