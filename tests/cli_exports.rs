@@ -306,7 +306,7 @@ fn matrices_matlab_reads_back_equal_and_computes_the_frequencies() {
 
 /// The MATLAB script runs: Octave solves `eig(K, M)` with its own LAPACK and prints the
 /// frequencies that `modes --json` gives, to the six decimals it prints. Skipped, with a
-/// note, where Octave is not installed (Debian's `octave`).
+/// note, where Octave is not installed (Debian's `octave`), but failed under `CI=true`.
 #[test]
 fn matlab_export_runs_in_octave_and_prints_the_modes_frequencies() {
     let Some(octave) = octave_or_skip("the MATLAB export") else {
