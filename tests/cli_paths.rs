@@ -498,7 +498,8 @@ fn nulls(v: &Value, at: &str, out: &mut Vec<String>) {
 /// not be computed; none succeeds with a NaN. A log grid from 1e-300 to 1e300 Hz is built
 /// (its ends' ratio overflows) and refused at the first frequency where the dynamic
 /// stiffness overflows, named in a readable form. `simulate` under a sine of 1e300 m/s^2,
-/// or of 1e-300 Hz (its displacement overflows), names the coordinate it failed on.
+/// or of 1e-300 Hz (its displacement overflows), names the time and the quantity that
+/// overflowed.
 #[test]
 fn commands_at_the_edges_print_finite_numbers_or_name_what_failed() {
     let cases: [(&[&str], Option<&str>); 11] = [
@@ -602,7 +603,7 @@ fn commands_at_the_edges_print_finite_numbers_or_name_what_failed() {
                 "1",
                 "--json",
             ],
-            Some("driven by `z`"),
+            Some("became non-finite at t = 0"),
         ),
         (
             &[
