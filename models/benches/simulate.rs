@@ -95,6 +95,11 @@ fn thesis(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    // The power flows a run with moving supports or dampers evaluates beside each
+    // right-hand side, for the energy balance.
+    g.bench_function("thesis11_power", |b| {
+        b.iter(|| Thesis11Dof.power(black_box(&state), &qd).unwrap())
+    });
     let input = SupportInput {
         excitation: Excitation::new(["seat"], Axis::Z),
         motion: SupportMotion::Sine(Sine::new(4.0, 1.0)),
