@@ -11,7 +11,11 @@ use humanvib::response::{RecordError, ResponseError};
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
     /// No built-in model has this name.
-    #[error("unknown model `{name}`; the built-in models are: {}", .known.join(", "))]
+    #[error(
+        "unknown model `{name}`{}; the built-in models are: {}",
+        humanvib::names::did_you_mean_aside(.name, .known.iter().copied()),
+        .known.join(", ")
+    )]
     UnknownModel {
         /// The name asked for.
         name: String,
@@ -30,7 +34,11 @@ pub enum CliError {
     #[error("{0}")]
     ModelFile(humanvib::model_file::LoadError),
     /// A model file has no variant of this name.
-    #[error("`{path}` has no model `{variant}`; its models are: {}", .variants.join(", "))]
+    #[error(
+        "`{path}` has no model `{variant}`{}; its models are: {}",
+        humanvib::names::did_you_mean_aside(.variant, .variants.iter().copied()),
+        .variants.join(", ")
+    )]
     UnknownVariant {
         /// The file.
         path: String,

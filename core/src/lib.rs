@@ -4,7 +4,8 @@
 //! written and the operating point it decides ([`equilibrium`]), the nonlinear
 //! equations of motion by Lagrange's equations ([`motion`]), the [`checks`] of a linearized
 //! model, the assembly of M and K from specialized parts ([`assemble_mass_stiffness`]), and
-//! small dense linear algebra ([`linalg`]).
+//! small dense linear algebra ([`linalg`]); and the name [`names::closest`] to a misspelt
+//! one, for every message that refuses a name.
 //!
 //! Both the compiler (`humanvib-engine`, at compile time) and the runtime (`humanvib`, for
 //! other parameter values) use it; it depends on no parser.
@@ -18,6 +19,7 @@ pub mod linalg;
 pub mod linearize;
 pub mod mass_stiffness;
 pub mod motion;
+pub mod names;
 
 pub use coordinate::CoordinateKind;
 pub use energies::{Energies, State};

@@ -55,6 +55,8 @@ mod system;
 
 pub use humanvib_core::checks::Diagnostic;
 pub use humanvib_core::description::{self, Description};
+/// The name closest to a misspelt one, for "did you mean `k3`?" in messages.
+pub use humanvib_core::names;
 pub use humanvib_core::{CoordinateKind, Matrices};
 pub use humanvib_macros::human_model;
 /// The matrix library of every matrix here (`DMatrix`), and of the constants generated

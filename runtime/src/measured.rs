@@ -18,6 +18,8 @@
 //!   with `phase_deg`, `sd_phase_deg` (the standard deviation of the phase, degrees,
 //!   positive).
 //! * Blank lines and lines starting with `#` are skipped; the comments are kept.
+//! * Fields are separated by commas; a line with a semicolon is refused as such (a
+//!   spreadsheet's export with `;` between fields and `,` as the decimal point).
 //!
 //! Every error names the file, the line and the column (`file:line:column: problem`).
 //!
@@ -153,10 +155,23 @@ pub enum Problem {
     },
     /// A column this format does not have.
     #[error(
-        "unknown column `{0}`; after frequency and modulus: phase_deg, sd_UNIT or weight, \
-         sd_phase_deg"
+        "unknown column `{name}`{}; the columns after `frequency_hz` and the modulus are: {}",
+        crate::names::did_you_mean_aside(.name, .known.iter().map(String::as_str)),
+        .known.join(", ")
     )]
-    UnknownColumn(String),
+    UnknownColumn {
+        /// The column's name.
+        name: String,
+        /// The columns the file may have after frequency and modulus: `phase_deg`, the
+        /// standard deviation in the modulus's unit, `weight`, `sd_phase_deg`.
+        known: Vec<String>,
+    },
+    /// Fields separated by semicolons (a spreadsheet's export in some locales), not commas.
+    #[error(
+        "this file seems to use ';' between fields; humanvib reads comma-separated values \
+         (with '.' as the decimal point)"
+    )]
+    Semicolons,
     /// A column given twice, or both a standard deviation and a weight.
     #[error("column `{0}` repeats a column already given (phase once; sd or weight, once)")]
     DuplicateColumn(String),
@@ -336,6 +351,10 @@ pub fn parse(text: &str, origin: impl AsRef<Path>) -> Result<MeasuredSet, Measur
             comments.push(c.trim().to_string());
             continue;
         }
+        if let Some(at_semicolon) = line.find(';') {
+            let column = line[..at_semicolon].chars().count() + 1;
+            return Err(at(line_no, column, Problem::Semicolons));
+        }
         let f = fields(line);
         match &header {
             None => header = Some(read_header(&f).map_err(|(c, p)| at(line_no, c, p))?),
@@ -414,7 +433,14 @@ fn read_header(f: &[(usize, &str)]) -> Result<(Quantity, Vec<(Column, String)>),
             }
             Column::Sd
         } else {
-            return Err((c, Problem::UnknownColumn(name.to_string())));
+            let known = vec![
+                "phase_deg".to_string(),
+                format!("sd_{unit}"),
+                "weight".to_string(),
+                "sd_phase_deg".to_string(),
+            ];
+            let name = name.to_string();
+            return Err((c, Problem::UnknownColumn { name, known }));
         };
         let clash = |k: Column| match kind {
             Column::Sd | Column::Weight => matches!(k, Column::Sd | Column::Weight),

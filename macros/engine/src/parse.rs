@@ -557,7 +557,7 @@ fn signed_quantity(input: ParseStream) -> syn::Result<Quantity> {
         input.parse::<Token![-]>()?;
     }
     let (v, loc) = number(input)?;
-    let Some((factor, dim, uloc)) = unit(input)? else {
+    let Some((factor, dim, uloc)) = unit(input, if neg { -v } else { v })? else {
         return Err(syn::Error::new(
             loc.start,
             format!(
@@ -609,8 +609,9 @@ fn number(input: ParseStream) -> syn::Result<(f64, Loc)> {
     }
 }
 
-/// A unit after a number: `kN/m`, `kg*m^2`, `m/s^2`. `None` if no unit symbol follows.
-fn unit(input: ParseStream) -> syn::Result<Option<(f64, Dim, Loc)>> {
+/// A unit after the number `value`: `kN/m`, `kg*m^2`, `m/s^2`. `None` if no unit symbol
+/// follows.
+fn unit(input: ParseStream, value: f64) -> syn::Result<Option<(f64, Dim, Loc)>> {
     if input.peek(Token![%]) {
         let p: Token![%] = input.parse()?;
         return Ok(Some((
@@ -624,6 +625,15 @@ fn unit(input: ParseStream) -> syn::Result<Option<(f64, Dim, Loc)>> {
     if let Ok(id) = input.fork().parse::<Ident>()
         && !units::is_unit_symbol(&id.to_string())
     {
+        if id == "g" {
+            return Err(syn::Error::new(
+                id.span(),
+                format!(
+                    "there is no gram unit: write {} kg",
+                    units::grams_in_kg(value)
+                ),
+            ));
+        }
         return Err(syn::Error::new(
             id.span(),
             format!(
@@ -1110,7 +1120,7 @@ fn power(input: ParseStream) -> syn::Result<Expr> {
 fn atom(input: ParseStream) -> syn::Result<Expr> {
     if input.peek(LitFloat) || input.peek(LitInt) {
         let (v, loc) = number(input)?;
-        return Ok(match unit(input)? {
+        return Ok(match unit(input, v)? {
             Some((factor, dim, uloc)) => Expr::Quantity(Quantity {
                 si: v * factor,
                 dim,

@@ -237,6 +237,16 @@ pub fn lookup(symbol: &str) -> Option<UnitSymbol> {
     UNITS.iter().copied().find(|u| u.symbol == symbol)
 }
 
+/// `grams` grams written in kilograms, as a user would write it: `5.5e-3` for 5.5 (the
+/// number as written, in thousandths) below 100 g, `0.25` for 250 from 100 g on.
+pub fn grams_in_kg(grams: f64) -> String {
+    if grams.abs() >= 100.0 {
+        format!("{}", grams / 1000.0)
+    } else {
+        format!("{grams}e-3")
+    }
+}
+
 /// Whether `name` is a unit symbol (such names are not allowed as model names).
 pub fn is_unit_symbol(name: &str) -> bool {
     lookup(name).is_some()
@@ -270,6 +280,14 @@ mod tests {
         assert_eq!(Dim::LENGTH.damper_constant(), Dim::DAMPING);
         assert_eq!(Dim::INERTIA.sqrt(), None);
         assert_eq!(Dim::LENGTH.powi(2).sqrt(), Some(Dim::LENGTH));
+    }
+
+    #[test]
+    fn grams_are_written_in_kilograms() {
+        assert_eq!(grams_in_kg(5.5), "5.5e-3");
+        assert_eq!(grams_in_kg(250.0), "0.25");
+        assert_eq!(grams_in_kg(70000.0), "70");
+        assert_eq!(grams_in_kg(-5.5), "-5.5e-3");
     }
 
     #[test]

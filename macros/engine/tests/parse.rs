@@ -43,6 +43,34 @@ fn two_mistakes_in_two_statements_give_two_errors() {
 }
 
 #[test]
+fn grams_are_pointed_to_kilograms_not_to_gravity() {
+    let found = problems(
+        "model M {
+            parameters { m = 5.5 g; n = 250 g; }
+        }",
+    );
+    let messages: Vec<&str> = found.iter().map(|(_, m)| m.as_str()).collect();
+    assert_eq!(
+        messages,
+        [
+            "there is no gram unit: write 5.5e-3 kg",
+            "there is no gram unit: write 0.25 kg"
+        ],
+        "{found:?}"
+    );
+    // In an expression too.
+    let found = problems(
+        "model M {
+            bodies { b: point(300 g); }
+        }",
+    );
+    assert_eq!(
+        found[0].1, "there is no gram unit: write 0.3 kg",
+        "{found:?}"
+    );
+}
+
+#[test]
 fn a_missing_semicolon_is_one_error_and_the_statements_around_it_are_read() {
     let found = problems(
         "model M {

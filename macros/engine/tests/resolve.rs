@@ -72,6 +72,33 @@ fn an_unknown_name_is_reported_with_the_closest_declared_one() {
 }
 
 #[test]
+fn a_spring_without_a_constant_is_pointed_at_the_parameter_its_name_misspells() {
+    // Spring `k4`, parameter `k3`: one character apart.
+    let text = MASS.replace("k = 35 kN/m;", "k3 = 35 kN/m;").replace(
+        "k: body.z - floor.z; kx: body.x - floor.x, stiffness k;",
+        "k4: body.z - floor.z; kx: body.x - floor.x, stiffness k3;",
+    );
+    assert_eq!(
+        messages(&text),
+        [
+            "spring `k4` has no constant: no parameter is named `k4`\n\n= help: did you mean \
+          `k3`? Else declare `k4 = ... N/m;` in `parameters`, or write `k4: STRETCH, \
+          stiffness EXPR;`"
+        ]
+    );
+    // No parameter near: the help declares it.
+    let text = MASS.replace("k: body.z - floor.z;", "k_seat: body.z - floor.z;");
+    assert_eq!(
+        messages(&text),
+        [
+            "spring `k_seat` has no constant: no parameter is named `k_seat`\n\n= help: \
+          declare `k_seat = ... N/m;` in `parameters`, or write `k_seat: STRETCH, stiffness \
+          EXPR;`"
+        ]
+    );
+}
+
+#[test]
 fn a_sum_of_two_dimensions_is_a_unit_mismatch() {
     let text = MASS.replace("k: body.z - floor.z", "k: body.z - m");
     assert_eq!(

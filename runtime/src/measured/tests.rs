@@ -106,9 +106,30 @@ fn header_mistakes_are_named_at_their_column() {
             }
         )
     );
+    let known = |sd: &str| {
+        vec![
+            "phase_deg".to_string(),
+            sd.to_string(),
+            "weight".to_string(),
+            "sd_phase_deg".to_string(),
+        ]
+    };
     assert_eq!(
         problem("frequency_hz,modulus_kg,coherence\n"),
-        (1, 25, Problem::UnknownColumn("coherence".into()))
+        (
+            1,
+            25,
+            Problem::UnknownColumn {
+                name: "coherence".into(),
+                known: known("sd_kg")
+            }
+        )
+    );
+    let (_, _, p) = problem("frequency_hz,modulus_N*s/m,phase\n");
+    assert_eq!(
+        p.to_string(),
+        "unknown column `phase` (did you mean `phase_deg`?); the columns after \
+         `frequency_hz` and the modulus are: phase_deg, sd_N*s/m, weight, sd_phase_deg"
     );
     assert_eq!(
         problem("frequency_hz,modulus_kg,phase_deg,phase_deg\n").2,
@@ -132,6 +153,22 @@ fn header_mistakes_are_named_at_their_column() {
             column: "sd_g".into(),
             unit: "g".into()
         }
+    );
+}
+
+#[test]
+fn semicolons_between_fields_are_named_as_such() {
+    let (line, column, p) = problem("# export\nfrequency_hz;modulus_kg\n0,5;52,1\n");
+    assert_eq!((line, column, p.clone()), (2, 13, Problem::Semicolons));
+    assert_eq!(
+        p.to_string(),
+        "this file seems to use ';' between fields; humanvib reads comma-separated values \
+         (with '.' as the decimal point)"
+    );
+    // In a data line under a comma-separated header too.
+    assert_eq!(
+        problem("frequency_hz,modulus_kg\n1,52\n2;53\n"),
+        (3, 2, Problem::Semicolons)
     );
 }
 

@@ -7,7 +7,7 @@ use crate::modal::ModalError;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ResponseError {
     /// A support, output or coordinate that the model does not have.
-    #[error("the model has no {kind} {name}{}", known_list(.kind, .known))]
+    #[error("the model has no {kind} {name}{}{}", near(.name, .known), known_list(.kind, .known))]
     Unknown {
         /// What was looked for.
         kind: ItemKind,
@@ -183,6 +183,12 @@ pub enum ResponseError {
         /// What was expected.
         expected: &'static str,
     },
+}
+
+/// ` (did you mean `b`?)` when a known name is near the one given (in backquotes), else
+/// nothing.
+fn near(name: &str, known: &[&'static str]) -> String {
+    humanvib_core::names::did_you_mean_aside(name.trim_matches('`'), known.iter().copied())
 }
 
 /// `; its supports are: a, b`, or ` (it has no supports)`.

@@ -69,7 +69,11 @@ pub enum SensitivityError {
     #[error(transparent)]
     Response(#[from] ResponseError),
     /// A parameter the model does not have.
-    #[error("the model {model} has no parameter `{name}`; its parameters are: {}", .known.join(", "))]
+    #[error(
+        "the model {model} has no parameter `{name}`{}; its parameters are: {}",
+        humanvib_core::names::did_you_mean_aside(.name, .known.iter().copied()),
+        .known.join(", ")
+    )]
     UnknownParameter {
         /// The model.
         model: &'static str,

@@ -45,7 +45,11 @@ pub enum SimulateError {
         requirement: &'static str,
     },
     /// An initial value for a coordinate the model does not have.
-    #[error("model `{model}` has no coordinate `{name}`; its coordinates are: {}", .known.join(", "))]
+    #[error(
+        "model `{model}` has no coordinate `{name}`{}; its coordinates are: {}",
+        humanvib_core::names::did_you_mean_aside(.name, .known.iter().copied()),
+        .known.join(", ")
+    )]
     UnknownCoordinate {
         /// The model's name.
         model: &'static str,

@@ -158,10 +158,17 @@ impl Resolver<'_> {
                 }
                 _ => {
                     let word = if spring { "stiffness" } else { "damping" };
+                    let declare = format!(
+                        "declare `{name} = ... {want};` in `parameters`, or write `{name}: STRETCH, {word} EXPR;`"
+                    );
+                    let help = match self.suggest_parameter(&name) {
+                        Some(near) => format!("{near} Else {declare}"),
+                        None => declare,
+                    };
                     self.err(
                         Loc::of(&e.name),
                         format!("{kind} `{name}` has no constant: no parameter is named `{name}`"),
-                        Some(&format!("declare `{name} = ... {want};` in `parameters`, or write `{name}: STRETCH, {word} EXPR;`")),
+                        Some(&help),
                     );
                     return None;
                 }

@@ -4,17 +4,15 @@
 use super::Resolver;
 
 impl Resolver<'_> {
-    /// "did you mean `x`?" for the declared name closest to `name`, if one is near: at most
-    /// a third of the shorter name's characters (and at least one) differ, and fewer than
-    /// all of `name`'s.
+    /// "did you mean `x`?" for the declared name closest to `name`, if one is near
+    /// ([`humanvib_core::names::closest`]).
     pub(super) fn suggest(&self, name: &str) -> Option<String> {
-        let best = self
-            .names
-            .keys()
-            .map(|k| (strsim::levenshtein(k, name), k))
-            .filter(|(d, k)| *d <= 1.max(k.len().min(name.len()) / 3) && *d < name.len())
-            .min();
-        best.map(|(_, k)| format!("did you mean `{k}`?"))
+        humanvib_core::names::did_you_mean(name, self.names.keys().map(String::as_str))
+    }
+
+    /// "did you mean `x`?" for the parameter closest to `name`, if one is near.
+    pub(super) fn suggest_parameter(&self, name: &str) -> Option<String> {
+        humanvib_core::names::did_you_mean(name, self.params.iter().map(|p| p.id.name.as_str()))
     }
 }
 
