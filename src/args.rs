@@ -330,12 +330,13 @@ pub struct FitArgs {
     /// one variant of a file that declares several)
     #[arg(value_name = "NAME")]
     pub name: String,
-    /// A measured-data CSV file (`docs/calibration.md`); repeat for several data sets, each
-    /// followed by its `--quantity`
+    /// A measured-data CSV file (`docs/calibration.md`); repeat for several data sets
     #[arg(long, value_name = "FILE.csv", required = true)]
     pub data: Vec<PathBuf>,
-    /// The quantity of each data set, in the order of `--data`
-    #[arg(long, value_enum, required = true)]
+    /// The quantity of each data set, in the order of `--data` (one for all, or one each)
+    /// [default: the quantity the unit of the file's modulus column names: kg an apparent
+    /// mass, 1 or ratio a transmissibility, N*s/m an impedance]
+    #[arg(long, value_enum)]
     pub quantity: Vec<QuantityArg>,
     /// The moving supports (e.g. `seat`)
     #[arg(
@@ -394,12 +395,47 @@ pub struct ReportArgs {
     /// Measured data to overlay on the plots of its quantity, told by the unit of its modulus
     /// column: `frequency_hz,modulus_UNIT[,phase_deg][,sd_UNIT|weight][,sd_phase_deg]`, UNIT `kg` (apparent
     /// mass), `1` or `ratio` (transmissibility), `N*s/m` (impedance, drawn on the apparent
-    /// mass as Z / (i w)); repeatable
-    #[arg(long, value_name = "FILE.csv")]
-    pub measured: Vec<PathBuf>,
+    /// mass as Z / (i w)); repeatable. A transmissibility goes on the plot of the model's
+    /// vertical output (`head_z`, else the first output ending in `_z`), or on OUTPUT's with
+    /// `FILE.csv:OUTPUT`
+    #[arg(long, value_name = "FILE.csv[:OUTPUT]", value_parser = parse_measured)]
+    pub measured: Vec<MeasuredArg>,
     /// The directory to write the report into (created if missing)
     #[arg(long, value_name = "DIR", default_value = DEFAULT_REPORT_DIR)]
     pub out: PathBuf,
+}
+
+/// A `--measured` value of `report`: the file, and the output a transmissibility belongs to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeasuredArg {
+    /// The measured-data file.
+    pub path: PathBuf,
+    /// The output named after the file (`FILE.csv:OUTPUT`), if any.
+    pub output: Option<String>,
+}
+
+/// Parses `FILE.csv[:OUTPUT]`: a path that is an existing file is the file whole (a name
+/// with a colon in it), else the text after the last colon names the output.
+fn parse_measured(text: &str) -> Result<MeasuredArg, String> {
+    let whole = MeasuredArg {
+        path: PathBuf::from(text),
+        output: None,
+    };
+    if std::path::Path::new(text).is_file() {
+        return Ok(whole);
+    }
+    match text.rsplit_once(':') {
+        Some((path, output)) if !path.is_empty() && !output.contains(['/', '\\']) => {
+            if output.is_empty() {
+                return Err(format!("`{text}`: the output after `:` is missing"));
+            }
+            Ok(MeasuredArg {
+                path: PathBuf::from(path),
+                output: Some(output.to_string()),
+            })
+        }
+        _ => Ok(whole),
+    }
 }
 
 /// Options of `humanvib modes`.
@@ -458,6 +494,15 @@ pub enum QuantityArg {
 }
 
 impl QuantityArg {
+    /// The quantity a measured file holds, told by the unit of its modulus column.
+    pub fn of_measured(q: humanvib::measured::Quantity) -> QuantityArg {
+        match q {
+            humanvib::measured::Quantity::ApparentMass => QuantityArg::ApparentMass,
+            humanvib::measured::Quantity::Transmissibility => QuantityArg::Transmissibility,
+            humanvib::measured::Quantity::Impedance => QuantityArg::Impedance,
+        }
+    }
+
     /// The command-line spelling, also the JSON `quantity`.
     pub fn name(self) -> &'static str {
         match self {

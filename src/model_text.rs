@@ -106,7 +106,11 @@ fn write_damped_modes(
 
 /// The name with the number of coordinates, underlined, then the description.
 fn write_heading(out: &mut dyn Write, info: &ModelInfo) -> Result<(), CliError> {
-    let heading = format!("{} ({} coordinates)", info.name, info.dof());
+    let heading = format!(
+        "{} ({})",
+        info.name,
+        crate::text::count(info.dof(), "coordinate", "coordinates")
+    );
     writeln!(out, "{heading}")?;
     writeln!(out, "{}", "=".repeat(heading.chars().count()))?;
     for line in wrap_text(info.description, "", WIDTH) {
@@ -191,7 +195,10 @@ mod tests {
         );
         assert_eq!(err.exit_code(), 2);
         let text = String::from_utf8(out).expect("utf-8");
-        let heading = format!("massless ({n} coordinates)\n");
+        let heading = format!(
+            "massless ({})\n",
+            crate::text::count(n, "coordinate", "coordinates")
+        );
         assert!(text.starts_with(&heading), "{text}");
         assert!(text.contains("A test model with no mass."), "{text}");
         assert!(text.contains(info.coordinates[0]), "{text}");

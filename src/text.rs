@@ -13,6 +13,11 @@ pub fn fixed3(x: f64) -> String {
     }
 }
 
+/// `n` and the noun: `1 parameter`, `2 parameters` (`one` for exactly one, else `many`).
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 /// The paragraphs of a doc-comment text: lines joined by spaces, split at blank lines.
 pub fn paragraphs(text: &str) -> Vec<String> {
     let mut out = Vec::new();

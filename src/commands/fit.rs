@@ -18,6 +18,7 @@ use crate::lookup::{lookup_file_model, model_source};
 use crate::model_write::with_values;
 use crate::options::Options;
 use crate::output::{write_files, write_json};
+use crate::text::count;
 
 /// One fitted parameter in the JSON.
 #[derive(Debug, Serialize)]
@@ -100,6 +101,8 @@ struct FitJson {
     /// One entry per finding: the iteration limit, a parameter at a bound or run off, two
     /// parameters correlated above 0.999, parameters not identifiable at the optimum.
     warnings: Vec<WarningJson>,
+    /// The files written (`--out`, `--report`), each path as given.
+    files_written: Vec<String>,
 }
 
 /// Parses `p=LO:HI` (either side may be empty).
@@ -180,10 +183,10 @@ fn outputs<'a>(
 }
 
 /// Reads the data, fits, prints, and writes what was asked for.
-pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
+pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup_file_model(&args.name)?;
     let name = model.info().name;
-    if args.quantity.len() != args.data.len() && args.quantity.len() != 1 {
+    if args.quantity.len() > 1 && args.quantity.len() != args.data.len() {
         return Err(CliError::Usage(format!(
             "{} --data but {} --quantity: give one --quantity for all, or one per --data",
             args.data.len(),
@@ -198,13 +201,20 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
         )));
     }
     let input = excitation(&model, &args.input, args.axis)?;
-    let quantities: Vec<QuantityArg> = (0..args.data.len())
-        .map(|i| args.quantity[i.min(args.quantity.len() - 1)])
+    let sets = args
+        .data
+        .iter()
+        .map(|path| measured::read(path).map_err(|e| CliError::Failed(e.to_string())))
+        .collect::<Result<Vec<_>, _>>()?;
+    let quantities: Vec<QuantityArg> = (0..sets.len())
+        .map(|i| match args.quantity.len() {
+            0 => QuantityArg::of_measured(sets[i].quantity),
+            n => args.quantity[i.min(n - 1)],
+        })
         .collect();
     let outputs = outputs(&quantities, &args.output)?;
-    let mut data = Vec::with_capacity(args.data.len());
-    for ((path, q), output) in args.data.iter().zip(&quantities).zip(outputs) {
-        let measured = measured::read(path).map_err(|e| CliError::Failed(e.to_string()))?;
+    let mut data = Vec::with_capacity(sets.len());
+    for ((measured, q), output) in sets.into_iter().zip(&quantities).zip(outputs) {
         data.push(DataSet {
             measured,
             input: input.clone(),
@@ -253,11 +263,17 @@ pub fn run(args: &FitArgs, _options: &Options, out: &mut dyn Write) -> Result<()
         .map(|(p, c)| (p.as_path(), c.as_slice()))
         .collect();
     write_files(&refs)?;
-    let json = to_json(name, &data, &result);
+    let mut json = to_json(name, &data, &result);
+    json.files_written = files.iter().map(|(p, _)| p.display().to_string()).collect();
     if args.json {
         write_json(out, &json)?;
     } else {
         write_text(out, &json)?;
+        if !cli.quiet {
+            for path in &json.files_written {
+                writeln!(out, "wrote {path}")?;
+            }
+        }
     }
     if result.converged {
         return Ok(());
@@ -329,16 +345,17 @@ fn to_json(model: &'static str, data: &[DataSet], r: &FitResult) -> FitJson {
                 message: w.message.clone(),
             })
             .collect(),
+        files_written: Vec::new(),
     }
 }
 
 fn write_text(out: &mut dyn Write, j: &FitJson) -> Result<(), CliError> {
     writeln!(
         out,
-        "{}: fitted {} parameters to {} residuals",
+        "{}: fitted {} to {}",
         j.model,
-        j.params.len(),
-        j.residuals
+        count(j.params.len(), "parameter", "parameters"),
+        count(j.residuals, "residual", "residuals")
     )?;
     writeln!(
         out,
@@ -363,10 +380,10 @@ fn write_text(out: &mut dyn Write, j: &FitJson) -> Result<(), CliError> {
             .map_or(String::new(), |p| format!(", phase r.m.s. {p:.3} deg"));
         writeln!(
             out,
-            "{} ({}, {} points): modulus r.m.s. {:.4e} {} ({:.3} %){phase}",
+            "{} ({}, {}): modulus r.m.s. {:.4e} {} ({:.3} %){phase}",
             d.path,
             d.quantity,
-            d.points,
+            count(d.points, "point", "points"),
             d.modulus_rms,
             d.unit,
             100.0 * d.relative_rms
@@ -375,14 +392,19 @@ fn write_text(out: &mut dyn Write, j: &FitJson) -> Result<(), CliError> {
     let d = &j.direct;
     writeln!(
         out,
-        "direct fit: {} iterations, {} evaluations; stopped: {}",
-        d.iterations, d.evaluations, d.stop
+        "direct fit: {}, {}; stopped: {}",
+        count(d.iterations, "iteration", "iterations"),
+        count(d.evaluations, "evaluation", "evaluations"),
+        d.stop
     )?;
     if let (Some(c), Some(rms)) = (&j.continuation, j.direct_rms) {
         writeln!(
             out,
-            "frequency continuation over {} bands: {} iterations, {} evaluations; stopped: {}",
-            c.bands, c.iterations, c.evaluations, c.stop
+            "frequency continuation over {} bands: {}, {}; stopped: {}",
+            c.bands,
+            count(c.iterations, "iteration", "iterations"),
+            count(c.evaluations, "evaluation", "evaluations"),
+            c.stop
         )?;
         let outcome = if j.bands > 1 {
             "found a lower minimum, reported here"

@@ -15,6 +15,7 @@ use crate::error::CliError;
 use crate::lookup::lookup;
 use crate::options::Options;
 use crate::output::{write_csv, write_json};
+use crate::text::count;
 use crate::values::sine_words;
 
 /// Named series in the model's order, as a JSON object `name -> [values]`.
@@ -215,7 +216,9 @@ fn describe(signal: &SignalJson) -> String {
             frequency_hz,
             phase_deg,
         } => sine_words(*frequency_hz, *amplitude_m_s2, *phase_deg),
-        SignalJson::Record { path, samples } => format!("record {path} ({samples} samples)"),
+        SignalJson::Record { path, samples } => {
+            format!("record {path} ({})", count(*samples, "sample", "samples"))
+        }
         SignalJson::Pulse {
             amplitude_m_s2,
             duration_s,
@@ -249,14 +252,14 @@ fn write_text(
     )?;
     writeln!(
         out,
-        "  {} s by {}, rtol {:e}, atol {:e}: {} steps ({} rejected), {} evaluations",
+        "  {} s by {}, rtol {:e}, atol {:e}: {} ({} rejected), {}",
         json.duration_s,
         json.method,
         json.rtol,
         json.atol,
-        run.stats.accepted,
+        count(run.stats.accepted, "step", "steps"),
         run.stats.rejected,
-        run.stats.evaluations
+        count(run.stats.evaluations, "evaluation", "evaluations")
     )?;
     writeln!(out)?;
     let mut header = format!("{:>12}", "time_s");

@@ -12,6 +12,7 @@ use crate::error::{CliError, response_error};
 use crate::lookup::lookup;
 use crate::options::Options;
 use crate::output::{write_csv, write_json};
+use crate::text::count;
 use crate::values::sine_words;
 
 /// The longest automatic time step of a sine with `--weighting` (2 kHz: the digital
@@ -239,16 +240,18 @@ fn write_text(out: &mut dyn Write, options: &Options, json: &TimeJson) -> Result
             "  input: {}",
             sine_words(*frequency_hz, *amplitude_m_s2, *phase_deg)
         )?,
-        SignalJson::Record { path, samples } => {
-            writeln!(out, "  input: record {path} ({samples} samples)")?
-        }
+        SignalJson::Record { path, samples } => writeln!(
+            out,
+            "  input: record {path} ({})",
+            count(*samples, "sample", "samples")
+        )?,
     }
     writeln!(
         out,
-        "  duration {} s, time step {:.6e} s, {} steps; r.m.s. from {} s on",
+        "  duration {} s, time step {:.6e} s, {}; r.m.s. from {} s on",
         json.duration_s,
         json.time_step_s,
-        json.time_s.len().saturating_sub(1),
+        count(json.time_s.len().saturating_sub(1), "step", "steps"),
         json.settle_s
     )?;
     writeln!(

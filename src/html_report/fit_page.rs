@@ -10,6 +10,7 @@ use plotters::prelude::*;
 use super::markup::escape;
 use super::plot::{self, Chart, Curve, Points};
 use crate::error::CliError;
+use crate::text::count;
 
 const FITTED: RGBColor = RGBColor(0x1f, 0x5f, 0xa8);
 
@@ -176,11 +177,15 @@ pub fn page(model: &FileModel, data: &[DataSet], r: &FitResult) -> Result<String
         body += "</tr>\n";
     }
     body += &format!(
-        "</table>\n<p>{} residuals, {} degrees of freedom; {} iterations, {} evaluations; stopped: {}.</p>\n",
-        r.residuals,
-        r.degrees_of_freedom,
-        r.iterations,
-        r.evaluations,
+        "</table>\n<p>{}, {}; {}, {}; stopped: {}.</p>\n",
+        count(r.residuals, "residual", "residuals"),
+        count(
+            r.degrees_of_freedom,
+            "degree of freedom",
+            "degrees of freedom"
+        ),
+        count(r.iterations, "iteration", "iterations"),
+        count(r.evaluations, "evaluation", "evaluations"),
         escape(r.stop.describe())
     );
     if let Some(rms) = r.direct_rms {

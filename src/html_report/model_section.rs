@@ -62,7 +62,7 @@ pub fn model_page(
     );
     s.push_str(&overview(info, &system, &figure));
     s.push_str("<h3>Natural frequencies</h3>\n");
-    s.push_str(&frequency_table(info.name, &modes));
+    s.push_str(&frequency_table(info, &modes));
     s.push_str(&mode_pictures(info, &system, &figure, &modes));
     s.push_str(&responses);
     s.push_str("</section>\n");
@@ -193,10 +193,20 @@ fn facts(system: &LinearSystem) -> String {
     s
 }
 
-/// The natural frequencies, with the thesis's printed lists beside them where it has them.
-fn frequency_table(name: &str, modes: &Modes) -> String {
+/// Whether `info` is a built-in model's (the static information compiled into it), not a
+/// model file's that happens to share a built-in's name.
+fn is_builtin(info: &ModelInfo) -> bool {
+    humanvib_models::builtin()
+        .iter()
+        .any(|b| std::ptr::eq(b.info(), info))
+}
+
+/// The natural frequencies, with the thesis's printed lists beside them where it has them
+/// (for a built-in model only; a model file's page says nothing of the thesis).
+fn frequency_table(info: &ModelInfo, modes: &Modes) -> String {
+    let builtin = is_builtin(info);
     let f = modes.frequencies_hz();
-    let printed = thesis::printed_frequencies(name);
+    let printed = thesis::printed_frequencies(info.name).filter(|_| builtin);
     let mut s =
         String::from("<table class=\"frequencies\"><thead><tr><th>mode</th><th>computed (Hz)</th>");
     let columns: Vec<(&str, Vec<Option<f64>>)> = match &printed {
@@ -235,9 +245,10 @@ fn frequency_table(name: &str, modes: &Modes) -> String {
                 escape(note)
             );
         }
-        None => {
+        None if builtin => {
             s.push_str("<p class=\"note\">The thesis prints no frequencies for this model.</p>\n")
         }
+        None => {}
     }
     s
 }

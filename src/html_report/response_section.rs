@@ -28,7 +28,8 @@ pub fn responses_html(
     s.push_str("<div class=\"responses\">\n");
     match r.output {
         Some(output) if !r.transmissibility.is_empty() || !r.zero.is_empty() => {
-            s.push_str(&transmissibility_figure(info, output, &r, measured)?);
+            let points = measured.transmissibility_of(output, true);
+            s.push_str(&transmissibility_figure(info, output, &r, &points)?);
         }
         _ => {
             let _ = writeln!(
@@ -39,6 +40,7 @@ pub fn responses_html(
             );
         }
     }
+    s.push_str(&named_outputs_html(model, system, r.output, measured)?);
     if r.apparent_mass.is_empty() {
         let _ = writeln!(
             s,
@@ -53,11 +55,45 @@ pub fn responses_html(
     Ok(s)
 }
 
+/// The transmissibility figures of the outputs measured sets name (`FILE.csv:OUTPUT`) other
+/// than `shown`, the one already drawn; a note for each output this model does not have.
+fn named_outputs_html(
+    model: &dyn Model,
+    system: &LinearSystem,
+    shown: Option<&str>,
+    measured: &Measured,
+) -> Result<String, String> {
+    let info = model.info();
+    let mut s = String::new();
+    for name in measured.named_outputs() {
+        if Some(name) == shown {
+            continue;
+        }
+        let Some(output) = info.outputs.iter().copied().find(|o| *o == name) else {
+            let _ = writeln!(
+                s,
+                "<p class=\"note\">Measured transmissibility of <code>{}</code> not drawn: \
+                 this model has no output of that name (its outputs: {}).</p>",
+                escape(name),
+                escape(&list(info.outputs))
+            );
+            continue;
+        };
+        let Some(r) = responses::responses_for(model, system, Some(output))? else {
+            continue;
+        };
+        let points = measured.transmissibility_of(output, false);
+        s.push_str(&transmissibility_figure(info, output, &r, &points)?);
+    }
+    Ok(s)
+}
+
 /// Measured points to overlay, by quantity.
 #[derive(Default)]
 pub struct Measured {
-    /// Transmissibility sets (a ratio).
-    pub transmissibility: Vec<Points>,
+    /// Transmissibility sets (a ratio), each with the output it belongs to: `None` for the
+    /// model's vertical output (`head_z`, else the first output ending in `_z`).
+    pub transmissibility: Vec<(Option<String>, Points)>,
     /// Apparent-mass sets (kg), impedances among them as apparent masses.
     pub apparent_mass: Vec<Points>,
 }
@@ -67,9 +103,10 @@ impl Measured {
     /// transmissibility on the transmissibility, an apparent mass on the apparent mass, and a
     /// mechanical impedance Z on the apparent mass as Z / (i w) (modulus |Z| / w, phase
     /// 90 degrees less, its standard deviation over w).
-    pub fn from_sets(sets: &[MeasuredSet]) -> Measured {
+    /// A transmissibility's output, when given, names the plot it goes on.
+    pub fn from_sets(sets: &[(MeasuredSet, Option<String>)]) -> Measured {
         let mut m = Measured::default();
-        for set in sets {
+        for (set, output) in sets {
             let name = set.path.file_name().map_or_else(
                 || set.path.display().to_string(),
                 |n| n.to_string_lossy().into(),
@@ -89,10 +126,13 @@ impl Measured {
                     .collect()
             };
             match set.quantity {
-                Quantity::Transmissibility => m.transmissibility.push(Points {
-                    label: format!("measured: {name}"),
-                    points: points(&|_| 1.0, 0.0),
-                }),
+                Quantity::Transmissibility => m.transmissibility.push((
+                    output.clone(),
+                    Points {
+                        label: format!("measured: {name}"),
+                        points: points(&|_| 1.0, 0.0),
+                    },
+                )),
                 Quantity::ApparentMass => m.apparent_mass.push(Points {
                     label: format!("measured: {name}"),
                     points: points(&|_| 1.0, 0.0),
@@ -105,14 +145,39 @@ impl Measured {
         }
         m
     }
+
+    /// The transmissibility sets drawn on `output`'s plot: those naming it, and, when it is
+    /// the model's vertical output (`vertical`), those naming none.
+    fn transmissibility_of(&self, output: &str, vertical: bool) -> Vec<Points> {
+        self.transmissibility
+            .iter()
+            .filter(|(o, _)| o.as_deref().map_or(vertical, |o| o == output))
+            .map(|(_, p)| p.clone())
+            .collect()
+    }
+
+    /// The outputs the transmissibility sets name, each once, in order.
+    fn named_outputs(&self) -> Vec<&str> {
+        let mut names: Vec<&str> = Vec::new();
+        for name in self
+            .transmissibility
+            .iter()
+            .filter_map(|(o, _)| o.as_deref())
+        {
+            if !names.contains(&name) {
+                names.push(name);
+            }
+        }
+        names
+    }
 }
 
-/// The transmissibility plot and its caption.
+/// The transmissibility plot and its caption, with the measured sets of its output.
 fn transmissibility_figure(
     info: &ModelInfo,
     output: &str,
     r: &Responses,
-    measured: &Measured,
+    measured: &[Points],
 ) -> Result<String, String> {
     let mut s = String::from("<figure class=\"transmissibility\">");
     if !r.transmissibility.is_empty() {
@@ -121,7 +186,7 @@ fn transmissibility_figure(
             damping: &r.damping.label,
             modulus: &format!("transmissibility |{output} / support_z|"),
             curves: &r.transmissibility,
-            measured: &measured.transmissibility,
+            measured,
             frequency_hz: (F_MIN, F_MAX),
         })?);
     }
@@ -159,7 +224,7 @@ fn transmissibility_figure(
         );
     }
     caption.push_str(&damping_words(&r.damping));
-    caption.push_str(&measured_words(&measured.transmissibility));
+    caption.push_str(&measured_words(measured));
     caption.push_str(&peaks(&r.transmissibility, ""));
     let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
     Ok(s)
@@ -230,7 +295,10 @@ fn measured_words(sets: &[Points]) -> String {
     }
     let names: Vec<String> = sets
         .iter()
-        .map(|p| format!("{} ({} points)", p.label, p.points.len()))
+        .map(|p| {
+            let points = crate::text::count(p.points.len(), "point", "points");
+            format!("{} ({points})", p.label)
+        })
         .collect();
     format!(
         "Dots: {}, with their standard deviations as bars where given. ",

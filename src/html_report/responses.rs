@@ -138,16 +138,25 @@ pub fn output_words(output: &str) -> &str {
     if output == OUTPUT { "head" } else { output }
 }
 
-/// The model's responses on the report's frequency grid; `Ok(None)` for a model without
-/// supports.
+/// The model's responses on the report's frequency grid, the transmissibility to its
+/// [`vertical_output`]; `Ok(None)` for a model without supports.
 pub fn responses(model: &dyn Model, system: &LinearSystem) -> Result<Option<Responses>, String> {
+    responses_for(model, system, vertical_output(system))
+}
+
+/// The model's responses on the report's frequency grid, the transmissibility to `output`
+/// (none without one); `Ok(None)` for a model without supports.
+pub fn responses_for(
+    model: &dyn Model,
+    system: &LinearSystem,
+    output: Option<&'static str>,
+) -> Result<Option<Responses>, String> {
     let drives = drives(system);
     if drives.is_empty() {
         return Ok(None);
     }
     let damping = plot_damping(model, system)?;
     let damped = DampedSystem::new(system, damping.damping.clone()).map_err(|e| e.to_string())?;
-    let output = vertical_output(system);
     let mut transmissibility = Vec::new();
     let mut zero = Vec::new();
     let mut apparent_mass = Vec::new();
