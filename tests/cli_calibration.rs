@@ -66,6 +66,21 @@ fn the_tutorials_commands_run_as_written() {
     assert!(dir.join("fitted.hvm").is_file());
     let page = std::fs::read_to_string(dir.join("fit-report/fit.html")).unwrap();
     assert!(page.contains("<svg") && page.contains("95 % interval"));
+    // Each plot also as a figure file, named as docs/calibration.md says.
+    for stem in [
+        "seated2dof-seated-am-apparent-mass",
+        "seated2dof-seated-am-apparent-mass-residual",
+    ] {
+        assert!(
+            DOC.contains(stem.trim_end_matches("-residual")),
+            "{stem} named"
+        );
+        for ext in ["svg", "pdf"] {
+            let path = dir.join(format!("fit-report/figures/{stem}.{ext}"));
+            let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            assert!(bytes.len() > 1000, "{}", path.display());
+        }
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

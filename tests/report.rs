@@ -941,3 +941,190 @@ fn measured_phases_lie_on_the_unwrapped_curve() {
         );
     }
 }
+
+/// A figure file's text sizes in points: the SVG's `font-size`s scaled by its width in
+/// millimetres over its viewBox's width.
+fn figure_font_points(doc: &roxmltree::Document) -> Vec<f64> {
+    let root = doc.root_element();
+    let width_mm: f64 = root
+        .attribute("width")
+        .and_then(|w| w.strip_suffix("mm"))
+        .expect("a width in mm")
+        .parse()
+        .unwrap();
+    let view_width: f64 = root
+        .attribute("viewBox")
+        .unwrap()
+        .split_whitespace()
+        .nth(2)
+        .unwrap()
+        .parse()
+        .unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| {
+            let size: f64 = n.attribute("font-size").unwrap().parse().unwrap();
+            size * width_mm / view_width / 25.4 * 72.0
+        })
+        .collect()
+}
+
+/// The error bars of an SVG: the lengths of its vertical black polylines through the centre
+/// of a circle (a measured point's), in the circles' order.
+fn error_bars(doc: &roxmltree::Document) -> Vec<f64> {
+    let number = |n: roxmltree::Node, a: &str| n.attribute(a).unwrap().parse::<f64>().unwrap();
+    let lines: Vec<Vec<(f64, f64)>> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#000000"))
+        .map(|n| polyline_points(n.attribute("points").unwrap()))
+        .filter(|p| p.len() == 2 && p[0].0 == p[1].0)
+        .collect();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("circle"))
+        .filter_map(|c| {
+            let (x, y) = (number(c, "cx"), number(c, "cy"));
+            lines
+                .iter()
+                .find(|l| l[0].0 == x && l[0].1.min(l[1].1) < y && l[0].1.max(l[1].1) > y)
+                .map(|l| (l[0].1 - l[1].1).abs())
+        })
+        .collect()
+}
+
+/// A PDF's first page as a PPM image at `dpi` (poppler's `pdftoppm`): width, height and the
+/// RGB bytes.
+fn pdf_page(pdf: &Path, dpi: u32) -> (usize, usize, Vec<u8>) {
+    let prefix = pdf.with_file_name("page");
+    let out = Command::new("pdftoppm")
+        .args(["-r", &dpi.to_string(), "-f", "1", "-l", "1", "-singlefile"])
+        .arg(pdf)
+        .arg(&prefix)
+        .output()
+        .expect(
+            "pdftoppm runs (Debian's poppler-utils: apt-get install -y poppler-utils; .ci/run does)",
+        );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let bytes = fs::read(prefix.with_extension("ppm")).unwrap();
+    // P6 header: magic, width, height, maximum value, each followed by whitespace.
+    let mut fields = Vec::new();
+    let mut at = 0;
+    while fields.len() < 4 {
+        while bytes[at].is_ascii_whitespace() {
+            at += 1;
+        }
+        let start = at;
+        while !bytes[at].is_ascii_whitespace() {
+            at += 1;
+        }
+        fields.push(String::from_utf8(bytes[start..at].to_vec()).unwrap());
+    }
+    assert_eq!(fields[0], "P6");
+    let (w, h) = (fields[1].parse().unwrap(), fields[2].parse().unwrap());
+    (w, h, bytes[at + 1..].to_vec())
+}
+
+/// Every plot is also a figure file: `figures/MODEL-OUTPUT-transmissibility` and
+/// `figures/MODEL-apparent-mass`, as SVG 85 mm wide with its text at 8-9 pt and as PDF of
+/// the same size, its text kept (pdftotext) and its page drawn (pdftoppm); the measured
+/// standard deviations as error bars.
+#[test]
+fn every_plot_is_also_a_figure_file_for_a_journal_column() {
+    let dir = scratch("figures");
+    let am = dir.join("am.csv");
+    fs::write(
+        &am,
+        "frequency_hz,modulus_kg,phase_deg,sd_kg\n2,60,0,30\n8,30,-60,10\n",
+    )
+    .unwrap();
+    let target = dir.join("out");
+    humanvib(
+        &[
+            "report",
+            "thesis-9dof",
+            "fairley-griffin-1989",
+            "--measured",
+            am.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    let figures = target.join("figures");
+    let mut names: Vec<String> = fs::read_dir(&figures)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    let expected: Vec<String> = [
+        "fairley-griffin-1989-apparent-mass",
+        "fairley-griffin-1989-upper_body_z-transmissibility",
+        "thesis-9dof-apparent-mass",
+        "thesis-9dof-head_z-transmissibility",
+    ]
+    .iter()
+    .flat_map(|s| [format!("{s}.pdf"), format!("{s}.svg")])
+    .collect();
+    assert_eq!(names, expected);
+    for name in names.iter().filter(|n| n.ends_with(".svg")) {
+        let text = fs::read_to_string(figures.join(name)).unwrap();
+        let doc = roxmltree::Document::parse(&text).expect("the figure parses");
+        assert_eq!(
+            doc.root_element().attribute("width"),
+            Some("85.0mm"),
+            "{name}"
+        );
+        let points = figure_font_points(&doc);
+        assert!(points.len() > 10, "{name}: {points:?}");
+        for p in &points {
+            assert!((8.0..=9.0).contains(p), "{name}: text at {p:.2} pt");
+        }
+    }
+    // The measured apparent mass: 60 +- 30 kg and 30 +- 10 kg, bars on a logarithmic axis
+    // whose lengths are in the ratio ln(90/30) / ln(40/20).
+    let fg = fs::read_to_string(figures.join("fairley-griffin-1989-apparent-mass.svg")).unwrap();
+    let bars = error_bars(&roxmltree::Document::parse(&fg).unwrap());
+    assert_eq!(bars.len(), 2, "{bars:?}");
+    let ratio = 3f64.ln() / 2f64.ln();
+    assert!(
+        (bars[0] / bars[1] - ratio).abs() < 0.02,
+        "{bars:?}: ratio {ratio}"
+    );
+
+    let pdf = figures.join("thesis-9dof-head_z-transmissibility.pdf");
+    let info = Command::new("pdfinfo")
+        .arg(&pdf)
+        .output()
+        .expect("pdfinfo runs");
+    let info = String::from_utf8_lossy(&info.stdout);
+    let size = info
+        .lines()
+        .find_map(|l| l.strip_prefix("Page size:"))
+        .unwrap_or_else(|| panic!("{info}"));
+    let pts: Vec<f64> = size
+        .split_whitespace()
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    assert!((pts[0] - 85.0 / 25.4 * 72.0).abs() < 0.1, "85 mm: {size}");
+    let text = Command::new("pdftotext")
+        .arg(&pdf)
+        .arg("-")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&text.stdout);
+    for words in ["frequency (Hz)", "phase (°)", "seat to head"] {
+        assert!(text.contains(words), "the PDF's text has {words:?}: {text}");
+    }
+    let (w, h, rgb) = pdf_page(&pdf, 100);
+    assert_eq!(w, (85.0f64 / 25.4 * 100.0).round() as usize, "{w} x {h}");
+    let inked = rgb.chunks(3).filter(|p| p.iter().any(|v| *v < 200)).count();
+    let share = inked as f64 / (w * h) as f64;
+    assert!(
+        share > 0.02 && share < 0.5,
+        "{inked} of {} pixels drawn",
+        w * h
+    );
+}

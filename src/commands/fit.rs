@@ -248,15 +248,19 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
         Some(_) if write => Some(crate::html_report::fit_page::page(&model, &data, &result)?),
         _ => None,
     };
-    // Whole or not at all: the model file and the page are renamed into place together.
+    // Whole or not at all: the model file, the page and its figures are renamed into place
+    // together.
     let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     if let (Some(path), Some(text)) = (&args.out, fitted_text) {
         files.push((path.clone(), text.into_bytes()));
     }
-    if let (Some(dir), Some(html)) = (&args.report, report) {
+    if let (Some(dir), Some((html, figures))) = (&args.report, report) {
         std::fs::create_dir_all(dir)
             .map_err(|e| CliError::Failed(format!("cannot create {}: {e}", dir.display())))?;
+        let figures = crate::html_report::figure_files::files(dir, &figures)
+            .map_err(|e| CliError::Failed(format!("the fit report: {e}")))?;
         files.push((dir.join("fit.html"), html.into_bytes()));
+        files.extend(figures);
     }
     let refs: Vec<(&Path, &[u8])> = files
         .iter()

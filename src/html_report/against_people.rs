@@ -8,8 +8,9 @@ use humanvib::response::{DampedSystem, Quantity};
 use humanvib::{LinearSystem, Model};
 
 use super::error::{ErrorKind, ReportError};
+use super::figure_files::FigureFile;
 use super::markup::escape;
-use super::plot::{self, Chart, Curve};
+use super::plot::{self, Chart, Curve, SCREEN};
 use super::plot::{F_MAX, F_MIN};
 use super::responses::{self, COLOURS};
 
@@ -42,8 +43,12 @@ struct Row {
     curve: Curve,
 }
 
-/// The section's HTML, its plot the one `docs/apparent-mass-vs-people.svg` holds.
-pub fn section_html() -> Result<String, ReportError> {
+/// The name of the section's figure file.
+pub const FIGURE: &str = "apparent-mass-against-people";
+
+/// The section's HTML, its plot the one `docs/apparent-mass-vs-people.svg` holds (pushed
+/// onto `figures` as the figure file [`FIGURE`]).
+pub fn section_html(figures: &mut Vec<FigureFile>) -> Result<String, ReportError> {
     let rows = MODELS
         .iter()
         .enumerate()
@@ -51,20 +56,25 @@ pub fn section_html() -> Result<String, ReportError> {
         .map(|(i, m)| row(m, i))
         .collect::<Result<Vec<_>, _>>()?;
     let curves: Vec<Curve> = rows.iter().map(|r| r.curve.clone()).collect();
-    let svg = plot::svg(&Chart {
+    let chart = Chart {
         title: "Apparent mass on the seat: the thesis's seated models and Fairley and Griffin (1989)",
         damping: "thesis-9dof, thesis-11dof, seated-lumped-free: 5 % modal added; the others their own dampers",
         modulus: "apparent mass |F / a| (kg)",
         curves: &curves,
         measured: &[],
         frequency_hz: (F_MIN, F_MAX),
-    })
-    .map_err(|message| {
+    };
+    let failed = |message| {
         ReportError(ErrorKind::Plot {
             model: "fairley-griffin-1989",
             message,
         })
-    })?;
+    };
+    let svg = plot::svg(&chart, &SCREEN).map_err(failed)?;
+    figures.push(FigureFile {
+        stem: FIGURE.to_string(),
+        svg: plot::figure_file(&chart).map_err(failed)?,
+    });
     let mut s = String::from(
         "<section id=\"against-people\"><h2>Where the thesis's models stand against people</h2>\n",
     );

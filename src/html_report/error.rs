@@ -22,6 +22,9 @@ pub(super) enum ErrorKind {
         model: &'static str,
         source: ModalError,
     },
+    /// A figure file could not be made.
+    #[error("the report's figures: {message}")]
+    Figure { message: String },
     /// A model's frequency responses could not be computed or drawn.
     #[error("the frequency response of `{model}` could not be computed: {message}")]
     Plot {

@@ -7,12 +7,14 @@ use humanvib::model_file::FileModel;
 use humanvib::response::{DampedSystem, Damping, FrequencyGrid, Input, Method};
 use plotters::prelude::*;
 
+use super::figure_files::{FigureFile, stem};
 use super::markup::escape;
-use super::plot::{self, Chart, Curve, Points};
+use super::plot::{self, COLUMN, Chart, Curve, Points, SCREEN, residual_svg};
 use crate::error::CliError;
 use crate::text::count;
 
-const FITTED: RGBColor = RGBColor(0x1f, 0x5f, 0xa8);
+/// The fitted curve's colour (the residuals' too).
+const FITTED: RGBColor = plot::RESIDUAL_COLOUR;
 
 /// The frequency axis's ends for data at `f` Hz (widened around a single frequency).
 fn frequency_span(f: &[f64]) -> (f64, f64) {
@@ -23,53 +25,6 @@ fn frequency_span(f: &[f64]) -> (f64, f64) {
     } else {
         (lo / 1.5, hi * 1.5)
     }
-}
-
-/// The residuals `points` (Hz, %) over the logarithmic frequency axis `(x0, x1)`, as
-/// points, as SVG.
-fn residual_chart((x0, x1): (f64, f64), points: &[(f64, f64)]) -> Result<String, String> {
-    let (y0, y1) = points
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p.1), b.max(p.1))
-        });
-    let pad = ((y1 - y0) * 0.08).max(1e-9);
-    let (y0, y1) = (y0 - pad, y1 + pad);
-    let (labelled, light) = plot::log_ticks(x0, x1);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (960, 320)).into_drawing_area();
-        let e = |e: &dyn std::fmt::Display| e.to_string();
-        root.fill(&WHITE).map_err(|x| e(&x))?;
-        let mut c = ChartBuilder::on(&root)
-            .caption("residual", ("sans-serif", 17))
-            .margin(10)
-            .margin_right(24)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
-            .build_cartesian_2d(
-                (x0..x1)
-                    .log_scale()
-                    .with_key_points(labelled)
-                    .with_light_points(light),
-                y0..y1,
-            )
-            .map_err(|x| e(&x))?;
-        c.configure_mesh()
-            .x_desc("frequency (Hz)")
-            .y_desc("fitted - measured (% of measured)")
-            .x_label_formatter(&|v| plot::format_tick(*v))
-            .light_line_style(RGBColor(0xe8, 0xe8, 0xe8))
-            .bold_line_style(RGBColor(0xc8, 0xc8, 0xc8))
-            .label_style(("sans-serif", 15))
-            .axis_desc_style(("sans-serif", 16))
-            .draw()
-            .map_err(|x| e(&x))?;
-        c.draw_series(points.iter().map(|&p| Circle::new(p, 3, FITTED.filled())))
-            .map_err(|x| e(&x))?;
-        root.present().map_err(|x| e(&x))?;
-    }
-    Ok(svg)
 }
 
 /// The number of frequencies of a fitted curve.
@@ -105,12 +60,15 @@ fn fitted_curve(
     })
 }
 
-/// The figures of one data set.
+/// The figures of one data set, on the page and (pushed onto `figures`) as files named
+/// `MODEL-DATA-QUANTITY` and `MODEL-DATA-QUANTITY-residual`, DATA the data file's name
+/// without extension.
 fn set_section(
     model: &FileModel,
     values: &[f64],
     set: &DataSet,
     fitted: &humanvib::fit::SetResidual,
+    figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
     let pts = &set.measured.points;
     let f: Vec<f64> = pts.iter().map(|p| p.frequency_hz).collect();
@@ -132,23 +90,47 @@ fn set_section(
             .map(|p| (p.frequency_hz, p.modulus, p.phase_deg, p.sd))
             .collect(),
     };
-    html += &plot::svg(&Chart {
-        title: &format!("{}: {}", set.measured.path.display(), set.quantity.name()),
+    let title = format!("{}: {}", set.measured.path.display(), set.quantity.name());
+    let chart = Chart {
+        title: &title,
         damping: "the model's own dampers",
         modulus: &format!("|{}| ({unit})", set.quantity.name()),
         curves: &[curve],
         measured: &[points],
         frequency_hz,
-    })?;
+    };
+    html += &plot::svg(&chart, &SCREEN)?;
+    let data = set
+        .measured
+        .path
+        .file_stem()
+        .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let name = stem(&[model.info().name, &data, set.quantity.name()]);
+    figures.push(FigureFile {
+        stem: name.clone(),
+        svg: plot::figure_file(&chart)?,
+    });
     let relative: Vec<f64> = (0..pts.len())
         .map(|i| 100.0 * (fitted.modulus[i] - measured[i]) / measured[i].max(1e-300))
         .collect();
-    html += &residual_chart(frequency_hz, &zip(&relative))?;
+    html += &residual_svg(frequency_hz, &zip(&relative), &SCREEN)?;
+    figures.push(FigureFile {
+        stem: format!("{name}-residual"),
+        svg: COLUMN.as_file(
+            &residual_svg(frequency_hz, &zip(&relative), &COLUMN)?,
+            &format!("{title}: residual"),
+        ),
+    });
     Ok(html)
 }
 
-/// The page, generated whole before anything is written.
-pub fn page(model: &FileModel, data: &[DataSet], r: &FitResult) -> Result<String, CliError> {
+/// The page, generated whole before anything is written, and its plots as figure files.
+pub fn page(
+    model: &FileModel,
+    data: &[DataSet],
+    r: &FitResult,
+) -> Result<(String, Vec<FigureFile>), CliError> {
+    let mut figures = Vec::new();
     let fail = |e: String| CliError::Failed(format!("the fit report: {e}"));
     let mut body = String::new();
     body += "<h2>Parameters</h2>\n<table>\n<tr><th>parameter</th><th>unit</th><th>start</th><th>fitted</th><th>standard error</th><th>95 % interval</th></tr>\n";
@@ -202,10 +184,11 @@ pub fn page(model: &FileModel, data: &[DataSet], r: &FitResult) -> Result<String
         );
     }
     for (set, s) in data.iter().zip(&r.sets) {
-        body += &set_section(model, &r.values, set, s).map_err(fail)?;
+        body += &set_section(model, &r.values, set, s, &mut figures).map_err(fail)?;
     }
     let title = format!("Fit of {}", escape(model.info().name));
-    Ok(format!(
+    let html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>body {{ font-family: sans-serif; max-width: 980px; margin: 2em auto; }} table {{ border-collapse: collapse; }} td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }}</style>\n</head>\n<body>\n<h1>{title}</h1>\n{body}</body>\n</html>\n"
-    ))
+    );
+    Ok((html, figures))
 }

@@ -7,10 +7,12 @@
 mod against_people;
 mod error;
 mod figure;
+pub mod figure_files;
 pub mod fit_page;
 mod markup;
 mod model_section;
 mod page_text;
+mod pdf;
 mod plot;
 mod response_section;
 mod responses;
@@ -60,15 +62,16 @@ impl Report {
     }
 }
 
-/// Writes `DIR/index.html` about the report's models, creating `DIR`. The page is generated
-/// completely before anything is written: if generation fails, nothing is. With `quiet` the
-/// summary has no lines (the caller still prints the path).
+/// Writes `DIR/index.html` about the report's models, creating `DIR`, and each of its plots
+/// as `DIR/figures/NAME.svg` and `NAME.pdf` ([`figure_files`]). The page and the figures are
+/// generated completely before anything is written: if generation fails, nothing is. With
+/// `quiet` the summary has no lines (the caller still prints the path).
 pub fn write_report(
     dir: &Path,
     report: &Report,
     quiet: bool,
 ) -> Result<ReportSummary, ReportError> {
-    let (html, lines) = render(report)?;
+    let (html, lines, figures) = render(report)?;
     fs::create_dir_all(dir).map_err(|source| {
         ReportError(ErrorKind::Io {
             path: dir.to_path_buf(),
@@ -76,8 +79,15 @@ pub fn write_report(
         })
     })?;
     let path = dir.join("index.html");
-    // Whole or not at all: a failed or interrupted run leaves the old page.
-    crate::output::write_file(&path, html.as_bytes()).map_err(|e| {
+    let mut files = figure_files::files(dir, &figures)
+        .map_err(|message| ReportError(ErrorKind::Figure { message }))?;
+    files.insert(0, (path.clone(), html.into_bytes()));
+    let refs: Vec<(&Path, &[u8])> = files
+        .iter()
+        .map(|(p, c)| (p.as_path(), c.as_slice()))
+        .collect();
+    // Whole or not at all: a failed or interrupted run leaves the old page and figures.
+    crate::output::write_files(&refs).map_err(|e| {
         ReportError(ErrorKind::Io {
             path: e.path,
             source: e.source,
@@ -89,8 +99,11 @@ pub fn write_report(
     })
 }
 
-/// The page and the summary lines.
-fn render(report: &Report) -> Result<(String, Vec<String>), ReportError> {
+/// The page, the summary lines and the figure files.
+type Rendered = (String, Vec<String>, Vec<figure_files::FigureFile>);
+
+/// The page, the summary lines and the figure files.
+fn render(report: &Report) -> Result<Rendered, ReportError> {
     let pages = report
         .models
         .iter()
@@ -133,17 +146,19 @@ fn render(report: &Report) -> Result<(String, Vec<String>), ReportError> {
         );
     }
     s.push_str("</ol></nav>\n");
+    let mut figures = Vec::new();
     for p in &pages {
         s.push_str(&p.html);
+        figures.extend(p.figures.iter().cloned());
     }
     if report.builtin {
-        s.push_str(&against_people::section_html()?);
+        s.push_str(&against_people::section_html(&mut figures)?);
         s.push_str("<section id=\"validation\"><h2>Validation of the anthropometric chain</h2>\n");
         s.push_str(&thesis::validation_html());
         s.push_str("</section>\n");
     }
     s.push_str("</main>\n</body>\n</html>\n");
-    Ok((s, pages.into_iter().map(|p| p.summary).collect()))
+    Ok((s, pages.into_iter().map(|p| p.summary).collect(), figures))
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@ use humanvib::{CoordinateKind, LinearSystem, Model, ModelInfo};
 
 use super::error::{ErrorKind, ReportError};
 use super::figure::Figure;
+use super::figure_files::FigureFile;
 use super::markup::{anchor, escape};
 use super::response_section::{Measured, responses_html};
 use super::responses::is_damped;
@@ -24,6 +25,8 @@ pub struct ModelPage {
     pub html: String,
     /// Its summary line.
     pub summary: String,
+    /// Its plots as figure files.
+    pub figures: Vec<FigureFile>,
 }
 
 /// A model's section and summary line.
@@ -40,7 +43,8 @@ pub fn model_page(
         })
     })?;
     let figure = Figure::new(&model.describe());
-    let responses = responses_html(model, &system, measured).map_err(|message| {
+    let mut figures = Vec::new();
+    let responses = responses_html(model, &system, measured, &mut figures).map_err(|message| {
         ReportError(ErrorKind::Plot {
             model: info.name,
             message,
@@ -70,6 +74,7 @@ pub fn model_page(
         name: info.name,
         html: s,
         summary: summary_line(info, &modes.frequencies_hz()),
+        figures,
     })
 }
 

@@ -6,16 +6,20 @@ use std::fmt::Write as _;
 use humanvib::measured::{MeasuredSet, Quantity};
 use humanvib::{LinearSystem, Model, ModelInfo};
 
+use super::figure_files::{FigureFile, stem};
 use super::markup::escape;
-use super::plot::{self, Chart, Curve, Points};
+use super::plot::{self, Chart, Curve, Points, SCREEN};
 use super::plot::{F_MAX, F_MIN};
 use super::responses::{self, ADDED_DAMPING, PlotDamping, Responses};
 
-/// The section's HTML: its heading, then the figures or why there are none.
+/// The section's HTML: its heading, then the figures or why there are none; each plot is
+/// also pushed onto `figures` as a figure file, `MODEL-OUTPUT-transmissibility` and
+/// `MODEL-apparent-mass`.
 pub fn responses_html(
     model: &dyn Model,
     system: &LinearSystem,
     measured: &Measured,
+    figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
     let info = model.info();
     let mut s = String::from("<h3>Frequency response</h3>\n");
@@ -29,7 +33,9 @@ pub fn responses_html(
     match r.output {
         Some(output) if !r.transmissibility.is_empty() || !r.zero.is_empty() => {
             let points = measured.transmissibility_of(output, true);
-            s.push_str(&transmissibility_figure(info, output, &r, &points)?);
+            s.push_str(&transmissibility_figure(
+                info, output, &r, &points, figures,
+            )?);
         }
         _ => {
             let _ = writeln!(
@@ -40,7 +46,9 @@ pub fn responses_html(
             );
         }
     }
-    s.push_str(&named_outputs_html(model, system, r.output, measured)?);
+    s.push_str(&named_outputs_html(
+        model, system, r.output, measured, figures,
+    )?);
     if r.apparent_mass.is_empty() {
         let _ = writeln!(
             s,
@@ -49,7 +57,7 @@ pub fn responses_html(
             escape(&r.zero_mass.join(", "))
         );
     } else {
-        s.push_str(&apparent_mass_figure(info, &r, measured)?);
+        s.push_str(&apparent_mass_figure(info, &r, measured, figures)?);
     }
     s.push_str("</div>\n");
     Ok(s)
@@ -62,6 +70,7 @@ fn named_outputs_html(
     system: &LinearSystem,
     shown: Option<&str>,
     measured: &Measured,
+    figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
     let info = model.info();
     let mut s = String::new();
@@ -83,7 +92,9 @@ fn named_outputs_html(
             continue;
         };
         let points = measured.transmissibility_of(output, false);
-        s.push_str(&transmissibility_figure(info, output, &r, &points)?);
+        s.push_str(&transmissibility_figure(
+            info, output, &r, &points, figures,
+        )?);
     }
     Ok(s)
 }
@@ -178,17 +189,23 @@ fn transmissibility_figure(
     output: &str,
     r: &Responses,
     measured: &[Points],
+    figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
     let mut s = String::from("<figure class=\"transmissibility\">");
     if !r.transmissibility.is_empty() {
-        s.push_str(&plot::svg(&Chart {
+        let chart = Chart {
             title: &format!("{}: {output} transmissibility", info.name),
             damping: &r.damping.label,
             modulus: &format!("transmissibility |{output} / support_z|"),
             curves: &r.transmissibility,
             measured,
             frequency_hz: (F_MIN, F_MAX),
-        })?);
+        };
+        s.push_str(&plot::svg(&chart, &SCREEN)?);
+        figures.push(FigureFile {
+            stem: stem(&[info.name, output, "transmissibility"]),
+            svg: plot::figure_file(&chart)?,
+        });
     }
     let labels: Vec<&str> = r
         .transmissibility
@@ -235,16 +252,22 @@ fn apparent_mass_figure(
     info: &ModelInfo,
     r: &Responses,
     measured: &Measured,
+    figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
     let mut s = String::from("<figure class=\"apparent-mass\">");
-    s.push_str(&plot::svg(&Chart {
+    let chart = Chart {
         title: &format!("{}: apparent mass", info.name),
         damping: &r.damping.label,
         modulus: "apparent mass |F / a| (kg)",
         curves: &r.apparent_mass,
         measured: &measured.apparent_mass,
         frequency_hz: (F_MIN, F_MAX),
-    })?);
+    };
+    s.push_str(&plot::svg(&chart, &SCREEN)?);
+    figures.push(FigureFile {
+        stem: stem(&[info.name, "apparent-mass"]),
+        svg: plot::figure_file(&chart)?,
+    });
     let low: Vec<String> = r
         .apparent_mass
         .iter()
