@@ -2,7 +2,7 @@
 //! error paths of the exports.
 
 mod common;
-use common::{humanvib, json, matrix, octave_or_skip, ok, read_npy, strings};
+use common::{fails, humanvib, json, matrix, octave_or_skip, ok, read_npy, strings};
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -358,17 +358,6 @@ fn matlab_export_runs_in_octave_and_prints_the_modes_frequencies() {
         }
     }
     std::fs::remove_dir_all(&dir).ok();
-}
-
-/// Runs and expects exit 2, nothing on stdout, and every needle on stderr.
-fn fails(args: &[&str], needles: &[&str]) {
-    let o = humanvib(args);
-    assert_eq!(o.status.code(), Some(2), "{args:?}");
-    assert!(o.stdout.is_empty(), "{args:?}");
-    let err = String::from_utf8_lossy(&o.stderr);
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: `{n}` not in {err}");
-    }
 }
 
 #[test]

@@ -6,7 +6,7 @@
 //! written, and `list --json` naming exactly the built-in models of `humanvib_models`.
 
 mod common;
-use common::{humanvib, json, numbers, ok};
+use common::{assert_rel, humanvib, json, numbers, ok};
 
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
@@ -15,13 +15,6 @@ use std::process::{Command, Stdio};
 use serde_json::Value;
 
 #[track_caller]
-fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {
-    assert!(
-        (actual - expected).abs() <= rel * expected.abs(),
-        "{what}: {actual} is not within {rel} (relative) of {expected}"
-    );
-}
-
 /// A file in this test's scratch directory.
 fn scratch(name: &str, text: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli-paths");

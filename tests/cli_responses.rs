@@ -2,7 +2,7 @@
 //! from ISO 2631-1's Table 3, not from the program's own output.
 
 mod common;
-use common::{humanvib, json, numbers, ok};
+use common::{assert_rel, fails, humanvib, json, numbers, ok};
 
 use std::f64::consts::TAU;
 
@@ -12,13 +12,6 @@ const FG: &str = "fairley-griffin-1989";
 const F_N: f64 = 5.0;
 const ZETA: f64 = 0.475;
 const TOTAL_MASS: f64 = 45.6 + 6.0;
-
-fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {
-    assert!(
-        (actual - expected).abs() <= rel * expected.abs(),
-        "{what}: {actual} is not within {rel} (relative) of {expected}"
-    );
-}
 
 /// Base excitation of a damped single mass: |T| = sqrt((1 + (2 zeta r)^2) /
 /// ((1 - r^2)^2 + (2 zeta r)^2)).
@@ -450,21 +443,6 @@ fn time_csv_and_record_input() {
         "{err}"
     );
     std::fs::remove_dir_all(&dir).ok();
-}
-
-/// Runs and expects exit 2, nothing on stdout, and every needle on stderr.
-fn fails(args: &[&str], needles: &[&str]) {
-    let o = humanvib(args);
-    assert_eq!(o.status.code(), Some(2), "{args:?}");
-    assert!(
-        o.stdout.is_empty(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stdout)
-    );
-    let err = String::from_utf8_lossy(&o.stderr);
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: `{n}` not in {err}");
-    }
 }
 
 #[test]

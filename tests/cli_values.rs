@@ -4,7 +4,7 @@
 //! transmissibility of Fairley and Griffin's model), not the program's output.
 
 mod common;
-use common::{humanvib, json, numbers, ok};
+use common::{assert_rel, json, numbers, ok};
 
 use std::f64::consts::{SQRT_2, TAU};
 
@@ -15,13 +15,6 @@ fn single_mass_transmissibility(f: f64) -> f64 {
     let (r, zeta) = (f / 5.0, 0.475);
     let d = (2.0 * zeta * r).powi(2);
     ((1.0 + d) / ((1.0 - r * r).powi(2) + d)).sqrt()
-}
-
-fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {
-    assert!(
-        (actual - expected).abs() <= rel * expected.abs(),
-        "{what}: {actual} is not within {rel} (relative) of {expected}"
-    );
 }
 
 /// `time --sine SINE` of Fairley and Griffin's model, 3 s settled for 2 s, as JSON.
@@ -46,13 +39,7 @@ fn time_sine(sine: &str) -> serde_json::Value {
 /// Runs and expects exit 2, nothing on stdout, every needle on stderr, and not clap's
 /// advice to write `-- -1`.
 fn fails(args: &[&str], needles: &[&str]) {
-    let o = humanvib(args);
-    assert_eq!(o.status.code(), Some(2), "{args:?}");
-    assert!(o.stdout.is_empty(), "{args:?}");
-    let err = String::from_utf8_lossy(&o.stderr);
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: `{n}` not in {err}");
-    }
+    let err = common::fails(args, needles);
     assert!(!err.contains("to pass"), "{args:?}: clap's advice in {err}");
 }
 

@@ -158,3 +158,30 @@ pub fn read_npy(path: &Path) -> (usize, usize, Vec<f64>) {
         .collect();
     (dims[0], dims[1], values)
 }
+
+/// Asserts that `actual` is within `rel` (relative) of `expected`.
+#[allow(dead_code)]
+pub fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {
+    assert!(
+        (actual - expected).abs() <= rel * expected.abs(),
+        "{what}: {actual} is not within {rel} (relative) of {expected}"
+    );
+}
+
+/// Runs `humanvib` and expects exit 2, nothing on stdout and every needle on stderr;
+/// returns stderr.
+#[allow(dead_code)]
+pub fn fails(args: &[&str], needles: &[&str]) -> String {
+    let o = humanvib(args);
+    assert_eq!(o.status.code(), Some(2), "{args:?}");
+    assert!(
+        o.stdout.is_empty(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: `{n}` not in {err}");
+    }
+    err
+}
