@@ -5,7 +5,7 @@
 use super::tests::Normal;
 use super::*;
 use crate::measured::MeasuredPoint;
-use crate::model_file::load_text;
+use crate::model_file::{FileModel, load_text};
 use crate::response::Axis;
 use nalgebra::Complex;
 

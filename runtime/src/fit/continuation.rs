@@ -10,7 +10,8 @@
 //! measured one, and so on up.
 
 use super::lm::{self, Tolerances};
-use super::{DataSet, FitOptions, Problem, residual_count};
+use super::problem::{Problem, residual_count};
+use super::{DataSet, FitOptions};
 use nalgebra::DVector;
 
 /// The ratio between the upper frequencies of consecutive bands.
