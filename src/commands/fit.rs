@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use humanvib::Model;
-use humanvib::fit::{Bounds, DataSet, FitOptions, FitResult, fit_from};
+use humanvib::fit::{Bounds, DataSet, FitOptions, FitReport, fit_from};
 use humanvib::measured;
 use humanvib::model_file::FileModel;
 use humanvib::sensitivity::parameter_indices;
@@ -49,7 +49,7 @@ struct StageJson {
     bands: usize,
     iterations: usize,
     evaluations: usize,
-    stop: &'static str,
+    stop: String,
 }
 
 impl From<&humanvib::fit::Stage> for StageJson {
@@ -58,7 +58,7 @@ impl From<&humanvib::fit::Stage> for StageJson {
             bands: s.bands,
             iterations: s.iterations,
             evaluations: s.evaluations,
-            stop: s.stop.describe(),
+            stop: s.stop.to_string(),
         }
     }
 }
@@ -86,7 +86,7 @@ struct FitJson {
     /// In all, of both stages.
     evaluations: usize,
     /// Why the reported fit stopped.
-    stop: &'static str,
+    stop: String,
     /// The direct fit over all the data.
     direct: StageJson,
     /// The frequency continuation, when it was tried.
@@ -299,7 +299,7 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
     )))
 }
 
-fn to_json(model: &'static str, data: &[DataSet], r: &FitResult) -> FitJson {
+fn to_json(model: &'static str, data: &[DataSet], r: &FitReport) -> FitJson {
     let n = r.names.len();
     FitJson {
         model,
@@ -334,7 +334,7 @@ fn to_json(model: &'static str, data: &[DataSet], r: &FitResult) -> FitJson {
         residual_variance: r.residual_variance,
         iterations: r.iterations,
         evaluations: r.evaluations,
-        stop: r.stop.describe(),
+        stop: r.stop.to_string(),
         direct: (&r.direct).into(),
         continuation: r.continuation.as_ref().map(Into::into),
         bands: r.bands,

@@ -2,7 +2,7 @@
 //! and phase, and the residuals; then the parameters' table and their correlations.
 
 use humanvib::Model;
-use humanvib::fit::{DataSet, FitResult};
+use humanvib::fit::{DataSet, FitReport};
 use humanvib::model_file::FileModel;
 use humanvib::response::{DampedSystem, Damping, FrequencyGrid, Input, Method};
 use plotters::prelude::*;
@@ -128,7 +128,7 @@ fn set_section(
 pub fn page(
     model: &FileModel,
     data: &[DataSet],
-    r: &FitResult,
+    r: &FitReport,
 ) -> Result<(String, Vec<FigureFile>), CliError> {
     let mut figures = Vec::new();
     let fail = |e: String| CliError::Failed(format!("the fit report: {e}"));
@@ -168,7 +168,7 @@ pub fn page(
         ),
         count(r.iterations, "iteration", "iterations"),
         count(r.evaluations, "evaluation", "evaluations"),
-        escape(r.stop.describe())
+        escape(&r.stop.to_string())
     );
     if let Some(rms) = r.direct_rms {
         body += &format!(

@@ -3,7 +3,7 @@
 
 use super::lm::{self, Stop};
 use super::problem::Problem;
-use super::report::{FitResult, Stage, report};
+use super::report::{FitReport, Stage, report};
 use super::transform::{Bounds, Map};
 use super::{DataSet, FitError, FitOptions, continuation, statistics, verdict};
 use crate::measured::Quantity as Measured;
@@ -20,7 +20,7 @@ pub fn fit<S: AsRef<str>>(
     bounds: &[(S, Bounds)],
     data: &[DataSet],
     options: &FitOptions,
-) -> Result<FitResult, FitError> {
+) -> Result<FitReport, FitError> {
     let start: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
     fit_from(model, &start, free, bounds, data, options)
 }
@@ -33,17 +33,16 @@ pub fn fit_from<S: AsRef<str>>(
     bounds: &[(S, Bounds)],
     data: &[DataSet],
     options: &FitOptions,
-) -> Result<FitResult, FitError> {
+) -> Result<FitReport, FitError> {
     let free_idx = parameter_indices(model, free)?;
     if free_idx.is_empty() {
-        return Err(FitError::Parameters("no parameter to fit".into()));
+        return Err(FitError::NoParameters);
     }
     for (i, j) in free_idx.iter().enumerate() {
         if free_idx[..i].contains(j) {
-            return Err(FitError::Parameters(format!(
-                "parameter `{}` is named twice",
-                model.parameters()[*j].name
-            )));
+            return Err(FitError::NamedTwice {
+                name: model.parameters()[*j].name,
+            });
         }
     }
     for set in data {

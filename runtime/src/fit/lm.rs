@@ -29,17 +29,17 @@ pub enum Stop {
     MaxIterations,
 }
 
-impl Stop {
-    /// In words.
-    pub fn describe(self) -> &'static str {
-        match self {
+impl std::fmt::Display for Stop {
+    /// In words, e.g. `the step is below the step tolerance`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
             Stop::ZeroResidual => "the residuals are zero",
             Stop::SmallStep => "the step is below the step tolerance",
             Stop::SmallGradient => "the gradient is below the gradient tolerance",
             Stop::SmallReduction => "the cost decreased by less than the cost tolerance",
             Stop::NoProgress => "no step reduces the cost further",
             Stop::MaxIterations => "the iteration limit was reached",
-        }
+        })
     }
 }
 

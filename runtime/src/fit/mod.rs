@@ -21,7 +21,7 @@
 //! tried again from the same start over growing frequency bands, the data up to
 //! `f_max / 1.1^k` Hz for k down to 1, each band from where the one below ended, then over
 //! all the data; it is reported when its residuals' norm is lower by more than 0.1 %
-//! ([`FitResult::bands`] > 1). It brings a model whose resonances start on the wrong side
+//! ([`FitReport::bands`] > 1). It brings a model whose resonances start on the wrong side
 //! of the measured ones across them, from the lowest up, where the direct fit stops in
 //! front of the wall of residual a lightly damped resonance raises between them.
 //! [`FitOptions::continuation`] turns it off.
@@ -37,8 +37,8 @@
 //! positive one, the logistic's for a bounded one), `se_x = se / (dp/dx)`, mapped back: a
 //! positive parameter's is positive and asymmetric, a bounded one's inside its bounds.
 //! A fit that stopped on its iteration limit, or whose parameter ran off (to a bound, to
-//! 1e-6 or 1e6 times its start), did not converge ([`FitResult::converged`]); that and two
-//! parameters correlated above 0.999 are [`FitResult::warnings`], naming the parameters.
+//! 1e-6 or 1e6 times its start), did not converge ([`FitReport::converged`]); that and two
+//! parameters correlated above 0.999 are [`FitReport::warnings`], naming the parameters.
 //! Parameters the data cannot determine at the start (no effect on the residuals, or
 //! groups that act only together, such as two that enter as a product) are an error naming
 //! them, never numbers; those that become so during the fit are a warning with the result,
@@ -84,12 +84,11 @@ mod verdict;
 
 pub use driver::{fit, fit_from};
 pub use lm::{Stop, Tolerances};
-pub use report::{FitResult, SetResidual, Stage};
+pub use report::{FitReport, SetResidual, Stage};
 pub use statistics::t975;
 pub use transform::Bounds;
 pub use verdict::{CORRELATED, Finding, RUN_OFF, Warning};
 
-use crate::ModelError;
 use crate::measured::{MeasuredSet, Quantity as Measured};
 use crate::response::{Excitation, Quantity};
 use crate::sensitivity::SensitivityError;
@@ -143,16 +142,25 @@ impl Default for FitOptions {
 
 /// Why a fit could not be done.
 #[derive(Clone, Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum FitError {
-    /// An unknown parameter or a model that cannot be evaluated.
+    /// An unknown parameter, or a model that cannot be evaluated (linearized, solved for its
+    /// responses) at the starting values.
     #[error(transparent)]
     Sensitivity(#[from] SensitivityError),
-    /// The model cannot be linearized at the starting values.
-    #[error(transparent)]
-    Model(#[from] ModelError),
-    /// No parameter to fit, or one named twice.
-    #[error("{0}")]
-    Parameters(String),
+    /// The list of parameters to fit is empty.
+    #[error("no parameter to fit")]
+    NoParameters,
+    /// A parameter named twice in the list of parameters to fit.
+    #[error("parameter `{name}` is named twice")]
+    NamedTwice {
+        /// The parameter.
+        name: &'static str,
+    },
+    /// The covariance of the fitted parameters cannot be computed: `JᵀJ` at the optimum is
+    /// singular even with the parameters the data no longer determine held.
+    #[error("the fitted parameters' covariance is singular")]
+    SingularCovariance,
     /// A data set whose unit says another quantity than it is fitted as.
     #[error("`{path}` holds {found} (its modulus column's unit), but it is fitted as {expected}")]
     QuantityMismatch {

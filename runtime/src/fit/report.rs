@@ -27,7 +27,7 @@ pub struct SetResidual {
 
 /// A fit's result.
 #[derive(Clone, Debug)]
-pub struct FitResult {
+pub struct FitReport {
     /// The free parameters' names.
     pub names: Vec<&'static str>,
     /// Their SI units.
@@ -54,8 +54,8 @@ pub struct FitResult {
     pub degrees_of_freedom: usize,
     /// Per data set.
     pub sets: Vec<SetResidual>,
-    /// Optimizer iterations (accepted and rejected steps) in all: [`FitResult::direct`]'s
-    /// and [`FitResult::continuation`]'s.
+    /// Optimizer iterations (accepted and rejected steps) in all: [`FitReport::direct`]'s
+    /// and [`FitReport::continuation`]'s.
     pub iterations: usize,
     /// Model evaluations (residuals, each with its Jacobian when exact) in all.
     pub evaluations: usize,
@@ -111,7 +111,7 @@ pub(super) fn report(
     direct: &Stage,
     continued: Option<&Stage>,
     stop: Stop,
-) -> Result<FitResult, FitError> {
+) -> Result<FitReport, FitError> {
     let iterations = direct.iterations + continued.map_or(0, |s| s.iterations);
     let evaluations = direct.evaluations + continued.map_or(0, |s| s.evaluations);
     let (m, n) = (r.len(), free.len());
@@ -129,7 +129,7 @@ pub(super) fn report(
     } else {
         statistics::covariance(&j.select_columns(&kept), s2)
     }
-    .ok_or_else(|| FitError::Parameters("the fitted parameters' covariance is singular".into()))?;
+    .ok_or(FitError::SingularCovariance)?;
     let mut cov = DMatrix::zeros(n, n);
     for (a, &i) in kept.iter().enumerate() {
         for (b, &k) in kept.iter().enumerate() {
@@ -179,7 +179,7 @@ pub(super) fn report(
             phase_deg,
         });
     }
-    Ok(FitResult {
+    Ok(FitReport {
         names: free.iter().map(|&k| model.parameters()[k].name).collect(),
         units: free.iter().map(|&k| model.parameters()[k].unit).collect(),
         start: free.iter().map(|&k| start[k]).collect(),

@@ -294,6 +294,45 @@ fn unknown_parameters_mismatched_data_and_bad_starts_are_refused() {
     );
 }
 
+/// Each refusal of the parameter list and of the data is its own variant, carrying the
+/// name the user wrote: an unknown name, an empty list, a name given twice, and fewer
+/// residuals than parameters.
+#[test]
+fn each_mistake_in_the_parameters_or_the_data_has_its_own_error() {
+    let m = model();
+    let set = synthetic(&mut || (0.0, 0.0));
+    let one = std::slice::from_ref(&set);
+    let options = FitOptions::default();
+    match fit(&m, &["k1", "k9"], &[], one, &options).unwrap_err() {
+        FitError::Sensitivity(SensitivityError::UnknownParameter { name, known, .. }) => {
+            assert_eq!(name, "k9");
+            assert_eq!(known, ["m0", "m1", "k1", "c1", "m2", "k2", "c2"]);
+        }
+        other => panic!("{other}"),
+    }
+    let none: [&str; 0] = [];
+    let e = fit(&m, &none, &[], one, &options).unwrap_err();
+    assert!(matches!(e, FitError::NoParameters), "{e:?}");
+    assert_eq!(e.to_string(), "no parameter to fit");
+    let e = fit(&m, &["k1", "c1", "k1"], &[], one, &options).unwrap_err();
+    assert!(matches!(e, FitError::NamedTwice { name: "k1" }), "{e:?}");
+    assert_eq!(e.to_string(), "parameter `k1` is named twice");
+    // One point with a phase: two residuals, not more than the two parameters.
+    let mut few = set.clone();
+    few.measured.points.truncate(1);
+    let e = fit(&m, &["k1", "c1"], &[], &[few], &options).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            FitError::TooFewData {
+                residuals: 2,
+                params: 2
+            }
+        ),
+        "{e:?}"
+    );
+}
+
 #[test]
 fn bounds_hold_the_fit_inside_them() {
     let m = model();
