@@ -32,6 +32,7 @@ pub mod emit;
 mod emit_description;
 pub mod eval;
 pub mod family;
+mod jet;
 pub mod linearize;
 pub mod model;
 pub mod motion_code;

@@ -13,8 +13,8 @@
 //! [`crate::linearize()`]'s matrices; evaluating it with dual numbers gives their
 //! derivatives along parameters and along the operating point's motion.
 
+use crate::jet::{Jet, Specializer, Vars};
 use crate::model::Model;
-use crate::specialize::{Jet, Specializer, Vars};
 use crate::tape::{NodeId, Tape};
 
 /// Entries `(i, j, node)` of a symmetric matrix, `i <= j`.
