@@ -29,7 +29,6 @@ pub mod describe;
 pub use humanvib_core::description;
 pub mod diagnostics;
 pub mod emit;
-mod emit_description;
 pub mod eval;
 pub mod family;
 mod jet;

@@ -5,10 +5,12 @@
 //! time, `constants`), the parameter struct `NameParams` whose `Default` is the literal values
 //! (`params`), the generic energy functions (an `Energies` implementation printed from the
 //! same graph the compiler interpreted, `energies`), the straight-line mass-and-stiffness code
-//! (`mass_stiffness`), and the runtime's `Model` trait (`model_impl`). Generated code names its
-//! dependencies only through `::humanvib`, so a user crate needs that one dependency.
+//! (`mass_stiffness`), the runtime's `Model` trait (`model_impl`), and the model's
+//! description (`description`). Generated code names its dependencies only through
+//! `::humanvib`, so a user crate needs that one dependency.
 
 mod constants;
+mod description;
 mod energies;
 mod mass_stiffness;
 mod model_impl;
@@ -36,10 +38,7 @@ pub fn emit_family(f: &Family) -> TokenStream {
     });
     for m in &f.members {
         out.extend(emit(m, &home));
-        out.extend(crate::emit_description::emit(
-            &m.model.type_name,
-            &m.description,
-        ));
+        out.extend(description::emit(&m.model.type_name, &m.description));
     }
     if f.has_options {
         let ty = &f.ident;
