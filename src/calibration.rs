@@ -7,7 +7,7 @@ use humanvib::model_file::FileModel;
 use humanvib::response::Excitation;
 use humanvib::sensitivity::{SensitivityError, parameter_indices};
 
-use crate::args::AxisArg;
+use crate::cli::axis::AxisArg;
 use crate::error::CliError;
 
 /// The indices of the parameters `names` (`all` for every one), each named once.

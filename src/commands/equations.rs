@@ -3,18 +3,40 @@
 
 use std::io::Write;
 
+use clap::Args;
 use humanvib::Model;
 use humanvib::equations::{Form, Style, of_text};
 
-use crate::args::EquationsArgs;
+use crate::cli::model::ModelArg;
 use crate::error::CliError;
 use crate::lookup::{lookup_file_model, model_source};
+
+/// Options of `humanvib equations`.
+#[derive(Debug, Args)]
+pub struct EquationsArgs {
+    /// The model.
+    #[command(flatten)]
+    pub model: ModelArg,
+    /// Print a LaTeX fragment (amsmath's align*) instead of text
+    #[arg(long, conflicts_with = "text")]
+    pub latex: bool,
+    /// Print text: one `NAME = EXPRESSION` line each, under `#` comments (the default)
+    #[arg(long)]
+    pub text: bool,
+    /// Print M, K and C linearized at the operating point (the default)
+    #[arg(long, conflicts_with = "nonlinear")]
+    pub linear: bool,
+    /// Print the nonlinear M(q) and f of M(q) q'' = f(q, q', u, u', u'') instead (models of
+    /// at most 12 coordinates)
+    #[arg(long)]
+    pub nonlinear: bool,
+}
 
 /// Prints the equations of the model named.
 pub fn run(args: &EquationsArgs, out: &mut dyn Write) -> Result<(), CliError> {
     // The model is found (and its file checked) as every command finds it.
-    let model = lookup_file_model(&args.name)?;
-    let (path, text) = model_source(&args.name)?;
+    let model = lookup_file_model(&args.model.name)?;
+    let (path, text) = model_source(&args.model.name)?;
     let form = if args.nonlinear {
         Form::Nonlinear
     } else {

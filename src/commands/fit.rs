@@ -4,6 +4,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use clap::Args;
 use humanvib::Model;
 use humanvib::fit::{Bounds, DataSet, FitOptions, FitReport, fit_from};
 use humanvib::measured;
@@ -11,14 +12,77 @@ use humanvib::model_file::FileModel;
 use humanvib::sensitivity::parameter_indices;
 use serde::Serialize;
 
-use crate::args::{FitArgs, QuantityArg};
 use crate::calibration::excitation;
+use crate::cli::axis::AxisArg;
+use crate::cli::format::{JsonFormat, json_help};
+use crate::cli::model::{ModelArg, SUPPORTS};
+use crate::cli::quantity::QuantityArg;
+use crate::cli::values::parse_finite;
 use crate::error::CliError;
 use crate::lookup::{lookup_file_model, model_source};
 use crate::model_write::with_values;
 use crate::options::Options;
 use crate::output::{write_files, write_json};
 use crate::text::count;
+
+/// The help of `--json` in `-h`.
+const JSON_HELP: &str = "Print one JSON object instead of the text report";
+
+/// Options of `humanvib fit`.
+#[derive(Debug, Args)]
+#[command(mut_arg("json", json_help(JSON_HELP, None)))]
+pub struct FitArgs {
+    /// The model.
+    #[command(flatten)]
+    pub model: ModelArg,
+    /// A measured-data CSV file (`docs/calibration.md`); repeat for several data sets
+    #[arg(long, value_name = "FILE.csv", required = true)]
+    pub data: Vec<PathBuf>,
+    /// The quantity of each data set, in the order of `--data` (one for all, or one each)
+    /// [default: the quantity the unit of the file's modulus column names: kg an apparent
+    /// mass, 1 or ratio a transmissibility, N*s/m an impedance]
+    #[arg(long, value_enum)]
+    pub quantity: Vec<QuantityArg>,
+    /// The moving supports (e.g. `seat`)
+    #[arg(long, value_name = SUPPORTS, value_delimiter = ',', required = true)]
+    pub input: Vec<String>,
+    /// The output of a transmissibility (e.g. `head_z`): one for every transmissibility data
+    /// set, or one each, in the order of their `--data`
+    #[arg(long, value_name = "OUTPUT")]
+    pub output: Vec<String>,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// The parameters to fit
+    #[arg(long, value_name = "P1,P2,...", value_delimiter = ',', required = true)]
+    pub free: Vec<String>,
+    /// Bounds on fitted parameters, SI: `p=LO:HI` (either side may be empty)
+    #[arg(long, value_name = "P=LO:HI,...", value_delimiter = ',')]
+    pub bounds: Vec<String>,
+    /// Starting values, SI, in place of the model's written ones: `p=VALUE`
+    #[arg(long, value_name = "P=VALUE,...", value_delimiter = ',')]
+    pub start: Vec<String>,
+    /// The weight of a phase residual (in radians) against a relative modulus residual
+    #[arg(long, value_name = "W", default_value = "1", allow_negative_numbers = true,
+          value_parser = parse_finite)]
+    pub phase_weight: f64,
+    /// Do not try frequency continuation when the direct fit does not match the data
+    /// (`docs/calibration.md`)
+    #[arg(long)]
+    pub no_continuation: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub format: JsonFormat,
+    /// Write the model file with the fitted values as its parameters' values
+    #[arg(long, value_name = "FITTED.hvm")]
+    pub out: Option<PathBuf>,
+    /// Write an HTML page of measured against fitted responses into this directory
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
+    /// Write `--out` and `--report` even when the fit did not converge (it still exits 3)
+    #[arg(long)]
+    pub keep_unconverged: bool,
+}
 
 /// One fitted parameter in the JSON.
 #[derive(Debug, Serialize)]
@@ -184,7 +248,7 @@ fn outputs<'a>(
 
 /// Reads the data, fits, prints, and writes what was asked for.
 pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), CliError> {
-    let model = lookup_file_model(&args.name)?;
+    let model = lookup_file_model(&args.model.name)?;
     let name = model.info().name;
     if args.quantity.len() > 1 && args.quantity.len() != args.data.len() {
         return Err(CliError::Usage(format!(
@@ -239,7 +303,7 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
     // Everything that can fail is done before anything is written.
     let fitted_text = match &args.out {
         Some(_) if write => {
-            let (path, source) = model_source(&args.name)?;
+            let (path, source) = model_source(&args.model.name)?;
             Some(with_values(&path, &source, &model, &result.values)?)
         }
         _ => None,
@@ -269,7 +333,7 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
     write_files(&refs)?;
     let mut json = to_json(name, &data, &result);
     json.files_written = files.iter().map(|(p, _)| p.display().to_string()).collect();
-    if args.json {
+    if args.format.json {
         write_json(out, &json)?;
     } else {
         write_text(out, &json)?;

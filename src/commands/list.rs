@@ -3,13 +3,28 @@
 
 use std::io::{self, Write};
 
+use clap::Args;
 use humanvib::ModelInfo;
 
-use crate::args::ListArgs;
+use crate::cli::format::{JsonFormat, json_help};
 use crate::error::CliError;
 use crate::json::ListEntry;
 use crate::output::write_json;
 use crate::text::one_line;
+
+/// The help of `--json` in `-h`.
+const JSON_HELP: &str = "\
+Print a JSON array of objects with keys name, dof (number of coordinates), coordinates \
+(names, in matrix order) and description, instead of lines";
+
+/// Options of `humanvib list`.
+#[derive(Debug, Args)]
+#[command(mut_arg("json", json_help(JSON_HELP, None)))]
+pub struct ListArgs {
+    /// `--json`.
+    #[command(flatten)]
+    pub format: JsonFormat,
+}
 
 /// The built-in models, as lines or as a JSON array.
 pub fn run(args: &ListArgs, out: &mut dyn Write) -> Result<(), CliError> {
@@ -17,7 +32,7 @@ pub fn run(args: &ListArgs, out: &mut dyn Write) -> Result<(), CliError> {
         .into_iter()
         .map(|m| m.info())
         .collect();
-    if args.json {
+    if args.format.json {
         let entries: Vec<ListEntry> = infos.iter().map(|i| ListEntry::new(i)).collect();
         write_json(out, &entries)
     } else {

@@ -2,15 +2,73 @@
 //! default command.
 
 use std::io::Write;
+use std::path::{Path, PathBuf};
 
+use clap::Args;
 use humanvib::Model;
 use humanvib::measured::{MeasuredSet, Quantity};
 
-use crate::args::ReportArgs;
 use crate::error::CliError;
 use crate::html_report::{Measured, Report, write_report};
 use crate::lookup::lookup;
 use crate::options::Options;
+
+/// The directory `humanvib report` writes to by default.
+pub const DEFAULT_REPORT_DIR: &str = "humanvib-report";
+
+/// Options of `humanvib report`.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// The models to report on: built-in models (`humanvib list`) or model files
+    /// `FILE.hvm` (`FILE.hvm:VARIANT` for one variant of a file that declares several);
+    /// without any, every built-in model
+    #[arg(value_name = "NAME")]
+    pub names: Vec<String>,
+    /// Measured data to overlay on the plots of its quantity, told by the unit of its modulus
+    /// column: `frequency_hz,modulus_UNIT[,phase_deg][,sd_UNIT|weight][,sd_phase_deg]`, UNIT `kg` (apparent
+    /// mass), `1` or `ratio` (transmissibility), `N*s/m` (impedance, drawn on the apparent
+    /// mass as Z / (i w)); repeatable. A transmissibility goes on the plot of the model's
+    /// vertical output (`head_z`, else the first output ending in `_z`), or on OUTPUT's with
+    /// `FILE.csv:OUTPUT`
+    #[arg(long, value_name = "FILE.csv[:OUTPUT]", value_parser = parse_measured)]
+    pub measured: Vec<MeasuredArg>,
+    /// The directory to write the report into (created if missing)
+    #[arg(long, value_name = "DIR", default_value = DEFAULT_REPORT_DIR)]
+    pub out: PathBuf,
+}
+
+/// A `--measured` value of `report`: the file, and the output a transmissibility belongs to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeasuredArg {
+    /// The measured-data file.
+    pub path: PathBuf,
+    /// The output named after the file (`FILE.csv:OUTPUT`), if any.
+    pub output: Option<String>,
+}
+
+/// Parses `FILE.csv[:OUTPUT]`: a path that is an existing file is the file whole (a name
+/// with a colon in it), else the text after the last colon names the output.
+fn parse_measured(text: &str) -> Result<MeasuredArg, String> {
+    let whole = MeasuredArg {
+        path: PathBuf::from(text),
+        output: None,
+    };
+    if Path::new(text).is_file() {
+        return Ok(whole);
+    }
+    match text.rsplit_once(':') {
+        Some((path, output)) if !path.is_empty() && !output.contains(['/', '\\']) => {
+            if output.is_empty() {
+                return Err(format!("`{text}`: the output after `:` is missing"));
+            }
+            Ok(MeasuredArg {
+                path: PathBuf::from(path),
+                output: Some(output.to_string()),
+            })
+        }
+        _ => Ok(whole),
+    }
+}
 
 /// Writes the report, then prints its summary lines (unless `--quiet`) and its path last.
 /// Every model is looked up and every measured file read before anything is written: an

@@ -3,15 +3,89 @@
 
 use std::io::Write;
 
+use clap::{Args, ValueEnum};
 use humanvib::Model;
 use humanvib::sensitivity::{Linearized, frequencies, response};
 use serde::Serialize;
 
-use crate::args::{OfArg, QuantityArg, SensitivityArgs};
 use crate::calibration::{excitation, parameters, sensitivity_error};
+use crate::cli::axis::AxisArg;
+use crate::cli::format::{JsonFormat, json_help};
+use crate::cli::model::{ModelArg, SUPPORTS};
+use crate::cli::quantity::QuantityArg;
+use crate::cli::values::parse_positive_frequency;
 use crate::error::CliError;
 use crate::lookup::lookup_file_model;
 use crate::output::write_json;
+
+/// What `humanvib sensitivity` differentiates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum OfArg {
+    /// The natural frequencies (Hz)
+    Frequencies,
+    /// An output's acceleration over the support acceleration (1)
+    Transmissibility,
+    /// The moving supports' total force over their acceleration (kg)
+    ApparentMass,
+    /// The moving supports' total force over their velocity (N*s/m)
+    Impedance,
+}
+
+impl OfArg {
+    /// The command-line spelling, also the JSON `of`.
+    pub fn name(self) -> &'static str {
+        match self {
+            OfArg::Frequencies => "frequencies",
+            OfArg::Transmissibility => "transmissibility",
+            OfArg::ApparentMass => "apparent-mass",
+            OfArg::Impedance => "impedance",
+        }
+    }
+}
+
+/// The help of `--json` in `-h`.
+const JSON_HELP: &str = "\
+Print one JSON object (model, of, params, frequency_hz, rows, values, normalized, units) \
+instead of the table";
+
+/// Options of `humanvib sensitivity`.
+#[derive(Debug, Args)]
+#[command(mut_arg("json", json_help(JSON_HELP, None)))]
+pub struct SensitivityArgs {
+    /// The model.
+    #[command(flatten)]
+    pub model: ModelArg,
+    /// What to differentiate
+    #[arg(long, value_enum)]
+    pub of: OfArg,
+    /// The moving supports, for a response (e.g. `seat`)
+    #[arg(long, value_name = SUPPORTS, value_delimiter = ',')]
+    pub input: Vec<String>,
+    /// The output, for the transmissibility (e.g. `head_z`)
+    #[arg(long, value_name = "OUTPUT")]
+    pub output: Option<String>,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// The frequencies of a response, Hz (each > 0)
+    #[arg(long, value_name = "F1,F2,...", value_delimiter = ',', allow_hyphen_values = true,
+          value_parser = parse_positive_frequency)]
+    pub at: Vec<f64>,
+    /// The parameters to differentiate by, or `all`
+    #[arg(
+        long,
+        value_name = "P1,P2,...|all",
+        value_delimiter = ',',
+        default_value = "all"
+    )]
+    pub params: Vec<String>,
+    /// Report (p / y) dy/dp instead of dy/dp (for a phase, p dy/dp in degrees)
+    #[arg(long)]
+    pub normalized: bool,
+    /// `--json`.
+    #[command(flatten)]
+    pub format: JsonFormat,
+}
 
 /// What one row of `values` is.
 #[derive(Debug, Serialize)]
@@ -52,7 +126,7 @@ struct SensitivityJson {
 
 /// Computes the derivatives and prints them as a table or JSON.
 pub fn run(args: &SensitivityArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let model = lookup_file_model(&args.name)?;
+    let model = lookup_file_model(&args.model.name)?;
     let name = model.info().name;
     let params = parameters(&model, &args.params)?;
     let values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
@@ -155,7 +229,7 @@ pub fn run(args: &SensitivityArgs, out: &mut dyn Write) -> Result<(), CliError> 
         values: table,
         normalized: args.normalized,
     };
-    if args.json {
+    if args.format.json {
         write_json(out, &json)
     } else {
         write_table(out, &json)

@@ -3,20 +3,177 @@
 //! motion integrated in time.
 
 use std::io::Write;
+use std::path::PathBuf;
 
+use clap::{ArgGroup, Args, ValueEnum};
 use humanvib::Model;
-use humanvib::response::{Axis, Excitation, Record, RecordError};
-use humanvib::simulate::{SimulateOptions, Simulation, SupportInput, SupportMotion, simulate};
+use humanvib::response::{Axis, Excitation, Record, RecordError, Sine};
+use humanvib::simulate::{
+    Initial, Method, Pulse, SimulateOptions, Simulation, SupportInput, SupportMotion, simulate,
+};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 
-use crate::args::SimulateArgs;
+use crate::cli::axis::AxisArg;
+use crate::cli::format::{JsonFormat, json_help};
+use crate::cli::model::{ModelArg, SUPPORTS};
+use crate::cli::values::{SineOrder, parse_finite, parse_sine, sine_words};
 use crate::error::CliError;
 use crate::lookup::lookup;
 use crate::options::Options;
 use crate::output::{write_csv, write_json};
 use crate::text::count;
-use crate::values::sine_words;
+
+/// Long help of `simulate --json`.
+const JSON_LONG_HELP: &str = "\
+Print exactly one JSON object instead of the table. Keys:
+  model        the model's name
+  time_s       the reported times (an array)
+  outputs      output name -> its values y(q, u) at each time (nonlinear, SI)
+  coordinates  coordinate name -> its values at each time (absolute, SI)
+  energy_j     the mechanical energy T + V at each time, J
+  work_in_j    the work W the moving supports have done on the model
+               since the start (the integral of their power), J
+  dissipated_j the energy the dampers have dissipated since the start
+               (the integral of 2 D), J; energy_j - work_in_j +
+               dissipated_j stays at its start value
+Extra keys: coordinate_units (name -> \"m\" or \"rad\"), rates (name -> the
+coordinate's rate at each time), input (array), axis, signal (kind \"still\",
+\"sine\" with frequency_hz, amplitude_m_s2, phase_deg, \"record\" with path, samples, or
+\"pulse\" with amplitude_m_s2, duration_s),
+support_displacement_m and support_acceleration_m_s2 (arrays), duration_s,
+method, rtol, atol, stats (accepted, rejected, evaluations).";
+
+/// The help of `--json` in `-h`.
+const JSON_HELP: &str = "Print one JSON object instead of the summary and table";
+
+/// Options of `humanvib simulate`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("signal").args(["sine", "record", "pulse"]).requires("input")))]
+#[command(mut_arg("json", json_help(JSON_HELP, Some(JSON_LONG_HELP))))]
+pub struct SimulateArgs {
+    /// The model.
+    #[command(flatten)]
+    pub model: ModelArg,
+    /// The moving supports, moving together (e.g. `seat`); required with a signal
+    #[arg(long, value_name = SUPPORTS, value_delimiter = ',', requires = "signal")]
+    pub input: Vec<String>,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// A sine support acceleration: amplitude in m/s^2 and frequency in Hz, optionally a
+    /// phase in degrees (AMP,FREQ,PHASE); with units in either order (`1m/s^2,5Hz`,
+    /// `5Hz,1m/s^2`, a phase `30deg` or `0.5rad`); the support moves as in `time`
+    #[arg(long, value_name = "AMP,FREQ", allow_hyphen_values = true,
+          value_parser = parse_simulate_sine)]
+    pub sine: Option<Sine>,
+    /// A recorded support acceleration: a CSV file of two columns, time in s and
+    /// acceleration in m/s^2 (as for `time`)
+    #[arg(long, value_name = "FILE.csv")]
+    pub record: Option<PathBuf>,
+    /// A half-sine pulse of support acceleration: peak in m/s^2 and length in s
+    #[arg(long, value_name = "AMP,DURATION", allow_hyphen_values = true,
+          value_parser = parse_pulse)]
+    pub pulse: Option<Pulse>,
+    /// Simulated time, s
+    #[arg(long, value_name = "T", allow_negative_numbers = true,
+          value_parser = parse_finite)]
+    pub duration: f64,
+    /// Initial values: `COORD=VALUE` (SI: m or rad; `120deg` for degrees) or
+    /// `COORD'=VALUE` for a rate; the others start at the equilibrium
+    #[arg(long, value_name = "COORD=VALUE[,...]", value_delimiter = ',', value_parser = parse_initial)]
+    pub initial: Vec<Initial>,
+    /// Relative tolerance of each step
+    #[arg(long, value_name = "R", default_value = "1e-10", allow_negative_numbers = true,
+          value_parser = parse_finite)]
+    pub rtol: f64,
+    /// Absolute tolerance of each step, SI
+    #[arg(long, value_name = "A", default_value = "1e-12", allow_negative_numbers = true,
+          value_parser = parse_finite)]
+    pub atol: f64,
+    /// Spacing of the reported times, s [default: duration / 1000]
+    #[arg(long, value_name = "S", allow_negative_numbers = true,
+          value_parser = parse_finite)]
+    pub output_step: Option<f64>,
+    /// The integration method
+    #[arg(long, value_enum, default_value = "dormand-prince")]
+    pub method: MethodArg,
+    /// `--json`.
+    #[command(flatten)]
+    pub format: JsonFormat,
+    /// Print CSV with the header `time_s`, then `coordinate.NAME` and `rate.NAME` for each
+    /// coordinate, `output.NAME` for each output, and `energy_j`, `work_in_j`,
+    /// `dissipated_j`
+    #[arg(long, conflicts_with = "json")]
+    pub csv: bool,
+}
+
+/// Parses `--sine` of `simulate`: plain numbers amplitude first (`AMP,FREQ[,PHASE]`).
+fn parse_simulate_sine(text: &str) -> Result<Sine, String> {
+    parse_sine(text, SineOrder::AmplitudeFirst)
+}
+
+/// Parses `--pulse AMP,DURATION`: peak acceleration (m/s^2) and length (s, > 0).
+fn parse_pulse(text: &str) -> Result<Pulse, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 2 {
+        return Err("expected AMP,DURATION (peak acceleration in m/s^2, length in s)".into());
+    }
+    let amplitude = parse_finite(parts[0])?;
+    let duration = parse_finite(parts[1])?;
+    if duration <= 0.0 {
+        return Err(format!("the pulse's length must be > 0 s, not {duration}"));
+    }
+    Ok(Pulse {
+        amplitude,
+        duration,
+    })
+}
+
+/// Parses one `--initial` entry: `COORD=VALUE` (the coordinate's value, SI) or
+/// `COORD'=VALUE` (its rate, SI); a value may end in `deg` (degrees, or degrees per second
+/// for a rate).
+fn parse_initial(text: &str) -> Result<Initial, String> {
+    let Some((name, value)) = text.split_once('=') else {
+        return Err(format!("`{text}`: expected COORD=VALUE or COORD'=VALUE"));
+    };
+    let name = name.trim();
+    let (name, rate) = match name.strip_suffix('\'') {
+        Some(n) => (n.trim(), true),
+        None => (name, false),
+    };
+    if name.is_empty() {
+        return Err(format!("`{text}`: the coordinate's name is missing"));
+    }
+    let value = value.trim();
+    let value = match value.strip_suffix("deg") {
+        Some(v) => parse_finite(v)?.to_radians(),
+        None => parse_finite(value)?,
+    };
+    Ok(Initial {
+        coordinate: name.to_string(),
+        rate,
+        value,
+    })
+}
+
+/// An integration method of `simulate`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Dormand-Prince 5(4), explicit (the default)
+    DormandPrince,
+    /// The trapezoidal rule, implicit: for stiff models at moderate tolerances
+    Trapezoid,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Method {
+        match m {
+            MethodArg::DormandPrince => Method::DormandPrince,
+            MethodArg::Trapezoid => Method::Trapezoid,
+        }
+    }
+}
 
 /// Named series in the model's order, as a JSON object `name -> [values]`.
 struct Named<'a, T: Serialize> {
@@ -122,7 +279,7 @@ fn support_motion(args: &SimulateArgs) -> Result<(SupportMotion, SignalJson), Cl
 
 /// Simulates and prints the run.
 pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
-    let model = lookup(&args.name)?;
+    let model = lookup(&args.model.name)?;
     let info = model.info();
     let (motion, signal) = support_motion(args)?;
     let axis = Axis::from(args.axis);
@@ -177,7 +334,7 @@ pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Resul
             evaluations: run.stats.evaluations,
         },
     };
-    if args.json {
+    if args.format.json {
         write_json(out, &json)
     } else if args.csv {
         write_simulation_csv(out, model, &run)

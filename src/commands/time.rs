@@ -2,18 +2,98 @@
 //! responses, r.m.s. values and the ISO 2631-1 evaluation.
 
 use std::io::Write;
+use std::path::PathBuf;
 
-use humanvib::iso2631::{Evaluation, comfort_reactions, evaluate};
-use humanvib::response::{DampedSystem, Excitation, Record, Signal, TimeInput, TimeOptions};
+use clap::{ArgGroup, Args};
+use humanvib::iso2631::{Evaluation, Weighting, comfort_reactions, evaluate};
+use humanvib::response::{DampedSystem, Excitation, Record, Signal, Sine, TimeInput, TimeOptions};
 use serde::Serialize;
 
-use crate::args::TimeArgs;
+use crate::cli::axis::AxisArg;
+use crate::cli::damping::{DampingArg, parse_damping};
+use crate::cli::format::{JsonFormat, json_help};
+use crate::cli::model::DrivenArgs;
+use crate::cli::values::{SineOrder, parse_finite, parse_sine, parse_weighting, sine_words};
 use crate::error::{CliError, response_error};
 use crate::lookup::lookup;
 use crate::options::Options;
 use crate::output::{write_csv, write_json};
 use crate::text::count;
-use crate::values::sine_words;
+
+/// Long help of `time --json`.
+const JSON_LONG_HELP: &str = "\
+Print exactly one JSON object instead of the table. Keys: model, input (array), axis,
+output, damping, signal (kind \"sine\" with frequency_hz, amplitude_m_s2, phase_deg: the
+sine run, whatever order --sine was given in; or kind \"record\" with path, samples),
+duration_s, time_step_s, settle_s, time_s, input_m_s2,
+displacement_m, acceleration_m_s2 (arrays, one entry per time), rms (input_m_s2,
+displacement_m, acceleration_m_s2: from settle_s on), and evaluation (null without
+--weighting; else weighting, a_w_m_s2, mtvv_m_s2, vdv_m_s175, peak_m_s2, crest_factor,
+comfort_reactions) of the output's acceleration from settle_s on.";
+
+/// The help of `--json` in `-h`.
+const JSON_HELP: &str = "Print one JSON object instead of the summary and table";
+
+/// Options of `humanvib time`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("signal").required(true).args(["sine", "record"])))]
+#[command(mut_arg("json", json_help(JSON_HELP, Some(JSON_LONG_HELP))))]
+pub struct TimeArgs {
+    /// The model and the supports that move it
+    #[command(flatten)]
+    pub driven: DrivenArgs,
+    /// The output (e.g. `head_z`)
+    #[arg(long, value_name = "OUTPUT")]
+    pub output: String,
+    /// A sine support acceleration: frequency in Hz and amplitude in m/s^2, optionally a
+    /// phase in degrees (F,A,PHASE); with units in either order (`5Hz,1m/s^2`,
+    /// `1m/s^2,5Hz`, a phase `30deg` or `0.5rad`)
+    #[arg(long, value_name = "F,A", allow_hyphen_values = true, value_parser = parse_time_sine)]
+    pub sine: Option<Sine>,
+    /// A recorded support acceleration: a CSV file of two columns, time in s and
+    /// acceleration in m/s^2 (one header line allowed; `#` starts a comment)
+    #[arg(long, value_name = "FILE.csv")]
+    pub record: Option<PathBuf>,
+    /// Simulated time, s
+    #[arg(long, value_name = "T", allow_negative_numbers = true,
+          value_parser = parse_finite)]
+    pub duration: f64,
+    /// The direction of the support motion
+    #[arg(long, value_enum, default_value = "z")]
+    pub axis: AxisArg,
+    /// Damping: `none` (the model's own dampers only), `rayleigh:ALPHA,BETA` or
+    /// `modal:ZETA`
+    #[arg(long, value_name = "DAMPING", default_value = "none", value_parser = parse_damping)]
+    pub damping: DampingArg,
+    /// The r.m.s. values and the evaluation use the response from this time on, s
+    #[arg(long, value_name = "S", default_value = "0", allow_negative_numbers = true,
+          value_parser = parse_finite)]
+    pub settle: f64,
+    /// Time step, s [default: a record's own sampling interval (its samples as they are,
+    /// not resampled); for a sine, 1/20 of the shortest natural period or 1/100 of the
+    /// sine's period, whichever is smaller, and at most 0.5 ms with --weighting]. A step
+    /// longer than the duration, than 1/10 of the sine's period or than the record's
+    /// sampling interval, or one that leaves no step after --settle, is an error (exit 2)
+    #[arg(long, value_name = "DT", allow_negative_numbers = true,
+          value_parser = parse_finite)]
+    pub dt: Option<f64>,
+    /// Evaluate the output's acceleration with this ISO 2631-1 weighting (a_w, MTVV, VDV,
+    /// comfort reactions)
+    #[arg(long, value_name = "W", value_parser = parse_weighting)]
+    pub weighting: Option<Weighting>,
+    /// `--json`.
+    #[command(flatten)]
+    pub format: JsonFormat,
+    /// Print CSV with the header
+    /// `time_s,input_m_s2,displacement_m,acceleration_m_s2`
+    #[arg(long, conflicts_with = "json")]
+    pub csv: bool,
+}
+
+/// Parses `--sine` of `time`: plain numbers frequency first (`F,A[,PHASE]`).
+fn parse_time_sine(text: &str) -> Result<Sine, String> {
+    parse_sine(text, SineOrder::FrequencyFirst)
+}
 
 /// The longest automatic time step of a sine with `--weighting` (2 kHz: the digital
 /// weighting within about 1 % up to 80 Hz). A record keeps its own sampling interval.
@@ -79,7 +159,7 @@ struct TimeJson<'a> {
 
 /// Integrates the response and prints it.
 pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
-    let model = lookup(&args.driven.name)?;
+    let model = lookup(&args.driven.model.name)?;
     let name = model.info().name;
     let err = response_error(name);
     let (signal, signal_json) = match (&args.sine, &args.record) {
@@ -178,7 +258,7 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
         },
         evaluation,
     };
-    if args.json {
+    if args.format.json {
         write_json(out, &json)
     } else if args.csv {
         write_time_csv(out, &json)

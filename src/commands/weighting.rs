@@ -2,12 +2,35 @@
 
 use std::io::Write;
 
+use clap::Args;
+use humanvib::iso2631::Weighting;
 use serde::Serialize;
 
-use crate::args::WeightingArgs;
+use crate::cli::format::{JsonFormat, json_help};
+use crate::cli::values::{parse_weighting, parse_weighting_frequency};
 use crate::error::CliError;
 use crate::options::Options;
 use crate::output::write_json;
+
+/// The help of `--json` in `-h`.
+const JSON_HELP: &str =
+    "Print one JSON object (weighting, frequency_hz, magnitude, phase_deg) instead of the table";
+
+/// Options of `humanvib weighting`.
+#[derive(Debug, Args)]
+#[command(mut_arg("json", json_help(JSON_HELP, None)))]
+pub struct WeightingArgs {
+    /// The weighting: Wk, Wd, Wc, We, Wj or Wf
+    #[arg(value_name = "NAME", value_parser = parse_weighting)]
+    pub name: Weighting,
+    /// The frequencies, Hz (comma-separated, each >= 0)
+    #[arg(long, value_name = "F1,F2,...", value_delimiter = ',', required = true,
+          allow_hyphen_values = true, value_parser = parse_weighting_frequency)]
+    pub at: Vec<f64>,
+    /// `--json`.
+    #[command(flatten)]
+    pub format: JsonFormat,
+}
 
 /// The JSON of `humanvib weighting --json`.
 #[derive(Debug, Serialize)]
@@ -43,7 +66,7 @@ pub fn run(args: &WeightingArgs, options: &Options, out: &mut dyn Write) -> Resu
             .map(|&g| humanvib::response::phase_degrees(g))
             .collect(),
     };
-    if args.json {
+    if args.format.json {
         return write_json(out, &json);
     }
     writeln!(out, "{} ({})", options.bold(w.name()), w.usage())?;

@@ -79,7 +79,7 @@ pub fn is_damped(system: &LinearSystem) -> bool {
 pub fn plot_damping(model: &dyn Model, system: &LinearSystem) -> Result<PlotDamping, String> {
     if is_damped(system) {
         // The words of `frf --damping none` for this model (its damping_label).
-        let label = crate::args::parse_damping("none")?.label(model);
+        let label = crate::cli::damping::parse_damping("none")?.label(model);
         Ok(PlotDamping {
             damping: Damping::Model,
             label,

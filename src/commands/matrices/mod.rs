@@ -9,7 +9,10 @@
 //! variable names (`seat.x`, `seat.z`, ...: the support matrices' columns). Everything is
 //! built in memory first, so nothing is written when the model or the options are wrong.
 
+mod args;
 mod state_space;
+
+pub use args::MatricesArgs;
 
 use std::fmt::Write as _;
 use std::io::Write;
@@ -19,11 +22,11 @@ use humanvib::snapshot::MatrixFamily;
 use humanvib::{CoordinateKind, LinearSystem};
 use nalgebra::DMatrix;
 
-use crate::args::{MatricesArgs, MatrixFormat};
 use crate::error::CliError;
 use crate::json::{MatricesJson, support_variables};
 use crate::lookup::lookup;
 use crate::output::{emit, exact, json_text, write_files};
+use args::MatrixFormat;
 
 /// One exported matrix: file stem, JSON key and CSV name; MATLAB variable; what it is; its
 /// row and column names and the unit of each entry.
@@ -51,7 +54,7 @@ fn family_units(
 
 /// Exports the matrices of the model, or with `--state-space` its state-space form.
 pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let model = lookup(&args.name)?;
+    let model = lookup(&args.model.name)?;
     if args.state_space {
         return state_space::run(args, model, out);
     }

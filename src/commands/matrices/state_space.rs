@@ -12,8 +12,8 @@ use humanvib::{CoordinateKind, LinearSystem, Model};
 use nalgebra::DMatrix;
 use serde::Serialize;
 
+use super::args::{MatricesArgs, MatrixFormat};
 use super::{Block, csv, matlab_body, matlab_preamble, write_npy};
-use crate::args::{MatricesArgs, MatrixFormat};
 use crate::error::{CliError, response_error};
 use crate::json::row_major;
 use crate::output::{emit, json_text};

@@ -1,9 +1,11 @@
-//! Numbers given on the command line: finite numbers, frequencies, and the values of
-//! `--sine` with their units (`5Hz`, `1m/s^2`, `30deg`), each checked for what it measures.
+//! Values given on the command line: finite numbers, frequencies, weighting symbols, and the
+//! values of `--sine` with their units (`5Hz`, `1m/s^2`, `30deg`), each checked for what it
+//! measures.
 //!
 //! Inside, everything is SI: a value with a unit is converted here, at the edge, and a
 //! value whose unit measures something else than the option wants is refused naming both.
 
+use humanvib::iso2631::Weighting;
 use humanvib::response::Sine;
 
 /// Parses a finite number.
@@ -50,6 +52,12 @@ pub fn parse_weighting_frequency(text: &str) -> Result<f64, String> {
             "frequencies must be positive (or 0 Hz), not {f} Hz"
         ))
     }
+}
+
+/// Parses a weighting symbol (`Wk`, `wk` or `k`).
+pub fn parse_weighting(text: &str) -> Result<Weighting, String> {
+    text.parse::<Weighting>()
+        .map_err(|_| "expected one of Wk, Wd, Wc, We, Wj, Wf".to_string())
 }
 
 /// What a value given with a unit measures.
