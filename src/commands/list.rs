@@ -5,12 +5,12 @@ use std::io::{self, Write};
 
 use clap::Args;
 use humanvib::ModelInfo;
+use serde::Serialize;
 
 use crate::cli::format::{JsonFormat, json_help};
 use crate::error::CliError;
-use crate::json::ListEntry;
 use crate::output::write_json;
-use crate::text::one_line;
+use crate::text::{one_line, reflowed};
 
 /// The help of `--json` in `-h`.
 const JSON_HELP: &str = "\
@@ -24,6 +24,37 @@ pub struct ListArgs {
     /// `--json`.
     #[command(flatten)]
     pub format: JsonFormat,
+}
+
+/// One entry of `humanvib list --json`.
+#[derive(Debug, Serialize)]
+struct ListEntry {
+    /// The model's name.
+    name: &'static str,
+    /// Number of coordinates.
+    dof: usize,
+    /// Coordinate names, in matrix order.
+    coordinates: &'static [&'static str],
+    /// Output names.
+    outputs: &'static [&'static str],
+    /// Support names.
+    supports: &'static [&'static str],
+    /// What the model is (paragraphs separated by a blank line).
+    description: String,
+}
+
+impl ListEntry {
+    /// The entry of a model.
+    fn new(info: &ModelInfo) -> Self {
+        ListEntry {
+            name: info.name,
+            dof: info.dof(),
+            coordinates: info.coordinates,
+            outputs: info.outputs,
+            supports: info.supports,
+            description: reflowed(info.description),
+        }
+    }
 }
 
 /// The built-in models, as lines or as a JSON array.

@@ -3,14 +3,18 @@
 use std::io::Write;
 
 use clap::Args;
+use humanvib::LinearSystem;
+use humanvib::modal::Modes;
+use serde::Serialize;
 
 use crate::cli::format::{JsonFormat, json_help};
 use crate::cli::model::ModelArg;
 use crate::error::CliError;
-use crate::json::ModesJson;
+use crate::json::{ByName, damped, equilibrium, row_major, spring_force_units, spring_forces};
 use crate::lookup::lookup;
 use crate::model_text::write_model;
 use crate::output::write_json;
+use crate::text::reflowed;
 
 /// Long help of `modes --json`: the JSON interface, key by key.
 const JSON_LONG_HELP: &str = "\
@@ -63,6 +67,92 @@ pub struct ModesArgs {
     /// `--json`.
     #[command(flatten)]
     pub format: JsonFormat,
+}
+
+/// One model's matrices and modes (`humanvib modes NAME --json`).
+#[derive(Debug, Serialize)]
+struct ModesJson {
+    /// The model's name.
+    model: &'static str,
+    /// What the model is (paragraphs separated by a blank line).
+    description: String,
+    /// Coordinate names, in matrix order.
+    coordinates: &'static [&'static str],
+    /// `length` or `angle`, per coordinate.
+    coordinate_kinds: Vec<&'static str>,
+    /// SI unit (`m` or `rad`), per coordinate.
+    coordinate_units: Vec<&'static str>,
+    /// The static equilibrium the matrices are taken at: coordinate -> value, in
+    /// `coordinate_units`.
+    equilibrium: ByName<f64>,
+    /// Each spring's static force `k s` there, positive in tension: spring -> value, in N
+    /// (N*m for a torsional spring, see `spring_force_units`).
+    spring_forces_n: ByName<f64>,
+    /// Each spring's force unit: spring -> `N` or `N*m`.
+    spring_force_units: ByName<&'static str>,
+    /// Natural frequencies in Hz, ascending.
+    frequencies_hz: Vec<f64>,
+    /// Each mode's damping ratio with the model's own dampers (0 without dampers), entry i
+    /// that of undamped mode i (`humanvib::damped_modes`, which says how a state eigenvalue
+    /// is given to an undamped mode); above 1 for an overdamped mode.
+    damping_ratios: Vec<f64>,
+    /// Each mode's damped natural frequency, Hz (the natural frequencies without dampers),
+    /// 0 for an overdamped mode.
+    damped_frequencies_hz: Vec<f64>,
+    /// Each mode's decay rates, 1/s: one (`zeta w`) for an underdamped mode, two (the
+    /// slower first) for an overdamped one; `[0]` without dampers.
+    decay_rates_per_s: Vec<Vec<f64>>,
+    /// Output names.
+    outputs: &'static [&'static str],
+    /// Support names.
+    supports: &'static [&'static str],
+    /// Mass matrix, row-major, SI.
+    mass: Vec<Vec<f64>>,
+    /// Stiffness matrix, row-major, SI.
+    stiffness: Vec<Vec<f64>>,
+    /// One unit-max shape per mode (largest entry exactly +1), in frequency order.
+    mode_shapes: Vec<Vec<f64>>,
+    /// The same modes mass-normalized (`φᵀ M φ = 1`).
+    mass_normalized_shapes: Vec<Vec<f64>>,
+    /// Relative residual of each mode.
+    residuals: Vec<f64>,
+}
+
+impl ModesJson {
+    /// Collects the JSON object of a model from its system and modes.
+    fn new(system: &LinearSystem, modes: &Modes) -> Self {
+        let info = &system.info;
+        let damped = damped(system, modes);
+        ModesJson {
+            model: info.name,
+            description: reflowed(info.description),
+            coordinates: info.coordinates,
+            coordinate_kinds: info.kinds.iter().map(|k| k.as_str()).collect(),
+            coordinate_units: info.kinds.iter().map(|k| k.unit()).collect(),
+            equilibrium: equilibrium(info),
+            spring_forces_n: spring_forces(info),
+            spring_force_units: spring_force_units(info),
+            frequencies_hz: modes.frequencies_hz(),
+            damping_ratios: damped.iter().map(|m| m.damping_ratio).collect(),
+            damped_frequencies_hz: damped.iter().map(|m| m.damped_frequency_hz).collect(),
+            decay_rates_per_s: damped.iter().map(|m| m.decay_rates_per_s.clone()).collect(),
+            outputs: info.outputs,
+            supports: info.supports,
+            mass: row_major(&system.mass),
+            stiffness: row_major(&system.stiffness),
+            mode_shapes: modes
+                .modes
+                .iter()
+                .map(|m| m.unit_shape.iter().copied().collect())
+                .collect(),
+            mass_normalized_shapes: modes
+                .modes
+                .iter()
+                .map(|m| m.shape.iter().copied().collect())
+                .collect(),
+            residuals: modes.modes.iter().map(|m| m.residual).collect(),
+        }
+    }
 }
 
 /// One model's text summary, or its JSON object.

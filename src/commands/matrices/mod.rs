@@ -10,6 +10,7 @@
 //! built in memory first, so nothing is written when the model or the options are wrong.
 
 mod args;
+mod json;
 mod state_space;
 
 pub use args::MatricesArgs;
@@ -23,10 +24,11 @@ use humanvib::{CoordinateKind, LinearSystem};
 use nalgebra::DMatrix;
 
 use crate::error::CliError;
-use crate::json::{MatricesJson, support_variables};
+use crate::json::support_variables;
 use crate::lookup::lookup;
 use crate::output::{emit, exact, json_text, write_files};
 use args::MatrixFormat;
+use json::MatricesJson;
 
 /// One exported matrix: file stem, JSON key and CSV name; MATLAB variable; what it is; its
 /// row and column names and the unit of each entry.
