@@ -169,7 +169,7 @@ fn value(text: &str) -> Result<Value, String> {
 /// Which value `--sine` takes first when both are plain numbers: `time` takes the
 /// frequency first (`F,A`), `simulate` the amplitude (`AMP,FREQ`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SineOrder {
+enum SineOrder {
     /// `F,A[,PHASE]`.
     FrequencyFirst,
     /// `AMP,FREQ[,PHASE]`.
@@ -182,7 +182,7 @@ pub enum SineOrder {
 /// optionally a phase (degrees, or with `deg` or `rad`). The frequency must be above 0 Hz;
 /// an amplitude in a unit of displacement or velocity is refused (the sine is an
 /// acceleration).
-pub fn parse_sine(text: &str, order: SineOrder) -> Result<Sine, String> {
+fn parse_sine(text: &str, order: SineOrder) -> Result<Sine, String> {
     let expected = match order {
         SineOrder::FrequencyFirst => "F,A (frequency in Hz, amplitude in m/s^2)",
         SineOrder::AmplitudeFirst => "AMP,FREQ (amplitude in m/s^2, frequency in Hz)",
@@ -248,6 +248,16 @@ pub fn parse_sine(text: &str, order: SineOrder) -> Result<Sine, String> {
         amplitude,
         phase_deg,
     })
+}
+
+/// Parses `--sine` of `time`: plain numbers frequency first (`F,A[,PHASE]`).
+pub fn parse_sine_frequency_first(text: &str) -> Result<Sine, String> {
+    parse_sine(text, SineOrder::FrequencyFirst)
+}
+
+/// Parses `--sine` of `simulate`: plain numbers amplitude first (`AMP,FREQ[,PHASE]`).
+pub fn parse_sine_amplitude_first(text: &str) -> Result<Sine, String> {
+    parse_sine(text, SineOrder::AmplitudeFirst)
 }
 
 /// `sine F Hz, amplitude A m/s^2, phase P deg`: a sine of support acceleration in a

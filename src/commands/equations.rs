@@ -7,12 +7,13 @@ use clap::Args;
 use humanvib::Model;
 use humanvib::equations::{Form, Style, of_text};
 
-use crate::cli::model::ModelArg;
+use crate::cli::model::{ModelArg, known_models_help};
 use crate::error::CliError;
 use crate::lookup::{lookup_file_model, model_source};
 
 /// Options of `humanvib equations`.
 #[derive(Debug, Args)]
+#[command(after_help = known_models_help())]
 pub struct EquationsArgs {
     /// The model.
     #[command(flatten)]

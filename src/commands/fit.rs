@@ -15,7 +15,7 @@ use serde::Serialize;
 use crate::calibration::excitation;
 use crate::cli::axis::AxisArg;
 use crate::cli::format::{JsonFormat, json_help};
-use crate::cli::model::{ModelArg, SUPPORTS};
+use crate::cli::model::{ModelArg, SUPPORTS, known_models_help};
 use crate::cli::quantity::QuantityArg;
 use crate::cli::values::parse_finite;
 use crate::error::CliError;
@@ -31,6 +31,7 @@ const JSON_HELP: &str = "Print one JSON object instead of the text report";
 /// Options of `humanvib fit`.
 #[derive(Debug, Args)]
 #[command(mut_arg("json", json_help(JSON_HELP, None)))]
+#[command(after_help = known_models_help())]
 pub struct FitArgs {
     /// The model.
     #[command(flatten)]

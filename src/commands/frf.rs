@@ -12,7 +12,7 @@ use serde::Serialize;
 use crate::cli::axis::AxisArg;
 use crate::cli::damping::{DampingArg, parse_damping};
 use crate::cli::format::{JsonFormat, json_help};
-use crate::cli::model::DrivenArgs;
+use crate::cli::model::{DrivenArgs, known_models_help};
 use crate::cli::quantity::QuantityArg;
 use crate::cli::values::{parse_frequency_bound, parse_positive_frequency};
 use crate::error::{CliError, response_error};
@@ -64,6 +64,7 @@ axis, damping, unit) instead of the table";
 /// Options of `humanvib frf`.
 #[derive(Debug, Args)]
 #[command(mut_arg("json", json_help(JSON_HELP, Some(JSON_LONG_HELP))))]
+#[command(after_help = known_models_help())]
 pub struct FrfArgs {
     /// The model and the supports that move it
     #[command(flatten)]

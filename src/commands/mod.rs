@@ -23,7 +23,6 @@ use std::path::PathBuf;
 
 use clap::Subcommand;
 
-use crate::cli::model::known_models_help;
 use crate::error::CliError;
 use crate::options::Options;
 
@@ -32,7 +31,6 @@ use crate::options::Options;
 pub enum Command {
     /// Write the HTML report of the models named (every built-in model without names) into a
     /// directory (the default command)
-    #[command(after_help = known_models_help())]
     Report(report::ReportArgs),
     /// Every built-in model: coordinates, natural frequencies and mode shapes, as text
     ///
@@ -44,27 +42,22 @@ pub enum Command {
     Summary,
     /// One model's coordinates, supports, outputs, natural frequencies, mode shapes (and
     /// damped modes), as a table or as JSON
-    #[command(after_help = known_models_help())]
     Modes(modes::ModesArgs),
     /// The built-in models: name, number of coordinates and description, one per line, and
     /// under it the model's supports and outputs
     List(list::ListArgs),
     /// Frequency response under support motion: transmissibility, apparent mass, impedance
-    #[command(after_help = known_models_help())]
     Frf(frf::FrfArgs),
     /// Time response to a sine or a recorded support acceleration (Newmark), with r.m.s.
     /// values and the ISO 2631-1 evaluation
-    #[command(after_help = known_models_help())]
     Time(time::TimeArgs),
     /// Time simulation of the nonlinear equations of motion (large motions): released from
     /// initial values, or driven by a sine, a record or a pulse of support acceleration
-    #[command(after_help = known_models_help())]
     Simulate(simulate::SimulateArgs),
     /// ISO 2631-1 frequency weighting (Wk, Wd, Wc, We, Wj, Wf) at given frequencies
     Weighting(weighting::WeightingArgs),
     /// Export a model's matrices (M, K, C and the support couplings), or its state-space
     /// form A, B, C, D (--state-space), as JSON, CSV, MATLAB or NumPy
-    #[command(after_help = known_models_help())]
     Matrices(matrices::MatricesArgs),
     /// The thesis's anthropometric chain for one subject: every intermediate table and
     /// the natural frequencies of the seated models and of the standing body
@@ -74,15 +67,12 @@ pub enum Command {
     Population(population::PopulationArgs),
     /// Exact derivatives of the natural frequencies or of a frequency response (modulus and
     /// phase) with respect to the model's parameters
-    #[command(after_help = known_models_help())]
     Sensitivity(sensitivity::SensitivityArgs),
     /// Fit chosen parameters of a model to measured frequency responses (CSV), by
     /// Levenberg-Marquardt with exact derivatives
-    #[command(after_help = known_models_help())]
     Fit(fit::FitArgs),
     /// A model's equations for a paper: T, V, D and the linearized M, K, C (or the nonlinear
     /// M(q) and generalized forces) as expressions in its parameters, as text or LaTeX
-    #[command(after_help = known_models_help())]
     Equations(equations::EquationsArgs),
 }
 

@@ -8,7 +8,7 @@ use humanvib::modal::Modes;
 use serde::Serialize;
 
 use crate::cli::format::{JsonFormat, json_help};
-use crate::cli::model::ModelArg;
+use crate::cli::model::{ModelArg, known_models_help};
 use crate::error::CliError;
 use crate::json::{ByName, damped, equilibrium, row_major, spring_force_units, spring_forces};
 use crate::lookup::lookup;
@@ -60,6 +60,7 @@ unit-max shapes) instead of the table";
 /// Options of `humanvib modes`.
 #[derive(Debug, Args)]
 #[command(mut_arg("json", json_help(JSON_HELP, Some(JSON_LONG_HELP))))]
+#[command(after_help = known_models_help())]
 pub struct ModesArgs {
     /// The model.
     #[command(flatten)]

@@ -8,6 +8,7 @@ use clap::Args;
 use humanvib::Model;
 use humanvib::measured::{MeasuredSet, Quantity};
 
+use crate::cli::model::known_models_help;
 use crate::error::CliError;
 use crate::html_report::{Measured, Report, write_report};
 use crate::lookup::lookup;
@@ -18,6 +19,7 @@ pub const DEFAULT_REPORT_DIR: &str = "humanvib-report";
 
 /// Options of `humanvib report`.
 #[derive(Debug, Args)]
+#[command(after_help = known_models_help())]
 pub struct ReportArgs {
     /// The models to report on: built-in models (`humanvib list`) or model files
     /// `FILE.hvm` (`FILE.hvm:VARIANT` for one variant of a file that declares several);

@@ -11,7 +11,7 @@ use serde::Serialize;
 use crate::calibration::{excitation, parameters, sensitivity_error};
 use crate::cli::axis::AxisArg;
 use crate::cli::format::{JsonFormat, json_help};
-use crate::cli::model::{ModelArg, SUPPORTS};
+use crate::cli::model::{ModelArg, SUPPORTS, known_models_help};
 use crate::cli::quantity::QuantityArg;
 use crate::cli::values::parse_positive_frequency;
 use crate::error::CliError;
@@ -51,6 +51,7 @@ instead of the table";
 /// Options of `humanvib sensitivity`.
 #[derive(Debug, Args)]
 #[command(mut_arg("json", json_help(JSON_HELP, None)))]
+#[command(after_help = known_models_help())]
 pub struct SensitivityArgs {
     /// The model.
     #[command(flatten)]

@@ -16,8 +16,8 @@ use serde::ser::{SerializeMap, Serializer};
 
 use crate::cli::axis::AxisArg;
 use crate::cli::format::{JsonFormat, json_help};
-use crate::cli::model::{ModelArg, SUPPORTS};
-use crate::cli::values::{SineOrder, parse_finite, parse_sine, sine_words};
+use crate::cli::model::{ModelArg, SUPPORTS, known_models_help};
+use crate::cli::values::{parse_finite, parse_sine_amplitude_first, sine_words};
 use crate::error::CliError;
 use crate::lookup::lookup;
 use crate::options::Options;
@@ -51,6 +51,7 @@ const JSON_HELP: &str = "Print one JSON object instead of the summary and table"
 #[derive(Debug, Args)]
 #[command(group(ArgGroup::new("signal").args(["sine", "record", "pulse"]).requires("input")))]
 #[command(mut_arg("json", json_help(JSON_HELP, Some(JSON_LONG_HELP))))]
+#[command(after_help = known_models_help())]
 pub struct SimulateArgs {
     /// The model.
     #[command(flatten)]
@@ -65,7 +66,7 @@ pub struct SimulateArgs {
     /// phase in degrees (AMP,FREQ,PHASE); with units in either order (`1m/s^2,5Hz`,
     /// `5Hz,1m/s^2`, a phase `30deg` or `0.5rad`); the support moves as in `time`
     #[arg(long, value_name = "AMP,FREQ", allow_hyphen_values = true,
-          value_parser = parse_simulate_sine)]
+          value_parser = parse_sine_amplitude_first)]
     pub sine: Option<Sine>,
     /// A recorded support acceleration: a CSV file of two columns, time in s and
     /// acceleration in m/s^2 (as for `time`)
@@ -106,11 +107,6 @@ pub struct SimulateArgs {
     /// `dissipated_j`
     #[arg(long, conflicts_with = "json")]
     pub csv: bool,
-}
-
-/// Parses `--sine` of `simulate`: plain numbers amplitude first (`AMP,FREQ[,PHASE]`).
-fn parse_simulate_sine(text: &str) -> Result<Sine, String> {
-    parse_sine(text, SineOrder::AmplitudeFirst)
 }
 
 /// Parses `--pulse AMP,DURATION`: peak acceleration (m/s^2) and length (s, > 0).

@@ -12,8 +12,8 @@ use serde::Serialize;
 use crate::cli::axis::AxisArg;
 use crate::cli::damping::{DampingArg, parse_damping};
 use crate::cli::format::{JsonFormat, json_help};
-use crate::cli::model::DrivenArgs;
-use crate::cli::values::{SineOrder, parse_finite, parse_sine, parse_weighting, sine_words};
+use crate::cli::model::{DrivenArgs, known_models_help};
+use crate::cli::values::{parse_finite, parse_sine_frequency_first, parse_weighting, sine_words};
 use crate::error::{CliError, response_error};
 use crate::lookup::lookup;
 use crate::options::Options;
@@ -38,6 +38,7 @@ const JSON_HELP: &str = "Print one JSON object instead of the summary and table"
 #[derive(Debug, Args)]
 #[command(group(ArgGroup::new("signal").required(true).args(["sine", "record"])))]
 #[command(mut_arg("json", json_help(JSON_HELP, Some(JSON_LONG_HELP))))]
+#[command(after_help = known_models_help())]
 pub struct TimeArgs {
     /// The model and the supports that move it
     #[command(flatten)]
@@ -48,7 +49,7 @@ pub struct TimeArgs {
     /// A sine support acceleration: frequency in Hz and amplitude in m/s^2, optionally a
     /// phase in degrees (F,A,PHASE); with units in either order (`5Hz,1m/s^2`,
     /// `1m/s^2,5Hz`, a phase `30deg` or `0.5rad`)
-    #[arg(long, value_name = "F,A", allow_hyphen_values = true, value_parser = parse_time_sine)]
+    #[arg(long, value_name = "F,A", allow_hyphen_values = true, value_parser = parse_sine_frequency_first)]
     pub sine: Option<Sine>,
     /// A recorded support acceleration: a CSV file of two columns, time in s and
     /// acceleration in m/s^2 (one header line allowed; `#` starts a comment)
@@ -88,11 +89,6 @@ pub struct TimeArgs {
     /// `time_s,input_m_s2,displacement_m,acceleration_m_s2`
     #[arg(long, conflicts_with = "json")]
     pub csv: bool,
-}
-
-/// Parses `--sine` of `time`: plain numbers frequency first (`F,A[,PHASE]`).
-fn parse_time_sine(text: &str) -> Result<Sine, String> {
-    parse_sine(text, SineOrder::FrequencyFirst)
 }
 
 /// The longest automatic time step of a sine with `--weighting` (2 kHz: the digital

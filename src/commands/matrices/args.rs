@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 
 use crate::cli::axis::AxisArg;
 use crate::cli::damping::{DampingArg, parse_damping};
-use crate::cli::model::{ModelArg, SUPPORTS};
+use crate::cli::model::{ModelArg, SUPPORTS, known_models_help};
 
 /// Long help of `matrices --format`.
 const MATRICES_FORMAT_HELP: &str = "\
@@ -66,6 +66,7 @@ pub enum MatrixFormat {
 
 /// Options of `humanvib matrices`.
 #[derive(Debug, Args)]
+#[command(after_help = known_models_help())]
 pub struct MatricesArgs {
     /// The model.
     #[command(flatten)]
