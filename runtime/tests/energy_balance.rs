@@ -7,25 +7,14 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use humanvib::human_model;
 use humanvib::response::{Axis, Excitation, Sine};
 use humanvib::simulate::{
     Initial, Method, SimulateOptions, Simulation, SupportInput, SupportMotion, simulate,
 };
 
-human_model! {
-    /// A pendulum of 1 kg at 1 m with a rotary damper of 2 N*m*s/rad at the pivot
-    /// (damping ratio c / (2 m l^2 sqrt(g / l)) = 0.32 at small swings).
-    pub model DampedPendulum {
-        parameters { m = 1 kg; l = 1 m; c = 2 N*m*s/rad; }
-        gravity 9.81 m/s^2 along -z;
-        coordinates { th: angle }
-        supports { pivot }
-        bodies { bob: point(m); }
-        joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
-        dampers { c: bob.angle; }
-    }
-}
+#[path = "common/pendulums.rs"]
+mod pendulums;
+use pendulums::DampedPendulum;
 
 /// Released from 90 degrees (horizontal), for `duration` s.
 fn from_90_degrees(duration: f64, method: Method) -> SimulateOptions {

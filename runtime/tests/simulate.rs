@@ -14,18 +14,9 @@ use humanvib::simulate::{
 
 const G: f64 = 9.81;
 
-human_model! {
-    /// A simple pendulum: 1 kg at 1 m.
-    pub model Pendulum {
-        parameters { m = 1 kg; l = 1 m; }
-        gravity 9.81 m/s^2 along -z;
-        coordinates { th: angle }
-        supports { pivot }
-        bodies { bob: point(m); }
-        joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
-        outputs { bob_x: bob.x; }
-    }
-}
+#[path = "common/pendulums.rs"]
+mod pendulums;
+use pendulums::Pendulum;
 
 human_model! {
     /// A double pendulum of point masses, both angles absolute (from hanging down).

@@ -3,6 +3,8 @@
 //! evaluations per step, allocation-free after its buffers.
 
 use super::system::{FirstOrder, Stats, Stop, Tolerances, first_non_finite, min_step, next_step};
+use super::times::Times;
+use std::ops::ControlFlow;
 
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
 const A: [[f64; 6]; 7] = [
@@ -194,18 +196,18 @@ impl Work {
     }
 }
 
-/// Integrates from `y0` at `times[0]` to the last of `times` (ascending), calling `out` at
-/// each of them with the state there.
+/// Integrates from `y0` at the first of `times` to the last, calling `out` at each of them
+/// with the state there, until it breaks.
 pub(super) fn integrate(
     sys: &mut impl FirstOrder,
     y0: &[f64],
-    times: &[f64],
+    times: &Times,
     tol: &Tolerances,
-    out: &mut dyn FnMut(f64, &[f64]),
+    out: &mut dyn FnMut(f64, &[f64]) -> ControlFlow<()>,
 ) -> Result<Stats, Stop> {
     let n = y0.len();
     let c = sys.controlled(n);
-    let (t0, t_end) = (times[0], times[times.len() - 1]);
+    let (t0, t_end) = (times.get(0), times.end());
     let mut w = Work::new(n);
     let mut stats = Stats::default();
     w.y.copy_from_slice(y0);
@@ -217,7 +219,9 @@ pub(super) fn integrate(
     sys.eval(t0, &w.y, &mut w.k[0])
         .map_err(|f| fail(t0, 0.0, f))?;
     stats.evaluations += 1;
-    out(t0, &w.y);
+    if out(t0, &w.y).is_break() {
+        return Ok(stats);
+    }
     let mut next = 1;
     let (mut t, mut facold) = (t0, 1e-4_f64);
     let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
@@ -258,9 +262,11 @@ pub(super) fn integrate(
             stats.accepted += 1;
             w.prepare_dense(h);
             let t_new = if last { t_end } else { t + h };
-            while next < times.len() && times[next] <= t_new {
-                w.interpolate((times[next] - t) / h);
-                out(times[next], &w.dense);
+            while next < times.len() && times.get(next) <= t_new {
+                w.interpolate((times.get(next) - t) / h);
+                if out(times.get(next), &w.dense).is_break() {
+                    return Ok(stats);
+                }
                 next += 1;
             }
             std::mem::swap(&mut w.y, &mut w.y_new);
@@ -305,6 +311,13 @@ mod tests {
         }
     }
 
+    fn given(times: &[f64]) -> Times<'_> {
+        Times::Given {
+            times,
+            from_zero: true,
+        }
+    }
+
     fn tol(rtol: f64) -> Tolerances {
         Tolerances {
             rtol,
@@ -320,9 +333,12 @@ mod tests {
         let stats = integrate(
             &mut Test(0),
             &[1.0, 1.0],
-            &times,
+            &given(&times),
             &tol(1e-10),
-            &mut |t, y| got.push((t, y[0], y[1])),
+            &mut |t, y| {
+                got.push((t, y[0], y[1]));
+                ControlFlow::Continue(())
+            },
         )
         .unwrap();
         assert_eq!(got.len(), times.len());
@@ -338,9 +354,9 @@ mod tests {
         let stop = integrate(
             &mut Test(1),
             &[1.0],
-            &[0.0, 2.0],
+            &given(&[0.0, 2.0]),
             &tol(1e-8),
-            &mut |_, _| {},
+            &mut |_, _| ControlFlow::Continue(()),
         )
         .unwrap_err();
         let time = match stop {

@@ -3,56 +3,34 @@
 //! supports' work and the dissipated energy are quadratures along the motion
 //! ([`crate::power`]).
 
-use super::support::Prepared;
+use super::support::SupportValues;
 use super::system::{Failure, FirstOrder};
 use crate::Model;
 use crate::motion::{MotionState, StateError};
 use humanvib_core::linalg::cholesky_solve_in_place;
 use nalgebra::{DMatrix, DVector};
 
-/// The equations of motion of `model` under support motion `motion` of the support
-/// variables `e` (1 on each moving one).
+/// The equations of motion of `model` under the support values `supports`.
 pub(super) struct Equations<'a> {
     pub model: &'a dyn Model,
-    pub motion: &'a Prepared<'a>,
-    pub e: Vec<f64>,
+    /// The supports at the time evaluated.
+    pub supports: SupportValues<'a>,
     /// Whether the power flows are computed (a support moves or the model has dampers);
     /// otherwise both are 0.
     pub powers: bool,
-    /// Support displacements, rates and accelerations at the time evaluated.
-    pub u: [Vec<f64>; 3],
     mass: DMatrix<f64>,
     force: DVector<f64>,
 }
 
 impl<'a> Equations<'a> {
-    pub(super) fn new(
-        model: &'a dyn Model,
-        motion: &'a Prepared<'a>,
-        e: Vec<f64>,
-        powers: bool,
-    ) -> Self {
-        let (n, s) = (model.info().dof(), e.len());
+    pub(super) fn new(model: &'a dyn Model, supports: SupportValues<'a>, powers: bool) -> Self {
+        let n = model.info().dof();
         Equations {
             model,
-            motion,
-            e,
+            supports,
             powers,
-            u: std::array::from_fn(|_| vec![0.0; s]),
             mass: DMatrix::zeros(n, n),
             force: DVector::zeros(n),
-        }
-    }
-
-    /// The support variables at time `t` into `self.u`.
-    pub(super) fn supports_at(&mut self, t: f64) {
-        let k = self.motion.at(t);
-        // The still variables stay 0 even when the motion overflows (0 * inf is NaN).
-        for (i, &e) in self.e.iter().enumerate() {
-            let moving = e != 0.0;
-            self.u[0][i] = if moving { e * k.d } else { 0.0 };
-            self.u[1][i] = if moving { e * k.v } else { 0.0 };
-            self.u[2][i] = if moving { e * k.a } else { 0.0 };
         }
     }
 }
@@ -60,13 +38,14 @@ impl<'a> Equations<'a> {
 impl FirstOrder for Equations<'_> {
     fn eval(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), Failure> {
         let n = self.force.len();
-        self.supports_at(t);
+        self.supports.at(t);
+        let u = &self.supports.u;
         let state = MotionState {
             q: &y[..n],
             qd: &y[n..2 * n],
-            u: &self.u[0],
-            ud: &self.u[1],
-            udd: &self.u[2],
+            u: &u[0],
+            ud: &u[1],
+            udd: &u[2],
         };
         self.model
             .motion_into(&state, &mut self.mass, &mut self.force)

@@ -15,6 +15,10 @@
 //! singular or whose step size collapses stops with an error naming the time and the
 //! coordinate ([`SimulateError`]): no NaN is ever returned.
 //!
+//! [`simulate`] keeps every reported state in a [`Simulation`]; [`simulate_with`] hands each
+//! to an observer as a [`Sample`] and keeps none, for a long record or a run that stops at
+//! an event.
+//!
 //! ```
 //! use humanvib::human_model;
 //! use humanvib::simulate::{simulate, Initial, SimulateOptions, SupportInput};
@@ -47,22 +51,26 @@ mod equations;
 mod error;
 mod options;
 mod result;
+mod sample;
 mod support;
 mod system;
+mod times;
 mod trapezoid;
 
 pub use error::SimulateError;
 pub use options::{Initial, Method, SimulateOptions};
 pub use result::Simulation;
+pub use sample::Sample;
 pub use support::{Pulse, SupportInput, SupportMotion};
 pub use system::Stats;
 
 use crate::Model;
-use crate::motion::MotionState;
 use crate::response::{DampedSystem, Damping, ResponseError};
 use equations::Equations;
-use support::Prepared;
+use std::ops::ControlFlow;
+use support::{Prepared, SupportValues};
 use system::{Failure, Stop, Tolerances};
+use times::output_times;
 
 /// Simulates `model` under the support motion `input` with `options`: see the
 /// [module](self).
@@ -108,8 +116,119 @@ pub fn simulate(
     options: &SimulateOptions,
 ) -> Result<Simulation, SimulateError> {
     let info = model.info();
+    let n = info.dof();
+    let capacity = output_times(options)?.len();
+    let series = || Vec::with_capacity(capacity);
+    let mut run = Simulation {
+        model: info.name,
+        coordinate_names: info.coordinates,
+        output_names: info.outputs,
+        time: series(),
+        coordinates: vec![series(); n],
+        rates: vec![series(); n],
+        outputs: vec![series(); info.outputs.len()],
+        support_displacement: series(),
+        support_acceleration: series(),
+        energy: series(),
+        work_in: series(),
+        dissipated: series(),
+        stats: Stats::default(),
+    };
+    // The first output that fails is the error, unless the integration fails: it runs on.
+    let mut failed = None;
+    run.stats = simulate_with(model, input, options, |t, sample| {
+        if failed.is_none() {
+            failed = record(&mut run, t, sample).err();
+        }
+        ControlFlow::Continue(())
+    })?;
+    match failed {
+        Some(error) => Err(error),
+        None => Ok(run),
+    }
+}
+
+/// Appends `sample` at `t`, with its outputs, supports and energy, to `run`.
+fn record(run: &mut Simulation, t: f64, sample: &Sample) -> Result<(), SimulateError> {
+    let (outputs, energy) = sample.outputs_and_energy()?;
+    run.time.push(t);
+    for (series, &v) in run.coordinates.iter_mut().zip(sample.coordinates()) {
+        series.push(v);
+    }
+    for (series, &v) in run.rates.iter_mut().zip(sample.rates()) {
+        series.push(v);
+    }
+    for (series, v) in run.outputs.iter_mut().zip(outputs) {
+        series.push(v);
+    }
+    run.support_displacement.push(sample.support_displacement());
+    run.support_acceleration.push(sample.support_acceleration());
+    run.energy.push(energy);
+    run.work_in.push(sample.work_in());
+    run.dissipated.push(sample.dissipated());
+    Ok(())
+}
+
+/// Simulates `model` as [`simulate`] does, keeping nothing: `observer` is called at each
+/// reported time in turn (those of [`SimulateOptions::times`] or
+/// [`SimulateOptions::output_step`], the same times as [`simulate`]'s, the state there
+/// interpolated by the method's dense output within the step that reaches it) with the
+/// time, s, and the [`Sample`] there, and returns [`ControlFlow::Break`] to end the run at
+/// that time (an event: a threshold crossed, a state found) or [`ControlFlow::Continue`].
+/// The states are [`simulate`]'s bit for bit, which is a caller of this; a long run or a
+/// fine output step costs no memory when the observer keeps nothing.
+///
+/// Returns the steps taken to the end or to the break. Errors: those of [`simulate`];
+/// the outputs and the energy are checked when the observer asks for them
+/// ([`Sample::outputs`], [`Sample::energy`]).
+///
+/// ```
+/// use std::ops::ControlFlow;
+/// use humanvib::human_model;
+/// use humanvib::simulate::{simulate_with, Initial, SimulateOptions, SupportInput};
+///
+/// human_model! {
+///     /// A pendulum of 1 m.
+///     pub model Pendulum {
+///         parameters { m = 1 kg; l = 1 m; }
+///         gravity 9.81 m/s^2 along -z;
+///         coordinates { th: angle }
+///         supports { pivot }
+///         bodies { bob: point(m); }
+///         joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
+///     }
+/// }
+///
+/// // Released at 0.01 rad, stopped when it first swings through the bottom.
+/// let options = SimulateOptions {
+///     initial: vec![Initial::value("th", 0.01)],
+///     output_step: Some(1e-3),
+///     ..SimulateOptions::new(10.0)
+/// };
+/// let mut bottom = None;
+/// let stats = simulate_with(&Pendulum, &SupportInput::still(), &options, |t, sample| {
+///     if sample.coordinates()[0] > 0.0 {
+///         return ControlFlow::Continue(());
+///     }
+///     bottom = Some(t);
+///     ControlFlow::Break(())
+/// })?;
+/// // A quarter period of small swings, pi / 2 sqrt(l / g), to within the output step.
+/// let quarter = std::f64::consts::FRAC_PI_2 / 9.81f64.sqrt();
+/// let bottom = bottom.unwrap();
+/// assert!(bottom >= quarter && bottom - quarter < 1e-3);
+/// assert!(stats.accepted > 0);
+/// # Ok::<(), humanvib::simulate::SimulateError>(())
+/// ```
+pub fn simulate_with(
+    model: &dyn Model,
+    input: &SupportInput,
+    options: &SimulateOptions,
+    mut observer: impl FnMut(f64, &Sample<'_>) -> ControlFlow<()>,
+) -> Result<Stats, SimulateError> {
+    let info = model.info();
     let (n, s) = (info.dof(), info.support_vars());
-    let (times, from_zero) = output_times(options)?;
+    let times = output_times(options)?;
     let tol = tolerances(options)?;
     let moving = input.motion != SupportMotion::Still;
     check_motion(&input.motion)?;
@@ -123,147 +242,31 @@ pub fn simulate(
     };
     let prepared = Prepared::new(&input.motion);
     let powers = moving || !model.describe().dampers.is_empty();
-    let mut eq = Equations::new(model, &prepared, e, powers);
-    let mut y0 = initial_state(model, input, &mut eq, options)?;
+    let mut supports = SupportValues::new(&prepared, e);
+    let mut y0 = initial_state(model, input, &mut supports, options)?;
     // The supports' work and the dissipated energy, from 0.
     y0.extend([0.0, 0.0]);
-    let mut states: Vec<Vec<f64>> = Vec::with_capacity(times.len());
-    let mut record = |_: f64, y: &[f64]| states.push(y.to_vec());
-    let stats = match options.method {
-        Method::DormandPrince => dopri::integrate(&mut eq, &y0, &times, &tol, &mut record),
-        Method::Trapezoid => trapezoid::integrate(&mut eq, &y0, &times, &tol, &mut record),
-    }
-    .map_err(|stop| stopped(info, options.method, n, stop))?;
+    let mut eq = Equations::new(model, supports.clone(), powers);
     // A first reported time after 0 was reached from 0, which is not reported.
-    let skip = usize::from(!from_zero);
-    let mut run = Simulation {
-        model: info.name,
-        coordinate_names: info.coordinates,
-        output_names: info.outputs,
-        time: times[skip..].to_vec(),
-        coordinates: vec![Vec::with_capacity(times.len()); n],
-        rates: vec![Vec::with_capacity(times.len()); n],
-        outputs: vec![Vec::with_capacity(times.len()); info.outputs.len()],
-        support_displacement: Vec::with_capacity(times.len()),
-        support_acceleration: Vec::with_capacity(times.len()),
-        energy: Vec::with_capacity(times.len()),
-        work_in: Vec::with_capacity(times.len()),
-        dissipated: Vec::with_capacity(times.len()),
-        stats,
-    };
-    for (&t, y) in times.iter().zip(&states).skip(skip) {
-        record_state(&mut run, &mut eq, t, y)?;
-    }
-    Ok(run)
-}
-
-/// Appends the state `y` at `t`, with its outputs, supports and energy, to `run`.
-fn record_state(
-    run: &mut Simulation,
-    eq: &mut Equations,
-    t: f64,
-    y: &[f64],
-) -> Result<(), SimulateError> {
-    let n = run.coordinates.len();
-    eq.supports_at(t);
-    let k = eq.motion.at(t);
-    let state = MotionState {
-        q: &y[..n],
-        qd: &y[n..2 * n],
-        u: &eq.u[0],
-        ud: &eq.u[1],
-        udd: &eq.u[2],
-    };
-    let outputs = eq
-        .model
-        .outputs_at(state.q, state.u)
-        .map_err(SimulateError::State)?;
-    let energy = eq
-        .model
-        .energy(&state)
-        .map_err(SimulateError::State)?
-        .total();
-    // A finite state can still overflow what is computed from it; no NaN is returned.
-    let names = run.output_names.iter().map(|o| format!("output {o}"));
-    let computed = outputs
-        .iter()
-        .zip(names)
-        .chain([(&energy, "energy".to_string())]);
-    for (v, name) in computed {
-        if !v.is_finite() {
-            return Err(SimulateError::NotFinite {
-                model: run.model,
-                time_s: t,
-                component: name,
-            });
+    let mut skip = !times.reports_zero();
+    let mut observe = |t: f64, y: &[f64]| {
+        if std::mem::take(&mut skip) {
+            return ControlFlow::Continue(());
         }
-    }
-    for i in 0..n {
-        run.coordinates[i].push(y[i]);
-        run.rates[i].push(y[n + i]);
-    }
-    for (series, v) in run.outputs.iter_mut().zip(outputs) {
-        series.push(v);
-    }
-    run.support_displacement.push(k.d);
-    run.support_acceleration.push(k.a);
-    run.energy.push(energy);
-    run.work_in.push(y[2 * n]);
-    run.dissipated.push(y[2 * n + 1]);
-    Ok(())
-}
-
-/// The times to integrate through: `options.times`, checked, or `0, step, ..., duration`,
-/// with 0 put first if it is not there (then `false`: 0 is not to be reported).
-fn output_times(options: &SimulateOptions) -> Result<(Vec<f64>, bool), SimulateError> {
-    let bad = |option: &str, value: f64, requirement| {
-        Err(SimulateError::Option {
-            option: option.to_string(),
-            value,
-            requirement,
-        })
+        supports.at(t);
+        let sample = Sample {
+            model,
+            time: t,
+            y,
+            supports: &supports,
+        };
+        observer(t, &sample)
     };
-    let duration = options.duration;
-    if !(duration.is_finite() && duration > 0.0) {
-        return bad("duration", duration, "must be finite and > 0");
+    match options.method {
+        Method::DormandPrince => dopri::integrate(&mut eq, &y0, &times, &tol, &mut observe),
+        Method::Trapezoid => trapezoid::integrate(&mut eq, &y0, &times, &tol, &mut observe),
     }
-    let mut times = match &options.times {
-        Some(times) => {
-            for (i, &t) in times.iter().enumerate() {
-                if !(t.is_finite() && (0.0..=duration).contains(&t)) {
-                    return bad(&format!("times[{i}]"), t, "must be in [0, duration]");
-                }
-                if i > 0 && t <= times[i - 1] {
-                    return bad(
-                        &format!("times[{i}]"),
-                        t,
-                        "must be after the time before it",
-                    );
-                }
-            }
-            times.clone()
-        }
-        None => {
-            let step = options.output_step.unwrap_or(duration / 1000.0);
-            if !(step.is_finite() && step > 0.0) {
-                return bad("output_step", step, "must be finite and > 0");
-            }
-            let count = (duration / step * (1.0 - 1e-12)).ceil();
-            if count > 1e8 {
-                return bad("output_step", step, "must give at most 1e8 reported times");
-            }
-            let count = count as usize;
-            (0..=count)
-                .map(|k| (k as f64 * step).min(duration))
-                .collect()
-        }
-    };
-    // The integration runs from 0; a first reported time after 0 is reached from there.
-    let from_zero = times.first() == Some(&0.0);
-    if !from_zero {
-        times.insert(0, 0.0);
-    }
-    Ok((times, from_zero))
+    .map_err(|stop| stopped(info, options.method, n, stop))
 }
 
 /// The tolerances, checked.
@@ -337,7 +340,7 @@ fn check_motion(motion: &SupportMotion) -> Result<(), SimulateError> {
 fn initial_state(
     model: &dyn Model,
     input: &SupportInput,
-    eq: &mut Equations,
+    supports: &mut SupportValues,
     options: &SimulateOptions,
 ) -> Result<Vec<f64>, SimulateError> {
     let info = model.info();
@@ -347,12 +350,12 @@ fn initial_state(
     if input.motion != SupportMotion::Still {
         let system = DampedSystem::new(&model.linear_system(), Damping::Model)
             .map_err(SimulateError::Input)?;
-        eq.supports_at(0.0);
+        supports.at(0.0);
         let influence = system.quasi_static_influence();
         for i in 0..n {
-            for j in 0..eq.e.len() {
-                y[i] += influence[(i, j)] * eq.u[0][j];
-                y[n + i] += influence[(i, j)] * eq.u[1][j];
+            for j in 0..supports.e.len() {
+                y[i] += influence[(i, j)] * supports.u[0][j];
+                y[n + i] += influence[(i, j)] * supports.u[1][j];
             }
         }
     }

@@ -96,6 +96,43 @@ pub(super) struct Kinematics {
     pub a: f64,
 }
 
+/// The support variables under a prepared motion: `u`, `u'`, `u''` of each (`e` times the
+/// axis motion, `e` 1 on each moving one) at the last time asked, and the axis motion there.
+#[derive(Clone)]
+pub(super) struct SupportValues<'a> {
+    motion: &'a Prepared<'a>,
+    pub e: Vec<f64>,
+    /// Support displacements, rates and accelerations.
+    pub u: [Vec<f64>; 3],
+    /// The axis motion.
+    pub k: Kinematics,
+}
+
+impl<'a> SupportValues<'a> {
+    pub(super) fn new(motion: &'a Prepared<'a>, e: Vec<f64>) -> Self {
+        let s = e.len();
+        SupportValues {
+            motion,
+            e,
+            u: std::array::from_fn(|_| vec![0.0; s]),
+            k: Kinematics::default(),
+        }
+    }
+
+    /// The values at time `t`.
+    pub(super) fn at(&mut self, t: f64) {
+        let k = self.motion.at(t);
+        // The still variables stay 0 even when the motion overflows (0 * inf is NaN).
+        for (i, &e) in self.e.iter().enumerate() {
+            let moving = e != 0.0;
+            self.u[0][i] = if moving { e * k.d } else { 0.0 };
+            self.u[1][i] = if moving { e * k.v } else { 0.0 };
+            self.u[2][i] = if moving { e * k.a } else { 0.0 };
+        }
+        self.k = k;
+    }
+}
+
 /// A support motion ready to evaluate: a record's integrals at its samples precomputed.
 pub(super) enum Prepared<'a> {
     Still,

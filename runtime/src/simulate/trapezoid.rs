@@ -7,7 +7,9 @@
 use super::system::{
     Failure, FirstOrder, Stats, Stop, Tolerances, first_non_finite, min_step, next_step,
 };
+use super::times::Times;
 use nalgebra::{DMatrix, DVector};
+use std::ops::ControlFlow;
 
 /// Newton's solver of one trapezoidal step.
 struct Solver {
@@ -102,18 +104,18 @@ impl Solver {
     }
 }
 
-/// Integrates from `y0` at `times[0]` to the last of `times` (ascending), calling `out` at
-/// each of them with the state there (cubic Hermite interpolation within a step, from the
+/// Integrates from `y0` at the first of `times` to the last, calling `out` at each of them
+/// with the state there, until it breaks (cubic Hermite interpolation within a step, from the
 /// states and rates at its ends: the method's own order).
 pub(super) fn integrate(
     sys: &mut impl FirstOrder,
     y0: &[f64],
-    times: &[f64],
+    times: &Times,
     tol: &Tolerances,
-    out: &mut dyn FnMut(f64, &[f64]),
+    out: &mut dyn FnMut(f64, &[f64]) -> ControlFlow<()>,
 ) -> Result<Stats, Stop> {
     let n = y0.len();
-    let (t0, t_end) = (times[0], times[times.len() - 1]);
+    let (t0, t_end) = (times.get(0), times.end());
     let mut stats = Stats::default();
     let v = || vec![0.0; n];
     let mut s = Solver {
@@ -132,7 +134,9 @@ pub(super) fn integrate(
     };
     sys.eval(t0, &y, &mut g).map_err(|f| fail(t0, 0.0, f))?;
     stats.evaluations += 1;
-    out(t0, &y);
+    if out(t0, &y).is_break() {
+        return Ok(stats);
+    }
     let (mut t, mut next) = (t0, 1);
     let mut h = (t_end - t0) * 1e-4;
     while next < times.len() {
@@ -190,9 +194,11 @@ pub(super) fn integrate(
         if err <= 1.0 {
             stats.accepted += 1;
             let t_new = if last { t_end } else { t + h };
-            while next < times.len() && times[next] <= t_new {
-                hermite(&y, &g, &yb, &gb, h, (times[next] - t) / h, &mut dense);
-                out(times[next], &dense);
+            while next < times.len() && times.get(next) <= t_new {
+                hermite(&y, &g, &yb, &gb, h, (times.get(next) - t) / h, &mut dense);
+                if out(times.get(next), &dense).is_break() {
+                    return Ok(stats);
+                }
                 next += 1;
             }
             std::mem::swap(&mut y, &mut yb);
@@ -265,8 +271,13 @@ mod tests {
             max_steps: 100_000,
         };
         let mut last = 0.0;
-        let stats = integrate(&mut Stiff, &[1.0], &[0.0, 2.0], &tol, &mut |_, y| {
-            last = y[0]
+        let times = Times::Given {
+            times: &[0.0, 2.0],
+            from_zero: true,
+        };
+        let stats = integrate(&mut Stiff, &[1.0], &times, &tol, &mut |_, y| {
+            last = y[0];
+            ControlFlow::Continue(())
         })
         .unwrap();
         assert!((last - 2f64.cos()).abs() < 1e-6, "{last}");
