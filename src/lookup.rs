@@ -44,7 +44,7 @@ fn file_name(name: &str) -> Result<(&str, Option<&str>), CliError> {
 
 /// The variant `variant` of the model file at `path` (its only model when `None`).
 fn file_variant(path: &str, variant: Option<&str>) -> Result<FileModel, CliError> {
-    let models = humanvib::model_file::load_file(path).map_err(CliError::ModelFile)?;
+    let models = humanvib::model_file::from_path(path).map_err(CliError::ModelFile)?;
     let names: Vec<&'static str> = models.iter().map(|m| m.info().name).collect();
     let chosen = match variant {
         Some(v) => models.into_iter().find(|m| m.info().name == v),

@@ -3,7 +3,7 @@
 //! the same matrices before anything is written.
 
 use humanvib::Model;
-use humanvib::model_file::{FileModel, load_text};
+use humanvib::model_file::{self, FileModel};
 
 use crate::error::CliError;
 
@@ -116,7 +116,7 @@ pub fn with_values(
 /// The written text reads back to the same parameter values and matrices.
 fn check(path: &str, text: &str, model: &FileModel, values: &[f64]) -> Result<(), CliError> {
     let fail = |why: String| CliError::Failed(format!("cannot write the fitted model: {why}"));
-    let back = load_text(path, text).map_err(|e| fail(e.to_string()))?;
+    let back = model_file::from_str(text, path).map_err(|e| fail(e.to_string()))?;
     let name = model.info().name;
     let back = back
         .into_iter()
@@ -148,7 +148,7 @@ mod tests {
 
     #[test]
     fn values_are_replaced_in_the_parameters_block_only_and_read_back() {
-        let model = load_text("b.hvm", TEXT).unwrap().remove(0);
+        let model = model_file::from_str(TEXT, "b.hvm").unwrap().remove(0);
         let text = with_values("b.hvm", TEXT, &model, &[70.0, 41_000.5, 0.25]).unwrap();
         assert!(text.contains("k = 41000.5 N/m;"), "{text}");
         assert!(text.contains("r = 25.0 %;"), "{text}");

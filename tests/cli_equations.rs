@@ -354,7 +354,7 @@ fn nonlinear_case(path: &str, seed: u64) {
     let text = ok(&["equations", path, "--nonlinear"]);
     assert!(text.contains("M(q) q'' = f(q, q', u, u', u'')"), "{text}");
     let printed = lines(&text);
-    let model = humanvib::model_file::load_file(path)
+    let model = humanvib::model_file::from_path(path)
         .expect("the model file")
         .remove(0);
     let info = model.info();

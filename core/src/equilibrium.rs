@@ -136,6 +136,7 @@ pub struct Settled {
 
 /// Why no equilibrium was found.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SettleError {
     /// The search stopped with a generalized force left unbalanced.
     #[error(

@@ -128,7 +128,7 @@ fn chains(c: &mut Criterion) {
     g.sample_size(10);
     g.warm_up_time(Duration::from_millis(100));
     for n in [10, 30, 100] {
-        let model = humanvib::model_file::load_text("chain.hvm", &chain_text(n))
+        let model = humanvib::model_file::from_str(&chain_text(n), "chain.hvm")
             .unwrap()
             .remove(0);
         let (q, zeros, rest) = (vec![0.3; n], vec![0.0; n], [0.0; 2]);

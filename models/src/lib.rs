@@ -68,7 +68,7 @@ pub fn source(name: &str) -> Option<(&'static str, &'static str)> {
 /// ```
 pub fn file_model(name: &str) -> Option<humanvib::model_file::FileModel> {
     let (file, text) = source(name)?;
-    let models = humanvib::model_file::load_text(file, text).ok()?;
+    let models = humanvib::model_file::from_str(text, file).ok()?;
     models.into_iter().find(|m| m.info().name == name)
 }
 

@@ -10,7 +10,7 @@
 //! directly.
 
 use humanvib::fit::{DataSet, FitOptions, fit_from};
-use humanvib::measured::{MeasuredPoint, MeasuredSet, Quantity as Measured};
+use humanvib::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
 use humanvib::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity,
 };
@@ -42,7 +42,7 @@ fn own(system: &DampedSystem, output: &str) -> DataSet {
     DataSet {
         measured: MeasuredSet {
             path: format!("{output}.csv").into(),
-            quantity: Measured::Transmissibility,
+            quantity: MeasuredQuantity::Transmissibility,
             points,
             comments: vec![],
         },

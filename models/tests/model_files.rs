@@ -3,7 +3,7 @@
 //! and the same description.
 
 use humanvib::Model;
-use humanvib::model_file::load_file;
+use humanvib::model_file;
 
 fn files() -> Vec<String> {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/models");
@@ -20,7 +20,7 @@ fn files() -> Vec<String> {
 fn every_builtin_model_equals_its_model_file() {
     let mut loaded = Vec::new();
     for f in files() {
-        loaded.extend(load_file(&f).unwrap_or_else(|e| panic!("{e}")));
+        loaded.extend(model_file::from_path(&f).unwrap_or_else(|e| panic!("{e}")));
     }
     for b in humanvib_models::builtin() {
         let name = b.info().name;
@@ -43,7 +43,7 @@ fn at_least_two_example_files_one_of_them_not_from_the_thesis() {
     assert!(fs.len() >= 2);
     let names: Vec<&'static str> = fs
         .iter()
-        .flat_map(|f| load_file(f).expect("loads"))
+        .flat_map(|f| model_file::from_path(f).expect("loads"))
         .map(|m| m.info().name)
         .collect();
     assert!(names.contains(&"thesis-9dof"));
@@ -53,7 +53,7 @@ fn at_least_two_example_files_one_of_them_not_from_the_thesis() {
 #[test]
 fn a_broken_file_names_line_and_column() {
     let text = "pub model M {\n    parameters { m = 70 kg; }\n    coordinates { z }\n    bodies { b: point(m) at (0 m, zz); }\n}\n";
-    let e = humanvib::model_file::load_text("m.hvm", text).unwrap_err();
+    let e = humanvib::model_file::from_str(text, "m.hvm").unwrap_err();
     let shown = e.to_string();
     // `zz` is on line 4, column 35 (1-based: four spaces, then `bodies { b: point(m) at (0 m, `).
     assert!(
@@ -69,12 +69,12 @@ fn a_broken_file_names_line_and_column() {
 #[test]
 fn a_wrong_guard_is_reported_once_although_every_variant_reads_it() {
     let text = "pub model T {\n    options { a: x | y; }\n    parameters { m = 5 kg; if a == w { k = 10 kN/m; } else { k = 20 kN/m; } }\n    coordinates { z }\n    supports { seat }\n    bodies { b: point(m) at (0 m, z); }\n    springs { k: b.z - seat.z; }\n}\n";
-    let e = humanvib::model_file::load_text("t.hvm", text).unwrap_err();
-    assert_eq!(e.errors.len(), 1, "{e}");
+    let e = humanvib::model_file::from_str(text, "t.hvm").unwrap_err();
+    assert_eq!(e.errors().len(), 1, "{e}");
     // `w` is on line 3, column 36.
-    assert_eq!((e.errors[0].line, e.errors[0].column), (3, 36));
+    assert_eq!((e.errors()[0].line, e.errors()[0].column), (3, 36));
     assert!(
-        e.errors[0]
+        e.errors()[0]
             .message
             .contains("option `a` has no value `w`; its values are x, y"),
         "{e}"
@@ -84,11 +84,11 @@ fn a_wrong_guard_is_reported_once_although_every_variant_reads_it() {
 #[test]
 fn a_misspelt_unit_in_a_compound_unit_is_named() {
     let text = "pub model T {\n    parameters { m = 5 kg; k = 10 kN/meter; }\n    coordinates { z }\n    supports { seat }\n    bodies { b: point(m) at (0 m, z); }\n    springs { k: b.z - seat.z; }\n}\n";
-    let e = humanvib::model_file::load_text("t.hvm", text).unwrap_err();
-    assert_eq!(e.errors.len(), 1, "{e}");
-    assert_eq!((e.errors[0].line, e.errors[0].column), (2, 38));
+    let e = humanvib::model_file::from_str(text, "t.hvm").unwrap_err();
+    assert_eq!(e.errors().len(), 1, "{e}");
+    assert_eq!((e.errors()[0].line, e.errors()[0].column), (2, 38));
     assert!(
-        e.errors[0].message.starts_with("unknown unit `meter`"),
+        e.errors()[0].message.starts_with("unknown unit `meter`"),
         "{e}"
     );
 }

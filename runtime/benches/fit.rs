@@ -13,8 +13,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use humanvib::Model;
 use humanvib::fit::{DataSet, FitOptions, Jacobian, fit_from};
-use humanvib::measured::{MeasuredPoint, MeasuredSet, Quantity as Measured};
-use humanvib::model_file::{FileModel, load_text};
+use humanvib::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
+use humanvib::model_file::{self, FileModel};
 use humanvib::nalgebra::Complex;
 use humanvib::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity,
@@ -26,8 +26,8 @@ const TWO_MASS: &str = include_str!("../tests/data/two-mass.hvm");
 
 fn set(path: &str, quantity: Quantity, points: Vec<MeasuredPoint>) -> DataSet {
     let measured = match quantity {
-        Quantity::ApparentMass => Measured::ApparentMass,
-        _ => Measured::Transmissibility,
+        Quantity::ApparentMass => MeasuredQuantity::ApparentMass,
+        _ => MeasuredQuantity::Transmissibility,
     };
     DataSet {
         measured: MeasuredSet {
@@ -54,7 +54,7 @@ fn point(f: f64, h: Complex<f64>) -> MeasuredPoint {
 
 /// The two-mass model, its data and the start.
 fn two_mass() -> (FileModel, Vec<DataSet>, Vec<f64>, [&'static str; 4]) {
-    let model = load_text("two.hvm", TWO_MASS).unwrap().remove(0);
+    let model = model_file::from_str(TWO_MASS, "two.hvm").unwrap().remove(0);
     let points = (0..200)
         .map(|i| {
             let f = 0.5 * 40f64.powf(i as f64 / 199.0);
@@ -79,7 +79,7 @@ fn two_mass() -> (FileModel, Vec<DataSet>, Vec<f64>, [&'static str; 4]) {
 /// The 9-DOF model `name`, its own transmissibilities and the start.
 fn nine_dof(name: &str) -> (FileModel, Vec<DataSet>, Vec<f64>, [&'static str; 5]) {
     let text = include_str!("../../examples/models/thesis-seated.hvm");
-    let model = load_text("thesis-seated.hvm", text)
+    let model = model_file::from_str(text, "thesis-seated.hvm")
         .unwrap()
         .into_iter()
         .find(|m| m.info().name == name)

@@ -24,15 +24,15 @@
 //! Every error names the file, the line and the column (`file:line:column: problem`).
 //!
 //! ```
-//! use humanvib::measured::{self, Quantity};
+//! use humanvib::measured::{self, MeasuredQuantity};
 //!
-//! let set = measured::parse("# seat 1\nfrequency_hz,modulus_kg,phase_deg\n2,60,-5\n4,71.5,-20\n", "am.csv")?;
-//! assert_eq!(set.quantity, Quantity::ApparentMass);
+//! let set = measured::from_str("# seat 1\nfrequency_hz,modulus_kg,phase_deg\n2,60,-5\n4,71.5,-20\n", "am.csv")?;
+//! assert_eq!(set.quantity, MeasuredQuantity::ApparentMass);
 //! assert_eq!(set.points[1].modulus, 71.5);
 //! assert_eq!(set.points[1].phase_deg, Some(-20.0));
 //! assert_eq!(set.comments, ["seat 1"]);
 //!
-//! let e = measured::parse("frequency_hz,modulus_kg\n2,-60\n", "am.csv").unwrap_err();
+//! let e = measured::from_str("frequency_hz,modulus_kg\n2,-60\n", "am.csv").unwrap_err();
 //! assert_eq!(e.to_string(), "am.csv:2:3: modulus_kg -60 is negative");
 //! # Ok::<(), humanvib::measured::MeasuredError>(())
 //! ```
@@ -42,7 +42,7 @@ use std::path::{Path, PathBuf};
 
 /// The quantity a measured set holds, named by the unit of its modulus.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Quantity {
+pub enum MeasuredQuantity {
     /// Apparent mass, kg.
     ApparentMass,
     /// Transmissibility, dimensionless.
@@ -51,14 +51,14 @@ pub enum Quantity {
     Impedance,
 }
 
-impl Quantity {
+impl MeasuredQuantity {
     /// The quantity a unit written in a column name stands for (`kg`, `1`, `ratio`,
     /// `N*s/m`, `N_s_per_m`), if any.
-    pub fn from_unit(unit: &str) -> Option<Quantity> {
+    pub fn from_unit(unit: &str) -> Option<MeasuredQuantity> {
         match unit {
-            "kg" => Some(Quantity::ApparentMass),
-            "1" | "ratio" => Some(Quantity::Transmissibility),
-            "N*s/m" | "N_s_per_m" => Some(Quantity::Impedance),
+            "kg" => Some(MeasuredQuantity::ApparentMass),
+            "1" | "ratio" => Some(MeasuredQuantity::Transmissibility),
+            "N*s/m" | "N_s_per_m" => Some(MeasuredQuantity::Impedance),
             _ => None,
         }
     }
@@ -66,23 +66,23 @@ impl Quantity {
     /// The SI unit of the modulus: `kg`, `1` or `N*s/m`.
     pub fn unit(self) -> &'static str {
         match self {
-            Quantity::ApparentMass => "kg",
-            Quantity::Transmissibility => "1",
-            Quantity::Impedance => "N*s/m",
+            MeasuredQuantity::ApparentMass => "kg",
+            MeasuredQuantity::Transmissibility => "1",
+            MeasuredQuantity::Impedance => "N*s/m",
         }
     }
 
     /// The quantity's name: `apparent mass`, `transmissibility` or `mechanical impedance`.
     pub fn name(self) -> &'static str {
         match self {
-            Quantity::ApparentMass => "apparent mass",
-            Quantity::Transmissibility => "transmissibility",
-            Quantity::Impedance => "mechanical impedance",
+            MeasuredQuantity::ApparentMass => "apparent mass",
+            MeasuredQuantity::Transmissibility => "transmissibility",
+            MeasuredQuantity::Impedance => "mechanical impedance",
         }
     }
 }
 
-impl fmt::Display for Quantity {
+impl fmt::Display for MeasuredQuantity {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
     }
@@ -93,7 +93,7 @@ impl fmt::Display for Quantity {
 pub struct MeasuredPoint {
     /// The frequency, Hz.
     pub frequency_hz: f64,
-    /// The modulus, in the set's [`Quantity::unit`].
+    /// The modulus, in the set's [`MeasuredQuantity::unit`].
     pub modulus: f64,
     /// The phase, degrees, if measured.
     pub phase_deg: Option<f64>,
@@ -108,10 +108,10 @@ pub struct MeasuredPoint {
 /// A measured frequency response: one quantity at increasing frequencies.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MeasuredSet {
-    /// Where it was read from (the origin given to [`parse`]).
+    /// Where it was read from (the origin given to [`from_str`]).
     pub path: PathBuf,
     /// The quantity, from the modulus column's unit.
-    pub quantity: Quantity,
+    pub quantity: MeasuredQuantity,
     /// The points, by increasing frequency.
     pub points: Vec<MeasuredPoint>,
     /// The comment lines, without their `#` and surrounding spaces.
@@ -127,6 +127,7 @@ impl MeasuredSet {
 
 /// What is wrong at a place in a measured-data file.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Problem {
     /// No header line (the file is empty or only comments).
     #[error(
@@ -181,9 +182,9 @@ pub enum Problem {
         /// The column's name.
         column: String,
         /// The quantity of its unit.
-        found: Quantity,
+        found: MeasuredQuantity,
         /// The quantity of the modulus.
-        expected: Quantity,
+        expected: MeasuredQuantity,
     },
     /// A data line with another number of fields than the header.
     #[error("{found} fields, but the header has {expected}")]
@@ -253,15 +254,18 @@ fn found_text(found: &Option<String>) -> String {
 }
 
 /// Why a measured-data file was refused.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum MeasuredError {
-    /// The file could not be read (missing, not UTF-8, over the size cap).
-    #[error("cannot read measured data `{}`: {message}", .path.display())]
-    Io {
+    /// The file could not be read (missing, not UTF-8, over the size cap); the system's
+    /// error is the [`source`](std::error::Error::source).
+    #[error("cannot read measured data `{}`: {source}", .path.display())]
+    Read {
         /// The file.
         path: PathBuf,
-        /// The system's message.
-        message: String,
+        /// Why it could not be read.
+        #[source]
+        source: std::io::Error,
     },
     /// A mistake in the file's text.
     #[error("{}:{line}:{column}: {problem}", .path.display())]
@@ -282,23 +286,24 @@ impl MeasuredError {
     pub fn problem(&self) -> Option<&Problem> {
         match self {
             MeasuredError::At { problem, .. } => Some(problem),
-            MeasuredError::Io { .. } => None,
+            MeasuredError::Read { .. } => None,
         }
     }
 }
 
 /// Reads the measured-data file at `path` (at most [`crate::input::DATA_FILE_LIMIT`]
 /// bytes); see the [module](self) for the format.
-pub fn read(path: impl AsRef<Path>) -> Result<MeasuredSet, MeasuredError> {
+pub fn from_path(path: impl AsRef<Path>) -> Result<MeasuredSet, MeasuredError> {
     let path = path.as_ref();
     let limit = crate::input::DATA_FILE_LIMIT;
-    let text = crate::input::read_capped(path, limit, "a measured-data file").map_err(|e| {
-        MeasuredError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        }
-    })?;
-    parse(&text, path)
+    let text =
+        crate::input::read_capped(path, limit, "a measured-data file").map_err(|source| {
+            MeasuredError::Read {
+                path: path.to_path_buf(),
+                source,
+            }
+        })?;
+    from_str(&text, path)
 }
 
 /// What a column holds.
@@ -326,7 +331,7 @@ fn fields(line: &str) -> Vec<(usize, &str)> {
 }
 
 /// Parses measured data from `text`; `origin` names it in errors and in the result.
-pub fn parse(text: &str, origin: impl AsRef<Path>) -> Result<MeasuredSet, MeasuredError> {
+pub fn from_str(text: &str, origin: impl AsRef<Path>) -> Result<MeasuredSet, MeasuredError> {
     let path = origin.as_ref().to_path_buf();
     let at = |line: usize, column: usize, problem: Problem| MeasuredError::At {
         path: path.clone(),
@@ -336,7 +341,7 @@ pub fn parse(text: &str, origin: impl AsRef<Path>) -> Result<MeasuredSet, Measur
     };
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut comments = Vec::new();
-    let mut header: Option<(Quantity, Vec<(Column, String)>)> = None;
+    let mut header: Option<(MeasuredQuantity, Vec<(Column, String)>)> = None;
     let mut points: Vec<MeasuredPoint> = Vec::new();
     let mut last_line = 1;
     for (i, raw) in text.lines().enumerate() {
@@ -385,7 +390,7 @@ pub fn parse(text: &str, origin: impl AsRef<Path>) -> Result<MeasuredSet, Measur
 
 type Located = (usize, Problem);
 
-fn read_header(f: &[(usize, &str)]) -> Result<(Quantity, Vec<(Column, String)>), Located> {
+fn read_header(f: &[(usize, &str)]) -> Result<(MeasuredQuantity, Vec<(Column, String)>), Located> {
     let (c0, first) = f[0];
     if first != "frequency_hz" {
         return Err((c0, Problem::FirstColumn(first.to_string())));
@@ -397,7 +402,7 @@ fn read_header(f: &[(usize, &str)]) -> Result<(Quantity, Vec<(Column, String)>),
         .strip_prefix("modulus_")
         .or_else(|| second.strip_prefix("magnitude_"))
         .ok_or_else(|| (c1, Problem::MissingModulus(Some(second.to_string()))))?;
-    let quantity = Quantity::from_unit(unit).ok_or_else(|| {
+    let quantity = MeasuredQuantity::from_unit(unit).ok_or_else(|| {
         let p = Problem::UnknownUnit {
             column: second.to_string(),
             unit: unit.to_string(),
@@ -416,7 +421,7 @@ fn read_header(f: &[(usize, &str)]) -> Result<(Quantity, Vec<(Column, String)>),
         } else if name == "sd_phase_deg" {
             Column::SdPhase
         } else if let Some(unit) = name.strip_prefix("sd_") {
-            let found = Quantity::from_unit(unit).ok_or_else(|| {
+            let found = MeasuredQuantity::from_unit(unit).ok_or_else(|| {
                 let p = Problem::UnknownUnit {
                     column: name.to_string(),
                     unit: unit.to_string(),

@@ -150,6 +150,7 @@ impl fmt::Display for MatrixKind {
 
 /// Why the modes could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum ModalError {
     /// A matrix is not square.
     #[error(

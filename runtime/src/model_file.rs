@@ -15,9 +15,9 @@
 //!         bodies { body: point(m) at (0 m, z); }
 //!         springs { k: body.z - floor.z; }
 //!     }"#;
-//! let models = humanvib::model_file::load_text("bouncer.hvm", text).unwrap();
+//! let models = humanvib::model_file::from_str(text, "bouncer.hvm").unwrap();
 //! assert_eq!(models[0].info().name, "bouncer");
-//! let err = humanvib::model_file::load_text("bad.hvm", "pub model M { bodies { b: point(1 kgs); } }")
+//! let err = humanvib::model_file::from_str("pub model M { bodies { b: point(1 kgs); } }", "bad.hvm")
 //!     .unwrap_err();
 //! assert!(err.to_string().starts_with("bad.hvm:1:"));
 //! ```
@@ -29,6 +29,7 @@ use humanvib_engine::motion_code::{MotionCode, motion_code};
 use humanvib_engine::{Compiled, TextError};
 use nalgebra::{DMatrix, DVector};
 use std::fmt;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// A model compiled from text at run time.
@@ -65,7 +66,7 @@ impl FileModel {
     /// ```
     /// let text = "pub model B { parameters { m = 70 kg; k = 35 kN/m; } coordinates { z } \
     ///     supports { floor } bodies { body: point(m) at (0 m, z); } springs { k: body.z - floor.z; } }";
-    /// let model = &humanvib::model_file::load_text("b.hvm", text).unwrap()[0];
+    /// let model = &humanvib::model_file::from_str(text, "b.hvm").unwrap()[0];
     /// let k = &model.parameters()[1];
     /// assert_eq!((k.name, k.value, k.unit, k.positive), ("k", 35_000.0, "N/m", true));
     /// ```
@@ -87,7 +88,7 @@ impl FileModel {
     /// use humanvib::Model;
     /// let text = "pub model B { parameters { m = 70 kg; k = 35 kN/m; } coordinates { z } \
     ///     supports { floor } bodies { body: point(m) at (0 m, z); } springs { k: body.z - floor.z; } }";
-    /// let model = &humanvib::model_file::load_text("b.hvm", text).unwrap()[0];
+    /// let model = &humanvib::model_file::from_str(text, "b.hvm").unwrap()[0];
     /// let s = model.linear_system_with(&[80.0, 40_000.0]).unwrap();
     /// assert_eq!((s.mass[(0, 0)], s.stiffness[(0, 0)]), (80.0, 40_000.0));
     /// assert!(model.linear_system_with(&[-1.0, 40_000.0]).is_err());
@@ -232,9 +233,66 @@ impl Model for FileModel {
     }
 }
 
-/// Why a model file was refused: every mistake, with its position and source line.
+/// Why a model file was refused.
+///
+/// ```
+/// use humanvib::model_file::{self, LoadError};
+/// use std::error::Error;
+///
+/// let e = model_file::from_path("no/such/model.hvm").unwrap_err();
+/// assert!(matches!(e, LoadError::Read { .. }));
+/// let io = e.source().unwrap().downcast_ref::<std::io::Error>().unwrap();
+/// assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
+///
+/// // The unknown unit `kgs` starts at column 35.
+/// let e = model_file::from_str("pub model M { bodies { b: point(1 kgs); } }", "m.hvm").unwrap_err();
+/// assert_eq!((e.errors()[0].line, e.errors()[0].column), (1, 35));
+/// assert!(e.to_string().starts_with("m.hvm:1:35: "));
+/// ```
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum LoadError {
+    /// The file could not be read (missing, not UTF-8, larger than
+    /// [`crate::input::MODEL_FILE_LIMIT`]); the system's error is the [`source`](std::error::Error::source).
+    #[error("{}: cannot read the file: {source}", .path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why it could not be read.
+        #[source]
+        source: std::io::Error,
+    },
+    /// Mistakes in the text, each with its line and column.
+    #[error(transparent)]
+    Text(Mistakes),
+    /// [`of_model`] of a model that has no source text (it was not made by `human_model!`).
+    #[error("{model}: the model has no source text (it was not made by `human_model!`)")]
+    NoSource {
+        /// The model's name.
+        model: &'static str,
+    },
+    /// [`of_model`] of a model whose source text declares no model of its name.
+    #[error("{model}: its source text has no model named `{model}`")]
+    NotInSource {
+        /// The model's name.
+        model: &'static str,
+    },
+}
+
+impl LoadError {
+    /// The mistakes in the text, in source order (none when the file was not read or a
+    /// model has no source).
+    pub fn errors(&self) -> &[TextError] {
+        match self {
+            LoadError::Text(m) => &m.errors,
+            _ => &[],
+        }
+    }
+}
+
+/// The mistakes of a model text: every one, with its position and source line.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct LoadError {
+pub struct Mistakes {
     /// The file's name as given.
     pub path: String,
     /// The mistakes, in source order.
@@ -243,27 +301,13 @@ pub struct LoadError {
     lines: Vec<String>,
 }
 
-impl LoadError {
-    fn io(path: &str, e: &std::io::Error) -> LoadError {
-        LoadError {
-            path: path.to_string(),
-            errors: vec![TextError {
-                line: 0,
-                column: 0,
-                message: format!("cannot read the file: {e}"),
-            }],
-            lines: vec![],
-        }
-    }
-}
-
 /// At most this many mistakes are shown; then how many more there are.
 const SHOWN_ERRORS: usize = 20;
 /// A source line longer than this many characters is shown as a window of it around the
 /// caret.
 const SHOWN_LINE: usize = 120;
 
-impl fmt::Display for LoadError {
+impl fmt::Display for Mistakes {
     /// `path:line:column: message`, then the line (a window of it around the column when it
     /// is long) and a caret under the column; at most twenty mistakes, then how many more
     /// there are.
@@ -274,14 +318,10 @@ impl fmt::Display for LoadError {
             }
             let mut parts = e.message.splitn(2, "\n\n");
             let head = parts.next().unwrap_or("");
-            if e.line == 0 {
-                write!(f, "{}: {head}", self.path)?;
-            } else {
-                write!(f, "{}:{}:{}: {head}", self.path, e.line, e.column)?;
-                if let Some(src) = self.lines.get(e.line - 1) {
-                    let (shown, pad) = window(src, e.column);
-                    write!(f, "\n    {shown}\n    {pad}^")?;
-                }
+            write!(f, "{}:{}:{}: {head}", self.path, e.line, e.column)?;
+            if let Some(src) = e.line.checked_sub(1).and_then(|i| self.lines.get(i)) {
+                let (shown, pad) = window(src, e.column);
+                write!(f, "\n    {shown}\n    {pad}^")?;
             }
             if let Some(rest) = parts.next() {
                 for l in rest.lines().filter(|l| !l.is_empty()) {
@@ -331,7 +371,7 @@ fn window(src: &str, column: usize) -> (String, String) {
     (shown, pad)
 }
 
-impl std::error::Error for LoadError {}
+impl std::error::Error for Mistakes {}
 
 fn leak(s: &str) -> &'static str {
     Box::leak(s.to_string().into_boxed_str())
@@ -381,15 +421,16 @@ fn file_model(c: &Compiled) -> FileModel {
     }
 }
 
-/// Compiles the model (or family of variants) in `text`; `path` names it in messages.
-pub fn load_text(path: &str, text: &str) -> Result<Vec<FileModel>, LoadError> {
+/// Compiles the model (or family of variants) in `text`; `origin` (its file's name) names
+/// it in messages.
+pub fn from_str(text: &str, origin: &str) -> Result<Vec<FileModel>, LoadError> {
     match humanvib_engine::compile_text(text) {
         Ok(family) => Ok(family.members.iter().map(file_model).collect()),
-        Err(errors) => Err(LoadError {
-            path: path.to_string(),
+        Err(errors) => Err(LoadError::Text(Mistakes {
+            path: origin.to_string(),
             errors,
             lines: text.lines().map(str::to_string).collect(),
-        }),
+        })),
     }
 }
 
@@ -421,29 +462,23 @@ pub fn load_text(path: &str, text: &str) -> Result<Vec<FileModel>, LoadError> {
 /// ```
 pub fn of_model(model: &dyn Model) -> Result<FileModel, LoadError> {
     let name = model.info().name;
-    let refused = |message: String| LoadError {
-        path: name.to_string(),
-        errors: vec![TextError {
-            line: 0,
-            column: 0,
-            message,
-        }],
-        lines: vec![],
-    };
-    let text = model.source().ok_or_else(|| {
-        refused("the model has no source text (it was not made by `human_model!`)".into())
-    })?;
-    load_text(name, text)?
+    let text = model.source().ok_or(LoadError::NoSource { model: name })?;
+    from_str(text, name)?
         .into_iter()
         .find(|m| m.info().name == name)
-        .ok_or_else(|| refused(format!("its source text has no model named `{name}`")))
+        .ok_or(LoadError::NotInSource { model: name })
 }
 
-/// Reads and compiles a model file.
-pub fn load_file(path: &str) -> Result<Vec<FileModel>, LoadError> {
+/// Reads and compiles the model file at `path` (at most
+/// [`crate::input::MODEL_FILE_LIMIT`] bytes); see [`from_str`].
+pub fn from_path(path: impl AsRef<Path>) -> Result<Vec<FileModel>, LoadError> {
+    let path = path.as_ref();
     let text = crate::input::read_capped(path, crate::input::MODEL_FILE_LIMIT, "a model file")
-        .map_err(|e| LoadError::io(path, &e))?;
-    load_text(path, &text)
+        .map_err(|source| LoadError::Read {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    from_str(&text, &path.display().to_string())
 }
 
 #[cfg(test)]
@@ -456,8 +491,8 @@ mod tests {
     fn many_mistakes_on_one_long_line_print_a_bounded_message() {
         let params: String = (0..2000).map(|i| format!("a{i} = 1 kgs; ")).collect();
         let text = format!("pub model M {{ parameters {{ {params}}} }}");
-        let e = load_text("m.hvm", &text).unwrap_err();
-        assert_eq!(e.errors.len(), 2000);
+        let e = from_str(&text, "m.hvm").unwrap_err();
+        assert_eq!(e.errors().len(), 2000);
         let shown = e.to_string();
         assert!(shown.len() < 20 * 600, "{} bytes", shown.len());
         assert!(
@@ -473,7 +508,7 @@ mod tests {
     fn a_long_line_is_shown_as_a_window_with_the_caret_under_the_culprit() {
         let filler = "a = 1 kg; ".repeat(500);
         let text = format!("pub model M {{ parameters {{ {filler}zz = 1 kgs; {filler}}} }}");
-        let e = load_text("m.hvm", &text).unwrap_err();
+        let e = from_str(&text, "m.hvm").unwrap_err();
         let shown = e.to_string();
         let lines: Vec<&str> = shown.lines().collect();
         let (source, caret) = (lines[1], lines[2]);

@@ -42,6 +42,7 @@ use nalgebra::{DMatrix, DVector};
 
 /// A state the equations of motion cannot be evaluated at.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum StateError {
     /// A part of the state has the wrong number of entries.
     #[error("model `{model}`: the state's `{part}` has {found} entries; the model has {expected}")]

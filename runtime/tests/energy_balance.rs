@@ -9,7 +9,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use humanvib::response::{Axis, Excitation, Sine};
 use humanvib::simulate::{
-    Initial, Method, SimulateOptions, Simulation, SupportInput, SupportMotion, simulate,
+    Initial, Integrator, SimulateOptions, Simulation, SupportInput, SupportMotion, simulate,
 };
 
 #[path = "common/pendulums.rs"]
@@ -17,7 +17,7 @@ mod pendulums;
 use pendulums::DampedPendulum;
 
 /// Released from 90 degrees (horizontal), for `duration` s.
-fn from_90_degrees(duration: f64, method: Method) -> SimulateOptions {
+fn from_90_degrees(duration: f64, method: Integrator) -> SimulateOptions {
     SimulateOptions {
         initial: vec![Initial::value("th", FRAC_PI_2)],
         output_step: Some(0.01),
@@ -45,7 +45,7 @@ fn a_damped_pendulum_released_at_90_degrees_dissipates_its_height() {
     let run = simulate(
         &DampedPendulum,
         &SupportInput::still(),
-        &from_90_degrees(30.0, Method::DormandPrince),
+        &from_90_degrees(30.0, Integrator::DormandPrince),
     )
     .unwrap();
     let mgl = 9.81;
@@ -80,9 +80,12 @@ fn a_damped_pendulum_on_a_shaken_pivot_balances_the_pivots_work() {
         excitation: Excitation::new(["pivot"], Axis::X),
         motion: SupportMotion::Sine(Sine::new(0.7, 3.0)),
     };
-    for (method, tolerance) in [(Method::DormandPrince, 2e-10), (Method::Trapezoid, 1e-5)] {
+    for (method, tolerance) in [
+        (Integrator::DormandPrince, 2e-10),
+        (Integrator::Trapezoid, 1e-5),
+    ] {
         let options = SimulateOptions {
-            rtol: if method == Method::Trapezoid {
+            rtol: if method == Integrator::Trapezoid {
                 1e-7
             } else {
                 1e-10
@@ -112,14 +115,14 @@ fn a_file_model_balances_as_its_generated_twin() {
             joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
             dampers { c: bob.angle; }
         }"#;
-    let file = humanvib::model_file::load_text("damped-pendulum.hvm", text)
+    let file = humanvib::model_file::from_str(text, "damped-pendulum.hvm")
         .unwrap()
         .remove(0);
     let input = SupportInput {
         excitation: Excitation::new(["pivot"], Axis::X),
         motion: SupportMotion::Sine(Sine::new(0.7, 3.0)),
     };
-    let options = from_90_degrees(2.0, Method::DormandPrince);
+    let options = from_90_degrees(2.0, Integrator::DormandPrince);
     let a = simulate(&file, &input, &options).unwrap();
     let b = simulate(&DampedPendulum, &input, &options).unwrap();
     assert_eq!(a.time, b.time);

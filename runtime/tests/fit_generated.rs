@@ -3,7 +3,7 @@
 //! closed form written here.
 
 use humanvib::fit::{DataSet, FitOptions, fit_from};
-use humanvib::measured::{MeasuredPoint, MeasuredSet, Quantity as Measured};
+use humanvib::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
 use humanvib::response::{Axis, Excitation, Quantity};
 use humanvib::{Model, human_model};
 use nalgebra::Complex;
@@ -47,7 +47,7 @@ fn a_generated_model_is_fitted_by_its_parameters_from_30_percent_off() {
     let data = DataSet {
         measured: MeasuredSet {
             path: "am.csv".into(),
-            quantity: Measured::ApparentMass,
+            quantity: MeasuredQuantity::ApparentMass,
             points,
             comments: vec![],
         },

@@ -1,5 +1,5 @@
 //! The no-panic property at the command line's layer: mutated model files go through what
-//! `humanvib modes FILE` runs (`model_file::load_text`, the error's display, each model's
+//! `humanvib modes FILE` runs (`model_file::from_str`, the error's display, each model's
 //! linear system and modes) and what the other commands reach from a loaded model (its
 //! description, its equations of motion and energy at the operating point). Every case
 //! ends in `Ok` or `Err`; every frequency and every number of the equations of motion that
@@ -12,13 +12,13 @@ mod mutate;
 mod support;
 
 use humanvib::Model;
-use humanvib::model_file::load_text;
+use humanvib::model_file;
 use humanvib::motion::MotionState;
 use mutate::{apply, mutation, words};
 use proptest::prelude::*;
 
 fn run(text: &str) {
-    let models = match load_text("fuzz.hvm", text) {
+    let models = match model_file::from_str(text, "fuzz.hvm") {
         Ok(models) => models,
         Err(e) => {
             assert!(!e.to_string().is_empty());

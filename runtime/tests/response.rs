@@ -961,7 +961,9 @@ fn bad_damping_is_an_error() {
     ] {
         assert!(text.parse::<Damping>().is_err(), "{text}");
     }
-    assert_eq!("None".parse::<Damping>().unwrap(), Damping::None);
+    // `none` is the model's own dampers, as on the command line; `zero` removes them.
+    assert_eq!("None".parse::<Damping>().unwrap(), Damping::Model);
+    assert_eq!(" Zero ".parse::<Damping>().unwrap(), Damping::Zero);
     assert!("y".parse::<Axis>().is_err());
 }
 
@@ -1004,7 +1006,7 @@ fn an_undamped_resonance_hit_exactly_is_reported() {
     b.mass(1.0, &[(0, 1.0)])
         .spring(TAU * TAU, &[(0, 1.0), (2, -1.0)])
         .output(&[(0, 1.0)]);
-    let damped = DampedSystem::new(&b.build(&ONE_DOF), Damping::None).unwrap();
+    let damped = DampedSystem::new(&b.build(&ONE_DOF), Damping::Zero).unwrap();
     let grid = FrequencyGrid::from_frequencies(vec![0.5, 1.0, 2.0]).unwrap();
     let e = damped
         .frequency_response(
@@ -1099,7 +1101,7 @@ fn state_space_reproduces_the_frequency_responses() {
 
 #[test]
 fn state_space_poles_are_the_natural_frequencies_when_undamped() {
-    let damped = DampedSystem::new(&chain(5), Damping::None).unwrap();
+    let damped = DampedSystem::new(&chain(5), Damping::Zero).unwrap();
     let ss = StateSpace::new(
         &damped,
         &[StateInput::Force("q0".into())],

@@ -246,7 +246,7 @@ fn a_time_response_refuses_non_finite_settings_signals_and_results() {
         }
     }
     for text in ["0,0\nnan,1\n", "0,0\n1,inf\n", "0,0\n1,-inf\n"] {
-        match Record::from_csv_str(text) {
+        match text.parse::<Record>() {
             Err(RecordError::Line { line, message }) => {
                 assert_eq!(line, 2, "{text:?}");
                 assert!(message.contains("is not finite"), "{message}");
@@ -268,7 +268,7 @@ fn a_responses_sensitivity_refuses_a_non_finite_frequency() {
         coordinates { z } supports { seat } bodies { body: point(m) at (0 m, z); } \
         springs { k: body.z - seat.z; } dampers { c: body.z - seat.z; } \
         outputs { body_z: body.z; } }";
-    let model = &humanvib::model_file::load_text("cushion.hvm", text).unwrap()[0];
+    let model = &humanvib::model_file::from_str(text, "cushion.hvm").unwrap()[0];
     let values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
     let lin = Linearized::new(model, &values, &[0, 1, 2]).unwrap();
     for bad in BAD {

@@ -413,7 +413,7 @@ fn time_settings_are_validated() {
 #[test]
 fn csv_records_tolerate_headers_comments_and_separators() {
     let text = "\u{feff}# seat acceleration\ntime (s); acceleration (m/s^2)\n\n0; 0\n0.01;0.5\n# a comment\n0.02 ; -0.25\n";
-    let r = Record::from_csv_str(text).unwrap();
+    let r = text.parse::<Record>().unwrap();
     assert_eq!(r.time(), &[0.0, 0.01, 0.02]);
     assert_eq!(r.values(), &[0.0, 0.5, -0.25]);
     for text in [
@@ -422,7 +422,7 @@ fn csv_records_tolerate_headers_comments_and_separators() {
         "0\t1\n1\t2\n",
         "0 1\n1   2\n",
     ] {
-        let r = Record::from_csv_str(text).unwrap();
+        let r = text.parse::<Record>().unwrap();
         assert_eq!(r.values(), &[1.0, 2.0], "{text:?}");
     }
     assert!((r.min_time_step() - 0.01).abs() < 1e-15);
@@ -450,7 +450,7 @@ fn csv_errors_name_the_line() {
         ),
     ];
     for (text, line, message) in cases {
-        match Record::from_csv_str(text) {
+        match text.parse::<Record>() {
             Err(RecordError::Line {
                 line: l,
                 message: m,
@@ -461,15 +461,20 @@ fn csv_errors_name_the_line() {
             other => panic!("{text:?}: {other:?}"),
         }
     }
-    assert_eq!(
-        Record::from_csv_str("t,a\n0,1\n"),
+    assert!(matches!(
+        "t,a\n0,1\n".parse::<Record>(),
         Err(RecordError::TooFewSamples { found: 1 })
-    );
-    let e = Record::from_csv_path("/nonexistent/record.csv").unwrap_err();
+    ));
+    let e = Record::from_path("/nonexistent/record.csv").unwrap_err();
     assert!(
         e.to_string()
             .starts_with("cannot read record `/nonexistent/record.csv`")
     );
+    // The system's error is kept as the source, with its kind.
+    let io = std::error::Error::source(&e)
+        .and_then(|s| s.downcast_ref::<std::io::Error>())
+        .expect("an io::Error as the source");
+    assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
     assert!(matches!(
         Record::new(vec![0.0, 1.0], vec![0.0]),
         Err(RecordError::LengthMismatch { .. })

@@ -8,7 +8,7 @@ use std::f64::consts::PI;
 use humanvib::human_model;
 use humanvib::response::{Axis, Excitation, Record};
 use humanvib::simulate::{
-    Initial, Method, SimulateError, SimulateOptions, Simulation, SupportInput, SupportMotion,
+    Initial, Integrator, SimulateError, SimulateOptions, Simulation, SupportInput, SupportMotion,
     simulate,
 };
 
@@ -215,7 +215,7 @@ fn a_double_pendulum_follows_its_hand_derived_equations() {
 #[test]
 fn the_trapezoidal_method_follows_the_same_pendulum() {
     let options = SimulateOptions {
-        method: Method::Trapezoid,
+        method: Integrator::Trapezoid,
         rtol: 1e-6,
         ..released(&[("th1", 1.0), ("th2", -0.5)], 1.0)
     };
@@ -244,7 +244,7 @@ fn a_file_model_simulates_as_its_generated_twin() {
             joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
             outputs { bob_x: bob.x; }
         }"#;
-    let file = humanvib::model_file::load_text("pendulum.hvm", text)
+    let file = humanvib::model_file::from_str(text, "pendulum.hvm")
         .unwrap()
         .remove(0);
     let options = released(&[("th", 2.0)], 1.0);

@@ -7,7 +7,7 @@ use std::ops::ControlFlow;
 
 use humanvib::response::{Axis, Excitation, Sine};
 use humanvib::simulate::{
-    Initial, Method, SimulateOptions, Simulation, Stats, SupportInput, SupportMotion, simulate,
+    Initial, Integrator, SimulateOptions, Simulation, Stats, SupportInput, SupportMotion, simulate,
     simulate_with,
 };
 
@@ -83,7 +83,7 @@ fn the_observed_states_are_those_of_simulate_bit_for_bit() {
         (None, Some(0.01)),
         (Some(vec![0.013, 0.5, 0.77, 1.9, 2.0]), None),
     ];
-    for method in [Method::DormandPrince, Method::Trapezoid] {
+    for method in [Integrator::DormandPrince, Integrator::Trapezoid] {
         for (times, output_step) in grids.clone() {
             let options = SimulateOptions {
                 initial: vec![Initial::value("th", 1.0), Initial::rate("th", -0.5)],
@@ -114,7 +114,7 @@ fn the_observed_states_are_those_of_simulate_bit_for_bit() {
 /// ends there instead of at 20 s.
 #[test]
 fn an_observer_that_breaks_at_an_event_stops_the_integration_there() {
-    for method in [Method::DormandPrince, Method::Trapezoid] {
+    for method in [Integrator::DormandPrince, Integrator::Trapezoid] {
         let options = SimulateOptions {
             initial: vec![Initial::value("th", 0.01)],
             output_step: Some(1e-3),

@@ -32,21 +32,17 @@ impl DampingArg {
 /// replace them.
 pub fn parse_damping(text: &str) -> Result<DampingArg, String> {
     let trimmed = text.trim();
-    let damping = if trimmed.eq_ignore_ascii_case("none") || trimmed.eq_ignore_ascii_case("model") {
-        // The runtime's `Damping::None` zeroes the model's own dampers too; `none` here
-        // means "nothing added to the model".
-        Damping::Model
-    } else {
-        match trimmed.parse::<Damping>() {
-            Ok(Damping::None) | Err(_) => {
-                return Err(
-                    "expected `none` (the model's own dampers), `rayleigh:ALPHA,BETA` or \
-                     `modal:ZETA`"
-                        .to_string(),
-                );
-            }
-            Ok(d) => d,
+    // `zero` (no damping at all, the model's own dampers removed) is the runtime's, not a
+    // choice of the command line.
+    let damping = match trimmed.parse::<Damping>() {
+        Ok(Damping::Zero) | Err(_) => {
+            return Err(
+                "expected `none` (the model's own dampers), `rayleigh:ALPHA,BETA` or \
+                 `modal:ZETA`"
+                    .to_string(),
+            );
         }
+        Ok(d) => d,
     };
     Ok(DampingArg {
         text: trimmed.to_string(),
@@ -66,5 +62,6 @@ mod tests {
             Damping::Modal(0.2)
         );
         assert!(parse_damping("foo").is_err());
+        assert!(parse_damping("zero").is_err());
     }
 }

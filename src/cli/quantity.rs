@@ -19,11 +19,11 @@ pub enum QuantityArg {
 
 impl QuantityArg {
     /// The quantity a measured file holds, told by the unit of its modulus column.
-    pub fn of_measured(q: humanvib::measured::Quantity) -> QuantityArg {
+    pub fn of_measured(q: humanvib::measured::MeasuredQuantity) -> QuantityArg {
         match q {
-            humanvib::measured::Quantity::ApparentMass => QuantityArg::ApparentMass,
-            humanvib::measured::Quantity::Transmissibility => QuantityArg::Transmissibility,
-            humanvib::measured::Quantity::Impedance => QuantityArg::Impedance,
+            humanvib::measured::MeasuredQuantity::ApparentMass => QuantityArg::ApparentMass,
+            humanvib::measured::MeasuredQuantity::Transmissibility => QuantityArg::Transmissibility,
+            humanvib::measured::MeasuredQuantity::Impedance => QuantityArg::Impedance,
         }
     }
 

@@ -269,7 +269,7 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
     let sets = args
         .data
         .iter()
-        .map(|path| measured::read(path).map_err(|e| CliError::Failed(e.to_string())))
+        .map(|path| measured::from_path(path).map_err(|e| CliError::Failed(e.to_string())))
         .collect::<Result<Vec<_>, _>>()?;
     let quantities: Vec<QuantityArg> = (0..sets.len())
         .map(|i| match args.quantity.len() {

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use humanvib::Model;
-use humanvib::measured::{MeasuredSet, Quantity};
+use humanvib::measured::{MeasuredQuantity, MeasuredSet};
 
 use crate::cli::model::known_models_help;
 use crate::error::CliError;
@@ -81,8 +81,8 @@ pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<
         .measured
         .iter()
         .map(|m| {
-            let set =
-                humanvib::measured::read(&m.path).map_err(|e| CliError::Failed(e.to_string()))?;
+            let set = humanvib::measured::from_path(&m.path)
+                .map_err(|e| CliError::Failed(e.to_string()))?;
             Ok((set, m.output.clone()))
         })
         .collect::<Result<Vec<_>, CliError>>()?;
@@ -135,7 +135,7 @@ fn check_output(
     models: &[&'static dyn Model],
 ) -> Result<(), CliError> {
     let file = set.path.display();
-    if set.quantity != Quantity::Transmissibility {
+    if set.quantity != MeasuredQuantity::Transmissibility {
         return Err(CliError::Usage(format!(
             "`{file}:{output}`: an output names what a transmissibility is measured at, but \
              {file} holds {} ({})",
@@ -163,9 +163,9 @@ fn check_output(
 }
 
 /// `an apparent mass`, `a transmissibility`, `a mechanical impedance`.
-fn article(q: Quantity) -> String {
+fn article(q: MeasuredQuantity) -> String {
     match q {
-        Quantity::ApparentMass => format!("an {q}"),
+        MeasuredQuantity::ApparentMass => format!("an {q}"),
         _ => format!("a {q}"),
     }
 }

@@ -9,7 +9,7 @@ use clap::{ArgGroup, Args, ValueEnum};
 use humanvib::Model;
 use humanvib::response::{Axis, Excitation, Record, RecordError, Sine};
 use humanvib::simulate::{
-    Initial, Method, Pulse, SimulateOptions, Simulation, SupportInput, SupportMotion, simulate,
+    Initial, Integrator, Pulse, SimulateOptions, Simulation, SupportInput, SupportMotion, simulate,
 };
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
@@ -162,11 +162,11 @@ pub enum MethodArg {
     Trapezoid,
 }
 
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Method {
+impl From<MethodArg> for Integrator {
+    fn from(m: MethodArg) -> Integrator {
         match m {
-            MethodArg::DormandPrince => Method::DormandPrince,
-            MethodArg::Trapezoid => Method::Trapezoid,
+            MethodArg::DormandPrince => Integrator::DormandPrince,
+            MethodArg::Trapezoid => Integrator::Trapezoid,
         }
     }
 }
@@ -257,8 +257,8 @@ fn support_motion(args: &SimulateArgs) -> Result<(SupportMotion, SignalJson), Cl
         return Ok((SupportMotion::Pulse(pulse), json));
     }
     if let Some(path) = &args.record {
-        let record = Record::from_csv_path(path).map_err(|e| match e {
-            RecordError::Io { .. } => CliError::Record(e),
+        let record = Record::from_path(path).map_err(|e| match e {
+            RecordError::Read { .. } => CliError::Record(e),
             e => CliError::Invalid {
                 path: path.clone(),
                 message: e.to_string(),

@@ -168,8 +168,8 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
             },
         ),
         (None, Some(path)) => {
-            let record = Record::from_csv_path(path).map_err(|e| match e {
-                humanvib::response::RecordError::Io { .. } => CliError::Record(e),
+            let record = Record::from_path(path).map_err(|e| match e {
+                humanvib::response::RecordError::Read { .. } => CliError::Record(e),
                 e => CliError::Invalid {
                     path: path.clone(),
                     message: e.to_string(),

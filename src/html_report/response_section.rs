@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use humanvib::measured::{MeasuredSet, Quantity};
+use humanvib::measured::{MeasuredQuantity, MeasuredSet};
 use humanvib::{LinearSystem, Model, ModelInfo};
 
 use super::figure_files::{FigureFile, stem};
@@ -137,18 +137,18 @@ impl Measured {
                     .collect()
             };
             match set.quantity {
-                Quantity::Transmissibility => m.transmissibility.push((
+                MeasuredQuantity::Transmissibility => m.transmissibility.push((
                     output.clone(),
                     Points {
                         label: format!("measured: {name}"),
                         points: points(&|_| 1.0, 0.0),
                     },
                 )),
-                Quantity::ApparentMass => m.apparent_mass.push(Points {
+                MeasuredQuantity::ApparentMass => m.apparent_mass.push(Points {
                     label: format!("measured: {name}"),
                     points: points(&|_| 1.0, 0.0),
                 }),
-                Quantity::Impedance => m.apparent_mass.push(Points {
+                MeasuredQuantity::Impedance => m.apparent_mass.push(Points {
                     label: format!("measured impedance / (i w): {name}"),
                     points: points(&|f| 1.0 / (std::f64::consts::TAU * f), -90.0),
                 }),

@@ -786,6 +786,7 @@ impl FromStr for ChainModel {
 /// assert!(e.to_string().starts_with("the modes could not be computed"));
 /// ```
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum FrequencyError {
     /// The linearized model failed its checks.
     #[error("{0}")]

@@ -167,6 +167,7 @@ pub const PRESETS: [&str; 1] = ["indian-male-50"];
 /// assert_eq!(err.to_string(), "the body mass must be positive, got -3 kg");
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum InvalidValue {
     /// A dimension is zero, negative or not finite.
     #[error("dimension {dimension} must be a positive length, got {} cm", .value_m * 100.0)]

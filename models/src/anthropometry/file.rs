@@ -20,6 +20,7 @@ use toml::Spanned;
 
 /// What is wrong with a dimension file.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum DimensionsErrorKind {
     /// Not TOML, a value of the wrong type, or a top-level key other than `name`,
     /// `body_mass_kg` and `dimensions` (the parser's message).

@@ -5,7 +5,7 @@
 use super::tests::Normal;
 use super::*;
 use crate::measured::MeasuredPoint;
-use crate::model_file::{FileModel, load_text};
+use crate::model_file::{self, FileModel};
 use crate::response::Axis;
 use nalgebra::Complex;
 
@@ -38,7 +38,7 @@ pub(super) fn chain(p: &[f64; 12], f: f64) -> (Complex<f64>, Complex<f64>) {
 }
 
 fn model() -> FileModel {
-    load_text("chain.hvm", CHAIN).unwrap().remove(0)
+    model_file::from_str(CHAIN, "chain.hvm").unwrap().remove(0)
 }
 
 /// The apparent mass and the head's transmissibility at 60 frequencies from 0.5 to 20 Hz,
@@ -65,10 +65,10 @@ fn data(noise: &mut dyn FnMut() -> f64) -> Vec<DataSet> {
             let output = "head_z".into();
             (
                 Quantity::Transmissibility { output },
-                Measured::Transmissibility,
+                MeasuredQuantity::Transmissibility,
             )
         } else {
-            (Quantity::ApparentMass, Measured::ApparentMass)
+            (Quantity::ApparentMass, MeasuredQuantity::ApparentMass)
         };
         sets.push(DataSet {
             measured: MeasuredSet {

@@ -84,14 +84,14 @@ pub(super) fn below(data: &[DataSet], cut: f64) -> Vec<DataSet> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::measured::{MeasuredPoint, MeasuredSet, Quantity as Measured};
+    use crate::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
     use crate::response::{Axis, Excitation, Quantity};
 
     fn set(points: &[(f64, f64)]) -> DataSet {
         DataSet {
             measured: MeasuredSet {
                 path: "t.csv".into(),
-                quantity: Measured::Transmissibility,
+                quantity: MeasuredQuantity::Transmissibility,
                 points: points
                     .iter()
                     .map(|&(f, m)| MeasuredPoint {

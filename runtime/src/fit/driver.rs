@@ -6,7 +6,7 @@ use super::problem::Problem;
 use super::report::{FitReport, Stage, report};
 use super::transform::{Bounds, Map};
 use super::{DataSet, FitError, FitOptions, continuation, statistics, verdict};
-use crate::measured::Quantity as Measured;
+use crate::measured::MeasuredQuantity;
 use crate::model_file::FileModel;
 use crate::response::Quantity;
 use crate::sensitivity::parameter_indices;
@@ -47,9 +47,9 @@ pub fn fit_from<S: AsRef<str>>(
     }
     for set in data {
         let expected = match set.quantity {
-            Quantity::ApparentMass => Measured::ApparentMass,
-            Quantity::Impedance => Measured::Impedance,
-            _ => Measured::Transmissibility,
+            Quantity::ApparentMass => MeasuredQuantity::ApparentMass,
+            Quantity::Impedance => MeasuredQuantity::Impedance,
+            _ => MeasuredQuantity::Transmissibility,
         };
         if set.measured.quantity != expected {
             return Err(FitError::QuantityMismatch {

@@ -46,13 +46,13 @@
 //!
 //! ```
 //! use humanvib::fit::{fit, DataSet, FitOptions};
-//! use humanvib::measured::{MeasuredPoint, MeasuredSet, Quantity as Measured};
+//! use humanvib::measured::{MeasuredPoint, MeasuredSet, MeasuredQuantity};
 //! use humanvib::response::{Axis, Excitation, Quantity};
 //!
 //! let text = "pub model S { parameters { m = 50 kg; k = 40 kN/m; c = 800 N*s/m; }
 //!     coordinates { z } supports { seat } bodies { body: point(m) at (0 m, z); }
 //!     springs { k: body.z - seat.z; } dampers { c: body.z - seat.z; } }";
-//! let model = &humanvib::model_file::load_text("s.hvm", text).unwrap()[0];
+//! let model = &humanvib::model_file::from_str(text, "s.hvm").unwrap()[0];
 //! // The apparent mass m (k + iωc) / (k - ω²m + iωc) of k = 50 kN/m, c = 1 kN*s/m.
 //! let (m, k, c) = (50.0, 50e3, 1e3);
 //! let points = (1..=40).map(|i| {
@@ -63,7 +63,7 @@
 //!         phase_deg: Some(h.arg().to_degrees()), sd: None, weight: None, sd_phase_deg: None }
 //! }).collect();
 //! let data = DataSet {
-//!     measured: MeasuredSet { path: "am.csv".into(), quantity: Measured::ApparentMass, points, comments: vec![] },
+//!     measured: MeasuredSet { path: "am.csv".into(), quantity: MeasuredQuantity::ApparentMass, points, comments: vec![] },
 //!     input: Excitation::new(["seat"], Axis::Z),
 //!     quantity: Quantity::ApparentMass,
 //! };
@@ -89,7 +89,7 @@ pub use statistics::t975;
 pub use transform::Bounds;
 pub use verdict::{CORRELATED, Finding, RUN_OFF, Warning};
 
-use crate::measured::{MeasuredSet, Quantity as Measured};
+use crate::measured::{MeasuredQuantity, MeasuredSet};
 use crate::response::{Excitation, Quantity};
 use crate::sensitivity::SensitivityError;
 
@@ -167,7 +167,7 @@ pub enum FitError {
         /// The data's file.
         path: String,
         /// What its unit says.
-        found: Measured,
+        found: MeasuredQuantity,
         /// What it is fitted as.
         expected: &'static str,
     },

@@ -3,7 +3,7 @@
 
 use super::*;
 use crate::measured::MeasuredPoint;
-use crate::model_file::{FileModel, load_text};
+use crate::model_file::{self, FileModel};
 use crate::response::Axis;
 use nalgebra::Complex;
 
@@ -27,7 +27,7 @@ fn data(points: Vec<MeasuredPoint>) -> DataSet {
     DataSet {
         measured: MeasuredSet {
             path: "am.csv".into(),
-            quantity: Measured::ApparentMass,
+            quantity: MeasuredQuantity::ApparentMass,
             points,
             comments: vec![],
         },
@@ -63,7 +63,7 @@ fn synthetic_of(truth: &[f64; 7], noise: &mut dyn FnMut() -> (f64, f64)) -> Data
 }
 
 fn model() -> FileModel {
-    load_text("two.hvm", TWO_MASS).unwrap().remove(0)
+    model_file::from_str(TWO_MASS, "two.hvm").unwrap().remove(0)
 }
 
 /// Every parameter at its true value except the free ones, 30 % off alternately up and
@@ -214,7 +214,7 @@ fn a_parameter_the_data_do_not_see_is_named() {
     let set = DataSet {
         measured: MeasuredSet {
             path: "t.csv".into(),
-            quantity: Measured::Transmissibility,
+            quantity: MeasuredQuantity::Transmissibility,
             points,
             comments: vec![],
         },
@@ -242,7 +242,7 @@ fn two_parameters_acting_as_a_product_are_named() {
             "ka: torso.z - seat.z, stiffness k1 * kb;",
         )
         .replace("m0 = 6 kg;", "m0 = 6 kg; kb = 100 %;");
-    let m = load_text("p.hvm", &text).unwrap().remove(0);
+    let m = model_file::from_str(&text, "p.hvm").unwrap().remove(0);
     let set = synthetic(&mut || (0.0, 0.0));
     let e = fit(&m, &["k1", "kb", "c1"], &[], &[set], &FitOptions::default()).unwrap_err();
     match e {

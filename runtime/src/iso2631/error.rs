@@ -4,6 +4,7 @@ use super::Weighting;
 
 /// Why a weighting or an evaluation could not be computed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum WeightingError {
     /// A frequency that is negative or not finite.
     #[error("frequency {value} Hz is invalid: it must be finite and >= 0")]

@@ -1,7 +1,7 @@
 use super::*;
 
 fn problem(text: &str) -> (usize, usize, Problem) {
-    match parse(text, "m.csv").unwrap_err() {
+    match from_str(text, "m.csv").unwrap_err() {
         MeasuredError::At {
             line,
             column,
@@ -15,9 +15,9 @@ fn problem(text: &str) -> (usize, usize, Problem) {
 #[test]
 fn a_full_file_reads_with_comments_phase_and_sd() {
     let text = "\u{feff}# source: made up\r\n\n frequency_hz , modulus_kg,phase_deg,sd_kg\r\n0.5,52.1,-1.2,0.8\n# mid\n1,53,-3,0.9\n";
-    let set = parse(text, "a.csv").unwrap();
+    let set = from_str(text, "a.csv").unwrap();
     assert_eq!(set.path, PathBuf::from("a.csv"));
-    assert_eq!(set.quantity, Quantity::ApparentMass);
+    assert_eq!(set.quantity, MeasuredQuantity::ApparentMass);
     assert_eq!(set.comments, ["source: made up", "mid"]);
     assert_eq!(
         set.points,
@@ -46,24 +46,24 @@ fn a_full_file_reads_with_comments_phase_and_sd() {
 #[test]
 fn every_unit_names_its_quantity_and_frf_csv_reads_back() {
     for (unit, q) in [
-        ("kg", Quantity::ApparentMass),
-        ("1", Quantity::Transmissibility),
-        ("ratio", Quantity::Transmissibility),
-        ("N*s/m", Quantity::Impedance),
-        ("N_s_per_m", Quantity::Impedance),
+        ("kg", MeasuredQuantity::ApparentMass),
+        ("1", MeasuredQuantity::Transmissibility),
+        ("ratio", MeasuredQuantity::Transmissibility),
+        ("N*s/m", MeasuredQuantity::Impedance),
+        ("N_s_per_m", MeasuredQuantity::Impedance),
     ] {
         for prefix in ["modulus", "magnitude"] {
-            let set = parse(&format!("frequency_hz,{prefix}_{unit}\n1,2\n"), "x").unwrap();
+            let set = from_str(&format!("frequency_hz,{prefix}_{unit}\n1,2\n"), "x").unwrap();
             assert_eq!(set.quantity, q);
             assert!(!set.has_phase());
         }
     }
     // What `frf --csv` writes for a transmissibility.
-    let set = parse("frequency_hz,magnitude_ratio,phase_deg\n1,1.01,-0.5\n", "t").unwrap();
-    assert_eq!(set.quantity, Quantity::Transmissibility);
-    let w = parse("frequency_hz,modulus_1,weight\n1,1,0\n2,1,3\n", "w").unwrap();
+    let set = from_str("frequency_hz,magnitude_ratio,phase_deg\n1,1.01,-0.5\n", "t").unwrap();
+    assert_eq!(set.quantity, MeasuredQuantity::Transmissibility);
+    let w = from_str("frequency_hz,modulus_1,weight\n1,1,0\n2,1,3\n", "w").unwrap();
     assert_eq!(w.points[1].weight, Some(3.0));
-    let sd = parse("frequency_hz,modulus_1,sd_ratio\n1,1,0.1\n", "s").unwrap();
+    let sd = from_str("frequency_hz,modulus_1,sd_ratio\n1,1,0.1\n", "s").unwrap();
     assert_eq!(sd.points[0].sd, Some(0.1));
 }
 
@@ -143,8 +143,8 @@ fn header_mistakes_are_named_at_their_column() {
         problem("frequency_hz,modulus_kg,sd_1\n").2,
         Problem::SdUnit {
             column: "sd_1".into(),
-            found: Quantity::Transmissibility,
-            expected: Quantity::ApparentMass
+            found: MeasuredQuantity::Transmissibility,
+            expected: MeasuredQuantity::ApparentMass
         }
     );
     assert_eq!(
@@ -286,7 +286,7 @@ fn frequencies_must_increase_strictly() {
 
 #[test]
 fn the_message_names_file_line_and_column() {
-    let e = parse("frequency_hz,modulus_kg\n1,  z\n", "data/am.csv").unwrap_err();
+    let e = from_str("frequency_hz,modulus_kg\n1,  z\n", "data/am.csv").unwrap_err();
     assert_eq!(
         e.to_string(),
         "data/am.csv:2:5: modulus_kg `z` is not a number"
@@ -295,38 +295,46 @@ fn the_message_names_file_line_and_column() {
 
 #[test]
 fn a_missing_file_and_a_file_over_the_cap_are_refused_by_name() {
-    let e = read("no/such/measured.csv").unwrap_err();
-    assert!(matches!(e, MeasuredError::Io { .. }));
+    let e = from_path("no/such/measured.csv").unwrap_err();
+    assert!(matches!(e, MeasuredError::Read { .. }));
+    let io = std::error::Error::source(&e)
+        .and_then(|s| s.downcast_ref::<std::io::Error>())
+        .expect("an io::Error as the source");
+    assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
     assert!(e.to_string().contains("no/such/measured.csv"), "{e}");
     #[cfg(unix)]
     {
-        let e = read("/dev/zero").unwrap_err();
+        let e = from_path("/dev/zero").unwrap_err();
         assert_eq!(
             e.to_string(),
             "cannot read measured data `/dev/zero`: larger than the 16 MiB a measured-data file may be"
         );
+        let io = std::error::Error::source(&e)
+            .and_then(|s| s.downcast_ref::<std::io::Error>())
+            .expect("an io::Error as the source");
+        assert_eq!(io.kind(), std::io::ErrorKind::FileTooLarge);
     }
     let dir = std::env::temp_dir().join(format!("humanvib-measured-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("am.csv");
     std::fs::write(&path, "frequency_hz,modulus_kg\n1,2\n").unwrap();
-    assert_eq!(read(&path).unwrap().path, path);
+    assert_eq!(from_path(&path).unwrap().path, path);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn a_phase_standard_deviation_is_read_with_a_phase_only() {
-    let set = parse(
+    let set = from_str(
         "frequency_hz,modulus_kg,phase_deg,sd_phase_deg,sd_kg\n2,60,-5,1.5,0.8\n",
         "am.csv",
     )
     .unwrap();
     assert_eq!(set.points[0].sd_phase_deg, Some(1.5));
     assert_eq!(set.points[0].sd, Some(0.8));
-    let e = parse("frequency_hz,modulus_kg,sd_phase_deg\n2,60,1\n", "am.csv").unwrap_err();
+    let e = from_str("frequency_hz,modulus_kg,sd_phase_deg\n2,60,1\n", "am.csv").unwrap_err();
     assert_eq!(e.problem(), Some(&Problem::SdPhaseWithoutPhase));
     assert!(e.to_string().starts_with("am.csv:1:25: "), "{e}");
-    let e = parse(
+    let e = from_str(
         "frequency_hz,modulus_kg,phase_deg,sd_phase_deg\n2,60,-5,0\n",
         "am.csv",
     )

@@ -36,6 +36,8 @@ const REPEATED_RELATIVE: f64 = 1e-10;
 /// ```
 /// use humanvib::response::Damping;
 ///
+/// assert_eq!("none".parse::<Damping>()?, Damping::Model);
+/// assert_eq!("zero".parse::<Damping>()?, Damping::Zero);
 /// assert_eq!("rayleigh:0.5,1e-4".parse::<Damping>()?, Damping::Rayleigh { alpha: 0.5, beta: 1e-4 });
 /// assert_eq!("modal:0.2".parse::<Damping>()?, Damping::Modal(0.2));
 /// assert_eq!("modal:0.1,0.2".parse::<Damping>()?, Damping::ModalPerMode(vec![0.1, 0.2]));
@@ -44,11 +46,13 @@ const REPEATED_RELATIVE: f64 = 1e-10;
 /// ```
 #[derive(Clone, Debug, PartialEq, Default)]
 pub enum Damping {
-    /// The model's own dampers (zero if it declares none).
+    /// The model's own dampers (zero if it declares none), nothing added or replaced: `model`
+    /// or `none`, as the command line's `--damping none`.
     #[default]
     Model,
-    /// No damping at all: `C`, `Cu`, `Cuu` are zero.
-    None,
+    /// No damping at all, the model's own dampers removed too: `C`, `Cu`, `Cuu` are zero
+    /// (`zero`).
+    Zero,
     /// Rayleigh damping `C = α M + β K` (`α` in 1/s, `β` in s), both finite and `>= 0`;
     /// mode `i` gets the ratio `ζ_i = α / (2 ω_i) + β ω_i / 2`.
     Rayleigh {
@@ -67,15 +71,16 @@ pub enum Damping {
 impl FromStr for Damping {
     type Err = ResponseError;
 
-    /// Parses `model`, `none`, `rayleigh:ALPHA,BETA`, `modal:ZETA` or
-    /// `modal:ZETA1,ZETA2,...` (one per mode).
+    /// Parses `model` or `none` (the model's own dampers, [`Damping::Model`]), `zero`,
+    /// `rayleigh:ALPHA,BETA`, `modal:ZETA` or `modal:ZETA1,ZETA2,...` (one per mode), in
+    /// any case.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         let text = s.trim();
         let bad = || ResponseError::Parse {
             what: "damping",
             text: s.to_string(),
-            expected: "`model`, `none`, `rayleigh:ALPHA,BETA`, `modal:ZETA` or \
-                       `modal:ZETA1,ZETA2,...`",
+            expected: "`model` or `none` (the model's own dampers), `zero`, \
+                       `rayleigh:ALPHA,BETA`, `modal:ZETA` or `modal:ZETA1,ZETA2,...`",
         };
         let numbers = |list: &str| -> Result<Vec<f64>, ResponseError> {
             list.split(',')
@@ -84,8 +89,8 @@ impl FromStr for Damping {
         };
         let lower = text.to_ascii_lowercase();
         match lower.as_str() {
-            "model" => return Ok(Damping::Model),
-            "none" => return Ok(Damping::None),
+            "model" | "none" => return Ok(Damping::Model),
+            "zero" => return Ok(Damping::Zero),
             _ => {}
         }
         if let Some(rest) = lower.strip_prefix("rayleigh:") {
@@ -184,7 +189,7 @@ impl DampedSystem {
 
         let diagonal: Option<Vec<f64>> = match &damping {
             Damping::Model => None,
-            Damping::None => Some(vec![0.0; n]),
+            Damping::Zero => Some(vec![0.0; n]),
             Damping::Rayleigh { alpha, beta } => {
                 check_nonnegative("alpha", *alpha)?;
                 check_nonnegative("beta", *beta)?;
@@ -227,7 +232,7 @@ impl DampedSystem {
             }
             Some(diagonal) => {
                 let c = match &damping {
-                    Damping::None => DMatrix::zeros(n, n),
+                    Damping::Zero => DMatrix::zeros(n, n),
                     Damping::Rayleigh { alpha, beta } => {
                         &system.mass * *alpha + &system.stiffness * *beta
                     }
@@ -310,7 +315,7 @@ impl DampedSystem {
     }
 
     /// Whether `Φᵀ C Φ` is diagonal (within 1e-8), so that modal superposition applies.
-    /// Always true for [`Damping::None`], [`Damping::Rayleigh`] and the modal choices.
+    /// Always true for [`Damping::Zero`], [`Damping::Rayleigh`] and the modal choices.
     pub fn is_classical(&self) -> bool {
         self.modal.is_ok()
     }

@@ -5,6 +5,7 @@ use crate::modal::ModalError;
 
 /// Why a response could not be computed. Every variant names its culprit.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum ResponseError {
     /// A support, output or coordinate that the model does not have.
     #[error("the model has no {kind} {name}{}{}", near(.name, .known), known_list(.kind, .known))]

@@ -1,6 +1,7 @@
 //! Sampled records (time, value) and their CSV reader.
 
 use std::path::{Path, PathBuf};
+use std::str::FromStr;
 
 /// A sampled signal: strictly increasing times (s) and finite values (an acceleration in
 /// m/s², or a force in N), at least two samples. Between samples it is linearly
@@ -9,7 +10,7 @@ use std::path::{Path, PathBuf};
 /// ```
 /// use humanvib::response::Record;
 ///
-/// let record = Record::from_csv_str("time_s,accel_m_s2\n0,0\n0.5,1\n1.0,0\n")?;
+/// let record: Record = "time_s,accel_m_s2\n0,0\n0.5,1\n1.0,0\n".parse()?;
 /// assert_eq!(record.len(), 3);
 /// assert_eq!(record.value_at(0.25), 0.5);
 /// assert_eq!(record.value_at(2.0), 0.0);
@@ -22,15 +23,28 @@ pub struct Record {
 }
 
 /// Why a record could not be built or read.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+///
+/// ```
+/// use humanvib::response::{Record, RecordError};
+/// use std::error::Error;
+///
+/// let e = Record::from_path("no/such/record.csv").unwrap_err();
+/// assert!(matches!(e, RecordError::Read { .. }));
+/// let io = e.source().unwrap().downcast_ref::<std::io::Error>().unwrap();
+/// assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
+/// ```
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum RecordError {
-    /// The file could not be read.
-    #[error("cannot read record `{}`: {message}", .path.display())]
-    Io {
+    /// The file could not be read (missing, not UTF-8, over the size cap); the system's
+    /// error is the [`source`](std::error::Error::source).
+    #[error("cannot read record `{}`: {source}", .path.display())]
+    Read {
         /// The file.
         path: PathBuf,
-        /// The system's message.
-        message: String,
+        /// Why it could not be read.
+        #[source]
+        source: std::io::Error,
     },
     /// A line of CSV text is wrong.
     #[error("line {line}: {message}")]
@@ -64,45 +78,15 @@ pub enum RecordError {
     },
 }
 
-impl Record {
-    /// A record of `time` (s, finite, strictly increasing) and `values` (finite).
-    pub fn new(time: Vec<f64>, values: Vec<f64>) -> Result<Self, RecordError> {
-        if time.len() != values.len() {
-            return Err(RecordError::LengthMismatch {
-                times: time.len(),
-                values: values.len(),
-            });
-        }
-        for (index, (&t, &v)) in time.iter().zip(&values).enumerate() {
-            if !t.is_finite() || !v.is_finite() {
-                return Err(RecordError::Sample {
-                    index,
-                    message: format!("time {t} and value {v} must both be finite"),
-                });
-            }
-            if index > 0 && t <= time[index - 1] {
-                return Err(RecordError::Sample {
-                    index,
-                    message: format!(
-                        "time {t} s does not exceed the previous time {} s; times must be \
-                         strictly increasing",
-                        time[index - 1]
-                    ),
-                });
-            }
-        }
-        if time.len() < 2 {
-            return Err(RecordError::TooFewSamples { found: time.len() });
-        }
-        Ok(Record { time, values })
-    }
+impl FromStr for Record {
+    type Err = RecordError;
 
     /// Reads two-column CSV text: time in s, value (acceleration in m/s² or force in N).
     ///
     /// Columns are separated by a comma, a semicolon, a tab or spaces. Blank lines and
     /// lines starting with `#` are skipped, and so is one header line before the first
     /// sample (any line whose first field is not a number). Errors name the line.
-    pub fn from_csv_str(text: &str) -> Result<Self, RecordError> {
+    fn from_str(text: &str) -> Result<Self, RecordError> {
         let mut time = Vec::new();
         let mut values = Vec::new();
         let mut header_allowed = true;
@@ -151,7 +135,7 @@ impl Record {
                     line,
                     message: format!(
                         "time {t} s does not exceed the previous time {previous} s; times \
-                         must be strictly increasing"
+                             must be strictly increasing"
                     ),
                 });
             }
@@ -163,18 +147,53 @@ impl Record {
         }
         Ok(Record { time, values })
     }
+}
 
-    /// Reads a two-column CSV file; see [`Record::from_csv_str`].
-    pub fn from_csv_path(path: impl AsRef<Path>) -> Result<Self, RecordError> {
+impl Record {
+    /// A record of `time` (s, finite, strictly increasing) and `values` (finite).
+    pub fn new(time: Vec<f64>, values: Vec<f64>) -> Result<Self, RecordError> {
+        if time.len() != values.len() {
+            return Err(RecordError::LengthMismatch {
+                times: time.len(),
+                values: values.len(),
+            });
+        }
+        for (index, (&t, &v)) in time.iter().zip(&values).enumerate() {
+            if !t.is_finite() || !v.is_finite() {
+                return Err(RecordError::Sample {
+                    index,
+                    message: format!("time {t} and value {v} must both be finite"),
+                });
+            }
+            if index > 0 && t <= time[index - 1] {
+                return Err(RecordError::Sample {
+                    index,
+                    message: format!(
+                        "time {t} s does not exceed the previous time {} s; times must be \
+                         strictly increasing",
+                        time[index - 1]
+                    ),
+                });
+            }
+        }
+        if time.len() < 2 {
+            return Err(RecordError::TooFewSamples { found: time.len() });
+        }
+        Ok(Record { time, values })
+    }
+
+    /// Reads a two-column CSV file (at most [`crate::input::RECORD_FILE_LIMIT`] bytes); see
+    /// the [`FromStr`] impl.
+    pub fn from_path(path: impl AsRef<Path>) -> Result<Self, RecordError> {
         let path = path.as_ref();
         let limit = crate::input::RECORD_FILE_LIMIT;
-        let text = crate::input::read_capped(path, limit, "a record file").map_err(|e| {
-            RecordError::Io {
+        let text = crate::input::read_capped(path, limit, "a record file").map_err(|source| {
+            RecordError::Read {
                 path: path.to_path_buf(),
-                message: e.to_string(),
+                source,
             }
         })?;
-        Record::from_csv_str(&text)
+        text.parse()
     }
 
     /// The times, s.

@@ -290,7 +290,7 @@ mod tests {
     #[test]
     fn reused_values_equal_fresh_ones() {
         let text = include_str!("../../tests/data/two-mass.hvm");
-        let model = crate::model_file::load_text("two.hvm", text)
+        let model = crate::model_file::from_str(text, "two.hvm")
             .unwrap()
             .remove(0);
         let values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();

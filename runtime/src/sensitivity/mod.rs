@@ -19,14 +19,14 @@
 //!
 //! The models are model files ([`FileModel`]); a built-in model is the model file it is
 //! compiled from, and a `human_model!(file = "...")` model in a user's crate is its file,
-//! read with [`crate::model_file::load_text`] (e.g. from `include_str!`).
+//! read with [`crate::model_file::from_str`] (e.g. from `include_str!`).
 //!
 //! ```
 //! use humanvib::sensitivity;
 //!
 //! let text = "pub model B { parameters { m = 70 kg; k = 35 kN/m; } coordinates { z } \
 //!     supports { floor } bodies { body: point(m) at (0 m, z); } springs { k: body.z - floor.z; } }";
-//! let model = &humanvib::model_file::load_text("b.hvm", text).unwrap()[0];
+//! let model = &humanvib::model_file::from_str(text, "b.hvm").unwrap()[0];
 //! let values = [70.0, 35_000.0];
 //! let lin = sensitivity::Linearized::new(model, &values, &[0, 1])?;
 //! let f = sensitivity::frequencies(&lin)?;
@@ -57,6 +57,7 @@ use nalgebra::DVector;
 
 /// Why a sensitivity could not be computed.
 #[derive(Clone, Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum SensitivityError {
     /// The model cannot be linearized at these parameter values.
     #[error(transparent)]

@@ -3,7 +3,7 @@
 //! with the parameters.
 
 use super::*;
-use crate::model_file::load_text;
+use crate::model_file;
 use crate::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity,
 };
@@ -29,7 +29,7 @@ pub model Hanging {
 "#;
 
 pub(crate) fn model(text: &str) -> FileModel {
-    load_text("m.hvm", text).unwrap().remove(0)
+    model_file::from_str(text, "m.hvm").unwrap().remove(0)
 }
 
 /// The relative difference, against the larger of the two and a floor.
@@ -265,7 +265,7 @@ fn the_sensitivity_code_agrees_with_the_nested_dual_numbers() {
     }
     let mut compared = 0;
     for (file, text) in &texts {
-        for m in load_text("m.hvm", text).unwrap() {
+        for m in model_file::from_str(text, "m.hvm").unwrap() {
             let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
             let (_, q0) = m.linear_system_at(&values).unwrap();
             let info = m.info();
@@ -472,7 +472,7 @@ fn a_fits_entries_give_the_matrices_response_derivatives() {
     let at = [0.7, 3.0, 9.0, 25.0];
     let mut compared = 0;
     for text in &texts {
-        for m in load_text("m.hvm", text).unwrap() {
+        for m in model_file::from_str(text, "m.hvm").unwrap() {
             let values: Vec<f64> = m.parameters().iter().map(|p| p.value).collect();
             if m.energies().with_params(values.clone()).code().is_none() {
                 continue;

@@ -30,6 +30,7 @@ use crate::response::ResponseError;
 /// assert_eq!(e.to_string(), "model `bouncer` has no coordinate `y`; its coordinates are: z");
 /// ```
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SimulateError {
     /// The moving supports or their signal are wrong (an unknown support, a bad sine).
     #[error("{0}")]

@@ -3,7 +3,7 @@
 //! no longer holds.
 //!
 //! The first-order system `y = (q, q')`, `y' = (q', M(q)^-1 f)` (M symmetric positive
-//! definite: Cholesky) is integrated by an adaptive method ([`Method`]), the moving supports
+//! definite: Cholesky) is integrated by an adaptive method ([`Integrator`]), the moving supports
 //! following a prescribed motion ([`SupportMotion`]: a sine, a record or a pulse of their
 //! acceleration, whose velocity and displacement are its exact integrals).
 //!
@@ -58,7 +58,7 @@ mod times;
 mod trapezoid;
 
 pub use error::SimulateError;
-pub use options::{Initial, Method, SimulateOptions};
+pub use options::{Initial, Integrator, SimulateOptions};
 pub use result::Simulation;
 pub use sample::Sample;
 pub use support::{Pulse, SupportInput, SupportMotion};
@@ -263,8 +263,8 @@ pub fn simulate_with(
         observer(t, &sample)
     };
     match options.method {
-        Method::DormandPrince => dopri::integrate(&mut eq, &y0, &times, &tol, &mut observe),
-        Method::Trapezoid => trapezoid::integrate(&mut eq, &y0, &times, &tol, &mut observe),
+        Integrator::DormandPrince => dopri::integrate(&mut eq, &y0, &times, &tol, &mut observe),
+        Integrator::Trapezoid => trapezoid::integrate(&mut eq, &y0, &times, &tol, &mut observe),
     }
     .map_err(|stop| stopped(info, options.method, n, stop))
 }
@@ -384,7 +384,7 @@ fn initial_state(
 }
 
 /// The error of a run that stopped, naming the coordinate (`name'` for a rate).
-fn stopped(info: &crate::ModelInfo, method: Method, n: usize, stop: Stop) -> SimulateError {
+fn stopped(info: &crate::ModelInfo, method: Integrator, n: usize, stop: Stop) -> SimulateError {
     let component = |i: usize| {
         if i >= 2 * n {
             let what = ["the supports' work", "the dissipated energy"];

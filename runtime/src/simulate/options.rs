@@ -2,7 +2,7 @@
 
 /// The integration method.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Method {
+pub enum Integrator {
     /// Dormand–Prince 5(4), explicit, adaptive, with 4th-order dense output: the default,
     /// for every model whose fastest mode the tolerance resolves anyway.
     #[default]
@@ -15,16 +15,16 @@ pub enum Method {
     Trapezoid,
 }
 
-impl Method {
+impl Integrator {
     /// The method's name in messages.
     ///
     /// ```
-    /// assert_eq!(humanvib::simulate::Method::default().name(), "Dormand-Prince 5(4)");
+    /// assert_eq!(humanvib::simulate::Integrator::default().name(), "Dormand-Prince 5(4)");
     /// ```
     pub fn name(self) -> &'static str {
         match self {
-            Method::DormandPrince => "Dormand-Prince 5(4)",
-            Method::Trapezoid => "trapezoidal",
+            Integrator::DormandPrince => "Dormand-Prince 5(4)",
+            Integrator::Trapezoid => "trapezoidal",
         }
     }
 }
@@ -85,7 +85,7 @@ pub struct SimulateOptions {
     /// Absolute tolerance of each step, SI (m, rad, m/s, rad/s; finite, > 0).
     pub atol: f64,
     /// The method.
-    pub method: Method,
+    pub method: Integrator,
     /// Starting values; every other coordinate starts at its equilibrium (or operating-point)
     /// value, at rest relative to the supports' quasi-static motion (see [`super::simulate`]).
     pub initial: Vec<Initial>,
@@ -111,7 +111,7 @@ impl SimulateOptions {
             output_step: None,
             rtol: 1e-10,
             atol: 1e-12,
-            method: Method::default(),
+            method: Integrator::default(),
             initial: Vec::new(),
             max_steps: 10_000_000,
         }

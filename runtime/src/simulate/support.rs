@@ -35,7 +35,7 @@ pub struct Pulse {
 /// use humanvib::simulate::SupportMotion;
 ///
 /// let sine = SupportMotion::Sine(Sine::new(4.0, 1.0)); // 4 Hz, 1 m/s^2
-/// let record = Record::from_csv_str("time_s,accel_m_s2\n0,0\n0.5,1\n1,0\n").unwrap();
+/// let record = "time_s,accel_m_s2\n0,0\n0.5,1\n1,0\n".parse::<Record>().unwrap();
 /// assert_ne!(sine, SupportMotion::Record(record));
 /// ```
 #[derive(Clone, Debug, PartialEq)]

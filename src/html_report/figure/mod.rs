@@ -416,7 +416,7 @@ mod tests {
                 springs { k: cart.z - ground.z; kt: bob.angle - cart.angle; }
                 dampers { c: cart.z - ground.z; }
             }"#;
-        let models = humanvib::model_file::load_text("rig.hvm", text).expect("the file compiles");
+        let models = humanvib::model_file::from_str(text, "rig.hvm").expect("the file compiles");
         assert_complete(&models[0]);
         let svg = Figure::new(&models[0].describe()).diagram_svg("rig");
         // The pendulum's pin is drawn (a white circle), at its real length below the cart.

@@ -101,6 +101,7 @@ pub struct Equations {
 
 /// Why a model's equations cannot be printed.
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum EquationsError {
     /// An expression grew past [`from_tape::TERM_LIMIT`] terms (`what` names it).
     TooLarge {
