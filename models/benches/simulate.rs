@@ -102,7 +102,7 @@ fn thesis(c: &mut Criterion) {
     });
     let input = SupportInput {
         excitation: Excitation::new(["seat"], Axis::Z),
-        motion: SupportMotion::Sine(Sine::new(4.0, 1.0)),
+        motion: SupportMotion::Sine(Sine::hz(4.0).amplitude(1.0)),
     };
     let options = SimulateOptions {
         rtol: 1e-8,

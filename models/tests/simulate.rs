@@ -57,7 +57,7 @@ fn thesis_11dof_under_a_small_seat_sine_moves_as_its_linearization() {
     };
     let input = SupportInput {
         excitation: Excitation::new(["seat"], Axis::Z),
-        motion: SupportMotion::Sine(Sine::new(f, amplitude)),
+        motion: SupportMotion::Sine(Sine::hz(f).amplitude(amplitude)),
     };
     let run = simulate(&Thesis11Dof, &input, &options).unwrap();
     let rest = Thesis11Dof
@@ -149,7 +149,7 @@ fn thesis_11dof_sinks_by_up_to_0_85_mm_below_its_declared_configuration() {
 fn the_damped_11dof_model_under_a_seat_sine_keeps_its_energy_balance() {
     let input = SupportInput {
         excitation: Excitation::new(["seat"], Axis::Z),
-        motion: SupportMotion::Sine(Sine::new(5.0, 2.0)),
+        motion: SupportMotion::Sine(Sine::hz(5.0).amplitude(2.0)),
     };
     let run = simulate(
         &SeatedPendulumBackrestDamped,

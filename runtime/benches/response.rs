@@ -172,7 +172,7 @@ fn bench_response(c: &mut Criterion) {
 
     let sine = TimeInput::Support {
         excitation: Excitation::new(["seat"], Axis::Z),
-        acceleration: Signal::Sine(Sine::new(5.0, 0.8)),
+        acceleration: Signal::Sine(Sine::hz(5.0).amplitude(0.8)),
     };
     let options = TimeOptions {
         time_step: Some(1.0 / 2000.0),

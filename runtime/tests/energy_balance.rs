@@ -78,7 +78,7 @@ fn a_damped_pendulum_released_at_90_degrees_dissipates_its_height() {
 fn a_damped_pendulum_on_a_shaken_pivot_balances_the_pivots_work() {
     let input = SupportInput {
         excitation: Excitation::new(["pivot"], Axis::X),
-        motion: SupportMotion::Sine(Sine::new(0.7, 3.0)),
+        motion: SupportMotion::Sine(Sine::hz(0.7).amplitude(3.0)),
     };
     for (method, tolerance) in [
         (Integrator::DormandPrince, 2e-10),
@@ -120,7 +120,7 @@ fn a_file_model_balances_as_its_generated_twin() {
         .remove(0);
     let input = SupportInput {
         excitation: Excitation::new(["pivot"], Axis::X),
-        motion: SupportMotion::Sine(Sine::new(0.7, 3.0)),
+        motion: SupportMotion::Sine(Sine::hz(0.7).amplitude(3.0)),
     };
     let options = from_90_degrees(2.0, Integrator::DormandPrince);
     let a = simulate(&file, &input, &options).unwrap();

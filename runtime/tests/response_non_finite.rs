@@ -197,7 +197,7 @@ fn a_time_response_refuses_non_finite_settings_signals_and_results() {
         }
     };
     for bad in BAD {
-        let four = sine(Sine::new(4.0, 1.0));
+        let four = sine(Sine::hz(4.0).amplitude(1.0));
         for (options, parameter) in [
             (TimeOptions::new(bad), "duration"),
             (
@@ -218,12 +218,12 @@ fn a_time_response_refuses_non_finite_settings_signals_and_results() {
             assert_eq!(refused(&four, &options), parameter, "{bad}");
         }
         for (s, parameter) in [
-            (Sine::new(bad, 1.0), "sine[0].frequency_hz"),
-            (Sine::new(4.0, bad), "sine[0].amplitude"),
+            (Sine::hz(bad).amplitude(1.0), "sine[0].frequency_hz"),
+            (Sine::hz(4.0).amplitude(bad), "sine[0].amplitude"),
             (
                 Sine {
                     phase_deg: bad,
-                    ..Sine::new(4.0, 1.0)
+                    ..Sine::hz(4.0).amplitude(1.0)
                 },
                 "sine[0].phase_deg",
             ),
@@ -232,7 +232,10 @@ fn a_time_response_refuses_non_finite_settings_signals_and_results() {
         }
         let two = TimeInput::Force {
             coordinate: "z".into(),
-            force: Signal::Sines(vec![Sine::new(4.0, 1.0), Sine::new(4.0, bad)]),
+            force: Signal::Sines(vec![
+                Sine::hz(4.0).amplitude(1.0),
+                Sine::hz(4.0).amplitude(bad),
+            ]),
         };
         assert_eq!(refused(&two, &good), "sine[1].amplitude", "{bad}");
         for (time, values, index) in [
@@ -255,7 +258,7 @@ fn a_time_response_refuses_non_finite_settings_signals_and_results() {
         }
     }
     assert_eq!(
-        refused(&sine(Sine::new(4.0, 1e300)), &good),
+        refused(&sine(Sine::hz(4.0).amplitude(1e300)), &good),
         "response",
         "an overflow"
     );

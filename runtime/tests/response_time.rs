@@ -68,7 +68,7 @@ fn base_z() -> Excitation {
 fn support_sine(f: f64, a: f64) -> TimeInput {
     TimeInput::Support {
         excitation: base_z(),
-        acceleration: Signal::Sine(Sine::new(f, a)),
+        acceleration: Signal::Sine(Sine::hz(f).amplitude(a)),
     }
 }
 
@@ -203,7 +203,7 @@ fn a_sum_of_sines_superposes() {
     let damped = DampedSystem::new(&chain2(), Damping::Modal(0.15)).unwrap();
     let (f1, f2) = (5.0, 15.0);
     let sines = vec![
-        Sine::new(f1, 1.0),
+        Sine::hz(f1).amplitude(1.0),
         Sine {
             frequency_hz: f2,
             amplitude: 0.5,
@@ -299,7 +299,7 @@ fn a_force_sine_matches_the_receptance() {
     let force = 100.0;
     let input = TimeInput::Force {
         coordinate: "z2".into(),
-        force: Signal::Sine(Sine::new(f, force)),
+        force: Signal::Sine(Sine::hz(f).amplitude(force)),
     };
     let out = damped
         .time_response(&input, &["m1_z".into()], &options(f, 4.0, 10.0))
@@ -401,7 +401,7 @@ fn time_settings_are_validated() {
     ));
     let unknown = TimeInput::Support {
         excitation: Excitation::new(["seat"], Axis::Z),
-        acceleration: Signal::Sine(Sine::new(1.0, 1.0)),
+        acceleration: Signal::Sine(Sine::hz(1.0).amplitude(1.0)),
     };
     assert!(
         run(&unknown, &out, base)
@@ -550,7 +550,7 @@ fn newmark_is_second_order_on_a_forced_oscillator() {
     let (f, force) = (2.0, 100.0);
     let input = TimeInput::Force {
         coordinate: "z".into(),
-        force: Signal::Sine(Sine::new(f, force)),
+        force: Signal::Sine(Sine::hz(f).amplitude(force)),
     };
     let exact = |t: f64| forced_from_rest(omega, zeta, force / mass, TAU * f, t);
     let errors: Vec<f64> = (0..4)
@@ -587,7 +587,7 @@ fn newmark_is_second_order_on_a_two_dof_chain() {
     let (f, force) = (12.0, 100.0);
     let input = TimeInput::Force {
         coordinate: "z2".into(),
-        force: Signal::Sine(Sine::new(f, force)),
+        force: Signal::Sine(Sine::hz(f).amplitude(force)),
     };
     let exact = |t: f64| {
         modes

@@ -338,7 +338,7 @@ fn bad_options_and_names_are_refused_by_name() {
     );
     let input = SupportInput {
         excitation: Excitation::new(["seat"], Axis::Z),
-        motion: SupportMotion::Sine(humanvib::response::Sine::new(1.0, 1.0)),
+        motion: SupportMotion::Sine(humanvib::response::Sine::hz(1.0).amplitude(1.0)),
     };
     let e = simulate(&Pendulum, &input, &SimulateOptions::new(1.0)).unwrap_err();
     assert!(e.to_string().contains("seat"), "{e}");

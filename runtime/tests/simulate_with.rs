@@ -19,7 +19,7 @@ use pendulums::DampedPendulum;
 fn shaken() -> SupportInput {
     SupportInput {
         excitation: Excitation::new(["pivot"], Axis::X),
-        motion: SupportMotion::Sine(Sine::new(0.7, 3.0)),
+        motion: SupportMotion::Sine(Sine::hz(0.7).amplitude(3.0)),
     }
 }
 

@@ -25,13 +25,40 @@ pub struct Sine {
 }
 
 impl Sine {
-    /// A sine of zero phase.
-    pub fn new(frequency_hz: f64, amplitude: f64) -> Self {
+    /// A sine of `frequency_hz` Hz, unit amplitude and zero phase; name the amplitude (and
+    /// the phase) with [`Sine::amplitude`] and [`Sine::phase_deg`], so that frequency and
+    /// amplitude cannot trade places:
+    ///
+    /// ```
+    /// use humanvib::response::Sine;
+    ///
+    /// let seat = Sine::hz(4.0).amplitude(0.8).phase_deg(90.0); // 4 Hz, 0.8 m/s^2, 90 deg
+    /// assert_eq!(
+    ///     seat,
+    ///     Sine { frequency_hz: 4.0, amplitude: 0.8, phase_deg: 90.0 }
+    /// );
+    /// assert_eq!(Sine::hz(4.0).amplitude, 1.0);
+    /// ```
+    #[must_use]
+    pub fn hz(frequency_hz: f64) -> Self {
         Sine {
             frequency_hz,
-            amplitude,
+            amplitude: 1.0,
             phase_deg: 0.0,
         }
+    }
+
+    /// The same sine with amplitude `amplitude` (m/s² for a support acceleration, N or N·m
+    /// for a force).
+    #[must_use]
+    pub fn amplitude(self, amplitude: f64) -> Self {
+        Sine { amplitude, ..self }
+    }
+
+    /// The same sine with phase `phase_deg` at `t = 0`, degrees.
+    #[must_use]
+    pub fn phase_deg(self, phase_deg: f64) -> Self {
+        Sine { phase_deg, ..self }
     }
 
     fn omega(&self) -> f64 {
@@ -271,7 +298,7 @@ impl DampedSystem {
     /// let system = DampedSystem::new(&Sprung.linear_system(), Damping::Modal(0.2))?;
     /// let input = TimeInput::Support {
     ///     excitation: Excitation::new(["seat"], Axis::Z),
-    ///     acceleration: Signal::Sine(Sine::new(1.0, 1.0)),
+    ///     acceleration: Signal::Sine(Sine::hz(1.0).amplitude(1.0)),
     /// };
     /// let options = TimeOptions { settle: 4.0, ..TimeOptions::new(6.0) };
     /// let response = system.time_response(&input, &["body_z".into()], &options)?;

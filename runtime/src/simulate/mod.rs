@@ -101,7 +101,7 @@ use times::output_times;
 /// // with the floor's 1 m/s^2 / (2 pi 0.5 Hz)^2 = 0.1 m to within 3 %.
 /// let input = SupportInput {
 ///     excitation: Excitation::new(["floor"], Axis::Z),
-///     motion: SupportMotion::Sine(Sine::new(0.5, 1.0)),
+///     motion: SupportMotion::Sine(Sine::hz(0.5).amplitude(1.0)),
 /// };
 /// let run = simulate(&Bouncer, &input, &SimulateOptions::new(2.0)).unwrap();
 /// let rest = -70.0 * 9.81 / 35_000.0;

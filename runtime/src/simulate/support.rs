@@ -34,7 +34,7 @@ pub struct Pulse {
 /// use humanvib::response::{Record, Sine};
 /// use humanvib::simulate::SupportMotion;
 ///
-/// let sine = SupportMotion::Sine(Sine::new(4.0, 1.0)); // 4 Hz, 1 m/s^2
+/// let sine = SupportMotion::Sine(Sine::hz(4.0).amplitude(1.0)); // 4 Hz, 1 m/s^2
 /// let record = "time_s,accel_m_s2\n0,0\n0.5,1\n1,0\n".parse::<Record>().unwrap();
 /// assert_ne!(sine, SupportMotion::Record(record));
 /// ```
@@ -61,9 +61,9 @@ pub enum SupportMotion {
 ///
 /// let seat_sine = SupportInput {
 ///     excitation: Excitation::new(["seat"], Axis::Z),
-///     motion: SupportMotion::Sine(Sine::new(4.0, 1.0)),
+///     motion: SupportMotion::Sine(Sine::hz(4.0).amplitude(1.0)),
 /// };
-/// assert_eq!(seat_sine.motion, SupportMotion::Sine(Sine::new(4.0, 1.0)));
+/// assert_eq!(seat_sine.motion, SupportMotion::Sine(Sine::hz(4.0).amplitude(1.0)));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct SupportInput {
