@@ -243,16 +243,15 @@ fn a_time_response_refuses_non_finite_settings_signals_and_results() {
             (vec![0.0, 0.5, 1.0], vec![0.0, 0.0, bad], 2),
         ] {
             match Record::new(time, values) {
-                Err(RecordError::Sample { index: i, .. }) => assert_eq!(i, index, "{bad}"),
+                Err(RecordError::SampleNotFinite { index: i, .. }) => assert_eq!(i, index, "{bad}"),
                 other => panic!("{bad}: {other:?}"),
             }
         }
     }
     for text in ["0,0\nnan,1\n", "0,0\n1,inf\n", "0,0\n1,-inf\n"] {
         match text.parse::<Record>() {
-            Err(RecordError::Line { line, message }) => {
-                assert_eq!(line, 2, "{text:?}");
-                assert!(message.contains("is not finite"), "{message}");
+            Err(e @ RecordError::NotFinite { line: 2, .. }) => {
+                assert!(e.to_string().contains("is not finite"), "{e}");
             }
             other => panic!("{text:?}: {other:?}"),
         }

@@ -433,34 +433,49 @@ fn csv_records_tolerate_headers_comments_and_separators() {
 
 #[test]
 fn csv_errors_name_the_line() {
-    let cases = [
-        ("t,a\n0,0\n0.1,x\n", 3, "the value `x` is not a number"),
-        ("0,0\n0.1,1,2\n", 2, "expected 2 columns"),
-        (
-            "t,a\n0,0\n0.2,1\n0.1,2\n",
-            4,
-            "does not exceed the previous time",
-        ),
-        ("0,0\n0.1,0\n0.1,1\n", 3, "strictly increasing"),
-        ("0,0\nNaN,1\n", 2, "the time `NaN` is not finite"),
-        (
-            "t,a\nunits,here\n0,1\n",
-            2,
-            "the time `units` is not a number",
-        ),
-    ];
-    for (text, line, message) in cases {
-        match text.parse::<Record>() {
-            Err(RecordError::Line {
-                line: l,
-                message: m,
-            }) => {
-                assert_eq!(l, line, "{text:?}");
-                assert!(m.contains(message), "{m}");
-            }
-            other => panic!("{text:?}: {other:?}"),
-        }
-    }
+    let refused = |text: &str| text.parse::<Record>().unwrap_err();
+    let e = refused("t,a\n0,0\n0.1,x\n");
+    assert!(
+        matches!(&e, RecordError::NotANumber { line: 3, field: "value", text } if text == "x"),
+        "{e:?}"
+    );
+    assert_eq!(e.to_string(), "line 3: the value `x` is not a number");
+    let e = refused("0,0\n0.1,1,2\n");
+    assert!(
+        matches!(&e, RecordError::Columns { line: 2, found: 3, content } if content == "0.1,1,2"),
+        "{e:?}"
+    );
+    assert_eq!(
+        e.to_string(),
+        "line 2: expected 2 columns (time, value), found 3: `0.1,1,2`"
+    );
+    let e = refused("t,a\n0,0\n0.2,1\n0.1,2\n");
+    assert!(
+        matches!(e, RecordError::NotIncreasing { line: 4, time, previous }
+            if time == 0.1 && previous == 0.2),
+        "{e:?}"
+    );
+    assert_eq!(
+        e.to_string(),
+        "line 4: time 0.1 s does not exceed the previous time 0.2 s; times must be strictly \
+         increasing"
+    );
+    let e = refused("0,0\n0.1,0\n0.1,1\n");
+    assert!(
+        matches!(e, RecordError::NotIncreasing { line: 3, .. }),
+        "{e:?}"
+    );
+    let e = refused("0,0\nNaN,1\n");
+    assert!(
+        matches!(&e, RecordError::NotFinite { line: 2, field: "time", text } if text == "NaN"),
+        "{e:?}"
+    );
+    assert_eq!(e.to_string(), "line 2: the time `NaN` is not finite");
+    let e = refused("t,a\nunits,here\n0,1\n");
+    assert!(
+        matches!(&e, RecordError::NotANumber { line: 2, field: "time", text } if text == "units"),
+        "{e:?}"
+    );
     assert!(matches!(
         "t,a\n0,1\n".parse::<Record>(),
         Err(RecordError::TooFewSamples { found: 1 })
@@ -481,7 +496,7 @@ fn csv_errors_name_the_line() {
     ));
     assert!(matches!(
         Record::new(vec![0.0, 0.0], vec![0.0, 1.0]),
-        Err(RecordError::Sample { index: 1, .. })
+        Err(RecordError::SampleNotIncreasing { index: 1, .. })
     ));
 }
 

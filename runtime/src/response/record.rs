@@ -46,21 +46,71 @@ pub enum RecordError {
         #[source]
         source: std::io::Error,
     },
-    /// A line of CSV text is wrong.
-    #[error("line {line}: {message}")]
-    Line {
+    /// A line of CSV text without exactly two fields.
+    #[error("line {line}: expected 2 columns (time, value), found {found}: `{content}`")]
+    Columns {
         /// The line, counted from 1.
         line: usize,
-        /// What is wrong with it.
-        message: String,
+        /// Its number of fields.
+        found: usize,
+        /// The line, trimmed.
+        content: String,
     },
-    /// A sample given to [`Record::new`] is wrong.
-    #[error("sample {index}: {message}")]
-    Sample {
+    /// A field that is not a number.
+    #[error("line {line}: the {field} `{text}` is not a number")]
+    NotANumber {
+        /// The line, counted from 1.
+        line: usize,
+        /// Which field: `time` or `value`.
+        field: &'static str,
+        /// The field as written.
+        text: String,
+    },
+    /// A field that is infinite or NaN.
+    #[error("line {line}: the {field} `{text}` is not finite")]
+    NotFinite {
+        /// The line, counted from 1.
+        line: usize,
+        /// Which field: `time` or `value`.
+        field: &'static str,
+        /// The field as written.
+        text: String,
+    },
+    /// A line whose time does not exceed the one before it.
+    #[error(
+        "line {line}: time {time} s does not exceed the previous time {previous} s; times \
+         must be strictly increasing"
+    )]
+    NotIncreasing {
+        /// The line, counted from 1.
+        line: usize,
+        /// Its time, s.
+        time: f64,
+        /// The previous line's, s.
+        previous: f64,
+    },
+    /// A sample given to [`Record::new`] whose time or value is not finite.
+    #[error("sample {index}: time {time} and value {value} must both be finite")]
+    SampleNotFinite {
         /// The sample, counted from 0.
         index: usize,
-        /// What is wrong with it.
-        message: String,
+        /// Its time.
+        time: f64,
+        /// Its value.
+        value: f64,
+    },
+    /// A sample given to [`Record::new`] whose time does not exceed the one before it.
+    #[error(
+        "sample {index}: time {time} s does not exceed the previous time {previous} s; times \
+         must be strictly increasing"
+    )]
+    SampleNotIncreasing {
+        /// The sample, counted from 0.
+        index: usize,
+        /// Its time, s.
+        time: f64,
+        /// The previous sample's, s.
+        previous: f64,
     },
     /// Fewer than two samples.
     #[error("a record needs at least 2 samples (time, value), but it has {found}")]
@@ -104,25 +154,25 @@ impl FromStr for Record {
             }
             header_allowed = false;
             if fields.len() != 2 {
-                return Err(RecordError::Line {
+                return Err(RecordError::Columns {
                     line,
-                    message: format!(
-                        "expected 2 columns (time, value), found {}: `{content}`",
-                        fields.len()
-                    ),
+                    found: fields.len(),
+                    content: content.to_string(),
                 });
             }
-            let parse = |field: &str, what: &str| -> Result<f64, RecordError> {
-                let value = field.parse::<f64>().map_err(|_| RecordError::Line {
+            let parse = |text: &str, field: &'static str| -> Result<f64, RecordError> {
+                let value = text.parse::<f64>().map_err(|_| RecordError::NotANumber {
                     line,
-                    message: format!("the {what} `{field}` is not a number"),
+                    field,
+                    text: text.to_string(),
                 })?;
                 if value.is_finite() {
                     Ok(value)
                 } else {
-                    Err(RecordError::Line {
+                    Err(RecordError::NotFinite {
                         line,
-                        message: format!("the {what} `{field}` is not finite"),
+                        field,
+                        text: text.to_string(),
                     })
                 }
             };
@@ -131,12 +181,10 @@ impl FromStr for Record {
             if let Some(&previous) = time.last()
                 && t <= previous
             {
-                return Err(RecordError::Line {
+                return Err(RecordError::NotIncreasing {
                     line,
-                    message: format!(
-                        "time {t} s does not exceed the previous time {previous} s; times \
-                             must be strictly increasing"
-                    ),
+                    time: t,
+                    previous,
                 });
             }
             time.push(t);
@@ -160,19 +208,17 @@ impl Record {
         }
         for (index, (&t, &v)) in time.iter().zip(&values).enumerate() {
             if !t.is_finite() || !v.is_finite() {
-                return Err(RecordError::Sample {
+                return Err(RecordError::SampleNotFinite {
                     index,
-                    message: format!("time {t} and value {v} must both be finite"),
+                    time: t,
+                    value: v,
                 });
             }
             if index > 0 && t <= time[index - 1] {
-                return Err(RecordError::Sample {
+                return Err(RecordError::SampleNotIncreasing {
                     index,
-                    message: format!(
-                        "time {t} s does not exceed the previous time {} s; times must be \
-                         strictly increasing",
-                        time[index - 1]
-                    ),
+                    time: t,
+                    previous: time[index - 1],
                 });
             }
         }
