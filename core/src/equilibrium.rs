@@ -17,8 +17,8 @@
 //! on any coordinate), and says which coordinate is left unbalanced when it cannot get
 //! there.
 
+use crate::dual::{Sparse, consts, parts, parts_lazy, seed};
 use crate::energies::Energies;
-use crate::linearize::{Sparse, consts, parts, parts_lazy, seed};
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 /// V, dV/dq and d2V/dq2 at one configuration, and the force scale the tests of balance use.

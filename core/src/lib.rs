@@ -13,6 +13,7 @@
 pub mod checks;
 pub mod coordinate;
 pub mod description;
+pub mod dual;
 pub mod energies;
 pub mod equilibrium;
 pub mod linalg;

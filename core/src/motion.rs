@@ -11,8 +11,8 @@
 //! generated straight-line code is held to, and what a time integration of a model read at
 //! run time evaluates.
 
+use crate::dual::{parts, parts_lazy, seed};
 use crate::energies::{Energies, State};
-use crate::linearize::{parts, parts_lazy, seed};
 use nalgebra::{DMatrix, DVector};
 
 /// The state of the equations of motion at one instant.

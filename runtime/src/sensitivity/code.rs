@@ -10,8 +10,9 @@
 use super::matrices::{Directional, Form, P, lane, seeds};
 use crate::file_energies::{Code, FileEnergies};
 use crate::system::{LinearSystem, ModelError, ModelInfo, linearize_checked_with};
+use humanvib_core::dual::Sparse;
 use humanvib_core::equilibrium::{Potential, operating_point_with, written};
-use humanvib_core::linearize::{Parts, Sparse, assemble};
+use humanvib_core::linearize::{Parts, assemble};
 use humanvib_core::{Matrices, State};
 use humanvib_engine::eval::eval_all;
 use humanvib_engine::sensitivity_code::{Entries, SensitivityCode, Upper};
