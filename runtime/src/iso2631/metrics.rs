@@ -4,6 +4,7 @@
 use super::comfort::{ComfortReaction, reactions_of};
 use super::filter::weighted_history;
 use super::{Weighting, WeightingError};
+use crate::response::trapezoidal_rms;
 
 /// The running r.m.s. integration time of ISO 2631-1 for MTVV, s.
 pub const INTEGRATION_TIME: f64 = 1.0;
@@ -64,20 +65,6 @@ fn cumulative(samples: &[f64], time_step: f64, power: i32) -> Vec<f64> {
 pub fn rms(samples: &[f64], time_step: f64) -> Result<f64, WeightingError> {
     check_signal(samples, time_step, 2)?;
     Ok(trapezoidal_rms(samples, time_step))
-}
-
-/// `sqrt(∫ x² dt / T)` by the trapezoidal rule over samples `dt` apart; the one sample's
-/// magnitude when there is only one, 0 when there is none.
-pub(crate) fn trapezoidal_rms(samples: &[f64], dt: f64) -> f64 {
-    match samples.len() {
-        0 => 0.0,
-        1 => samples[0].abs(),
-        len => {
-            let inner: f64 = samples[1..len - 1].iter().map(|v| v * v).sum();
-            let ends = 0.5 * (samples[0] * samples[0] + samples[len - 1] * samples[len - 1]);
-            ((inner + ends) * dt / (dt * (len - 1) as f64)).sqrt()
-        }
-    }
 }
 
 /// The running r.m.s. with linear integration (ISO 2631-1 eq. 2):

@@ -49,5 +49,3 @@ pub use metrics::{
     Evaluation, INTEGRATION_TIME, evaluate, mtvv, rms, running_rms, vdv, vibration_total_value,
 };
 pub use weighting::{Weighting, WeightingParameters, weight_response, weight_spectrum};
-
-pub(crate) use metrics::trapezoidal_rms;

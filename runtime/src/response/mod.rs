@@ -90,6 +90,7 @@ pub use error::ResponseError;
 pub use frequency::{FrequencyResponse, Input, Method, Quantity, phase_degrees};
 pub use grid::FrequencyGrid;
 pub use record::{Record, RecordError};
+pub(crate) use time::trapezoidal_rms;
 pub use time::{OutputHistory, Signal, Sine, TimeInput, TimeOptions, TimeResponse};
 
 use crate::LinearSystem;

@@ -1,7 +1,6 @@
 //! Time responses by Newmark's average-acceleration method.
 
 use super::{DampedSystem, Excitation, ItemKind, Record, ResponseError, Selector};
-use crate::iso2631::trapezoidal_rms;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::TAU;
 
@@ -639,6 +638,20 @@ impl Histories {
             outputs: (0..outputs)
                 .map(|_| (Vec::with_capacity(samples), Vec::with_capacity(samples)))
                 .collect(),
+        }
+    }
+}
+
+/// `sqrt(∫ x² dt / T)` by the trapezoidal rule over samples `dt` apart; the one sample's
+/// magnitude when there is only one, 0 when there is none.
+pub(crate) fn trapezoidal_rms(samples: &[f64], dt: f64) -> f64 {
+    match samples.len() {
+        0 => 0.0,
+        1 => samples[0].abs(),
+        len => {
+            let inner: f64 = samples[1..len - 1].iter().map(|v| v * v).sum();
+            let ends = 0.5 * (samples[0] * samples[0] + samples[len - 1] * samples[len - 1]);
+            ((inner + ends) * dt / (dt * (len - 1) as f64)).sqrt()
         }
     }
 }
