@@ -1,8 +1,7 @@
 //! The weightings realized as digital filters, for time histories.
 
-use super::WeightingError;
-use super::metrics::check_signal;
 use super::weighting::{Stage, Weighting};
+use super::{WeightingError, check_signal};
 use nalgebra::Complex;
 use std::f64::consts::TAU;
 

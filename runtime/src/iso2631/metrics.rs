@@ -3,36 +3,11 @@
 
 use super::comfort::{ComfortReaction, reactions_of};
 use super::filter::weighted_history;
-use super::{Weighting, WeightingError};
+use super::{Weighting, WeightingError, check_signal};
 use crate::response::trapezoidal_rms;
 
 /// The running r.m.s. integration time of ISO 2631-1 for MTVV, s.
 pub const INTEGRATION_TIME: f64 = 1.0;
-
-/// Checks a uniformly sampled signal: a finite positive step, at least `needed` samples, all
-/// finite.
-pub(super) fn check_signal(
-    samples: &[f64],
-    time_step: f64,
-    needed: usize,
-) -> Result<(), WeightingError> {
-    if !(time_step.is_finite() && time_step > 0.0) {
-        return Err(WeightingError::InvalidTime {
-            parameter: "time_step",
-            value: time_step,
-        });
-    }
-    if samples.len() < needed {
-        return Err(WeightingError::TooFewSamples {
-            found: samples.len(),
-            needed,
-        });
-    }
-    if let Some(index) = samples.iter().position(|v| !v.is_finite()) {
-        return Err(WeightingError::NonFiniteSample { index });
-    }
-    Ok(())
-}
 
 /// `∫ x^p dt` from the first to each sample, by the trapezoidal rule (`out[0] = 0`).
 fn cumulative(samples: &[f64], time_step: f64, power: i32) -> Vec<f64> {

@@ -37,15 +37,101 @@
 //! ```
 
 mod comfort;
-mod error;
 mod filter;
 mod metrics;
 mod weighting;
 
 pub use comfort::{ComfortReaction, comfort_reactions};
-pub use error::WeightingError;
 pub use filter::{WeightingFilter, weighted_history};
 pub use metrics::{
     Evaluation, INTEGRATION_TIME, evaluate, mtvv, rms, running_rms, vdv, vibration_total_value,
 };
 pub use weighting::{Weighting, WeightingParameters, weight_response, weight_spectrum};
+
+/// Why a weighting or an evaluation could not be computed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum WeightingError {
+    /// A frequency that is negative or not finite.
+    #[error("frequency {value} Hz is invalid: it must be finite and >= 0")]
+    InvalidFrequency {
+        /// The frequency given, Hz.
+        value: f64,
+    },
+    /// A sampling rate too low for the weighting (or not finite).
+    #[error(
+        "sampling rate {value} Hz is too low for {weighting}: it must exceed {minimum} Hz \
+         (twice the weighting's highest corner)"
+    )]
+    InvalidSampleRate {
+        /// The sampling rate given, Hz.
+        value: f64,
+        /// The weighting.
+        weighting: Weighting,
+        /// The rate it must exceed, Hz.
+        minimum: f64,
+    },
+    /// A time step or integration time that is not finite and positive.
+    #[error("`{parameter}` is {value} s, but it must be finite and > 0")]
+    InvalidTime {
+        /// What it is (`time_step`, `integration_time`).
+        parameter: &'static str,
+        /// Its value, s.
+        value: f64,
+    },
+    /// A signal with too few samples.
+    #[error("the signal has {found} samples; at least {needed} are needed")]
+    TooFewSamples {
+        /// The number found.
+        found: usize,
+        /// The number needed.
+        needed: usize,
+    },
+    /// A sample that is not finite.
+    #[error("sample {index} of the signal is not finite")]
+    NonFiniteSample {
+        /// The sample, counted from 0.
+        index: usize,
+    },
+    /// A spectrum whose frequencies and values differ in number.
+    #[error("the spectrum has {frequencies} frequencies but {values} values")]
+    LengthMismatch {
+        /// Number of frequencies.
+        frequencies: usize,
+        /// Number of values.
+        values: usize,
+    },
+    /// An r.m.s. value that is negative or not finite.
+    #[error("the r.m.s. value {value} m/s^2 is invalid: it must be finite and >= 0")]
+    InvalidValue {
+        /// The value given, m/s².
+        value: f64,
+    },
+    /// A weighting symbol that is not one of the standard's.
+    #[error("unknown weighting `{name}`; the weightings are Wk, Wd, Wc, We, Wj, Wf")]
+    Unknown {
+        /// The text given.
+        name: String,
+    },
+}
+
+/// Checks a uniformly sampled signal: a finite positive step, at least `needed` samples, all
+/// finite.
+fn check_signal(samples: &[f64], time_step: f64, needed: usize) -> Result<(), WeightingError> {
+    if !(time_step.is_finite() && time_step > 0.0) {
+        return Err(WeightingError::InvalidTime {
+            parameter: "time_step",
+            value: time_step,
+        });
+    }
+    if samples.len() < needed {
+        return Err(WeightingError::TooFewSamples {
+            found: samples.len(),
+            needed,
+        });
+    }
+    if let Some(index) = samples.iter().position(|v| !v.is_finite()) {
+        return Err(WeightingError::NonFiniteSample { index });
+    }
+    Ok(())
+}
