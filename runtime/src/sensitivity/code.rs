@@ -150,7 +150,7 @@ fn sparse(s: &Entries, v: &[f64], w: usize) -> Sparse {
     (v[s.value as usize], g, h)
 }
 
-/// [`super::matrices::directional`] through `code`.
+/// [`super::directional`] through `code`.
 pub(crate) fn directional(
     e: &FileEnergies,
     code: &Code,

@@ -143,29 +143,7 @@ pub(crate) struct Directional {
     pub stiffness: DMatrix<f64>,
 }
 
-/// The energies' matrices differentiated along the parameters `params` (at most
-/// [`CHUNK`], one direction each) with the coordinates moving at `dq[k]` per unit of
-/// parameter `params[k]`, at the operating point `q0`, in the form `form` (entries only
-/// for a model with code).
-pub(crate) fn directional(
-    e: &FileEnergies,
-    params: &[usize],
-    sizes: (usize, usize),
-    q0: &[f64],
-    dq: &[DVector<f64>],
-    form: Form,
-) -> Directional {
-    assert!(params.len() <= CHUNK && dq.len() == params.len());
-    match e.code() {
-        Some(code) => super::code::directional(e, code, params, sizes, q0, dq, form),
-        None => {
-            assert!(form != Form::Entries, "entries are the code's");
-            nested(e, params, sizes, q0, dq, form == Form::Potential)
-        }
-    }
-}
-
-/// [`directional`] with second-order dual numbers over the state nested around the
+/// [`directional`](super::directional) with second-order dual numbers over the state nested around the
 /// parameters' (for models without sensitivity code, and the second method its tests
 /// compare with).
 pub(crate) fn nested(
@@ -197,7 +175,7 @@ pub(crate) fn nested(
     }
 }
 
-/// The arguments of [`directional`].
+/// The arguments of [`directional`](super::directional).
 struct Along<'a> {
     e: &'a FileEnergies,
     params: &'a [usize],
@@ -208,7 +186,7 @@ struct Along<'a> {
 }
 
 impl Along<'_> {
-    /// [`directional`] with the state's `n + s` variables as `W`.
+    /// [`directional`](super::directional) with the state's `n + s` variables as `W`.
     fn evaluate<W: Dim>(&self, w: W) -> Directional
     where
         DefaultAllocator: Allocator<U1, W> + Allocator<W, W>,

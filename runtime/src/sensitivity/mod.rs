@@ -52,7 +52,7 @@ use crate::modal::ModalError;
 use crate::model_file::FileModel;
 use crate::response::ResponseError;
 use crate::{LinearSystem, Matrices, ModelError};
-use matrices::Form;
+use matrices::{CHUNK, Directional, Form};
 use nalgebra::DVector;
 
 /// Why a sensitivity could not be computed.
@@ -203,7 +203,7 @@ impl Linearized {
         };
         let mut entries = Vec::new();
         let (mut derivatives, mut moves) = (Vec::new(), Vec::new());
-        for chunk in params.chunks(matrices::CHUNK) {
+        for chunk in params.chunks(CHUNK) {
             // A parameter the potential does not read does not move the equilibrium.
             let moving: Vec<bool> = chunk
                 .iter()
@@ -218,7 +218,7 @@ impl Linearized {
             );
             let first = (moves_any || fixed).then(|| {
                 let first = if fixed { form } else { Form::Potential };
-                matrices::directional(&e, chunk, sizes, &q0, &still, first)
+                directional(&e, chunk, sizes, &q0, &still, first)
             });
             let dq = if let Some(first) = first.as_ref().filter(|_| moves_any) {
                 let lu = first.stiffness.clone().lu();
@@ -243,7 +243,7 @@ impl Linearized {
             };
             let d = match first {
                 Some(first) if fixed => first,
-                _ => matrices::directional(&e, chunk, sizes, &q0, &dq, form),
+                _ => directional(&e, chunk, sizes, &q0, &dq, form),
             };
             entries.extend(d.entries);
             // The first chunk's lists taken whole (the only one, usually): no second list.
@@ -267,6 +267,28 @@ impl Linearized {
                 values: entries,
             }),
         })
+    }
+}
+
+/// The energies' matrices differentiated along the parameters `params` (at most
+/// [`CHUNK`], one direction each) with the coordinates moving at `dq[k]` per unit of
+/// parameter `params[k]`, at the operating point `q0`, in the form `form` (entries only
+/// for a model with code).
+fn directional(
+    e: &FileEnergies,
+    params: &[usize],
+    sizes: (usize, usize),
+    q0: &[f64],
+    dq: &[DVector<f64>],
+    form: Form,
+) -> Directional {
+    assert!(params.len() <= CHUNK && dq.len() == params.len());
+    match e.code() {
+        Some(code) => code::directional(e, code, params, sizes, q0, dq, form),
+        None => {
+            assert!(form != Form::Entries, "entries are the code's");
+            matrices::nested(e, params, sizes, q0, dq, form == Form::Potential)
+        }
     }
 }
 
