@@ -110,23 +110,8 @@ impl FileModel {
         crate::system::linearize_checked_at(&energies, self.info)
     }
 
-    /// [`linear_system_at`](Self::linear_system_at) through the model's sensitivity code
-    /// when it has one (the same system to rounding, for the many evaluations of the
-    /// sensitivities and fits), with the energies at `values`.
-    pub(crate) fn linear_system_coded(
-        &self,
-        values: &[f64],
-    ) -> Result<(LinearSystem, Vec<f64>, FileEnergies), ModelError> {
-        let energies = self.energies_at(values)?;
-        let (system, q0) = match energies.code() {
-            Some(code) => crate::sensitivity::code_system(&energies, code, self.info)?,
-            None => crate::system::linearize_checked_at(&energies, self.info)?,
-        };
-        Ok((system, q0, energies))
-    }
-
     /// The energies at `values`, which must be one per parameter and allowed.
-    fn energies_at(&self, values: &[f64]) -> Result<FileEnergies, ModelError> {
+    pub(crate) fn energies_at(&self, values: &[f64]) -> Result<FileEnergies, ModelError> {
         assert_eq!(
             values.len(),
             self.parameters.len(),

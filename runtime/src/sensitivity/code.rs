@@ -8,8 +8,12 @@
 //! first asked for a sensitivity.
 
 use super::matrices::{Directional, Form, P, lane, seeds};
+use crate::Model;
 use crate::file_energies::{Code, FileEnergies};
-use crate::system::{LinearSystem, ModelError, ModelInfo, linearize_checked_with};
+use crate::model_file::FileModel;
+use crate::system::{
+    LinearSystem, ModelError, ModelInfo, linearize_checked_at, linearize_checked_with,
+};
 use humanvib_core::dual::Sparse;
 use humanvib_core::equilibrium::{Potential, operating_point_with, written};
 use humanvib_core::linearize::{Parts, assemble};
@@ -18,6 +22,21 @@ use humanvib_engine::eval::eval_all;
 use humanvib_engine::sensitivity_code::{Entries, SensitivityCode, Upper};
 use nalgebra::{DMatrix, DVector};
 use std::cell::RefCell;
+
+/// [`FileModel::linear_system_with`] with the operating point, through the model's
+/// sensitivity code when it has one (the same system to rounding, for the many evaluations
+/// of the sensitivities and fits), with the energies at `values`.
+pub(crate) fn model_system(
+    model: &FileModel,
+    values: &[f64],
+) -> Result<(LinearSystem, Vec<f64>, FileEnergies), ModelError> {
+    let energies = model.energies_at(values)?;
+    let (system, q0) = match energies.code() {
+        Some(code) => system(&energies, code, model.info())?,
+        None => linearize_checked_at(&energies, model.info())?,
+    };
+    Ok((system, q0, energies))
+}
 
 /// The linear system at the energies' parameter values and where it is, as
 /// [`crate::system::linearize_checked_at`] finds them, from the code's `f64` values:
@@ -295,7 +314,7 @@ mod tests {
             .unwrap()
             .remove(0);
         let values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
-        let (_, q0, e) = model.linear_system_coded(&values).unwrap();
+        let (_, q0, e) = model_system(&model, &values).unwrap();
         let code = e.code().expect("a lumped model has code");
         let mut kept = Values::default();
         let moved: Vec<f64> = q0.iter().map(|q| q + 0.01).collect();

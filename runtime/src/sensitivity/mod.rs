@@ -38,7 +38,6 @@
 //! ```
 
 mod code;
-pub(crate) use code::system as code_system;
 mod matrices;
 mod modal;
 mod response;
@@ -193,7 +192,7 @@ impl Linearized {
         form: Form,
     ) -> Result<Linearized, SensitivityError> {
         use crate::Model;
-        let (system, q0, e) = model.linear_system_coded(values)?;
+        let (system, q0, e) = code::model_system(model, values)?;
         let info = model.info();
         let sizes = (info.dof(), info.support_vars());
         let form = if e.code().is_none() {
