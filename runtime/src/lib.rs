@@ -37,12 +37,14 @@ pub mod equations;
 mod file_energies;
 #[cfg(feature = "model-files")]
 pub mod fit;
+mod hooks;
 pub mod input;
 pub mod iso2631;
 pub mod measured;
 pub mod modal;
 #[cfg(feature = "model-files")]
 pub mod model_file;
+mod model_info;
 pub mod motion;
 pub mod power;
 pub mod response;
@@ -59,22 +61,23 @@ pub use humanvib_core::description::{self, Description};
 pub use humanvib_core::names;
 pub use humanvib_core::{CoordinateKind, Matrices};
 pub use humanvib_macros::human_model;
+pub use model_info::ModelInfo;
 /// The matrix library of every matrix here (`DMatrix`), and of the constants generated
 /// models hold (`SMatrix`): re-exported so that users name the same version's types.
 pub use nalgebra;
-pub use system::{LinearSystem, MassStiffness, Model, ModelError, ModelInfo};
+pub use system::{LinearSystem, MassStiffness, Model, ModelError};
 
 /// What generated code needs; not part of the public API: the energies a model implements
 /// and the state they are evaluated at, and the constructors and checks it calls.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::hooks::{
+        check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
+    };
     pub use crate::motion::{
         energy_checked, motion_arrays, motion_checked, motion_checked_into, outputs_checked,
     };
     pub use crate::power::power_checked;
-    pub use crate::system::{
-        check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
-    };
     pub use humanvib_core::{Energies, MassStiffnessParts, State};
     pub use nalgebra;
     pub use num_dual;

@@ -23,8 +23,9 @@
 //! ```
 
 use crate::file_energies::FileEnergies;
+use crate::model_info::ModelInfo;
 use crate::motion::{Energy, Motion, MotionState, StateError};
-use crate::system::{LinearSystem, Model, ModelError, ModelInfo};
+use crate::system::{LinearSystem, Model, ModelError};
 use humanvib_engine::motion_code::{MotionCode, motion_code};
 use humanvib_engine::{Compiled, TextError};
 use nalgebra::{DMatrix, DVector};
@@ -124,7 +125,7 @@ impl FileModel {
             .zip(values)
             .map(|(p, &v)| (p.name, v, p.positive))
             .collect();
-        crate::system::check_parameters(self.info, &checks)?;
+        crate::hooks::check_parameters(self.info, &checks)?;
         Ok(self.energies.with_params(values.to_vec()))
     }
 

@@ -35,7 +35,7 @@
 //! assert!(PendulumParams::default().motion(&MotionState { q: &[], ..state }).is_err());
 //! ```
 
-use crate::system::ModelInfo;
+use crate::model_info::ModelInfo;
 pub use humanvib_core::motion::{Motion, MotionState};
 use humanvib_core::{Energies, State};
 use nalgebra::{DMatrix, DVector};

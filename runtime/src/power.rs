@@ -13,8 +13,8 @@
 //! derivatives are exact, by dual numbers; `F_j` needs the coordinates' accelerations `q''`,
 //! which the caller passes (the equations of motion's).
 
+use crate::model_info::ModelInfo;
 use crate::motion::{MotionState, StateError, check_state};
-use crate::system::ModelInfo;
 use humanvib_core::{Energies, State};
 use num_dual::{Dual64, HyperDual64};
 

@@ -11,9 +11,8 @@ use super::matrices::{Directional, Form, P, lane, seeds};
 use crate::Model;
 use crate::file_energies::{Code, FileEnergies};
 use crate::model_file::FileModel;
-use crate::system::{
-    LinearSystem, ModelError, ModelInfo, linearize_checked_at, linearize_checked_with,
-};
+use crate::model_info::ModelInfo;
+use crate::system::{LinearSystem, ModelError, linearize_checked_at, linearize_checked_with};
 use humanvib_core::dual::Sparse;
 use humanvib_core::equilibrium::{Potential, operating_point_with, written};
 use humanvib_core::linearize::{Parts, assemble};
