@@ -26,6 +26,15 @@
 //! let f = (35_000.0f64 / 70.0).sqrt() / (2.0 * std::f64::consts::PI);
 //! assert!((modes.frequencies_hz()[0] - f).abs() < 1e-9 * f);
 //! ```
+//!
+//! Features: `model-files` (default) reads models from text at run time ([`model_file`]);
+//! `serde` (off by default) derives `serde::Serialize` on the result types, so that results
+//! can be stored: the modes, damped modes, frequency and time responses, simulations and
+//! their stats, fit reports, sensitivities, state spaces, energies, powers and ISO 2631-1
+//! evaluations, with nalgebra's vectors and matrices through its own `serde-serialize`.
+//! Those that own all their text also derive `serde::Deserialize`; those that borrow the
+//! model's names (`&'static str`: a frequency or time response, a simulation, a fit report)
+//! are written only. The command-line program's JSON is its own format, not this one.
 
 // Generated code names this crate `::humanvib`; inside the crate that name is `self`.
 extern crate self as humanvib;

@@ -40,6 +40,7 @@ const ORTHONORMAL_OK: f64 = 1e-12;
 
 /// One natural mode.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Mode {
     /// The eigenvalue `ω²`, in rad²/s²; exactly 0 for a zero-frequency mode.
     pub eigenvalue: f64,
@@ -62,6 +63,7 @@ pub struct Mode {
 
 /// All natural modes of a model, ascending by frequency.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Modes {
     /// The modes, ascending by eigenvalue (so by frequency).
     pub modes: Vec<Mode>,

@@ -74,6 +74,7 @@ pub enum StateError {
 /// `V(q, u) = V_g + sum 1/2 k s^2`, exactly as written (natural lengths and pretensions
 /// count), so that `T + V` is conserved by an undamped model whose supports are still.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Energy {
     /// Kinetic energy `T`, J.
     pub kinetic: f64,

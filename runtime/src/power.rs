@@ -47,6 +47,7 @@ use num_dual::{Dual64, HyperDual64};
 /// assert!((p.dissipated - 5.0).abs() < 1e-12, "{p:?}");
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Power {
     /// The supports' power on the model, `sum_j F_j u'_j`, W (see the [module](self)): 0
     /// when no support moves.

@@ -79,6 +79,7 @@ pub enum StateOutput {
 
 /// The matrices `A`, `B`, `C`, `D` and the names of states, inputs and outputs.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct StateSpace {
     /// State matrix (states × states).
     pub a: DMatrix<f64>,

@@ -34,6 +34,7 @@ const REAL: f64 = 1e-12;
 /// One damped mode: its natural frequency, damping ratio, damped natural frequency and
 /// decay rates.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DampedMode {
     /// `w / 2 pi`, Hz: the modulus of the mode's eigenvalue, or `sqrt(r1 r2)` of its two
     /// real eigenvalues (the undamped mode's frequency when the mode is uncoupled).

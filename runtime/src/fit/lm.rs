@@ -14,6 +14,7 @@ use nalgebra::{DMatrix, DVector};
 
 /// Why the iteration stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Stop {
     /// The residuals are zero.
     ZeroResidual,

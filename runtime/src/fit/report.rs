@@ -12,6 +12,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 /// The residual summary of one data set at the optimum.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SetResidual {
     /// The r.m.s. of `|H| - y`, in the data's unit.
     pub modulus_rms: f64,
@@ -27,6 +28,7 @@ pub struct SetResidual {
 
 /// A fit's result.
 #[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FitReport {
     /// The free parameters' names.
     pub names: Vec<&'static str>,
@@ -84,6 +86,7 @@ pub struct FitReport {
 /// below the full one at most 20, then all the data at most
 /// [`Tolerances::max_iterations`](super::Tolerances::max_iterations)).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Stage {
     /// The frequency bands: 1 for the direct fit, the bands below the full one and the full
     /// one for the continuation.

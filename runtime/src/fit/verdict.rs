@@ -17,6 +17,7 @@ pub const CORRELATED: f64 = 0.999;
 
 /// What a [`Warning`] found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Finding {
     /// The reported fit stopped on its iteration limit.
     IterationLimit,
@@ -56,6 +57,7 @@ impl Finding {
 
 /// One finding about a fit, in words, naming its parameters.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Warning {
     /// What was found.
     pub finding: Finding,

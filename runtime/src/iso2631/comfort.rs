@@ -5,6 +5,7 @@ use std::fmt;
 
 /// A reaction to vibration comfort in public transport (ISO 2631-1, Annex C).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum ComfortReaction {
     /// `a_w < 0.315 m/s²`.
     NotUncomfortable,

@@ -101,6 +101,7 @@ pub fn vibration_total_value(axes: &[(f64, f64)]) -> f64 {
 
 /// The evaluation of one weighted time history.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Evaluation {
     /// The weighting applied.
     pub weighting: Weighting,

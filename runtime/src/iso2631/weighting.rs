@@ -10,6 +10,7 @@ use std::str::FromStr;
 
 /// A frequency weighting of ISO 2631-1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Weighting {
     /// Vertical (z) on the seat and at the feet, for health, comfort and perception.
     Wk,

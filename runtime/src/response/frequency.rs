@@ -69,6 +69,7 @@ impl Quantity {
 
 /// How a frequency response is computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Method {
     /// Solve `(K - ω² M + iω C) Q = R(ω)` at each frequency with a complex LU: any damping.
     Direct,
@@ -96,6 +97,7 @@ impl fmt::Display for Method {
 /// Values are complex amplitude ratios for the time dependence `e^{iωt}` (a positive phase
 /// is a lead of the response over the input).
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FrequencyResponse {
     /// The frequencies, Hz.
     pub frequency_hz: Vec<f64>,

@@ -233,6 +233,7 @@ impl TimeOptions {
 
 /// The time history of one output.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct OutputHistory {
     /// The output's name.
     pub name: &'static str,
@@ -248,6 +249,7 @@ pub struct OutputHistory {
 
 /// A computed time response.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TimeResponse {
     /// The times, s: `0, dt, 2 dt, ..., duration`.
     pub time: Vec<f64>,

@@ -5,6 +5,7 @@ use nalgebra::{DMatrix, DVector};
 
 /// The natural frequencies and mode shapes with their derivatives.
 #[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct FrequencySensitivity {
     /// The natural frequencies, Hz, ascending.
     pub frequencies_hz: Vec<f64>,

@@ -13,6 +13,7 @@ type C = Complex<f64>;
 
 /// A frequency response and its derivatives.
 #[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ResponseSensitivity {
     /// The frequencies, Hz.
     pub frequency_hz: Vec<f64>,

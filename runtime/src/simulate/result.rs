@@ -6,6 +6,7 @@ use super::system::Stats;
 /// [`simulate`](super::simulate), read by name with [`Simulation::coordinate`] and
 /// [`Simulation::output`] or by index (`run.coordinates[i][k]`).
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Simulation {
     /// The model's name.
     pub model: &'static str,

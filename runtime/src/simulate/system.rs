@@ -61,6 +61,7 @@ pub(super) struct Tolerances {
 /// assert_eq!((s.accepted, s.rejected, s.evaluations), (0, 0, 0));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Stats {
     /// Accepted steps.
     pub accepted: usize,
