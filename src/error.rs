@@ -10,18 +10,10 @@ use humanvib::response::{RecordError, ResponseError};
 /// A failed command.
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
-    /// No built-in model has this name.
-    #[error(
-        "unknown model `{name}`{}; the built-in models are: {}",
-        humanvib::names::did_you_mean_aside(.name, .known.iter().copied()),
-        .known.join(", ")
-    )]
-    UnknownModel {
-        /// The name asked for.
-        name: String,
-        /// The names of the built-in models.
-        known: Vec<&'static str>,
-    },
+    /// No model goes by the name given (an unknown name, a refused model file, a missing
+    /// or unknown variant).
+    #[error("{0}")]
+    Lookup(#[from] humanvib_models::lookup::LookupError),
     /// The modes of a model could not be computed.
     #[error("cannot compute the modes of `{model}`: {source}")]
     Modal {
@@ -29,34 +21,6 @@ pub enum CliError {
         model: &'static str,
         /// Why.
         source: ModalError,
-    },
-    /// A model file was refused.
-    #[error("{0}")]
-    ModelFile(humanvib::model_file::LoadError),
-    /// A model file has no variant of this name.
-    #[error(
-        "`{path}` has no model `{variant}`{}; its models are: {}",
-        humanvib::names::did_you_mean_aside(.variant, .variants.iter().copied()),
-        .variants.join(", ")
-    )]
-    UnknownVariant {
-        /// The file.
-        path: String,
-        /// The name asked for.
-        variant: String,
-        /// The models the file declares.
-        variants: Vec<&'static str>,
-    },
-    /// A model file declares several variants and none was chosen.
-    #[error(
-        "`{path}` declares several models; choose one as `{path}:NAME`, NAME one of: {}",
-        .variants.join(", ")
-    )]
-    ChooseVariant {
-        /// The file.
-        path: String,
-        /// Its variants.
-        variants: Vec<&'static str>,
     },
     /// A response could not be computed (an unknown support or output, a bad grid, ...).
     #[error("`{model}`: {source}")]
@@ -122,11 +86,8 @@ impl CliError {
     /// 3 for a fit that did not converge.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::UnknownModel { .. }
+            CliError::Lookup(_)
             | CliError::Modal { .. }
-            | CliError::ModelFile(_)
-            | CliError::ChooseVariant { .. }
-            | CliError::UnknownVariant { .. }
             | CliError::Response { .. }
             | CliError::Weighting(_)
             | CliError::Simulate(_)
@@ -180,10 +141,10 @@ mod tests {
 
     #[test]
     fn unknown_model_names_the_name_and_the_known_ones() {
-        let e = CliError::UnknownModel {
+        let e = CliError::Lookup(humanvib_models::lookup::LookupError::UnknownModel {
             name: "nobody".into(),
             known: vec!["a", "b"],
-        };
+        });
         assert_eq!(e.exit_code(), 2);
         let text = e.to_string();
         assert!(text.contains("`nobody`") && text.contains("a, b"), "{text}");

@@ -7,6 +7,7 @@
 
 pub mod anthropometry;
 pub mod literature;
+pub mod lookup;
 pub mod standing;
 pub mod thesis;
 
