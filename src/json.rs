@@ -1,38 +1,14 @@
 //! The pieces of JSON the commands share: values by name as one object in the model's order
 //! (the equilibrium, the springs' static forces and their units), the support variables'
-//! names, matrices as arrays of rows, and the damped modes. Each command's own JSON type is
+//! names and matrices as arrays of rows. Each command's own JSON type is
 //! in its file under `commands/`.
 //!
 //! The key names are an interface that scripts rely on: keys may be added, never renamed.
 
-use humanvib::damped_modes::{DampedMode, damped_modes_of};
-use humanvib::modal::Modes;
-use humanvib::{LinearSystem, ModelInfo};
+use humanvib::ModelInfo;
 use nalgebra::DMatrix;
 use serde::Serialize;
 use serde::ser::SerializeMap;
-
-/// The damped modes with the model's dampers, entry i that of undamped mode i; without
-/// dampers, or where the state matrix's eigenvalues cannot be had, the undamped modes
-/// (ratio 0).
-pub fn damped(system: &LinearSystem, modes: &Modes) -> Vec<DampedMode> {
-    let undamped = || {
-        modes
-            .frequencies_hz()
-            .into_iter()
-            .map(|f| DampedMode {
-                natural_frequency_hz: f,
-                damping_ratio: 0.0,
-                damped_frequency_hz: f,
-                decay_rates_per_s: vec![0.0],
-            })
-            .collect()
-    };
-    if system.damping.iter().all(|v| *v == 0.0) {
-        return undamped();
-    }
-    damped_modes_of(&system.damping, modes).unwrap_or_else(undamped)
-}
 
 /// Values by name, serialized as a JSON object in the model's order.
 #[derive(Debug)]

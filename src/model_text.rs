@@ -9,9 +9,9 @@ use humanvib::modal::{ModalError, Modes};
 use humanvib::{Model, ModelInfo};
 
 use crate::error::CliError;
-use crate::json::damped;
 use crate::table::mode_table;
 use crate::text::{WIDTH, fixed3, wrap_items, wrap_text};
+use humanvib::damped_modes::damped_or_undamped as damped;
 
 /// Indentation of the lines under a section title.
 const INDENT: &str = "  ";

@@ -46,6 +46,8 @@ pub struct FileModel {
     motion: Option<Arc<(MotionCode, Vec<f64>)>>,
     /// Its parameters as written.
     parameters: Arc<[Parameter]>,
+    /// The operating point at its parameter values, SI.
+    operating_point: Arc<[f64]>,
 }
 
 /// A parameter of a model file, as written.
@@ -137,7 +139,7 @@ impl FileModel {
     ///
     /// If `values` does not hold one value per parameter.
     pub fn with_parameters(&self, values: &[f64]) -> Result<FileModel, ModelError> {
-        let system = self.linear_system_with(values)?;
+        let (system, operating_point) = self.linear_system_at(values)?;
         let mut parameters: Vec<Parameter> = self.parameters.to_vec();
         for (p, &v) in parameters.iter_mut().zip(values) {
             p.value = v;
@@ -152,7 +154,29 @@ impl FileModel {
                 .as_ref()
                 .map(|m| Arc::new((m.0.clone(), values.to_vec()))),
             parameters: parameters.into(),
+            operating_point: operating_point.into(),
         })
+    }
+
+    /// The operating point the linear system is taken at, SI, one value per coordinate: the
+    /// static equilibrium at the model's parameter values (those of
+    /// [`with_parameters`](Self::with_parameters) for a model made by it), where
+    /// `info().operating_point` stays the one at the values written.
+    ///
+    /// ```
+    /// use humanvib::Model;
+    /// // A 70 kg body on a 35 kN/m spring under gravity sits m g / k below the floor's z.
+    /// let text = "pub model B { parameters { m = 70 kg; k = 35 kN/m; } gravity 9.81 m/s^2 along -z; \
+    ///     coordinates { z } supports { floor } bodies { body: point(m) at (0 m, z); } \
+    ///     springs { k: body.z - floor.z; } }";
+    /// let model = &humanvib::model_file::from_str(text, "b.hvm").unwrap()[0];
+    /// assert!((model.operating_point()[0] + 70.0 * 9.81 / 35_000.0).abs() < 1e-15);
+    /// let heavier = model.with_parameters(&[140.0, 35_000.0]).unwrap();
+    /// assert!((heavier.operating_point()[0] + 140.0 * 9.81 / 35_000.0).abs() < 1e-15);
+    /// assert_eq!(heavier.info().operating_point, model.operating_point());
+    /// ```
+    pub fn operating_point(&self) -> &[f64] {
+        &self.operating_point
     }
 
     /// Its energies (the sensitivities' tests compare their two methods on them).
@@ -404,6 +428,7 @@ fn file_model(c: &Compiled) -> FileModel {
                 positive: p.dim.must_be_positive(),
             })
             .collect(),
+        operating_point: m.q0.clone().into(),
     }
 }
 

@@ -10,11 +10,12 @@ use serde::Serialize;
 use crate::cli::format::{JsonFormat, json_help};
 use crate::cli::model::{ModelArg, known_models_help};
 use crate::error::CliError;
-use crate::json::{ByName, damped, equilibrium, row_major, spring_force_units, spring_forces};
+use crate::json::{ByName, equilibrium, row_major, spring_force_units, spring_forces};
 use crate::lookup::lookup;
 use crate::model_text::write_model;
 use crate::output::write_json;
 use crate::text::reflowed;
+use humanvib::damped_modes::damped_or_undamped as damped;
 
 /// Long help of `modes --json`: the JSON interface, key by key.
 const JSON_LONG_HELP: &str = "\

@@ -85,6 +85,50 @@ pub fn damped_modes(system: &LinearSystem) -> Option<Vec<DampedMode>> {
     damped_modes_of(&system.damping, &modes)
 }
 
+/// The damped modes of `system` with its own dampers, entry i that of undamped mode i
+/// (`modes`, as [`LinearSystem::modes`] gives them); without dampers, or where the state
+/// matrix's eigenvalues cannot be had, the undamped modes (ratio 0, decay rate 0). What
+/// `humanvib modes` prints and its JSON's `damping_ratios` hold.
+///
+/// ```
+/// use humanvib::{human_model, Model};
+/// use humanvib::damped_modes::damped_or_undamped;
+///
+/// human_model! {
+///     /// A mass on a spring, no damper.
+///     pub model Bare {
+///         parameters { m = 4 kg; k = 400 N/m; }
+///         coordinates { z }
+///         supports { floor }
+///         bodies { b: point(m) at (0 m, z); }
+///         springs { k: b.z - floor.z; }
+///     }
+/// }
+///
+/// let system = Bare.linear_system();
+/// let modes = damped_or_undamped(&system, &system.modes().unwrap());
+/// assert_eq!(modes[0].damping_ratio, 0.0);
+/// assert_eq!(modes[0].damped_frequency_hz, modes[0].natural_frequency_hz);
+/// ```
+pub fn damped_or_undamped(system: &LinearSystem, modes: &Modes) -> Vec<DampedMode> {
+    let undamped = || {
+        modes
+            .frequencies_hz()
+            .into_iter()
+            .map(|f| DampedMode {
+                natural_frequency_hz: f,
+                damping_ratio: 0.0,
+                damped_frequency_hz: f,
+                decay_rates_per_s: vec![0.0],
+            })
+            .collect()
+    };
+    if system.damping.iter().all(|v| *v == 0.0) {
+        return undamped();
+    }
+    damped_modes_of(&system.damping, modes).unwrap_or_else(undamped)
+}
+
 /// The damped modes with the damping matrix `damping` of a model whose undamped modes are
 /// `modes` (mass-normalized, as [`LinearSystem::modes`] gives them), in their order; `None`
 /// when the eigenvalue iteration does not converge.
