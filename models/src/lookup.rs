@@ -73,10 +73,7 @@ pub fn file_model_named(name: &str) -> Result<FileModel, LookupError> {
 /// A model file's path and variant in `name` (`path.hvm[:VARIANT]`), or the error of a
 /// name that is neither a built-in model nor a file.
 pub fn file_name(name: &str) -> Result<(&str, Option<&str>), LookupError> {
-    let (path, variant) = match name.rsplit_once(':') {
-        Some((p, v)) if p.ends_with(".hvm") => (p, Some(v)),
-        _ => (name, None),
-    };
+    let (path, variant) = split_variant(name);
     if !(path.ends_with(".hvm") || path.contains('/') || std::path::Path::new(path).is_file()) {
         return Err(LookupError::UnknownModel {
             name: name.to_string(),
@@ -84,6 +81,21 @@ pub fn file_name(name: &str) -> Result<(&str, Option<&str>), LookupError> {
         });
     }
     Ok((path, variant))
+}
+
+/// `path.hvm:VARIANT` split into the path and the variant; any other name whole, without
+/// a variant.
+///
+/// ```
+/// use humanvib_models::lookup::split_variant;
+/// assert_eq!(split_variant("a/b.hvm:v1"), ("a/b.hvm", Some("v1")));
+/// assert_eq!(split_variant("c:/b.hvm"), ("c:/b.hvm", None));
+/// ```
+pub fn split_variant(name: &str) -> (&str, Option<&str>) {
+    match name.rsplit_once(':') {
+        Some((p, v)) if p.ends_with(".hvm") => (p, Some(v)),
+        _ => (name, None),
+    }
 }
 
 /// The variant `variant` of the model file at `path` (its only model when `None`).
