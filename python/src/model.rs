@@ -253,7 +253,7 @@ impl Model {
     /// >>> len(modes.frequencies_hz)
     /// 9
     fn modes(&self, py: Python<'_>) -> PyResult<crate::modes::Modes> {
-        crate::modes::modes(py, self)
+        crate::modes::modes(py, self.name_str(), &self.system)
     }
 
     /// The frequency response at `frequencies_hz` under the motion of the supports
@@ -282,8 +282,16 @@ impl Model {
         axis: &str,
     ) -> PyResult<Bound<'py, numpy::PyArray1<nalgebra::Complex<f64>>>> {
         let frequencies = frequencies_hz.as_slice()?.to_vec();
-        let request = crate::response::Request::new(self, input, output, quantity, damping, axis)?;
-        let values = request.frf(py, self, frequencies)?;
+        let request = crate::response::Request::new(
+            self.name_str(),
+            &self.system,
+            input,
+            output,
+            quantity,
+            damping,
+            axis,
+        )?;
+        let values = request.frf(py, self.name_str(), frequencies)?;
         Ok(crate::arrays::complex_vector(py, values))
     }
 
@@ -305,7 +313,15 @@ impl Model {
         damping: Option<&str>,
         axis: &str,
     ) -> PyResult<crate::state_space::StateSpace> {
-        crate::state_space::state_space(py, self, input, output, damping, axis)
+        crate::state_space::state_space(
+            py,
+            self.name_str(),
+            &self.system,
+            input,
+            output,
+            damping,
+            axis,
+        )
     }
 
     fn __repr__(&self) -> String {

@@ -7,7 +7,6 @@ use pyo3::prelude::*;
 
 use crate::arrays::{columns, vector};
 use crate::errors::modal_error;
-use crate::model::Model;
 
 /// A model's natural modes, in ascending order of undamped frequency (as `humanvib modes
 /// --json`, whose keys the attributes keep).
@@ -29,15 +28,14 @@ pub struct Modes {
 }
 
 /// The modes of `model`, solved without the GIL.
-pub fn modes(py: Python<'_>, model: &Model) -> PyResult<Modes> {
-    let system = &model.system;
+pub fn modes(py: Python<'_>, name: &str, system: &humanvib::LinearSystem) -> PyResult<Modes> {
     let solved = py.detach(|| {
         system.modes().map(|modes| {
             let damped = damped_or_undamped(system, &modes);
             (modes, damped)
         })
     });
-    let (modes, damped) = solved.map_err(|e| modal_error(model.name_str(), &e))?;
+    let (modes, damped) = solved.map_err(|e| modal_error(name, &e))?;
     Ok(Modes {
         frequencies_hz: modes.frequencies_hz(),
         shapes: modes

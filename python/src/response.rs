@@ -9,7 +9,6 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::errors::response_error;
-use crate::model::Model;
 
 /// Supports named by one string or a list of strings.
 pub struct Supports(pub Vec<String>);
@@ -65,16 +64,16 @@ pub struct Request {
 }
 
 impl Request {
-    /// The request of `Model.frf`'s arguments for `model`.
+    /// The request of `Model.frf`'s arguments for the model `name` of `system`.
     pub fn new(
-        model: &Model,
+        name: &str,
+        system: &humanvib::LinearSystem,
         input: Supports,
         output: Option<String>,
         quantity: &str,
         damping_text: Option<&str>,
         axis_text: &str,
     ) -> PyResult<Request> {
-        let name = model.name_str();
         let quantity = match quantity {
             "transmissibility" => Quantity::Transmissibility {
                 output: output
@@ -82,7 +81,7 @@ impl Request {
                         PyValueError::new_err(format!(
                             "output is required for the transmissibility; the outputs of \
                              `{name}` are: {}",
-                            model.system.info.outputs.join(", ")
+                            system.info.outputs.join(", ")
                         ))
                     })?
                     .into(),
@@ -96,7 +95,7 @@ impl Request {
                 )));
             }
         };
-        let system = DampedSystem::new(&model.system, damping(damping_text)?)
+        let system = DampedSystem::new(system, damping(damping_text)?)
             .map_err(|e| response_error(name, &e))?;
         let input = Input::Support(Excitation::new(&input.0, axis(axis_text)?));
         Ok(Request {
@@ -110,10 +109,9 @@ impl Request {
     pub fn frf(
         &self,
         py: Python<'_>,
-        model: &Model,
+        name: &str,
         frequencies: Vec<f64>,
     ) -> PyResult<Vec<Complex<f64>>> {
-        let name = model.name_str();
         let response = py.detach(|| {
             let grid = FrequencyGrid::from_frequencies(frequencies)?;
             self.system

@@ -8,7 +8,6 @@ use pyo3::prelude::*;
 
 use crate::arrays::matrix;
 use crate::errors::response_error;
-use crate::model::Model;
 use crate::response::{Supports, axis, damping};
 
 /// The state-space form `x' = A x + B w`, `y = C x + D w` of a model under support
@@ -22,19 +21,19 @@ pub struct StateSpace {
     inner: humanvib::state_space::StateSpace,
 }
 
-/// The state-space form of `model` for `Model.state_space`'s arguments.
+/// The state-space form of the model `name` of `system` for `Model.state_space`'s arguments.
 pub fn state_space(
     py: Python<'_>,
-    model: &Model,
+    name: &str,
+    system: &humanvib::LinearSystem,
     input: Supports,
     output: Option<Vec<String>>,
     damping_text: Option<&str>,
     axis_text: &str,
 ) -> PyResult<StateSpace> {
-    let name = model.name_str();
     let err = |e| response_error(name, &e);
     let axis = axis(axis_text)?;
-    let damped = DampedSystem::new(&model.system, damping(damping_text)?).map_err(err)?;
+    let damped = DampedSystem::new(system, damping(damping_text)?).map_err(err)?;
     let inputs: Vec<StateInput> = input
         .0
         .iter()
@@ -47,8 +46,7 @@ pub fn state_space(
             .into_iter()
             .map(|o| StateOutput::Acceleration(o.into()))
             .collect(),
-        None => model
-            .system
+        None => system
             .info
             .outputs
             .iter()
