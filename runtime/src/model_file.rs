@@ -26,6 +26,7 @@ use crate::file_energies::FileEnergies;
 use crate::model_info::ModelInfo;
 use crate::motion::{Energy, Motion, MotionState, StateError};
 use crate::system::{LinearSystem, Model, ModelError};
+use humanvib_core::checks::{Culprit, Diagnostic};
 use humanvib_engine::motion_code::{MotionCode, motion_code};
 use humanvib_engine::{Compiled, TextError};
 use nalgebra::{DMatrix, DVector};
@@ -97,9 +98,8 @@ impl FileModel {
     /// assert!(model.linear_system_with(&[-1.0, 40_000.0]).is_err());
     /// ```
     ///
-    /// # Panics
-    ///
-    /// If `values` does not hold one value per parameter.
+    /// `values` not one per parameter is refused with an error naming the model, its
+    /// parameters and the count given.
     pub fn linear_system_with(&self, values: &[f64]) -> Result<LinearSystem, ModelError> {
         self.linear_system_at(values).map(|(system, _)| system)
     }
@@ -115,12 +115,24 @@ impl FileModel {
 
     /// The energies at `values`, which must be one per parameter and allowed.
     pub(crate) fn energies_at(&self, values: &[f64]) -> Result<FileEnergies, ModelError> {
-        assert_eq!(
-            values.len(),
-            self.parameters.len(),
-            "one value per parameter of {}",
-            self.info.name
-        );
+        if values.len() != self.parameters.len() {
+            let names: Vec<&str> = self.parameters.iter().map(|p| p.name).collect();
+            return Err(ModelError {
+                model: self.info.name,
+                diagnostics: vec![Diagnostic {
+                    culprit: Culprit::Model,
+                    message: format!(
+                        "{} values given for its {} parameters ({})",
+                        values.len(),
+                        names.len(),
+                        names.join(", ")
+                    ),
+                    help: Some(
+                        "give one value per parameter, SI, in declaration order".to_string(),
+                    ),
+                }],
+            });
+        }
         let checks: Vec<(&'static str, f64, bool)> = self
             .parameters
             .iter()
@@ -134,10 +146,6 @@ impl FileModel {
     /// The model with other parameter values: its linear system at them, and its energies
     /// and equations of motion evaluated with them. Errors as
     /// [`linear_system_with`](Self::linear_system_with).
-    ///
-    /// # Panics
-    ///
-    /// If `values` does not hold one value per parameter.
     pub fn with_parameters(&self, values: &[f64]) -> Result<FileModel, ModelError> {
         let (system, operating_point) = self.linear_system_at(values)?;
         let mut parameters: Vec<Parameter> = self.parameters.to_vec();

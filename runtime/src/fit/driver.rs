@@ -9,7 +9,7 @@ use super::{DataSet, FitError, FitOptions, continuation, statistics, verdict};
 use crate::measured::MeasuredQuantity;
 use crate::model_file::FileModel;
 use crate::response::Quantity;
-use crate::sensitivity::parameter_indices;
+use crate::sensitivity::{check_request, parameter_indices};
 use nalgebra::{DMatrix, DVector};
 
 /// Fits the parameters `free` of `model` to `data`, from the model's written values;
@@ -25,7 +25,10 @@ pub fn fit<S: AsRef<str>>(
     fit_from(model, &start, free, bounds, data, options)
 }
 
-/// [`fit`] from the parameter values `start` (SI, every parameter in declaration order).
+/// [`fit`] from the parameter values `start` (SI, every parameter in declaration order; not
+/// one per parameter is refused with [`SensitivityError::ValueCount`]).
+///
+/// [`SensitivityError::ValueCount`]: crate::sensitivity::SensitivityError::ValueCount
 pub fn fit_from<S: AsRef<str>>(
     model: &FileModel,
     start: &[f64],
@@ -34,6 +37,7 @@ pub fn fit_from<S: AsRef<str>>(
     data: &[DataSet],
     options: &FitOptions,
 ) -> Result<FitReport, FitError> {
+    check_request(model, start, &[])?;
     let free_idx = parameter_indices(model, free)?;
     if free_idx.is_empty() {
         return Err(FitError::NoParameters);

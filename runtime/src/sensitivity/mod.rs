@@ -82,6 +82,35 @@ pub enum SensitivityError {
         /// The model's parameters.
         known: Vec<&'static str>,
     },
+    /// Not one value per parameter of the model.
+    #[error(
+        "the model {model} takes one value per parameter, SI, in declaration order: {} ({}), but {given} were given",
+        .known.len(),
+        .known.join(", ")
+    )]
+    ValueCount {
+        /// The model.
+        model: &'static str,
+        /// How many values were given.
+        given: usize,
+        /// The model's parameters.
+        known: Vec<&'static str>,
+    },
+    /// A parameter index past the model's parameters.
+    #[error(
+        "the model {model} has no parameter number {index}: its {} parameters ({}) are numbered 0 to {}",
+        .known.len(),
+        .known.join(", "),
+        .known.len().saturating_sub(1)
+    )]
+    ParameterIndex {
+        /// The model.
+        model: &'static str,
+        /// The index given.
+        index: usize,
+        /// The model's parameters.
+        known: Vec<&'static str>,
+    },
     /// The operating point moves with the parameters but its stiffness is singular, so how
     /// it moves is not determined.
     #[error(
@@ -127,6 +156,33 @@ pub fn parameter_indices<S: AsRef<str>>(
         .collect()
 }
 
+/// Checks that `values` holds one value per parameter of `model`, and `params` only indices
+/// of its parameters.
+pub(crate) fn check_request(
+    model: &FileModel,
+    values: &[f64],
+    params: &[usize],
+) -> Result<(), SensitivityError> {
+    use crate::Model;
+    let known = || model.parameters().iter().map(|p| p.name).collect();
+    let count = model.parameters().len();
+    if values.len() != count {
+        return Err(SensitivityError::ValueCount {
+            model: model.info().name,
+            given: values.len(),
+            known: known(),
+        });
+    }
+    match params.iter().find(|&&j| j >= count) {
+        Some(&index) => Err(SensitivityError::ParameterIndex {
+            model: model.info().name,
+            index,
+            known: known(),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// A model linearized at some parameter values, with the derivatives of all its matrices
 /// with respect to some of its parameters.
 #[derive(Clone, Debug)]
@@ -162,11 +218,11 @@ pub(crate) struct CodeEntries {
 
 impl Linearized {
     /// Linearizes `model` at `values` (SI, one per parameter) and differentiates its
-    /// matrices with respect to the parameters `params` (indices).
+    /// matrices with respect to the parameters `params` (indices, from
+    /// [`parameter_indices`]).
     ///
-    /// # Panics
-    ///
-    /// If `values` does not hold one value per parameter, or an index is out of range.
+    /// `values` not one per parameter is refused with [`SensitivityError::ValueCount`], an
+    /// index past the parameters with [`SensitivityError::ParameterIndex`].
     pub fn new(
         model: &FileModel,
         values: &[f64],
@@ -192,6 +248,7 @@ impl Linearized {
         form: Form,
     ) -> Result<Linearized, SensitivityError> {
         use crate::Model;
+        check_request(model, values, params)?;
         let (system, q0, e) = code::model_system(model, values)?;
         let info = model.info();
         let sizes = (info.dof(), info.support_vars());
