@@ -28,9 +28,9 @@ pub struct Layout {
 
 /// The matrices of the linearized equations of motion
 /// `M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u)` and of the outputs `y = Yq q + Yu u`,
-/// for `n` coordinates, `s` support variables and `o` outputs. Declared once: a
-/// [`Linearization`] and the runtime's `LinearSystem` both hold one (and read as one,
-/// through `Deref`).
+/// for `n` coordinates, `s` support variables and `o` outputs. Declared once: the core's
+/// `Linearization` and the runtime's `LinearSystem` both hold one (and read as one, through
+/// `Deref`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Matrices {
     /// Mass matrix M (n x n).

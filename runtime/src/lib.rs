@@ -64,11 +64,16 @@ pub mod snapshot;
 pub mod state_space;
 mod system;
 
+pub use humanvib_core::CoordinateKind;
 pub use humanvib_core::checks::Diagnostic;
 pub use humanvib_core::description::{self, Description};
 /// The name closest to a misspelt one, for "did you mean `k3`?" in messages.
 pub use humanvib_core::names;
-pub use humanvib_core::{CoordinateKind, Matrices};
+// Not inlined: an inlined copy would show its fields as nalgebra's expanded
+// `Matrix<f64, Dyn, Dyn, VecStorage<..>>`; the core's own page shows `DMatrix<f64>`.
+#[doc(no_inline)]
+pub use humanvib_core::Matrices;
+/// The language it reads is documented in [`language`].
 pub use humanvib_macros::human_model;
 pub use model_info::ModelInfo;
 /// The matrix library of every matrix here (`DMatrix`), and of the constants generated
@@ -92,11 +97,14 @@ pub mod __private {
     pub use num_dual;
 }
 
-// The Rust examples of the user guide and the README compile and run as doctests, so the
-// documentation cannot drift from the language.
-#[cfg(doctest)]
+/// The language reference: what a `human_model!` declaration (or a model file) may hold and
+/// what it means. Its Rust examples compile and run as doctests, so it cannot drift from the
+/// language.
+///
 #[doc = include_str!("../../docs/language.md")]
-struct LanguageReference;
+pub mod language {}
+
+// The Rust examples of the tutorial and the README compile and run as doctests too.
 
 #[cfg(doctest)]
 #[doc = include_str!("../../docs/tutorial.md")]

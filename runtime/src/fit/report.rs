@@ -50,7 +50,8 @@ pub struct FitReport {
     /// The residuals' mean square `s²` the covariance is scaled by (1 with standard
     /// deviations).
     pub residual_variance: f64,
-    /// The number of residuals and the degrees of freedom `m - n`.
+    /// The number `m` of residuals the fit minimized: one per measured point, two (modulus
+    /// and phase) per point of a data set with phases.
     pub residuals: usize,
     /// `m - n`.
     pub degrees_of_freedom: usize,
