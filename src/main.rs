@@ -13,6 +13,7 @@ mod calibration;
 mod cli;
 mod commands;
 mod error;
+mod fit_points;
 mod html_report;
 mod json;
 mod lookup;

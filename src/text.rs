@@ -13,6 +13,76 @@ pub fn fixed3(x: f64) -> String {
     }
 }
 
+/// The SI prefixes from pico to tera, by the power of ten they stand for.
+const PREFIXES: [(i32, &str); 9] = [
+    (-12, "p"),
+    (-9, "n"),
+    (-6, "\u{b5}"),
+    (-3, "m"),
+    (0, ""),
+    (3, "k"),
+    (6, "M"),
+    (9, "G"),
+    (12, "T"),
+];
+
+/// `value` (SI, in `unit`) in engineering units with 4 significant figures: the SI prefix
+/// on the unit's first symbol chosen so that the rounded mantissa is in [1, 1000):
+/// `39700 N/m` is `39.70 kN/m`, `900 N*s/m` is `900.0 N*s/m`, `999.96 N/m` is
+/// `1.000 kN/m` (the rounding decides the prefix), `0.35 m` is `350.0 mm`, `0.5 kg` is
+/// `500.0 g`. Zero is `0.000` in the unit as given. Without a prefix (a unit whose first
+/// symbol has a power, `m^2`; a pure number, unit `1 ...`; a value beyond the prefixes)
+/// the value has 4 significant figures, in scientific notation outside [0.001, 10^6).
+pub fn engineering(value: f64, unit: &str) -> String {
+    let pure = unit.starts_with('1') || unit.is_empty();
+    let with_unit = |number: String| {
+        if pure {
+            number
+        } else {
+            format!("{number} {unit}")
+        }
+    };
+    if !value.is_finite() {
+        return with_unit(value.to_string());
+    }
+    if value == 0.0 {
+        return with_unit("0.000".into());
+    }
+    // 4 significant figures, rounded once: `d.ddde±x`.
+    let sci = format!("{:.3e}", value.abs());
+    let (mantissa, exponent) = sci.split_once('e').expect("`{:e}` has an exponent");
+    let exponent: i32 = exponent.parse().expect("an integer exponent");
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    let sign = if value < 0.0 { "-" } else { "" };
+    let first_end = unit.find(['*', '/', '^']).unwrap_or(unit.len());
+    let (first, rest) = unit.split_at(first_end);
+    // The prefix goes on the gram for a mass.
+    let (base, offset) = if first == "kg" { ("g", 3) } else { (first, 0) };
+    let prefixed = !pure && !rest.starts_with('^') && !base.is_empty();
+    let power = 3 * (exponent + offset).div_euclid(3);
+    let prefix = PREFIXES.iter().find(|(p, _)| *p == power).map(|(_, s)| *s);
+    match prefix {
+        Some(prefix) if prefixed => {
+            // 1, 2 or 3 digits before the point.
+            let whole = (exponent + offset - power) as usize + 1;
+            format!(
+                "{sign}{}.{} {prefix}{base}{rest}",
+                &digits[..whole],
+                &digits[whole..]
+            )
+        }
+        _ if (-3..6).contains(&exponent) => {
+            let decimals = (3 - exponent).max(0) as usize;
+            with_unit(format!("{value:.decimals$}"))
+        }
+        _ => with_unit(format!(
+            "{sign}{}.{}e{exponent}",
+            &digits[..1],
+            &digits[1..]
+        )),
+    }
+}
+
 /// `n` and the noun: `1 parameter`, `2 parameters` (`one` for exactly one, else `many`).
 pub fn count(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
@@ -108,6 +178,32 @@ mod tests {
         assert_eq!(fixed3(-0.0), "0.000");
         assert_eq!(fixed3(-0.25), "-0.250");
         assert_eq!(fixed3(1.0), "1.000");
+    }
+
+    #[test]
+    fn engineering_units_have_4_significant_figures_and_a_mantissa_from_1_to_1000() {
+        assert_eq!(engineering(39.7e3, "N/m"), "39.70 kN/m");
+        assert_eq!(engineering(900.0, "N*s/m"), "900.0 N*s/m");
+        assert_eq!(engineering(1234.5678, "N*s/m"), "1.235 kN*s/m");
+        assert_eq!(engineering(1.5e6, "N/m"), "1.500 MN/m");
+        // 999.96 rounds to 1000 at 4 figures: the next prefix up.
+        assert_eq!(engineering(999.96, "N/m"), "1.000 kN/m");
+        assert_eq!(engineering(999.94, "N/m"), "999.9 N/m");
+        assert_eq!(engineering(0.99996, "m"), "1.000 m");
+        assert_eq!(engineering(0.0, "N/m"), "0.000 N/m");
+        assert_eq!(engineering(-2.5e-3, "m"), "-2.500 mm");
+        assert_eq!(engineering(4.2e-4, "s"), "420.0 \u{b5}s");
+        assert_eq!(engineering(4.2e-7, "s"), "420.0 ns");
+        // A mass: the prefix on the gram.
+        assert_eq!(engineering(45.6, "kg"), "45.60 kg");
+        assert_eq!(engineering(0.5, "kg"), "500.0 g");
+        assert_eq!(engineering(0.065, "kg*m^2"), "65.00 g*m^2");
+        assert_eq!(engineering(1200.0, "N*m/rad"), "1.200 kN*m/rad");
+        // No prefix: a power on the first symbol, a pure number, beyond tera.
+        assert_eq!(engineering(0.012346, "m^2"), "0.01235 m^2");
+        assert_eq!(engineering(0.475, "1 (a pure number)"), "0.4750");
+        assert_eq!(engineering(2.0e-5, "1 (a pure number)"), "2.000e-5");
+        assert_eq!(engineering(3.0e15, "N/m"), "3.000e15 N/m");
     }
 
     #[test]

@@ -6,6 +6,11 @@ use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 use std::{env, fs};
 
+mod common;
+
+use common::fairley_griffin_apparent_mass;
+use common::svg::{polyline_points, polyline_y};
+
 /// A fresh, empty directory for one test.
 fn scratch(name: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("report-{name}"));
@@ -690,18 +695,6 @@ fn a_bad_measured_file_exits_2_naming_its_line_and_writes_nothing() {
     assert!(!target.exists(), "nothing is written");
 }
 
-/// Fairley and Griffin's apparent mass at `f` Hz by hand: a mass m_s = 45.6 kg on a spring
-/// and a damper (5 Hz, zeta = 0.475) and a rigid mass m_r = 6 kg on the seat,
-/// |M| = |m_r + m_s (1 + 2 i zeta r) / (1 - r^2 + 2 i zeta r)|, r = f / 5 Hz.
-fn fairley_griffin_apparent_mass(f: f64) -> f64 {
-    let (m_s, m_r, zeta, r) = (45.6, 6.0, 0.475, f / 5.0);
-    let (a, b) = (1.0, 2.0 * zeta * r);
-    let (c, d) = (1.0 - r * r, 2.0 * zeta * r);
-    let den = c * c + d * d;
-    let (re, im) = ((a * c + b * d) / den, (b * c - a * d) / den);
-    ((m_r + m_s * re).powi(2) + (m_s * im).powi(2)).sqrt()
-}
-
 /// The plot of `docs/` that the report also holds.
 const PEOPLE_SVG: &str = "docs/apparent-mass-vs-people.svg";
 
@@ -819,28 +812,6 @@ fn two_mass_damped_transmissibility(f: f64) -> nalgebra::Complex<f64> {
     let a = Complex::new(40e3, w * 60.0);
     let b = Complex::new(20e3, w * 30.0);
     a * b / ((a + b - w * w * m1) * (b - w * w * m2) - b * b)
-}
-
-/// The `points` attribute of a polyline as (x, y) pairs.
-fn polyline_points(points: &str) -> Vec<(f64, f64)> {
-    points
-        .split_whitespace()
-        .map(|p| {
-            let (x, y) = p.split_once(',').expect("x,y");
-            (x.parse().unwrap(), y.parse().unwrap())
-        })
-        .collect()
-}
-
-/// The y of the polyline `line` (x increasing) at `x`, linearly between its vertices.
-fn polyline_y(line: &[(f64, f64)], x: f64) -> f64 {
-    let i = line.partition_point(|p| p.0 < x).clamp(1, line.len() - 1);
-    let ((x0, y0), (x1, y1)) = (line[i - 1], line[i]);
-    if x1 > x0 {
-        y0 + (x - x0) / (x1 - x0) * (y1 - y0)
-    } else {
-        y1
-    }
 }
 
 /// A measured transmissibility whose phases, given in (-180, 180] as measurements are,

@@ -141,3 +141,62 @@ fn a_model_files_page_says_nothing_of_the_thesis() {
         "no thesis text on a model file's page"
     );
 }
+
+/// Each model's parameters as a table in engineering units with 4 significant figures, the
+/// prefix making the number 1 to below 1000 (written here by hand from the file's values:
+/// 999.96 N/m rounds up to the next prefix).
+#[test]
+fn the_parameters_table_is_in_engineering_units() {
+    let dir = scratch("parameters");
+    fs::write(
+        dir.join("seat.hvm"),
+        "pub model Seat {
+            parameters {
+                m = 55 kg; m2 = 0.5 kg; k1 = 39.7 kN/m; c2 = 0.9 kN*s/m; k3 = 999.96 N/m;
+                l = 350 mm;
+            }
+            gravity 9.81 m/s^2 along -z;
+            coordinates { z1, z2 }
+            supports { seat }
+            bodies { body: point(m) at (0 m, z1); head: point(m2) at (l, z2); }
+            springs { k1: body.z - seat.z; k3: head.z - body.z; }
+            dampers { c2: body.z - seat.z; }
+        }",
+    )
+    .unwrap();
+    let html = report(&dir, &["seat.hvm"]);
+    let start = html
+        .find("<table class=\"parameters\">")
+        .expect("a parameters table");
+    let table = &html[start..start + html[start..].find("</table>").unwrap()];
+    let rows: Vec<(String, String)> = table
+        .split("<tr><td><code>")
+        .skip(1)
+        .map(|r| {
+            let (name, rest) = r.split_once("</code></td><td class=\"num\">").unwrap();
+            (
+                name.to_string(),
+                rest.split('<').next().unwrap().to_string(),
+            )
+        })
+        .collect();
+    let expected = [
+        ("m", "55.00 kg"),
+        ("m2", "500.0 g"),
+        ("k1", "39.70 kN/m"),
+        ("c2", "900.0 N*s/m"),
+        ("k3", "1.000 kN/m"),
+        ("l", "350.0 mm"),
+    ];
+    assert_eq!(
+        rows,
+        expected.map(|(n, v)| (n.to_string(), v.to_string())),
+        "{table}"
+    );
+    // A built-in model's too, from the file it is compiled from.
+    let html = report(&dir, &["fairley-griffin-1989"]);
+    assert!(
+        html.contains("<td><code>m_suspended</code></td><td class=\"num\">45.60 kg</td>"),
+        "Fairley and Griffin's table"
+    );
+}

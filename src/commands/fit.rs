@@ -16,9 +16,13 @@ use crate::calibration::excitation;
 use crate::cli::axis::AxisArg;
 use crate::cli::format::{JsonFormat, json_help};
 use crate::cli::model::{ModelArg, SUPPORTS, known_models_help};
+use crate::cli::plot::PlotArgs;
 use crate::cli::quantity::QuantityArg;
 use crate::cli::values::parse_finite;
 use crate::error::CliError;
+use crate::fit_points::{self, PointJson};
+use crate::html_report::figure_files::unique;
+use crate::html_report::fit_page::FitPlot;
 use crate::lookup::{lookup_file_model, model_source};
 use crate::model_write::with_values;
 use crate::options::Options;
@@ -83,6 +87,9 @@ pub struct FitArgs {
     /// Write `--out` and `--report` even when the fit did not converge (it still exits 3)
     #[arg(long)]
     pub keep_unconverged: bool,
+    /// How the plots of `--report` are drawn
+    #[command(flatten)]
+    pub plot: PlotArgs,
 }
 
 /// One fitted parameter in the JSON.
@@ -106,6 +113,8 @@ struct SetJson {
     modulus_rms: f64,
     relative_rms: f64,
     phase_rms_deg: Option<f64>,
+    /// Each point: measured beside fitted, and the residuals (measured minus fitted).
+    per_point: Vec<PointJson>,
 }
 
 /// One stage of the fit in the JSON: the direct fit, or the frequency continuation.
@@ -278,6 +287,19 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
         })
         .collect();
     let outputs = outputs(&quantities, &args.output)?;
+    if args.plot.given() && args.report.is_none() {
+        return Err(CliError::Usage(
+            "--from, --to, --modulus-axis and --normalize draw the plots of --report: give \
+             --report DIR"
+                .into(),
+        ));
+    }
+    let plot = FitPlot {
+        from: args.plot.from,
+        to: args.plot.to,
+        modulus_axis: args.plot.modulus_axis.into(),
+        normalize: args.plot.normalize,
+    };
     let mut data = Vec::with_capacity(sets.len());
     for ((measured, q), output) in sets.into_iter().zip(&quantities).zip(outputs) {
         data.push(DataSet {
@@ -285,6 +307,11 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
             input: input.clone(),
             quantity: q.quantity(&model, output)?,
         });
+    }
+    if args.report.is_some() {
+        for set in &data {
+            plot.range(set).map_err(CliError::Usage)?;
+        }
     }
     let bounds: Vec<(String, Bounds)> = args
         .bounds
@@ -310,7 +337,9 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
         _ => None,
     };
     let report = match &args.report {
-        Some(_) if write => Some(crate::html_report::fit_page::page(&model, &data, &result)?),
+        Some(_) if write => Some(crate::html_report::fit_page::page(
+            &model, &data, &result, &plot,
+        )?),
         _ => None,
     };
     // Whole or not at all: the model file, the page and its figures are renamed into place
@@ -325,6 +354,7 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
         let figures = crate::html_report::figure_files::files(dir, &figures)
             .map_err(|e| CliError::Failed(format!("the fit report: {e}")))?;
         files.push((dir.join("fit.html"), html.into_bytes()));
+        files.extend(point_files(dir, &data, &result));
         files.extend(figures);
     }
     let refs: Vec<(&Path, &[u8])> = files
@@ -364,6 +394,21 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
     )))
 }
 
+/// The CSV of each data set's points beside the fit, `DIR/DATA-fit.csv` (a name met
+/// before numbered `-2`, `-3`, ...).
+fn point_files(dir: &Path, data: &[DataSet], r: &FitReport) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut taken: Vec<String> = Vec::with_capacity(data.len());
+    let mut files = Vec::with_capacity(data.len());
+    for (set, fitted) in data.iter().zip(&r.sets) {
+        let name = unique(&fit_points::file_stem(set), &taken);
+        let points = fit_points::points(set, fitted);
+        let text = fit_points::csv(set.quantity.unit(), &points);
+        files.push((dir.join(format!("{name}.csv")), text.into_bytes()));
+        taken.push(name);
+    }
+    files
+}
+
 fn to_json(model: &'static str, data: &[DataSet], r: &FitReport) -> FitJson {
     let n = r.names.len();
     FitJson {
@@ -392,6 +437,7 @@ fn to_json(model: &'static str, data: &[DataSet], r: &FitReport) -> FitJson {
                 modulus_rms: s.modulus_rms,
                 relative_rms: s.relative_rms,
                 phase_rms_deg: s.phase_rms_deg,
+                per_point: fit_points::points(d, s),
             })
             .collect(),
         residuals: r.residuals,

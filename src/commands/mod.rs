@@ -84,6 +84,7 @@ impl Default for Command {
             names: Vec::new(),
             measured: Vec::new(),
             out: PathBuf::from(report::DEFAULT_REPORT_DIR),
+            plot: crate::cli::plot::PlotArgs::default(),
         })
     }
 }

@@ -9,9 +9,11 @@ use humanvib::Model;
 use humanvib::measured::{MeasuredQuantity, MeasuredSet};
 
 use crate::cli::model::known_models_help;
+use crate::cli::plot::PlotArgs;
+use crate::cli::values::frequency_range;
 use crate::error::CliError;
-use crate::html_report::{Measured, Report, write_report};
-use crate::lookup::lookup;
+use crate::html_report::{Measured, PlotOptions, Report, ReportModel, write_report};
+use crate::lookup::{lookup, lookup_file_model};
 use crate::options::Options;
 
 /// The directory `humanvib report` writes to by default.
@@ -37,6 +39,9 @@ pub struct ReportArgs {
     /// The directory to write the report into (created if missing)
     #[arg(long, value_name = "DIR", default_value = DEFAULT_REPORT_DIR)]
     pub out: PathBuf,
+    /// How the plots are drawn
+    #[command(flatten)]
+    pub plot: PlotArgs,
 }
 
 /// A `--measured` value of `report`: the file, and the output a transmissibility belongs to.
@@ -77,6 +82,7 @@ fn parse_measured(text: &str) -> Result<MeasuredArg, String> {
 /// unknown name, a bad model file or a bad measured file is an error naming it, and no page
 /// is written.
 pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
+    let plot = plot_options(&args.plot)?;
     let sets = args
         .measured
         .iter()
@@ -95,23 +101,29 @@ pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<
             let model_name = model.info().name;
             if models
                 .iter()
-                .any(|m: &&'static dyn Model| m.info().name == model_name)
+                .any(|m: &ReportModel| m.model.info().name == model_name)
             {
                 return Err(CliError::Usage(format!(
                     "the model `{model_name}` is named twice (`{name}`): each model once"
                 )));
             }
-            models.push(model);
+            // Its parameters as its model file writes them (a built-in's from the file it
+            // is compiled from).
+            let parameters = Some(lookup_file_model(name)?.parameters().to_vec());
+            models.push(ReportModel { model, parameters });
         }
         Report {
             models,
             builtin: false,
             measured: Measured::default(),
+            plot,
         }
     };
+    report.plot = plot;
     for (set, output) in &sets {
         if let Some(output) = output {
-            check_output(set, output, &report.models)?;
+            let models: Vec<&'static dyn Model> = report.models.iter().map(|m| m.model).collect();
+            check_output(set, output, &models)?;
         }
     }
     report.measured = Measured::from_sets(&sets);
@@ -124,6 +136,24 @@ pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<
     }
     writeln!(out, "{}", summary.path.display())?;
     Ok(())
+}
+
+/// The report's plots as `--from`, `--to`, `--modulus-axis` and `--normalize` ask: 0.5 to
+/// 80 Hz by default.
+fn plot_options(args: &PlotArgs) -> Result<PlotOptions, CliError> {
+    let default = PlotOptions::default();
+    let frequency_hz = frequency_range(
+        args.from,
+        args.to,
+        default.frequency_hz,
+        "the report's default",
+    )
+    .map_err(CliError::Usage)?;
+    Ok(PlotOptions {
+        frequency_hz,
+        modulus_axis: args.modulus_axis.into(),
+        normalize: args.normalize,
+    })
 }
 
 /// Refuses `FILE.csv:OUTPUT` for a set that is not a transmissibility, and an OUTPUT no

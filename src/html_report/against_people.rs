@@ -10,8 +10,7 @@ use humanvib::{LinearSystem, Model};
 use super::error::{ErrorKind, ReportError};
 use super::figure_files::FigureFile;
 use super::markup::escape;
-use super::plot::{self, Chart, Curve, SCREEN};
-use super::plot::{F_MAX, F_MIN};
+use super::plot::{self, Chart, Curve, PlotOptions, SCREEN};
 use super::responses::{self, COLOURS};
 
 /// The models compared: the thesis's two, its family's damped and backrest-free variants, and
@@ -46,23 +45,35 @@ struct Row {
 /// The name of the section's figure file.
 pub const FIGURE: &str = "apparent-mass-against-people";
 
-/// The section's HTML, its plot the one `docs/apparent-mass-vs-people.svg` holds (pushed
-/// onto `figures` as the figure file [`FIGURE`]).
-pub fn section_html(figures: &mut Vec<FigureFile>) -> Result<String, ReportError> {
+/// The section's HTML, its plot drawn as `plot` asks (by default the one
+/// `docs/apparent-mass-vs-people.svg` holds; pushed onto `figures` as the figure file
+/// [`FIGURE`]).
+pub fn section_html(
+    plot: &PlotOptions,
+    figures: &mut Vec<FigureFile>,
+) -> Result<String, ReportError> {
+    let (lo, hi) = plot.frequency_hz;
     let rows = MODELS
         .iter()
         .enumerate()
         .filter_map(|(i, name)| humanvib_models::find(name).map(|m| (i, m)))
-        .map(|(i, m)| row(m, i))
+        .map(|(i, m)| row(m, i, plot.frequency_hz))
         .collect::<Result<Vec<_>, _>>()?;
     let curves: Vec<Curve> = rows.iter().map(|r| r.curve.clone()).collect();
+    let normalized = plot::normalized_words(lo);
     let chart = Chart {
         title: "Apparent mass on the seat: the thesis's seated models and Fairley and Griffin (1989)",
         damping: "thesis-9dof, thesis-11dof, seated-lumped-free: 5 % modal added; the others their own dampers",
-        modulus: "apparent mass |F / a| (kg)",
+        modulus: if plot.normalize {
+            &normalized
+        } else {
+            "apparent mass |F / a| (kg)"
+        },
         curves: &curves,
         measured: &[],
-        frequency_hz: (F_MIN, F_MAX),
+        frequency_hz: plot.frequency_hz,
+        modulus_axis: plot.modulus_axis,
+        normalize: plot.normalize,
     };
     let failed = |message| {
         ReportError(ErrorKind::Plot {
@@ -83,10 +94,20 @@ pub fn section_html(figures: &mut Vec<FigureFile>) -> Result<String, ReportError
         s,
         "<figure class=\"against-people\">{svg}<figcaption>Apparent mass on the seat (the \
          seat and the backrest moving together where there is one, the floor still), modulus \
-         and phase, {F_MIN}-{F_MAX} Hz; the thesis's undamped models with a light modal \
+         and phase, {lo}-{hi} Hz{}; the thesis's undamped models with a light modal \
          damping of 5 % added for the plot, which sets the height of their peaks (not their \
-         frequencies). The curves of thesis-9dof and thesis-11dof lie on each other. Also \
-         <code>docs/apparent-mass-vs-people.svg</code>.</figcaption></figure>"
+         frequencies). The curves of thesis-9dof and thesis-11dof lie on each other.{}\
+         </figcaption></figure>",
+        if plot.normalize {
+            ", each curve over its value at the lowest frequency plotted"
+        } else {
+            ""
+        },
+        if *plot == PlotOptions::default() {
+            " Also <code>docs/apparent-mass-vs-people.svg</code>."
+        } else {
+            ""
+        }
     );
     s.push_str(&table(&rows));
     s.push_str("<h3>Sources</h3>\n");
@@ -159,8 +180,8 @@ fn table(rows: &[Row]) -> String {
 }
 
 /// One model's row: its damping in the plot, its lowest vertical mode, its seat's apparent
-/// mass.
-fn row(model: &'static dyn Model, index: usize) -> Result<Row, ReportError> {
+/// mass over the frequencies `range` (Hz).
+fn row(model: &'static dyn Model, index: usize, range: (f64, f64)) -> Result<Row, ReportError> {
     let info = model.info();
     let plot_error = |message: String| {
         ReportError(ErrorKind::Plot {
@@ -182,6 +203,7 @@ fn row(model: &'static dyn Model, index: usize) -> Result<Row, ReportError> {
         &Quantity::ApparentMass,
         info.name.to_string(),
         COLOURS[index % COLOURS.len()],
+        range,
     )
     .map_err(plot_error)?;
     Ok(Row {

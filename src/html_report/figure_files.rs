@@ -38,6 +38,17 @@ pub fn stem(parts: &[&str]) -> String {
         .join("-")
 }
 
+/// `stem`, or when `taken` has it, `stem-2`, `stem-3`, ...: the first that `taken` has not.
+pub fn unique(stem: &str, taken: &[String]) -> String {
+    let mut name = stem.to_string();
+    let mut n = 1;
+    while taken.contains(&name) {
+        n += 1;
+        name = format!("{stem}-{n}");
+    }
+    name
+}
+
 /// The files of `figures` under `dir`: `dir/figures/STEM.svg` and `STEM.pdf` for each (a
 /// stem met before numbered `-2`, `-3`, ...), created in memory; the directory is
 /// created.
@@ -46,12 +57,7 @@ pub fn files(dir: &Path, figures: &[FigureFile]) -> Result<Vec<(PathBuf, Vec<u8>
     let mut taken: Vec<String> = Vec::with_capacity(figures.len());
     let mut files = Vec::with_capacity(2 * figures.len());
     for figure in figures {
-        let mut name = figure.stem.clone();
-        let mut n = 1;
-        while taken.contains(&name) {
-            n += 1;
-            name = format!("{}-{n}", figure.stem);
-        }
+        let name = unique(&figure.stem, &taken);
         let pdf = pdf(&figure.svg).map_err(|e| format!("{name}.pdf: {e}"))?;
         files.push((
             out.join(format!("{name}.svg")),

@@ -4,17 +4,45 @@
 use humanvib::Model;
 use humanvib::fit::{DataSet, FitReport};
 use humanvib::model_file::FileModel;
-use humanvib::response::{DampedSystem, Damping, FrequencyGrid, Input, Method};
+use humanvib::response::{DampedSystem, Damping, FrequencyGrid, Input, Method, Quantity};
 use plotters::prelude::*;
 
 use super::figure_files::{FigureFile, stem};
 use super::markup::escape;
-use super::plot::{self, COLUMN, Chart, Curve, Points, SCREEN, residual_svg};
+use super::plot::{self, COLUMN, Chart, Curve, ModulusAxis, Points, SCREEN, residual_svg};
 use crate::error::CliError;
-use crate::text::count;
+use crate::text::{count, engineering};
 
 /// The fitted curve's colour (the residuals' too).
 const FITTED: RGBColor = plot::RESIDUAL_COLOUR;
+
+/// How the fit page's plots are drawn: `--from`, `--to` (each by default the data set's
+/// lowest and highest frequency), `--modulus-axis`, `--normalize`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FitPlot {
+    /// The plots' lowest frequency, Hz, if given.
+    pub from: Option<f64>,
+    /// Their highest, Hz, if given.
+    pub to: Option<f64>,
+    /// The modulus axis.
+    pub modulus_axis: ModulusAxis,
+    /// Whether an apparent mass is drawn over its value at the lowest frequency plotted.
+    pub normalize: bool,
+}
+
+impl FitPlot {
+    /// The frequency axis of the data set's plots: `--from` and `--to`, each by default
+    /// the data's; an error naming the data when the lowest is not below the highest.
+    pub fn range(&self, set: &DataSet) -> Result<(f64, f64), String> {
+        let f: Vec<f64> = set.measured.points.iter().map(|p| p.frequency_hz).collect();
+        crate::cli::values::frequency_range(
+            self.from,
+            self.to,
+            frequency_span(&f),
+            &format!("that of the data in {}", set.measured.path.display()),
+        )
+    }
+}
 
 /// The frequency axis's ends for data at `f` Hz (widened around a single frequency).
 fn frequency_span(f: &[f64]) -> (f64, f64) {
@@ -60,29 +88,32 @@ fn fitted_curve(
     })
 }
 
-/// The figures of one data set, on the page and (pushed onto `figures`) as files named
-/// `MODEL-DATA-QUANTITY` and `MODEL-DATA-QUANTITY-residual`, DATA the data file's name
-/// without extension.
+/// The figures of one data set, drawn as `options` asks, on the page and (pushed onto
+/// `figures`) as files named `MODEL-DATA-QUANTITY` and `MODEL-DATA-QUANTITY-residual`, DATA
+/// the data file's name without extension.
 fn set_section(
     model: &FileModel,
     values: &[f64],
     set: &DataSet,
     fitted: &humanvib::fit::SetResidual,
+    options: &FitPlot,
     figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
     let pts = &set.measured.points;
     let f: Vec<f64> = pts.iter().map(|p| p.frequency_hz).collect();
     let unit = set.quantity.unit();
-    let zip = |v: &[f64]| f.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
     let measured: Vec<f64> = pts.iter().map(|p| p.modulus).collect();
     let mut html = format!(
         "<h2>{} ({})</h2>\n",
         escape(&set.measured.path.display().to_string()),
         escape(set.quantity.name())
     );
-    // Modulus and phase as the report draws responses, over the data's frequencies.
-    let frequency_hz = frequency_span(&f);
+    // Modulus and phase as the report draws responses, over the data's frequencies or
+    // those asked for.
+    let frequency_hz = options.range(set)?;
     let curve = fitted_curve(model, values, set, frequency_hz)?;
+    let normalize = options.normalize && set.quantity == Quantity::ApparentMass;
+    let normalized = plot::normalized_words(frequency_hz.0);
     let points = Points {
         label: "measured".into(),
         points: pts
@@ -94,10 +125,16 @@ fn set_section(
     let chart = Chart {
         title: &title,
         damping: "the model's own dampers",
-        modulus: &format!("|{}| ({unit})", set.quantity.name()),
+        modulus: &if normalize {
+            normalized
+        } else {
+            format!("|{}| ({unit})", set.quantity.name())
+        },
         curves: &[curve],
         measured: &[points],
         frequency_hz,
+        modulus_axis: options.modulus_axis,
+        normalize,
     };
     html += &plot::svg(&chart, &SCREEN)?;
     let data = set
@@ -110,42 +147,51 @@ fn set_section(
         stem: name.clone(),
         svg: plot::figure_file(&chart)?,
     });
-    let relative: Vec<f64> = (0..pts.len())
-        .map(|i| 100.0 * (fitted.modulus[i] - measured[i]) / measured[i].max(1e-300))
+    // The residuals of the points on the frequency axis.
+    let (lo, hi) = frequency_hz;
+    let relative: Vec<(f64, f64)> = (0..pts.len())
+        .filter(|&i| f[i] >= lo * (1.0 - 1e-9) && f[i] <= hi * (1.0 + 1e-9))
+        .map(|i| {
+            let r = 100.0 * (fitted.modulus[i] - measured[i]) / measured[i].max(1e-300);
+            (f[i], r)
+        })
         .collect();
-    html += &residual_svg(frequency_hz, &zip(&relative), &SCREEN)?;
+    html += &residual_svg(frequency_hz, &relative, &SCREEN)?;
     figures.push(FigureFile {
         stem: format!("{name}-residual"),
         svg: COLUMN.as_file(
-            &residual_svg(frequency_hz, &zip(&relative), &COLUMN)?,
+            &residual_svg(frequency_hz, &relative, &COLUMN)?,
             &format!("{title}: residual"),
         ),
     });
     Ok(html)
 }
 
-/// The page, generated whole before anything is written, and its plots as figure files.
+/// The page, generated whole before anything is written, and its plots as figure files,
+/// drawn as `options` asks.
 pub fn page(
     model: &FileModel,
     data: &[DataSet],
     r: &FitReport,
+    options: &FitPlot,
 ) -> Result<(String, Vec<FigureFile>), CliError> {
     let mut figures = Vec::new();
     let fail = |e: String| CliError::Failed(format!("the fit report: {e}"));
     let mut body = String::new();
-    body += "<h2>Parameters</h2>\n<table>\n<tr><th>parameter</th><th>unit</th><th>start</th><th>fitted</th><th>standard error</th><th>95 % interval</th></tr>\n";
+    body += "<h2>Parameters</h2>\n<table>\n<tr><th>parameter</th><th>start</th><th>fitted</th><th>standard error</th><th>95 % interval</th></tr>\n";
     for i in 0..r.names.len() {
+        let value = |v: f64| escape(&engineering(v, r.units[i]));
         body += &format!(
-            "<tr><td>{}</td><td>{}</td><td>{:.6e}</td><td>{:.6e}</td><td>{:.3e}</td><td>[{:.6e}, {:.6e}]</td></tr>\n",
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>[{}, {}]</td></tr>\n",
             escape(r.names[i]),
-            escape(r.units[i]),
-            r.start[i],
-            r.fitted[i],
-            r.standard_errors[i],
-            r.intervals[i].0,
-            r.intervals[i].1
+            value(r.start[i]),
+            value(r.fitted[i]),
+            value(r.standard_errors[i]),
+            value(r.intervals[i].0),
+            value(r.intervals[i].1)
         );
     }
+    body += "<p>Values in engineering units with 4 significant figures; <code>fit --json</code> gives them in SI.</p>\n";
     body += "</table>\n<h2>Correlations</h2>\n<table>\n<tr><th></th>";
     for n in &r.names {
         body += &format!("<th>{}</th>", escape(n));
@@ -184,7 +230,7 @@ pub fn page(
         );
     }
     for (set, s) in data.iter().zip(&r.sets) {
-        body += &set_section(model, &r.values, set, s, &mut figures).map_err(fail)?;
+        body += &set_section(model, &r.values, set, s, options, &mut figures).map_err(fail)?;
     }
     let title = format!("Fit of {}", escape(model.info().name));
     let html = format!(

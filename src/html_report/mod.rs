@@ -12,6 +12,7 @@ pub mod fit_page;
 mod markup;
 mod model_section;
 mod page_text;
+mod parameters;
 mod pdf;
 mod plot;
 mod response_section;
@@ -23,11 +24,13 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use humanvib::Model;
+use humanvib::model_file::Parameter;
 
 use error::{ErrorKind, ReportError};
 use markup::{anchor, escape};
 use model_section::model_page;
 use page_text::{HEAD, INTRODUCTION};
+pub use plot::{ModulusAxis, PlotOptions};
 pub use response_section::Measured;
 
 /// What [`write_report`] wrote: the page's path and one summary line per model.
@@ -40,24 +43,58 @@ pub struct ReportSummary {
     pub lines: Vec<String>,
 }
 
+/// A model of the report, with its parameters as written.
+pub struct ReportModel {
+    /// The model.
+    pub model: &'static dyn Model,
+    /// Its parameters as its model file writes them (`None`: not known, no table).
+    pub parameters: Option<Vec<Parameter>>,
+}
+
+impl ReportModel {
+    /// Built-in models with their parameters, each model file compiled once.
+    pub fn builtins(models: Vec<&'static dyn Model>) -> Vec<ReportModel> {
+        let mut loaded: Vec<(&str, Vec<humanvib::model_file::FileModel>)> = Vec::new();
+        models
+            .into_iter()
+            .map(|model| {
+                let name = model.info().name;
+                let parameters = humanvib_models::source(name).and_then(|(file, text)| {
+                    if !loaded.iter().any(|(f, _)| *f == file) {
+                        let models = humanvib::model_file::from_str(text, file).ok()?;
+                        loaded.push((file, models));
+                    }
+                    let (_, models) = loaded.iter().find(|(f, _)| *f == file)?;
+                    let m = models.iter().find(|m| m.info().name == name)?;
+                    Some(m.parameters().to_vec())
+                });
+                ReportModel { model, parameters }
+            })
+            .collect()
+    }
+}
+
 /// What a report is about.
 pub struct Report {
     /// The models, in the page's order.
-    pub models: Vec<&'static dyn Model>,
+    pub models: Vec<ReportModel>,
     /// Whether these are the built-in models (no names given): the page then says so and
     /// ends with the validation of the anthropometric chain.
     pub builtin: bool,
     /// Measured points to overlay on the plots of their quantity.
     pub measured: Measured,
+    /// How the response plots are drawn.
+    pub plot: PlotOptions,
 }
 
 impl Report {
     /// The report of every built-in model.
     pub fn builtin() -> Report {
         Report {
-            models: humanvib_models::builtin(),
+            models: ReportModel::builtins(humanvib_models::builtin()),
             builtin: true,
             measured: Measured::default(),
+            plot: PlotOptions::default(),
         }
     }
 }
@@ -107,7 +144,7 @@ fn render(report: &Report) -> Result<Rendered, ReportError> {
     let pages = report
         .models
         .iter()
-        .map(|m| model_page(*m, &report.measured))
+        .map(|m| model_page(m, &report.measured, &report.plot))
         .collect::<Result<Vec<_>, _>>()?;
     let mut s = String::with_capacity(1 << 20);
     s.push_str(HEAD);
@@ -126,7 +163,8 @@ fn render(report: &Report) -> Result<Rendered, ReportError> {
     if report.builtin {
         s.push_str(INTRODUCTION);
     } else {
-        s.push_str(&page_text::chosen_introduction(&report.models));
+        let models: Vec<&'static dyn Model> = report.models.iter().map(|m| m.model).collect();
+        s.push_str(&page_text::chosen_introduction(&models));
     }
     s.push_str("</section>\n<nav id=\"contents\"><h2>Contents</h2><ol>\n");
     s.push_str("<li><a href=\"#introduction\">Introduction</a></li>\n");
@@ -152,7 +190,7 @@ fn render(report: &Report) -> Result<Rendered, ReportError> {
         figures.extend(p.figures.iter().cloned());
     }
     if report.builtin {
-        s.push_str(&against_people::section_html(&mut figures)?);
+        s.push_str(&against_people::section_html(&report.plot, &mut figures)?);
         s.push_str("<section id=\"validation\"><h2>Validation of the anthropometric chain</h2>\n");
         s.push_str(&thesis::validation_html());
         s.push_str("</section>\n");

@@ -4,12 +4,15 @@
 use std::fmt::Write as _;
 
 use humanvib::modal::Modes;
-use humanvib::{CoordinateKind, LinearSystem, Model, ModelInfo};
+use humanvib::{CoordinateKind, LinearSystem, ModelInfo};
 
+use super::ReportModel;
 use super::error::{ErrorKind, ReportError};
 use super::figure::Figure;
 use super::figure_files::FigureFile;
 use super::markup::{anchor, escape};
+use super::parameters;
+use super::plot::PlotOptions;
 use super::response_section::{Measured, responses_html};
 use super::responses::is_damped;
 use super::thesis;
@@ -29,11 +32,14 @@ pub struct ModelPage {
     pub figures: Vec<FigureFile>,
 }
 
-/// A model's section and summary line.
+/// A model's section (with its parameters' table when they are known) and summary line,
+/// its plots drawn as `plot` asks.
 pub fn model_page(
-    model: &'static dyn Model,
+    entry: &ReportModel,
     measured: &Measured,
+    plot: &PlotOptions,
 ) -> Result<ModelPage, ReportError> {
+    let model = entry.model;
     let info = model.info();
     let system = model.linear_system();
     let modes = system.modes().map_err(|source| {
@@ -44,12 +50,13 @@ pub fn model_page(
     })?;
     let figure = Figure::new(&model.describe());
     let mut figures = Vec::new();
-    let responses = responses_html(model, &system, measured, &mut figures).map_err(|message| {
-        ReportError(ErrorKind::Plot {
-            model: info.name,
-            message,
-        })
-    })?;
+    let responses =
+        responses_html(model, &system, measured, plot, &mut figures).map_err(|message| {
+            ReportError(ErrorKind::Plot {
+                model: info.name,
+                message,
+            })
+        })?;
 
     let mut s = String::new();
     let _ = writeln!(
@@ -65,8 +72,14 @@ pub fn model_page(
         escape(info.description)
     );
     s.push_str(&overview(info, &system, &figure));
-    s.push_str("<h3>Natural frequencies</h3>\n");
+    // The parameters beside the natural frequencies.
+    s.push_str("<div class=\"tables\">");
+    if let Some(p) = &entry.parameters {
+        let _ = write!(s, "<div>{}</div>", parameters::table_html(p));
+    }
+    s.push_str("<div><h3>Natural frequencies</h3>\n");
     s.push_str(&frequency_table(info, &modes));
+    s.push_str("</div></div>\n");
     s.push_str(&mode_pictures(info, &system, &figure, &modes));
     s.push_str(&responses);
     s.push_str("</section>\n");

@@ -30,6 +30,9 @@ tr.off td { background: #fff3e0; }
 .facts dt { font-weight: bold; }
 .facts dd { margin: 0; }
 .overview { display: flex; flex-wrap: wrap; gap: 1.5em; align-items: flex-start; }
+.tables { display: flex; flex-wrap: wrap; gap: 0 2.5em; align-items: flex-start; }
+.tables > div { flex: 0 0 auto; max-width: 100%; overflow-x: auto; }
+.tables > div:last-child { flex: 1 1 480px; }
 figure { margin: 0.4em 0; }
 figcaption { font-size: 0.85em; color: #555; max-width: 640px; }
 .modes { display: flex; flex-wrap: wrap; gap: 0.4em; }
@@ -65,8 +68,9 @@ hanging as a double pendulum) with the family of variants around them (with or w
 backrest, undamped or with stiffness-proportional damping), and Fairley and Griffin's (1989) \
 apparent-mass model of the seated body.</p>\n<p>For each model: its description; a diagram \
 in the sagittal plane (x forward, z up; masses as circles, springs as zigzags, dampers as \
-dashpots, supports as hatched lines; positions are schematic); its natural frequencies, with \
-the thesis's printed values beside them where the thesis gives them; its mode shapes (the \
+dashpots, supports as hatched lines; positions are schematic); its parameters (in \
+engineering units, 4 significant figures); its natural frequencies, with the thesis's \
+printed values beside them where the thesis gives them; its mode shapes (the \
 stick figure at rest in grey, displaced by the mode in red: x coordinates move bodies \
 horizontally, z vertically, angles rotate the arms; the displacement is scaled for \
 visibility); and its frequency responses under vertical motion of its supports, modulus and \
@@ -90,8 +94,8 @@ pub fn chosen_introduction(models: &[&'static dyn humanvib::Model]) -> String {
     format!(
         "<p>This page describes the models named on the command line: {}. For each model: \
          its description; a diagram (masses as circles, springs as zigzags, dampers as \
-         dashpots, supports as hatched lines; positions are schematic); its natural \
-         frequencies; its mode shapes (at rest in grey, displaced by the mode in red, the \
+         dashpots, supports as hatched lines; positions are schematic); its parameters (in \
+         engineering units, 4 significant figures); its natural frequencies; its mode shapes (at rest in grey, displaced by the mode in red, the \
          displacement scaled for visibility); and, where it has a support, its frequency \
          responses under vertical support motion.</p>\n",
         names.join(", ")

@@ -8,22 +8,22 @@ use humanvib::{LinearSystem, Model, ModelInfo};
 
 use super::figure_files::{FigureFile, stem};
 use super::markup::escape;
-use super::plot::{self, Chart, Curve, Points, SCREEN};
-use super::plot::{F_MAX, F_MIN};
+use super::plot::{self, Chart, Curve, ModulusAxis, PlotOptions, Points, SCREEN};
 use super::responses::{self, ADDED_DAMPING, PlotDamping, Responses};
 
-/// The section's HTML: its heading, then the figures or why there are none; each plot is
-/// also pushed onto `figures` as a figure file, `MODEL-OUTPUT-transmissibility` and
-/// `MODEL-apparent-mass`.
+/// The section's HTML: its heading, then the figures (drawn as `plot` asks) or why there
+/// are none; each plot is also pushed onto `figures` as a figure file,
+/// `MODEL-OUTPUT-transmissibility` and `MODEL-apparent-mass`.
 pub fn responses_html(
     model: &dyn Model,
     system: &LinearSystem,
     measured: &Measured,
+    plot: &PlotOptions,
     figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
     let info = model.info();
     let mut s = String::from("<h3>Frequency response</h3>\n");
-    let Some(r) = responses::responses(model, system)? else {
+    let Some(r) = responses::responses(model, system, plot.frequency_hz)? else {
         s.push_str(
             "<p class=\"note\">No frequency response: the model has no support to move.</p>\n",
         );
@@ -34,7 +34,7 @@ pub fn responses_html(
         Some(output) if !r.transmissibility.is_empty() || !r.zero.is_empty() => {
             let points = measured.transmissibility_of(output, true);
             s.push_str(&transmissibility_figure(
-                info, output, &r, &points, figures,
+                info, output, &r, &points, plot, figures,
             )?);
         }
         _ => {
@@ -47,7 +47,7 @@ pub fn responses_html(
         }
     }
     s.push_str(&named_outputs_html(
-        model, system, r.output, measured, figures,
+        model, system, r.output, measured, plot, figures,
     )?);
     if r.apparent_mass.is_empty() {
         let _ = writeln!(
@@ -57,7 +57,7 @@ pub fn responses_html(
             escape(&r.zero_mass.join(", "))
         );
     } else {
-        s.push_str(&apparent_mass_figure(info, &r, measured, figures)?);
+        s.push_str(&apparent_mass_figure(info, &r, measured, plot, figures)?);
     }
     s.push_str("</div>\n");
     Ok(s)
@@ -70,6 +70,7 @@ fn named_outputs_html(
     system: &LinearSystem,
     shown: Option<&str>,
     measured: &Measured,
+    plot: &PlotOptions,
     figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
     let info = model.info();
@@ -88,12 +89,13 @@ fn named_outputs_html(
             );
             continue;
         };
-        let Some(r) = responses::responses_for(model, system, Some(output))? else {
+        let Some(r) = responses::responses_for(model, system, Some(output), plot.frequency_hz)?
+        else {
             continue;
         };
         let points = measured.transmissibility_of(output, false);
         s.push_str(&transmissibility_figure(
-            info, output, &r, &points, figures,
+            info, output, &r, &points, plot, figures,
         )?);
     }
     Ok(s)
@@ -189,8 +191,10 @@ fn transmissibility_figure(
     output: &str,
     r: &Responses,
     measured: &[Points],
+    plot: &PlotOptions,
     figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
+    let (lo, hi) = plot.frequency_hz;
     let mut s = String::from("<figure class=\"transmissibility\">");
     if !r.transmissibility.is_empty() {
         let chart = Chart {
@@ -199,7 +203,9 @@ fn transmissibility_figure(
             modulus: &format!("transmissibility |{output} / support_z|"),
             curves: &r.transmissibility,
             measured,
-            frequency_hz: (F_MIN, F_MAX),
+            frequency_hz: plot.frequency_hz,
+            modulus_axis: plot.modulus_axis,
+            normalize: false,
         };
         s.push_str(&plot::svg(&chart, &SCREEN)?);
         figures.push(FigureFile {
@@ -218,8 +224,9 @@ fn transmissibility_figure(
         format!(
             "Transmissibility of {output} (its vertical motion over the vertical motion of the \
              supports named), modulus and phase (positive: a lead): {}; logarithmic frequency \
-             axis, {F_MIN}-{F_MAX} Hz. ",
-            labels.join(", ")
+             axis, {lo}-{hi} Hz{}. ",
+            labels.join(", "),
+            axis_words(plot.modulus_axis)
         )
     };
     if labels.iter().any(|l| l.starts_with("seat to")) && info.supports.contains(&"backrest") {
@@ -252,16 +259,25 @@ fn apparent_mass_figure(
     info: &ModelInfo,
     r: &Responses,
     measured: &Measured,
+    plot: &PlotOptions,
     figures: &mut Vec<FigureFile>,
 ) -> Result<String, String> {
+    let (lo, hi) = plot.frequency_hz;
     let mut s = String::from("<figure class=\"apparent-mass\">");
+    let normalized = plot::normalized_words(lo);
     let chart = Chart {
         title: &format!("{}: apparent mass", info.name),
         damping: &r.damping.label,
-        modulus: "apparent mass |F / a| (kg)",
+        modulus: if plot.normalize {
+            &normalized
+        } else {
+            "apparent mass |F / a| (kg)"
+        },
         curves: &r.apparent_mass,
         measured: &measured.apparent_mass,
-        frequency_hz: (F_MIN, F_MAX),
+        frequency_hz: plot.frequency_hz,
+        modulus_axis: plot.modulus_axis,
+        normalize: plot.normalize,
     };
     s.push_str(&plot::svg(&chart, &SCREEN)?);
     figures.push(FigureFile {
@@ -276,15 +292,27 @@ fn apparent_mass_figure(
     let mut caption = format!(
         "Apparent mass: the total vertical force the moving supports exert on the body over \
          their vertical acceleration, modulus (kg) and phase (positive: a lead); supports \
-         moving: {}; logarithmic frequency axis, {F_MIN}-{F_MAX} Hz. At {F_MIN} Hz (near the \
-         mass the supports carry): {}. ",
+         moving: {}; logarithmic frequency axis, {lo}-{hi} Hz{}. At {lo} Hz{}: {}. ",
         r.apparent_mass
             .iter()
             .map(|c| c.label.as_str())
             .collect::<Vec<_>>()
             .join("; "),
+        axis_words(plot.modulus_axis),
+        if lo <= 1.0 {
+            " (near the mass the supports carry)"
+        } else {
+            ", the lowest frequency plotted"
+        },
         low.join(", ")
     );
+    if plot.normalize {
+        caption.push_str(
+            "Normalized: each curve is drawn over its value at the lowest frequency plotted \
+             (those above), each measured set over its own modulus at its lowest frequency \
+             plotted, its standard deviations with it; the peaks below are in kg. ",
+        );
+    }
     if info.supports.contains(&"backrest") && info.supports.contains(&"seat") {
         caption.push_str(
             "The seat alone (the backrest held still) is not shown: its force is mostly the \
@@ -296,6 +324,14 @@ fn apparent_mass_figure(
     caption.push_str(&peaks(&r.apparent_mass, " kg"));
     let _ = writeln!(s, "<figcaption>{}</figcaption></figure>", escape(&caption));
     Ok(s)
+}
+
+/// The modulus axis in a caption's words (after the frequency axis's).
+fn axis_words(axis: ModulusAxis) -> &'static str {
+    match axis {
+        ModulusAxis::Log => ", logarithmic modulus axis",
+        ModulusAxis::Linear => ", linear modulus axis",
+    }
 }
 
 /// The damping in a caption's words.

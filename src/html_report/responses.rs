@@ -8,11 +8,11 @@ use humanvib::response::{
 use humanvib::{LinearSystem, Model};
 use plotters::style::RGBColor;
 
-use super::plot::{Curve, F_MAX, F_MIN};
+use super::plot::Curve;
 
 /// The preferred output of the transmissibility: the head's vertical motion.
 pub const OUTPUT: &str = "head_z";
-/// The number of frequencies (logarithmically spaced over the plots' axis).
+/// The number of frequencies (logarithmically spaced over the plots' frequency axis).
 const POINTS: usize = 500;
 /// The modal damping ratio given to undamped models.
 pub const ADDED_DAMPING: f64 = 0.05;
@@ -138,18 +138,23 @@ pub fn output_words(output: &str) -> &str {
     if output == OUTPUT { "head" } else { output }
 }
 
-/// The model's responses on the report's frequency grid, the transmissibility to its
+/// The model's responses over the frequencies `range` (Hz), the transmissibility to its
 /// [`vertical_output`]; `Ok(None)` for a model without supports.
-pub fn responses(model: &dyn Model, system: &LinearSystem) -> Result<Option<Responses>, String> {
-    responses_for(model, system, vertical_output(system))
+pub fn responses(
+    model: &dyn Model,
+    system: &LinearSystem,
+    range: (f64, f64),
+) -> Result<Option<Responses>, String> {
+    responses_for(model, system, vertical_output(system), range)
 }
 
-/// The model's responses on the report's frequency grid, the transmissibility to `output`
-/// (none without one); `Ok(None)` for a model without supports.
+/// The model's responses over the frequencies `range` (Hz), the transmissibility to
+/// `output` (none without one); `Ok(None)` for a model without supports.
 pub fn responses_for(
     model: &dyn Model,
     system: &LinearSystem,
     output: Option<&'static str>,
+    range: (f64, f64),
 ) -> Result<Option<Responses>, String> {
     let drives = drives(system);
     if drives.is_empty() {
@@ -168,7 +173,7 @@ pub fn responses_for(
             let quantity = Quantity::Transmissibility {
                 output: output.into(),
             };
-            let curve = curve(&damped, drive, &quantity, label, colour)?;
+            let curve = curve(&damped, drive, &quantity, label, colour, range)?;
             if curve.modulus.iter().all(|m| *m < 1e-12) {
                 zero.push(curve.label);
             } else {
@@ -184,6 +189,7 @@ pub fn responses_for(
             &Quantity::ApparentMass,
             drive.name.clone(),
             colour,
+            range,
         )?;
         if mass.modulus.iter().all(|m| *m < 1e-12) {
             zero_mass.push(mass.label);
@@ -208,15 +214,17 @@ fn holds_a_seat_part_still(drive: &Drive, system: &LinearSystem) -> bool {
     drive.supports == ["seat"] && system.support("backrest").is_some()
 }
 
-/// One curve of `quantity` under the drive's vertical motion, on the report's grid.
+/// One curve of `quantity` under the drive's vertical motion, on a logarithmic grid over
+/// the frequencies `(lo, hi)` (Hz).
 pub fn curve(
     damped: &DampedSystem,
     drive: &Drive,
     quantity: &Quantity,
     label: String,
     colour: RGBColor,
+    (lo, hi): (f64, f64),
 ) -> Result<Curve, String> {
-    let grid = FrequencyGrid::log(F_MIN, F_MAX, POINTS).map_err(|e| e.to_string())?;
+    let grid = FrequencyGrid::log(lo, hi, POINTS).map_err(|e| e.to_string())?;
     let response = damped
         .frequency_response(
             &Input::Support(Excitation::new(drive.supports.iter().copied(), Axis::Z)),

@@ -6,6 +6,8 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 
+pub mod svg;
+
 /// Runs `humanvib` with `args`.
 #[allow(dead_code)] // each test binary compiles this module; not all of them use each helper
 pub fn humanvib(args: &[&str]) -> Output {
@@ -184,4 +186,17 @@ pub fn fails(args: &[&str], needles: &[&str]) -> String {
         assert!(err.contains(n), "{args:?}: `{n}` not in {err}");
     }
     err
+}
+
+/// Fairley and Griffin's apparent mass at `f` Hz by hand: a mass m_s = 45.6 kg on a spring
+/// and a damper (5 Hz, zeta = 0.475) and a rigid mass m_r = 6 kg on the seat,
+/// |M| = |m_r + m_s (1 + 2 i zeta r) / (1 - r^2 + 2 i zeta r)|, r = f / 5 Hz.
+#[allow(dead_code)]
+pub fn fairley_griffin_apparent_mass(f: f64) -> f64 {
+    let (m_s, m_r, zeta, r) = (45.6, 6.0, 0.475, f / 5.0);
+    let (a, b) = (1.0, 2.0 * zeta * r);
+    let (c, d) = (1.0 - r * r, 2.0 * zeta * r);
+    let den = c * c + d * d;
+    let (re, im) = ((a * c + b * d) / den, (b * c - a * d) / den);
+    ((m_r + m_s * re).powi(2) + (m_s * im).powi(2)).sqrt()
 }

@@ -1,11 +1,14 @@
 //! The axes of a response plot: logarithmic frequency and modulus axes with labelled
-//! decade and intermediate ticks, the phase axis in multiples of 45 degrees, their ranges.
+//! decade and intermediate ticks, a linear modulus axis from 0 at 1, 2 or 5 times a power
+//! of ten, the phase axis in multiples of 45 degrees, their ranges.
 
 use plotters::coord::combinators::{BindKeyPoints, LogCoord, WithKeyPoints};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use super::Chart;
+#[cfg(test)]
+use super::Curve;
 
 /// The ticks of a logarithmic axis from `lo` to `hi`: the labelled ones (1, 2 and 5 in each
 /// decade for up to three decades, 1 and 3 up to five, else each decade) and the light
@@ -69,6 +72,48 @@ pub(super) fn modulus_range(chart: &Chart) -> (f64, f64) {
     (lo.max(hi * 1e-5) / 1.5, hi * 1.5)
 }
 
+/// The linear modulus axis: from 0 to the first multiple of its tick step at or above
+/// the curves' and points' largest value (with their standard deviations) and 5 % more,
+/// the step 1, 2 or 5 times a power of ten giving 4 to 10 intervals. Returns the top and
+/// the step.
+pub(super) fn linear_range(chart: &Chart) -> (f64, f64) {
+    let computed = chart.curves.iter().flat_map(|c| c.modulus.iter().copied());
+    let measured = chart
+        .measured
+        .iter()
+        .flat_map(|m| m.points.iter().map(|p| p.1 + p.3.unwrap_or(0.0)));
+    let hi = computed
+        .chain(measured)
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    let hi = if hi > 0.0 { hi * 1.05 } else { 1.0 };
+    let power = 10f64.powf((hi / 10.0).log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * power)
+        .find(|step| hi / step <= 10.0)
+        .unwrap_or(10.0 * power);
+    ((hi / step).ceil() * step, step)
+}
+
+/// The ticks of a linear axis from 0 to `top`, every `step`.
+pub(super) fn linear_ticks(top: f64, step: f64) -> Vec<f64> {
+    let n = (top / step).round() as i32;
+    (0..=n).map(|i| f64::from(i) * step).collect()
+}
+
+/// A linear axis's tick label: `v` with as many decimals as `step` needs (`0`, `0.5`,
+/// `20`, `1.25`).
+pub(super) fn format_linear_tick(v: f64, step: f64) -> String {
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    let decimals = if (step * 10f64.powi(decimals as i32)).fract().abs() > 1e-9 {
+        decimals + 1
+    } else {
+        decimals
+    };
+    format!("{v:.decimals$}")
+}
+
 /// The phase range, in multiples of 45 degrees, at least 90 degrees wide.
 pub(super) fn phase_range(phases: &[Vec<f64>], measured: &[Vec<(f64, f64)>]) -> (f64, f64) {
     let measured = measured.iter().flatten().map(|p| p.1);
@@ -101,14 +146,14 @@ pub(super) fn frequency_axis((lo, hi): (f64, f64)) -> WithKeyPoints<LogCoord<f64
         .with_light_points(light)
 }
 
-/// A linear phase axis ticked at the given degrees (plotters' key-point binding has no
-/// default label format for `f64`, which the mesh needs).
-pub(super) struct PhaseAxis {
+/// A linear axis ticked at the given values, the phase's and a linear modulus's (plotters'
+/// key-point binding has no default label format for `f64`, which the mesh needs).
+pub(super) struct TickedAxis {
     pub(super) range: RangedCoordf64,
     pub(super) ticks: Vec<f64>,
 }
 
-impl Ranged for PhaseAxis {
+impl Ranged for TickedAxis {
     type FormatOption = plotters::coord::ranged1d::DefaultFormatting;
     type ValueType = f64;
 
@@ -162,6 +207,51 @@ mod tests {
         let (labelled, light) = log_ticks(1e-6, 10.0);
         assert_eq!(labelled.len(), 8, "one per decade");
         assert_eq!(light.len(), 8, "one per decade");
+    }
+
+    #[test]
+    fn a_linear_axis_has_4_to_10_intervals_of_1_2_or_5_times_a_power_of_ten() {
+        // 51.6 kg and 5 % more: 54.18, in steps of 10 up to 60.
+        let (top, step) = linear_step_for(51.6);
+        assert_eq!((top, step), (60.0, 10.0));
+        assert_eq!(
+            linear_ticks(top, step),
+            [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]
+        );
+        // 1.6 (a normalized peak): 1.68, steps of 0.2 up to 1.8.
+        let (top, step) = linear_step_for(1.6);
+        assert!(
+            (top - 1.8).abs() < 1e-12 && (step - 0.2).abs() < 1e-12,
+            "{top} {step}"
+        );
+        assert_eq!(format_linear_tick(1.4000000000000001, step), "1.4");
+        assert_eq!(format_linear_tick(0.0, step), "0.0");
+        // 9.6: 10.08, steps of 2 up to 12.
+        assert_eq!(linear_step_for(9.6), (12.0, 2.0));
+        assert_eq!(format_linear_tick(12.0, 2.0), "12");
+        assert_eq!(format_linear_tick(0.75, 0.25), "0.75");
+    }
+
+    /// The linear axis of a chart whose largest value is `hi`.
+    fn linear_step_for(hi: f64) -> (f64, f64) {
+        let curve = Curve {
+            label: String::new(),
+            colour: RGBColor(0, 0, 0),
+            frequency_hz: vec![1.0, 2.0],
+            modulus: vec![hi / 2.0, hi],
+            phase_deg: vec![0.0, 0.0],
+        };
+        let curves = [curve];
+        linear_range(&Chart {
+            title: "",
+            damping: "",
+            modulus: "",
+            curves: &curves,
+            measured: &[],
+            frequency_hz: (1.0, 2.0),
+            modulus_axis: super::super::ModulusAxis::Linear,
+            normalize: false,
+        })
     }
 
     #[test]

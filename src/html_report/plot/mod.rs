@@ -1,19 +1,25 @@
-//! Frequency-response plots for papers: modulus on logarithmic axes above the phase, with
-//! labelled decade and intermediate ticks, the damping in the title, measured points
-//! overlaid with their standard deviations as error bars; plotters' SVG backend, drawn to a
-//! string, for the page or as a figure file sized for a journal's column ([`style`]).
+//! Frequency-response plots for papers: modulus (on a logarithmic axis, or a linear one)
+//! above the phase over a logarithmic frequency axis, with labelled decade and
+//! intermediate ticks, the damping in the title, measured points overlaid with their
+//! standard deviations as error bars; plotters' SVG backend, drawn to a string, for the
+//! page or as a figure file sized for a journal's column ([`style`]).
 
 mod axes;
 mod legend;
 mod phase;
 mod residual;
+mod shown;
 pub mod style;
 
 use plotters::coord::Shift;
 use plotters::coord::combinators::{LogCoord, WithKeyPoints};
+use plotters::coord::ranged1d::ValueFormatter;
 use plotters::prelude::*;
 
-use axes::{PhaseAxis, frequency_axis, modulus_range, phase_range, phase_ticks};
+use axes::{
+    TickedAxis, format_linear_tick, frequency_axis, linear_range, linear_ticks, modulus_range,
+    phase_range, phase_ticks,
+};
 pub use axes::{format_tick, log_ticks};
 use phase::{measured_phases, unwrap_deg};
 pub use residual::{COLOUR as RESIDUAL_COLOUR, residual_svg};
@@ -23,6 +29,45 @@ pub use style::{COLUMN, SCREEN, Style};
 pub const F_MIN: f64 = 0.5;
 /// The highest frequency, Hz.
 pub const F_MAX: f64 = 80.0;
+
+/// How the modulus axis is scaled (`--modulus-axis`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ModulusAxis {
+    /// Logarithmic, ticked at 1, 2 and 5 of each decade.
+    #[default]
+    Log,
+    /// Linear from 0, ticked at 1, 2 or 5 times a power of ten.
+    Linear,
+}
+
+/// What the user chooses of the response plots (`--from`, `--to`, `--modulus-axis`,
+/// `--normalize` of `report` and `fit --report`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlotOptions {
+    /// The frequency axis's ends, Hz.
+    pub frequency_hz: (f64, f64),
+    /// The modulus axis.
+    pub modulus_axis: ModulusAxis,
+    /// Whether an apparent mass is drawn over its value at the lowest frequency plotted.
+    pub normalize: bool,
+}
+
+impl Default for PlotOptions {
+    /// The report's: [`F_MIN`] to [`F_MAX`], a logarithmic modulus, not normalized.
+    fn default() -> Self {
+        PlotOptions {
+            frequency_hz: (F_MIN, F_MAX),
+            modulus_axis: ModulusAxis::Log,
+            normalize: false,
+        }
+    }
+}
+
+/// The modulus axis's description of a normalized apparent mass whose lowest frequency
+/// plotted is `f0` Hz.
+pub fn normalized_words(f0: f64) -> String {
+    format!("normalized apparent mass |M(f) / M({f0} Hz)|")
+}
 
 /// A computed curve: label, colour and its values at each frequency.
 #[derive(Clone, Debug)]
@@ -61,14 +106,27 @@ pub struct Chart<'a> {
     pub curves: &'a [Curve],
     /// The measured points.
     pub measured: &'a [Points],
-    /// The frequency axis's ends, Hz (the report's: [`F_MIN`], [`F_MAX`]).
+    /// The frequency axis's ends, Hz (the report's by default: [`F_MIN`], [`F_MAX`]); only
+    /// the measured points between them are drawn.
     pub frequency_hz: (f64, f64),
+    /// The modulus axis.
+    pub modulus_axis: ModulusAxis,
+    /// Whether each curve and each measured set is drawn over its modulus at its lowest
+    /// frequency plotted (an apparent mass, as the literature plots it): the caller names
+    /// the axis so ([`normalized_words`]).
+    pub normalize: bool,
 }
 
 /// The chart as an SVG document, laid out in `style`.
 pub fn svg(chart: &Chart, style: &Style) -> Result<String, String> {
+    let (curves, measured) = shown::shown(chart);
+    let chart = Chart {
+        curves: &curves,
+        measured: &measured,
+        ..*chart
+    };
     let mut svg = String::new();
-    draw(&mut svg, chart, style).map_err(|e| format!("plot: {e}"))?;
+    draw(&mut svg, &chart, style).map_err(|e| format!("plot: {e}"))?;
     Ok(svg)
 }
 
@@ -84,8 +142,8 @@ pub fn figure_file(chart: &Chart) -> Result<String, String> {
 
 type Error = Box<dyn std::error::Error>;
 
-/// The modulus panel's coordinates: logarithmic frequency and modulus axes.
-type LogLog = Cartesian2d<WithKeyPoints<LogCoord<f64>>, WithKeyPoints<LogCoord<f64>>>;
+/// The modulus panel's coordinates: a logarithmic frequency axis and the modulus axis `Y`.
+type Panel<Y> = Cartesian2d<WithKeyPoints<LogCoord<f64>>, Y>;
 
 /// Draws the title (in a style that has one), the modulus panel and the phase panel into
 /// `svg`.
@@ -116,8 +174,8 @@ fn draw(svg: &mut String, chart: &Chart, style: &Style) -> Result<(), Error> {
     Ok(())
 }
 
-/// The modulus on logarithmic axes, with the legend and the measured points' standard
-/// deviations as error bars.
+/// The modulus on its logarithmic or linear axis, with the legend and the measured points'
+/// standard deviations as error bars.
 fn draw_modulus<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     chart: &Chart,
@@ -126,8 +184,43 @@ fn draw_modulus<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let (y_min, y_max) = modulus_range(chart);
-    let (labelled, light) = log_ticks(y_min, y_max);
+    match chart.modulus_axis {
+        ModulusAxis::Log => {
+            let (y_min, y_max) = modulus_range(chart);
+            let (labelled, light) = log_ticks(y_min, y_max);
+            let y = (y_min..y_max)
+                .log_scale()
+                .with_key_points(labelled)
+                .with_light_points(light);
+            modulus_panel(area, chart, style, y, y_min, &|v| format_tick(*v))
+        }
+        ModulusAxis::Linear => {
+            let (top, step) = linear_range(chart);
+            let y = TickedAxis {
+                range: (0.0..top).into(),
+                ticks: linear_ticks(top, step),
+            };
+            modulus_panel(area, chart, style, y, 0.0, &|v| {
+                format_linear_tick(*v, step)
+            })
+        }
+    }
+}
+
+/// The modulus panel on the axis `y`, whose lowest value is `y_min`, its ticks labelled by
+/// `label`.
+fn modulus_panel<DB: DrawingBackend, Y>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    style: &Style,
+    y: Y,
+    y_min: f64,
+    label: &dyn Fn(&f64) -> String,
+) -> Result<(), Error>
+where
+    DB::ErrorType: 'static,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
     let (left, right, top, _) = style.margin;
     let mut c = ChartBuilder::on(area)
         .margin_left(left)
@@ -135,13 +228,7 @@ where
         .margin_top(top)
         .x_label_area_size(style.x_labels.0)
         .y_label_area_size(style.y_labels)
-        .build_cartesian_2d(
-            frequency_axis(chart.frequency_hz),
-            (y_min..y_max)
-                .log_scale()
-                .with_key_points(labelled)
-                .with_light_points(light),
-        )?;
+        .build_cartesian_2d(frequency_axis(chart.frequency_hz), y)?;
     let x_ticks = style.modulus_x_labels;
     let (top, bottom) = (style.margin.2, style.x_labels.0 as i32);
     let desc = fitted_words(chart.modulus, style.modulus_height - top - bottom, style);
@@ -154,7 +241,7 @@ where
                 String::new()
             }
         })
-        .y_label_formatter(&|v| format_tick(*v))
+        .y_label_formatter(label)
         .light_line_style(RGBColor(0xe8, 0xe8, 0xe8))
         .bold_line_style(RGBColor(0xc8, 0xc8, 0xc8))
         .label_style(("sans-serif", style.font(style.tick)))
@@ -211,8 +298,8 @@ fn fitted_words<'a>(words: &'a str, room: i32, style: &Style) -> &'a str {
 
 /// The standard deviations of `set`'s moduli as error bars: a line from m - sd to m + sd
 /// (the lower end at the axis's bottom when below it) with a cap at each end.
-fn draw_error_bars<DB: DrawingBackend>(
-    c: &mut ChartContext<'_, DB, LogLog>,
+fn draw_error_bars<DB: DrawingBackend, Y: Ranged<ValueType = f64>>(
+    c: &mut ChartContext<'_, DB, Panel<Y>>,
     set: &Points,
     colour: RGBColor,
     y_min: f64,
@@ -259,7 +346,7 @@ where
         .collect();
     let measured = measured_phases(chart, &phases);
     let (lo, hi) = phase_range(&phases, &measured);
-    let y = PhaseAxis {
+    let y = TickedAxis {
         range: (lo..hi).into(),
         ticks: phase_ticks(lo, hi),
     };
