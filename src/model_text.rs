@@ -43,6 +43,17 @@ pub fn damper_names(model: &dyn Model) -> Vec<String> {
         .collect()
 }
 
+/// The model's own damping in words (what `--damping none` means for it): its dampers by
+/// name, or that it has none.
+pub fn own_damping_words(model: &dyn Model) -> String {
+    let dampers = damper_names(model);
+    if dampers.is_empty() {
+        "none: the model has no dampers".into()
+    } else {
+        format!("the model's own dampers: {}", dampers.join(", "))
+    }
+}
+
 /// Writes the text summary of a model described by `info` with the outcome of its modal
 /// analysis.
 fn write_summary(

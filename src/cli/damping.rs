@@ -18,12 +18,7 @@ impl DampingArg {
         if self.damping != Damping::Model {
             return self.text.clone();
         }
-        let dampers = crate::model_text::damper_names(model);
-        if dampers.is_empty() {
-            "none: the model has no dampers".into()
-        } else {
-            format!("the model's own dampers: {}", dampers.join(", "))
-        }
+        crate::model_text::own_damping_words(model)
     }
 }
 

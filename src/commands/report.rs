@@ -10,8 +10,8 @@ use humanvib::measured::{MeasuredQuantity, MeasuredSet};
 
 use crate::cli::model::known_models_help;
 use crate::cli::plot::PlotArgs;
-use crate::cli::values::frequency_range;
 use crate::error::CliError;
+use crate::html_report::frequency_range;
 use crate::html_report::{Measured, PlotOptions, Report, ReportModel, write_report};
 use crate::lookup::{lookup, lookup_file_model};
 use crate::options::Options;

@@ -35,7 +35,7 @@ impl FitPlot {
     /// the data's; an error naming the data when the lowest is not below the highest.
     pub fn range(&self, set: &DataSet) -> Result<(f64, f64), String> {
         let f: Vec<f64> = set.measured.points.iter().map(|p| p.frequency_hz).collect();
-        crate::cli::values::frequency_range(
+        plot::frequency_range(
             self.from,
             self.to,
             frequency_span(&f),

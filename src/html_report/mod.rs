@@ -30,7 +30,7 @@ use error::{ErrorKind, ReportError};
 use markup::{anchor, escape};
 use model_section::model_page;
 use page_text::{HEAD, INTRODUCTION};
-pub use plot::{ModulusAxis, PlotOptions};
+pub use plot::{ModulusAxis, PlotOptions, frequency_range};
 pub use response_section::Measured;
 
 /// What [`write_report`] wrote: the page's path and one summary line per model.

@@ -78,8 +78,8 @@ pub fn is_damped(system: &LinearSystem) -> bool {
 /// added for the plot and said so.
 pub fn plot_damping(model: &dyn Model, system: &LinearSystem) -> Result<PlotDamping, String> {
     if is_damped(system) {
-        // The words of `frf --damping none` for this model (its damping_label).
-        let label = crate::cli::damping::parse_damping("none")?.label(model);
+        // The words of `frf --damping none` for this model.
+        let label = crate::model_text::own_damping_words(model);
         Ok(PlotDamping {
             damping: Damping::Model,
             label,

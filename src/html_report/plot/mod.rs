@@ -7,6 +7,7 @@
 mod axes;
 mod legend;
 mod phase;
+mod range;
 mod residual;
 mod shown;
 pub mod style;
@@ -22,6 +23,7 @@ use axes::{
 };
 pub use axes::{format_tick, log_ticks};
 use phase::{measured_phases, unwrap_deg};
+pub use range::frequency_range;
 pub use residual::{COLOUR as RESIDUAL_COLOUR, residual_svg};
 pub use style::{COLUMN, SCREEN, Style};
 
