@@ -26,11 +26,13 @@ const PREFIXES: [(i32, &str); 9] = [
     (12, "T"),
 ];
 
-/// `value` (SI, in `unit`) in engineering units with 4 significant figures: the SI prefix
-/// on the unit's first symbol chosen so that the rounded mantissa is in [1, 1000):
-/// `39700 N/m` is `39.70 kN/m`, `900 N*s/m` is `900.0 N*s/m`, `999.96 N/m` is
-/// `1.000 kN/m` (the rounding decides the prefix), `0.35 m` is `350.0 mm`, `0.5 kg` is
-/// `500.0 g`. Zero is `0.000` in the unit as given. Without a prefix (a unit whose first
+/// `value` (SI, in `unit`) in engineering units with 4 significant figures. A linear
+/// stiffness and a linear damping coefficient are always in kN/m and kN*s/m, as the
+/// literature's tables give them: `39700 N/m` is `39.70 kN/m`, `900 N*s/m` is
+/// `0.9000 kN*s/m`, `999.96 N/m` is `1.000 kN/m`. Any other unit takes the SI prefix on its
+/// first symbol that puts the rounded mantissa in [1, 1000): `0.35 m` is `350.0 mm`,
+/// `0.5 kg` is `500.0 g` (the prefix on the gram), `1200 N*m/rad` is `1.200 kN*m/rad`.
+/// Zero is `0.000` in the unit as given. Without a prefix (a unit whose first
 /// symbol has a power, `m^2`; a pure number, unit `1 ...`; a value beyond the prefixes)
 /// the value has 4 significant figures, in scientific notation outside [0.001, 10^6).
 pub fn engineering(value: f64, unit: &str) -> String {
@@ -44,6 +46,13 @@ pub fn engineering(value: f64, unit: &str) -> String {
     };
     if !value.is_finite() {
         return with_unit(value.to_string());
+    }
+    if let Some(kilo) = KILO_UNITS
+        .iter()
+        .find(|(si, _)| *si == unit)
+        .map(|(_, k)| k)
+    {
+        return format!("{} {kilo}", significant4(value / 1e3));
     }
     if value == 0.0 {
         return with_unit("0.000".into());
@@ -71,15 +80,28 @@ pub fn engineering(value: f64, unit: &str) -> String {
                 &digits[whole..]
             )
         }
-        _ if (-3..6).contains(&exponent) => {
-            let decimals = (3 - exponent).max(0) as usize;
-            with_unit(format!("{value:.decimals$}"))
-        }
-        _ => with_unit(format!(
-            "{sign}{}.{}e{exponent}",
-            &digits[..1],
-            &digits[1..]
-        )),
+        _ => with_unit(significant4(value)),
+    }
+}
+
+/// The units a parameter table always gives with the kilo prefix, and their kilo form.
+const KILO_UNITS: [(&str, &str); 2] = [("N/m", "kN/m"), ("N*s/m", "kN*s/m")];
+
+/// `value` with 4 significant figures, in scientific notation outside [0.001, 10^6)
+/// (`0.4750`, `2.000e-5`); zero is `0.000`.
+fn significant4(value: f64) -> String {
+    if value == 0.0 {
+        return "0.000".into();
+    }
+    let sci = format!("{:.3e}", value.abs());
+    let (mantissa, exponent) = sci.split_once('e').expect("`{:e}` has an exponent");
+    let exponent: i32 = exponent.parse().expect("an integer exponent");
+    if (-3..6).contains(&exponent) {
+        let decimals = (3 - exponent).max(0) as usize;
+        format!("{value:.decimals$}")
+    } else {
+        let sign = if value < 0.0 { "-" } else { "" };
+        format!("{sign}{mantissa}e{exponent}")
     }
 }
 
@@ -182,15 +204,19 @@ mod tests {
 
     #[test]
     fn engineering_units_have_4_significant_figures_and_a_mantissa_from_1_to_1000() {
+        // A linear stiffness and damping always in kN/m and kN*s/m.
         assert_eq!(engineering(39.7e3, "N/m"), "39.70 kN/m");
-        assert_eq!(engineering(900.0, "N*s/m"), "900.0 N*s/m");
+        assert_eq!(engineering(900.0, "N*s/m"), "0.9000 kN*s/m");
         assert_eq!(engineering(1234.5678, "N*s/m"), "1.235 kN*s/m");
-        assert_eq!(engineering(1.5e6, "N/m"), "1.500 MN/m");
-        // 999.96 rounds to 1000 at 4 figures: the next prefix up.
+        assert_eq!(engineering(1.5e6, "N/m"), "1500 kN/m");
         assert_eq!(engineering(999.96, "N/m"), "1.000 kN/m");
-        assert_eq!(engineering(999.94, "N/m"), "999.9 N/m");
+        assert_eq!(engineering(999.94, "N/m"), "0.9999 kN/m");
+        assert_eq!(engineering(0.0, "N/m"), "0.000 kN/m");
+        assert_eq!(engineering(3.0e15, "N/m"), "3.000e12 kN/m");
+        // 0.99996 rounds to 1 at 4 figures: the prefix of 1, not of 0.1.
         assert_eq!(engineering(0.99996, "m"), "1.000 m");
-        assert_eq!(engineering(0.0, "N/m"), "0.000 N/m");
+        assert_eq!(engineering(999.96, "m"), "1.000 km");
+        assert_eq!(engineering(0.0, "m"), "0.000 m");
         assert_eq!(engineering(-2.5e-3, "m"), "-2.500 mm");
         assert_eq!(engineering(4.2e-4, "s"), "420.0 \u{b5}s");
         assert_eq!(engineering(4.2e-7, "s"), "420.0 ns");
@@ -203,7 +229,7 @@ mod tests {
         assert_eq!(engineering(0.012346, "m^2"), "0.01235 m^2");
         assert_eq!(engineering(0.475, "1 (a pure number)"), "0.4750");
         assert_eq!(engineering(2.0e-5, "1 (a pure number)"), "2.000e-5");
-        assert_eq!(engineering(3.0e15, "N/m"), "3.000e15 N/m");
+        assert_eq!(engineering(3.0e15, "N*m/rad"), "3.000e15 N*m/rad");
     }
 
     #[test]

@@ -141,7 +141,7 @@ fn the_fitted_points_are_the_fitted_models_frf_and_residuals_are_measured_minus_
     };
     assert_eq!(row("m1")[1], "30.00 kg");
     assert_eq!(row("k1")[1], "30.00 kN/m");
-    assert_eq!(row("c1")[1], "800.0 N*s/m");
+    assert_eq!(row("c1")[1], "0.8000 kN*s/m");
     let k1 = v["params"]
         .as_array()
         .unwrap()

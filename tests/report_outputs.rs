@@ -184,7 +184,7 @@ fn the_parameters_table_is_in_engineering_units() {
         ("m", "55.00 kg"),
         ("m2", "500.0 g"),
         ("k1", "39.70 kN/m"),
-        ("c2", "900.0 N*s/m"),
+        ("c2", "0.9000 kN*s/m"),
         ("k3", "1.000 kN/m"),
         ("l", "350.0 mm"),
     ];
