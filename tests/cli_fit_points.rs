@@ -7,7 +7,7 @@ mod common;
 
 use std::fs;
 
-use common::{humanvib_in, json, numbers, tutorial_dir};
+use common::{humanvib_in, json, numbers, tutorial_dir, tutorial_fit};
 
 /// The rows of a CSV without its header: each field a number, or `None` when empty.
 fn rows(text: &str) -> Vec<Vec<Option<f64>>> {
@@ -28,21 +28,10 @@ fn the_fitted_points_are_the_fitted_models_frf_and_residuals_are_measured_minus_
     let dir = tutorial_dir("fit-points");
     let o = humanvib_in(
         &dir,
-        [
-            "fit",
-            "seated-2dof.hvm",
-            "--data",
-            "seated-am.csv",
-            "--input",
-            "seat",
-            "--free",
+        tutorial_fit(
             "m1,k1,c1",
-            "--out",
-            "fitted.hvm",
-            "--report",
-            "r",
-            "--json",
-        ],
+            &["--out", "fitted.hvm", "--report", "r", "--json"],
+        ),
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();

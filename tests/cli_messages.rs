@@ -6,7 +6,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{humanvib, humanvib_in, tutorial_dir};
+use common::{humanvib, humanvib_in, tutorial_dir, tutorial_fit};
 
 /// Runs in `dir` (the repository's root without one), expects exit 2 and returns stderr.
 fn refused(dir: Option<&Path>, args: &[&str]) -> String {
@@ -78,38 +78,12 @@ fn a_misspelt_name_on_the_command_line_gets_the_name_meant() {
         assert!(err.contains(needle), "{args:?}: `{needle}` not in {err}");
     }
     let dir = tutorial_dir("names");
-    let err = refused(
-        Some(&dir),
-        &[
-            "fit",
-            "seated-2dof.hvm",
-            "--data",
-            "seated-am.csv",
-            "--input",
-            "seat",
-            "--free",
-            "k11",
-        ],
-    );
+    let err = refused(Some(&dir), &tutorial_fit("k11", &[]));
     assert!(
         err.contains("no parameter `k11` (did you mean `k1`?)"),
         "{err}"
     );
-    let err = refused(
-        Some(&dir),
-        &[
-            "fit",
-            "seated-2dof.hvm",
-            "--data",
-            "seated-am.csv",
-            "--input",
-            "seat",
-            "--free",
-            "k1",
-            "--bounds",
-            "kl=1:2",
-        ],
-    );
+    let err = refused(Some(&dir), &tutorial_fit("k1", &["--bounds", "kl=1:2"]));
     assert!(
         err.contains("no parameter `kl` (did you mean `k1`?)"),
         "{err}"
@@ -177,19 +151,7 @@ fn a_measured_file_with_semicolons_or_an_unknown_column_is_named_as_such() {
 #[test]
 fn fit_takes_the_quantity_from_the_files_unit_and_says_what_it_wrote() {
     let dir = tutorial_dir("fit");
-    let base = [
-        "fit",
-        "seated-2dof.hvm",
-        "--data",
-        "seated-am.csv",
-        "--input",
-        "seat",
-        "--free",
-        "k1",
-    ];
-    let with = |extra: &[&'static str]| -> Vec<&'static str> {
-        base.iter().chain(extra).copied().collect()
-    };
+    let with = |extra: &[&'static str]| tutorial_fit("k1", extra);
     // The file's modulus is in kg: an apparent mass, the same fit as with --quantity.
     let told = {
         let o = humanvib_in(&dir, with(&["--quantity", "apparent-mass", "--json"]));

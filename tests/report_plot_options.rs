@@ -9,7 +9,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use common::svg::Plot;
-use common::{fails, fairley_griffin_apparent_mass, humanvib_in, tutorial_dir};
+use common::{fails, fairley_griffin_apparent_mass, humanvib_in, tutorial_dir, tutorial_fit};
 
 /// A fresh, empty directory for one test.
 fn scratch(name: &str) -> PathBuf {
@@ -239,20 +239,7 @@ fn normalize_draws_the_apparent_mass_over_its_lowest_frequency_value() {
 #[test]
 fn fit_report_draws_its_plots_with_the_same_options() {
     let dir = tutorial_dir("plot-options");
-    let fit = |rest: &[&str]| {
-        let mut args = vec![
-            "fit",
-            "seated-2dof.hvm",
-            "--data",
-            "seated-am.csv",
-            "--input",
-            "seat",
-            "--free",
-            "k1",
-        ];
-        args.extend_from_slice(rest);
-        humanvib_in(&dir, &args)
-    };
+    let fit = |rest: &[&str]| humanvib_in(&dir, tutorial_fit("k1", rest));
     let o = fit(&[
         "--from",
         "1",

@@ -103,6 +103,24 @@ pub fn tutorial_dir(name: &str) -> PathBuf {
     dir
 }
 
+/// The arguments of `humanvib fit` of the tutorial's model to its apparent mass under seat
+/// motion (in a [`tutorial_dir`]), `free` free, then `rest`; the quantity is the file's.
+#[allow(dead_code)]
+pub fn tutorial_fit<'a>(free: &'a str, rest: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec![
+        "fit",
+        "seated-2dof.hvm",
+        "--data",
+        "seated-am.csv",
+        "--input",
+        "seat",
+        "--free",
+        free,
+    ];
+    args.extend_from_slice(rest);
+    args
+}
+
 /// Octave, for a test that runs `what` in it. Where it is not installed: `None` and a
 /// note, but a failed test in CI (`CI=true`, where `.ci/run` installs Debian's `octave`):
 /// a test that needs it must not pass there unrun.
