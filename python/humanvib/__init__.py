@@ -1,8 +1,9 @@
 """humanvib: vibration of the human body, from a model written once.
 
 Models (the built-in ones by name, model files, model text), their matrices, natural modes,
-frequency responses and state-space form, computed by humanvib's Rust runtime and returned
-as NumPy arrays. Names, keyword arguments and attributes are those of the command-line
+frequency responses, state-space form, time responses, simulations and sensitivities; the
+ISO 2631-1 weightings and evaluation; the anthropometric chain and population studies:
+computed by humanvib's Rust runtime and returned as NumPy arrays. Names, keyword arguments and attributes are those of the command-line
 program ``humanvib`` and the keys of its ``--json`` output.
 
 >>> import humanvib
@@ -13,24 +14,42 @@ True
 
 from ._humanvib import (
     DataError,
+    Evaluation,
     Model,
     ModelError,
     Modes,
+    Sensitivity,
+    Simulation,
     StateSpace,
+    TimeResponse,
+    anthropometry,
+    comfort_reactions,
+    evaluate,
     load,
     model,
     models,
     parse,
+    population,
+    weighting,
 )
 
 __all__ = [
     "DataError",
+    "Evaluation",
     "Model",
     "ModelError",
     "Modes",
+    "Sensitivity",
+    "Simulation",
     "StateSpace",
+    "TimeResponse",
+    "anthropometry",
+    "comfort_reactions",
+    "evaluate",
     "load",
     "model",
     "models",
     "parse",
+    "population",
+    "weighting",
 ]

@@ -1,7 +1,7 @@
 """Type stubs of humanvib (the extension module humanvib._humanvib)."""
 
 from os import PathLike
-from typing import Dict, List, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -9,6 +9,10 @@ import numpy.typing as npt
 FloatArray = npt.NDArray[np.float64]
 ComplexArray = npt.NDArray[np.complex128]
 Supports = Union[str, Sequence[str]]
+# A sine: a tuple in the CLI's order of the method, or a dict with the JSON's keys.
+SineArg = Union[Tuple[float, float], Tuple[float, float, float], Mapping[str, float]]
+# A record: a CSV file's path, or (times_s, values_m_s2).
+RecordArg = Union[str, "PathLike[str]", Tuple[npt.ArrayLike, npt.ArrayLike]]
 
 class ModelError(Exception):
     """A model text that does not compile, or a model not sound at the values asked for."""
@@ -56,6 +60,74 @@ class StateSpace:
     def inputs(self) -> List[str]: ...
     @property
     def outputs(self) -> List[str]: ...
+
+class Evaluation:
+    """The ISO 2631-1 evaluation of a weighted acceleration history."""
+
+    weighting: str
+    duration_s: float
+    a_w_m_s2: float
+    mtvv_m_s2: float
+    vdv_m_s175: float
+    peak_m_s2: float
+    crest_factor: float
+    comfort_reactions: List[str]
+
+class TimeResponse:
+    """A linear time response to a support acceleration (`Model.time`)."""
+
+    model: str
+    input: List[str]
+    axis: str
+    output: str
+    damping: str
+    duration_s: float
+    time_step_s: float
+    settle_s: float
+    signal: Dict[str, Any]
+    time_s: FloatArray
+    input_m_s2: FloatArray
+    displacement_m: FloatArray
+    acceleration_m_s2: FloatArray
+    rms: Dict[str, float]
+    evaluation: Optional[Evaluation]
+
+class Simulation:
+    """The nonlinear equations of motion integrated in time (`Model.simulate`)."""
+
+    model: str
+    time_s: FloatArray
+    outputs: Dict[str, FloatArray]
+    coordinates: Dict[str, FloatArray]
+    energy_j: FloatArray
+    work_in_j: FloatArray
+    dissipated_j: FloatArray
+    coordinate_units: Dict[str, str]
+    rates: Dict[str, FloatArray]
+    input: List[str]
+    axis: str
+    signal: Dict[str, Any]
+    support_displacement_m: FloatArray
+    support_acceleration_m_s2: FloatArray
+    duration_s: float
+    method: str
+    rtol: float
+    atol: float
+    stats: Dict[str, int]
+
+class Sensitivity:
+    """Derivatives of frequencies or a response by parameters: rows x columns."""
+
+    model: str
+    of: str
+    columns: List[str]
+    param_values: List[float]
+    param_units: List[str]
+    normalized: bool
+    values: FloatArray
+    rows: List[Dict[str, Any]]
+    params: List[str]
+    frequency_hz: Optional[FloatArray]
 
 class Model:
     """A model, its matrices at its static equilibrium, and what is computed from them."""
@@ -126,8 +198,65 @@ class Model:
         damping: Optional[str] = None,
         axis: str = "z",
     ) -> StateSpace: ...
+    def time(
+        self,
+        *,
+        input: Supports,
+        output: str,
+        duration: float,
+        sine: Optional[SineArg] = None,
+        record: Optional[RecordArg] = None,
+        axis: str = "z",
+        damping: Optional[str] = None,
+        settle: float = 0.0,
+        dt: Optional[float] = None,
+        weighting: Optional[str] = None,
+    ) -> TimeResponse: ...
+    def simulate(
+        self,
+        *,
+        duration: float,
+        input: Optional[Supports] = None,
+        sine: Optional[SineArg] = None,
+        record: Optional[RecordArg] = None,
+        pulse: Optional[Tuple[float, float]] = None,
+        axis: str = "z",
+        initial: Optional[Mapping[str, float]] = None,
+        rtol: float = 1e-10,
+        atol: float = 1e-12,
+        output_step: Optional[float] = None,
+        method: str = "dormand-prince",
+    ) -> Simulation: ...
+    def sensitivity(
+        self, *, of: str, params: Optional[Union[str, Sequence[str]]] = None,
+        at: Optional[Sequence[float]] = None, input: Optional[Supports] = None,
+        output: Optional[str] = None, axis: str = "z", normalized: bool = False,
+    ) -> Sensitivity: ...
 
 def model(name: str) -> Model: ...
 def load(path: Union[str, "PathLike[str]"]) -> Model: ...
 def parse(text: str, *, variant: Optional[str] = None, name: str = "<text>") -> Model: ...
 def models() -> List[str]: ...
+def weighting(name: str, frequencies_hz: npt.ArrayLike) -> ComplexArray: ...
+def evaluate(
+    acceleration_m_s2: npt.ArrayLike, time_step_s: float, weighting: str = "Wk"
+) -> Evaluation: ...
+def comfort_reactions(a_w_m_s2: float) -> List[str]: ...
+def anthropometry(
+    *,
+    preset: str = "indian-male-50",
+    file: Optional[Union[str, "PathLike[str]"]] = None,
+    truncation: str = "printed",
+    girth_radii: str = "printed",
+) -> Dict[str, Any]: ...
+def population(
+    *,
+    subjects: int = 1000,
+    seed: int = 0,
+    model: str = "thesis-11dof",
+    cv: float = 0.05,
+    preset: str = "indian-male-50",
+    file: Optional[Union[str, "PathLike[str]"]] = None,
+    truncation: str = "printed",
+    girth_radii: str = "printed",
+) -> Dict[str, Any]: ...

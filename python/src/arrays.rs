@@ -28,3 +28,25 @@ pub fn complex_vector<'py>(
 ) -> Bound<'py, PyArray1<Complex<f64>>> {
     PyArray1::from_vec(py, v)
 }
+
+/// A `#[pymethods]` block of getters, each returning a new 1-D array of a `Vec<f64>` of the
+/// class (`name => field.path;`, its doc comment above it), so that no caller's write
+/// reaches the result.
+macro_rules! array_getters {
+    ($class:ty { $( $(#[$doc:meta])* $name:ident => $($field:ident).+ ; )* }) => {
+        #[pyo3::pymethods]
+        impl $class {
+            $(
+                $(#[$doc])*
+                #[getter]
+                fn $name<'py>(
+                    &self,
+                    py: pyo3::Python<'py>,
+                ) -> pyo3::Bound<'py, numpy::PyArray1<f64>> {
+                    $crate::arrays::vector(py, self.$($field).+.clone())
+                }
+            )*
+        }
+    };
+}
+pub(crate) use array_getters;

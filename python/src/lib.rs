@@ -6,10 +6,17 @@
 
 mod arrays;
 mod errors;
+mod iso;
 mod model;
 mod modes;
+mod options;
+mod population;
 mod response;
+mod sensitivity;
+mod signal;
+mod simulate;
 mod state_space;
+mod time;
 
 use humanvib_models::lookup::{LookupError, choose_variant, file_variant, split_variant};
 use pyo3::exceptions::PyValueError;
@@ -95,6 +102,15 @@ fn _humanvib(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Model>()?;
     m.add_class::<modes::Modes>()?;
     m.add_class::<state_space::StateSpace>()?;
+    m.add_function(wrap_pyfunction!(iso::weighting, m)?)?;
+    m.add_function(wrap_pyfunction!(iso::evaluate, m)?)?;
+    m.add_function(wrap_pyfunction!(iso::comfort_reactions, m)?)?;
+    m.add_class::<iso::Evaluation>()?;
+    m.add_class::<time::TimeResponse>()?;
+    m.add_class::<simulate::Simulation>()?;
+    m.add_function(wrap_pyfunction!(population::anthropometry, m)?)?;
+    m.add_function(wrap_pyfunction!(population::population, m)?)?;
+    m.add_class::<sensitivity::Sensitivity>()?;
     let py = m.py();
     m.add("ModelError", py.get_type::<errors::ModelError>())?;
     m.add("DataError", py.get_type::<errors::DataError>())?;

@@ -9,7 +9,9 @@ import humanvib._humanvib as ext
 def examples():
     """The docstrings of the package, its functions, classes, methods and properties."""
     objects = [humanvib, *[getattr(ext, n) for n in humanvib.__all__]]
-    for cls in [humanvib.Model, humanvib.Modes, humanvib.StateSpace]:
+    classes = [humanvib.Model, humanvib.Modes, humanvib.StateSpace, humanvib.TimeResponse,
+               humanvib.Simulation, humanvib.Evaluation, humanvib.Sensitivity]
+    for cls in classes:
         objects += [v for k, v in vars(cls).items() if not k.startswith("_")]
     return objects
 
