@@ -154,6 +154,11 @@ fn parameters(
     if given.is_none() || names == ["all"] {
         return Ok((0..file.parameters().len()).collect());
     }
+    if names.is_empty() {
+        return Err(PyValueError::new_err(
+            "params: name at least one parameter, or `all`",
+        ));
+    }
     let indices =
         parameter_indices(file, &names).map_err(|e| PyValueError::new_err(e.to_string()))?;
     for (i, n) in names.iter().enumerate() {

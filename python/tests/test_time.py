@@ -63,6 +63,20 @@ def test_a_record_file_and_its_arrays_give_the_cli_s_response(tmp_path):
     assert from_arrays.acceleration_m_s2.tolist() == j["acceleration_m_s2"]
 
 
+def test_a_sine_as_a_dict_of_the_json_s_keys_is_the_tuple():
+    m = humanvib.parse(BOUNCER)
+    kw = dict(input="seat", output="body_z", duration=0.5)
+    by_tuple = m.time(sine=(3.0, 0.5, 45.0), **kw)
+    by_dict = m.time(sine={"frequency_hz": 3.0, "amplitude_m_s2": 0.5, "phase_deg": 45.0}, **kw)
+    assert by_dict.signal == by_tuple.signal == {"kind": "sine", "frequency_hz": 3.0,
+                                                 "amplitude_m_s2": 0.5, "phase_deg": 45.0}
+    assert by_dict.acceleration_m_s2.tolist() == by_tuple.acceleration_m_s2.tolist()
+    with pytest.raises(ValueError, match="unknown key `frequency`"):
+        m.time(sine={"frequency": 3.0, "amplitude_m_s2": 0.5}, **kw)
+    with pytest.raises(ValueError, match="`amplitude_m_s2` is missing"):
+        m.time(sine={"frequency_hz": 3.0}, **kw)
+
+
 def test_returned_arrays_are_the_caller_s_own():
     r = humanvib.parse(BOUNCER).time(input="seat", output="body_z", sine=(3.0, 1.0),
                                      duration=1.0)
