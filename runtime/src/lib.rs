@@ -63,6 +63,7 @@ pub mod simulate;
 pub mod snapshot;
 pub mod state_space;
 mod system;
+pub mod typed_names;
 
 pub use humanvib_core::CoordinateKind;
 pub use humanvib_core::checks::Diagnostic;
@@ -80,6 +81,7 @@ pub use model_info::ModelInfo;
 /// models hold (`SMatrix`): re-exported so that users name the same version's types.
 pub use nalgebra;
 pub use system::{LinearSystem, MassStiffness, Model, ModelError};
+pub use typed_names::{CoordinateName, OutputName, ParameterName, SupportName};
 
 /// What generated code needs; not part of the public API: the energies a model implements
 /// and the state they are evaluated at, and the constructors and checks it calls.

@@ -78,8 +78,10 @@ impl FileModel {
         &self.parameters
     }
 
-    /// The index of the parameter called `name`.
-    pub fn parameter_index(&self, name: &str) -> Option<usize> {
+    /// The index of the parameter called `name` (a string or a model's typed
+    /// [`ParameterName`](crate::ParameterName)).
+    pub fn parameter_index(&self, name: impl AsRef<str>) -> Option<usize> {
+        let name = name.as_ref();
         self.parameters.iter().position(|p| p.name == name)
     }
 

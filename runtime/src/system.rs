@@ -221,13 +221,17 @@ impl LinearSystem {
         self.mass.nrows()
     }
 
-    /// The index of an output by name.
-    pub fn output(&self, name: &str) -> Option<usize> {
+    /// The index of an output by name (a string or a model's typed
+    /// [`OutputName`](crate::OutputName)).
+    pub fn output(&self, name: impl AsRef<str>) -> Option<usize> {
+        let name = name.as_ref();
         self.info.outputs.iter().position(|o| *o == name)
     }
 
-    /// The index of a support by name (its variables are `2 i` (x) and `2 i + 1` (z)).
-    pub fn support(&self, name: &str) -> Option<usize> {
+    /// The index of a support by name (a string or a model's typed
+    /// [`SupportName`](crate::SupportName)); its variables are `2 i` (x) and `2 i + 1` (z).
+    pub fn support(&self, name: impl AsRef<str>) -> Option<usize> {
+        let name = name.as_ref();
         self.info.supports.iter().position(|o| *o == name)
     }
 

@@ -42,29 +42,31 @@ pub struct Initial {
 }
 
 impl Initial {
-    /// The coordinate `coordinate` starting at `value` (SI).
+    /// The coordinate `coordinate` (a string or a model's typed
+    /// [`CoordinateName`](crate::CoordinateName)) starting at `value` (SI).
     ///
     /// ```
     /// let i = humanvib::simulate::Initial::value("th", 2.0);
     /// assert!(!i.rate);
     /// ```
-    pub fn value(coordinate: &str, value: f64) -> Self {
+    pub fn value(coordinate: impl AsRef<str>, value: f64) -> Self {
         Initial {
-            coordinate: coordinate.to_string(),
+            coordinate: coordinate.as_ref().to_string(),
             rate: false,
             value,
         }
     }
 
-    /// The coordinate `coordinate` starting with rate `value` (SI).
+    /// The coordinate `coordinate` (a string or a model's typed
+    /// [`CoordinateName`](crate::CoordinateName)) starting with rate `value` (SI).
     ///
     /// ```
     /// let i = humanvib::simulate::Initial::rate("th", 0.5);
     /// assert!(i.rate);
     /// ```
-    pub fn rate(coordinate: &str, value: f64) -> Self {
+    pub fn rate(coordinate: impl AsRef<str>, value: f64) -> Self {
         Initial {
-            coordinate: coordinate.to_string(),
+            coordinate: coordinate.as_ref().to_string(),
             rate: true,
             value,
         }

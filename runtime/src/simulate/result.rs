@@ -41,7 +41,8 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// The series of coordinate `name`, if the model has it.
+    /// The series of coordinate `name` (a string or a model's typed
+    /// [`CoordinateName`](crate::CoordinateName)), if the model has it.
     ///
     /// ```
     /// use humanvib::human_model;
@@ -64,12 +65,14 @@ impl Simulation {
     /// assert_eq!(run.output("body_z"), run.coordinate("z"));
     /// assert!(run.coordinate("x").is_none());
     /// ```
-    pub fn coordinate(&self, name: &str) -> Option<&[f64]> {
+    pub fn coordinate(&self, name: impl AsRef<str>) -> Option<&[f64]> {
+        let name = name.as_ref();
         let i = self.coordinate_names.iter().position(|n| *n == name)?;
         Some(&self.coordinates[i])
     }
 
-    /// The series of output `name`, if the model has it.
+    /// The series of output `name` (a string or a model's typed
+    /// [`OutputName`](crate::OutputName)), if the model has it.
     ///
     /// ```
     /// use humanvib::human_model;
@@ -93,7 +96,8 @@ impl Simulation {
     /// let (x, th) = (run.output("bob_x").unwrap(), run.coordinate("th").unwrap());
     /// assert!((x[0] - th[0].sin()).abs() < 1e-15);
     /// ```
-    pub fn output(&self, name: &str) -> Option<&[f64]> {
+    pub fn output(&self, name: impl AsRef<str>) -> Option<&[f64]> {
+        let name = name.as_ref();
         let i = self.output_names.iter().position(|n| *n == name)?;
         Some(&self.outputs[i])
     }

@@ -69,8 +69,10 @@ impl Sample<'_> {
         &self.y[n..2 * n]
     }
 
-    /// The value of coordinate `name`, if the model has it.
-    pub fn coordinate(&self, name: &str) -> Option<f64> {
+    /// The value of coordinate `name` (a string or a model's typed
+    /// [`CoordinateName`](crate::CoordinateName)), if the model has it.
+    pub fn coordinate(&self, name: impl AsRef<str>) -> Option<f64> {
+        let name = name.as_ref();
         let i = self
             .model
             .info()

@@ -3,7 +3,8 @@
 //!
 //! For a model `Name`: the unit type `Name` with its constants (matrices computed at compile
 //! time, `constants`), the parameter struct `NameParams` whose `Default` is the literal values
-//! (`params`), the generic energy functions (an `Energies` implementation printed from the
+//! (`params`), the typed names `Name::PARAMETER.k`, `Name::OUTPUT.head_z`, ... (`names`), the
+//! generic energy functions (an `Energies` implementation printed from the
 //! same graph the compiler interpreted, `energies`), the straight-line mass-and-stiffness code
 //! (`mass_stiffness`), the runtime's `Model` trait (`model_impl`), and the model's
 //! description (`description`). Generated code names its dependencies only through
@@ -15,6 +16,7 @@ mod energies;
 mod mass_stiffness;
 mod model_impl;
 mod motion;
+mod names;
 mod params;
 
 use crate::{Compiled, Family};
@@ -75,6 +77,7 @@ pub fn emit(c: &Compiled, home: &Ident) -> TokenStream {
     };
     let mut out = constants::items(c);
     out.extend(params::items(c, &names));
+    out.extend(names::items(c, &names));
     out.extend(energies::items(&c.model, &names));
     out.extend(model_impl::items(&names, home));
     out
