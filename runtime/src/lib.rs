@@ -115,3 +115,7 @@ struct Tutorial;
 #[cfg(doctest)]
 #[doc = include_str!("../../README.md")]
 struct Readme;
+
+#[cfg(doctest)]
+#[doc = include_str!("../../docs/calibration.md")]
+struct Calibration;

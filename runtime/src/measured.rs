@@ -244,6 +244,10 @@ pub enum Problem {
         "`sd_phase_deg` is the standard deviation of the phase, but there is no `phase_deg` column"
     )]
     SdPhaseWithoutPhase,
+    /// A point made in memory that has a value (the column named) the first point has not,
+    /// or has not one the first point has: a set's points have the same columns.
+    #[error("this point and the first differ in having `{0}`: every point has it, or none")]
+    Uneven(String),
 }
 
 fn found_text(found: &Option<String>) -> String {
@@ -279,14 +283,27 @@ pub enum MeasuredError {
         /// What is wrong.
         problem: Problem,
     },
+    /// A set made in memory of no points ([`MeasuredSet::from_points`]).
+    #[error("no points: a measured set has at least one")]
+    NoPoints,
+    /// A mistake in a point of a set made in memory ([`MeasuredSet::from_points`]).
+    #[error("point {index} (from 0): {problem}")]
+    Point {
+        /// The point's index in the points given, from 0.
+        index: usize,
+        /// What is wrong.
+        problem: Problem,
+    },
 }
 
 impl MeasuredError {
-    /// The problem, for a mistake in the text.
+    /// The problem, for a mistake in the text or in a point.
     pub fn problem(&self) -> Option<&Problem> {
         match self {
-            MeasuredError::At { problem, .. } => Some(problem),
-            MeasuredError::Read { .. } => None,
+            MeasuredError::At { problem, .. } | MeasuredError::Point { problem, .. } => {
+                Some(problem)
+            }
+            MeasuredError::Read { .. } | MeasuredError::NoPoints => None,
         }
     }
 }
@@ -545,5 +562,6 @@ fn number(text: &str, column: &str) -> Result<f64, Problem> {
     Ok(v)
 }
 
+mod points;
 #[cfg(test)]
 mod tests;

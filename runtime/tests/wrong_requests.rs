@@ -78,3 +78,100 @@ fn a_fit_refuses_a_start_without_one_value_per_parameter() {
         "{e:?}"
     );
 }
+
+/// One point of an apparent mass: enough data for a fit that gets that far.
+fn some_data() -> humanvib::fit::DataSet {
+    use humanvib::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
+    use humanvib::response::{Axis, Excitation};
+    let points = (1..=10)
+        .map(|i| MeasuredPoint::new(i as f64, 70.0))
+        .collect();
+    let set = MeasuredSet::from_points(MeasuredQuantity::ApparentMass, points).unwrap();
+    humanvib::fit::DataSet::new(set, Excitation::new(["floor"], Axis::Z)).unwrap()
+}
+
+/// Each mistake in a [`Fit`](humanvib::fit::Fit) request is its own error, in words that
+/// name the culprit; none panics.
+#[test]
+fn a_fit_builders_mistakes_are_errors_naming_the_culprit() {
+    use humanvib::fit::{Bounds, Fit};
+    let m = model();
+    let base = || Fit::new(&m).data(some_data());
+    let message = |f: Fit| f.run().unwrap_err().to_string();
+    assert_eq!(message(base()), "no parameter to fit");
+    assert_eq!(
+        message(Fit::new(&m).free(["k"])),
+        "no data to fit: give at least one data set"
+    );
+    assert!(message(base().free(["kk"])).contains("`kk`"));
+    assert_eq!(
+        message(base().free(["k", "k"])),
+        "parameter `k` is named twice"
+    );
+    assert!(message(base().free(["k"]).start("q", 1.0)).contains("`q`"));
+    assert_eq!(
+        message(base().free(["k"]).start("k", 1.0).start("k", 2.0)),
+        "parameter `k` is given starting values twice"
+    );
+    assert_eq!(
+        message(base().free(["k"]).start("m", f64::NAN)),
+        "parameter `m` cannot start at NaN: a starting value is finite"
+    );
+    let b = |lo: f64, hi: f64| Bounds {
+        lo: Some(lo),
+        hi: Some(hi),
+    };
+    assert_eq!(
+        message(base().free(["k"]).bounds("m", b(1.0, 2.0))),
+        "bounds are given for `m`, which is not among the free parameters (k)"
+    );
+    assert_eq!(
+        message(
+            base()
+                .free(["k"])
+                .bounds("k", b(1.0, 2.0))
+                .bounds("k", b(1.0, 3.0))
+        ),
+        "parameter `k` is given bounds twice"
+    );
+    assert_eq!(
+        message(base().free(["k"]).bounds("k", b(5e4, 1e4))),
+        "the bounds of `k` hold no value: 50000..10000 (the lower must be below the upper, each finite)"
+    );
+    let up = Bounds {
+        lo: None,
+        hi: Some(f64::INFINITY),
+    };
+    assert!(message(base().free(["k"]).bounds("k", up)).contains("hold no value: ..inf"));
+    assert!(message(base().free(["k"]).bounds("k", b(1.0, 2.0))).contains("starts at 35000"));
+}
+
+#[test]
+fn data_sets_say_their_quantity_once() {
+    use humanvib::fit::DataSet;
+    use humanvib::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
+    use humanvib::response::{Axis, Excitation, Quantity};
+    let ratio = |p| MeasuredSet::from_points(MeasuredQuantity::Transmissibility, p).unwrap();
+    let points = || vec![MeasuredPoint::new(1.0, 1.0), MeasuredPoint::new(2.0, 1.5)];
+    let input = || Excitation::new(["floor"], Axis::Z);
+    let e = DataSet::new(ratio(points()), input()).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "`points` holds a transmissibility: name the output it is of (DataSet::transmissibility)"
+    );
+    let t = DataSet::transmissibility(ratio(points()), input(), "body_z").unwrap();
+    assert_eq!(
+        t.quantity,
+        Quantity::Transmissibility {
+            output: "body_z".into()
+        }
+    );
+    let kg = MeasuredSet::from_points(MeasuredQuantity::ApparentMass, points()).unwrap();
+    let e = DataSet::transmissibility(kg, input(), "body_z").unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "`points` holds apparent mass (its modulus column's unit), but it is fitted as transmissibility"
+    );
+    let e = MeasuredSet::from_points(MeasuredQuantity::ApparentMass, vec![]).unwrap_err();
+    assert_eq!(e.to_string(), "no points: a measured set has at least one");
+}

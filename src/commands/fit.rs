@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use humanvib::Model;
-use humanvib::fit::{Bounds, DataSet, FitOptions, FitReport, fit_from};
+use humanvib::fit::{Bounds, DataSet, Fit, FitReport};
 use humanvib::measured;
 use humanvib::model_file::FileModel;
 use humanvib::sensitivity::parameter_indices;
@@ -212,9 +212,9 @@ fn bounds(text: &str) -> Result<(String, Bounds), CliError> {
     Ok((name.trim().to_string(), b))
 }
 
-/// The starting values: the model's, with `--start p=VALUE` in place.
-fn starting_values(model: &FileModel, given: &[String]) -> Result<Vec<f64>, CliError> {
-    let mut values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
+/// The starting values `--start p=VALUE` in place of the model's, each name checked.
+fn starting_values(model: &FileModel, given: &[String]) -> Result<Vec<(String, f64)>, CliError> {
+    let mut values = Vec::with_capacity(given.len());
     for text in given {
         let bad = || CliError::Usage(format!("--start `{text}`: expected P=VALUE, e.g. k1=40e3"));
         let (name, value) = text.split_once('=').ok_or_else(bad)?;
@@ -222,9 +222,9 @@ fn starting_values(model: &FileModel, given: &[String]) -> Result<Vec<f64>, CliE
         if !value.is_finite() {
             return Err(bad());
         }
-        let j = parameter_indices(model, &[name.trim()])
-            .map_err(|e| CliError::Usage(format!("--start `{text}`: {e}")))?[0];
-        values[j] = value;
+        parameter_indices(model, &[name.trim()])
+            .map_err(|e| CliError::Usage(format!("--start `{text}`: {e}")))?;
+        values.push((name.trim().to_string(), value));
     }
     Ok(values)
 }
@@ -313,19 +313,24 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
             plot.range(set).map_err(CliError::Usage)?;
         }
     }
-    let bounds: Vec<(String, Bounds)> = args
-        .bounds
-        .iter()
-        .map(|b| bounds(b))
-        .collect::<Result<_, _>>()?;
-    let options = FitOptions {
-        phase_weight: args.phase_weight,
-        continuation: !args.no_continuation,
-        ..FitOptions::default()
-    };
-    let start = starting_values(&model, &args.start)?;
-    let result = fit_from(&model, &start, &args.free, &bounds, &data, &options)
+    let mut request = Fit::new(&model)
+        .free(&args.free)
+        .phase_weight(args.phase_weight)
+        .continuation(!args.no_continuation);
+    for b in &args.bounds {
+        let (name, b) = bounds(b)?;
+        request = request.bounds(name, b);
+    }
+    for (name, value) in starting_values(&model, &args.start)? {
+        request = request.start(name, value);
+    }
+    for set in data {
+        request = request.data(set);
+    }
+    let result = request
+        .run()
         .map_err(|e| CliError::Failed(format!("{name}: {e}")))?;
+    let data = request.data_sets();
     // A fit that did not converge writes nothing unless asked to.
     let write = result.converged || args.keep_unconverged;
     // Everything that can fail is done before anything is written.
@@ -338,7 +343,7 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
     };
     let report = match &args.report {
         Some(_) if write => Some(crate::html_report::fit_page::page(
-            &model, &data, &result, &plot,
+            &model, data, &result, &plot,
         )?),
         _ => None,
     };
@@ -354,7 +359,7 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
         let figures = crate::html_report::figure_files::files(dir, &figures)
             .map_err(|e| CliError::Failed(format!("the fit report: {e}")))?;
         files.push((dir.join("fit.html"), html.into_bytes()));
-        files.extend(point_files(dir, &data, &result));
+        files.extend(point_files(dir, data, &result));
         files.extend(figures);
     }
     let refs: Vec<(&Path, &[u8])> = files
@@ -362,7 +367,7 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
         .map(|(p, c)| (p.as_path(), c.as_slice()))
         .collect();
     write_files(&refs)?;
-    let mut json = to_json(name, &data, &result);
+    let mut json = to_json(name, data, &result);
     json.files_written = files.iter().map(|(p, _)| p.display().to_string()).collect();
     if args.format.json {
         write_json(out, &json)?;

@@ -4,9 +4,9 @@
 
 use super::tests::Normal;
 use super::*;
-use crate::measured::MeasuredPoint;
+use crate::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
 use crate::model_file::{self, FileModel};
-use crate::response::Axis;
+use crate::response::{Axis, Excitation, Quantity};
 use nalgebra::Complex;
 
 const CHAIN: &str = include_str!("../../tests/data/seated-4dof.hvm");

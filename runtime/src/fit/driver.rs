@@ -3,12 +3,10 @@
 
 use super::lm::{self, Stop};
 use super::problem::Problem;
-use super::report::{FitReport, Stage, report};
+use super::report::{FitReport, SetResidual, Stage, report};
 use super::transform::{Bounds, Map};
 use super::{DataSet, FitError, FitOptions, continuation, statistics, verdict};
-use crate::measured::MeasuredQuantity;
 use crate::model_file::FileModel;
-use crate::response::Quantity;
 use crate::sensitivity::{check_request, parameter_indices};
 use nalgebra::{DMatrix, DVector};
 
@@ -26,7 +24,8 @@ pub fn fit<S: AsRef<str>>(
 }
 
 /// [`fit`] from the parameter values `start` (SI, every parameter in declaration order; not
-/// one per parameter is refused with [`SensitivityError::ValueCount`]).
+/// one per parameter is refused with [`SensitivityError::ValueCount`]). [`Fit`](super::Fit)
+/// names the same request piece by piece.
 ///
 /// [`SensitivityError::ValueCount`]: crate::sensitivity::SensitivityError::ValueCount
 pub fn fit_from<S: AsRef<str>>(
@@ -38,6 +37,19 @@ pub fn fit_from<S: AsRef<str>>(
     options: &FitOptions,
 ) -> Result<FitReport, FitError> {
     check_request(model, start, &[])?;
+    let (free_idx, maps) = prepare(model, start, free, bounds, data)?;
+    solve(model, start, &free_idx, &maps, data, options)
+}
+
+/// The checks of a request: the free parameters' indices and each one's map onto its
+/// bounds.
+pub(super) fn prepare<S: AsRef<str>, T: AsRef<str>>(
+    model: &FileModel,
+    start: &[f64],
+    free: &[S],
+    bounds: &[(T, Bounds)],
+    data: &[DataSet],
+) -> Result<(Vec<usize>, Vec<Map>), FitError> {
     let free_idx = parameter_indices(model, free)?;
     if free_idx.is_empty() {
         return Err(FitError::NoParameters);
@@ -49,27 +61,32 @@ pub fn fit_from<S: AsRef<str>>(
             });
         }
     }
-    for set in data {
-        let expected = match set.quantity {
-            Quantity::ApparentMass => MeasuredQuantity::ApparentMass,
-            Quantity::Impedance => MeasuredQuantity::Impedance,
-            _ => MeasuredQuantity::Transmissibility,
-        };
-        if set.measured.quantity != expected {
-            return Err(FitError::QuantityMismatch {
-                path: set.measured.path.display().to_string(),
-                found: set.measured.quantity,
-                expected: set.quantity.name(),
-            });
-        }
-    }
     let maps = maps(model, start, &free_idx, bounds)?;
-    let mut problem = Problem::new(model, start, &free_idx, &maps, data, options.phase_weight);
+    if data.is_empty() {
+        return Err(FitError::NoData);
+    }
+    for set in data {
+        set.check_quantity()?;
+    }
+    Ok((free_idx, maps))
+}
+
+/// The fit of a checked request: the direct fit, the frequency continuation when it does
+/// not match its data, and the report with its verdicts.
+pub(super) fn solve(
+    model: &FileModel,
+    start: &[f64],
+    free_idx: &[usize],
+    maps: &[Map],
+    data: &[DataSet],
+    options: &FitOptions,
+) -> Result<FitReport, FitError> {
+    let mut problem = Problem::new(model, start, free_idx, maps, data, options.phase_weight);
     let x0 = DVector::from_iterator(
         free_idx.len(),
         free_idx
             .iter()
-            .zip(&maps)
+            .zip(maps)
             .map(|(&j, m)| m.inverse(start[j]).expect("checked inside")),
     );
     // The start must evaluate: its error is the user's to see.
@@ -80,7 +97,7 @@ pub fn fit_from<S: AsRef<str>>(
             params: free_idx.len(),
         });
     }
-    identifiable(model, &free_idx, &first.j, start)?;
+    identifiable(model, free_idx, &first.j, start)?;
     problem.start = Some(x0.clone());
     let kind = options.jacobian;
     let direct = lm::minimize(x0.clone(), options.tolerances, &mut |x, out| {
@@ -134,10 +151,10 @@ pub fn fit_from<S: AsRef<str>>(
     let responses = problem.responses(&values)?;
     let mut result = report(
         model,
-        &free_idx,
+        free_idx,
         start,
         values,
-        (&maps, &x_end, &lost),
+        (maps, &x_end, &lost),
         &r,
         &j,
         data,
@@ -169,8 +186,36 @@ pub fn fit_from<S: AsRef<str>>(
             .map(|g| g.into_iter().map(name).collect())
             .collect::<Vec<_>>(),
     ));
+    if rms(&r) > MATCHED {
+        result.warnings.extend(systematic(data, &result.sets));
+    }
     result.converged = !result.warnings.iter().any(|w| w.finding.unconverged());
     Ok(result)
+}
+
+/// The warnings of the data sets whose residuals run in too few runs of one sign for noise
+/// (points of weight 0 left out), modulus and phase apart.
+fn systematic(data: &[DataSet], sets: &[SetResidual]) -> Vec<verdict::Warning> {
+    let mut out = Vec::new();
+    for (set, fitted) in data.iter().zip(sets) {
+        let kept =
+            || (set.measured.points.iter().enumerate()).filter(|(_, p)| p.weight != Some(0.0));
+        let path = set.measured.path.display().to_string();
+        let modulus = kept().map(|(i, p)| fitted.modulus[i] - p.modulus);
+        if let Some((count, mean, true)) = verdict::runs(modulus) {
+            out.push(verdict::systematic(&path, "modulus", count, mean));
+        }
+        if set.measured.has_phase() {
+            let phase = kept().map(|(i, p)| {
+                let d = fitted.phase_deg[i] - p.phase_deg.unwrap_or(0.0);
+                (d + 180.0).rem_euclid(360.0) - 180.0
+            });
+            if let Some((count, mean, true)) = verdict::runs(phase) {
+                out.push(verdict::systematic(&path, "phase", count, mean));
+            }
+        }
+    }
+    out
 }
 
 /// The relative difference of the residuals' norms below which two fits found the same
@@ -191,6 +236,33 @@ fn maps(
         model,
         &bounds.iter().map(|b| b.0.as_ref()).collect::<Vec<_>>(),
     )?;
+    for (i, &j) in named.iter().enumerate() {
+        let name = model.parameters()[j].name;
+        if named[..i].contains(&j) {
+            return Err(FitError::Repeated {
+                name: name.to_string(),
+                what: "bounds",
+            });
+        }
+        if !free.contains(&j) {
+            return Err(FitError::BoundsNotFree {
+                name: name.to_string(),
+                free: free
+                    .iter()
+                    .map(|&k| model.parameters()[k].name.to_string())
+                    .collect(),
+            });
+        }
+        let b = bounds[i].1;
+        let finite = |v: Option<f64>| v.is_none_or(f64::is_finite);
+        let empty = matches!((b.lo, b.hi), (Some(lo), Some(hi)) if lo >= hi);
+        if !finite(b.lo) || !finite(b.hi) || empty {
+            return Err(FitError::EmptyBounds {
+                name: name.to_string(),
+                bounds: b,
+            });
+        }
+    }
     free.iter()
         .map(|&j| {
             let p = &model.parameters()[j];

@@ -44,36 +44,20 @@
 //! them, never numbers; those that become so during the fit are a warning with the result,
 //! their standard errors unbounded.
 //!
-//! ```
-//! use humanvib::fit::{fit, DataSet, FitOptions};
-//! use humanvib::measured::{MeasuredPoint, MeasuredSet, MeasuredQuantity};
-//! use humanvib::response::{Axis, Excitation, Quantity};
+//! A fit that does not match its data (weighted residuals above 1e-6 r.m.s.) is also
+//! judged by its residuals' signs: noise puts them above and below the data at random, a
+//! model that does not follow the data in long runs of one sign over neighbouring
+//! frequencies. A data set whose modulus (or phase) residuals have far fewer runs than
+//! noise gives ([`SYSTEMATIC`]) is a [`Finding::Systematic`] warning: the fit stopped at a
+//! local minimum, or the model cannot follow these data. It does not make the fit
+//! unconverged (the optimizer did stop at a minimum), but it is never a plain success.
 //!
-//! let text = "pub model S { parameters { m = 50 kg; k = 40 kN/m; c = 800 N*s/m; }
-//!     coordinates { z } supports { seat } bodies { body: point(m) at (0 m, z); }
-//!     springs { k: body.z - seat.z; } dampers { c: body.z - seat.z; } }";
-//! let model = &humanvib::model_file::from_str(text, "s.hvm").unwrap()[0];
-//! // The apparent mass m (k + iωc) / (k - ω²m + iωc) of k = 50 kN/m, c = 1 kN*s/m.
-//! let (m, k, c) = (50.0, 50e3, 1e3);
-//! let points = (1..=40).map(|i| {
-//!     let w = std::f64::consts::TAU * 0.5 * i as f64;
-//!     let h = humanvib::nalgebra::Complex::new(k, w * c) * m
-//!         / humanvib::nalgebra::Complex::new(k - w * w * m, w * c);
-//!     MeasuredPoint { frequency_hz: 0.5 * i as f64, modulus: h.norm(),
-//!         phase_deg: Some(h.arg().to_degrees()), sd: None, weight: None, sd_phase_deg: None }
-//! }).collect();
-//! let data = DataSet {
-//!     measured: MeasuredSet { path: "am.csv".into(), quantity: MeasuredQuantity::ApparentMass, points, comments: vec![] },
-//!     input: Excitation::new(["seat"], Axis::Z),
-//!     quantity: Quantity::ApparentMass,
-//! };
-//! let result = fit(model, &["k", "c"], &[], &[data], &FitOptions::default())?;
-//! assert!((result.fitted[0] - k).abs() < 1e-8 * k);
-//! assert!((result.fitted[1] - c).abs() < 1e-8 * c);
-//! # Ok::<(), humanvib::fit::FitError>(())
-//! ```
+//! [`Fit`] builds a request and runs it (its documentation has an example); [`fit`] and
+//! [`fit_from`] take the same request in one call.
 
+mod builder;
 mod continuation;
+mod data;
 mod driver;
 mod lm;
 mod problem;
@@ -82,27 +66,17 @@ mod statistics;
 mod transform;
 mod verdict;
 
+pub use builder::Fit;
+pub use data::DataSet;
 pub use driver::{fit, fit_from};
 pub use lm::{Stop, Tolerances};
 pub use report::{FitReport, SetResidual, Stage};
 pub use statistics::t975;
 pub use transform::Bounds;
-pub use verdict::{CORRELATED, Finding, RUN_OFF, Warning};
+pub use verdict::{CORRELATED, Finding, RUN_OFF, SYSTEMATIC, SYSTEMATIC_POINTS, Warning};
 
-use crate::measured::{MeasuredQuantity, MeasuredSet};
-use crate::response::{Excitation, Quantity};
+use crate::measured::MeasuredQuantity;
 use crate::sensitivity::SensitivityError;
-
-/// One measured data set and what it measures.
-#[derive(Clone, Debug)]
-pub struct DataSet {
-    /// The measurements.
-    pub measured: MeasuredSet,
-    /// The support motion they were made under.
-    pub input: Excitation,
-    /// The quantity (its output, for a transmissibility).
-    pub quantity: Quantity,
-}
 
 /// How the Jacobian is computed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -185,6 +159,49 @@ pub enum FitError {
         /// Its upper bound (or inf).
         hi: f64,
     },
+    /// A data set of a transmissibility given without the output it is of.
+    #[error(
+        "`{path}` holds a transmissibility: name the output it is of (DataSet::transmissibility)"
+    )]
+    NoOutput {
+        /// The data's file (or [`MeasuredSet::IN_MEMORY`](crate::measured::MeasuredSet::IN_MEMORY)).
+        path: String,
+    },
+    /// A parameter given two starting values, or two bounds.
+    #[error("parameter `{name}` is given {what} twice")]
+    Repeated {
+        /// The parameter.
+        name: String,
+        /// What is given twice: `starting values` or `bounds`.
+        what: &'static str,
+    },
+    /// A starting value that is infinite or NaN.
+    #[error("parameter `{name}` cannot start at {value}: a starting value is finite")]
+    NotFinite {
+        /// The parameter.
+        name: String,
+        /// The value given.
+        value: f64,
+    },
+    /// Bounds for a parameter that is not fitted (they would bound nothing).
+    #[error("bounds are given for `{name}`, which is not among the free parameters ({})", .free.join(", "))]
+    BoundsNotFree {
+        /// The parameter.
+        name: String,
+        /// The free parameters.
+        free: Vec<String>,
+    },
+    /// Bounds that hold no value: the lower not below the upper, or one not finite.
+    #[error("the bounds of `{name}` hold no value: {lo}..{hi} (the lower must be below the upper, each finite)", lo = side(.bounds.lo), hi = side(.bounds.hi))]
+    EmptyBounds {
+        /// The parameter.
+        name: String,
+        /// Its bounds.
+        bounds: Bounds,
+    },
+    /// No data set to fit.
+    #[error("no data to fit: give at least one data set")]
+    NoData,
     /// Fewer residuals than parameters.
     #[error("{residuals} residuals cannot determine {params} parameters")]
     TooFewData {
@@ -201,6 +218,11 @@ pub enum FitError {
         /// Groups of parameters that act only together.
         groups: Vec<Vec<&'static str>>,
     },
+}
+
+/// One side of a bound in words: its value, or nothing when there is none.
+fn side(bound: Option<f64>) -> String {
+    bound.map_or_else(String::new, |v| v.to_string())
 }
 
 fn not_identifiable(unused: &[&str], groups: &[Vec<&str>]) -> String {

@@ -3,8 +3,10 @@
 
 use super::*;
 use crate::measured::MeasuredPoint;
+use crate::measured::{MeasuredQuantity, MeasuredSet};
 use crate::model_file::{self, FileModel};
 use crate::response::Axis;
+use crate::response::{Excitation, Quantity};
 use nalgebra::Complex;
 
 /// A mass m0 moving with the seat and two masses each on its own spring and damper to the
@@ -159,6 +161,7 @@ impl Normal {
 fn the_95_percent_intervals_hold_the_true_values_about_950_times_in_1000() {
     let m = model();
     let mut inside = [0usize; 4];
+    let mut systematic = 0;
     for seed in 0..1000u64 {
         let mut rng =
             Normal(0x9e37_79b9_7f4a_7c15 ^ (seed + 1).wrapping_mul(0xbf58_476d_1ce4_e5b9));
@@ -172,6 +175,7 @@ fn the_95_percent_intervals_hold_the_true_values_about_950_times_in_1000() {
             &FitOptions::default(),
         )
         .unwrap();
+        systematic += r.warnings.len();
         for (i, &j) in FREE_IDX.iter().enumerate() {
             let (lo, hi) = r.intervals[i];
             // Symmetric in ln p: p is the interval's geometric mean.
@@ -182,6 +186,9 @@ fn the_95_percent_intervals_hold_the_true_values_about_950_times_in_1000() {
         }
     }
     eprintln!("two-mass coverage of 1000: {inside:?}");
+    // Noise alone runs in about as many runs of one sign as chance gives: about one set in
+    // 30 000 is called systematic, so none of these 1000 fits (2000 counts).
+    assert_eq!(systematic, 0, "warnings on fits to noise");
     for (i, n) in inside.iter().enumerate() {
         assert!(
             (930..=970).contains(n),
@@ -444,4 +451,50 @@ fn with_a_phase_standard_deviation_every_residual_is_in_standard_deviations() {
         "{}",
         c.residual_variance
     );
+}
+
+/// A model that cannot follow its data (the second branch held at twice its stiffness)
+/// converges, and is not a plain success: its residuals run in long runs of one sign.
+#[test]
+fn a_fit_that_cannot_follow_its_data_is_called_systematic() {
+    let mut held = TRUE.to_vec();
+    held[5] *= 2.0;
+    let set = synthetic(&mut || (0.0, 0.0));
+    let free = ["m1", "k1", "c1"];
+    let r = fit_from(&model(), &held, &free, &[], &[set], &FitOptions::default()).unwrap();
+    assert!(r.converged, "{:?}", r.warnings);
+    let kinds: Vec<_> = r.warnings.iter().map(|w| w.finding).collect();
+    assert_eq!(
+        kinds,
+        [Finding::Systematic, Finding::Systematic],
+        "{:?}",
+        r.warnings
+    );
+    assert!(
+        r.warnings[0]
+            .message
+            .starts_with("the modulus residuals of `am.csv` are systematic ("),
+        "{}",
+        r.warnings[0].message
+    );
+    assert!(r.sets[0].relative_rms > 1e-3);
+}
+
+/// The runs and their count under noise, by hand.
+#[test]
+fn runs_of_one_sign_are_counted_against_what_chance_gives() {
+    // 20 alternating signs: 20 runs; n+ = n- = 10, so 1 + 2·10·10/20 = 11 expected.
+    let alternating = (0..20).map(|i| if i % 2 == 0 { 1.0 } else { -1.0 });
+    let (count, mean, few) = verdict::runs(alternating).unwrap();
+    assert_eq!((count, mean, few), (20, 11.0, false));
+    // Two blocks of 10: 2 runs; σ² = 10·9/19, 11 - 4σ = 2.28 > 2.
+    let blocks = (0..20).map(|i| if i < 10 { 1.0 } else { -1.0 });
+    assert_eq!(verdict::runs(blocks).unwrap(), (2, 11.0, true));
+    // Four blocks of 5: 4 runs, above 2.28.
+    let four = (0..20).map(|i| if (i / 5) % 2 == 0 { 1.0 } else { -1.0 });
+    assert_eq!(verdict::runs(four).unwrap(), (4, 11.0, false));
+    // One sign only is systematic; zeros are left out; 19 are too few.
+    let same = (0..25).map(|i| if i % 5 == 0 { 0.0 } else { 2.0 });
+    assert!(verdict::runs(same).unwrap().2);
+    assert!(verdict::runs((0..19).map(|i| i as f64 - 9.5)).is_none());
 }

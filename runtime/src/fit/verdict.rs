@@ -15,6 +15,17 @@ pub const RUN_OFF: f64 = 1e6;
 /// The magnitude of a correlation above which two parameters are reported as inseparable.
 pub const CORRELATED: f64 = 0.999;
 
+/// The number of standard deviations below the count noise gives at which a data set's
+/// runs of residuals of one sign are [`Finding::Systematic`]: with `n₊` residuals above
+/// the data and `n₋` below (`n = n₊ + n₋`, at least [`SYSTEMATIC_POINTS`]), independent
+/// noise gives `μ = 1 + 2 n₊ n₋ / n` runs with variance `(μ - 1)(μ - 2) / (n - 1)`
+/// (Wald and Wolfowitz's runs test); fewer than `μ - 4σ` runs, or one sign only, is
+/// systematic (by chance about once in 30 000 fits).
+pub const SYSTEMATIC: f64 = 4.0;
+
+/// The fewest residuals of a data set (modulus, or phase) whose runs are counted.
+pub const SYSTEMATIC_POINTS: usize = 20;
+
 /// What a [`Warning`] found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -32,6 +43,11 @@ pub enum Finding {
     /// Parameters the data no longer determine at the optimum (see
     /// [`super::FitError::NotIdentifiable`] for the test).
     NotIdentifiable,
+    /// A data set's residuals keep their sign over runs of neighbouring frequencies, far
+    /// longer than noise gives (see [`SYSTEMATIC`]): the fit stopped where the model does
+    /// not follow the data, at a local minimum (another start may find a lower one) or
+    /// where the model cannot follow them.
+    Systematic,
 }
 
 impl Finding {
@@ -43,6 +59,7 @@ impl Finding {
             Finding::RanOff => "ran-off",
             Finding::Correlated => "correlated",
             Finding::NotIdentifiable => "not-identifiable",
+            Finding::Systematic => "systematic",
         }
     }
 
@@ -136,6 +153,37 @@ pub(crate) fn unidentified(unused: &[&'static str], groups: &[Vec<&'static str>]
         ),
     }));
     out
+}
+
+/// The runs of one sign in `residuals` (zeros left out), and whether there are too few for
+/// noise ([`SYSTEMATIC`]); `None` for fewer than [`SYSTEMATIC_POINTS`].
+pub(crate) fn runs(residuals: impl Iterator<Item = f64>) -> Option<(usize, f64, bool)> {
+    let signs: Vec<bool> = residuals.filter(|r| *r != 0.0).map(|r| r > 0.0).collect();
+    let n = signs.len();
+    if n < SYSTEMATIC_POINTS {
+        return None;
+    }
+    let count = 1 + signs.windows(2).filter(|w| w[0] != w[1]).count();
+    let above = signs.iter().filter(|&&s| s).count() as f64;
+    let below = n as f64 - above;
+    let mean = 1.0 + 2.0 * above * below / n as f64;
+    let variance = (mean - 1.0) * (mean - 2.0) / (n as f64 - 1.0);
+    let few = count == 1 || (count as f64) < mean - SYSTEMATIC * variance.max(0.0).sqrt();
+    Some((count, mean, few))
+}
+
+/// The warning of a data set at `path` whose `what` residuals (`modulus` or `phase`) ran
+/// in `count` runs of one sign where noise gives `mean`.
+pub(crate) fn systematic(path: &str, what: &str, count: usize, mean: f64) -> Warning {
+    Warning {
+        finding: Finding::Systematic,
+        parameters: vec![],
+        message: format!(
+            "the {what} residuals of `{path}` are systematic ({count} runs of one sign where \
+             noise gives {mean:.0}): the model does not follow these data; the fit stopped \
+             at a local minimum (try other starting values) or the model cannot follow them"
+        ),
+    }
 }
 
 /// A parameter at a bound or run off, in words.
