@@ -5,6 +5,9 @@
 //! for every built-in model; and against closed forms derived by hand for a pendulum on a
 //! moving pivot and a cart carrying a double pendulum.
 
+#[path = "../../macros/engine/tests/support/random.rs"]
+mod random;
+
 use humanvib::human_model;
 use humanvib::motion::MotionState;
 use humanvib_core::motion::motion;
@@ -13,36 +16,21 @@ use humanvib_engine::compile_text;
 use humanvib_engine::motion_code::motion_code;
 use humanvib_models::{literature, standing, thesis};
 use nalgebra::{DMatrix, DVector};
-
-/// Uniform numbers in [-1, 1) from a fixed seed (xorshift64*), so that failures repeat.
-struct Numbers(u64);
-
-impl Numbers {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
-        x as f64 / (1u64 << 52) as f64 - 1.0
-    }
-    fn vec(&mut self, len: usize, scale: f64) -> Vec<f64> {
-        (0..len).map(|_| scale * self.next()).collect()
-    }
-}
+use random::Xorshift;
 
 /// The state's parts: coordinates, rates, support displacements, rates, accelerations.
 type Parts = [Vec<f64>; 5];
 
 /// Off equilibrium: the operating point moved by up to 0.1 (m or rad), rates up to 1.5,
 /// support displacements 2 cm, their rates 0.5 m/s, their accelerations 3 m/s^2.
-fn random_state(q0: &[f64], s: usize, r: &mut Numbers) -> Parts {
-    let q = q0.iter().map(|q| q + 0.1 * r.next()).collect();
+fn random_state(q0: &[f64], s: usize, r: &mut Xorshift) -> Parts {
+    let q = q0.iter().map(|q| q + 0.1 * r.signed()).collect();
     [
         q,
-        r.vec(q0.len(), 1.5),
-        r.vec(s, 0.02),
-        r.vec(s, 0.5),
-        r.vec(s, 3.0),
+        r.signed_vec(q0.len(), 1.5),
+        r.signed_vec(s, 0.02),
+        r.signed_vec(s, 0.5),
+        r.signed_vec(s, 3.0),
     ]
 }
 
@@ -90,7 +78,7 @@ macro_rules! check_builtin {
             let n = info.dof();
             let (mut mass, mut force) = (DMatrix::zeros(n, n), DVector::zeros(n));
             let (mut im, mut imf) = (DMatrix::zeros(n, n), DVector::zeros(n));
-            let mut r = Numbers(0x9e37_79b9_7f4a_7c15);
+            let mut r = Xorshift(0x9e37_79b9_7f4a_7c15);
             for _ in 0..5 {
                 let x = random_state(info.operating_point, info.support_vars(), &mut r);
                 let want = motion(&p, &view(&x));
@@ -156,10 +144,10 @@ fn a_pendulum_on_a_moving_pivot_follows_its_closed_form() {
     // m l^2 th'' = -m l ((g + u_z'') sin th + u_x'' cos th) - k th - c th'.
     let p = MovingPivotParams::default();
     let (m, l, k, c, g) = (p.m, p.l, p.k, p.c, 9.81);
-    let mut r = Numbers(11);
+    let mut r = Xorshift(11);
     let (mut mass, mut force) = (DMatrix::zeros(1, 1), DVector::zeros(1));
     for _ in 0..8 {
-        let x = random_state(&[2.0 * r.next()], 2, &mut r);
+        let x = random_state(&[2.0 * r.signed()], 2, &mut r);
         p.motion_into(&view(&x), &mut mass, &mut force)
             .expect("a valid state");
         let (th, thd, udd) = (x[0][0], x[1][0], &x[4]);
@@ -201,10 +189,14 @@ fn a_cart_with_a_double_pendulum_follows_its_closed_form() {
     // f_b = m2 l1 l2 sin(a - b) a'^2 - m2 g l2 sin b.
     let p = CartPendulumParams::default();
     let (mc, m1, m2, l1, l2, k, c, g) = (p.mc, p.m1, p.m2, p.l1, p.l2, p.k, p.c, 9.81);
-    let mut r = Numbers(5);
+    let mut r = Xorshift(5);
     let (mut mass, mut force) = (DMatrix::zeros(3, 3), DVector::zeros(3));
     for _ in 0..8 {
-        let x = random_state(&[0.3 * r.next(), 2.0 * r.next(), 2.0 * r.next()], 2, &mut r);
+        let x = random_state(
+            &[0.3 * r.signed(), 2.0 * r.signed(), 2.0 * r.signed()],
+            2,
+            &mut r,
+        );
         p.motion_into(&view(&x), &mut mass, &mut force)
             .expect("a valid state");
         let ([xc, a, b], [xd, ad, bd]) = ([x[0][0], x[0][1], x[0][2]], [x[1][0], x[1][1], x[1][2]]);
@@ -318,10 +310,14 @@ fn central_differences_of_the_energies_give_the_closed_forms_equations() {
     // The second method itself, on the cart with a double pendulum, where the hand-derived
     // equations are the truth.
     let p = CartPendulumParams::default();
-    let mut r = Numbers(5);
+    let mut r = Xorshift(5);
     let (mut mass, mut force) = (DMatrix::zeros(3, 3), DVector::zeros(3));
     for _ in 0..4 {
-        let x = random_state(&[0.3 * r.next(), 2.0 * r.next(), 2.0 * r.next()], 2, &mut r);
+        let x = random_state(
+            &[0.3 * r.signed(), 2.0 * r.signed(), 2.0 * r.signed()],
+            2,
+            &mut r,
+        );
         p.motion_into(&view(&x), &mut mass, &mut force)
             .expect("a valid state");
         let (m, f) = lagrange_by_differences(&p, &x);
@@ -340,7 +336,7 @@ fn a_model_past_the_budget_falls_back_to_the_dual_numbers_and_keeps_lagranges_eq
     );
     let p = over_budget::Chain40Params::default();
     let info = &over_budget::Chain40::INFO;
-    let mut r = Numbers(3);
+    let mut r = Xorshift(3);
     for _ in 0..2 {
         let x = random_state(info.operating_point, info.support_vars(), &mut r);
         // Buffers of the wrong shape are replaced.

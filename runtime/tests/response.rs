@@ -19,7 +19,10 @@ use humanvib::{CoordinateKind, LinearSystem, Matrices, Model, ModelInfo, human_m
 use nalgebra::{Complex, DMatrix, DVector};
 
 mod common;
+#[path = "../../macros/engine/tests/support/random.rs"]
+mod random;
 use common::{CHAIN2, ONE_DOF};
+use random::Xorshift;
 
 type C64 = Complex<f64>;
 
@@ -421,20 +424,10 @@ fn a_generated_pendulum_on_a_moving_frame_matches_its_closed_form() {
     }
 }
 
-/// A deterministic generator (xorshift64*), so the random systems are reproducible.
-struct Random(u64);
-
-impl Random {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn matrix(&mut self, r: usize, c: usize) -> DMatrix<f64> {
-        DMatrix::from_fn(r, c, |_, _| 2.0 * self.next() - 1.0)
-    }
+/// An `r` x `c` matrix of numbers uniform in [-1, 1), from a seeded generator, so that the
+/// random systems are reproducible.
+fn random_matrix(rng: &mut Xorshift, r: usize, c: usize) -> DMatrix<f64> {
+    DMatrix::from_fn(r, c, |_, _| 2.0 * rng.unit() - 1.0)
 }
 
 const RANDOM6: ModelInfo = ModelInfo {
@@ -458,17 +451,17 @@ const LENGTHS_6: [CoordinateKind; 6] = [CoordinateKind::Length; 6];
 /// A random system: full `[q; u]` mass and stiffness matrices `A Aᵀ + d I`, so every block
 /// is consistent with positive energies.
 fn random_system(seed: u64) -> LinearSystem {
-    let mut rng = Random(seed);
+    let mut rng = Xorshift(seed);
     let size = 6 + 4;
-    let spd = |rng: &mut Random, scale: f64, shift: f64| {
-        let a = rng.matrix(size, size);
+    let spd = |rng: &mut Xorshift, scale: f64, shift: f64| {
+        let a = random_matrix(rng, size, size);
         (&a * a.transpose() + DMatrix::identity(size, size) * shift) * scale
     };
     let mass = spd(&mut rng, 5.0, 0.5);
     let stiffness = spd(&mut rng, 1e5, 0.2);
     let damping = spd(&mut rng, 50.0, 0.1);
-    let yq = rng.matrix(3, 6);
-    let yu = rng.matrix(3, 4);
+    let yq = random_matrix(&mut rng, 3, 6);
+    let yu = random_matrix(&mut rng, 3, 4);
     let (n, v) = (6, 4);
     LinearSystem {
         info: RANDOM6,

@@ -4,6 +4,8 @@
 //! largest entries, for every model the engine's tests share, the built-in model files and
 //! a chain of pendulums.
 
+#[path = "support/random.rs"]
+mod random;
 mod support;
 
 use humanvib_core::motion::{MotionState, motion};
@@ -12,6 +14,7 @@ use humanvib_engine::linearize::TapeEnergies;
 use humanvib_engine::model::Model;
 use humanvib_engine::motion_code::{BUDGET, LengthError, motion_code};
 use nalgebra::{DMatrix, DVector};
+use random::Xorshift;
 
 const THESIS: &str = include_str!("../../../examples/models/thesis-seated.hvm");
 const FAIRLEY_GRIFFIN: &str = include_str!("../../../examples/models/fairley-griffin-1989.hvm");
@@ -32,33 +35,17 @@ fn models() -> Vec<Model> {
     out
 }
 
-/// Uniform numbers in [-1, 1) from a fixed seed (xorshift64*), so that failures repeat.
-struct Numbers(u64);
-
-impl Numbers {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let x = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
-        x as f64 / (1u64 << 52) as f64 - 1.0
-    }
-    fn vec(&mut self, len: usize, scale: f64) -> Vec<f64> {
-        (0..len).map(|_| scale * self.next()).collect()
-    }
-}
-
 /// A state off equilibrium: the operating point moved by up to 0.1 (m or rad), rates up to
 /// 1.5, support displacements 2 cm, their rates 0.5 m/s, their accelerations 3 m/s^2.
-fn state(model: &Model, r: &mut Numbers) -> [Vec<f64>; 5] {
+fn state(model: &Model, r: &mut Xorshift) -> [Vec<f64>; 5] {
     let (n, s) = (model.dof(), model.support_vars());
-    let q = model.q0.iter().map(|q| q + 0.1 * r.next()).collect();
+    let q = model.q0.iter().map(|q| q + 0.1 * r.signed()).collect();
     [
         q,
-        r.vec(n, 1.5),
-        r.vec(s, 0.02),
-        r.vec(s, 0.5),
-        r.vec(s, 3.0),
+        r.signed_vec(n, 1.5),
+        r.signed_vec(s, 0.02),
+        r.signed_vec(s, 0.5),
+        r.signed_vec(s, 3.0),
     ]
 }
 
@@ -82,7 +69,7 @@ fn close(what: &str, got: &[f64], want: &[f64]) {
 
 #[test]
 fn interpreted_equations_of_motion_are_lagranges_by_dual_numbers() {
-    let mut r = Numbers(0x9e37_79b9_7f4a_7c15);
+    let mut r = Xorshift(0x9e37_79b9_7f4a_7c15);
     for model in models() {
         let code = motion_code(&model).unwrap_or_else(|| panic!("{}: within budget", model.name));
         let params: Vec<f64> = model.params.iter().map(|p| p.si).collect();
@@ -118,7 +105,7 @@ fn interpreted_equations_of_motion_are_lagranges_by_dual_numbers() {
 fn wrong_lengths_are_errors_and_wrong_buffers_are_resized() {
     let model = &models()[0];
     let code = motion_code(model).expect("within budget");
-    let x = state(model, &mut Numbers(7));
+    let x = state(model, &mut Xorshift(7));
     let (mut mass, mut force) = (DMatrix::zeros(0, 0), DVector::zeros(3));
     code.evaluate(&[70.0, 35e3, 1e3], &view(&x), &mut mass, &mut force)
         .expect("lengths match");

@@ -2,7 +2,7 @@
 //! head transmissibility by a closed form written here, its eight springs and dampers
 //! fitted to both under 3 % noise, and the coverage of the reported intervals.
 
-use super::tests::Normal;
+use super::random::Xorshift;
 use super::*;
 use crate::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
 use crate::model_file::{self, FileModel};
@@ -110,8 +110,8 @@ fn chain_coverage(seeds: u64) -> [usize; 8] {
     let mut inside = [0usize; 8];
     for seed in 0..seeds {
         let mut rng =
-            Normal(0x9e37_79b9_7f4a_7c15 ^ (seed + 1).wrapping_mul(0xbf58_476d_1ce4_e5b9));
-        let sets = data(&mut || 0.03 * rng.next());
+            Xorshift(0x9e37_79b9_7f4a_7c15 ^ (seed + 1).wrapping_mul(0xbf58_476d_1ce4_e5b9));
+        let sets = data(&mut || 0.03 * rng.normal());
         let r = fit_from(&m, &from, &FREE, &[], &sets, &FitOptions::default()).unwrap();
         assert!(r.converged, "seed {seed}: {:?}", r.warnings);
         for (i, &j) in FREE_IDX.iter().enumerate() {

@@ -255,4 +255,7 @@ fn not_identifiable(unused: &[&str], groups: &[Vec<&str>]) -> String {
 #[cfg(test)]
 mod chain_tests;
 #[cfg(test)]
+#[path = "../../../macros/engine/tests/support/random.rs"]
+mod random;
+#[cfg(test)]
 mod tests;

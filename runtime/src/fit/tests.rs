@@ -1,6 +1,7 @@
 //! Recovery of known parameters from data computed by closed forms written here, the
 //! coverage of the reported intervals under noise, and the refusals.
 
+use super::random::Xorshift;
 use super::*;
 use crate::measured::MeasuredPoint;
 use crate::measured::{MeasuredQuantity, MeasuredSet};
@@ -139,22 +140,6 @@ fn a_finite_difference_jacobian_reaches_the_same_optimum() {
     }
 }
 
-/// xorshift64* and Box-Muller: a seeded normal sequence.
-pub(super) struct Normal(pub(super) u64);
-
-impl Normal {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    pub(super) fn next(&mut self) -> f64 {
-        let (u, v) = (self.uniform(), self.uniform());
-        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
-    }
-}
-
 /// Over 1,000 seeds the 95 % intervals hold the true values 930 to 970 times for every
 /// parameter (the binomial's 95 % range about 950 is 936 to 964).
 #[test]
@@ -164,8 +149,8 @@ fn the_95_percent_intervals_hold_the_true_values_about_950_times_in_1000() {
     let mut systematic = 0;
     for seed in 0..1000u64 {
         let mut rng =
-            Normal(0x9e37_79b9_7f4a_7c15 ^ (seed + 1).wrapping_mul(0xbf58_476d_1ce4_e5b9));
-        let set = synthetic(&mut || (0.02 * rng.next(), 0.02 * rng.next()));
+            Xorshift(0x9e37_79b9_7f4a_7c15 ^ (seed + 1).wrapping_mul(0xbf58_476d_1ce4_e5b9));
+        let set = synthetic(&mut || (0.02 * rng.normal(), 0.02 * rng.normal()));
         let r = fit_from(
             &m,
             &start(&FREE_IDX),
@@ -407,8 +392,8 @@ fn a_parameter_that_runs_to_zero_is_reported_with_warnings_not_refused() {
 #[test]
 fn with_a_phase_standard_deviation_every_residual_is_in_standard_deviations() {
     let m = model();
-    let mut rng = Normal(0x5851_f42d_4c95_7f2d);
-    let plain = synthetic(&mut || (0.02 * rng.next(), 0.02 * rng.next()));
+    let mut rng = Xorshift(0x5851_f42d_4c95_7f2d);
+    let plain = synthetic(&mut || (0.02 * rng.normal(), 0.02 * rng.normal()));
     let with = |phase: bool| {
         let mut set = plain.clone();
         for p in &mut set.measured.points {
