@@ -27,6 +27,14 @@ fn only_error(text: &str) -> (usize, usize, String) {
     (e[0].line, e[0].column, e[0].message.clone())
 }
 
+/// The column of the only error, which must say `needle`, on line `line`.
+fn refused_on_line(text: &str, line: usize, needle: &str) -> usize {
+    let (at, column, message) = only_error(text);
+    assert!(message.contains(needle), "{message}");
+    assert_eq!(at, line, "{message}");
+    column
+}
+
 fn settles_at(text: &str) -> f64 {
     let family = compile_text(text).unwrap_or_else(|e| panic!("{:?}", &e[..e.len().min(2)]));
     family.members[0].model.q0[0]
@@ -36,23 +44,13 @@ fn settles_at(text: &str) -> f64 {
 fn parentheses_thousands_deep_are_refused_at_the_limit() {
     let depth = 5000;
     let text = with_length(&format!("{}1 cm{}", "(".repeat(depth), ")".repeat(depth)));
-    let (line, column, message) = only_error(&text);
-    assert!(
-        message.contains(&format!("brackets nest more than {MAX_BRACKETS}")),
-        "{message}"
-    );
     // On the line of the spring, past the brackets the limit allows.
-    assert_eq!(line, 6);
+    let column = refused_on_line(&text, 6, &format!("brackets nest more than {MAX_BRACKETS}"));
     assert!(column > MAX_BRACKETS, "column {column}");
     // Fewer brackets than that, but more levels than an expression may have.
     let depth = MAX_NESTING + 10;
     let text = with_length(&format!("{}1 cm{}", "(".repeat(depth), ")".repeat(depth)));
-    let (line, _, message) = only_error(&text);
-    assert!(
-        message.contains(&format!("more than {MAX_NESTING} levels")),
-        "{message}"
-    );
-    assert_eq!(line, 6);
+    refused_on_line(&text, 6, &format!("more than {MAX_NESTING} levels"));
 }
 
 #[test]
@@ -104,18 +102,16 @@ fn if_blocks_nested_thousands_deep_are_refused() {
             "}".repeat(depth)
         )
     };
-    let (line, _, message) = only_error(&deep(MAX_GUARDS + 10));
-    assert!(
-        message.contains(&format!("more than {MAX_GUARDS} conditions")),
-        "{message}"
+    refused_on_line(
+        &deep(MAX_GUARDS + 10),
+        7,
+        &format!("more than {MAX_GUARDS} conditions"),
     );
-    assert_eq!(line, 7);
-    let (line, _, message) = only_error(&deep(3000));
-    assert!(
-        message.contains(&format!("brackets nest more than {MAX_BRACKETS}")),
-        "{message}"
+    refused_on_line(
+        &deep(3000),
+        7,
+        &format!("brackets nest more than {MAX_BRACKETS}"),
     );
-    assert_eq!(line, 7);
 }
 
 #[test]
