@@ -48,6 +48,19 @@ fn names<'a>(
 const TWO: [&str; 2] = ["z1", "z2"];
 const LENGTHS: [CoordinateKind; 2] = [Length, Length];
 
+/// Two lengths `z1`, `z2`, each on its own spring (`k1`, `k2`), of the given M and K
+/// (row-major).
+fn two(mass: &[f64; 4], stiffness: &[f64; 4]) -> Linearization {
+    model(2, mass, stiffness, &[1.0, 0.0, 0.0, 1.0])
+}
+
+/// The one problem the checks find in `lin`, a model of [`two`].
+fn only_problem_of_two(lin: &Linearization) -> Diagnostic {
+    let mut d = check(lin, &names(&TWO, &LENGTHS, &["k1", "k2"]));
+    assert_eq!(d.len(), 1, "{d:?}");
+    d.remove(0)
+}
+
 #[test]
 fn a_sound_model_passes() {
     // A mass m = 2 kg on a spring k = 100 N/m under gravity, the spring carrying m g:
@@ -96,33 +109,21 @@ fn a_spring_acting_on_nothing_is_named() {
 fn a_coordinate_without_mass_is_named_once() {
     // M = diag(1, 0): z2 has no inertia; the mass matrix is then singular too, which is not
     // reported a second time.
-    let lin = model(
-        2,
-        &[1.0, 0.0, 0.0, 0.0],
-        &[100.0, 0.0, 0.0, 100.0],
-        &[1.0, 0.0, 0.0, 1.0],
-    );
-    let d = check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"]));
-    assert_eq!(d.len(), 1);
-    assert_eq!(d[0].culprit, Culprit::Coordinate(1));
-    assert!(d[0].message.starts_with("coordinate `z2` has no inertia"));
+    let lin = two(&[1.0, 0.0, 0.0, 0.0], &[100.0, 0.0, 0.0, 100.0]);
+    let d = only_problem_of_two(&lin);
+    assert_eq!(d.culprit, Culprit::Coordinate(1));
+    assert!(d.message.starts_with("coordinate `z2` has no inertia"));
 }
 
 #[test]
 fn a_combination_of_coordinates_without_mass_is_named_largest_first() {
     // M = [[4, 2], [2, 1]] has rank 1: (1, -2) / sqrt(5) moves no mass. Its larger entry
     // is z2's, so z2 comes first and is the culprit; both diagonal entries are positive.
-    let lin = model(
-        2,
-        &[4.0, 2.0, 2.0, 1.0],
-        &[100.0, 0.0, 0.0, 100.0],
-        &[1.0, 0.0, 0.0, 1.0],
-    );
-    let d = check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"]));
-    assert_eq!(d.len(), 1);
-    assert_eq!(d[0].culprit, Culprit::Coordinate(1));
+    let lin = two(&[4.0, 2.0, 2.0, 1.0], &[100.0, 0.0, 0.0, 100.0]);
+    let d = only_problem_of_two(&lin);
+    assert_eq!(d.culprit, Culprit::Coordinate(1));
     assert_eq!(
-        d[0].message,
+        d.message,
         "the mass matrix is not positive definite: a combination of `z2`, `z1` moves no mass"
     );
 }
@@ -144,28 +145,17 @@ fn dampers_that_gain_energy_are_refused() {
 fn a_force_no_spring_balances_is_reported_in_the_coordinates_unit() {
     // A 2 kg mass on z2 that no spring holds vertically: dV/dq = m g = 19.62 N, and on the
     // angle th a torque of 0.5 * 19.62 = 9.81 N*m.
-    let mut lin = model(
-        2,
-        &[1.0, 0.0, 0.0, 1.0],
-        &[100.0, 0.0, 0.0, 100.0],
-        &[1.0, 0.0, 0.0, 1.0],
-    );
+    let mut lin = two(&[1.0, 0.0, 0.0, 1.0], &[100.0, 0.0, 0.0, 100.0]);
     lin.gradient[1] = 19.62;
     lin.gravity_force[1] = -19.62;
     lin.force_scale[1] = 19.62;
-    let d = check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"]));
-    assert_eq!(d.len(), 1);
-    assert_eq!(d[0].culprit, Culprit::Kinematics(1));
-    assert!(d[0].message.starts_with(
+    let d = only_problem_of_two(&lin);
+    assert_eq!(d.culprit, Culprit::Kinematics(1));
+    assert!(d.message.starts_with(
         "the operating point is not an equilibrium of the potential as written: an unbalanced \
          generalized force of -19.62 N acts on `z2`"
     ));
-    assert!(
-        d[0].help
-            .as_ref()
-            .unwrap()
-            .contains("operating_point settle")
-    );
+    assert!(d.help.as_ref().unwrap().contains("operating_point settle"));
     lin.gradient[1] = 9.81;
     let d = check(&lin, &names(&["z", "th"], &[Length, Angle], &["k1", "k2"]));
     assert!(d[0].message.contains("of -9.810 N*m acts on `th`"));
@@ -227,27 +217,16 @@ fn a_free_mode_is_refused_unless_allowed() {
 fn a_weak_spring_is_named_for_what_was_measured_not_as_no_spring() {
     // Two unit masses, one on k = 1e12 N/m, the other on k = 100 N/m: omega^2 = 1e12 and
     // 100, 1e-10 of the stiffest, too weak to tell from free, but a spring does hold z2.
-    let lin = model(
-        2,
-        &[1.0, 0.0, 0.0, 1.0],
-        &[1e12, 0.0, 0.0, 100.0],
-        &[1.0, 0.0, 0.0, 1.0],
-    );
-    let d = check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"]));
-    assert_eq!(d.len(), 1);
-    assert_eq!(d[0].culprit, Culprit::Coordinate(1));
+    let lin = two(&[1.0, 0.0, 0.0, 1.0], &[1e12, 0.0, 0.0, 100.0]);
+    let d = only_problem_of_two(&lin);
+    assert_eq!(d.culprit, Culprit::Coordinate(1));
     assert_eq!(
-        d[0].message,
+        d.message,
         "the model has a nearly free mode: `z2` is held only by omega^2 = 100.0 rad^2/s^2, \
          below 1e-9 of its stiffest mode's 1.000e12 rad^2/s^2, too weak to tell from a free mode"
     );
     // Within 1e9 of the stiffest, the same weak spring is sound.
-    let lin = model(
-        2,
-        &[1.0, 0.0, 0.0, 1.0],
-        &[1e10, 0.0, 0.0, 100.0],
-        &[1.0, 0.0, 0.0, 1.0],
-    );
+    let lin = two(&[1.0, 0.0, 0.0, 1.0], &[1e10, 0.0, 0.0, 100.0]);
     assert_eq!(check(&lin, &names(&TWO, &LENGTHS, &["k1", "k2"])), vec![]);
 }
 
