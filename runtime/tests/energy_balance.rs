@@ -101,23 +101,11 @@ fn a_damped_pendulum_on_a_shaken_pivot_balances_the_pivots_work() {
     }
 }
 
-/// The same pendulum read from a model file at run time (its energies interpreted, not
-/// generated) reports the same work and dissipation on the shaken pivot.
+/// The same pendulum compiled at run time from its declaration's text (its energies
+/// interpreted, not generated) reports the same work and dissipation on the shaken pivot.
 #[test]
 fn a_file_model_balances_as_its_generated_twin() {
-    let text = r#"
-        pub model DampedPendulum {
-            parameters { m = 1 kg; l = 1 m; c = 2 N*m*s/rad; }
-            gravity 9.81 m/s^2 along -z;
-            coordinates { th: angle }
-            supports { pivot }
-            bodies { bob: point(m); }
-            joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
-            dampers { c: bob.angle; }
-        }"#;
-    let file = humanvib::model_file::from_str(text, "damped-pendulum.hvm")
-        .unwrap()
-        .remove(0);
+    let file = humanvib::model_file::of_model(&DampedPendulum).unwrap();
     let input = SupportInput {
         excitation: Excitation::new(["pivot"], Axis::X),
         motion: SupportMotion::Sine(Sine::hz(0.7).amplitude(3.0)),

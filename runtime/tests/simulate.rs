@@ -234,19 +234,7 @@ fn the_trapezoidal_method_follows_the_same_pendulum() {
 
 #[test]
 fn a_file_model_simulates_as_its_generated_twin() {
-    let text = r#"
-        pub model Pendulum {
-            parameters { m = 1 kg; l = 1 m; }
-            gravity 9.81 m/s^2 along -z;
-            coordinates { th: angle }
-            supports { pivot }
-            bodies { bob: point(m); }
-            joints { j: pin(th) from pivot to bob, centre (0 m, -l); }
-            outputs { bob_x: bob.x; }
-        }"#;
-    let file = humanvib::model_file::from_str(text, "pendulum.hvm")
-        .unwrap()
-        .remove(0);
+    let file = humanvib::model_file::of_model(&Pendulum).unwrap();
     let options = released(&[("th", 2.0)], 1.0);
     let a = simulate(&file, &SupportInput::still(), &options).unwrap();
     let b = simulate(&Pendulum, &SupportInput::still(), &options).unwrap();
