@@ -9,7 +9,7 @@ use std::process::{Command, Output};
 use serde_json::Value;
 
 mod common;
-use common::{humanvib, json, matrix, numbers, ok, strings};
+use common::{assert_mentions, humanvib, json, matrix, numbers, ok, strings, words};
 
 /// Thesis Table 3.7: legs, pelvis, central torso, upper torso with the arms, head (kg).
 const M1: f64 = 18.13;
@@ -394,23 +394,12 @@ fn usage_errors_exit_2() {
 #[test]
 fn help_describes_every_option() {
     let top = ok(&["--help"]);
-    for needle in [
-        "summary",
-        "modes",
-        "list",
-        "report",
-        "frf",
-        "time",
-        "weighting",
-        "matrices",
-        "anthropometry",
-        "population",
-        "--quiet",
-        "--help",
-        "--version",
-    ] {
-        assert!(top.contains(needle), "`{needle}` not in {top}");
-    }
+    assert_mentions(
+        &top,
+        &words(
+            "summary modes list report frf time weighting matrices anthropometry population --quiet --help --version",
+        ),
+    );
     let modes = ok(&["modes", "--help"]);
     for needle in ["<NAME>", "--json", "mode_shapes", "unit-max", "thesis-9dof"] {
         assert!(modes.contains(needle), "`{needle}` not in {modes}");

@@ -6,7 +6,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{humanvib, humanvib_in, json, strings, tutorial_dir};
+use common::{assert_keys, humanvib, humanvib_in, json, strings, tutorial_dir, words, words_with};
 
 const DOC: &str = include_str!("../docs/calibration.md");
 
@@ -124,28 +124,10 @@ fn the_tutorials_data_are_its_formula() {
 
 #[test]
 fn sensitivity_json_has_the_interface_keys() {
-    let v = json(&[
-        "sensitivity",
-        "fairley-griffin-1989",
-        "--of",
-        "apparent-mass",
-        "--input",
-        "seat",
-        "--at",
-        "2,5",
-        "--json",
-    ]);
-    for key in [
-        "model",
-        "of",
-        "params",
-        "frequency_hz",
-        "values",
-        "normalized",
-        "rows",
-    ] {
-        assert!(v.get(key).is_some(), "{key} missing: {v}");
-    }
+    let v = json(&words(
+        "sensitivity fairley-griffin-1989 --of apparent-mass --input seat --at 2,5 --json",
+    ));
+    assert_keys(&v, "model of params frequency_hz values normalized rows");
     assert_eq!(v["of"], "apparent-mass");
     assert_eq!(v["normalized"], false);
     let params = strings(&v["params"]);
@@ -153,15 +135,9 @@ fn sensitivity_json_has_the_interface_keys() {
     assert_eq!(values.len(), 4, "modulus and phase at two frequencies");
     assert_eq!(values[0].as_array().unwrap().len(), params.len());
     assert_eq!(v["rows"][1]["quantity"], "phase_deg");
-    let f = json(&[
-        "sensitivity",
-        "thesis-9dof",
-        "--of",
-        "frequencies",
-        "--params",
-        "m1,k2v",
-        "--json",
-    ]);
+    let f = json(&words(
+        "sensitivity thesis-9dof --of frequencies --params m1,k2v --json",
+    ));
     assert!(f.get("frequency_hz").is_none());
     assert_eq!(f["values"].as_array().unwrap().len(), 9);
     assert_eq!(strings(&f["params"]), ["m1", "k2v"]);
@@ -188,18 +164,9 @@ fn user_mistakes_exit_2_naming_the_problem_and_write_nothing() {
     )
     .unwrap();
     std::fs::write(dir.join("r.hvm"), RESONANT.replace("c = 1 N*s/m; ", "")).unwrap();
-    let base = [
-        "fit",
-        "seated-2dof.hvm",
-        "--quantity",
-        "apparent-mass",
-        "--input",
-        "seat",
-        "--out",
-        "out.hvm",
-        "--report",
-        "rep",
-    ];
+    let base = words(
+        "fit seated-2dof.hvm --quantity apparent-mass --input seat --out out.hvm --report rep",
+    );
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (
             vec!["--data", "seated-am.csv", "--free", "k1,kx"],
@@ -236,53 +203,23 @@ fn user_mistakes_exit_2_naming_the_problem_and_write_nothing() {
             "{args:?} wrote"
         );
     }
-    let o = run(&[
-        "fit",
-        "r.hvm",
-        "--data",
-        "at-1hz.csv",
-        "--quantity",
-        "transmissibility",
-        "--output",
-        "body_z",
-        "--input",
-        "seat",
-        "--free",
-        "k",
-        "--out",
-        "out.hvm",
-    ]);
+    let o = run(&words(
+        "fit r.hvm --data at-1hz.csv --quantity transmissibility --output body_z --input seat --free k --out out.hvm",
+    ));
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("1 Hz"), "{err}");
     assert!(!dir.join("out.hvm").exists());
-    let o = humanvib(&[
-        "sensitivity",
-        "thesis-9dof",
-        "--of",
-        "frequencies",
-        "--params",
-        "k_nope",
-    ]);
+    let o = humanvib(&words(
+        "sensitivity thesis-9dof --of frequencies --params k_nope",
+    ));
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("k_nope"));
     // The seat's vertical motion does not move the torso fore and aft: a modulus of 0 has
     // no derivative, and that is said, not printed as NaN.
-    let o = humanvib(&[
-        "sensitivity",
-        "thesis-9dof",
-        "--of",
-        "transmissibility",
-        "--input",
-        "seat",
-        "--output",
-        "upper_torso_x",
-        "--at",
-        "3",
-        "--params",
-        "k2v",
-        "--json",
-    ]);
+    let o = humanvib(&words(
+        "sensitivity thesis-9dof --of transmissibility --input seat --output upper_torso_x --at 3 --params k2v --json",
+    ));
     assert_eq!(o.status.code(), Some(2));
     assert!(o.stdout.is_empty());
     assert!(String::from_utf8_lossy(&o.stderr).contains("the modulus is 0"));
@@ -379,17 +316,10 @@ fn the_fitted_model_file_reads_back_with_the_fitted_values() {
     close(number("equilibrium", "z2"), -m2 * g / k2, "z2 at rest");
     close(number("spring_forces_n", "k1"), -m1 * g, "k1's force");
     close(number("spring_forces_n", "k2"), -m2 * g, "k2's force");
-    for key in [
-        "model",
-        "params",
-        "correlation",
-        "data",
-        "iterations",
-        "evaluations",
-        "stop",
-    ] {
-        assert!(v.get(key).is_some(), "{key}");
-    }
+    assert_keys(
+        &v,
+        "model params correlation data iterations evaluations stop",
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -401,22 +331,10 @@ fn the_undamped_9dof_model_comes_back_from_its_own_frf_csv_files() {
     let dir = tutorial_dir("refit");
     let outputs = ["head_z", "pelvis_z", "upper_torso_z"];
     for o in outputs {
-        let args = [
-            "frf",
-            "thesis-9dof",
-            "--input",
-            "seat",
-            "--output",
-            o,
-            "--from",
-            "1",
-            "--to",
-            "60",
-            "--points",
-            "120",
-            "--csv",
-            "-q",
-        ];
+        let args = words_with(
+            "frf thesis-9dof --input seat --output {} --from 1 --to 60 --points 120 --csv -q",
+            &[o],
+        );
         let out = humanvib(&args);
         assert!(
             out.status.success(),

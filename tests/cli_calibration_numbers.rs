@@ -8,7 +8,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{humanvib_in, tutorial_dir};
+use common::{humanvib_in, tutorial_dir, words_with};
 
 const DOC: &str = include_str!("../docs/calibration.md");
 
@@ -69,21 +69,10 @@ fn the_tutorials_printed_lines_are_what_the_commands_print() {
 
 /// The fit's JSON in the tutorial's directory.
 fn fit_json(dir: &Path, free: &str) -> serde_json::Value {
-    let args = [
-        "fit",
-        "seated-2dof.hvm",
-        "--data",
-        "seated-am.csv",
-        "--quantity",
-        "apparent-mass",
-        "--input",
-        "seat",
-        "--free",
-        free,
-        "--json",
-        "--out",
-        "fitted.hvm",
-    ];
+    let args = words_with(
+        "fit seated-2dof.hvm --data seated-am.csv --quantity apparent-mass --input seat --free {} --json --out fitted.hvm",
+        &[free],
+    );
     let o = humanvib_in(dir, args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     serde_json::from_slice(&o.stdout).unwrap()

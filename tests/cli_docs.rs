@@ -2,8 +2,12 @@
 //! command in a code block of the README and the tutorial runs, exactly as written, and
 //! succeeds; every link in the README and `docs/` points at a file of the repository.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+use common::assert_mentions;
 
 /// The repository's root (this crate's manifest directory).
 fn root() -> PathBuf {
@@ -165,29 +169,25 @@ fn every_link_points_inside_the_repository() {
 #[test]
 fn the_rayleigh_damping_of_support_motion_is_documented_where_it_is_used() {
     let help = common_help(&["frf", "--help"]);
-    for needle in [
-        "quasi-static",
-        "Cu = -C S",
-        "Cu = BETA Ku",
-        "rigid motion of the supports",
-    ] {
-        assert!(
-            help.contains(needle),
-            "frf --help lacks `{needle}`:\n{help}"
-        );
-    }
+    assert_mentions(
+        &help,
+        &[
+            "quasi-static",
+            "Cu = -C S",
+            "Cu = BETA Ku",
+            "rigid motion of the supports",
+        ],
+    );
     let language = std::fs::read_to_string(root().join("docs/language.md")).expect("read");
-    for needle in [
-        "quasi-static",
-        "`Cu = -C S`",
-        "`Cu = beta Ku`",
-        "Damping chosen at run time",
-    ] {
-        assert!(
-            language.contains(needle),
-            "docs/language.md lacks `{needle}`"
-        );
-    }
+    assert_mentions(
+        &language,
+        &[
+            "quasi-static",
+            "`Cu = -C S`",
+            "`Cu = beta Ku`",
+            "Damping chosen at run time",
+        ],
+    );
 }
 
 /// The help text of `args`, its lines joined.

@@ -4,7 +4,7 @@
 //! compiles where the machine has `pdflatex`).
 
 mod common;
-use common::{humanvib, ok};
+use common::{humanvib, ok, words};
 
 use std::collections::HashMap;
 
@@ -486,12 +486,9 @@ fn the_latex_of_thesis_9dof_and_fairley_griffin_is_well_formed() {
             ("m_rigid", "m_{\\mathrm{rigid}}"),
         ],
     );
-    let nonlinear = ok(&[
-        "equations",
-        "examples/simulation/cart-pendulum.hvm",
-        "--latex",
-        "--nonlinear",
-    ]);
+    let nonlinear = ok(&words(
+        "equations examples/simulation/cart-pendulum.hvm --latex --nonlinear",
+    ));
     check_latex(&nonlinear, &[("m_c", "m_{c}"), ("l1", "l_{1}")]);
     for (tag, fragment) in [("thesis", &thesis), ("fg", &fg), ("cart", &nonlinear)] {
         if let Some(compiled) = pdflatex_compiles(fragment, tag) {

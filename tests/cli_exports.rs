@@ -2,7 +2,10 @@
 //! error paths of the exports.
 
 mod common;
-use common::{fails, humanvib, json, matrix, octave_or_skip, ok, read_npy, strings};
+use common::{
+    assert_keys, assert_rows, fails, humanvib, json, matrix, octave_or_skip, ok, read_npy, strings,
+    words, words_with,
+};
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -10,16 +13,9 @@ use std::process::Command;
 /// Equal to the last bit, or within 1 ulp where one side went through serde_json's
 /// default (not round-trip exact) float parser.
 fn assert_same(a: &[Vec<f64>], b: &[Vec<f64>], what: &str) {
-    assert_eq!(a.len(), b.len(), "{what}: rows");
-    for (i, (ra, rb)) in a.iter().zip(b).enumerate() {
-        assert_eq!(ra.len(), rb.len(), "{what}: row {i}");
-        for (j, (x, y)) in ra.iter().zip(rb).enumerate() {
-            assert!(
-                (x - y).abs() <= 2.0 * f64::EPSILON * x.abs().max(y.abs()),
-                "{what}[{i}][{j}]: {x} != {y}"
-            );
-        }
-    }
+    assert_rows(a, b, what, |x, y| {
+        (x - y).abs() <= 2.0 * f64::EPSILON * x.abs().max(y.abs())
+    });
 }
 
 fn temp_dir(tag: &str) -> PathBuf {
@@ -30,14 +26,10 @@ fn temp_dir(tag: &str) -> PathBuf {
 
 /// `humanvib matrices MODEL --format FORMAT --out OUT`, which prints nothing.
 fn export(model: &str, format: &str, out: &Path) {
-    let text = ok(&[
-        "matrices",
-        model,
-        "--format",
-        format,
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let text = ok(&words_with(
+        "matrices {} --format {} --out {}",
+        &[model, format, out.to_str().unwrap()],
+    ));
     assert!(text.is_empty(), "{text}");
 }
 
@@ -364,23 +356,11 @@ fn matlab_export_runs_in_octave_and_prints_the_modes_frequencies() {
 fn export_errors_exit_2_and_write_nothing() {
     let dir = temp_dir("export-errors");
     fails(
-        &[
-            "matrices",
-            "thesis-9dof",
-            "--out",
-            "/nonexistent/dir/x.json",
-        ],
+        &words("matrices thesis-9dof --out /nonexistent/dir/x.json"),
         &["/nonexistent/dir/x.json"],
     );
     fails(
-        &[
-            "matrices",
-            "thesis-9dof",
-            "--format",
-            "npy",
-            "--out",
-            "/nonexistent/dir/npy",
-        ],
+        &words("matrices thesis-9dof --format npy --out /nonexistent/dir/npy"),
         &["/nonexistent/dir/npy"],
     );
     fails(&["matrices", "thesis-9dof", "--format", "npy"], &["--out"]);
@@ -398,23 +378,17 @@ fn export_errors_exit_2_and_write_nothing() {
     )
     .expect("write");
     fails(
-        &[
-            "matrices",
-            broken.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ],
+        &words_with(
+            "matrices {} --out {}",
+            &[broken.to_str().unwrap(), out.to_str().unwrap()],
+        ),
         &["unknown unit `kgs`"],
     );
     fails(
-        &[
-            "frf",
-            broken.to_str().unwrap(),
-            "--input",
-            "seat",
-            "--output",
-            "x",
-        ],
+        &words_with(
+            "frf {} --input seat --output x",
+            &[broken.to_str().unwrap()],
+        ),
         &["unknown unit `kgs`"],
     );
     assert!(!out.exists(), "nothing is written on error");
@@ -424,15 +398,10 @@ fn export_errors_exit_2_and_write_nothing() {
 #[test]
 fn anthropometry_json_and_text() {
     let v = json(&["anthropometry", "--json"]);
-    for key in [
-        "segments",
-        "joint_springs",
-        "model_springs",
-        "model_masses",
-        "models",
-    ] {
-        assert!(v.get(key).is_some(), "key `{key}` missing");
-    }
+    assert_keys(
+        &v,
+        "segments joint_springs model_springs model_masses models",
+    );
     assert_eq!(v["segments"].as_array().unwrap().len(), 15);
     assert_eq!(v["joint_springs"].as_array().unwrap().len(), 14);
     // Thesis Table 3.7: m1 = 18.13 kg (legs and feet), within 0.2 %.
@@ -444,15 +413,11 @@ fn anthropometry_json_and_text() {
         .unwrap();
     assert!((f - 17.12).abs() < 0.05, "{f}");
     let text = ok(&["anthropometry"]);
-    for needle in [
-        "Table 3.1",
-        "Table 3.2",
-        "Table 3.3",
-        "Table 3.4",
-        "Table 3.6",
-        "Table 3.7",
-    ] {
-        assert!(text.contains(needle), "`{needle}` not in {text}");
+    for table in ["3.1", "3.2", "3.3", "3.4", "3.6", "3.7"] {
+        assert!(
+            text.contains(&format!("Table {table}")),
+            "Table {table}: {text}"
+        );
     }
     // The standing body from the same chain: 13 vertical modes, the planar 26.
     for (name, dof) in [("standing-15seg", 13), ("standing-15seg-planar", 26)] {
@@ -502,13 +467,10 @@ fn anthropometry_errors_exit_2() {
         &["bad.toml", "line 2", "L34"],
     );
     fails(
-        &[
-            "anthropometry",
-            "--preset",
-            "indian-male-50",
-            "--file",
-            bad.to_str().unwrap(),
-        ],
+        &words_with(
+            "anthropometry --preset indian-male-50 --file {}",
+            &[bad.to_str().unwrap()],
+        ),
         &["--file"],
     );
     fails(
@@ -521,15 +483,7 @@ fn anthropometry_errors_exit_2() {
 
 #[test]
 fn population_statistics_per_mode() {
-    let args = [
-        "population",
-        "--subjects",
-        "200",
-        "--seed",
-        "7",
-        "--model",
-        "thesis-9dof",
-    ];
+    let args = words("population --subjects 200 --seed 7 --model thesis-9dof");
     let v = json(&[&args[..], &["--json"]].concat());
     assert_eq!(v["model"], "thesis-9dof");
     assert_eq!(v["subjects"], 200);
@@ -554,14 +508,9 @@ fn population_statistics_per_mode() {
     let o = humanvib(&args);
     assert!(o.stderr.is_empty(), "no progress bar without a terminal");
     // The standing body too: 13 vertical modes.
-    let v = json(&[
-        "population",
-        "--subjects",
-        "50",
-        "--model",
-        "standing-15seg",
-        "--json",
-    ]);
+    let v = json(&words(
+        "population --subjects 50 --model standing-15seg --json",
+    ));
     assert_eq!(v["model"], "standing-15seg");
     assert_eq!(v["modes"].as_array().unwrap().len(), 13);
 }

@@ -4,30 +4,17 @@
 //! and a user's model with other springs fits its head damper alone.
 
 mod common;
+#[path = "../macros/engine/tests/support/random.rs"]
+mod random;
 
 use std::path::{Path, PathBuf};
 
 use common::humanvib_in;
+use random::Xorshift;
 
 /// The chain's model file, its written values the truth.
 fn chain() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("runtime/tests/data/seated-4dof.hvm")
-}
-
-/// xorshift64* and Box-Muller: a seeded normal sequence.
-struct Normal(u64);
-
-impl Normal {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn next(&mut self) -> f64 {
-        let (u, v) = (self.uniform(), self.uniform());
-        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
-    }
 }
 
 /// A fresh directory with `am.csv` and `head.csv`: the chain's responses from 0.5 to 20 Hz,
@@ -36,7 +23,7 @@ fn noisy_data(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("humanvib-verdict-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    let mut rng = Normal(0x2545_f491_4f6c_dd1d);
+    let mut rng = Xorshift(0x2545_f491_4f6c_dd1d);
     let model = chain().display().to_string();
     for (file, quantity) in [
         ("am.csv", "apparent-mass"),
@@ -56,8 +43,8 @@ fn noisy_data(name: &str) -> PathBuf {
         let mut out = format!("{}\n", lines.next().unwrap());
         for line in lines {
             let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
-            let modulus = v[1] * (1.0 + 0.03 * rng.next());
-            let phase = v[2] + (0.03 * rng.next()).to_degrees();
+            let modulus = v[1] * (1.0 + 0.03 * rng.normal());
+            let phase = v[2] + (0.03 * rng.normal()).to_degrees();
             out += &format!("{},{modulus},{phase}\n", v[0]);
         }
         std::fs::write(dir.join(file), out).unwrap();

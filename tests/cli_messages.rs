@@ -6,7 +6,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{humanvib, humanvib_in, tutorial_dir, tutorial_fit};
+use common::{humanvib, humanvib_in, tutorial_dir, tutorial_fit, words};
 
 /// Runs in `dir` (the repository's root without one), expects exit 2 and returns stderr.
 fn refused(dir: Option<&Path>, args: &[&str]) -> String {
@@ -27,14 +27,7 @@ fn a_misspelt_name_on_the_command_line_gets_the_name_meant() {
             "unknown model `thesis-9dfo` (did you mean `thesis-9dof`?)",
         ),
         (
-            &[
-                "sensitivity",
-                "thesis-9dof",
-                "--of",
-                "frequencies",
-                "--params",
-                "k1v,m11",
-            ],
+            &words("sensitivity thesis-9dof --of frequencies --params k1v,m11"),
             "has no parameter `m11` (did you mean `m1`?); its parameters are: m1, m2",
         ),
         (
@@ -46,25 +39,11 @@ fn a_misspelt_name_on_the_command_line_gets_the_name_meant() {
             "has no output `head` (did you mean `head_z`?)",
         ),
         (
-            &[
-                "frf",
-                "thesis-9dof",
-                "--input",
-                "seta",
-                "--output",
-                "head_z",
-            ],
+            &words("frf thesis-9dof --input seta --output head_z"),
             "has no support `seta` (did you mean `seat`?)",
         ),
         (
-            &[
-                "simulate",
-                "examples/simulation/cart-pendulum.hvm",
-                "--duration",
-                "1",
-                "--initial",
-                "th=1",
-            ],
+            &words("simulate examples/simulation/cart-pendulum.hvm --duration 1 --initial th=1"),
             "has no coordinate `th` (did you mean `th1`?)",
         ),
         // Nothing near: the list alone.

@@ -6,7 +6,7 @@
 //! written, and `list --json` naming exactly the built-in models of `humanvib_models`.
 
 mod common;
-use common::{assert_rel, humanvib, json, numbers, ok};
+use common::{assert_rel, humanvib, json, numbers, ok, words, words_with};
 
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
@@ -66,25 +66,10 @@ fn transmissibility(f_hz: f64, c: f64) -> f64 {
 }
 
 fn sway_frf(model: &Path, axis: &str, damping: &str) -> (Vec<f64>, Vec<f64>) {
-    let v = json(&[
-        "frf",
-        model.to_str().unwrap(),
-        "--input",
-        "seat",
-        "--output",
-        "b_x",
-        "--axis",
-        axis,
-        "--damping",
-        damping,
-        "--from",
-        "0.5",
-        "--to",
-        "12",
-        "--points",
-        "24",
-        "--json",
-    ]);
+    let v = json(&words_with(
+        "frf {} --input seat --output b_x --axis {} --damping {} --from 0.5 --to 12 --points 24 --json",
+        &[model.to_str().unwrap(), axis, damping],
+    ));
     assert_eq!(v["axis"], axis);
     (numbers(&v["frequency_hz"]), numbers(&v["magnitude"]))
 }
@@ -159,18 +144,9 @@ fn truncation_exact_scales_stiffnesses_by_3_66_over_ln_39() {
         assert_rel(e, p * ratio.sqrt(), 1e-10, "thesis-9dof frequency");
     }
     // The population takes the option too.
-    let v = json(&[
-        "population",
-        "--subjects",
-        "3",
-        "--cv",
-        "0",
-        "--model",
-        "thesis-9dof",
-        "--truncation",
-        "exact",
-        "--json",
-    ]);
+    let v = json(&words(
+        "population --subjects 3 --cv 0 --model thesis-9dof --truncation exact --json",
+    ));
     assert_eq!(v["truncation"], "exact");
     for (m, e) in v["modes"].as_array().unwrap().iter().zip(f(&exact)) {
         assert_rel(
@@ -218,16 +194,10 @@ fn population_cv_0_and_preset_give_the_base_subject() {
     }
     // A cv above 0 spreads them; the same cv and seed, the same statistics.
     let spread = |cv: &str| {
-        json(&[
-            "population",
-            "--subjects",
-            "40",
-            "--cv",
-            cv,
-            "--model",
-            "thesis-9dof",
-            "--json",
-        ])
+        json(&words_with(
+            "population --subjects 40 --cv {} --model thesis-9dof --json",
+            &[cv],
+        ))
     };
     let (a, b) = (spread("0.02"), spread("0.1"));
     assert!(numbers(&a["spread_cv"]).iter().all(|cv| *cv == 0.02), "{a}");
@@ -270,27 +240,18 @@ fn population_file_of_a_subject_twice_the_size_halves_the_frequencies() {
     let file = scratch("twice.toml", &doubled);
     let base = json(&["anthropometry", "--girth-radii", "exact", "--json"]);
     let want = numbers(&base["models"]["thesis-9dof"]["frequencies_hz"]);
-    let got = identical_population(&[
-        "--cv",
-        "0",
-        "--file",
-        file.to_str().unwrap(),
-        "--girth-radii",
-        "exact",
-        "--model",
-        "thesis-9dof",
-    ]);
+    let got = identical_population(&words_with(
+        "--cv 0 --file {} --girth-radii exact --model thesis-9dof",
+        &[file.to_str().unwrap()],
+    ));
     for (g, w) in got.iter().zip(&want) {
         assert_rel(*g, w / 2.0, 1e-10, "doubled subject");
     }
     // --file and --preset name the subject twice: a usage error.
-    let o = humanvib(&[
-        "population",
-        "--file",
-        file.to_str().unwrap(),
-        "--preset",
-        "indian-male-50",
-    ]);
+    let o = humanvib(&words_with(
+        "population --file {} --preset indian-male-50",
+        &[file.to_str().unwrap()],
+    ));
     assert_eq!(o.status.code(), Some(2));
 }
 
@@ -420,18 +381,10 @@ fn measured_data_is_read_up_to_16_mib_and_refused_past_it() {
     assert_eq!(text.len(), cap);
     let lines = text.lines().count();
     let fit = |path: &Path| {
-        humanvib(&[
-            "fit",
-            "thesis-9dof",
-            "--data",
-            path.to_str().unwrap(),
-            "--quantity",
-            "apparent-mass",
-            "--input",
-            "seat",
-            "--free",
-            "k2v",
-        ])
+        humanvib(&words_with(
+            "fit thesis-9dof --data {} --quantity apparent-mass --input seat --free k2v",
+            &[path.to_str().unwrap()],
+        ))
     };
     let at_cap = scratch("at-cap.csv", &text);
     let o = fit(&at_cap);
@@ -497,145 +450,55 @@ fn nulls(v: &Value, at: &str, out: &mut Vec<String>) {
 fn commands_at_the_edges_print_finite_numbers_or_name_what_failed() {
     let cases: [(&[&str], Option<&str>); 11] = [
         (
-            &[
-                "frf",
-                "thesis-9dof",
-                "--input",
-                "seat",
-                "--output",
-                "head_z",
-                "--from",
-                "1e-300",
-                "--to",
-                "1e300",
-                "--points",
-                "5",
-                "--json",
-            ],
+            &words(
+                "frf thesis-9dof --input seat --output head_z --from 1e-300 --to 1e300 --points 5 --json",
+            ),
             Some("not finite at 1e300 Hz"),
         ),
         (
-            &[
-                "frf",
-                "fairley-griffin-1989",
-                "--input",
-                "seat",
-                "--quantity",
-                "apparent-mass",
-                "--from",
-                "1e-300",
-                "--to",
-                "1e300",
-                "--points",
-                "5",
-                "--json",
-            ],
+            &words(
+                "frf fairley-griffin-1989 --input seat --quantity apparent-mass --from 1e-300 --to 1e300 --points 5 --json",
+            ),
             Some("e150 Hz: the dynamic stiffness"),
         ),
         (
-            &[
-                "frf",
-                "fairley-griffin-1989",
-                "--input",
-                "seat",
-                "--quantity",
-                "impedance",
-                "--from",
-                "1e-9",
-                "--to",
-                "1e9",
-                "--points",
-                "7",
-                "--json",
-            ],
+            &words(
+                "frf fairley-griffin-1989 --input seat --quantity impedance --from 1e-9 --to 1e9 --points 7 --json",
+            ),
             None,
         ),
         (
-            &[
-                "time",
-                "fairley-griffin-1989",
-                "--input",
-                "seat",
-                "--output",
-                "upper_body_z",
-                "--sine",
-                "4,1e300",
-                "--duration",
-                "1",
-                "--json",
-            ],
+            &words(
+                "time fairley-griffin-1989 --input seat --output upper_body_z --sine 4,1e300 --duration 1 --json",
+            ),
             Some("must stay finite"),
         ),
         (
-            &[
-                "time",
-                "fairley-griffin-1989",
-                "--input",
-                "seat",
-                "--output",
-                "upper_body_z",
-                "--sine",
-                "4,1e-300",
-                "--duration",
-                "0.5",
-                "--json",
-            ],
+            &words(
+                "time fairley-griffin-1989 --input seat --output upper_body_z --sine 4,1e-300 --duration 0.5 --json",
+            ),
             None,
         ),
         (&["weighting", "wk", "--at", "1e-300,1e300", "--json"], None),
         (&["modes", "thesis-11dof", "--json"], None),
         (
-            &[
-                "simulate",
-                "fairley-griffin-1989",
-                "--input",
-                "seat",
-                "--sine",
-                "1e300,4",
-                "--duration",
-                "1",
-                "--json",
-            ],
+            &words("simulate fairley-griffin-1989 --input seat --sine 1e300,4 --duration 1 --json"),
             Some("became non-finite at t = 0"),
         ),
         (
-            &[
-                "simulate",
-                "fairley-griffin-1989",
-                "--input",
-                "seat",
-                "--sine",
-                "1,1e-300",
-                "--duration",
-                "0.5",
-                "--json",
-            ],
+            &words(
+                "simulate fairley-griffin-1989 --input seat --sine 1,1e-300 --duration 0.5 --json",
+            ),
             Some("`z` became non-finite"),
         ),
         (
-            &[
-                "simulate",
-                "fairley-griffin-1989",
-                "--input",
-                "seat",
-                "--sine",
-                "1e-300,4",
-                "--duration",
-                "0.5",
-                "--json",
-            ],
+            &words(
+                "simulate fairley-griffin-1989 --input seat --sine 1e-300,4 --duration 0.5 --json",
+            ),
             None,
         ),
         (
-            &[
-                "simulate",
-                "fairley-griffin-1989",
-                "--initial",
-                "z=1e-300",
-                "--duration",
-                "0.5",
-                "--json",
-            ],
+            &words("simulate fairley-griffin-1989 --initial z=1e-300 --duration 0.5 --json"),
             None,
         ),
     ];
@@ -686,29 +549,33 @@ fn npy_whole(bytes: &[u8]) -> Option<Vec<usize>> {
     (bytes.len() == 10 + header_len + 8 * doubles).then_some(dims)
 }
 
+/// The names of the entries of `dir`, sorted.
+fn entries(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("the directory")
+        .map(|e| {
+            e.expect("an entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    names.sort();
+    names
+}
+
 /// Writers killed (SIGKILL) at every moment of an export never leave a file cut short: each
 /// matrix file is whole, the old model's (9 coordinates) or the new one's (11), and no
 /// file of the old set is lost.
 #[test]
 fn a_killed_writer_leaves_every_file_whole() {
-    let base = std::env::temp_dir().join(format!("humanvib-killed-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&base);
-    std::fs::create_dir_all(&base).expect("scratch directory");
+    let base = common::scratch("cli-paths-killed");
     let out = base.join("npy");
     let export = |model: &str| export_npy(model, &out);
     assert!(export("thesis-9dof").wait().expect("it ends").success());
     let names = |dir: &Path| -> Vec<String> {
-        let mut v: Vec<String> = std::fs::read_dir(dir)
-            .expect("the directory")
-            .map(|e| {
-                e.expect("an entry")
-                    .file_name()
-                    .to_string_lossy()
-                    .into_owned()
-            })
-            .filter(|n| !n.starts_with('.'))
-            .collect();
-        v.sort();
+        let mut v = entries(dir);
+        v.retain(|n| !n.starts_with('.'));
         v
     };
     let old_names = names(&out);
@@ -844,25 +711,14 @@ fn an_export_killed_between_its_files_leaves_each_file_whole_and_its_temporaries
 /// complete files and no temporary ones (each file is written beside its path and renamed).
 #[test]
 fn concurrent_exports_into_one_new_directory_all_succeed() {
-    let base = std::env::temp_dir().join(format!("humanvib-concurrent-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&base);
-    std::fs::create_dir_all(&base).expect("scratch directory");
+    let base = common::scratch("cli-paths-concurrent");
     let out = base.join("npy");
     let runs: Vec<_> = (0..4).map(|_| export_npy("thesis-9dof", &out)).collect();
     for run in runs {
         let o = run.wait_with_output().expect("it ends");
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
-    let mut names: Vec<String> = std::fs::read_dir(&out)
-        .expect("the directory")
-        .map(|e| {
-            e.expect("an entry")
-                .file_name()
-                .to_string_lossy()
-                .into_owned()
-        })
-        .collect();
-    names.sort();
+    let names = entries(&out);
     // The nine matrices (M, K, C, Mu, Ku, Cu, Muu, Kuu, Cuu) and the two name lists.
     assert_eq!(names.len(), 11, "{names:?}");
     assert!(names.iter().all(|n| !n.starts_with('.')), "{names:?}");
@@ -878,15 +734,9 @@ fn concurrent_exports_into_one_new_directory_all_succeed() {
 /// negative above it (phase 180 degrees, not -180, since phases are in (-180, 180]).
 #[test]
 fn phases_stay_in_their_documented_range() {
-    let v = json(&[
-        "frf",
-        "thesis-9dof",
-        "--input",
-        "seat",
-        "--quantity",
-        "apparent-mass",
-        "--json",
-    ]);
+    let v = json(&words(
+        "frf thesis-9dof --input seat --quantity apparent-mass --json",
+    ));
     let phases = numbers(&v["phase_deg"]);
     assert!(
         phases.iter().all(|&p| p > -180.0 && p <= 180.0),

@@ -2,7 +2,9 @@
 //! from ISO 2631-1's Table 3, not from the program's own output.
 
 mod common;
-use common::{assert_rel, fails, humanvib, json, numbers, ok};
+use common::{
+    assert_keys, assert_mentions, assert_rel, fails, humanvib, json, numbers, ok, words, words_with,
+};
 
 use std::f64::consts::TAU;
 
@@ -23,31 +25,13 @@ fn single_mass_transmissibility(f: f64) -> f64 {
 
 #[test]
 fn frf_json_has_exactly_the_interface_keys() {
-    let v = json(&[
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--points",
-        "7",
-        "--json",
-    ]);
-    for key in [
-        "model",
-        "input",
-        "output",
-        "quantity",
-        "frequency_hz",
-        "magnitude",
-        "phase_deg",
-        "axis",
-        "damping",
-        "unit",
-    ] {
-        assert!(v.get(key).is_some(), "key `{key}` missing: {v}");
-    }
+    let v = json(&words(
+        "frf fairley-griffin-1989 --input seat --output upper_body_z --points 7 --json",
+    ));
+    assert_keys(
+        &v,
+        "model input output quantity frequency_hz magnitude phase_deg axis damping unit",
+    );
     assert_eq!(v["model"], FG);
     assert_eq!(v["input"], serde_json::json!(["seat"]));
     assert_eq!(v["output"], "upper_body_z");
@@ -67,23 +51,9 @@ fn frf_json_has_exactly_the_interface_keys() {
 #[test]
 fn frf_of_fairley_griffin_is_the_single_mass_transmissibility() {
     // `--damping none` keeps the model's own damper: zeta = 0.475.
-    let v = json(&[
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--from",
-        "1",
-        "--to",
-        "20",
-        "--points",
-        "20",
-        "--grid",
-        "linear",
-        "--json",
-    ]);
+    let v = json(&words(
+        "frf fairley-griffin-1989 --input seat --output upper_body_z --from 1 --to 20 --points 20 --grid linear --json",
+    ));
     let f = numbers(&v["frequency_hz"]);
     let m = numbers(&v["magnitude"]);
     for (i, (&f, &m)) in f.iter().zip(&m).enumerate() {
@@ -96,21 +66,9 @@ fn frf_of_fairley_griffin_is_the_single_mass_transmissibility() {
         );
     }
     // Phase at resonance: arg(1 + i 2 zeta) - 90 degrees.
-    let v = json(&[
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--from",
-        "4",
-        "--to",
-        "5",
-        "--points",
-        "2",
-        "--json",
-    ]);
+    let v = json(&words(
+        "frf fairley-griffin-1989 --input seat --output upper_body_z --from 4 --to 5 --points 2 --json",
+    ));
     let phase = numbers(&v["phase_deg"])[1];
     let expected = (2.0 * ZETA).atan().to_degrees() - 90.0;
     assert!((phase - expected).abs() < 1e-6, "{phase} vs {expected}");
@@ -118,16 +76,7 @@ fn frf_of_fairley_griffin_is_the_single_mass_transmissibility() {
 
 #[test]
 fn frf_csv_has_the_header_and_the_same_numbers() {
-    let args = [
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--points",
-        "5",
-    ];
+    let args = words("frf fairley-griffin-1989 --input seat --output upper_body_z --points 5");
     let text = ok(&[&args[..], &["--csv"]].concat());
     let mut lines = text.lines();
     // The header carries the units: a transmissibility is a ratio.
@@ -153,42 +102,18 @@ fn frf_csv_has_the_header_and_the_same_numbers() {
 
 #[test]
 fn apparent_mass_tends_to_the_total_mass_at_low_frequency() {
-    let v = json(&[
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--quantity",
-        "apparent-mass",
-        "--from",
-        "0.001",
-        "--to",
-        "0.01",
-        "--points",
-        "2",
-        "--json",
-    ]);
+    let v = json(&words(
+        "frf fairley-griffin-1989 --input seat --quantity apparent-mass --from 0.001 --to 0.01 --points 2 --json",
+    ));
     assert_eq!(v["quantity"], "apparent-mass");
     assert_eq!(v["unit"], "kg");
     assert!(v["output"].is_null());
     let m = numbers(&v["magnitude"]);
     assert_rel(m[0], TOTAL_MASS, 1e-6, "apparent mass at 1 mHz");
     // Hand derivation: M(w) = m_rigid + m (k + i w c) / (k - w^2 m + i w c), here at 10 Hz.
-    let v = json(&[
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--quantity",
-        "apparent-mass",
-        "--from",
-        "1",
-        "--to",
-        "10",
-        "--points",
-        "2",
-        "--json",
-    ]);
+    let v = json(&words(
+        "frf fairley-griffin-1989 --input seat --quantity apparent-mass --from 1 --to 10 --points 2 --json",
+    ));
     let w = TAU * 10.0;
     let wn = TAU * F_N;
     let (m, k, c) = (45.6, 45.6 * wn * wn, 2.0 * ZETA * 45.6 * wn);
@@ -207,21 +132,9 @@ fn apparent_mass_tends_to_the_total_mass_at_low_frequency() {
         "apparent mass at 10 Hz",
     );
     // Impedance = i w times the apparent mass.
-    let z = json(&[
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--quantity",
-        "impedance",
-        "--from",
-        "1",
-        "--to",
-        "10",
-        "--points",
-        "2",
-        "--json",
-    ]);
+    let z = json(&words(
+        "frf fairley-griffin-1989 --input seat --quantity impedance --from 1 --to 10 --points 2 --json",
+    ));
     assert_eq!(z["unit"], "N*s/m");
     assert_rel(
         numbers(&z["magnitude"])[1],
@@ -234,23 +147,9 @@ fn apparent_mass_tends_to_the_total_mass_at_low_frequency() {
 #[test]
 fn modal_damping_replaces_the_model_damper() {
     // The same single mass with zeta = 0.1 instead: |T| at resonance sqrt(1 + 0.04) / 0.2.
-    let v = json(&[
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--damping",
-        "modal:0.1",
-        "--from",
-        "1",
-        "--to",
-        "5",
-        "--points",
-        "2",
-        "--json",
-    ]);
+    let v = json(&words(
+        "frf fairley-griffin-1989 --input seat --output upper_body_z --damping modal:0.1 --from 1 --to 5 --points 2 --json",
+    ));
     assert_eq!(v["damping"], "modal:0.1");
     assert_rel(
         numbers(&v["magnitude"])[1],
@@ -265,21 +164,10 @@ fn undamped_seated_peaks_sit_at_natural_frequencies() {
     let modes = json(&["modes", "thesis-9dof", "--json"]);
     let natural = numbers(&modes["frequencies_hz"]);
     let n = 6000;
-    let v = json(&[
-        "frf",
-        "thesis-9dof",
-        "--input",
-        "seat,floor,backrest",
-        "--output",
-        "head_z",
-        "--from",
-        "5",
-        "--to",
-        "120",
-        "--points",
-        &n.to_string(),
-        "--json",
-    ]);
+    let v = json(&words_with(
+        "frf thesis-9dof --input seat,floor,backrest --output head_z --from 5 --to 120 --points {} --json",
+        &[&n.to_string()],
+    ));
     let f = numbers(&v["frequency_hz"]);
     let m = numbers(&v["magnitude"]);
     let step = (120.0f64 / 5.0).ln() / (n - 1) as f64;
@@ -338,33 +226,13 @@ fn weighting_wk_matches_iso_2631_table_3() {
 
 #[test]
 fn time_response_of_fairley_griffin_follows_the_transmissibility() {
-    let v = json(&[
-        "time",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--sine",
-        "5,1",
-        "--duration",
-        "6",
-        "--settle",
-        "3",
-        "--weighting",
-        "Wk",
-        "--json",
-    ]);
-    for key in [
-        "time_s",
-        "input_m_s2",
-        "displacement_m",
-        "acceleration_m_s2",
-        "rms",
-        "evaluation",
-    ] {
-        assert!(v.get(key).is_some(), "key `{key}` missing");
-    }
+    let v = json(&words(
+        "time fairley-griffin-1989 --input seat --output upper_body_z --sine 5,1 --duration 6 --settle 3 --weighting Wk --json",
+    ));
+    assert_keys(
+        &v,
+        "time_s input_m_s2 displacement_m acceleration_m_s2 rms evaluation",
+    );
     let t = numbers(&v["time_s"]);
     assert_eq!(t.len(), numbers(&v["acceleration_m_s2"]).len());
     assert_rel(*t.last().unwrap(), 6.0, 1e-12, "duration");
@@ -394,21 +262,10 @@ fn time_csv_and_record_input() {
     // A constant 1 m/s^2 for 0.5 s, from rest: the body's acceleration ends near it.
     let record = dir.join("step.csv");
     std::fs::write(&record, "time_s,accel\n0,0\n0.01,1\n2,1\n").expect("write");
-    let text = ok(&[
-        "time",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--record",
-        record.to_str().unwrap(),
-        "--duration",
-        "2",
-        "--dt",
-        "0.001",
-        "--csv",
-    ]);
+    let text = ok(&words_with(
+        "time fairley-griffin-1989 --input seat --output upper_body_z --record {} --duration 2 --dt 0.001 --csv",
+        &[record.to_str().unwrap()],
+    ));
     let mut lines = text.lines();
     assert_eq!(
         lines.next(),
@@ -424,18 +281,10 @@ fn time_csv_and_record_input() {
     // A broken record names the file and the line.
     let broken = dir.join("broken.csv");
     std::fs::write(&broken, "0,0\n1,x\n").expect("write");
-    let o = humanvib(&[
-        "time",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--record",
-        broken.to_str().unwrap(),
-        "--duration",
-        "1",
-    ]);
+    let o = humanvib(&words_with(
+        "time fairley-griffin-1989 --input seat --output upper_body_z --record {} --duration 1",
+        &[broken.to_str().unwrap()],
+    ));
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
@@ -476,63 +325,25 @@ fn response_errors_exit_2_naming_the_problem() {
     fails(&["weighting", "Wk", "--at", "-1"], &["-1"]);
     fails(&["weighting", "Wk", "--at", "abc"], &["abc"]);
     fails(
-        &[
-            "time",
-            FG,
-            "--input",
-            "seat",
-            "--output",
-            "upper_body_z",
-            "--duration",
-            "1",
-        ],
+        &words("time fairley-griffin-1989 --input seat --output upper_body_z --duration 1"),
         &["--sine"],
     );
     fails(
-        &[
-            "time",
-            FG,
-            "--input",
-            "seat",
-            "--output",
-            "upper_body_z",
-            "--sine",
-            "0,1",
-            "--duration",
-            "1",
-        ],
+        &words(
+            "time fairley-griffin-1989 --input seat --output upper_body_z --sine 0,1 --duration 1",
+        ),
         &["frequency"],
     );
     fails(
-        &[
-            "time",
-            FG,
-            "--input",
-            "seat",
-            "--output",
-            "upper_body_z",
-            "--sine",
-            "5,1",
-            "--duration",
-            "1",
-            "--settle",
-            "2",
-        ],
+        &words(
+            "time fairley-griffin-1989 --input seat --output upper_body_z --sine 5,1 --duration 1 --settle 2",
+        ),
         &["settle"],
     );
     fails(
-        &[
-            "time",
-            FG,
-            "--input",
-            "seat",
-            "--output",
-            "upper_body_z",
-            "--record",
-            "/nonexistent/dir/a.csv",
-            "--duration",
-            "1",
-        ],
+        &words(
+            "time fairley-griffin-1989 --input seat --output upper_body_z --record /nonexistent/dir/a.csv --duration 1",
+        ),
         &["/nonexistent/dir/a.csv"],
     );
 }
@@ -540,45 +351,47 @@ fn response_errors_exit_2_naming_the_problem() {
 #[test]
 fn help_lists_every_option_with_its_default() {
     let frf = ok(&["frf", "--help"]);
-    for needle in [
-        "--input",
-        "--axis",
-        "--output",
-        "--from",
-        "--to",
-        "--points",
-        "--damping",
-        "--quantity",
-        "--grid",
-        "--json",
-        "--csv",
-        "--quiet",
-        "[default: 0.5]",
-        "[default: 80]",
-        "[default: 200]",
-        "[default: none]",
-        "[default: transmissibility]",
-        "[default: log]",
-        "[default: z]",
-        "apparent-mass",
-        "phase_deg",
-    ] {
-        assert!(frf.contains(needle), "`{needle}` not in {frf}");
-    }
+    assert_mentions(
+        &frf,
+        &[
+            "--input",
+            "--axis",
+            "--output",
+            "--from",
+            "--to",
+            "--points",
+            "--damping",
+            "--quantity",
+            "--grid",
+            "--json",
+            "--csv",
+            "--quiet",
+            "[default: 0.5]",
+            "[default: 80]",
+            "[default: 200]",
+            "[default: none]",
+            "[default: transmissibility]",
+            "[default: log]",
+            "[default: z]",
+            "apparent-mass",
+            "phase_deg",
+        ],
+    );
     let time = ok(&["time", "--help"]);
-    for needle in [
-        "--sine",
-        "--record",
-        "--duration",
-        "--settle",
-        "--dt",
-        "--weighting",
-        "--csv",
-        "--json",
-        "[default: 0]",
-    ] {
-        assert!(time.contains(needle), "`{needle}` not in {time}");
-    }
+    assert_mentions(
+        &time,
+        &[
+            "--sine",
+            "--record",
+            "--duration",
+            "--settle",
+            "--dt",
+            "--weighting",
+            "--csv",
+            "--json",
+            "[default: 0]",
+        ],
+    );
     let w = ok(&["weighting", "--help"]);
     assert!(w.contains("--at") && w.contains("Wk"), "{w}");
 }
@@ -587,16 +400,9 @@ fn help_lists_every_option_with_its_default() {
 /// model with dampers is damped by its own, named; one without has none.
 #[test]
 fn the_frf_heading_names_the_models_own_dampers() {
-    let text = ok(&[
-        "frf",
-        "fairley-griffin-1989",
-        "--input",
-        "seat",
-        "--axis",
-        "z",
-        "--quantity",
-        "apparent-mass",
-    ]);
+    let text = ok(&words(
+        "frf fairley-griffin-1989 --input seat --axis z --quantity apparent-mass",
+    ));
     assert!(
         text.lines()
             .next()
@@ -604,16 +410,9 @@ fn the_frf_heading_names_the_models_own_dampers() {
             .contains("(damping the model's own dampers: c,"),
         "{text}"
     );
-    let text = ok(&[
-        "frf",
-        "thesis-9dof",
-        "--input",
-        "seat",
-        "--axis",
-        "z",
-        "--output",
-        "head_z",
-    ]);
+    let text = ok(&words(
+        "frf thesis-9dof --input seat --axis z --output head_z",
+    ));
     assert!(
         text.lines()
             .next()
@@ -621,17 +420,9 @@ fn the_frf_heading_names_the_models_own_dampers() {
             .contains("(damping none: the model has no dampers,"),
         "{text}"
     );
-    let v = json(&[
-        "frf",
-        "fairley-griffin-1989",
-        "--input",
-        "seat",
-        "--axis",
-        "z",
-        "--quantity",
-        "apparent-mass",
-        "--json",
-    ]);
+    let v = json(&words(
+        "frf fairley-griffin-1989 --input seat --axis z --quantity apparent-mass --json",
+    ));
     assert_eq!(v["damping"], "none");
     assert_eq!(v["damping_label"], "the model's own dampers: c");
 }
@@ -640,17 +431,10 @@ fn the_frf_heading_names_the_models_own_dampers() {
 #[test]
 fn frf_csv_headers_carry_the_units() {
     for (quantity, unit) in [("apparent-mass", "kg"), ("impedance", "N_s_per_m")] {
-        let text = ok(&[
-            "frf",
-            FG,
-            "--input",
-            "seat",
-            "--quantity",
-            quantity,
-            "--points",
-            "3",
-            "--csv",
-        ]);
+        let text = ok(&words_with(
+            "frf fairley-griffin-1989 --input seat --quantity {} --points 3 --csv",
+            &[quantity],
+        ));
         let header = text.lines().next().unwrap();
         assert_eq!(header, format!("frequency_hz,magnitude_{unit},phase_deg"));
     }
@@ -681,19 +465,10 @@ fn unit_rms_record(dir: &std::path::Path) -> String {
 fn time_record_keeps_its_own_time_step() {
     let dir = std::env::temp_dir().join(format!("humanvib-cli-rec-{}", std::process::id()));
     let record = unit_rms_record(&dir);
-    let base = [
-        "time",
-        "thesis-9dof",
-        "--input",
-        "seat",
-        "--output",
-        "head_z",
-        "--record",
-        &record,
-        "--duration",
-        "2",
-        "--json",
-    ];
+    let base = words_with(
+        "time thesis-9dof --input seat --output head_z --record {} --duration 2 --json",
+        &[&record],
+    );
     for extra in [&[][..], &["--weighting", "Wk"]] {
         let v = json(&[&base[..], extra].concat());
         let dt = v["time_step_s"].as_f64().unwrap();

@@ -3,7 +3,7 @@
 //! (a pendulum's energy, a sine's amplitude), not from the program's output.
 
 mod common;
-use common::{humanvib, json, numbers, ok};
+use common::{assert_keys, humanvib, json, numbers, ok, words, words_with};
 
 const CART: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -12,27 +12,14 @@ const CART: &str = concat!(
 
 #[test]
 fn simulate_json_has_the_interface_keys_and_the_model_s_names() {
-    let v = json(&[
-        "simulate",
-        CART,
-        "--duration",
-        "0.5",
-        "--initial",
-        "th1=60deg,th2=-30deg",
-        "--output-step",
-        "0.1",
-        "--json",
-    ]);
-    for key in [
-        "model",
-        "time_s",
-        "outputs",
-        "coordinates",
-        "energy_j",
-        "coordinate_units",
-    ] {
-        assert!(v.get(key).is_some(), "missing key `{key}`: {v}");
-    }
+    let v = json(&words_with(
+        "simulate {} --duration 0.5 --initial th1=60deg,th2=-30deg --output-step 0.1 --json",
+        &[CART],
+    ));
+    assert_keys(
+        &v,
+        "model time_s outputs coordinates energy_j coordinate_units",
+    );
     assert_eq!(v["model"], "cart-pendulum");
     let t = numbers(&v["time_s"]);
     assert_eq!(t.len(), 6);
@@ -58,17 +45,10 @@ fn simulate_json_has_the_interface_keys_and_the_model_s_names() {
 
 #[test]
 fn simulate_csv_has_one_labelled_column_per_series() {
-    let text = ok(&[
-        "simulate",
-        CART,
-        "--duration",
-        "1",
-        "--initial",
-        "th1=0.5",
-        "--output-step",
-        "0.25",
-        "--csv",
-    ]);
+    let text = ok(&words_with(
+        "simulate {} --duration 1 --initial th1=0.5 --output-step 0.25 --csv",
+        &[CART],
+    ));
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
@@ -92,20 +72,9 @@ fn simulate_csv_has_one_labelled_column_per_series() {
 /// 1 s).
 #[test]
 fn simulate_reports_the_supports_work_and_the_dissipated_energy_in_every_form() {
-    let args = [
-        "simulate",
-        "fairley-griffin-1989",
-        "--input",
-        "seat",
-        "--axis",
-        "z",
-        "--sine",
-        "2,5",
-        "--duration",
-        "1",
-        "--output-step",
-        "0.05",
-    ];
+    let args = words(
+        "simulate fairley-griffin-1989 --input seat --axis z --sine 2,5 --duration 1 --output-step 0.05",
+    );
     let v = json(&[&args[..], &["--json"]].concat());
     let (e, w, d) = (
         numbers(&v["energy_j"]),
@@ -146,21 +115,10 @@ fn simulate_reports_the_supports_work_and_the_dissipated_energy_in_every_form() 
 
 #[test]
 fn simulate_sine_is_amplitude_then_frequency_as_a_support_acceleration() {
-    let v = json(&[
-        "simulate",
-        CART,
-        "--input",
-        "wall",
-        "--axis",
-        "x",
-        "--sine",
-        "2,0.5",
-        "--duration",
-        "1",
-        "--output-step",
-        "0.125",
-        "--json",
-    ]);
+    let v = json(&words_with(
+        "simulate {} --input wall --axis x --sine 2,0.5 --duration 1 --output-step 0.125 --json",
+        &[CART],
+    ));
     assert_eq!(v["signal"]["amplitude_m_s2"], 2.0);
     assert_eq!(v["signal"]["frequency_hz"], 0.5);
     // The wall moves as `time` moves a support: a = A sin(wt), d = -A/w^2 sin(wt).
@@ -206,21 +164,10 @@ fn simulate_record_is_read_as_time_reads_it_and_integrated_exactly() {
     let path = dir.path().join("ramp.csv");
     // `time`'s record format: a header, then time in s and acceleration in m/s^2.
     std::fs::write(&path, "time_s,accel_m_s2\n0,1\n1,1\n").unwrap();
-    let v = json(&[
-        "simulate",
-        CART,
-        "--input",
-        "wall",
-        "--axis",
-        "x",
-        "--record",
-        path.to_str().unwrap(),
-        "--duration",
-        "1.5",
-        "--output-step",
-        "0.5",
-        "--json",
-    ]);
+    let v = json(&words_with(
+        "simulate {} --input wall --axis x --record {} --duration 1.5 --output-step 0.5 --json",
+        &[CART, path.to_str().unwrap()],
+    ));
     assert_eq!(v["signal"]["samples"], 2);
     // A constant 1 m/s^2 for 1 s from rest: d = t^2 / 2, then 1 m/s onwards.
     let d = numbers(&v["support_displacement_m"]);

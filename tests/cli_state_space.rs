@@ -2,7 +2,9 @@
 //! in every format (JSON, the tidy CSV, the MATLAB script run in Octave, NumPy files).
 
 mod common;
-use common::{humanvib, json, matrix, octave_or_skip, ok, read_npy, strings};
+use common::{
+    assert_rows, humanvib, json, matrix, octave_or_skip, ok, read_npy, strings, words, words_with,
+};
 
 use std::path::PathBuf;
 
@@ -72,16 +74,9 @@ fn expected() -> [Vec<Vec<f64>>; 4] {
 }
 
 fn assert_close(found: &[Vec<f64>], expected: &[Vec<f64>], what: &str) {
-    assert_eq!(found.len(), expected.len(), "{what}: rows");
-    for (r, (f, e)) in found.iter().zip(expected).enumerate() {
-        assert_eq!(f.len(), e.len(), "{what}: row {r}");
-        for (c, (x, y)) in f.iter().zip(e).enumerate() {
-            assert!(
-                (x - y).abs() <= 1e-12 * y.abs().max(1.0),
-                "{what}[{r}][{c}]: {x} vs {y}"
-            );
-        }
-    }
+    assert_rows(found, expected, what, |x, y| {
+        (x - y).abs() <= 1e-12 * y.abs().max(1.0)
+    });
 }
 
 #[test]
@@ -104,15 +99,9 @@ fn state_space_json_is_the_hand_derived_chain() {
         assert_close(&matrix(&v[*key]), &e, key);
     }
     // Two inputs: seat and floor of the 9-DOF model, one column each.
-    let v = json(&[
-        "matrices",
-        "thesis-9dof",
-        "--state-space",
-        "--input",
-        "seat,floor",
-        "--output",
-        "head_z",
-    ]);
+    let v = json(&words(
+        "matrices thesis-9dof --state-space --input seat,floor --output head_z",
+    ));
     assert_eq!(strings(&v["inputs"]), ["a[seat.z]", "a[floor.z]"]);
     assert_eq!(matrix(&v["b"])[0].len(), 2);
     assert_eq!(matrix(&v["a"]).len(), 2 * 9 + 2 * 2);
@@ -123,13 +112,7 @@ fn state_space_json_is_the_hand_derived_chain() {
 fn state_space_csv_matlab_and_npy_hold_the_same_matrices() {
     let dir = temp_dir("formats");
     let file = chain_file(&dir);
-    let base = [
-        "matrices",
-        file.as_str(),
-        "--state-space",
-        "--input",
-        "base",
-    ];
+    let base = words_with("matrices {} --state-space --input base", &[file.as_str()]);
     let [a, b, c, d] = expected();
     // CSV: the tidy table, A's entry (z1', z1) = -(k1 + k2)/m1 in 1/s^2.
     let text = ok(&[&base[..], &["--format", "csv"]].concat());
@@ -222,25 +205,11 @@ fn state_space_errors_exit_2() {
             "--state-space",
         ),
         (
-            &[
-                "matrices",
-                "thesis-9dof",
-                "--state-space",
-                "--input",
-                "armrest",
-            ],
+            &words("matrices thesis-9dof --state-space --input armrest"),
             "seat",
         ),
         (
-            &[
-                "matrices",
-                "thesis-9dof",
-                "--state-space",
-                "--input",
-                "seat",
-                "--output",
-                "nose",
-            ],
+            &words("matrices thesis-9dof --state-space --input seat --output nose"),
             "head_z",
         ),
     ] {

@@ -4,7 +4,7 @@
 //! transmissibility of Fairley and Griffin's model), not the program's output.
 
 mod common;
-use common::{assert_rel, json, numbers, ok};
+use common::{assert_rel, json, numbers, ok, words, words_with};
 
 use std::f64::consts::{SQRT_2, TAU};
 
@@ -19,21 +19,10 @@ fn single_mass_transmissibility(f: f64) -> f64 {
 
 /// `time --sine SINE` of Fairley and Griffin's model, 3 s settled for 2 s, as JSON.
 fn time_sine(sine: &str) -> serde_json::Value {
-    json(&[
-        "time",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--sine",
-        sine,
-        "--duration",
-        "4",
-        "--settle",
-        "2",
-        "--json",
-    ])
+    json(&words_with(
+        "time fairley-griffin-1989 --input seat --output upper_body_z --sine {} --duration 4 --settle 2 --json",
+        &[sine],
+    ))
 }
 
 /// Runs and expects exit 2, nothing on stdout, every needle on stderr, and not clap's
@@ -85,18 +74,9 @@ fn time_sine_takes_units_in_either_order_and_plain_numbers_frequency_first() {
         "1,5",
     );
     // The heading names what it runs.
-    let text = ok(&[
-        "time",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--sine",
-        "2m/s^2,5Hz,30deg",
-        "--duration",
-        "1",
-    ]);
+    let text = ok(&words(
+        "time fairley-griffin-1989 --input seat --output upper_body_z --sine 2m/s^2,5Hz,30deg --duration 1",
+    ));
     assert!(
         text.contains("input: sine 5 Hz, amplitude 2 m/s^2, phase 30 deg"),
         "{text}"
@@ -106,19 +86,10 @@ fn time_sine_takes_units_in_either_order_and_plain_numbers_frequency_first() {
 #[test]
 fn simulate_sine_takes_units_in_either_order_and_plain_numbers_amplitude_first() {
     for sine in ["2,5", "2m/s^2,5Hz", "5Hz,2m/s^2", "2,5Hz"] {
-        let v = json(&[
-            "simulate",
-            FG,
-            "--input",
-            "seat",
-            "--sine",
-            sine,
-            "--duration",
-            "0.5",
-            "--output-step",
-            "0.01",
-            "--json",
-        ]);
+        let v = json(&words_with(
+            "simulate fairley-griffin-1989 --input seat --sine {} --duration 0.5 --output-step 0.01 --json",
+            &[sine],
+        ));
         assert_eq!(v["signal"]["frequency_hz"], 5.0, "{sine}");
         assert_eq!(v["signal"]["amplitude_m_s2"], 2.0, "{sine}");
         // The support's acceleration is 2 sin(2 pi 5 t) at every reported time.
@@ -133,16 +104,9 @@ fn simulate_sine_takes_units_in_either_order_and_plain_numbers_amplitude_first()
             );
         }
     }
-    let text = ok(&[
-        "simulate",
-        FG,
-        "--input",
-        "seat",
-        "--sine",
-        "5Hz,2m/s^2",
-        "--duration",
-        "0.1",
-    ]);
+    let text = ok(&words(
+        "simulate fairley-griffin-1989 --input seat --sine 5Hz,2m/s^2 --duration 0.1",
+    ));
     assert!(
         text.contains("seat along z: sine 5 Hz, amplitude 2 m/s^2, phase 0 deg"),
         "{text}"
@@ -176,16 +140,7 @@ fn a_sine_amplitude_that_is_not_an_acceleration_is_refused() {
     run(time("5furlong,1"), &["unknown unit `furlong`"]);
     run(time("-5,1"), &["the frequency must be > 0 Hz"]);
     fails(
-        &[
-            "simulate",
-            FG,
-            "--input",
-            "seat",
-            "--sine",
-            "2mm,5Hz",
-            "--duration",
-            "1",
-        ],
+        &words("simulate fairley-griffin-1989 --input seat --sine 2mm,5Hz --duration 1"),
         &["`2mm` is a displacement"],
     );
 }
@@ -209,16 +164,7 @@ fn negative_numbers_reach_our_own_checks() {
         &["frequencies must be positive"],
     );
     fails(&with(&frf, &["--points", "-5"]), &["-5"]);
-    let time = [
-        "time",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--sine",
-        "5,1",
-    ];
+    let time = words("time fairley-griffin-1989 --input seat --output upper_body_z --sine 5,1");
     fails(&with(&time, &["--duration", "-4"]), &["`duration` is -4"]);
     fails(
         &with(&time, &["--duration", "4", "--settle", "-1"]),
@@ -250,16 +196,7 @@ fn negative_numbers_reach_our_own_checks() {
         &["frequencies must be positive"],
     );
     fails(
-        &[
-            "sensitivity",
-            FG,
-            "--of",
-            "apparent-mass",
-            "--input",
-            "seat",
-            "--at",
-            "-2",
-        ],
+        &words("sensitivity fairley-griffin-1989 --of apparent-mass --input seat --at -2"),
         &["frequencies must be positive"],
     );
     fails(&["population", "--cv", "-0.1"], &["[0, 1)"]);
@@ -267,33 +204,17 @@ fn negative_numbers_reach_our_own_checks() {
     // A negative amplitude is a sine of opposite sign, accepted.
     let v = time_sine("5,-2");
     assert_eq!(v["signal"]["amplitude_m_s2"], -2.0);
-    let v = json(&[
-        "simulate",
-        FG,
-        "--input",
-        "seat",
-        "--pulse",
-        "-1,0.1",
-        "--duration",
-        "0.2",
-        "--json",
-    ]);
+    let v = json(&words(
+        "simulate fairley-griffin-1989 --input seat --pulse -1,0.1 --duration 0.2 --json",
+    ));
     assert_eq!(v["signal"]["amplitude_m_s2"], -1.0);
 }
 
 #[test]
 fn frf_at_evaluates_at_exactly_the_frequencies_given() {
-    let v = json(&[
-        "frf",
-        FG,
-        "--input",
-        "seat",
-        "--output",
-        "upper_body_z",
-        "--at",
-        "2,5,11.5",
-        "--json",
-    ]);
+    let v = json(&words(
+        "frf fairley-griffin-1989 --input seat --output upper_body_z --at 2,5,11.5 --json",
+    ));
     assert_eq!(numbers(&v["frequency_hz"]), [2.0, 5.0, 11.5]);
     for (f, m) in [2.0, 5.0, 11.5].iter().zip(numbers(&v["magnitude"])) {
         assert_rel(

@@ -8,17 +8,12 @@ use std::{env, fs};
 
 mod common;
 
-use common::fairley_griffin_apparent_mass;
 use common::svg::{polyline_points, polyline_y};
+use common::{fairley_griffin_apparent_mass, words, words_with};
 
 /// A fresh, empty directory for one test.
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("report-{name}"));
-    if dir.exists() {
-        fs::remove_dir_all(&dir).unwrap();
-    }
-    fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch(&format!("report-{name}"))
 }
 
 /// Runs the binary with `args` in `cwd`; it must succeed.
@@ -35,6 +30,17 @@ fn humanvib(args: &[&str], cwd: &Path) -> Output {
         String::from_utf8_lossy(&out.stderr)
     );
     out
+}
+
+/// Runs `humanvib report ARGS --out DIR/out` in `dir`, which must succeed; the page it
+/// wrote.
+fn report_page(dir: &Path, args: &[&str]) -> String {
+    let target = dir.join("out");
+    let mut all = vec!["report"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--out", target.to_str().unwrap()]);
+    humanvib(&all, dir);
+    fs::read_to_string(target.join("index.html")).unwrap()
 }
 
 /// The last line of the output: the report's path.
@@ -355,19 +361,7 @@ fn render(chromium: &Path, page: &Path, work: &Path) -> PathBuf {
     let shot = work.join("shot.png");
     let url = format!("file://{}", page.canonicalize().unwrap().display());
     let mut child = Command::new(chromium)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--enable-logging=stderr",
-            "--v=0",
-            "--window-size=1280,3400",
-        ])
+        .args(words("--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking --disable-component-update --disable-sync --enable-logging=stderr --v=0 --window-size=1280,3400"))
         .arg(format!("--user-data-dir={}", profile.display()))
         .arg(format!("--screenshot={}", shot.display()))
         .arg(&url)
@@ -445,13 +439,10 @@ fn named_models_and_a_model_file_get_a_page_of_their_own() {
     let file = two_mass_file(&dir);
     let target = dir.join("out");
     let out = humanvib(
-        &[
-            "report",
-            file.to_str().unwrap(),
-            "fairley-griffin-1989",
-            "--out",
-            target.to_str().unwrap(),
-        ],
+        &words_with(
+            "report {} fairley-griffin-1989 --out {}",
+            &[file.to_str().unwrap(), target.to_str().unwrap()],
+        ),
         &dir,
     );
     let stdout = String::from_utf8(out.stdout).unwrap();
@@ -523,15 +514,10 @@ fn the_plots_name_the_damping_as_frf_does_and_fairley_griffin_gets_its_apparent_
         let s = section(&html, name);
         // frf's damping label for this model, from frf itself.
         let frf = humanvib(
-            &[
-                "frf",
-                name,
-                "--input",
-                "seat",
-                "--quantity",
-                "apparent-mass",
-                "--json",
-            ],
+            &words_with(
+                "frf {} --input seat --quantity apparent-mass --json",
+                &[name],
+            ),
             &dir,
         );
         let json: serde_json::Value = serde_json::from_slice(&frf.stdout).unwrap();
@@ -614,21 +600,13 @@ fn circles_by_fill(svg: &str) -> std::collections::BTreeMap<String, Vec<(String,
 fn measured_data_is_overlaid_on_the_plot_of_its_quantity() {
     let dir = scratch("measured");
     let (am, imp) = measured_files(&dir);
-    let target = dir.join("out");
-    humanvib(
-        &[
-            "report",
-            "fairley-griffin-1989",
-            "--measured",
-            am.to_str().unwrap(),
-            "--measured",
-            imp.to_str().unwrap(),
-            "--out",
-            target.to_str().unwrap(),
-        ],
+    let html = report_page(
         &dir,
+        &words_with(
+            "fairley-griffin-1989 --measured {} --measured {}",
+            &[am.to_str().unwrap(), imp.to_str().unwrap()],
+        ),
     );
-    let html = fs::read_to_string(target.join("index.html")).unwrap();
     let s = section(&html, "fairley-griffin-1989");
     assert!(
         s.contains("measured: am.csv (2 points)"),
@@ -658,18 +636,13 @@ fn measured_data_is_overlaid_on_the_plot_of_its_quantity() {
 ",
     )
     .unwrap();
-    humanvib(
-        &[
-            "report",
-            "fairley-griffin-1989",
-            "--measured",
-            tr.to_str().unwrap(),
-            "--out",
-            target.to_str().unwrap(),
-        ],
+    let html = report_page(
         &dir,
+        &words_with(
+            "fairley-griffin-1989 --measured {}",
+            &[tr.to_str().unwrap()],
+        ),
     );
-    let html = fs::read_to_string(target.join("index.html")).unwrap();
     let s = section(&html, "fairley-griffin-1989");
     let on_t = circles_by_fill(figure_svgs(s, "transmissibility")[0]);
     assert_eq!(on_t.values().map(Vec::len).sum::<usize>(), 2, "{on_t:?}");
@@ -840,19 +813,13 @@ fn measured_phases_lie_on_the_unwrapped_curve() {
     );
     let data = dir.join("top.csv");
     fs::write(&data, csv).unwrap();
-    let target = dir.join("out");
-    humanvib(
-        &[
-            "report",
-            model.to_str().unwrap(),
-            "--measured",
-            data.to_str().unwrap(),
-            "--out",
-            target.to_str().unwrap(),
-        ],
+    let html = report_page(
         &dir,
+        &words_with(
+            "{} --measured {}",
+            &[model.to_str().unwrap(), data.to_str().unwrap()],
+        ),
     );
-    let html = fs::read_to_string(target.join("index.html")).unwrap();
     let svg = figure_svgs(section(&html, "two-mass-damped"), "transmissibility")[0];
     let doc = roxmltree::Document::parse(svg).unwrap();
     // The phase panel's scale from its tick labels: the y of "0" and "-180" (labels of one
@@ -1013,15 +980,10 @@ fn every_plot_is_also_a_figure_file_for_a_journal_column() {
     .unwrap();
     let target = dir.join("out");
     humanvib(
-        &[
-            "report",
-            "thesis-9dof",
-            "fairley-griffin-1989",
-            "--measured",
-            am.to_str().unwrap(),
-            "--out",
-            target.to_str().unwrap(),
-        ],
+        &words_with(
+            "report thesis-9dof fairley-griffin-1989 --measured {} --out {}",
+            &[am.to_str().unwrap(), target.to_str().unwrap()],
+        ),
         &dir,
     );
     let figures = target.join("figures");

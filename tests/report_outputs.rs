@@ -3,18 +3,15 @@
 //! model has is refused naming those they have; and a model file's page says nothing of
 //! the thesis.
 
+mod common;
+
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// A fresh, empty directory for one test.
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("report-outputs-{name}"));
-    if dir.exists() {
-        fs::remove_dir_all(&dir).unwrap();
-    }
-    fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch(&format!("report-outputs-{name}"))
 }
 
 /// Runs the binary with `args` in `dir`.

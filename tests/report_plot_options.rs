@@ -9,16 +9,13 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use common::svg::Plot;
-use common::{fails, fairley_griffin_apparent_mass, humanvib_in, tutorial_dir, tutorial_fit};
+use common::{
+    fails, fairley_griffin_apparent_mass, humanvib_in, tutorial_dir, tutorial_fit, words,
+};
 
 /// A fresh, empty directory for one test.
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("plot-options-{name}"));
-    if dir.exists() {
-        fs::remove_dir_all(&dir).unwrap();
-    }
-    fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch(&format!("plot-options-{name}"))
 }
 
 /// Runs `humanvib report fairley-griffin-1989 ARGS --out DIR/out` in `dir`; it must
@@ -240,15 +237,7 @@ fn normalize_draws_the_apparent_mass_over_its_lowest_frequency_value() {
 fn fit_report_draws_its_plots_with_the_same_options() {
     let dir = tutorial_dir("plot-options");
     let fit = |rest: &[&str]| humanvib_in(&dir, tutorial_fit("k1", rest));
-    let o = fit(&[
-        "--from",
-        "1",
-        "--to",
-        "10",
-        "--modulus-axis",
-        "linear",
-        "--normalize",
-    ]);
+    let o = fit(&words("--from 1 --to 10 --modulus-axis linear --normalize"));
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("--report"), "{err}");
@@ -260,17 +249,9 @@ fn fit_report_draws_its_plots_with_the_same_options() {
         "{err}"
     );
     assert!(!dir.join("r").exists());
-    let o = fit(&[
-        "--report",
-        "r",
-        "--from",
-        "1",
-        "--to",
-        "10",
-        "--modulus-axis",
-        "linear",
-        "--normalize",
-    ]);
+    let o = fit(&words(
+        "--report r --from 1 --to 10 --modulus-axis linear --normalize",
+    ));
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let figure = dir.join("r/figures/seated2dof-seated-am-apparent-mass.svg");
     let plot = Plot::read(&fs::read_to_string(&figure).unwrap());

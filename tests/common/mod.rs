@@ -27,6 +27,74 @@ pub fn humanvib_in<S: AsRef<OsStr>>(dir: &Path, args: impl IntoIterator<Item = S
         .expect("the binary runs")
 }
 
+/// A command line's words, split at white space: `words("frf fairley-griffin-1989 --json")`
+/// is `["frf", "fairley-griffin-1989", "--json"]`.
+#[allow(dead_code)]
+pub fn words(line: &str) -> Vec<&str> {
+    line.split_whitespace().collect()
+}
+
+/// A command line's words, split at white space, each word `{}` replaced by the next of
+/// `values` in turn (a path, a number written at run time), which is not split.
+#[allow(dead_code)]
+pub fn words_with<'a>(line: &'a str, values: &[&'a str]) -> Vec<&'a str> {
+    let mut values = values.iter();
+    let out = line
+        .split_whitespace()
+        .map(|w| match w {
+            "{}" => values.next().expect("a value for each {}"),
+            w => w,
+        })
+        .collect();
+    assert!(values.next().is_none(), "more values than {{}} in {line:?}");
+    out
+}
+
+/// A fresh, empty directory `name` under cargo's temporary directory for tests.
+#[allow(dead_code)]
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    if dir.exists() {
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Asserts that `found` and `expected` have the same rows of the same lengths and that
+/// `close(x, y)` holds for each pair of entries, naming `what` and the entry that fails.
+#[allow(dead_code)]
+pub fn assert_rows(
+    found: &[Vec<f64>],
+    expected: &[Vec<f64>],
+    what: &str,
+    close: impl Fn(f64, f64) -> bool,
+) {
+    assert_eq!(found.len(), expected.len(), "{what}: rows");
+    for (r, (f, e)) in found.iter().zip(expected).enumerate() {
+        assert_eq!(f.len(), e.len(), "{what}: row {r}");
+        for (c, (&x, &y)) in f.iter().zip(e).enumerate() {
+            assert!(close(x, y), "{what}[{r}][{c}]: {x} vs {y}");
+        }
+    }
+}
+
+/// Asserts that the JSON object `v` has each of `keys` (split at white space).
+#[allow(dead_code)]
+pub fn assert_keys(v: &Value, keys: &str) {
+    for key in keys.split_whitespace() {
+        assert!(v.get(key).is_some(), "key `{key}` missing: {v}");
+    }
+}
+
+/// Asserts that `text` contains each of `needles`.
+#[allow(dead_code)]
+pub fn assert_mentions(text: &str, needles: &[&str]) {
+    for needle in needles {
+        assert!(text.contains(needle), "`{needle}` not in {text}");
+    }
+}
+
 /// Runs `humanvib` and returns its stdout, asserting that it succeeded.
 #[allow(dead_code)]
 pub fn ok(args: &[&str]) -> String {
