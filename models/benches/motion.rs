@@ -7,12 +7,15 @@
 //! Run with `cargo bench -p humanvib-models --bench motion`. Results are in
 //! `docs/performance.md`, "Equations of motion".
 
+#[path = "../../macros/engine/tests/support/parts.rs"]
+mod parts;
+
 use criterion::{Criterion, criterion_group, criterion_main};
-use humanvib::motion::MotionState;
 use humanvib_engine::compile_text;
 use humanvib_engine::motion_code::motion_code;
 use humanvib_models::thesis::{Thesis11Dof, Thesis11DofParams};
 use nalgebra::{DMatrix, DVector};
+use parts::view;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -43,13 +46,7 @@ fn parts() -> [Vec<f64>; 5] {
 
 fn motion(c: &mut Criterion) {
     let x = parts();
-    let state = MotionState {
-        q: &x[0],
-        qd: &x[1],
-        u: &x[2],
-        ud: &x[3],
-        udd: &x[4],
-    };
+    let state = view(&x);
     let p = Thesis11DofParams::default();
     let family = compile_text(include_str!("../../examples/models/thesis-seated.hvm"))
         .expect("the model file compiles");

@@ -165,6 +165,16 @@ fn the_first_problem_in_the_file_is_reported() {
     );
 }
 
+/// `text` is refused as bad TOML on the line that starts with `line_start`.
+fn assert_syntax_error_on(text: &str, line_start: &str) {
+    let err = Anthropometry::from_toml_str(text).unwrap_err();
+    assert!(
+        matches!(err.kind, DimensionsErrorKind::Syntax(_)),
+        "{err:?}"
+    );
+    assert_eq!(err.line, line_of(text, line_start));
+}
+
 #[test]
 fn bad_body_mass_and_bad_toml_have_their_lines() {
     let text = table_3_1().replace("body_mass_kg = 54.0", "body_mass_kg = -54.0");
@@ -173,19 +183,13 @@ fn bad_body_mass_and_bad_toml_have_their_lines() {
     assert_eq!(err.line, line_of(&text, "body_mass_kg"));
 
     let text = table_3_1().replace("L7 = 14.7", "L7 = \"wide\"");
-    let err = Anthropometry::from_toml_str(&text).unwrap_err();
-    assert!(matches!(err.kind, DimensionsErrorKind::Syntax(_)));
-    assert_eq!(err.line, line_of(&text, "L7 ="));
+    assert_syntax_error_on(&text, "L7 =");
 
     let text = table_3_1().replace("L8 = 24.3", "L8 = 24.3 cm");
-    let err = Anthropometry::from_toml_str(&text).unwrap_err();
-    assert!(matches!(err.kind, DimensionsErrorKind::Syntax(_)));
-    assert_eq!(err.line, line_of(&text, "L8 ="));
+    assert_syntax_error_on(&text, "L8 =");
 
     let text = table_3_1().replace("L8 = 24.3", "L8 = 24.3\nL8 = 25");
-    let err = Anthropometry::from_toml_str(&text).unwrap_err();
-    assert!(matches!(err.kind, DimensionsErrorKind::Syntax(_)));
-    assert_eq!(err.line, line_of(&text, "L8 = 25"));
+    assert_syntax_error_on(&text, "L8 = 25");
 
     let text = table_3_1().replace("body_mass_kg", "mass");
     let err = Anthropometry::from_toml_str(&text).unwrap_err();

@@ -66,29 +66,30 @@ fn a_broken_file_names_line_and_column() {
     );
 }
 
+/// The line, column and message of the one error that refuses `text` as `t.hvm`.
+fn only_error(text: &str) -> (usize, usize, String) {
+    let e = humanvib::model_file::from_str(text, "t.hvm").unwrap_err();
+    assert_eq!(e.errors().len(), 1, "{e}");
+    let only = &e.errors()[0];
+    (only.line, only.column, only.message.clone())
+}
+
 #[test]
 fn a_wrong_guard_is_reported_once_although_every_variant_reads_it() {
     let text = "pub model T {\n    options { a: x | y; }\n    parameters { m = 5 kg; if a == w { k = 10 kN/m; } else { k = 20 kN/m; } }\n    coordinates { z }\n    supports { seat }\n    bodies { b: point(m) at (0 m, z); }\n    springs { k: b.z - seat.z; }\n}\n";
-    let e = humanvib::model_file::from_str(text, "t.hvm").unwrap_err();
-    assert_eq!(e.errors().len(), 1, "{e}");
+    let (line, column, message) = only_error(text);
     // `w` is on line 3, column 36.
-    assert_eq!((e.errors()[0].line, e.errors()[0].column), (3, 36));
+    assert_eq!((line, column), (3, 36));
     assert!(
-        e.errors()[0]
-            .message
-            .contains("option `a` has no value `w`; its values are x, y"),
-        "{e}"
+        message.contains("option `a` has no value `w`; its values are x, y"),
+        "{message}"
     );
 }
 
 #[test]
 fn a_misspelt_unit_in_a_compound_unit_is_named() {
     let text = "pub model T {\n    parameters { m = 5 kg; k = 10 kN/meter; }\n    coordinates { z }\n    supports { seat }\n    bodies { b: point(m) at (0 m, z); }\n    springs { k: b.z - seat.z; }\n}\n";
-    let e = humanvib::model_file::from_str(text, "t.hvm").unwrap_err();
-    assert_eq!(e.errors().len(), 1, "{e}");
-    assert_eq!((e.errors()[0].line, e.errors()[0].column), (2, 38));
-    assert!(
-        e.errors()[0].message.starts_with("unknown unit `meter`"),
-        "{e}"
-    );
+    let (line, column, message) = only_error(text);
+    assert_eq!((line, column), (2, 38));
+    assert!(message.starts_with("unknown unit `meter`"), "{message}");
 }

@@ -4,10 +4,14 @@
 //! derivatives of `f`, by central differences, are the linearization's:
 //! df/dq = -K, df/dq' = -C, df/du = -Ku, df/du' = -Cu, df/du'' = -Mu, and M(q) = M.
 
+#[path = "../../macros/engine/tests/support/parts.rs"]
+mod parts;
+
 use humanvib::motion::{MotionState, StateError};
 use humanvib_core::equilibrium::{SettleOptions, settle};
 use humanvib_models::thesis::{SeatedPendulumBackrestDamped, SeatedPendulumBackrestDampedParams};
 use nalgebra::{DMatrix, SMatrix};
+use parts::{Parts, view};
 
 type Model = SeatedPendulumBackrestDamped;
 const N: usize = 11;
@@ -17,19 +21,9 @@ fn dm<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> DMatrix<f64> {
     DMatrix::from_column_slice(R, C, m.as_slice())
 }
 
-/// The state: coordinates, rates, support displacements, rates, accelerations.
-type Parts = [Vec<f64>; 5];
-
 /// The equations of motion at the state `x`.
 fn motion_at(p: &SeatedPendulumBackrestDampedParams, x: &Parts) -> humanvib::motion::Motion {
-    let state = MotionState {
-        q: &x[0],
-        qd: &x[1],
-        u: &x[2],
-        ud: &x[3],
-        udd: &x[4],
-    };
-    p.motion(&state).expect("a valid state")
+    p.motion(&view(x)).expect("a valid state")
 }
 
 fn force(p: &SeatedPendulumBackrestDampedParams, x: &Parts) -> nalgebra::DVector<f64> {

@@ -5,21 +5,20 @@
 //! for every built-in model; and against closed forms derived by hand for a pendulum on a
 //! moving pivot and a cart carrying a double pendulum.
 
+#[path = "../../macros/engine/tests/support/parts.rs"]
+mod parts;
 #[path = "../../macros/engine/tests/support/random.rs"]
 mod random;
 
 use humanvib::human_model;
-use humanvib::motion::MotionState;
 use humanvib_core::motion::motion;
 use humanvib_core::{Energies, State};
 use humanvib_engine::compile_text;
 use humanvib_engine::motion_code::motion_code;
 use humanvib_models::{literature, standing, thesis};
 use nalgebra::{DMatrix, DVector};
+use parts::{Parts, view};
 use random::Xorshift;
-
-/// The state's parts: coordinates, rates, support displacements, rates, accelerations.
-type Parts = [Vec<f64>; 5];
 
 /// Off equilibrium: the operating point moved by up to 0.1 (m or rad), rates up to 1.5,
 /// support displacements 2 cm, their rates 0.5 m/s, their accelerations 3 m/s^2.
@@ -34,14 +33,11 @@ fn random_state(q0: &[f64], s: usize, r: &mut Xorshift) -> Parts {
     ]
 }
 
-fn view(x: &Parts) -> MotionState<'_> {
-    MotionState {
-        q: &x[0],
-        qd: &x[1],
-        u: &x[2],
-        ud: &x[3],
-        udd: &x[4],
-    }
+/// A random state of the cart with a double pendulum: the cart within 0.3 m, the angles
+/// within 2 rad, then [`random_state`] about them.
+fn cart_state(r: &mut Xorshift) -> Parts {
+    let q0 = [0.3 * r.signed(), 2.0 * r.signed(), 2.0 * r.signed()];
+    random_state(&q0, 2, r)
 }
 
 /// Entry by entry within `rel` of the largest entry of `want`.
@@ -192,11 +188,7 @@ fn a_cart_with_a_double_pendulum_follows_its_closed_form() {
     let mut r = Xorshift(5);
     let (mut mass, mut force) = (DMatrix::zeros(3, 3), DVector::zeros(3));
     for _ in 0..8 {
-        let x = random_state(
-            &[0.3 * r.signed(), 2.0 * r.signed(), 2.0 * r.signed()],
-            2,
-            &mut r,
-        );
+        let x = cart_state(&mut r);
         p.motion_into(&view(&x), &mut mass, &mut force)
             .expect("a valid state");
         let ([xc, a, b], [xd, ad, bd]) = ([x[0][0], x[0][1], x[0][2]], [x[1][0], x[1][1], x[1][2]]);
@@ -313,11 +305,7 @@ fn central_differences_of_the_energies_give_the_closed_forms_equations() {
     let mut r = Xorshift(5);
     let (mut mass, mut force) = (DMatrix::zeros(3, 3), DVector::zeros(3));
     for _ in 0..4 {
-        let x = random_state(
-            &[0.3 * r.signed(), 2.0 * r.signed(), 2.0 * r.signed()],
-            2,
-            &mut r,
-        );
+        let x = cart_state(&mut r);
         p.motion_into(&view(&x), &mut mass, &mut force)
             .expect("a valid state");
         let (m, f) = lagrange_by_differences(&p, &x);

@@ -109,19 +109,20 @@ fn matrices_are_the_tables_assembled_by_hand() {
     assert!(close(Standing15Seg::STIFFNESS[(1, 1)], 1086.43e3, 1e-12));
 }
 
+/// The model's `n` natural frequencies, each within 1e-9 of `want`'s.
+fn assert_frequencies(model: &dyn Model, n: usize, want: &[f64]) {
+    let got = model.linear_system().modes().unwrap().frequencies_hz();
+    assert_eq!(got.len(), n);
+    for (g, w) in got.iter().zip(want) {
+        assert!(close(*g, *w, 1e-9), "{g} vs {w}");
+    }
+}
+
 #[test]
 fn frequencies_equal_the_hand_assembled_eigenvalues() {
     let (m, k) = assembled(true);
     let want = frequencies(&m, &k);
-    let got = Standing15Seg
-        .linear_system()
-        .modes()
-        .unwrap()
-        .frequencies_hz();
-    assert_eq!(got.len(), 13);
-    for (g, w) in got.iter().zip(&want) {
-        assert!(close(*g, *w, 1e-9), "{g} vs {w}");
-    }
+    assert_frequencies(&Standing15Seg, 13, &want);
 }
 
 #[test]
@@ -187,15 +188,7 @@ fn planar_variant_adds_the_fore_and_aft_chain_uncoupled() {
     let mut want = frequencies(&mv, &kv);
     want.extend(frequencies(&mh, &kh));
     want.sort_by(f64::total_cmp);
-    let got = Standing15SegPlanar
-        .linear_system()
-        .modes()
-        .unwrap()
-        .frequencies_hz();
-    assert_eq!(got.len(), 26);
-    for (g, w) in got.iter().zip(&want) {
-        assert!(close(*g, *w, 1e-9), "{g} vs {w}");
-    }
+    assert_frequencies(&Standing15SegPlanar, 26, &want);
     // No coupling between the directions.
     for i in 0..13 {
         for j in 13..26 {

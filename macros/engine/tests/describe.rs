@@ -2,6 +2,8 @@
 //! point mass, a compound pendulum and a double pendulum, the pins recovered from them, and
 //! what the thesis family's springs read against the model file's own text.
 
+mod support;
+
 use humanvib_engine::compile_text;
 use humanvib_engine::description::{
     Anchor, BodyKind, Component, Description, ElementKind, JointKind, Read,
@@ -103,19 +105,7 @@ fn a_pendulum_held_at_30_degrees_moves_across_its_arm() {
     // Centre at l (sin th, -cos th) from the pin: d/dth = l (cos th, sin th). Described as
     // declared, at 30 degrees, although it settles from there towards hanging.
     let (l, th) = (0.35, 30f64.to_radians());
-    let d = &describe(
-        r#"pub model Held {
-            parameters { m_a = 4 kg; l_a = 35 cm; k_sh = 20 N*m/rad; }
-            gravity 9.81 m/s^2 along -z;
-            coordinates { th: angle }
-            supports { shoulder_frame }
-            bodies { arm: point(m_a); }
-            joints { shoulder: pin(th) from shoulder_frame to arm, centre (0 m, -l_a); }
-            springs { k_sh: arm.angle; }
-            operating_point settle { th = 30 deg; }
-        }"#,
-    )[0]
-    .1;
+    let d = &describe(&support::HELD.replace("operating_point {", "operating_point settle {"))[0].1;
     let b = &d.bodies[0];
     assert!(close(b.x, l * th.sin()) && close(b.z, -l * th.cos()));
     assert!(all_close(&b.dx, &[l * th.cos()]));

@@ -4,7 +4,10 @@
 //! natural lengths, and the errors for an operating point that is not an equilibrium and
 //! for a model that has none; a tower of 500 masses, and a model too large to linearize.
 
+mod support;
+
 use humanvib_engine::{Compiled, compile_text};
+use support::HELD;
 
 fn compiled(text: &str) -> Compiled {
     let mut f = compile_text(text).unwrap_or_else(|e| panic!("compiles: {e:?}"));
@@ -208,17 +211,6 @@ fn an_indeterminate_beam_shares_its_load_as_its_natural_lengths_dictate() {
     });
     near("K_th,th", c.linearization.stiffness[(1, 1)], kthth, a22);
 }
-
-const HELD: &str = r#"pub model Held {
-    parameters { m_a = 4 kg; l_a = 35 cm; k_sh = 20 N*m/rad; }
-    gravity 9.81 m/s^2 along -z;
-    coordinates { th: angle }
-    supports { shoulder_frame }
-    bodies { arm: point(m_a); }
-    joints { shoulder: pin(th) from shoulder_frame to arm, centre (0 m, -l_a); }
-    springs { k_sh: arm.angle; }
-    operating_point { th = 30 deg; }
-}"#;
 
 /// At th = 30 deg the spring (unstressed at 0) and the weight both turn the arm back:
 /// -dV/dth = -(k th + m g l sin th) = -(10.47 + 6.867) = -17.34 N*m, left unbalanced.

@@ -4,6 +4,8 @@
 //! largest entries, for every model the engine's tests share, the built-in model files and
 //! a chain of pendulums.
 
+#[path = "support/parts.rs"]
+mod parts;
 #[path = "support/random.rs"]
 mod random;
 mod support;
@@ -14,6 +16,7 @@ use humanvib_engine::linearize::TapeEnergies;
 use humanvib_engine::model::Model;
 use humanvib_engine::motion_code::{BUDGET, LengthError, motion_code};
 use nalgebra::{DMatrix, DVector};
+use parts::view;
 use random::Xorshift;
 
 const THESIS: &str = include_str!("../../../examples/models/thesis-seated.hvm");
@@ -27,12 +30,7 @@ fn models() -> Vec<Model> {
         .collect();
     texts.extend([THESIS, FAIRLEY_GRIFFIN, STANDING].map(String::from));
     texts.push(support::chain_model(6));
-    let mut out = Vec::new();
-    for t in texts {
-        let family = compile_text(&t).unwrap_or_else(|e| panic!("compiles: {e:?}"));
-        out.extend(family.members.into_iter().map(|m| m.model));
-    }
-    out
+    support::members(texts)
 }
 
 /// A state off equilibrium: the operating point moved by up to 0.1 (m or rad), rates up to
@@ -47,16 +45,6 @@ fn state(model: &Model, r: &mut Xorshift) -> [Vec<f64>; 5] {
         r.signed_vec(s, 0.5),
         r.signed_vec(s, 3.0),
     ]
-}
-
-fn view(x: &[Vec<f64>; 5]) -> MotionState<'_> {
-    MotionState {
-        q: &x[0],
-        qd: &x[1],
-        u: &x[2],
-        ud: &x[3],
-        udd: &x[4],
-    }
 }
 
 /// Entry by entry within 1e-12 of the largest entry of `want`.

@@ -46,12 +46,7 @@ fn models() -> Vec<Model> {
     texts.push(THESIS.to_string());
     texts.push(FAIRLEY_GRIFFIN.to_string());
     texts.push(support::chain_model(6));
-    let mut out = Vec::new();
-    for t in texts {
-        let family = compile_text(&t).unwrap_or_else(|e| panic!("compiles: {e:?}"));
-        out.extend(family.members.into_iter().map(|m| m.model));
-    }
-    out
+    support::members(texts)
 }
 
 fn close(what: &str, got: &DMatrix<f64>, want: &DMatrix<f64>) {

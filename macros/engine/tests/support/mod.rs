@@ -6,6 +6,9 @@
 
 use std::fmt::Write as _;
 
+use humanvib_engine::compile_text;
+use humanvib_engine::model::Model;
+
 /// Valid models: one mass with a damper; an arm family (options, rigid body, relative and
 /// absolute pins, a nonlinear stretch, free modes allowed); a slider with a rotating body.
 pub const SAMPLE_MODELS: &[&str] = &[
@@ -61,6 +64,20 @@ pub const SAMPLE_MODELS: &[&str] = &[
         springs { k: cart.x - floor.x; kb: bob.z - floor.z, stiffness k; ka: cart.angle, stiffness k * d^2 / 1 rad; }
     }"#,
 ];
+
+/// An arm of 4 kg at 35 cm on a pin with a torsional spring (unstressed at 0), declared
+/// held at 30 degrees: not an equilibrium, as it is written (`held.hvm`).
+pub const HELD: &str = include_str!("held.hvm");
+
+/// Every member model of each of `texts`, which must compile.
+pub fn members(texts: impl IntoIterator<Item = String>) -> Vec<Model> {
+    let mut out = Vec::new();
+    for t in texts {
+        let family = compile_text(&t).unwrap_or_else(|e| panic!("compiles: {e:?}"));
+        out.extend(family.members.into_iter().map(|m| m.model));
+    }
+    out
+}
 
 /// A planar chain of `n` rigid links hanging from the support `pivot` by pins with relative
 /// angles, a torsional spring on each joint angle, and gravity along -z.
