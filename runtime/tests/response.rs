@@ -380,32 +380,16 @@ human_model! {
 fn a_generated_pendulum_on_a_moving_frame_matches_its_closed_form() {
     let (mp, l, mb, kb, cb, cth, g) = (3.0, 0.4, 20.0, 2.0e4, 200.0, 0.5, 9.81);
     let damped = DampedSystem::new(&Hanging.linear_system(), Damping::Model).unwrap();
-    let frame = |axis| Input::Support(Excitation::new(["frame"], axis));
     let grid = FrequencyGrid::log(1e-3, 50.0, 150).unwrap();
-    let am_x = damped
-        .frequency_response(
-            &frame(Axis::X),
-            &Quantity::ApparentMass,
-            &grid,
-            Method::Direct,
-        )
-        .unwrap();
-    let am_z = damped
-        .frequency_response(
-            &frame(Axis::Z),
-            &Quantity::ApparentMass,
-            &grid,
-            Method::Direct,
-        )
-        .unwrap();
-    let bob = damped
-        .frequency_response(
-            &frame(Axis::X),
-            &transmissibility("bob_x"),
-            &grid,
-            Method::Direct,
-        )
-        .unwrap();
+    let response = |axis, quantity: &Quantity| {
+        let frame = Input::Support(Excitation::new(["frame"], axis));
+        damped
+            .frequency_response(&frame, quantity, &grid, Method::Direct)
+            .unwrap()
+    };
+    let am_x = response(Axis::X, &Quantity::ApparentMass);
+    let am_z = response(Axis::Z, &Quantity::ApparentMass);
+    let bob = response(Axis::X, &transmissibility("bob_x"));
     assert!(relative(am_x.values[0], c(mp + mb, 0.0)) < 1e-5);
     for (i, &f) in grid.frequencies_hz().iter().enumerate() {
         let w = TAU * f;

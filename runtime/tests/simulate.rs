@@ -45,6 +45,15 @@ human_model! {
     }
 }
 
+/// The largest departure of the run's total energy from its start value, J.
+fn energy_drift(run: &Simulation) -> f64 {
+    let e0 = run.energy[0];
+    run.energy
+        .iter()
+        .map(|e| (e - e0).abs())
+        .fold(0.0, f64::max)
+}
+
 /// The complete elliptic integral of the first kind, `K(k) = π / (2 agm(1, sqrt(1 - k²)))`.
 fn elliptic_k(k: f64) -> f64 {
     let (mut a, mut b) = (1.0, (1.0 - k * k).sqrt());
@@ -129,12 +138,7 @@ fn undamped_energy_drifts_less_than_1e_7_over_100_periods() {
         ..released(&[("z", rest + 0.01)], 100.0 * period)
     };
     let run = simulate(&Bouncer, &SupportInput::still(), &options).unwrap();
-    let e0 = run.energy[0];
-    let drift = run
-        .energy
-        .iter()
-        .map(|e| (e - e0).abs())
-        .fold(0.0, f64::max);
+    let drift = energy_drift(&run);
     // Relative to the energy of the oscillation, 1/2 k (1 cm)^2 = 1.75 J.
     assert!(drift < 1e-7 * 1.75, "drift {drift:e} J; {:?}", run.stats);
     // And the pendulum at 120 degrees over 100 periods, relative to m g l.
@@ -144,12 +148,7 @@ fn undamped_energy_drifts_less_than_1e_7_over_100_periods() {
         ..released(&[("th", 2.0 * PI / 3.0)], 100.0 * t)
     };
     let run = simulate(&Pendulum, &SupportInput::still(), &options).unwrap();
-    let e0 = run.energy[0];
-    let drift = run
-        .energy
-        .iter()
-        .map(|e| (e - e0).abs())
-        .fold(0.0, f64::max);
+    let drift = energy_drift(&run);
     assert!(drift < 1e-7 * G, "drift {drift:e} J; {:?}", run.stats);
 }
 
@@ -304,26 +303,17 @@ fn bad_options_and_names_are_refused_by_name() {
             .contains("no coordinate `phi`; its coordinates are: th"),
         "{e}"
     );
-    let o = SimulateOptions {
+    let refusal = |o: SimulateOptions| simulate(&Pendulum, &still, &o).unwrap_err().to_string();
+    let e = refusal(SimulateOptions {
         rtol: 0.0,
         ..SimulateOptions::new(1.0)
-    };
-    assert!(
-        simulate(&Pendulum, &still, &o)
-            .unwrap_err()
-            .to_string()
-            .contains("`rtol`")
-    );
-    let o = SimulateOptions {
+    });
+    assert!(e.contains("`rtol`"), "{e}");
+    let e = refusal(SimulateOptions {
         times: Some(vec![0.5, 0.2]),
         ..SimulateOptions::new(1.0)
-    };
-    assert!(
-        simulate(&Pendulum, &still, &o)
-            .unwrap_err()
-            .to_string()
-            .contains("`times[1]`")
-    );
+    });
+    assert!(e.contains("`times[1]`"), "{e}");
     let input = SupportInput {
         excitation: Excitation::new(["seat"], Axis::Z),
         motion: SupportMotion::Sine(humanvib::response::Sine::hz(1.0).amplitude(1.0)),
