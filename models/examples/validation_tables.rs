@@ -20,65 +20,18 @@ mod printed;
 use printed::TABLE_3_3;
 
 /// Table 3.2: row label, segments, printed a, b, c (cm), mass symbol, printed mass (kg).
+#[rustfmt::skip]
 const TABLE_3_2: [(&str, Segment, [f64; 3], &str, f64); 10] = [
     ("Head", Segment::Head, [7.35, 7.35, 9.35], "M1", 2.247),
     ("Neck", Segment::Neck, [5.36, 5.36, 4.3], "M2", 0.549),
-    (
-        "Upper Torso",
-        Segment::UpperTorso,
-        [14.9, 10.05, 15.6],
-        "M3",
-        10.395,
-    ),
-    (
-        "Central Torso",
-        Segment::CentralTorso,
-        [12.95, 9.60, 17.525],
-        "M8",
-        9.695,
-    ),
-    (
-        "Lower Torso",
-        Segment::LowerTorso,
-        [16.55, 11.25, 9.725],
-        "M9",
-        8.058,
-    ),
-    (
-        "Upper Arms",
-        Segment::RightUpperArm,
-        [3.88, 3.88, 15.6],
-        "M4, M5",
-        1.046,
-    ),
-    (
-        "Lower Arms",
-        Segment::RightLowerArm,
-        [3.63, 3.63, 19.45],
-        "M6, M7",
-        1.138,
-    ),
-    (
-        "Upper Legs",
-        Segment::RightUpperLeg,
-        [6.74, 27.9, 6.745],
-        "M10, M11",
-        5.648,
-    ),
-    (
-        "Lower legs",
-        Segment::RightLowerLeg,
-        [5.08, 5.07, 22.9],
-        "M12, M13",
-        2.624,
-    ),
-    (
-        "Feet",
-        Segment::RightFoot,
-        [4.7, 12.4, 3.05],
-        "M14, M15",
-        0.791,
-    ),
+    ("Upper Torso", Segment::UpperTorso, [14.9, 10.05, 15.6], "M3", 10.395),
+    ("Central Torso", Segment::CentralTorso, [12.95, 9.60, 17.525], "M8", 9.695),
+    ("Lower Torso", Segment::LowerTorso, [16.55, 11.25, 9.725], "M9", 8.058),
+    ("Upper Arms", Segment::RightUpperArm, [3.88, 3.88, 15.6], "M4, M5", 1.046),
+    ("Lower Arms", Segment::RightLowerArm, [3.63, 3.63, 19.45], "M6, M7", 1.138),
+    ("Upper Legs", Segment::RightUpperLeg, [6.74, 27.9, 6.745], "M10, M11", 5.648),
+    ("Lower legs", Segment::RightLowerLeg, [5.08, 5.07, 22.9], "M12, M13", 2.624),
+    ("Feet", Segment::RightFoot, [4.7, 12.4, 3.05], "M14, M15", 0.791),
 ];
 
 /// Table 3.4: designation, combination as printed, printed vertical, horizontal (kN/m).
@@ -168,6 +121,17 @@ pub fn tables() -> String {
     o
 }
 
+/// A row of two printed values (kN/m), each beside the computed one and the difference.
+fn two_printed_row(o: &mut String, label: &str, name: &str, printed: [f64; 2], computed: [f64; 2]) {
+    let ([p1, p2], [c1, c2]) = (printed, computed);
+    line!(
+        o,
+        "| {label} | {name} | {p1:.2} | {c1:.2} | {} | {p2:.2} | {c2:.2} | {} |",
+        diff(c1, p1),
+        diff(c2, p2)
+    );
+}
+
 /// Tables 3.2 to 3.7: the chain's segments, stiffnesses, springs and masses against the
 /// printed ones.
 fn parameters(o: &mut String, subject: &Anthropometry, c: &Chain) {
@@ -248,13 +212,8 @@ fn springs_and_masses(o: &mut String, c: &Chain) {
     for (i, sv, sh) in TABLE_3_3 {
         let s = Segment::from_number(i).expect("1 ... 15");
         let p = c.segment(s);
-        let (v, h) = (p.sv_n_per_m / 1e3, p.sh_n_per_m / 1e3);
-        line!(
-            o,
-            "| S{i} | {s} | {sv:.2} | {v:.2} | {} | {sh:.2} | {h:.2} | {} |",
-            diff(v, sv),
-            diff(h, sh)
-        );
+        let computed = [p.sv_n_per_m / 1e3, p.sh_n_per_m / 1e3];
+        two_printed_row(o, &format!("S{i}"), &s.to_string(), [sv, sh], computed);
     }
 
     line!(o, "\n### Table 3.4: joint springs (kN/m)\n");
@@ -265,13 +224,8 @@ fn springs_and_masses(o: &mut String, c: &Chain) {
     line!(o, "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |");
     for (k, parts, pv, ph) in TABLE_3_4 {
         let j = c.joint_spring(k).expect("K1 ... K14");
-        let (v, h) = (j.vertical_n_per_m / 1e3, j.horizontal_n_per_m / 1e3);
-        line!(
-            o,
-            "| {k} | {parts} | {pv:.2} | {v:.2} | {} | {ph:.2} | {h:.2} | {} |",
-            diff(v, pv),
-            diff(h, ph)
-        );
+        let computed = [j.vertical_n_per_m / 1e3, j.horizontal_n_per_m / 1e3];
+        two_printed_row(o, k, parts, [pv, ph], computed);
     }
 
     line!(o, "\n### Table 3.6 (= Table 4.2): model springs (kN/m)\n");

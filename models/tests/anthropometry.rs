@@ -5,7 +5,7 @@
 
 mod common;
 mod printed;
-use common::{chain, exact_radii_chain};
+use common::{CHAIN_MODEL_NAMES, chain, exact_radii_chain};
 use humanvib::Model;
 use humanvib_models::anthropometry::{
     Anthropometry, Chain, ChainModel, Dimension, Ellipsoid, Segment, TRUNCATION_LOG_EXACT,
@@ -32,37 +32,18 @@ fn within(what: &str, got: f64, want: f64, tol: f64) {
 }
 
 /// Table 3.2: (segments of the row, printed a, b, c in cm, printed mass in kg).
+#[rustfmt::skip]
 const TABLE_3_2: [(&[Segment], [f64; 3], f64); 10] = [
     (&[Segment::Head], [7.35, 7.35, 9.35], 2.247),
     (&[Segment::Neck], [5.36, 5.36, 4.3], 0.549),
     (&[Segment::UpperTorso], [14.9, 10.05, 15.6], 10.395),
     (&[Segment::CentralTorso], [12.95, 9.60, 17.525], 9.695),
     (&[Segment::LowerTorso], [16.55, 11.25, 9.725], 8.058),
-    (
-        &[Segment::RightUpperArm, Segment::LeftUpperArm],
-        [3.88, 3.88, 15.6],
-        1.046,
-    ),
-    (
-        &[Segment::RightLowerArm, Segment::LeftLowerArm],
-        [3.63, 3.63, 19.45],
-        1.138,
-    ),
-    (
-        &[Segment::RightUpperLeg, Segment::LeftUpperLeg],
-        [6.74, 27.9, 6.745],
-        5.648,
-    ),
-    (
-        &[Segment::RightLowerLeg, Segment::LeftLowerLeg],
-        [5.08, 5.07, 22.9],
-        2.624,
-    ),
-    (
-        &[Segment::RightFoot, Segment::LeftFoot],
-        [4.7, 12.4, 3.05],
-        0.791,
-    ),
+    (&[Segment::RightUpperArm, Segment::LeftUpperArm], [3.88, 3.88, 15.6], 1.046),
+    (&[Segment::RightLowerArm, Segment::LeftLowerArm], [3.63, 3.63, 19.45], 1.138),
+    (&[Segment::RightUpperLeg, Segment::LeftUpperLeg], [6.74, 27.9, 6.745], 5.648),
+    (&[Segment::RightLowerLeg, Segment::LeftLowerLeg], [5.08, 5.07, 22.9], 2.624),
+    (&[Segment::RightFoot, Segment::LeftFoot], [4.7, 12.4, 3.05], 0.791),
 ];
 
 /// Table 3.4: designation, printed vertical and horizontal in kN/m.
@@ -491,23 +472,7 @@ fn variant_names_round_trip() {
         assert_eq!(v.name().parse::<ChainModel>(), Ok(v));
     }
     let names: Vec<_> = ChainModel::ALL.iter().map(|v| v.name()).collect();
-    assert_eq!(
-        names,
-        [
-            "thesis-9dof",
-            "thesis-11dof",
-            "seated-lumped-backrest",
-            "seated-pendulum-backrest",
-            "seated-lumped-free",
-            "seated-pendulum-free",
-            "seated-lumped-backrest-damped",
-            "seated-pendulum-backrest-damped",
-            "seated-lumped-free-damped",
-            "seated-pendulum-free-damped",
-            "standing-15seg",
-            "standing-15seg-planar",
-        ]
-    );
+    assert_eq!(names, CHAIN_MODEL_NAMES);
     let err = "thesis-10dof".parse::<ChainModel>().unwrap_err();
     assert!(err.to_string().contains("thesis-10dof") && err.to_string().contains("thesis-9dof"));
 }

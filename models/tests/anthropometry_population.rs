@@ -1,11 +1,15 @@
 //! Scaling, populations, statistics and the report's JSON.
 
+mod common;
+
 use humanvib_models::anthropometry::{
     Anthropometry, Chain, ChainModel, ChainSettings, Dimension, GirthRadii, InvalidValue,
     PopulationConfig, Report, Spread, Truncation, frequency_statistics, population_frequencies,
     population_frequencies_with, run_population, sample_subjects,
 };
 use std::sync::atomic::{AtomicUsize, Ordering};
+
+use common::CHAIN_MODEL_NAMES;
 
 /// The 15 ellipsoids' mass, unrounded (the geometry the scaling rule is exact for).
 fn segment_mass(s: &Anthropometry) -> f64 {
@@ -292,14 +296,8 @@ fn report_json_has_the_issue_keys() {
         assert_eq!(f.len(), v.dof(), "{v}");
     }
     assert_eq!(models.len(), ChainModel::ALL.len());
-    for name in [
-        "thesis-9dof",
-        "thesis-11dof",
-        "seated-lumped-backrest",
-        "seated-pendulum-backrest",
-        "seated-lumped-free",
-        "seated-pendulum-free",
-    ] {
+    // The six undamped seated models, by name.
+    for &name in &CHAIN_MODEL_NAMES[..6] {
         assert!(models[name]["frequencies_hz"].is_array(), "{name}");
     }
 }

@@ -40,6 +40,14 @@ fn cart_state(r: &mut Xorshift) -> Parts {
     random_state(&q0, 2, r)
 }
 
+/// The generated equations of motion of the cart with a double pendulum at `x`: `M` and `f`.
+fn cart_motion(p: &CartPendulumParams, x: &Parts) -> (DMatrix<f64>, DVector<f64>) {
+    let (mut mass, mut force) = (DMatrix::zeros(3, 3), DVector::zeros(3));
+    p.motion_into(&view(x), &mut mass, &mut force)
+        .expect("a valid state");
+    (mass, force)
+}
+
 /// Entry by entry within `rel` of the largest entry of `want`.
 fn close(what: &str, got: &[f64], want: &[f64], rel: f64) {
     assert_eq!(got.len(), want.len(), "{what}: length");
@@ -186,11 +194,9 @@ fn a_cart_with_a_double_pendulum_follows_its_closed_form() {
     let p = CartPendulumParams::default();
     let (mc, m1, m2, l1, l2, k, c, g) = (p.mc, p.m1, p.m2, p.l1, p.l2, p.k, p.c, 9.81);
     let mut r = Xorshift(5);
-    let (mut mass, mut force) = (DMatrix::zeros(3, 3), DVector::zeros(3));
     for _ in 0..8 {
         let x = cart_state(&mut r);
-        p.motion_into(&view(&x), &mut mass, &mut force)
-            .expect("a valid state");
+        let (mass, force) = cart_motion(&p, &x);
         let ([xc, a, b], [xd, ad, bd]) = ([x[0][0], x[0][1], x[0][2]], [x[1][0], x[1][1], x[1][2]]);
         let (ux, uxd) = (x[2][0], x[3][0]);
         let (mab, mxa, mxb) = (
@@ -303,11 +309,9 @@ fn central_differences_of_the_energies_give_the_closed_forms_equations() {
     // equations are the truth.
     let p = CartPendulumParams::default();
     let mut r = Xorshift(5);
-    let (mut mass, mut force) = (DMatrix::zeros(3, 3), DVector::zeros(3));
     for _ in 0..4 {
         let x = cart_state(&mut r);
-        p.motion_into(&view(&x), &mut mass, &mut force)
-            .expect("a valid state");
+        let (mass, force) = cart_motion(&p, &x);
         let (m, f) = lagrange_by_differences(&p, &x);
         close("M", m.as_slice(), mass.as_slice(), 1e-14);
         close("f", f.as_slice(), force.as_slice(), 1e-10);

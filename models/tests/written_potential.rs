@@ -72,24 +72,19 @@ fn build(e: &TapeEnergies, q0: &[f64], supports: usize) -> Built {
     let n = q0.len();
     let split = |x: &[f64]| (x[..n].to_vec(), x[n..].to_vec());
     let rest = vec![0.0; n + supports];
-    let kinetic = |r: &[f64]| {
+    // At `q0`, the supports at rest, with the rates `r` (the coordinates', then the
+    // supports').
+    let at_rates = |r: &[f64], f: &dyn Fn(&State<'_, f64>) -> f64| {
         let (qd, ud) = split(r);
-        e.kinetic(&State {
+        f(&State {
             q: q0,
             qd: &qd,
             u: &vec![0.0; supports],
             ud: &ud,
         })
     };
-    let dissipation = |r: &[f64]| {
-        let (qd, ud) = split(r);
-        e.dissipation(&State {
-            q: q0,
-            qd: &qd,
-            u: &vec![0.0; supports],
-            ud: &ud,
-        })
-    };
+    let kinetic = |r: &[f64]| at_rates(r, &|s| e.kinetic(s));
+    let dissipation = |r: &[f64]| at_rates(r, &|s| e.dissipation(s));
     let gravity = |x: &[f64]| {
         let (q, u) = split(x);
         e.gravity(&q, &u)

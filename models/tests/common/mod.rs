@@ -6,6 +6,22 @@ use humanvib::modal::Modes;
 use humanvib_models::anthropometry::{Anthropometry, Chain, GirthRadii, Truncation};
 use nalgebra::{DMatrix, SMatrix};
 
+/// The names of the models an anthropometric chain fills, in their order.
+pub const CHAIN_MODEL_NAMES: [&str; 12] = [
+    "thesis-9dof",
+    "thesis-11dof",
+    "seated-lumped-backrest",
+    "seated-pendulum-backrest",
+    "seated-lumped-free",
+    "seated-pendulum-free",
+    "seated-lumped-backrest-damped",
+    "seated-pendulum-backrest-damped",
+    "seated-lumped-free-damped",
+    "seated-pendulum-free-damped",
+    "standing-15seg",
+    "standing-15seg-planar",
+];
+
 /// Every mode's reported residual, and the residual recomputed from its definition
 /// |K phi - lambda M phi| / max(|K phi|, lambda |M phi|) with the model's own matrices,
 /// are below 1e-10.
