@@ -248,8 +248,7 @@ fn summary_summarizes_every_model() {
 
 #[test]
 fn no_arguments_write_the_report_and_print_its_path_last() {
-    let dir = std::env::temp_dir().join(format!("humanvib-cli-report-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let dir = common::scratch("cli-report");
     let o = Command::new(env!("CARGO_BIN_EXE_humanvib"))
         .current_dir(&dir)
         .output()
@@ -440,8 +439,7 @@ fn a_family_file_needs_a_variant_and_takes_one() {
 
 #[test]
 fn a_broken_model_file_exits_2_with_position_line_and_caret() {
-    let dir = std::env::temp_dir().join(format!("humanvib-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let dir = common::scratch("cli-broken-model");
     let path = dir.join("broken.hvm");
     std::fs::write(&path, "pub model M {\n    parameters { m = 70 kgs; }\n}\n").expect("write");
     let p = path.display().to_string();

@@ -18,6 +18,19 @@ fn assert_same(a: &[Vec<f64>], b: &[Vec<f64>], what: &str) {
     });
 }
 
+/// Runs `command`, which must succeed (`what` names it if it fails); its stdout.
+fn stdout_of_success(command: &mut Command, what: &str) -> String {
+    let out = command.output().expect("the command runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let status = out.status;
+    assert!(
+        status.success(),
+        "{what} failed: {status}\n{stdout}\n{stderr}"
+    );
+    stdout.into_owned()
+}
+
 fn temp_dir(tag: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("humanvib-cli-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
@@ -34,14 +47,9 @@ fn export(model: &str, format: &str, out: &Path) {
 }
 
 /// The matrices every export writes, by their JSON keys.
-const MATRIX_KEYS: [&str; 6] = [
-    "mass",
-    "stiffness",
-    "damping",
-    "support_mass",
-    "support_stiffness",
-    "support_damping",
-];
+#[rustfmt::skip]
+const MATRIX_KEYS: [&str; 6] =
+    ["mass", "stiffness", "damping", "support_mass", "support_stiffness", "support_damping"];
 
 const MODELS: [&str; 3] = ["thesis-9dof", "thesis-11dof", "fairley-griffin-1989"];
 
@@ -201,15 +209,9 @@ fn matrices_csv_reads_in_one_pandas_call() {
                   assert t['value'].dtype == 'float64'\n\
                   m = t[(t.matrix == 'mass') & (t.row == 'z1') & (t.column == 'z1')]\n\
                   print(repr(float(m.value.iloc[0])), m.unit.iloc[0])\n";
-    let out = Command::new("python3")
-        .args(["-c", script, path.to_str().unwrap()])
-        .output()
-        .expect("python3 runs");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let stdout = stdout_of_success(
+        Command::new("python3").args(["-c", script, path.to_str().unwrap()]),
+        "python3",
     );
     // Thesis Table 3.7: the legs, 18.13 kg.
     assert_eq!(stdout.trim(), "18.13 kg");
@@ -308,18 +310,9 @@ fn matlab_export_runs_in_octave_and_prints_the_modes_frequencies() {
     for model in MODELS {
         let path = dir.join(format!("{}.m", model.replace('-', "_")));
         std::fs::write(&path, ok(&["matrices", model, "--format", "matlab"])).expect("write");
-        let out = octave
-            .command()
-            .args(["--norc", "--quiet"])
-            .arg(&path)
-            .output()
-            .expect("octave runs");
-        let stdout = String::from_utf8_lossy(&out.stdout);
-        assert!(
-            out.status.success(),
-            "{model}: octave failed: {}\n{stdout}\n{}",
-            out.status,
-            String::from_utf8_lossy(&out.stderr)
+        let stdout = stdout_of_success(
+            octave.command().args(["--norc", "--quiet"]).arg(&path),
+            &format!("{model}: octave"),
         );
         let mut lines = stdout
             .lines()

@@ -257,8 +257,7 @@ fn time_response_of_fairley_griffin_follows_the_transmissibility() {
 
 #[test]
 fn time_csv_and_record_input() {
-    let dir = std::env::temp_dir().join(format!("humanvib-cli-time-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let dir = common::scratch("cli-responses-time");
     // A constant 1 m/s^2 for 0.5 s, from rest: the body's acceleration ends near it.
     let record = dir.join("step.csv");
     std::fs::write(&record, "time_s,accel\n0,0\n0.01,1\n2,1\n").expect("write");
@@ -400,25 +399,16 @@ fn help_lists_every_option_with_its_default() {
 /// model with dampers is damped by its own, named; one without has none.
 #[test]
 fn the_frf_heading_names_the_models_own_dampers() {
-    let text = ok(&words(
-        "frf fairley-griffin-1989 --input seat --axis z --quantity apparent-mass",
-    ));
+    let heading = |line: &str| ok(&words(line)).lines().next().unwrap().to_string();
+    let own = heading("frf fairley-griffin-1989 --input seat --axis z --quantity apparent-mass");
     assert!(
-        text.lines()
-            .next()
-            .unwrap()
-            .contains("(damping the model's own dampers: c,"),
-        "{text}"
+        own.contains("(damping the model's own dampers: c,"),
+        "{own}"
     );
-    let text = ok(&words(
-        "frf thesis-9dof --input seat --axis z --output head_z",
-    ));
+    let none = heading("frf thesis-9dof --input seat --axis z --output head_z");
     assert!(
-        text.lines()
-            .next()
-            .unwrap()
-            .contains("(damping none: the model has no dampers,"),
-        "{text}"
+        none.contains("(damping none: the model has no dampers,"),
+        "{none}"
     );
     let v = json(&words(
         "frf fairley-griffin-1989 --input seat --axis z --quantity apparent-mass --json",

@@ -301,23 +301,16 @@ fn non_finite_entries_are_errors() {
     let good = DMatrix::identity(2, 2);
     let mut bad = DMatrix::identity(2, 2);
     bad[(1, 0)] = f64::NAN;
-    assert_eq!(
-        solve(&good, &bad),
+    let at_1_0 = |matrix| {
         Err(ModalError::NonFinite {
-            matrix: MatrixKind::Stiffness,
+            matrix,
             row: 1,
-            col: 0
+            col: 0,
         })
-    );
+    };
+    assert_eq!(solve(&good, &bad), at_1_0(MatrixKind::Stiffness));
     bad[(1, 0)] = f64::INFINITY;
-    assert_eq!(
-        solve(&bad, &good),
-        Err(ModalError::NonFinite {
-            matrix: MatrixKind::Mass,
-            row: 1,
-            col: 0
-        })
-    );
+    assert_eq!(solve(&bad, &good), at_1_0(MatrixKind::Mass));
     bad[(1, 0)] = 0.0;
     bad[(0, 0)] = f64::NEG_INFINITY;
     assert!(solve(&good, &bad).is_err());

@@ -111,6 +111,11 @@ impl Builder {
     }
 }
 
+/// Rayleigh damping `C = alpha M + beta K`.
+fn rayleigh(alpha: f64, beta: f64) -> Damping {
+    Damping::Rayleigh { alpha, beta }
+}
+
 static LENGTHS: [CoordinateKind; 8] = [CoordinateKind::Length; 8];
 static NAMES: [&str; 8] = ["q0", "q1", "q2", "q3", "q4", "q5", "q6", "q7"];
 static ZEROS: [f64; 8] = [0.0; 8];
@@ -152,13 +157,7 @@ fn one_dof_transmissibility_matches_the_closed_form() {
     // all three are one damper between the mass and the base.
     let cases = [
         (one_dof(cv), Damping::Model),
-        (
-            one_dof(0.0),
-            Damping::Rayleigh {
-                alpha: 2.0,
-                beta: 0.005,
-            },
-        ),
+        (one_dof(0.0), rayleigh(2.0, 0.005)),
         (one_dof(0.0), Damping::Modal(ZETA1)),
     ];
     for (system, damping) in cases {
@@ -323,13 +322,7 @@ fn two_supports(dampers: bool) -> LinearSystem {
 fn apparent_mass_tends_to_the_moving_mass_and_impedance_is_i_omega_times_it() {
     let [ma, mb, mc, mr] = MASSES;
     let both = |axis| Input::Support(Excitation::new(["seat", "floor"], axis));
-    for damping in [
-        Damping::Model,
-        Damping::Rayleigh {
-            alpha: 1.0,
-            beta: 2e-3,
-        },
-    ] {
+    for damping in [Damping::Model, rayleigh(1.0, 2e-3)] {
         let damped = DampedSystem::new(&two_supports(true), damping).unwrap();
         let grid = FrequencyGrid::log(1e-3, 100.0, 200).unwrap();
         for (axis, total) in [(Axis::Z, ma + mb + mc + mr), (Axis::X, mb + mc + mr)] {
@@ -556,10 +549,7 @@ fn direct_and_modal_agree_under_rayleigh_and_modal_damping() {
     for system in &systems {
         let n = system.dof();
         for damping in [
-            Damping::Rayleigh {
-                alpha: 0.8,
-                beta: 4e-4,
-            },
+            rayleigh(0.8, 4e-4),
             Damping::Modal(0.05),
             Damping::ModalPerMode((0..n).map(|i| 0.02 + 0.03 * i as f64).collect()),
         ] {
@@ -591,14 +581,7 @@ fn a_classical_model_damping_is_detected_and_solved_modally() {
     let damped = DampedSystem::new(&damped_system, Damping::Model).unwrap();
     assert!(damped.is_classical());
     // The same as Rayleigh with β = 2e-3 (its quasi-static construction gives Cu = β Ku).
-    let rayleigh = DampedSystem::new(
-        &system,
-        Damping::Rayleigh {
-            alpha: 0.0,
-            beta: 2e-3,
-        },
-    )
-    .unwrap();
+    let rayleigh = DampedSystem::new(&system, rayleigh(0.0, 2e-3)).unwrap();
     let ratios = damped.modal_damping_ratios().unwrap();
     let modes = damped.modes();
     for (z, m) in ratios.iter().zip(&modes.modes) {
@@ -708,14 +691,7 @@ fn rayleigh_damping_acts_on_motion_relative_to_the_supports() {
     // The chain on its base follows the base rigidly when it moves slowly: S = [1, 1].
     // Mass-proportional damping α M then acts on q' - S u', so Cu = -α M S = -α [m1, m2]
     // (column base.z), and rigid motion of the base is not damped at all.
-    let damped = DampedSystem::new(
-        &chain2(),
-        Damping::Rayleigh {
-            alpha: 5.0,
-            beta: 0.0,
-        },
-    )
-    .unwrap();
+    let damped = DampedSystem::new(&chain2(), rayleigh(5.0, 0.0)).unwrap();
     let (s, cu, cuu) = (
         damped.quasi_static_influence(),
         damped.support_damping(),
@@ -905,14 +881,8 @@ fn unknown_names_and_wrong_combinations_are_errors() {
 fn bad_damping_is_an_error() {
     let system = chain(4);
     let cases = [
-        Damping::Rayleigh {
-            alpha: -1.0,
-            beta: 0.0,
-        },
-        Damping::Rayleigh {
-            alpha: 0.0,
-            beta: f64::NAN,
-        },
+        rayleigh(-1.0, 0.0),
+        rayleigh(0.0, f64::NAN),
         Damping::Modal(-0.1),
         Damping::Modal(f64::INFINITY),
         Damping::ModalPerMode(vec![0.1, 0.1, -0.1, 0.1]),
@@ -998,13 +968,7 @@ fn an_undamped_resonance_hit_exactly_is_reported() {
 
 #[test]
 fn state_space_reproduces_the_frequency_responses() {
-    for damping in [
-        Damping::Model,
-        Damping::Rayleigh {
-            alpha: 1.0,
-            beta: 1e-3,
-        },
-    ] {
+    for damping in [Damping::Model, rayleigh(1.0, 1e-3)] {
         let damped = DampedSystem::new(&two_supports(true), damping).unwrap();
         let seat = Excitation::new(["seat"], Axis::Z);
         let both_x = Excitation::new(["seat", "floor"], Axis::X);
