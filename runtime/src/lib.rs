@@ -46,6 +46,7 @@ pub mod equations;
 mod file_energies;
 #[cfg(feature = "model-files")]
 pub mod fit;
+mod generated;
 mod hooks;
 pub mod input;
 pub mod iso2631;
@@ -55,6 +56,7 @@ pub mod modal;
 pub mod model_file;
 mod model_info;
 pub mod motion;
+mod parameter_values;
 pub mod power;
 pub mod response;
 #[cfg(feature = "model-files")]
@@ -80,6 +82,7 @@ pub use model_info::ModelInfo;
 /// The matrix library of every matrix here (`DMatrix`), and of the constants generated
 /// models hold (`SMatrix`): re-exported so that users name the same version's types.
 pub use nalgebra;
+pub use parameter_values::ParameterValues;
 pub use system::{LinearSystem, MassStiffness, Model, ModelError};
 pub use typed_names::{CoordinateName, OutputName, ParameterName, SupportName};
 
@@ -87,6 +90,7 @@ pub use typed_names::{CoordinateName, OutputName, ParameterName, SupportName};
 /// and the state they are evaluated at, and the constructors and checks it calls.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::generated::{Generated, Recompiled};
     pub use crate::hooks::{
         check_parameters, linear_system_from_constants, linearize_checked, mass_stiffness_checked,
     };

@@ -4,7 +4,7 @@
 
 use humanvib::fit::{FitError, FitOptions, fit_from};
 use humanvib::model_file::{self, FileModel};
-use humanvib::sensitivity::{Linearized, SensitivityError};
+use humanvib::sensitivity::{Linearized, Parametric, SensitivityError};
 
 /// One mass on one spring: parameters `m` and `k`.
 fn model() -> FileModel {
@@ -174,4 +174,23 @@ fn data_sets_say_their_quantity_once() {
     );
     let e = MeasuredSet::from_points(MeasuredQuantity::ApparentMass, vec![]).unwrap_err();
     assert_eq!(e.to_string(), "no points: a measured set has at least one");
+}
+
+#[test]
+fn parametric_linearized_refuses_too_many_values() {
+    let e = model().linearized(&[70.0, 35e3, 1.0], &["k"]).unwrap_err();
+    assert!(
+        matches!(e, SensitivityError::ValueCount { given: 3, .. }),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn parametric_linearized_refuses_an_unknown_parameter_naming_the_one_meant() {
+    let e = model().linearized(&[70.0, 35e3], &["kk"]).unwrap_err();
+    assert!(
+        matches!(e, SensitivityError::UnknownParameter { ref name, .. } if name == "kk"),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("did you mean `k`?"), "{e}");
 }

@@ -3,7 +3,7 @@
 use super::driver::{prepare, solve};
 use super::{Bounds, DataSet, FitError, FitOptions, FitReport, Tolerances};
 use crate::model_file::FileModel;
-use crate::sensitivity::parameter_indices;
+use crate::sensitivity::{Parametric, SensitivityError, parameter_indices};
 
 /// A fit of a model's parameters to measured data, built up and then [run](Fit::run):
 /// the free parameters, their starting values (the model's written ones unless given),
@@ -54,7 +54,8 @@ use crate::sensitivity::parameter_indices;
 /// ```
 #[derive(Clone, Debug)]
 pub struct Fit<'m> {
-    model: &'m FileModel,
+    /// The model as a model file, or why a generated model's declaration did not compile.
+    model: Result<&'m FileModel, SensitivityError>,
     free: Vec<String>,
     start: Vec<(String, f64)>,
     bounds: Vec<(String, Bounds)>,
@@ -63,10 +64,12 @@ pub struct Fit<'m> {
 }
 
 impl<'m> Fit<'m> {
-    /// A fit of `model`, with nothing free, no data and the default [`FitOptions`].
-    pub fn new(model: &'m FileModel) -> Fit<'m> {
+    /// A fit of `model` (a model file, or a `human_model!` model itself: see
+    /// [`Parametric`]; its parameters then by their typed names, `Name::PARAMETER.k`), with
+    /// nothing free, no data and the default [`FitOptions`].
+    pub fn new<M: Parametric>(model: &'m M) -> Fit<'m> {
         Fit {
-            model,
+            model: model.file_model(),
             free: Vec::new(),
             start: Vec::new(),
             bounds: Vec::new(),
@@ -135,7 +138,7 @@ impl<'m> Fit<'m> {
     /// Fits. See the [type](Fit) for the mistakes refused, and the [module](super) for
     /// what is done and reported.
     pub fn run(&self) -> Result<FitReport, FitError> {
-        let model = self.model;
+        let model = self.model.clone()?;
         let mut values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
         let names: Vec<&str> = self.start.iter().map(|p| p.0.as_str()).collect();
         let named = parameter_indices(model, &names)?;

@@ -6,29 +6,52 @@ use super::problem::Problem;
 use super::report::{FitReport, SetResidual, Stage, report};
 use super::transform::{Bounds, Map};
 use super::{DataSet, FitError, FitOptions, continuation, statistics, verdict};
+use crate::ParameterValues;
 use crate::model_file::FileModel;
-use crate::sensitivity::{check_request, parameter_indices};
+use crate::sensitivity::{Parametric, check_request, parameter_indices};
 use nalgebra::{DMatrix, DVector};
 
-/// Fits the parameters `free` of `model` to `data`, from the model's written values;
+/// Fits the parameters `free` (names: strings or typed names) of `model` (a model file or
+/// a `human_model!` model, see [`Parametric`]) to `data`, from the model's written values;
 /// `bounds` as `(name, bounds)`. See the [module](super).
-pub fn fit<S: AsRef<str>>(
-    model: &FileModel,
+pub fn fit<M: Parametric, S: AsRef<str>>(
+    model: &M,
     free: &[S],
     bounds: &[(S, Bounds)],
     data: &[DataSet],
     options: &FitOptions,
 ) -> Result<FitReport, FitError> {
-    let start: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
-    fit_from(model, &start, free, bounds, data, options)
+    let file = model.file_model()?;
+    let start: Vec<f64> = file.parameters().iter().map(|p| p.value).collect();
+    fit_file(file, &start, free, bounds, data, options)
 }
 
-/// [`fit`] from the parameter values `start` (SI, every parameter in declaration order; not
-/// one per parameter is refused with [`SensitivityError::ValueCount`]). [`Fit`](super::Fit)
-/// names the same request piece by piece.
+/// [`fit`] from the parameter values `start`: a generated model's parameter struct, or SI
+/// values in declaration order for a model file (not one per parameter is refused with
+/// [`SensitivityError::ValueCount`]). [`Fit`](super::Fit) names the same request piece by
+/// piece.
 ///
 /// [`SensitivityError::ValueCount`]: crate::sensitivity::SensitivityError::ValueCount
-pub fn fit_from<S: AsRef<str>>(
+pub fn fit_from<M: Parametric, S: AsRef<str>>(
+    model: &M,
+    start: &M::Values,
+    free: &[S],
+    bounds: &[(S, Bounds)],
+    data: &[DataSet],
+    options: &FitOptions,
+) -> Result<FitReport, FitError> {
+    fit_file(
+        model.file_model()?,
+        &start.to_si(),
+        free,
+        bounds,
+        data,
+        options,
+    )
+}
+
+/// [`fit_from`] on a model file, from values in declaration order.
+fn fit_file<S: AsRef<str>>(
     model: &FileModel,
     start: &[f64],
     free: &[S],

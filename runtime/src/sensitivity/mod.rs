@@ -17,9 +17,10 @@
 //!   its matrices' nonzero entries); its modulus `d|v| = Re(v̄ dv) / |v|` and phase
 //!   `d arg v = Im(dv / v)`.
 //!
-//! The models are model files ([`FileModel`]); a built-in model is the model file it is
-//! compiled from, and a `human_model!(file = "...")` model in a user's crate is its file,
-//! read with [`crate::model_file::from_str`] (e.g. from `include_str!`).
+//! The models are model files ([`FileModel`]) and the models of `human_model!` themselves
+//! (through [`Parametric`], which compiles a generated model's declaration again at run
+//! time, once): [`Parametric::linearized`] takes the values in the generated parameter
+//! struct and the parameters by their typed names.
 //!
 //! ```
 //! use humanvib::sensitivity;
@@ -40,9 +41,11 @@
 mod code;
 mod matrices;
 mod modal;
+mod parametric;
 mod response;
 
 pub use modal::{FrequencySensitivity, frequencies};
+pub use parametric::Parametric;
 pub use response::{ResponseSensitivity, response};
 pub(crate) use response::{Sweeps, response_into};
 
@@ -121,6 +124,15 @@ pub enum SensitivityError {
         model: &'static str,
         /// The parameter.
         parameter: &'static str,
+    },
+    /// A generated model's declaration did not compile again at run time (the runtime's
+    /// model compiler is not the one the macro ran).
+    #[error("the declaration of {model} does not compile at run time: {message}")]
+    Recompile {
+        /// The model.
+        model: &'static str,
+        /// The compiler's message.
+        message: String,
     },
     /// Two natural frequencies coincide: neither has a derivative.
     #[error(
@@ -217,6 +229,14 @@ pub(crate) struct CodeEntries {
 }
 
 impl Linearized {
+    /// The column of the parameter `name` (a string or a typed name) in the derivatives
+    /// (`derivatives[j]`, the `j`-th column of a sensitivity's matrices), if it was
+    /// differentiated.
+    pub fn column(&self, name: impl AsRef<str>) -> Option<usize> {
+        let name = name.as_ref();
+        self.names.iter().position(|n| *n == name)
+    }
+
     /// Linearizes `model` at `values` (SI, one per parameter) and differentiates its
     /// matrices with respect to the parameters `params` (indices, from
     /// [`parameter_indices`]).

@@ -1,4 +1,5 @@
-//! The runtime's `Model` trait for the model's unit type.
+//! The runtime's `Model` trait for the model's unit type, and the hook through which its
+//! sensitivities and fits compile its declaration again at run time, once.
 
 use super::Names;
 use proc_macro2::{Ident, TokenStream};
@@ -9,6 +10,15 @@ use quote::quote;
 pub(super) fn items(names: &Names, home: &Ident) -> TokenStream {
     let Names { ty, params_ty } = names;
     quote! {
+        impl ::humanvib::__private::Generated for #ty {
+            type Params = #params_ty;
+            fn recompiled(&self) -> &'static ::humanvib::__private::Recompiled {
+                static RECOMPILED: ::humanvib::__private::Recompiled =
+                    ::humanvib::__private::Recompiled::new();
+                &RECOMPILED
+            }
+        }
+
         impl ::humanvib::Model for #ty {
             fn info(&self) -> &'static ::humanvib::ModelInfo {
                 &#ty::INFO

@@ -38,6 +38,9 @@ pub(super) fn items(c: &Compiled, names: &Names) -> TokenStream {
         let name = &p.id.name;
         quote!((#name, self.#f))
     });
+    let fields_in_order: Vec<_> = model.params.iter().map(|p| ident(&p.id.name)).collect();
+    let count = fields_in_order.len();
+    let indices = 0..count;
     let mass_stiffness_body = mass_stiffness::body(c, names, &param_checks);
     let params_doc = format!(
         "Parameters of [`{}`], in SI units; `Default` holds the values the model was written with.",
@@ -51,6 +54,12 @@ pub(super) fn items(c: &Compiled, names: &Names) -> TokenStream {
         #[derive(Clone, Copy, Debug, PartialEq)]
         #vis struct #params_ty {
             #(#fields)*
+        }
+
+        impl ::humanvib::ParameterValues for #params_ty {
+            fn to_si(&self) -> ::std::vec::Vec<f64> {
+                ::std::vec![#(self.#fields_in_order),*]
+            }
         }
 
         #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
@@ -100,6 +109,16 @@ pub(super) fn items(c: &Compiled, names: &Names) -> TokenStream {
             /// The parameters as (name, value in SI), in the model's declaration order.
             pub fn values(&self) -> ::std::vec::Vec<(&'static str, f64)> {
                 ::std::vec![#(#param_values),*]
+            }
+
+            /// The parameters from their values (SI) in the model's declaration order, as a
+            /// fit reports them (`FitReport::values`); `None` unless there is one value per
+            /// parameter.
+            pub fn from_values(values: &[f64]) -> ::core::option::Option<Self> {
+                if values.len() != #count {
+                    return ::core::option::Option::None;
+                }
+                ::core::option::Option::Some(Self { #(#fields_in_order: values[#indices],)* })
             }
 
             /// The mass and stiffness matrices with these parameter values, checked: what
