@@ -18,7 +18,6 @@ mod html_report;
 mod json;
 mod lookup;
 mod model_text;
-mod model_write;
 mod options;
 mod output;
 mod stdout;

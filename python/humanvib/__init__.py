@@ -1,9 +1,10 @@
 """humanvib: vibration of the human body, from a model written once.
 
 Models (the built-in ones by name, model files, model text), their matrices, natural modes,
-frequency responses, state-space form, time responses, simulations and sensitivities; the
-ISO 2631-1 weightings and evaluation; the anthropometric chain and population studies:
-computed by humanvib's Rust runtime and returned as NumPy arrays. Names, keyword arguments and attributes are those of the command-line
+frequency responses, state-space form, time responses, simulations and sensitivities; fits
+to measured responses; the ISO 2631-1 weightings and evaluation; the anthropometric chain
+and population studies: computed by humanvib's Rust runtime and returned as NumPy arrays.
+Names, keyword arguments and attributes are those of the command-line
 program ``humanvib`` and the keys of its ``--json`` output.
 
 >>> import humanvib
@@ -15,6 +16,7 @@ True
 from ._humanvib import (
     DataError,
     Evaluation,
+    FitResult,
     Model,
     ModelError,
     Modes,
@@ -25,6 +27,7 @@ from ._humanvib import (
     anthropometry,
     comfort_reactions,
     evaluate,
+    fit,
     load,
     model,
     models,
@@ -36,6 +39,7 @@ from ._humanvib import (
 __all__ = [
     "DataError",
     "Evaluation",
+    "FitResult",
     "Model",
     "ModelError",
     "Modes",
@@ -46,6 +50,7 @@ __all__ = [
     "anthropometry",
     "comfort_reactions",
     "evaluate",
+    "fit",
     "load",
     "model",
     "models",

@@ -21,17 +21,13 @@ pyo3::create_exception!(
     DataError,
     PyException,
     "Measured data or a record that cannot be used: a file that cannot be read, a column \
-     or a value that is wrong. The message names the file, line and column."
+     or a value that is wrong. The message names the file, line and column; `file`, \
+     `line` and `column` (1-based) hold them, None where not known (`line` and `column` \
+     for data given as arrays, whose message names the array and the index)."
 );
 
-/// A `ModelError` with `message`, and `file`, `line`, `column` set (None where not known).
-pub fn model_error(
-    py: Python<'_>,
-    message: String,
-    file: Option<&str>,
-    place: Option<(usize, usize)>,
-) -> PyErr {
-    let err = ModelError::new_err(message);
+/// `err` with its `file`, `line` and `column` set (None where not known).
+fn placed(py: Python<'_>, err: PyErr, file: Option<&str>, place: Option<(usize, usize)>) -> PyErr {
     let value = err.value(py);
     let set = || -> PyResult<()> {
         value.setattr("file", file)?;
@@ -43,6 +39,41 @@ pub fn model_error(
         Ok(()) => err,
         Err(e) => e,
     }
+}
+
+/// An exception of type `E` with `message`, and `file`, `line`, `column` set (None where
+/// not known).
+pub fn error_at<E: pyo3::PyTypeInfo>(
+    py: Python<'_>,
+    message: String,
+    file: Option<&str>,
+    place: Option<(usize, usize)>,
+) -> PyErr {
+    placed(py, PyErr::new::<E, _>(message), file, place)
+}
+
+/// A `ModelError` with `message`, and `file`, `line`, `column` set (None where not known).
+pub fn model_error(
+    py: Python<'_>,
+    message: String,
+    file: Option<&str>,
+    place: Option<(usize, usize)>,
+) -> PyErr {
+    error_at::<ModelError>(py, message, file, place)
+}
+
+/// A measured-data file refused: its message (`file:line:column: problem`), and the place.
+pub fn measured_error(py: Python<'_>, e: &humanvib::measured::MeasuredError) -> PyErr {
+    use humanvib::measured::MeasuredError;
+    let (file, place) = match e {
+        MeasuredError::At {
+            path, line, column, ..
+        } => (path, Some((*line, *column))),
+        MeasuredError::Read { path, .. } => (path, None),
+        _ => return DataError::new_err(e.to_string()),
+    };
+    let file = file.display().to_string();
+    error_at::<DataError>(py, e.to_string(), Some(&file), place)
 }
 
 /// A model file refused: its message, and the first mistake's place.

@@ -6,6 +6,7 @@
 
 mod arrays;
 mod errors;
+mod fit;
 mod iso;
 mod model;
 mod modes;
@@ -23,7 +24,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::errors::{load_error, lookup_error};
-use crate::model::Model;
+use crate::model::{Model, Origin};
 
 /// The built-in model `name` (`humanvib.models()` lists them), compiled from its model
 /// file so that its parameters can change.
@@ -33,7 +34,8 @@ use crate::model::Model;
 #[pyfunction(name = "model")]
 fn builtin_model(py: Python<'_>, name: &str) -> PyResult<Model> {
     let found = py.detach(|| humanvib_models::file_model(name));
-    found.map(Model::new).ok_or_else(|| {
+    let origin = Some(Origin::Builtin(name.to_string()));
+    found.map(|f| Model::with_origin(f, origin)).ok_or_else(|| {
         lookup_error(
             py,
             LookupError::UnknownModel {
@@ -57,7 +59,10 @@ fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Model> {
         .ok_or_else(|| PyValueError::new_err(format!("path {path:?} is not valid UTF-8")))?;
     let (file, variant) = split_variant(text);
     let loaded = py.detach(|| file_variant(file, variant));
-    loaded.map(Model::new).map_err(|e| lookup_error(py, e))
+    let origin = Some(Origin::File(file.to_string()));
+    loaded
+        .map(|f| Model::with_origin(f, origin))
+        .map_err(|e| lookup_error(py, e))
 }
 
 /// The model written in `text` (what a model file holds); `variant` chooses one of a
@@ -78,8 +83,12 @@ fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Model> {
 fn parse(py: Python<'_>, text: &str, variant: Option<&str>, name: &str) -> PyResult<Model> {
     let compiled = py.detach(|| humanvib::model_file::from_str(text, name));
     let models = compiled.map_err(|e| load_error(py, &e))?;
+    let origin = Some(Origin::Text {
+        name: name.to_string(),
+        text: text.into(),
+    });
     choose_variant(name, models, variant)
-        .map(Model::new)
+        .map(|f| Model::with_origin(f, origin))
         .map_err(|e| lookup_error(py, e))
 }
 
@@ -99,6 +108,8 @@ fn _humanvib(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(parse, m)?)?;
     m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
+    m.add_class::<fit::FitResult>()?;
     m.add_class::<Model>()?;
     m.add_class::<modes::Modes>()?;
     m.add_class::<state_space::StateSpace>()?;

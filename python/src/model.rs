@@ -26,13 +26,55 @@ use crate::errors::unsound;
 pub struct Model {
     pub(crate) file: FileModel,
     pub(crate) system: LinearSystem,
+    /// Where its text is, for a fitted model's file (`FitResult.write`).
+    pub(crate) origin: Option<Origin>,
+}
+
+/// Where a model's text comes from: what a fitted model's file is written from.
+#[derive(Clone, Debug)]
+pub enum Origin {
+    /// A built-in model, by name.
+    Builtin(String),
+    /// A model file, by path (without `:VARIANT`).
+    File(String),
+    /// A text given to `parse`, and the name its messages give.
+    Text {
+        /// The name.
+        name: String,
+        /// The text.
+        text: std::sync::Arc<str>,
+    },
+}
+
+impl Origin {
+    /// The model text's file name and the text, read again for a model file (as `humanvib
+    /// fit --out` reads it).
+    pub fn source(&self) -> Result<(String, String), String> {
+        match self {
+            Origin::Builtin(name) => humanvib_models::source(name)
+                .map(|(file, text)| (file.to_string(), text.to_string()))
+                .ok_or_else(|| format!("`{name}` is not a built-in model")),
+            Origin::File(path) => humanvib::input::read_capped(
+                std::path::Path::new(path),
+                humanvib::input::MODEL_FILE_LIMIT,
+                "a model file",
+            )
+            .map(|text| (path.clone(), text))
+            .map_err(|e| format!("cannot read {path}: {e}")),
+            Origin::Text { name, text } => Ok((name.clone(), text.to_string())),
+        }
+    }
 }
 
 impl Model {
-    /// The model of `file` at its parameter values.
-    pub fn new(file: FileModel) -> Model {
+    /// The model of `file` at its parameter values, its text at `origin`.
+    pub fn with_origin(file: FileModel, origin: Option<Origin>) -> Model {
         let system = file.linear_system();
-        Model { file, system }
+        Model {
+            file,
+            system,
+            origin,
+        }
     }
 
     /// The model's name.
@@ -175,7 +217,9 @@ impl Model {
         }
         let file = &self.file;
         let changed = py.detach(|| file.with_parameters(&all));
-        changed.map(Model::new).map_err(|e| unsound(py, &e))
+        changed
+            .map(|file| Model::with_origin(file, self.origin.clone()))
+            .map_err(|e| unsound(py, &e))
     }
 
     /// The mass matrix M (SI), a new array.

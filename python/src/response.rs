@@ -16,15 +16,17 @@ pub struct Supports(pub Vec<String>);
 impl<'a, 'py> FromPyObject<'a, 'py> for Supports {
     type Error = PyErr;
     fn extract(ob: pyo3::Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
-        if let Ok(one) = ob.extract::<String>() {
-            return Ok(Supports(vec![one]));
-        }
-        ob.extract::<Vec<String>>().map(Supports).map_err(|_| {
-            pyo3::exceptions::PyTypeError::new_err(
-                "input: expected a support's name or a list of names",
-            )
-        })
+        names(ob, "input: expected a support's name or a list of names").map(Supports)
     }
+}
+
+/// One name or a list of names, else a `TypeError` saying `expected`.
+pub fn names(ob: pyo3::Borrowed<'_, '_, PyAny>, expected: &str) -> PyResult<Vec<String>> {
+    if let Ok(one) = ob.extract::<String>() {
+        return Ok(vec![one]);
+    }
+    ob.extract::<Vec<String>>()
+        .map_err(|_| pyo3::exceptions::PyTypeError::new_err(expected.to_string()))
 }
 
 /// `z` or `x`, as `--axis` takes it.
@@ -56,6 +58,38 @@ pub fn damping(text: Option<&str>) -> PyResult<Damping> {
     }
 }
 
+/// The quantity `text` names (`transmissibility`, `apparent-mass` or `impedance`, as
+/// `--quantity` takes it) for the model `name` with outputs `outputs`; a transmissibility
+/// needs its `output`.
+pub fn quantity(
+    name: &str,
+    outputs: &[&str],
+    text: &str,
+    output: Option<String>,
+) -> PyResult<Quantity> {
+    Ok(match text {
+        "transmissibility" => Quantity::Transmissibility {
+            output: output
+                .ok_or_else(|| {
+                    PyValueError::new_err(format!(
+                        "output is required for the transmissibility; the outputs of \
+                         `{name}` are: {}",
+                        outputs.join(", ")
+                    ))
+                })?
+                .into(),
+        },
+        "apparent-mass" => Quantity::ApparentMass,
+        "impedance" => Quantity::Impedance,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "quantity: `{other}` is not a choice; expected transmissibility, \
+                 apparent-mass or impedance"
+            )));
+        }
+    })
+}
+
 /// A frequency response asked for: the input, the quantity, the damped system.
 pub struct Request {
     input: Input,
@@ -74,27 +108,7 @@ impl Request {
         damping_text: Option<&str>,
         axis_text: &str,
     ) -> PyResult<Request> {
-        let quantity = match quantity {
-            "transmissibility" => Quantity::Transmissibility {
-                output: output
-                    .ok_or_else(|| {
-                        PyValueError::new_err(format!(
-                            "output is required for the transmissibility; the outputs of \
-                             `{name}` are: {}",
-                            system.info.outputs.join(", ")
-                        ))
-                    })?
-                    .into(),
-            },
-            "apparent-mass" => Quantity::ApparentMass,
-            "impedance" => Quantity::Impedance,
-            other => {
-                return Err(PyValueError::new_err(format!(
-                    "quantity: `{other}` is not a choice; expected transmissibility, \
-                     apparent-mass or impedance"
-                )));
-            }
-        };
+        let quantity = self::quantity(name, system.info.outputs, quantity, output)?;
         let system = DampedSystem::new(system, damping(damping_text)?)
             .map_err(|e| response_error(name, &e))?;
         let input = Input::Support(Excitation::new(&input.0, axis(axis_text)?));

@@ -10,7 +10,7 @@ def examples():
     """The docstrings of the package, its functions, classes, methods and properties."""
     objects = [humanvib, *[getattr(ext, n) for n in humanvib.__all__]]
     classes = [humanvib.Model, humanvib.Modes, humanvib.StateSpace, humanvib.TimeResponse,
-               humanvib.Simulation, humanvib.Evaluation, humanvib.Sensitivity]
+               humanvib.Simulation, humanvib.Evaluation, humanvib.Sensitivity, humanvib.FitResult]
     for cls in classes:
         objects += [v for k, v in vars(cls).items() if not k.startswith("_")]
     return objects

@@ -55,6 +55,8 @@ pub mod modal;
 #[cfg(feature = "model-files")]
 pub mod model_file;
 mod model_info;
+#[cfg(feature = "model-files")]
+pub mod model_write;
 pub mod motion;
 mod parameter_values;
 pub mod power;

@@ -9,6 +9,7 @@ use humanvib::Model;
 use humanvib::fit::{Bounds, DataSet, Fit, FitReport};
 use humanvib::measured;
 use humanvib::model_file::FileModel;
+use humanvib::model_write::with_values;
 use humanvib::sensitivity::parameter_indices;
 use serde::Serialize;
 
@@ -24,7 +25,6 @@ use crate::fit_points::{self, PointJson};
 use crate::html_report::figure_files::unique;
 use crate::html_report::fit_page::FitPlot;
 use crate::lookup::{lookup_file_model, model_source};
-use crate::model_write::with_values;
 use crate::options::Options;
 use crate::output::{write_files, write_json};
 use crate::text::count;
@@ -337,7 +337,10 @@ pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), Cli
     let fitted_text = match &args.out {
         Some(_) if write => {
             let (path, source) = model_source(&args.model.name)?;
-            Some(with_values(&path, &source, &model, &result.values)?)
+            Some(
+                with_values(&path, &source, &model, &result.values)
+                    .map_err(|e| CliError::Failed(e.to_string()))?,
+            )
         }
         _ => None,
     };

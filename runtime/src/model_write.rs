@@ -1,11 +1,28 @@
-//! A model file with other parameter values: the text of the model, each named
-//! parameter's value replaced by its new value in SI, then read back and checked to give
-//! the same matrices before anything is written.
+//! A model file with other parameter values (a fitted model's, written by `humanvib fit
+//! --out`): the text of the model, each named parameter's value replaced by its new value
+//! in SI, then read back and checked to give the same matrices before anything is written.
+//!
+//! ```
+//! use humanvib::model_file;
+//! use humanvib::model_write::with_values;
+//!
+//! let text = "pub model B { parameters { m = 70 kg; k = 35 kN/m; } coordinates { z } \
+//!     supports { floor } bodies { body: point(m) at (0 m, z); } springs { k: body.z - floor.z; } }";
+//! let model = model_file::from_str(text, "b.hvm")?.remove(0);
+//! let fitted = with_values("b.hvm", text, &model, &[70.0, 41_000.5])?;
+//! assert!(fitted.contains("k = 41000.5 N/m;"));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
-use humanvib::Model;
-use humanvib::model_file::{self, FileModel};
+use crate::Model;
+use crate::model_file::{self, FileModel};
 
-use crate::error::CliError;
+/// Why the text with the new values could not be written: a value not written once as
+/// `name = VALUE;` in a parameters block, or a text that does not read back to the same
+/// values and matrices.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("cannot write the fitted model: {0}")]
+pub struct WriteError(String);
 
 /// The byte ranges of `text` that are code (not inside `//` or `/* */` comments).
 fn code_mask(text: &str) -> Vec<bool> {
@@ -89,16 +106,18 @@ pub fn with_values(
     source: &str,
     model: &FileModel,
     values: &[f64],
-) -> Result<String, CliError> {
+) -> Result<String, WriteError> {
+    let changed = model
+        .parameters()
+        .iter()
+        .zip(values)
+        .filter(|(p, v)| p.value != **v);
     let mut edits = Vec::new();
-    for (p, &v) in model.parameters().iter().zip(values) {
-        if p.value == v {
-            continue;
-        }
+    for (p, &v) in changed {
         let range = value_range(source, p.name).ok_or_else(|| {
-            CliError::Failed(format!(
-                "cannot write the fitted model: the value of `{}` is not written once as \
-                 `{} = VALUE;` in a parameters block of {path}",
+            WriteError(format!(
+                "the value of `{}` is not written once as `{} = VALUE;` in a parameters \
+                 block of {path}",
                 p.name, p.name
             ))
         })?;
@@ -114,8 +133,8 @@ pub fn with_values(
 }
 
 /// The written text reads back to the same parameter values and matrices.
-fn check(path: &str, text: &str, model: &FileModel, values: &[f64]) -> Result<(), CliError> {
-    let fail = |why: String| CliError::Failed(format!("cannot write the fitted model: {why}"));
+fn check(path: &str, text: &str, model: &FileModel, values: &[f64]) -> Result<(), WriteError> {
+    let fail = WriteError;
     let back = model_file::from_str(text, path).map_err(|e| fail(e.to_string()))?;
     let name = model.info().name;
     let back = back
