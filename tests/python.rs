@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// What the tests need from PyPI.
-const REQUIREMENTS: &[&str] = &["numpy", "scipy", "pytest"];
+const REQUIREMENTS: &[&str] = &["numpy", "scipy", "pytest", "matplotlib", "pandas"];
 
 /// The repository's root.
 fn root() -> &'static Path {
