@@ -1,6 +1,8 @@
 //! Run-time cost of the thesis's 11-DOF model: its modal solution from the compile-time
 //! matrices, its re-linearization through the generated energy code, and the specialized
-//! mass-and-stiffness path (`mass_and_stiffness()`, frequencies from eigenvalues alone).
+//! mass-and-stiffness path (`mass_and_stiffness()`, frequencies from eigenvalues alone);
+//! and the damped variant's 10,000-frequency sweep as the Python package's `Model.frf`
+//! makes it (`python/benches/bench.py` times the same from Python).
 //!
 //! Run with `cargo bench -p humanvib-models --bench runtime`. Results and targets are in
 //! `docs/performance.md`.
@@ -8,6 +10,9 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use humanvib::Model;
 use humanvib::modal::{SolveOptions, solve, solve_with};
+use humanvib::response::{
+    Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity,
+};
 use humanvib_models::thesis::{Thesis11Dof, Thesis11DofParams};
 use nalgebra::{DMatrix, SymmetricEigen};
 use std::hint::black_box;
@@ -90,9 +95,36 @@ fn relinearize(c: &mut Criterion) {
     g.finish();
 }
 
+/// `seated-pendulum-backrest-damped` (`thesis-11dof` with its dampers) compiled from its
+/// model file, seat to head at 10,000 frequencies from 0.5 to 80 Hz, as `Model.frf` does it
+/// for each call: the damped system from the model's own dampers, the grid from the
+/// frequencies given, the sweep by the method the runtime chooses.
+fn damped_sweep(c: &mut Criterion) {
+    let model = humanvib_models::file_model("seated-pendulum-backrest-damped").expect("built in");
+    let system = model.linear_system();
+    let f: Vec<f64> = (0..10_000)
+        .map(|i| 0.5 + 79.5 * i as f64 / 9_999.0)
+        .collect();
+    let seat = Input::Support(Excitation::new(["seat"], Axis::Z));
+    let head = Quantity::Transmissibility {
+        output: "head_z".into(),
+    };
+    let mut g = c.benchmark_group("thesis11");
+    g.bench_function("damped_frf_10k_seat_head", |b| {
+        b.iter(|| {
+            let damped = DampedSystem::new(black_box(&system), Damping::Model).expect("damped");
+            let grid = FrequencyGrid::from_frequencies(f.clone()).expect("a valid grid");
+            damped
+                .frequency_response(&seat, &head, &grid, Method::Auto)
+                .expect("a response")
+        })
+    });
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().without_plots();
-    targets = modal, relinearize
+    targets = modal, relinearize, damped_sweep
 }
 criterion_main!(benches);
