@@ -112,16 +112,23 @@ pub mod __private {
 #[doc = include_str!("../../docs/language.md")]
 pub mod language {}
 
-// The Rust examples of the tutorial and the README compile and run as doctests too.
-
-#[cfg(doctest)]
+/// The tutorial: a first model, step by step, to its modes, responses, time simulation and
+/// snapshot tests. Its Rust examples compile and run as doctests.
+///
 #[doc = include_str!("../../docs/tutorial.md")]
-struct Tutorial;
+// Its snapshot test is shown as the user's crate writes it, with `#[test]`.
+#[allow(clippy::test_attr_in_doctest)]
+pub mod tutorial {}
+
+/// The calibration guide: measured data, sensitivities, and fitting a model's parameters to
+/// measurements, from the command line and from Rust ([`fit::Fit`]). Its Rust examples
+/// compile and run as doctests.
+///
+#[doc = include_str!("../../docs/calibration.md")]
+pub mod calibration {}
+
+// The README's Rust example compiles and runs as a doctest too.
 
 #[cfg(doctest)]
 #[doc = include_str!("../../README.md")]
 struct Readme;
-
-#[cfg(doctest)]
-#[doc = include_str!("../../docs/calibration.md")]
-struct Calibration;
