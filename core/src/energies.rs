@@ -1,6 +1,7 @@
 //! What a model's energies are, for the linearization: the trait the interpreter and
 //! generated code implement, and the state it is evaluated at.
 
+use crate::spring_law::SpringLaw;
 use num_dual::DualNum;
 
 /// The state the energies are evaluated at: coordinates, their rates, support displacements
@@ -29,6 +30,13 @@ pub trait Energies {
     fn stretches<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D>;
     /// The springs' constants, SI.
     fn spring_constants(&self) -> Vec<f64>;
+    /// The springs' laws ([`SpringLaw`]): by default each linear with its constant.
+    fn spring_laws(&self) -> Vec<SpringLaw> {
+        self.spring_constants()
+            .into_iter()
+            .map(SpringLaw::linear)
+            .collect()
+    }
     /// The outputs y_i(q, u).
     fn outputs<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D>;
 }

@@ -19,6 +19,7 @@
 
 use crate::dual::{Sparse, consts, parts, parts_lazy, seed};
 use crate::energies::Energies;
+use crate::spring_law::SpringLaw;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 /// V, dV/dq and d2V/dq2 at one configuration, and the force scale the tests of balance use.
@@ -80,33 +81,30 @@ pub fn potential<E: Energies>(e: &E, q: &[f64], support_vars: usize) -> Potentia
         .into_iter()
         .map(|s| parts_lazy(s, n))
         .collect();
-    written(
-        parts(e.gravity(&x, &u), n),
-        &e.spring_constants(),
-        &stretches,
-    )
+    written(parts(e.gravity(&x, &u), n), &e.spring_laws(), &stretches)
 }
 
-/// `V = V_g + sum 1/2 k s^2` with its gradient and Hessian from gravity's and each
-/// stretch's value, gradient and Hessian (over the same variables, coordinates first): the
+/// `V = V_g + sum V_i(s_i)` (each spring's law's potential, `1/2 k s^2` for a linear one)
+/// with its gradient and Hessian from gravity's and each stretch's value, gradient and
+/// Hessian (over the same variables, coordinates first): the
 /// one place the written potential is assembled in numbers, for [`potential`], for
 /// [`assemble`](crate::linearize::assemble) (whose variables also hold the supports'), and
 /// so for a model's sensitivity code too, which assembles it once more on its symbolic
 /// jets only for the parameters' derivatives.
 pub fn written(
     gravity: (f64, DVector<f64>, DMatrix<f64>),
-    k: &[f64],
+    laws: &[SpringLaw],
     stretches: &[Sparse],
 ) -> Potential {
     let (mut value, mut gradient, mut hessian) = gravity;
     let mut force_scale = gradient.abs();
-    let mut spring_forces = Vec::with_capacity(k.len());
-    for (ki, (s, g, h)) in k.iter().zip(stretches) {
-        let force = ki * s;
-        value += 0.5 * ki * s * s;
+    let mut spring_forces = Vec::with_capacity(laws.len());
+    for (law, (s, g, h)) in laws.iter().zip(stretches) {
+        let force = law.force(*s);
+        value += law.potential(*s);
         gradient.axpy(force, g, 1.0);
         // In place: a model with many coordinates has no room for a w x w temporary per spring.
-        hessian.ger(*ki, g, g, 1.0);
+        hessian.ger(law.stiffness(*s), g, g, 1.0);
         if let Some(h) = h {
             hessian.zip_apply(h, |a, b| *a += force * b);
         }

@@ -21,8 +21,10 @@ pub mod linearize;
 pub mod mass_stiffness;
 pub mod motion;
 pub mod names;
+pub mod spring_law;
 
 pub use coordinate::CoordinateKind;
 pub use energies::{Energies, State};
 pub use linearize::{Layout, Linearization, Matrices, Parts, assemble, linearize};
 pub use mass_stiffness::{MassStiffnessLinearization, MassStiffnessParts, assemble_mass_stiffness};
+pub use spring_law::SpringLaw;

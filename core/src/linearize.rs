@@ -12,6 +12,7 @@
 
 use crate::dual::{Sparse, consts, parts, parts_lazy, seed};
 use crate::energies::{Energies, State};
+use crate::spring_law::SpringLaw;
 use nalgebra::{DMatrix, DVector};
 use std::ops::{Deref, DerefMut};
 
@@ -76,6 +77,10 @@ pub struct Linearization {
     pub spring_forces: Vec<f64>,
     /// ds_i/dq for every spring (one row per spring).
     pub stretch_gradients: DMatrix<f64>,
+    /// The springs whose stretch sits on a kink of their law at the operating point (an
+    /// edge of a clearance, a contact at its edge), with the edge's stretch: their
+    /// stiffness is not defined there, and the checks refuse the linearization.
+    pub spring_kinks: Vec<(usize, f64)>,
 }
 
 impl Matrices {
@@ -135,8 +140,8 @@ pub struct Parts {
     pub gravity: (f64, DVector<f64>, DMatrix<f64>),
     /// Each stretch, its gradient and (unless zero) Hessian.
     pub stretches: Vec<Sparse>,
-    /// Each spring's constant.
-    pub spring_constants: Vec<f64>,
+    /// Each spring's law.
+    pub spring_laws: Vec<SpringLaw>,
     /// Each output's gradient.
     pub outputs: Vec<DVector<f64>>,
 }
@@ -183,7 +188,7 @@ pub fn linearize<E: Energies>(e: &E, layout: &Layout) -> Linearization {
             dissipation,
             gravity,
             stretches,
-            spring_constants: e.spring_constants(),
+            spring_laws: e.spring_laws(),
             outputs,
         },
         n,
@@ -202,7 +207,14 @@ pub fn assemble(p: Parts, n: usize, s: usize) -> Linearization {
     }
     // The written potential over coordinates and supports: each spring adds 1/2 k s^2, so
     // k (ds ds^T + s d2s) to K.
-    let v = crate::equilibrium::written(p.gravity, &p.spring_constants, &p.stretches);
+    let v = crate::equilibrium::written(p.gravity, &p.spring_laws, &p.stretches);
+    let spring_kinks = p
+        .spring_laws
+        .iter()
+        .zip(&p.stretches)
+        .enumerate()
+        .filter_map(|(i, (law, (s, _, _)))| law.kink_at(*s).map(|edge| (i, edge)))
+        .collect();
     let (gradient, force_scale) = (
         v.gradient.rows(0, n).into_owned(),
         v.force_scale.rows(0, n).into_owned(),
@@ -235,5 +247,6 @@ pub fn assemble(p: Parts, n: usize, s: usize) -> Linearization {
         force_scale,
         spring_forces,
         stretch_gradients,
+        spring_kinks,
     }
 }

@@ -89,9 +89,9 @@ pub fn motion<E: Energies>(e: &E, x: &MotionState<'_>) -> Motion {
     let (_, gt, ht) = parts(e.kinetic(&state), w);
     let (_, gd, _) = parts(e.dissipation(&state), w);
     let mut gv = parts(e.gravity(q, u), w).1;
-    for (k, st) in e.spring_constants().iter().zip(e.stretches(q, u)) {
+    for (law, st) in e.spring_laws().iter().zip(e.stretches(q, u)) {
         let (sv, g, _) = parts_lazy(st, w);
-        gv += g * (k * sv);
+        gv += g * law.force(sv);
     }
     let (iq, iqd, iu, iud) = (0, n, 2 * n, 2 * n + s);
     let block = |r0: usize, c0: usize, c: usize| ht.view((r0, c0), (n, c)).into_owned();

@@ -2,9 +2,9 @@
 //! graph and roots without its source positions (the compiler's spans are not `Send`, a
 //! `FileModel` is), with the nodes each energy needs found once.
 
-use humanvib_core::{Energies, State};
+use humanvib_core::{Energies, SpringLaw, State};
 use humanvib_engine::eval::{Val, eval, eval_all, eval_constants};
-use humanvib_engine::model::Model;
+use humanvib_engine::model::{Law, Model, spring_laws};
 use humanvib_engine::sensitivity_code::{EnergyRoots, SensitivityCode, sensitivity_code_of};
 use humanvib_engine::tape::{NodeId, Op, Tape};
 use num_dual::DualNum;
@@ -42,6 +42,8 @@ struct Graph {
     gravity: Roots,
     stretches: Roots,
     constants: Vec<NodeId>,
+    /// The springs' laws, when some spring has a nonlinear one.
+    nonlinear: Option<Vec<Law>>,
     constant_roots: Roots,
     outputs: Roots,
     /// Per parameter, whether the potential reads it ([`FileEnergies::potential_uses`]).
@@ -115,6 +117,9 @@ impl FileEnergies {
                 gravity,
                 stretches,
                 constants: m.springs.iter().map(|e| e.constant).collect(),
+                nonlinear: m
+                    .nonlinear()
+                    .then(|| m.springs.iter().map(|e| e.law.clone()).collect()),
                 constant_roots,
                 outputs: Roots::new(tape, m.outputs.iter().map(|o| o.node).collect()),
                 potential_reads,
@@ -138,6 +143,14 @@ impl FileEnergies {
             .collect()
     }
 
+    /// The first spring with a nonlinear law, if any.
+    pub(crate) fn nonlinear_spring(&self) -> Option<usize> {
+        self.graph
+            .nonlinear
+            .as_ref()
+            .and_then(|laws| laws.iter().position(|l| !l.is_linear()))
+    }
+
     /// Whether the potential (gravity's and the springs') reads parameter `j`: where it
     /// does not, the equilibrium does not move with it.
     pub(crate) fn potential_uses(&self, j: usize) -> bool {
@@ -146,6 +159,10 @@ impl FileEnergies {
 
     /// The model's [`SensitivityCode`], unless it is too large to have one.
     pub(crate) fn code(&self) -> Option<&Code> {
+        if self.graph.nonlinear.is_some() {
+            // The code assembles every spring as `1/2 k s^2`.
+            return None;
+        }
         self.graph
             .code
             .get_or_init(|| {
@@ -258,6 +275,16 @@ impl Energies for FileEnergies {
     }
     fn spring_constants(&self) -> Vec<f64> {
         eval_constants(&self.graph.tape, &self.params, &self.graph.constants)
+    }
+    fn spring_laws(&self) -> Vec<SpringLaw> {
+        match &self.graph.nonlinear {
+            Some(laws) => spring_laws(&self.graph.tape, &self.params, &self.graph.constants, laws),
+            None => self
+                .spring_constants()
+                .into_iter()
+                .map(SpringLaw::linear)
+                .collect(),
+        }
     }
     fn outputs<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
         self.positions(&self.graph.outputs, q, u)

@@ -98,9 +98,10 @@ pub mod __private {
     };
     pub use crate::motion::{
         energy_checked, motion_arrays, motion_checked, motion_checked_into, outputs_checked,
+        springs_checked,
     };
     pub use crate::power::power_checked;
-    pub use humanvib_core::{Energies, MassStiffnessParts, State};
+    pub use humanvib_core::{Energies, MassStiffnessParts, SpringLaw, State};
     pub use nalgebra;
     pub use num_dual;
 }

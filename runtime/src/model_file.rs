@@ -244,6 +244,13 @@ impl Model for FileModel {
     fn energy(&self, state: &MotionState<'_>) -> Result<Energy, StateError> {
         crate::motion::energy_checked(&*self.energies, self.info, state)
     }
+    fn springs_at(
+        &self,
+        q: &[f64],
+        u: &[f64],
+    ) -> Result<Vec<(f64, humanvib_core::SpringLaw)>, StateError> {
+        crate::motion::springs_checked(&*self.energies, self.info, q, u)
+    }
     fn power(
         &self,
         state: &MotionState<'_>,

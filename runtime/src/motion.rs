@@ -223,6 +223,30 @@ pub fn outputs_checked<E: Energies>(
     Ok(energies.outputs(q, u))
 }
 
+/// Each spring's stretch at `(q, u)` and its law, after checking them; called by generated
+/// code.
+#[doc(hidden)]
+pub fn springs_checked<E: Energies>(
+    energies: &E,
+    info: &'static ModelInfo,
+    q: &[f64],
+    u: &[f64],
+) -> Result<Vec<(f64, humanvib_core::SpringLaw)>, StateError> {
+    let state = MotionState {
+        q,
+        qd: q,
+        u,
+        ud: u,
+        udd: u,
+    };
+    check_state(info.name, info.dof(), info.support_vars(), &state)?;
+    Ok(energies
+        .stretches(q, u)
+        .into_iter()
+        .zip(energies.spring_laws())
+        .collect())
+}
+
 /// The energy of generated energies at `state` (its `udd` is checked but unused), after
 /// checking it; called by generated code.
 #[doc(hidden)]
@@ -240,10 +264,10 @@ pub fn energy_checked<E: Energies>(
         ud: state.ud,
     });
     let springs: f64 = energies
-        .spring_constants()
+        .spring_laws()
         .iter()
         .zip(energies.stretches(q, u))
-        .map(|(k, s)| 0.5 * k * s * s)
+        .map(|(law, s)| law.potential(s))
         .sum();
     Ok(Energy {
         kinetic,

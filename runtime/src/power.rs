@@ -116,10 +116,10 @@ pub fn power_checked<E: Energies>(
         ud: &dud_still,
     });
     let springs = energies
-        .spring_constants()
+        .spring_laws()
         .iter()
         .zip(energies.stretches(&dq, &du_moving))
-        .map(|(k, s)| s * s * (0.5 * k))
+        .map(|(law, s)| law.potential(s))
         .fold(Dual64::from(0.0), |sum, v| sum + v);
     let potential = energies.gravity(&dq, &du_moving) + springs;
     let dissipation = energies.dissipation(&State {

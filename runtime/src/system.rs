@@ -175,6 +175,19 @@ pub trait Model {
     /// assert_eq!((p.supports, p.dissipated), (0.0, 10.0));
     /// ```
     fn power(&self, state: &MotionState<'_>, qdd: &[f64]) -> Result<Power, StateError>;
+
+    /// Each spring's stretch at `(q, u)` and its law ([`humanvib_core::SpringLaw`]), in the
+    /// order of the model's springs: what a simulation watches for contacts and end stops.
+    /// Generated code gives them for a model with a nonlinear spring; by default (every
+    /// spring linear, nothing to switch) the list is empty.
+    fn springs_at(
+        &self,
+        q: &[f64],
+        u: &[f64],
+    ) -> Result<Vec<(f64, humanvib_core::SpringLaw)>, StateError> {
+        let _ = (q, u);
+        Ok(Vec::new())
+    }
 }
 
 /// The linearized equations of motion

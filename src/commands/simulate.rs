@@ -42,7 +42,9 @@ coordinate's rate at each time), input (array), axis, signal (kind \"still\",
 \"sine\" with frequency_hz, amplitude_m_s2, phase_deg, \"record\" with path, samples, or
 \"pulse\" with amplitude_m_s2, duration_s),
 support_displacement_m and support_acceleration_m_s2 (arrays), duration_s,
-method, rtol, atol, stats (accepted, rejected, evaluations).";
+method, rtol, atol, stats (accepted, rejected, evaluations), events (each switching
+of a spring with a gap or a contact, in time order: time_s, spring, and kind \"impact\"
+or \"separation\"; empty for a model without such springs).";
 
 /// The help of `--json` in `-h`.
 const JSON_HELP: &str = "Print one JSON object instead of the summary and table";
@@ -237,6 +239,15 @@ struct SimulateJson<'a> {
     rtol: f64,
     atol: f64,
     stats: StatsJson,
+    events: Vec<EventJson>,
+}
+
+/// One switching of a spring, in `events`.
+#[derive(Serialize)]
+struct EventJson {
+    time_s: f64,
+    spring: &'static str,
+    kind: &'static str,
 }
 
 /// The support motion the arguments give, and its JSON.
@@ -329,6 +340,15 @@ pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Resul
             rejected: run.stats.rejected,
             evaluations: run.stats.evaluations,
         },
+        events: run
+            .events
+            .iter()
+            .map(|e| EventJson {
+                time_s: e.time,
+                spring: e.spring,
+                kind: e.switch.name(),
+            })
+            .collect(),
     };
     if args.format.json {
         write_json(out, &json)
@@ -414,6 +434,9 @@ fn write_text(
         run.stats.rejected,
         count(run.stats.evaluations, "evaluation", "evaluations")
     )?;
+    for e in &json.events {
+        writeln!(out, "  {:>12.9} s  {} {}", e.time_s, e.kind, e.spring)?;
+    }
     writeln!(out)?;
     let mut header = format!("{:>12}", "time_s");
     for (c, unit) in info.coordinates.iter().zip(json.coordinate_units.values) {

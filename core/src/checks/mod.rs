@@ -140,6 +140,10 @@ pub fn check(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
     if let Some(d) = statics::non_finite(lin) {
         return vec![d];
     }
+    let kinks = statics::on_kinks(lin, names);
+    if !kinks.is_empty() {
+        return kinks;
+    }
     let mut out = statics::idle_springs(lin, names);
     let factor = mass::positive_definite(&lin.mass, names, &mut out);
     out.extend(statics::damping_gains_energy(&lin.damping));

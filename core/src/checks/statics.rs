@@ -23,6 +23,25 @@ pub(super) fn non_finite(lin: &Linearization) -> Option<Diagnostic> {
     })
 }
 
+/// A spring whose stretch sits on a kink of its law (an edge of its clearance, a contact at
+/// its edge): its stiffness jumps there, so the model has no tangent stiffness to linearize.
+pub(super) fn on_kinks(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
+    lin.spring_kinks
+        .iter()
+        .map(|&(i, edge)| {
+            diag(
+                Culprit::Spring(i),
+                format!(
+                    "spring `{}` is on a kink of its law at the operating point (its stretch is {}, where its stiffness jumps), so the model has no linearization there",
+                    names.springs[i],
+                    sig(edge)
+                ),
+                "move the operating point off the edge: a load, a preload in the stretch, or another clearance",
+            )
+        })
+        .collect()
+}
+
 /// A spring whose stretch does not change with any coordinate does nothing to the model.
 pub(super) fn idle_springs(lin: &Linearization, names: &Names<'_>) -> Vec<Diagnostic> {
     let mut out = Vec::new();

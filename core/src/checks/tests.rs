@@ -28,6 +28,7 @@ fn model(n: usize, mass: &[f64], stiffness: &[f64], gradients: &[f64]) -> Linear
         gravity_force: DVector::zeros(n),
         force_scale: DVector::zeros(n),
         spring_forces: vec![0.0; gradients.len() / n.max(1)],
+        spring_kinks: vec![],
         stretch_gradients: DMatrix::from_row_slice(gradients.len() / n.max(1), n, gradients),
     }
 }

@@ -196,7 +196,7 @@ pub struct JointDecl {
     pub loc: Loc,
 }
 
-/// A linear spring or damper on a stretch expression.
+/// A spring or damper on a stretch expression.
 #[derive(Clone, Debug)]
 pub struct ElementDecl {
     /// Element name (also its constant's parameter name when `constant` is absent).
@@ -205,6 +205,22 @@ pub struct ElementDecl {
     pub stretch: Expr,
     /// The constant, if not the parameter named like the element.
     pub constant: Option<Expr>,
+    /// A spring's nonlinear law, as written after the stretch (empty: linear).
+    pub law: LawDecl,
+}
+
+/// The terms of a spring's law after its stretch: `quadratic EXPR`, `cubic EXPR`,
+/// `gap EXPR`, `contact` (`humanvib_core::SpringLaw` states the law).
+#[derive(Clone, Debug, Default)]
+pub struct LawDecl {
+    /// `quadratic EXPR`: k2 (N/m^2, N*m/rad^2).
+    pub quadratic: Option<Expr>,
+    /// `cubic EXPR`: k3 (N/m^3, N*m/rad^3).
+    pub cubic: Option<Expr>,
+    /// `gap EXPR`: the clearance (m, rad), non-negative.
+    pub gap: Option<Expr>,
+    /// `contact`, where it is written: the spring only pushes.
+    pub contact: Option<Loc>,
 }
 
 /// `name: EXPR;` in `outputs`: a response quantity (a length or an angle).

@@ -86,6 +86,10 @@ impl Energies for TapeEnergies<'_> {
         crate::eval::eval_constants(&self.model.tape, &self.params, &roots)
     }
 
+    fn spring_laws(&self) -> Vec<humanvib_core::SpringLaw> {
+        self.model.spring_laws(&self.params)
+    }
+
     fn outputs<D: DualNum<Primitive = f64>>(&self, q: &[D], u: &[D]) -> Vec<D> {
         let none: Vec<D> = Vec::new();
         let s = State {

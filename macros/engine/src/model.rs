@@ -3,6 +3,7 @@
 use crate::ast::Loc;
 use crate::tape::{NodeId, Tape};
 use crate::units::Dim;
+use humanvib_core::SpringLaw;
 
 pub use humanvib_core::CoordinateKind;
 
@@ -69,17 +70,40 @@ pub struct Body {
     pub angle: NodeId,
 }
 
-/// A linear spring or damper.
+/// A spring or damper.
 #[derive(Clone, Debug)]
 pub struct Element {
     /// Name and place.
     pub id: Named,
     /// Its constant (parameters only), SI.
     pub constant: NodeId,
+    /// A spring's nonlinear terms (none: linear; always none for a damper).
+    pub law: Law,
     /// The stretch, a length or an angle.
     pub stretch: NodeId,
     /// The stretch's dimension.
     pub dim: Dim,
+}
+
+/// A spring's terms beyond its constant, each a parameter-only node, SI
+/// (`humanvib_core::SpringLaw` states the law).
+#[derive(Clone, Debug, Default)]
+pub struct Law {
+    /// k2.
+    pub quadratic: Option<NodeId>,
+    /// k3.
+    pub cubic: Option<NodeId>,
+    /// The clearance.
+    pub gap: Option<NodeId>,
+    /// Whether it only pushes.
+    pub contact: bool,
+}
+
+impl Law {
+    /// Whether the spring is linear.
+    pub fn is_linear(&self) -> bool {
+        self.quadratic.is_none() && self.cubic.is_none() && self.gap.is_none() && !self.contact
+    }
 }
 
 impl Element {
@@ -91,6 +115,29 @@ impl Element {
             CoordinateKind::Length
         }
     }
+}
+
+/// The springs' laws at the parameter values `params` (SI), from their constants' and
+/// terms' nodes on `tape`.
+pub fn spring_laws(
+    tape: &Tape,
+    params: &[f64],
+    constants: &[NodeId],
+    laws: &[Law],
+) -> Vec<SpringLaw> {
+    let k = crate::eval::eval_constants(tape, params, constants);
+    let term =
+        |n: Option<NodeId>| n.map_or(0.0, |n| crate::eval::eval_constants(tape, params, &[n])[0]);
+    laws.iter()
+        .zip(k)
+        .map(|(l, k)| SpringLaw {
+            k,
+            quadratic: term(l.quadratic),
+            cubic: term(l.cubic),
+            gap: term(l.gap),
+            contact: l.contact,
+        })
+        .collect()
 }
 
 /// A named response quantity.
@@ -156,6 +203,18 @@ pub struct Model {
 }
 
 impl Model {
+    /// Whether some spring has a nonlinear law.
+    pub fn nonlinear(&self) -> bool {
+        self.springs.iter().any(|s| !s.law.is_linear())
+    }
+
+    /// The springs' laws at the parameter values `params` (SI).
+    pub fn spring_laws(&self, params: &[f64]) -> Vec<SpringLaw> {
+        let constants: Vec<NodeId> = self.springs.iter().map(|e| e.constant).collect();
+        let laws: Vec<Law> = self.springs.iter().map(|e| e.law.clone()).collect();
+        spring_laws(&self.tape, params, &constants, &laws)
+    }
+
     /// Number of generalized coordinates.
     pub fn dof(&self) -> usize {
         self.coords.len()

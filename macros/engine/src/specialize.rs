@@ -14,7 +14,8 @@
 //!
 //! The derivatives are sparse: a jet keeps only its non-zero entries. A model whose
 //! specialization grows beyond [`BUDGET`] nodes (large chains, whose Hessians are dense) gets
-//! `None`, and its generated code falls back to the full linearization.
+//! `None`, and its generated code falls back to the full linearization; so does a model
+//! with a nonlinear spring (its parts assemble every spring as `1/2 k s^2`).
 
 pub use crate::jet::BUDGET;
 
@@ -170,6 +171,10 @@ fn upper(h: &BTreeMap<(u32, u32), NodeId>) -> Vec<(usize, usize, NodeId)> {
 /// assert!((lin.spring_forces[0] + 80.0 * 9.81).abs() < 1e-9); // compressed by the weight
 /// ```
 pub fn mass_stiffness_code(model: &Model) -> Option<MassStiffnessCode> {
+    // The parts assemble each spring as `1/2 k s^2`; a nonlinear law goes through `linearize`.
+    if model.nonlinear() {
+        return None;
+    }
     let mut s = Specializer {
         tape: &model.tape,
         q0: &model.q0,

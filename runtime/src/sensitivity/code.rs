@@ -16,7 +16,7 @@ use crate::system::{LinearSystem, ModelError, linearize_checked_at, linearize_ch
 use humanvib_core::dual::Sparse;
 use humanvib_core::equilibrium::{Potential, operating_point_with, written};
 use humanvib_core::linearize::{Parts, assemble};
-use humanvib_core::{Matrices, State};
+use humanvib_core::{Matrices, SpringLaw, State};
 use humanvib_engine::eval::eval_all;
 use humanvib_engine::sensitivity_code::{Entries, SensitivityCode, Upper};
 use nalgebra::{DMatrix, DVector};
@@ -67,7 +67,11 @@ pub(crate) fn system(
                     dissipation: hessian(&c.dissipation_hessian),
                     gravity: dense(&c.gravity, v, w),
                     stretches: c.stretches.iter().map(|s| sparse(s, v, w)).collect(),
-                    spring_constants: c.constants.iter().map(|&k| v[k as usize]).collect(),
+                    spring_laws: c
+                        .constants
+                        .iter()
+                        .map(|&k| SpringLaw::linear(v[k as usize]))
+                        .collect(),
                     outputs: c.outputs.iter().map(|o| gradient(o, v, w)).collect(),
                 },
                 layout.dof,
@@ -89,8 +93,13 @@ fn potential(
     let c = &code.code;
     // Over the first `n` variables: the supports' entries are left out.
     let stretches: Vec<Sparse> = c.stretches.iter().map(|s| sparse(s, v, n)).collect();
-    let k: Vec<f64> = c.constants.iter().map(|&k| v[k as usize]).collect();
-    written(dense(&c.gravity, v, n), &k, &stretches)
+    // The code exists for models whose springs are all linear (`FileEnergies::code`).
+    let laws: Vec<SpringLaw> = c
+        .constants
+        .iter()
+        .map(|&k| SpringLaw::linear(v[k as usize]))
+        .collect();
+    written(dense(&c.gravity, v, n), &laws, &stretches)
 }
 
 /// The code's node values in `f64`, their storage kept from one evaluation to the next.

@@ -134,6 +134,16 @@ pub enum SensitivityError {
         /// The compiler's message.
         message: String,
     },
+    /// A spring with a nonlinear law: the sensitivities and fits are for linear springs.
+    #[error(
+        "spring `{spring}` of {model} has a nonlinear law (quadratic, cubic, gap or contact): sensitivities and fits are computed for models whose springs are all linear"
+    )]
+    NonlinearSpring {
+        /// The model.
+        model: &'static str,
+        /// The first nonlinear spring.
+        spring: &'static str,
+    },
     /// Two natural frequencies coincide: neither has a derivative.
     #[error(
         "modes {first} and {second} have the same frequency ({frequency_hz} Hz): a repeated eigenvalue has no derivative"
@@ -271,6 +281,12 @@ impl Linearized {
         check_request(model, values, params)?;
         let (system, q0, e) = code::model_system(model, values)?;
         let info = model.info();
+        if let Some(i) = e.nonlinear_spring() {
+            return Err(SensitivityError::NonlinearSpring {
+                model: info.name,
+                spring: info.springs[i],
+            });
+        }
         let sizes = (info.dof(), info.support_vars());
         let form = if e.code().is_none() {
             Form::Matrices

@@ -262,6 +262,10 @@ pub(super) fn integrate(
             stats.accepted += 1;
             w.prepare_dense(h);
             let t_new = if last { t_end } else { t + h };
+            sys.accepted(t, t_new - t, &mut |theta, y| {
+                w.interpolate(theta);
+                y.copy_from_slice(&w.dense);
+            });
             while next < times.len() && times.get(next) <= t_new {
                 w.interpolate((times.get(next) - t) / h);
                 if out(times.get(next), &w.dense).is_break() {

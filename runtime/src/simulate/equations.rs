@@ -3,6 +3,7 @@
 //! supports' work and the dissipated energy are quadratures along the motion
 //! ([`crate::power`]).
 
+use super::events::Watch;
 use super::support::SupportValues;
 use super::system::{Failure, FirstOrder};
 use crate::Model;
@@ -18,6 +19,8 @@ pub(super) struct Equations<'a> {
     /// Whether the power flows are computed (a support moves or the model has dampers);
     /// otherwise both are 0.
     pub powers: bool,
+    /// The springs with a gap or a contact, watched for their switchings.
+    pub watch: Option<Watch>,
     mass: DMatrix<f64>,
     force: DVector<f64>,
 }
@@ -29,6 +32,7 @@ impl<'a> Equations<'a> {
             model,
             supports,
             powers,
+            watch: None,
             mass: DMatrix::zeros(n, n),
             force: DVector::zeros(n),
         }
@@ -74,6 +78,20 @@ impl FirstOrder for Equations<'_> {
 
     fn controlled(&self, _: usize) -> usize {
         2 * self.force.len()
+    }
+
+    fn accepted(&mut self, t: f64, h: f64, dense: &mut dyn FnMut(f64, &mut [f64])) {
+        let Some(watch) = self.watch.as_mut() else {
+            return;
+        };
+        let (n, supports) = (self.force.len(), &mut self.supports);
+        let mut y = vec![0.0; 2 * n + 2];
+        let mut state = |theta: f64| {
+            dense(theta, &mut y);
+            supports.at(t + theta * h);
+            (y[..n].to_vec(), supports.u[0].clone())
+        };
+        watch.step(self.model, t, h, &mut state);
     }
 }
 

@@ -49,6 +49,7 @@
 mod dopri;
 mod equations;
 mod error;
+mod events;
 mod options;
 mod result;
 mod sample;
@@ -58,6 +59,7 @@ mod times;
 mod trapezoid;
 
 pub use error::SimulateError;
+pub use events::{SpringEvent, Switch};
 pub use options::{Initial, Integrator, SimulateOptions};
 pub use result::Simulation;
 pub use sample::Sample;
@@ -133,10 +135,11 @@ pub fn simulate(
         work_in: series(),
         dissipated: series(),
         stats: Stats::default(),
+        events: Vec::new(),
     };
     // The first output that fails is the error, unless the integration fails: it runs on.
     let mut failed = None;
-    run.stats = simulate_with(model, input, options, |t, sample| {
+    (run.stats, run.events) = run_with(model, input, options, |t, sample| {
         if failed.is_none() {
             failed = record(&mut run, t, sample).err();
         }
@@ -224,8 +227,18 @@ pub fn simulate_with(
     model: &dyn Model,
     input: &SupportInput,
     options: &SimulateOptions,
-    mut observer: impl FnMut(f64, &Sample<'_>) -> ControlFlow<()>,
+    observer: impl FnMut(f64, &Sample<'_>) -> ControlFlow<()>,
 ) -> Result<Stats, SimulateError> {
+    run_with(model, input, options, observer).map(|(stats, _)| stats)
+}
+
+/// [`simulate_with`], with the springs' switchings it found.
+fn run_with(
+    model: &dyn Model,
+    input: &SupportInput,
+    options: &SimulateOptions,
+    mut observer: impl FnMut(f64, &Sample<'_>) -> ControlFlow<()>,
+) -> Result<(Stats, Vec<SpringEvent>), SimulateError> {
     let info = model.info();
     let (n, s) = (info.dof(), info.support_vars());
     let times = output_times(options)?;
@@ -247,6 +260,8 @@ pub fn simulate_with(
     // The supports' work and the dissipated energy, from 0.
     y0.extend([0.0, 0.0]);
     let mut eq = Equations::new(model, supports.clone(), powers);
+    supports.at(times.get(0));
+    eq.watch = events::Watch::new(model, &y0[..n], &supports.u[0]);
     // A first reported time after 0 was reached from 0, which is not reported.
     let mut skip = !times.reports_zero();
     let mut observe = |t: f64, y: &[f64]| {
@@ -262,11 +277,12 @@ pub fn simulate_with(
         };
         observer(t, &sample)
     };
-    match options.method {
+    let stats = match options.method {
         Integrator::DormandPrince => dopri::integrate(&mut eq, &y0, &times, &tol, &mut observe),
         Integrator::Trapezoid => trapezoid::integrate(&mut eq, &y0, &times, &tol, &mut observe),
     }
-    .map_err(|stop| stopped(info, options.method, n, stop))
+    .map_err(|stop| stopped(info, options.method, n, stop))?;
+    Ok((stats, eq.watch.map_or_else(Vec::new, |w| w.events)))
 }
 
 /// The tolerances, checked.

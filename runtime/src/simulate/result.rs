@@ -38,6 +38,10 @@ pub struct Simulation {
     pub dissipated: Vec<f64>,
     /// Steps and evaluations.
     pub stats: Stats,
+    /// The switchings of the springs with a gap or a contact, in time order: each impact
+    /// (an idle spring engaging) and separation (an engaged one going idle), with the time
+    /// located in the step that crosses it. Empty for a model without such springs.
+    pub events: Vec<super::SpringEvent>,
 }
 
 impl Simulation {

@@ -12,6 +12,10 @@ pub(super) trait FirstOrder {
     fn controlled(&self, len: usize) -> usize {
         len
     }
+
+    /// Called after each accepted step from `t` of `h` with the method's continuous
+    /// extension over it: `dense(theta, y)` writes the state at `t + theta h` into `y`.
+    fn accepted(&mut self, _t: f64, _h: f64, _dense: &mut dyn FnMut(f64, &mut [f64])) {}
 }
 
 /// Why `g` could not be evaluated at a state: an integrator shortens the step and retries,

@@ -194,6 +194,9 @@ pub(super) fn integrate(
         if err <= 1.0 {
             stats.accepted += 1;
             let t_new = if last { t_end } else { t + h };
+            sys.accepted(t, t_new - t, &mut |theta, out| {
+                hermite(&y, &g, &yb, &gb, h, theta, out);
+            });
             while next < times.len() && times.get(next) <= t_new {
                 hermite(&y, &g, &yb, &gb, h, (times.get(next) - t) / h, &mut dense);
                 if out(times.get(next), &dense).is_break() {

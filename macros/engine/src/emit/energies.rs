@@ -22,6 +22,7 @@ pub(super) fn items(model: &Model, names: &Names) -> TokenStream {
     let output_roots: Vec<NodeId> = model.outputs.iter().map(|o| o.node).collect();
     let (o_stmts, o_out) = code(model, &output_roots);
     let k_out = const_roots.iter().map(|r| format_ident!("v{}", r));
+    let laws = spring_laws(model);
     let (t_out, d_out, g_out) = (&t_out[0], &d_out[0], &g_out[0]);
     // Check the constants evaluate (they do: resolve checked them finite and positive).
     debug_assert!(
@@ -66,6 +67,45 @@ pub(super) fn items(model: &Model, names: &Names) -> TokenStream {
                 #k_stmts
                 ::std::vec![#(#k_out),*]
             }
+            #laws
+        }
+    }
+}
+
+/// `spring_laws()`, for a model with a nonlinear spring (the trait's default, every spring
+/// linear with its constant, serves the others): each law's terms printed from the graph.
+fn spring_laws(model: &Model) -> TokenStream {
+    if !model.nonlinear() {
+        return TokenStream::new();
+    }
+    let p = private();
+    let mut roots = Vec::new();
+    for e in &model.springs {
+        roots.push(e.constant);
+        roots.extend(
+            [e.law.quadratic, e.law.cubic, e.law.gap]
+                .into_iter()
+                .flatten(),
+        );
+    }
+    let (stmts, _) = code(model, &roots);
+    let term = |n: Option<NodeId>| match n {
+        Some(n) => {
+            let v = format_ident!("v{}", n);
+            quote!(#v)
+        }
+        None => quote!(0.0),
+    };
+    let laws = model.springs.iter().map(|e| {
+        let k = term(Some(e.constant));
+        let (k2, k3, gap) = (term(e.law.quadratic), term(e.law.cubic), term(e.law.gap));
+        let contact = e.law.contact;
+        quote!(#p::SpringLaw { k: #k, quadratic: #k2, cubic: #k3, gap: #gap, contact: #contact })
+    });
+    quote! {
+        fn spring_laws(&self) -> ::std::vec::Vec<#p::SpringLaw> {
+            #stmts
+            ::std::vec![#(#laws),*]
         }
     }
 }

@@ -79,7 +79,7 @@ pub fn emit(c: &Compiled, home: &Ident) -> TokenStream {
     out.extend(params::items(c, &names));
     out.extend(names::items(c, &names));
     out.extend(energies::items(&c.model, &names));
-    out.extend(model_impl::items(&names, home));
+    out.extend(model_impl::items(&names, home, c.model.nonlinear()));
     out
 }
 

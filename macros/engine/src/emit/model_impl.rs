@@ -7,8 +7,32 @@ use quote::quote;
 
 /// `impl ::humanvib::Model for Name`: its constants, its default linearization and
 /// its nonlinear equations of motion, outputs and energy with the default parameters.
-pub(super) fn items(names: &Names, home: &Ident) -> TokenStream {
+///
+/// A model with a nonlinear spring also gives its springs' stretches and laws
+/// (`springs_at`), which a simulation watches for contacts and end stops.
+pub(super) fn items(names: &Names, home: &Ident, nonlinear: bool) -> TokenStream {
     let Names { ty, params_ty } = names;
+    let springs_at = if nonlinear {
+        quote! {
+            fn springs_at(
+                &self,
+                q: &[f64],
+                u: &[f64],
+            ) -> ::core::result::Result<
+                ::std::vec::Vec<(f64, ::humanvib::__private::SpringLaw)>,
+                ::humanvib::motion::StateError,
+            > {
+                ::humanvib::__private::springs_checked(
+                    &<#params_ty as ::core::default::Default>::default(),
+                    &#ty::INFO,
+                    q,
+                    u,
+                )
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
     quote! {
         impl ::humanvib::__private::Generated for #ty {
             type Params = #params_ty;
@@ -82,6 +106,7 @@ pub(super) fn items(names: &Names, home: &Ident) -> TokenStream {
             ) -> ::core::result::Result<::humanvib::power::Power, ::humanvib::motion::StateError> {
                 <#params_ty as ::core::default::Default>::default().power(state, qdd)
             }
+            #springs_at
         }
     }
 }

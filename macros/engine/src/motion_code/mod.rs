@@ -192,8 +192,14 @@ impl MotionCode {
 }
 
 /// The equations of motion of `model` as a derived graph, or `None` if it would need more
-/// than [`BUDGET`] nodes (see the example on [`MotionCode`]).
+/// than [`BUDGET`] nodes or some spring has a nonlinear law (see the example on
+/// [`MotionCode`]).
 pub fn motion_code(model: &Model) -> Option<MotionCode> {
+    // The graph weighs each stretch by `k s`; a nonlinear law goes through the dual numbers
+    // (`humanvib_core::motion`), which evaluate the law itself.
+    if model.nonlinear() {
+        return None;
+    }
     let n = model.dof();
     let mut t = model.tape.clone();
     // Intermediate nodes the sweeps may leave unused: far beyond the budget means give up.

@@ -42,6 +42,10 @@ mod kw {
     syn::custom_keyword!(relative);
     syn::custom_keyword!(stiffness);
     syn::custom_keyword!(damping);
+    syn::custom_keyword!(quadratic);
+    syn::custom_keyword!(cubic);
+    syn::custom_keyword!(gap);
+    syn::custom_keyword!(contact);
     syn::custom_keyword!(options);
     syn::custom_keyword!(outputs);
     syn::custom_keyword!(variants);
@@ -564,21 +568,19 @@ fn element(input: ParseStream, spring: bool) -> syn::Result<ElementDecl> {
     let name: Ident = input.parse()?;
     input.parse::<Token![:]>()?;
     let stretch = expr(input)?;
-    let constant = if input.peek(Token![,]) {
+    let mut constant = None;
+    let mut law = LawDecl::default();
+    while input.peek(Token![,]) {
         input.parse::<Token![,]>()?;
         if spring {
-            input.parse::<kw::stiffness>().map_err(|e| {
-                syn::Error::new(e.span(), "expected `stiffness EXPR` after the stretch")
-            })?;
+            spring_term(input, &mut constant, &mut law)?;
         } else {
             input.parse::<kw::damping>().map_err(|e| {
                 syn::Error::new(e.span(), "expected `damping EXPR` after the stretch")
             })?;
+            once(input, &mut constant, "damping")?;
         }
-        Some(expr(input)?)
-    } else {
-        None
-    };
+    }
     if !input.is_empty() {
         return Err(input.error("unexpected tokens after the stretch"));
     }
@@ -586,5 +588,50 @@ fn element(input: ParseStream, spring: bool) -> syn::Result<ElementDecl> {
         name,
         stretch,
         constant,
+        law,
     })
+}
+
+/// One term of a spring after its stretch: `stiffness EXPR`, `quadratic EXPR`,
+/// `cubic EXPR`, `gap EXPR` or `contact`, each at most once.
+fn spring_term(
+    input: ParseStream,
+    constant: &mut Option<Expr>,
+    law: &mut LawDecl,
+) -> syn::Result<()> {
+    if input.peek(kw::stiffness) {
+        input.parse::<kw::stiffness>()?;
+        once(input, constant, "stiffness")
+    } else if input.peek(kw::quadratic) {
+        input.parse::<kw::quadratic>()?;
+        once(input, &mut law.quadratic, "quadratic")
+    } else if input.peek(kw::cubic) {
+        input.parse::<kw::cubic>()?;
+        once(input, &mut law.cubic, "cubic")
+    } else if input.peek(kw::gap) {
+        input.parse::<kw::gap>()?;
+        once(input, &mut law.gap, "gap")
+    } else if input.peek(kw::contact) {
+        let k = input.parse::<kw::contact>()?;
+        if law.contact.is_some() {
+            return Err(syn::Error::new(k.span, "`contact` is written twice"));
+        }
+        law.contact = Some(Loc::at(k.span));
+        Ok(())
+    } else {
+        Err(input.error(
+            "expected `stiffness EXPR`, `quadratic EXPR`, `cubic EXPR`, `gap EXPR` or `contact` after the stretch",
+        ))
+    }
+}
+
+/// The expression after a term's word, which may be written once.
+fn once(input: ParseStream, slot: &mut Option<Expr>, word: &str) -> syn::Result<()> {
+    let span = input.span();
+    let e = expr(input)?;
+    if slot.is_some() {
+        return Err(syn::Error::new(span, format!("`{word}` is written twice")));
+    }
+    *slot = Some(e);
+    Ok(())
 }

@@ -184,14 +184,73 @@ impl Resolver<'_> {
             );
             return None;
         }
+        let law = self.law(&e.law, &name, sd, on)?;
         Some(Element {
             id: Named {
                 name,
                 loc: Loc::of(&e.name).to(e.stretch.loc()),
             },
             constant,
+            law,
             stretch: s,
             dim: sd,
+        })
+    }
+
+    /// A spring's law: `quadratic` in N/m^2 (N*m/rad^2), `cubic` in N/m^3 (N*m/rad^3), both
+    /// finite; `gap` in the stretch's unit, finite and not negative; `None` after reporting
+    /// a mistake on the offending term.
+    fn law(&mut self, l: &LawDecl, name: &str, sd: Dim, on: &str) -> Option<Law> {
+        let k = sd.spring_constant();
+        let term = |r: &mut Self, e: &Option<Expr>, word: &str, want: Dim, non_negative: bool| {
+            let Some(e) = e else {
+                return Some(None);
+            };
+            let (n, d, _) = r.lower(e, Scope::Constant)?;
+            if d != want {
+                r.err(
+                    e.loc(),
+                    format!("the {word} of spring `{name}` acts on {on}, so it is in {want}, but this is in {d}"),
+                    None,
+                );
+                return None;
+            }
+            let v = r.constant_value(n);
+            if !v.is_finite() || (non_negative && v < 0.0) {
+                let what = if non_negative {
+                    "finite and not negative"
+                } else {
+                    "finite"
+                };
+                r.err(
+                    e.loc(),
+                    format!("the {word} of spring `{name}` must be {what}, but it is {v} {want}"),
+                    non_negative.then_some("a clearance is a distance (or an angle) from the spring's unstressed stretch to where it engages; write 0 m for none, or leave `gap` out"),
+                );
+                return None;
+            }
+            Some(Some(n))
+        };
+        let quadratic = term(
+            self,
+            &l.quadratic,
+            "quadratic coefficient",
+            k.per(sd),
+            false,
+        );
+        let cubic = term(
+            self,
+            &l.cubic,
+            "cubic coefficient",
+            k.per(sd.powi(2)),
+            false,
+        );
+        let gap = term(self, &l.gap, "gap", sd, true);
+        Some(Law {
+            quadratic: quadratic?,
+            cubic: cubic?,
+            gap: gap?,
+            contact: l.contact.is_some(),
         })
     }
 

@@ -113,6 +113,12 @@ pub enum EquationsError {
         /// The model's.
         dof: usize,
     },
+    /// A spring with a nonlinear law (named): its potential is piecewise or of higher
+    /// degree than the printer's `1/2 k s^2`.
+    NonlinearSpring {
+        /// The first such spring.
+        spring: String,
+    },
 }
 
 impl std::fmt::Display for EquationsError {
@@ -128,6 +134,11 @@ impl std::fmt::Display for EquationsError {
                 "the model has {dof} coordinates: its nonlinear equations are printed for \
                  models of at most {NONLINEAR_COORDINATES} (its linearized ones with --linear)"
             ),
+            EquationsError::NonlinearSpring { spring } => write!(
+                f,
+                "spring `{spring}` has a nonlinear law (quadratic, cubic, gap or contact), which \
+                 the equations are not printed for: the printer writes each spring as 1/2 k s^2"
+            ),
         }
     }
 }
@@ -140,6 +151,11 @@ fn large(what: &'static str) -> impl Fn(TooLarge) -> EquationsError {
 
 /// The equations of `model` (see the example in the module's documentation).
 pub fn equations(model: &Model, form: Form) -> Result<Equations, EquationsError> {
+    if let Some(s) = model.springs.iter().find(|s| !s.law.is_linear()) {
+        return Err(EquationsError::NonlinearSpring {
+            spring: s.id.name.clone(),
+        });
+    }
     if form == Form::Nonlinear && model.dof() > NONLINEAR_COORDINATES {
         return Err(EquationsError::TooManyCoordinates { dof: model.dof() });
     }
