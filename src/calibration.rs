@@ -41,6 +41,6 @@ pub fn excitation(
 }
 
 /// A sensitivity's error as the command's, naming the model (exit 2).
-pub fn sensitivity_error(model: &'static str) -> impl Fn(SensitivityError) -> CliError {
+pub fn sensitivity_error(model: &str) -> impl Fn(SensitivityError) -> CliError {
     move |e| CliError::Failed(format!("{model}: {e}"))
 }

@@ -18,7 +18,7 @@ pub enum CliError {
     #[error("cannot compute the modes of `{model}`: {source}")]
     Modal {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// Why.
         source: ModalError,
     },
@@ -26,7 +26,7 @@ pub enum CliError {
     #[error("`{model}`: {source}")]
     Response {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// Why.
         source: ResponseError,
     },
@@ -131,8 +131,11 @@ fn one_per_line(errors: &[CliError]) -> String {
 }
 
 /// The runtime's error of a response of `model`, as the command's error.
-pub fn response_error(model: &'static str) -> impl Fn(ResponseError) -> CliError {
-    move |source| CliError::Response { model, source }
+pub fn response_error(model: &str) -> impl Fn(ResponseError) -> CliError {
+    move |source| CliError::Response {
+        model: model.to_string(),
+        source,
+    }
 }
 
 #[cfg(test)]
@@ -155,7 +158,7 @@ mod tests {
         let e = CliError::Several(vec![
             CliError::Io(io::Error::other("disk full")),
             CliError::Modal {
-                model: "m",
+                model: "m".to_string(),
                 source: ModalError::Empty,
             },
         ]);

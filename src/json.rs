@@ -5,6 +5,8 @@
 //!
 //! The key names are an interface that scripts rely on: keys may be added, never renamed.
 
+use std::borrow::Cow;
+
 use humanvib::ModelInfo;
 use nalgebra::DMatrix;
 use serde::Serialize;
@@ -12,7 +14,7 @@ use serde::ser::SerializeMap;
 
 /// Values by name, serialized as a JSON object in the model's order.
 #[derive(Debug)]
-pub struct ByName<T>(pub Vec<(&'static str, T)>);
+pub struct ByName<T>(pub Vec<(String, T)>);
 
 impl<T: Serialize> Serialize for ByName<T> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -29,7 +31,7 @@ pub fn equilibrium(info: &ModelInfo) -> ByName<f64> {
     ByName(
         info.coordinates
             .iter()
-            .copied()
+            .map(|c| c.to_string())
             .zip(info.operating_point.iter().copied())
             .collect(),
     )
@@ -40,7 +42,7 @@ pub fn spring_forces(info: &ModelInfo) -> ByName<f64> {
     ByName(
         info.springs
             .iter()
-            .copied()
+            .map(|s| s.to_string())
             .zip(info.spring_forces.iter().copied())
             .collect(),
     )
@@ -51,7 +53,7 @@ pub fn spring_force_units(info: &ModelInfo) -> ByName<&'static str> {
     ByName(
         info.springs
             .iter()
-            .copied()
+            .map(|s| s.to_string())
             .zip(info.spring_kinds.iter().map(|k| k.force_unit()))
             .collect(),
     )
@@ -64,6 +66,11 @@ pub fn support_variables(info: &ModelInfo) -> Vec<String> {
         .iter()
         .flat_map(|s| [format!("{s}.x"), format!("{s}.z")])
         .collect()
+}
+
+/// A model's names (its coordinates, supports, outputs or springs) as owned strings.
+pub fn strings(names: &[Cow<'_, str>]) -> Vec<String> {
+    names.iter().map(|n| n.to_string()).collect()
 }
 
 /// The rows of `m`, each as an array.

@@ -63,17 +63,21 @@ fn write_summary(
 ) -> Result<(), CliError> {
     write_heading(out, info)?;
     write_coordinates(out, info)?;
-    write_names(out, "Supports:", info.supports)?;
-    write_names(out, "Outputs:", info.outputs)?;
+    write_names(out, "Supports:", &info.supports)?;
+    write_names(out, "Outputs:", &info.outputs)?;
     let modes = modes.map_err(|source| CliError::Modal {
-        model: info.name,
+        model: info.name.to_string(),
         source,
     })?;
     write_modes(out, info, &modes)
 }
 
 /// A section of names (the supports, the outputs), wrapped; `none` when there are none.
-fn write_names(out: &mut dyn Write, title: &str, names: &[&str]) -> Result<(), CliError> {
+fn write_names(
+    out: &mut dyn Write,
+    title: &str,
+    names: &[std::borrow::Cow<'_, str>],
+) -> Result<(), CliError> {
     writeln!(out)?;
     writeln!(out, "{title}")?;
     if names.is_empty() {
@@ -124,7 +128,7 @@ fn write_heading(out: &mut dyn Write, info: &ModelInfo) -> Result<(), CliError> 
     );
     writeln!(out, "{heading}")?;
     writeln!(out, "{}", "=".repeat(heading.chars().count()))?;
-    for line in wrap_text(info.description, "", WIDTH) {
+    for line in wrap_text(&info.description, "", WIDTH) {
         writeln!(out, "{line}")?;
     }
     Ok(())
@@ -186,9 +190,9 @@ mod tests {
     fn a_modal_failure_keeps_the_heading_and_names_the_model() {
         let model = humanvib_models::builtin()[0];
         let info = ModelInfo {
-            name: "massless",
-            description: "A test model\nwith no mass.",
-            ..*model.info()
+            name: "massless".into(),
+            description: "A test model\nwith no mass.".into(),
+            ..model.info().clone()
         };
         let n = info.dof();
         let failed = solve(&DMatrix::zeros(n, n), &DMatrix::identity(n, n));
@@ -196,11 +200,11 @@ mod tests {
         let err = write_summary(&mut out, &info, failed).expect_err("no mass");
         assert!(
             matches!(
-                err,
+                &err,
                 CliError::Modal {
-                    model: "massless",
+                    model,
                     ..
-                }
+                } if model == "massless"
             ),
             "{err:?}"
         );
@@ -212,7 +216,7 @@ mod tests {
         );
         assert!(text.starts_with(&heading), "{text}");
         assert!(text.contains("A test model with no mass."), "{text}");
-        assert!(text.contains(info.coordinates[0]), "{text}");
+        assert!(text.contains(&*info.coordinates[0]), "{text}");
         assert!(!text.contains("Natural frequencies"), "{text}");
     }
 

@@ -225,7 +225,7 @@ fn perturbed(model: &FileModel, r: &mut Random) -> (FileModel, HashMap<String, f
 fn compare(
     name: &str,
     matrix: &nalgebra::DMatrix<f64>,
-    coords: &[&str],
+    coords: &[std::borrow::Cow<'_, str>],
     printed: &HashMap<String, String>,
     vars: &HashMap<String, f64>,
 ) {
@@ -249,7 +249,7 @@ fn linear_case(name: &str, seed: u64) {
     assert!(text.contains("# M: the entries on and above"), "{text}");
     let printed = lines(&text);
     let model = humanvib_models::file_model(name).expect("a built-in model");
-    let coords = model.info().coordinates;
+    let coords = &model.info().coordinates;
     let mut r = Random(seed);
     for _ in 0..3 {
         let (at, mut vars) = perturbed(&model, &mut r);
@@ -374,7 +374,7 @@ fn nonlinear_case(path: &str, seed: u64) {
             udd: &udd,
         };
         let motion = at.motion(&state).expect("a finite state");
-        compare("M", &motion.mass, info.coordinates, &printed, &vars);
+        compare("M", &motion.mass, &info.coordinates, &printed, &vars);
         let scale = motion.force.amax();
         for (i, c) in info.coordinates.iter().enumerate() {
             let f = eval(&printed[&format!("f[{c}]")], &vars);

@@ -302,7 +302,7 @@ fn list_json_names_every_builtin_model() {
             .iter()
             .map(|c| c.as_str().unwrap())
             .collect();
-        assert_eq!(coordinates, info.coordinates, "{}", info.name);
+        assert_eq!(coordinates, *info.coordinates, "{}", info.name);
         // The listing joins the description's lines into one.
         assert_eq!(
             m["description"],

@@ -129,7 +129,7 @@ fn report_writes_a_page_with_a_section_per_model() {
 
     for (model, line) in models.iter().zip(&lines) {
         let info = model.info();
-        let name = info.name;
+        let name = &*info.name;
         assert!(
             line.starts_with(&format!("{name}: {} dof, ", info.dof())),
             "summary line {line:?}"
@@ -170,10 +170,11 @@ fn report_writes_a_page_with_a_section_per_model() {
             supported,
             "{name}: apparent-mass plot"
         );
-        if vertical && info.supports.contains(&"seat") {
+        if vertical && info.supports.iter().any(|n| n == "seat") {
             assert!(s.contains("seat to "), "{name}: seat curve");
         }
-        if info.outputs.contains(&"head_z") && info.supports.contains(&"floor") {
+        if info.outputs.iter().any(|n| n == "head_z") && info.supports.iter().any(|n| n == "floor")
+        {
             assert!(s.contains("foot (floor) to head"), "{name}: floor curve");
         }
     }

@@ -75,5 +75,8 @@ pub fn file_model(name: &str) -> Option<humanvib::model_file::FileModel> {
 
 /// The names of the built-in models.
 pub fn names() -> Vec<&'static str> {
-    builtin().into_iter().map(|m| m.info().name).collect()
+    builtin()
+        .into_iter()
+        .map(|m| m.info().name.as_ref())
+        .collect()
 }

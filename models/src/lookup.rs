@@ -28,7 +28,7 @@ pub enum LookupError {
     /// A model file has no variant of this name.
     #[error(
         "`{path}` has no model `{variant}`{}; its models are: {}",
-        humanvib::names::did_you_mean_aside(.variant, .variants.iter().copied()),
+        humanvib::names::did_you_mean_aside(.variant, .variants.iter().map(String::as_str)),
         .variants.join(", ")
     )]
     UnknownVariant {
@@ -37,7 +37,7 @@ pub enum LookupError {
         /// The name asked for.
         variant: String,
         /// The models the file declares.
-        variants: Vec<&'static str>,
+        variants: Vec<String>,
     },
     /// A model file declares several variants and none was chosen.
     #[error(
@@ -48,7 +48,7 @@ pub enum LookupError {
         /// The file.
         path: String,
         /// Its variants.
-        variants: Vec<&'static str>,
+        variants: Vec<String>,
     },
 }
 
@@ -111,7 +111,7 @@ pub fn choose_variant(
     models: Vec<FileModel>,
     variant: Option<&str>,
 ) -> Result<FileModel, LookupError> {
-    let names: Vec<&'static str> = models.iter().map(|m| m.info().name).collect();
+    let names: Vec<String> = models.iter().map(|m| m.info().name.to_string()).collect();
     let chosen = match variant {
         Some(v) => models.into_iter().find(|m| m.info().name == v),
         None if models.len() == 1 => models.into_iter().next(),

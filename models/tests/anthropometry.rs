@@ -460,7 +460,7 @@ fn variants_take_the_parameters_the_issue_names() {
         // springs are the model's.
         let sys = v.linearize(&c).unwrap();
         assert_eq!(sys.info.name, v.name());
-        for spring in sys.info.springs {
+        for spring in sys.info.springs.iter() {
             assert!(get(spring).is_some(), "{v}: {spring}");
         }
     }

@@ -23,10 +23,10 @@ fn every_builtin_model_equals_its_model_file() {
         loaded.extend(model_file::from_path(&f).unwrap_or_else(|e| panic!("{e}")));
     }
     for b in humanvib_models::builtin() {
-        let name = b.info().name;
+        let name = &b.info().name;
         let f = loaded
             .iter()
-            .find(|m| m.info().name == name)
+            .find(|m| m.info().name == *name)
             .unwrap_or_else(|| panic!("built-in `{name}` is in no model file"));
         assert_eq!(b.linear_system(), f.linear_system(), "{name}");
         // The generated description travels as text; the file's is the engine's own.
@@ -41,13 +41,13 @@ fn every_builtin_model_equals_its_model_file() {
 fn at_least_two_example_files_one_of_them_not_from_the_thesis() {
     let fs = files();
     assert!(fs.len() >= 2);
-    let names: Vec<&'static str> = fs
+    let names: Vec<String> = fs
         .iter()
         .flat_map(|f| model_file::from_path(f).expect("loads"))
-        .map(|m| m.info().name)
+        .map(|m| m.info().name.to_string())
         .collect();
-    assert!(names.contains(&"thesis-9dof"));
-    assert!(names.contains(&"fairley-griffin-1989"));
+    assert!(names.iter().any(|n| n == "thesis-9dof"));
+    assert!(names.iter().any(|n| n == "fairley-griffin-1989"));
 }
 
 #[test]

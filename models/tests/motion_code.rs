@@ -75,7 +75,7 @@ macro_rules! check_builtin {
         {
             let info = &$m::$ty::INFO;
             let p = $m::$params::default();
-            let family = compile_text(file_text(info.name)).expect("the model file compiles");
+            let family = compile_text(file_text(&info.name)).expect("the model file compiles");
             let member = family.members.iter().find(|m| m.model.name == info.name).expect("in the file");
             let code = motion_code(&member.model).expect("within the budget");
             let values: Vec<f64> = p.values().iter().map(|v| v.1).collect();
@@ -84,7 +84,7 @@ macro_rules! check_builtin {
             let (mut im, mut imf) = (DMatrix::zeros(n, n), DVector::zeros(n));
             let mut r = Xorshift(0x9e37_79b9_7f4a_7c15);
             for _ in 0..5 {
-                let x = random_state(info.operating_point, info.support_vars(), &mut r);
+                let x = random_state(&info.operating_point, info.support_vars(), &mut r);
                 let want = motion(&p, &view(&x));
                 p.motion_into(&view(&x), &mut mass, &mut force).expect("a valid state");
                 code.evaluate(&values, &view(&x), &mut im, &mut imf).expect("lengths match");
@@ -330,7 +330,7 @@ fn a_model_past_the_budget_falls_back_to_the_dual_numbers_and_keeps_lagranges_eq
     let info = &over_budget::Chain40::INFO;
     let mut r = Xorshift(3);
     for _ in 0..2 {
-        let x = random_state(info.operating_point, info.support_vars(), &mut r);
+        let x = random_state(&info.operating_point, info.support_vars(), &mut r);
         // Buffers of the wrong shape are replaced.
         let (mut mass, mut force) = (DMatrix::zeros(2, 3), DVector::zeros(0));
         p.motion_into(&view(&x), &mut mass, &mut force)

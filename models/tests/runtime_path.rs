@@ -88,7 +88,7 @@ fn default_9dof_linearize_equals_the_constants() {
         1e-12,
         1e-12 * 1e-3,
     );
-    assert_eq!(rt.info, *Thesis9Dof.info());
+    assert_eq!(*rt.info, *Thesis9Dof.info());
 }
 
 #[test]
@@ -114,7 +114,7 @@ fn default_11dof_linearize_equals_the_constants() {
         1e-12,
         1e-12 * 1e-3,
     );
-    assert_eq!(rt.info, *Thesis11Dof.info());
+    assert_eq!(*rt.info, *Thesis11Dof.info());
 }
 
 #[test]

@@ -40,7 +40,7 @@ fn values(m: &FileModel) -> Vec<f64> {
 
 fn public(m: &FileModel, v: &[f64], q: &Quantity, at: &[f64]) -> Vec<Complex<f64>> {
     let system = DampedSystem::new(&m.linear_system_with(v).unwrap(), Damping::Model).unwrap();
-    let support = m.info().supports[0];
+    let support = &m.info().supports[0];
     let input = Input::Support(Excitation::new([support], Axis::Z));
     let grid = FrequencyGrid::from_frequencies(at.to_vec()).unwrap();
     let r = system.frequency_response(&input, q, &grid, Method::Direct);
@@ -74,11 +74,9 @@ fn check_model(name: &str) {
     let at = [1.0, 4.5, 11.0, 30.0];
     let mut quantities = vec![Quantity::ApparentMass];
     if let Some(o) = m.info().outputs.iter().find(|o| o.ends_with("_z")) {
-        quantities.push(Quantity::Transmissibility {
-            output: (*o).into(),
-        });
+        quantities.push(Quantity::Transmissibility { output: o.into() });
     }
-    let excitation = Excitation::new([m.info().supports[0]], Axis::Z);
+    let excitation = Excitation::new([&m.info().supports[0]], Axis::Z);
     for q in &quantities {
         let r = response(&lin, &excitation, q, &at).unwrap();
         let (dm, dp) = (r.modulus_derivatives(), r.phase_derivatives_deg());

@@ -1,8 +1,8 @@
 //! The result types under the runtime's `serde` feature (enabled for these tests): the modes,
-//! the damped modes and an ISO 2631-1 evaluation of a built-in model read back from their
-//! JSON as they were written (every number to the last bits serde_json's reader keeps), and a
-//! frequency response and a simulation, which borrow the model's names and are written
-//! only, hold in their JSON the names and numbers of the result.
+//! the damped modes, an ISO 2631-1 evaluation and a simulation of a built-in model read back
+//! from their JSON as they were written (every number to the last bits serde_json's reader
+//! keeps, the model's names whole), and a frequency response, which is written only, holds
+//! in its JSON the names and numbers of the result.
 
 use humanvib::Model;
 use humanvib::damped_modes::{DampedMode, damped_modes};
@@ -11,7 +11,7 @@ use humanvib::modal::Modes;
 use humanvib::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity, Sine,
 };
-use humanvib::simulate::{SimulateOptions, SupportInput, SupportMotion, simulate};
+use humanvib::simulate::{SimulateOptions, Simulation, SupportInput, SupportMotion, simulate};
 use humanvib_models::thesis::SeatedPendulumBackrestDamped;
 use serde_json::Value;
 
@@ -65,10 +65,10 @@ fn modes_damped_modes_and_evaluations_read_back_as_written() {
 }
 
 #[test]
-fn results_that_borrow_the_models_names_write_them_with_their_numbers() {
+fn results_write_the_models_names_with_their_numbers() {
     let model = SeatedPendulumBackrestDamped;
     let system = DampedSystem::new(&model.linear_system(), Damping::Model).unwrap();
-    let output = model.info().outputs[0];
+    let output = &model.info().outputs[0];
     let input = Input::Support(Excitation::new(["seat"], Axis::Z));
     let quantity = Quantity::Transmissibility {
         output: output.into(),
@@ -93,8 +93,17 @@ fn results_that_borrow_the_models_names_write_them_with_their_numbers() {
     };
     let run = simulate(&model, &shaken, &options).unwrap();
     let json = serde_json::to_value(&run).unwrap();
-    assert_eq!(json["model"], model.info().name);
+    assert_eq!(json["model"], *model.info().name);
     assert_eq!(json["coordinate_names"][1], run.coordinate_names[1]);
+    let back: Simulation = round_trip(&run);
+    assert_eq!(
+        (back.model, back.coordinate_names, back.output_names),
+        (
+            run.model.clone(),
+            run.coordinate_names.clone(),
+            run.output_names.clone()
+        )
+    );
     assert_eq!(
         json["coordinates"][1][7].as_f64(),
         Some(run.coordinates[1][7])

@@ -18,7 +18,7 @@ fn equilibrium() -> Vec<f64> {
     let info = Thesis11Dof.info();
     settle(
         &Thesis11DofParams::default(),
-        info.operating_point,
+        &info.operating_point,
         info.support_vars(),
         SettleOptions::default(),
     )
@@ -47,8 +47,8 @@ fn thesis_11dof_under_a_small_seat_sine_moves_as_its_linearization() {
     // Start on the steady orbit: q = q_eq, q' = w Q.
     let mut initial = Vec::new();
     for i in 0..n {
-        initial.push(Initial::value(info.coordinates[i], eq[i]));
-        initial.push(Initial::rate(info.coordinates[i], w * q_amp[i]));
+        initial.push(Initial::value(&info.coordinates[i], eq[i]));
+        initial.push(Initial::rate(&info.coordinates[i], w * q_amp[i]));
     }
     let options = SimulateOptions {
         initial,
@@ -117,7 +117,7 @@ fn thesis_11dof_sinks_by_up_to_0_85_mm_below_its_declared_configuration() {
     let p = Thesis11DofParams::default();
     let settled = settle(
         &p,
-        info.declared_point,
+        &info.declared_point,
         info.support_vars(),
         SettleOptions::default(),
     )
@@ -126,7 +126,7 @@ fn thesis_11dof_sinks_by_up_to_0_85_mm_below_its_declared_configuration() {
     let sinks: Vec<(&str, f64)> = (info.coordinates.iter())
         .zip(info.declared_point.iter().zip(&settled))
         .filter(|(name, _)| name.starts_with('z'))
-        .map(|(name, (declared, q))| (*name, declared - q))
+        .map(|(name, (declared, q))| (name.as_ref(), declared - q))
         .collect();
     assert_eq!(sinks.len(), 5, "{sinks:?}");
     let legs = p.m1 * 9.81 / p.k1v;

@@ -161,7 +161,7 @@ fn every_builtin_has_the_written_potentials_matrices_and_spring_forces() {
             let e = TapeEnergies::new(m);
             let degrees = coordinate_degrees(&m.tape, &vec![true; m.dof()]);
             assert!(m.springs.iter().all(|s| degrees[s.stretch as usize] <= 1));
-            let built = build(&e, info.operating_point, m.support_vars());
+            let built = build(&e, &info.operating_point, m.support_vars());
             let sys = builtin.linear_system();
             let n = m.dof();
             let [mq, mu, muu] = blocks(&built.mass, n);
@@ -188,7 +188,7 @@ fn every_builtin_has_the_written_potentials_matrices_and_spring_forces() {
                 built.gradient.amax(),
                 built.scale
             );
-            let old = old_rule_forces(&e, info.declared_point, m.support_vars());
+            let old = old_rule_forces(&e, &info.declared_point, m.support_vars());
             // Measured: k s exactly, the old rule to 3.5e-14 of the largest force.
             let largest = old.iter().fold(0.0f64, |a, f| a.max(f.abs()));
             for (i, ((got, now), was)) in (info.spring_forces.iter())
@@ -196,7 +196,7 @@ fn every_builtin_has_the_written_potentials_matrices_and_spring_forces() {
                 .zip(&old)
                 .enumerate()
             {
-                let spring = info.springs[i];
+                let spring = &info.springs[i];
                 assert!(
                     (got - now).abs() <= 1e-14 * largest,
                     "{name}: spring {spring}: {got} against k s = {now}"

@@ -7,6 +7,7 @@ use numpy::PyArray2;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::borrow::Cow;
 
 use crate::arrays::matrix;
 use crate::errors::unsound;
@@ -78,15 +79,20 @@ impl Model {
     }
 
     /// The model's name.
-    pub fn name_str(&self) -> &'static str {
-        self.file.info().name
+    pub fn name_str(&self) -> &str {
+        &self.file.info().name
     }
 }
 
+/// A model's names (its coordinates, supports, outputs or springs) as string slices.
+fn names<'a>(list: &'a [Cow<'_, str>]) -> Vec<&'a str> {
+    list.iter().map(|n| n.as_ref()).collect()
+}
+
 /// A dict of `names` to `values`, in the model's order (a dict keeps its insertion order).
-fn by_name<'py, T: IntoPyObject<'py> + Copy>(
+fn by_name<'py, 'a, T: IntoPyObject<'py> + Copy>(
     py: Python<'py>,
-    names: impl IntoIterator<Item = &'static str>,
+    names: impl IntoIterator<Item = &'a str>,
     values: impl IntoIterator<Item = T>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
@@ -100,20 +106,20 @@ fn by_name<'py, T: IntoPyObject<'py> + Copy>(
 impl Model {
     /// The model's name, e.g. `thesis-9dof`.
     #[getter]
-    fn name(&self) -> &'static str {
+    fn name(&self) -> &str {
         self.name_str()
     }
 
     /// What the model is, as written in its model file.
     #[getter]
-    fn description(&self) -> &'static str {
-        self.file.info().description
+    fn description(&self) -> &str {
+        &self.file.info().description
     }
 
     /// The coordinates' names, in matrix order.
     #[getter]
-    fn coordinates(&self) -> Vec<&'static str> {
-        self.file.info().coordinates.to_vec()
+    fn coordinates(&self) -> Vec<&str> {
+        names(&self.file.info().coordinates)
     }
 
     /// `length` or `angle`, per coordinate.
@@ -132,20 +138,28 @@ impl Model {
     #[getter]
     fn parameters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let p = self.file.parameters();
-        by_name(py, p.iter().map(|p| p.name), p.iter().map(|p| p.value))
+        by_name(
+            py,
+            p.iter().map(|p| p.name.as_str()),
+            p.iter().map(|p| p.value),
+        )
     }
 
     /// The parameters' SI units: name -> unit (`kg`, `N/m`, ...).
     #[getter]
     fn parameter_units<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let p = self.file.parameters();
-        by_name(py, p.iter().map(|p| p.name), p.iter().map(|p| p.unit))
+        by_name(
+            py,
+            p.iter().map(|p| p.name.as_str()),
+            p.iter().map(|p| p.unit.as_str()),
+        )
     }
 
     /// The supports' names; each has two displacement variables, x then z.
     #[getter]
-    fn supports(&self) -> Vec<&'static str> {
-        self.file.info().supports.to_vec()
+    fn supports(&self) -> Vec<&str> {
+        names(&self.file.info().supports)
     }
 
     /// `SUPPORT.x`, `SUPPORT.z` for each support: the columns of the support couplings.
@@ -160,14 +174,14 @@ impl Model {
 
     /// The outputs' names.
     #[getter]
-    fn outputs(&self) -> Vec<&'static str> {
-        self.file.info().outputs.to_vec()
+    fn outputs(&self) -> Vec<&str> {
+        names(&self.file.info().outputs)
     }
 
     /// The springs' names.
     #[getter]
-    fn springs(&self) -> Vec<&'static str> {
-        self.file.info().springs.to_vec()
+    fn springs(&self) -> Vec<&str> {
+        names(&self.file.info().springs)
     }
 
     /// The static equilibrium the matrices are taken at: coordinate -> value, in
@@ -177,7 +191,7 @@ impl Model {
         let info = self.file.info();
         by_name(
             py,
-            info.coordinates.iter().copied(),
+            info.coordinates.iter().map(|c| c.as_ref()),
             self.file.operating_point().iter().copied(),
         )
     }
@@ -205,7 +219,7 @@ impl Model {
         };
         for (name, value) in given {
             let i = self.file.parameter_index(&name).ok_or_else(|| {
-                let names = self.file.parameters().iter().map(|p| p.name);
+                let names = self.file.parameters().iter().map(|p| p.name.as_str());
                 PyValueError::new_err(format!(
                     "`{}` has no parameter `{name}`{}; its parameters are: {}",
                     self.name_str(),

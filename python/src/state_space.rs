@@ -50,7 +50,7 @@ pub fn state_space(
             .info
             .outputs
             .iter()
-            .map(|o| StateOutput::Acceleration((*o).into()))
+            .map(|o| StateOutput::Acceleration(o.into()))
             .collect(),
     };
     let inner = py

@@ -6,7 +6,9 @@
 //! The matrices are assembled here from the energies: `humanvib-models` depends on this
 //! crate, so the bench cannot use it.
 
+use std::borrow::Cow;
 use std::hint::black_box;
+use std::sync::Arc;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use humanvib::response::{
@@ -17,12 +19,22 @@ use humanvib::{CoordinateKind, LinearSystem, Matrices, ModelInfo};
 use nalgebra::{DMatrix, DVector};
 
 const INFO: ModelInfo = ModelInfo {
-    name: "thesis-like-11dof",
-    description: "an 11-DOF seated body on a seat, a backrest and the floor",
-    coordinates: &[
-        "z1", "x1", "z2", "x2", "z3", "x3", "z4", "x4", "z5", "th1", "th2",
-    ],
-    kinds: &[
+    name: Cow::Borrowed("thesis-like-11dof"),
+    description: Cow::Borrowed("an 11-DOF seated body on a seat, a backrest and the floor"),
+    coordinates: Cow::Borrowed(&[
+        Cow::Borrowed("z1"),
+        Cow::Borrowed("x1"),
+        Cow::Borrowed("z2"),
+        Cow::Borrowed("x2"),
+        Cow::Borrowed("z3"),
+        Cow::Borrowed("x3"),
+        Cow::Borrowed("z4"),
+        Cow::Borrowed("x4"),
+        Cow::Borrowed("z5"),
+        Cow::Borrowed("th1"),
+        Cow::Borrowed("th2"),
+    ]),
+    kinds: Cow::Borrowed(&[
         CoordinateKind::Length,
         CoordinateKind::Length,
         CoordinateKind::Length,
@@ -34,15 +46,23 @@ const INFO: ModelInfo = ModelInfo {
         CoordinateKind::Length,
         CoordinateKind::Angle,
         CoordinateKind::Angle,
-    ],
-    supports: &["seat", "backrest", "floor"],
-    springs: &[],
-    outputs: &["head_z", "pelvis_z", "upper_torso_x"],
-    operating_point: &[0.0; 11],
-    declared_point: &[0.0; 11],
+    ]),
+    supports: Cow::Borrowed(&[
+        Cow::Borrowed("seat"),
+        Cow::Borrowed("backrest"),
+        Cow::Borrowed("floor"),
+    ]),
+    springs: Cow::Borrowed(&[]),
+    outputs: Cow::Borrowed(&[
+        Cow::Borrowed("head_z"),
+        Cow::Borrowed("pelvis_z"),
+        Cow::Borrowed("upper_torso_x"),
+    ]),
+    operating_point: Cow::Borrowed(&[0.0; 11]),
+    declared_point: Cow::Borrowed(&[0.0; 11]),
     settle: false,
-    spring_kinds: &[],
-    spring_forces: &[],
+    spring_kinds: Cow::Borrowed(&[]),
+    spring_forces: Cow::Borrowed(&[]),
     allow_free_modes: false,
 };
 
@@ -110,7 +130,7 @@ fn thesis_like_system() -> LinearSystem {
     yq[(1, z2)] = 1.0;
     yq[(2, x4)] = 1.0;
     LinearSystem {
-        info: INFO,
+        info: Arc::new(INFO),
         matrices: Matrices {
             mass: qq(&mass),
             stiffness: qq(&stiffness),

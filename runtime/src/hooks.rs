@@ -7,12 +7,13 @@ use crate::system::{LinearSystem, MassStiffness, ModelError, linearize_checked_a
 use humanvib_core::checks;
 use humanvib_core::{Energies, MassStiffnessParts, Matrices};
 use nalgebra::DMatrix;
+use std::sync::Arc;
 
 /// Builds a system from column-major slices (as generated constants hold them), in the
 /// order M, K, C, Mu, Ku, Cu, Muu, Kuu, Cuu; called by generated code.
 #[doc(hidden)]
 pub fn linear_system_from_constants(
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     blocks: [&[f64]; 9],
     output_coordinates: &[f64],
     output_supports: &[f64],
@@ -22,7 +23,7 @@ pub fn linear_system_from_constants(
     let s = info.support_vars();
     let m = |r: usize, c: usize, v: &[f64]| DMatrix::from_column_slice(r, c, v);
     LinearSystem {
-        info: *info,
+        info: Arc::new(info.clone()),
         matrices: Matrices {
             mass: m(n, n, blocks[0]),
             stiffness: m(n, n, blocks[1]),
@@ -41,16 +42,13 @@ pub fn linear_system_from_constants(
 
 /// Checks parameter values before a run-time linearization; called by generated code.
 #[doc(hidden)]
-pub fn check_parameters(
-    info: &'static ModelInfo,
-    values: &[(&'static str, f64, bool)],
-) -> Result<(), ModelError> {
+pub fn check_parameters(info: &ModelInfo, values: &[(&str, f64, bool)]) -> Result<(), ModelError> {
     let diagnostics = checks::check_parameters(values);
     if diagnostics.is_empty() {
         Ok(())
     } else {
         Err(ModelError {
-            model: info.name,
+            model: info.name.to_string(),
             diagnostics,
         })
     }
@@ -60,16 +58,16 @@ pub fn check_parameters(
 #[doc(hidden)]
 pub fn linearize_checked<E: Energies>(
     energies: &E,
-    info: &'static ModelInfo,
+    info: &ModelInfo,
 ) -> Result<LinearSystem, ModelError> {
-    linearize_checked_at(energies, info).map(|(system, _)| system)
+    linearize_checked_at(energies, &Arc::new(info.clone())).map(|(system, _)| system)
 }
 
 /// Mass and stiffness from their specialized parts, checked; called by generated code.
 /// `full` is the model's full `linearize()`, run when a cheap check cannot decide.
 #[doc(hidden)]
 pub fn mass_stiffness_checked(
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     parts: MassStiffnessParts,
     full: impl FnOnce() -> Result<LinearSystem, ModelError>,
 ) -> Result<MassStiffness, ModelError> {
@@ -79,7 +77,7 @@ pub fn mass_stiffness_checked(
     }
     match quick_checks(&lin, info) {
         Some(eigenvalues) => Ok(MassStiffness {
-            info: *info,
+            info: Arc::new(info.clone()),
             mass: lin.mass,
             stiffness: lin.stiffness,
             eigenvalues,

@@ -32,9 +32,9 @@
 //! can be stored: the modes, damped modes, frequency and time responses, simulations and
 //! their stats, fit reports, sensitivities, state spaces, energies, powers and ISO 2631-1
 //! evaluations, with nalgebra's vectors and matrices through its own `serde-serialize`.
-//! Those that own all their text also derive `serde::Deserialize`; those that borrow the
-//! model's names (`&'static str`: a frequency or time response, a simulation, a fit report)
-//! are written only. The command-line program's JSON is its own format, not this one.
+//! All but one also derive `serde::Deserialize`: a frequency response, whose quantity and
+//! unit are the library's own words (`&'static str`), is written only. The command-line
+//! program's JSON is its own format, not this one.
 
 // Generated code names this crate `::humanvib`; inside the crate that name is `self`.
 extern crate self as humanvib;

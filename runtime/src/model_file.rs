@@ -30,6 +30,7 @@ use humanvib_core::checks::{Culprit, Diagnostic};
 use humanvib_engine::motion_code::{MotionCode, motion_code};
 use humanvib_engine::{Compiled, TextError};
 use nalgebra::{DMatrix, DVector};
+use std::borrow::Cow;
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -37,7 +38,8 @@ use std::sync::Arc;
 /// A model compiled from text at run time.
 #[derive(Clone, Debug)]
 pub struct FileModel {
-    info: &'static ModelInfo,
+    /// Its names and operating point, shared with its linear systems.
+    info: Arc<ModelInfo>,
     system: LinearSystem,
     description: crate::Description,
     /// Its energies, which the nonlinear methods interpret (shared by clones).
@@ -55,11 +57,11 @@ pub struct FileModel {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Parameter {
     /// Its name.
-    pub name: &'static str,
+    pub name: String,
     /// Its value, SI.
     pub value: f64,
     /// Its SI unit (`kg`, `N/m`, ...).
-    pub unit: &'static str,
+    pub unit: String,
     /// Whether it must be positive (a mass, a length, a stiffness, a damping constant...).
     pub positive: bool,
 }
@@ -72,7 +74,7 @@ impl FileModel {
     ///     supports { floor } bodies { body: point(m) at (0 m, z); } springs { k: body.z - floor.z; } }";
     /// let model = &humanvib::model_file::from_str(text, "b.hvm").unwrap()[0];
     /// let k = &model.parameters()[1];
-    /// assert_eq!((k.name, k.value, k.unit, k.positive), ("k", 35_000.0, "N/m", true));
+    /// assert_eq!((k.name.as_str(), k.value, k.unit.as_str(), k.positive), ("k", 35_000.0, "N/m", true));
     /// ```
     pub fn parameters(&self) -> &[Parameter] {
         &self.parameters
@@ -112,15 +114,15 @@ impl FileModel {
         values: &[f64],
     ) -> Result<(LinearSystem, Vec<f64>), ModelError> {
         let energies = self.energies_at(values)?;
-        crate::system::linearize_checked_at(&energies, self.info)
+        crate::system::linearize_checked_at(&energies, &self.info)
     }
 
     /// The energies at `values`, which must be one per parameter and allowed.
     pub(crate) fn energies_at(&self, values: &[f64]) -> Result<FileEnergies, ModelError> {
         if values.len() != self.parameters.len() {
-            let names: Vec<&str> = self.parameters.iter().map(|p| p.name).collect();
+            let names: Vec<&str> = self.parameters.iter().map(|p| p.name.as_str()).collect();
             return Err(ModelError {
-                model: self.info.name,
+                model: self.info.name.to_string(),
                 diagnostics: vec![Diagnostic {
                     culprit: Culprit::Model,
                     message: format!(
@@ -135,13 +137,13 @@ impl FileModel {
                 }],
             });
         }
-        let checks: Vec<(&'static str, f64, bool)> = self
+        let checks: Vec<(&str, f64, bool)> = self
             .parameters
             .iter()
             .zip(values)
-            .map(|(p, &v)| (p.name, v, p.positive))
+            .map(|(p, &v)| (p.name.as_str(), v, p.positive))
             .collect();
-        crate::hooks::check_parameters(self.info, &checks)?;
+        crate::hooks::check_parameters(&self.info, &checks)?;
         Ok(self.energies.with_params(values.to_vec()))
     }
 
@@ -155,7 +157,7 @@ impl FileModel {
             p.value = v;
         }
         Ok(FileModel {
-            info: self.info,
+            info: Arc::clone(&self.info),
             system,
             description: self.description.clone(),
             energies: Arc::new(self.energies.with_params(values.to_vec())),
@@ -189,6 +191,11 @@ impl FileModel {
         &self.operating_point
     }
 
+    /// Its [`ModelInfo`] as shared with its linear systems.
+    pub(crate) fn shared_info(&self) -> &Arc<ModelInfo> {
+        &self.info
+    }
+
     /// Its energies (the sensitivities' tests compare their two methods on them).
     #[cfg(test)]
     pub(crate) fn energies(&self) -> &FileEnergies {
@@ -197,8 +204,8 @@ impl FileModel {
 }
 
 impl Model for FileModel {
-    fn info(&self) -> &'static ModelInfo {
-        self.info
+    fn info(&self) -> &ModelInfo {
+        &self.info
     }
     fn describe(&self) -> crate::Description {
         self.description.clone()
@@ -225,24 +232,24 @@ impl Model for FileModel {
         let Some(code) = &self.motion else {
             return crate::motion::motion_checked_into(
                 &*self.energies,
-                self.info,
+                &self.info,
                 state,
                 mass,
                 force,
             );
         };
-        let info = self.info;
-        crate::motion::check_state(info.name, info.dof(), info.support_vars(), state)?;
+        let info = &self.info;
+        crate::motion::check_state(&info.name, info.dof(), info.support_vars(), state)?;
         let (code, params) = &**code;
         code.evaluate(params, state, mass, force)
             .expect("the state's lengths were checked");
         Ok(())
     }
     fn outputs_at(&self, q: &[f64], u: &[f64]) -> Result<Vec<f64>, StateError> {
-        crate::motion::outputs_checked(&*self.energies, self.info, q, u)
+        crate::motion::outputs_checked(&*self.energies, &self.info, q, u)
     }
     fn energy(&self, state: &MotionState<'_>) -> Result<Energy, StateError> {
-        crate::motion::energy_checked(&*self.energies, self.info, state)
+        crate::motion::energy_checked(&*self.energies, &self.info, state)
     }
     fn springs_at(
         &self,
@@ -256,7 +263,7 @@ impl Model for FileModel {
         state: &MotionState<'_>,
         qdd: &[f64],
     ) -> Result<crate::power::Power, StateError> {
-        crate::power::power_checked(&*self.energies, self.info, state, qdd)
+        crate::power::power_checked(&*self.energies, &self.info, state, qdd)
     }
 }
 
@@ -296,13 +303,13 @@ pub enum LoadError {
     #[error("{model}: the model has no source text (it was not made by `human_model!`)")]
     NoSource {
         /// The model's name.
-        model: &'static str,
+        model: String,
     },
     /// [`of_model`] of a model whose source text declares no model of its name.
     #[error("{model}: its source text has no model named `{model}`")]
     NotInSource {
         /// The model's name.
-        model: &'static str,
+        model: String,
     },
 }
 
@@ -400,38 +407,30 @@ fn window(src: &str, column: usize) -> (String, String) {
 
 impl std::error::Error for Mistakes {}
 
-fn leak(s: &str) -> &'static str {
-    Box::leak(s.to_string().into_boxed_str())
-}
-
-fn leak_slice<T>(v: Vec<T>) -> &'static [T] {
-    Box::leak(v.into_boxed_slice())
-}
-
-/// The run-time model of a compiled variant. Its names are kept for the rest of the process
-/// (a model file is loaded once; `ModelInfo` holds `'static` names like generated models do).
+/// The run-time model of a compiled variant: it owns its names, which go with its last
+/// clone and linear system.
 fn file_model(c: &Compiled) -> FileModel {
     let m = &c.model;
-    let names = |v: Vec<&str>| leak_slice(v.into_iter().map(leak).collect());
-    let info: &'static ModelInfo = Box::leak(Box::new(ModelInfo {
-        name: leak(&m.name),
-        description: leak(&m.description),
+    let names = |v: Vec<&str>| v.into_iter().map(|n| Cow::Owned(n.to_string())).collect();
+    let info = Arc::new(ModelInfo {
+        name: Cow::Owned(m.name.clone()),
+        description: Cow::Owned(m.description.clone()),
         coordinates: names(m.coords.iter().map(|c| c.id.name.as_str()).collect()),
-        kinds: leak_slice(m.coords.iter().map(|c| c.kind).collect()),
+        kinds: m.coords.iter().map(|c| c.kind).collect(),
         supports: names(m.supports.iter().map(|s| s.name.as_str()).collect()),
         springs: names(m.springs.iter().map(|s| s.id.name.as_str()).collect()),
-        spring_kinds: leak_slice(m.springs.iter().map(|s| s.kind()).collect()),
-        spring_forces: leak_slice(c.linearization.spring_forces.clone()),
+        spring_kinds: m.springs.iter().map(|s| s.kind()).collect(),
+        spring_forces: Cow::Owned(c.linearization.spring_forces.clone()),
         outputs: names(m.outputs.iter().map(|o| o.id.name.as_str()).collect()),
-        operating_point: leak_slice(m.q0.clone()),
-        declared_point: leak_slice(m.declared.clone()),
+        operating_point: Cow::Owned(m.q0.clone()),
+        declared_point: Cow::Owned(m.declared.clone()),
         settle: m.settle,
         allow_free_modes: m.allow_free_modes,
-    }));
+    });
     FileModel {
+        system: LinearSystem::from_linearization(&info, c.linearization.clone()),
         info,
         description: c.description.clone(),
-        system: LinearSystem::from_linearization(info, c.linearization.clone()),
         energies: Arc::new(FileEnergies::new(m)),
         motion: motion_code(m)
             .map(|code| Arc::new((code, m.params.iter().map(|p| p.si).collect()))),
@@ -439,9 +438,9 @@ fn file_model(c: &Compiled) -> FileModel {
             .params
             .iter()
             .map(|p| Parameter {
-                name: leak(&p.id.name),
+                name: p.id.name.clone(),
                 value: p.si,
-                unit: leak(&p.unit),
+                unit: p.unit.clone(),
                 positive: p.dim.must_be_positive(),
             })
             .collect(),
@@ -485,16 +484,20 @@ pub fn from_str(text: &str, origin: &str) -> Result<Vec<FileModel>, LoadError> {
 ///
 /// let file = humanvib::model_file::of_model(&Bouncer).unwrap();
 /// assert_eq!(file.linear_system().stiffness, Bouncer.linear_system().stiffness);
-/// let names: Vec<&str> = file.parameters().iter().map(|p| p.name).collect();
+/// let names: Vec<&str> = file.parameters().iter().map(|p| p.name.as_str()).collect();
 /// assert_eq!(names, ["m", "k"]);
 /// ```
 pub fn of_model(model: &dyn Model) -> Result<FileModel, LoadError> {
-    let name = model.info().name;
-    let text = model.source().ok_or(LoadError::NoSource { model: name })?;
+    let name = &*model.info().name;
+    let text = model.source().ok_or_else(|| LoadError::NoSource {
+        model: name.to_string(),
+    })?;
     from_str(text, name)?
         .into_iter()
         .find(|m| m.info().name == name)
-        .ok_or(LoadError::NotInSource { model: name })
+        .ok_or_else(|| LoadError::NotInSource {
+            model: name.to_string(),
+        })
 }
 
 /// Reads and compiles the model file at `path` (at most

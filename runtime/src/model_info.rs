@@ -2,35 +2,41 @@
 //! matrices.
 
 use crate::CoordinateKind;
+use std::borrow::Cow;
 
 /// What the runtime knows of a model besides its matrices.
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Its fields are [`Cow`]s: a model `human_model!` generated borrows them from its constants
+/// (its `INFO` is a `const`), and a model file read at run time owns them, so that they are
+/// freed with the model. The response functions and the models' results hold it shared
+/// (`Arc<ModelInfo>`, as [`LinearSystem::info`](crate::LinearSystem::info)).
+#[derive(Clone, Debug, PartialEq)]
 pub struct ModelInfo {
     /// Public name, e.g. `thesis-9dof`.
-    pub name: &'static str,
+    pub name: Cow<'static, str>,
     /// What the model is.
-    pub description: &'static str,
+    pub description: Cow<'static, str>,
     /// Coordinate names, in matrix order.
-    pub coordinates: &'static [&'static str],
+    pub coordinates: Cow<'static, [Cow<'static, str>]>,
     /// Coordinate kinds, in matrix order.
-    pub kinds: &'static [CoordinateKind],
+    pub kinds: Cow<'static, [CoordinateKind]>,
     /// Support names; each has two displacement variables, x then z.
-    pub supports: &'static [&'static str],
+    pub supports: Cow<'static, [Cow<'static, str>]>,
     /// Spring names.
-    pub springs: &'static [&'static str],
+    pub springs: Cow<'static, [Cow<'static, str>]>,
     /// Whether each spring's stretch is a length (its force in N) or an angle (N*m).
-    pub spring_kinds: &'static [CoordinateKind],
+    pub spring_kinds: Cow<'static, [CoordinateKind]>,
     /// The force `k s` each spring carries at the operating point, positive in tension (N,
     /// or N*m for a torsional spring).
-    pub spring_forces: &'static [f64],
+    pub spring_forces: Cow<'static, [f64]>,
     /// Output names.
-    pub outputs: &'static [&'static str],
+    pub outputs: Cow<'static, [Cow<'static, str>]>,
     /// The operating point, SI: the static equilibrium the matrices are taken at (for the
     /// model's literal parameter values).
-    pub operating_point: &'static [f64],
+    pub operating_point: Cow<'static, [f64]>,
     /// The declared configuration, SI: the `operating_point` as written (unlisted
     /// coordinates zero).
-    pub declared_point: &'static [f64],
+    pub declared_point: Cow<'static, [f64]>,
     /// Whether the operating point is the equilibrium reached from `declared_point` (no
     /// `operating_point` section, or `operating_point settle`); else it is `declared_point`
     /// itself, checked to be an equilibrium.
@@ -48,4 +54,9 @@ impl ModelInfo {
     pub fn support_vars(&self) -> usize {
         2 * self.supports.len()
     }
+}
+
+/// Names of a [`ModelInfo`] as owned strings, for an error or a result that keeps them.
+pub(crate) fn owned(names: &[Cow<'_, str>]) -> Vec<String> {
+    names.iter().map(|n| n.to_string()).collect()
 }

@@ -114,14 +114,14 @@ pub fn with_values(
         .filter(|(p, v)| p.value != **v);
     let mut edits = Vec::new();
     for (p, &v) in changed {
-        let range = value_range(source, p.name).ok_or_else(|| {
+        let range = value_range(source, &p.name).ok_or_else(|| {
             WriteError(format!(
                 "the value of `{}` is not written once as `{} = VALUE;` in a parameters \
                  block of {path}",
                 p.name, p.name
             ))
         })?;
-        edits.push((range, literal(v, p.unit)));
+        edits.push((range, literal(v, &p.unit)));
     }
     edits.sort_by_key(|e| std::cmp::Reverse(e.0.0));
     let mut text = source.to_string();
@@ -136,7 +136,7 @@ pub fn with_values(
 fn check(path: &str, text: &str, model: &FileModel, values: &[f64]) -> Result<(), WriteError> {
     let fail = WriteError;
     let back = model_file::from_str(text, path).map_err(|e| fail(e.to_string()))?;
-    let name = model.info().name;
+    let name = &*model.info().name;
     let back = back
         .into_iter()
         .find(|m| m.info().name == name)

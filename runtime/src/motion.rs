@@ -48,7 +48,7 @@ pub enum StateError {
     #[error("model `{model}`: the state's `{part}` has {found} entries; the model has {expected}")]
     Length {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// `q`, `qd`, `u`, `ud` or `udd`.
         part: &'static str,
         /// What the model has: its coordinates, or twice its supports.
@@ -60,7 +60,7 @@ pub enum StateError {
     #[error("model `{model}`: the state's `{part}[{index}]` is not finite ({value})")]
     NotFinite {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// `q`, `qd`, `u`, `ud` or `udd`.
         part: &'static str,
         /// The entry.
@@ -98,7 +98,7 @@ impl Energy {
 /// all finite, part by part in the order `q`, `qd`, `u`, `ud`, `udd`; the error names
 /// `model`.
 pub(crate) fn check_state(
-    model: &'static str,
+    model: &str,
     n: usize,
     s: usize,
     state: &MotionState<'_>,
@@ -112,7 +112,7 @@ pub(crate) fn check_state(
     ] {
         if values.len() != expected {
             return Err(StateError::Length {
-                model,
+                model: model.to_string(),
                 part,
                 expected,
                 found: values.len(),
@@ -120,7 +120,7 @@ pub(crate) fn check_state(
         }
         if let Some(index) = values.iter().position(|v| !v.is_finite()) {
             return Err(StateError::NotFinite {
-                model,
+                model: model.to_string(),
                 part,
                 index,
                 value: values[index],
@@ -135,10 +135,10 @@ pub(crate) fn check_state(
 #[doc(hidden)]
 pub fn motion_checked<E: Energies>(
     energies: &E,
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     state: &MotionState<'_>,
 ) -> Result<Motion, StateError> {
-    check_state(info.name, info.dof(), info.support_vars(), state)?;
+    check_state(&info.name, info.dof(), info.support_vars(), state)?;
     Ok(humanvib_core::motion::motion(energies, state))
 }
 
@@ -146,7 +146,7 @@ pub fn motion_checked<E: Energies>(
 #[doc(hidden)]
 pub fn motion_checked_into<E: Energies>(
     energies: &E,
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     state: &MotionState<'_>,
     mass: &mut DMatrix<f64>,
     force: &mut DVector<f64>,
@@ -178,13 +178,13 @@ pub struct StateArrays<'a, const N: usize, const S: usize> {
 #[doc(hidden)]
 #[allow(clippy::type_complexity)]
 pub fn motion_arrays<'a, 'm, const N: usize, const S: usize, const NN: usize>(
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     state: &MotionState<'a>,
     mass: &'m mut DMatrix<f64>,
     force: &'m mut DVector<f64>,
 ) -> Result<(StateArrays<'a, N, S>, &'m mut [f64; NN], &'m mut [f64; N]), StateError> {
     const { assert!(NN == N * N, "the mass matrix has N * N entries") };
-    check_state(info.name, N, S, state)?;
+    check_state(&info.name, N, S, state)?;
     if mass.shape() != (N, N) {
         *mass = DMatrix::zeros(N, N);
     }
@@ -208,7 +208,7 @@ pub fn motion_arrays<'a, 'm, const N: usize, const S: usize, const NN: usize>(
 #[doc(hidden)]
 pub fn outputs_checked<E: Energies>(
     energies: &E,
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     q: &[f64],
     u: &[f64],
 ) -> Result<Vec<f64>, StateError> {
@@ -219,7 +219,7 @@ pub fn outputs_checked<E: Energies>(
         ud: u,
         udd: u,
     };
-    check_state(info.name, info.dof(), info.support_vars(), &state)?;
+    check_state(&info.name, info.dof(), info.support_vars(), &state)?;
     Ok(energies.outputs(q, u))
 }
 
@@ -252,10 +252,10 @@ pub fn springs_checked<E: Energies>(
 #[doc(hidden)]
 pub fn energy_checked<E: Energies>(
     energies: &E,
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     state: &MotionState<'_>,
 ) -> Result<Energy, StateError> {
-    check_state(info.name, info.dof(), info.support_vars(), state)?;
+    check_state(&info.name, info.dof(), info.support_vars(), state)?;
     let (q, u) = (state.q, state.u);
     let kinetic = energies.kinetic(&State {
         q,

@@ -61,14 +61,14 @@ pub struct Power {
 #[doc(hidden)]
 pub fn power_checked<E: Energies>(
     energies: &E,
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     state: &MotionState<'_>,
     qdd: &[f64],
 ) -> Result<Power, StateError> {
-    check_state(info.name, info.dof(), info.support_vars(), state)?;
+    check_state(&info.name, info.dof(), info.support_vars(), state)?;
     if qdd.len() != info.dof() {
         return Err(StateError::Length {
-            model: info.name,
+            model: info.name.to_string(),
             part: "qdd",
             expected: info.dof(),
             found: qdd.len(),
@@ -76,7 +76,7 @@ pub fn power_checked<E: Energies>(
     }
     if let Some(index) = qdd.iter().position(|v| !v.is_finite()) {
         return Err(StateError::NotFinite {
-            model: info.name,
+            model: info.name.to_string(),
             part: "qdd",
             index,
             value: qdd[index],

@@ -94,7 +94,7 @@ pub fn matrices_text(system: &LinearSystem) -> String {
     let labelled: Vec<String> = info
         .coordinates
         .iter()
-        .zip(info.kinds)
+        .zip(info.kinds.iter())
         .map(|(c, k)| format!("{c} [{}]", k.unit()))
         .collect();
     let _ = writeln!(s, "coordinates: {}", labelled.join(", "));

@@ -112,7 +112,7 @@ impl StateSpace {
         }
         if outputs.is_empty() {
             return Err(ResponseError::NoOutputSelected {
-                known: s.info.outputs.to_vec(),
+                known: crate::model_info::owned(&s.info.outputs),
             });
         }
         let assembly = Assembly::new(system, inputs)?;
@@ -237,7 +237,7 @@ impl<'a> Assembly<'a> {
                         .copy_from(&(-(&s.support_mass * &support.e)));
                 }
                 StateInput::Force(c) => {
-                    let j = c.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                    let j = c.resolve(ItemKind::Coordinate, &s.info.coordinates)?;
                     forces_w[(j, k)] = 1.0;
                 }
             }
@@ -283,7 +283,7 @@ impl<'a> Assembly<'a> {
             StateOutput::Displacement(o)
             | StateOutput::Velocity(o)
             | StateOutput::Acceleration(o) => {
-                let o = o.resolve(ItemKind::Output, s.info.outputs)?;
+                let o = o.resolve(ItemKind::Output, &s.info.outputs)?;
                 let yq = s.output_coordinates.row(o);
                 let yu = s.output_supports.row(o);
                 let through: Vec<f64> = self
@@ -291,7 +291,7 @@ impl<'a> Assembly<'a> {
                     .iter()
                     .map(|p| yu.dot(&p.e.transpose()))
                     .collect();
-                let name = s.info.outputs[o];
+                let name = &s.info.outputs[o];
                 match output {
                     StateOutput::Displacement(_) => {
                         c.columns_mut(0, n).copy_from(&yq);
@@ -318,7 +318,7 @@ impl<'a> Assembly<'a> {
                 }
             }
             StateOutput::Coordinate(q) => {
-                let j = q.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                let j = q.resolve(ItemKind::Coordinate, &s.info.coordinates)?;
                 c[j] = 1.0;
                 s.info.coordinates[j].to_string()
             }
@@ -345,7 +345,7 @@ impl<'a> Assembly<'a> {
 
     /// Coordinates `z1`, rates `z1'`, then `u[seat.z]`, `u'[seat.z]`.
     fn state_names(&self) -> Vec<String> {
-        let coordinates = self.system.system().info.coordinates;
+        let coordinates = &self.system.system().info.coordinates;
         let mut states: Vec<String> = coordinates.iter().map(|c| c.to_string()).collect();
         states.extend(coordinates.iter().map(|c| format!("{c}'")));
         states.extend(self.supports.iter().map(|p| format!("u[{}]", p.label)));
@@ -361,7 +361,7 @@ impl<'a> Assembly<'a> {
             .map(|input| match input {
                 StateInput::SupportAcceleration(e) => Ok(format!("a[{}]", e.label(s)?)),
                 StateInput::Force(c) => {
-                    let j = c.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                    let j = c.resolve(ItemKind::Coordinate, &s.info.coordinates)?;
                     Ok(format!("F[{}]", s.info.coordinates[j]))
                 }
             })

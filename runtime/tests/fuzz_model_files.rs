@@ -36,7 +36,7 @@ fn run(text: &str) {
         let _ = m.describe();
         let (zeros, rest) = (vec![0.0; info.dof()], vec![0.0; info.support_vars()]);
         let state = MotionState {
-            q: info.operating_point,
+            q: &info.operating_point,
             qd: &zeros,
             u: &rest,
             ud: &rest,

@@ -8,7 +8,9 @@
 //! The systems are assembled here from energies written term by term over the full vector
 //! `[q; u]`, independently of the model language.
 
+use std::borrow::Cow;
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 use humanvib::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, ItemKind, Method, Quantity,
@@ -93,7 +95,7 @@ impl Builder {
         let uu = |m: &DMatrix<f64>| m.view((n, n), (v, v)).into_owned();
         let no = self.outputs.len();
         LinearSystem {
-            info: *info,
+            info: Arc::new(info.clone()),
             matrices: Matrices {
                 mass: qq(&self.mass),
                 stiffness: qq(&self.stiffness),
@@ -117,7 +119,16 @@ fn rayleigh(alpha: f64, beta: f64) -> Damping {
 }
 
 static LENGTHS: [CoordinateKind; 8] = [CoordinateKind::Length; 8];
-static NAMES: [&str; 8] = ["q0", "q1", "q2", "q3", "q4", "q5", "q6", "q7"];
+static NAMES: [Cow<str>; 8] = [
+    Cow::Borrowed("q0"),
+    Cow::Borrowed("q1"),
+    Cow::Borrowed("q2"),
+    Cow::Borrowed("q3"),
+    Cow::Borrowed("q4"),
+    Cow::Borrowed("q5"),
+    Cow::Borrowed("q6"),
+    Cow::Borrowed("q7"),
+];
 static ZEROS: [f64; 8] = [0.0; 8];
 
 const M1: f64 = 10.0;
@@ -268,18 +279,38 @@ fn two_mass_chain_matches_cramers_rule() {
 }
 
 const TWO_SUPPORTS: ModelInfo = ModelInfo {
-    name: "two-supports",
-    description: "bodies between a floor and a seat, one placed relative to the seat",
-    coordinates: &["za", "zb", "rc", "xb"],
-    kinds: &[CoordinateKind::Length; 4],
-    supports: &["seat", "floor"],
-    springs: &["ka", "kab", "kb", "kc", "kbc", "kbx", "kfx"],
-    outputs: &["a_z", "b_z", "c_z", "b_x"],
-    operating_point: &[0.0; 4],
-    declared_point: &[0.0; 4],
+    name: Cow::Borrowed("two-supports"),
+    description: Cow::Borrowed(
+        "bodies between a floor and a seat, one placed relative to the seat",
+    ),
+    coordinates: Cow::Borrowed(&[
+        Cow::Borrowed("za"),
+        Cow::Borrowed("zb"),
+        Cow::Borrowed("rc"),
+        Cow::Borrowed("xb"),
+    ]),
+    kinds: Cow::Borrowed(&[CoordinateKind::Length; 4]),
+    supports: Cow::Borrowed(&[Cow::Borrowed("seat"), Cow::Borrowed("floor")]),
+    springs: Cow::Borrowed(&[
+        Cow::Borrowed("ka"),
+        Cow::Borrowed("kab"),
+        Cow::Borrowed("kb"),
+        Cow::Borrowed("kc"),
+        Cow::Borrowed("kbc"),
+        Cow::Borrowed("kbx"),
+        Cow::Borrowed("kfx"),
+    ]),
+    outputs: Cow::Borrowed(&[
+        Cow::Borrowed("a_z"),
+        Cow::Borrowed("b_z"),
+        Cow::Borrowed("c_z"),
+        Cow::Borrowed("b_x"),
+    ]),
+    operating_point: Cow::Borrowed(&[0.0; 4]),
+    declared_point: Cow::Borrowed(&[0.0; 4]),
     settle: false,
-    spring_kinds: &[CoordinateKind::Length; 7],
-    spring_forces: &[0.0; 7],
+    spring_kinds: Cow::Borrowed(&[CoordinateKind::Length; 7]),
+    spring_forces: Cow::Borrowed(&[0.0; 7]),
     allow_free_modes: false,
 };
 
@@ -408,21 +439,32 @@ fn random_matrix(rng: &mut Xorshift, r: usize, c: usize) -> DMatrix<f64> {
 }
 
 const RANDOM6: ModelInfo = ModelInfo {
-    name: "random-6",
-    description: "a random symmetric positive definite system",
-    coordinates: &NAMES_6,
-    kinds: &LENGTHS_6,
-    supports: &["s0", "s1"],
-    springs: &[],
-    outputs: &["y0", "y1", "y2"],
-    operating_point: &[0.0; 6],
-    declared_point: &[0.0; 6],
+    name: Cow::Borrowed("random-6"),
+    description: Cow::Borrowed("a random symmetric positive definite system"),
+    coordinates: Cow::Borrowed(&NAMES_6),
+    kinds: Cow::Borrowed(&LENGTHS_6),
+    supports: Cow::Borrowed(&[Cow::Borrowed("s0"), Cow::Borrowed("s1")]),
+    springs: Cow::Borrowed(&[]),
+    outputs: Cow::Borrowed(&[
+        Cow::Borrowed("y0"),
+        Cow::Borrowed("y1"),
+        Cow::Borrowed("y2"),
+    ]),
+    operating_point: Cow::Borrowed(&[0.0; 6]),
+    declared_point: Cow::Borrowed(&[0.0; 6]),
     settle: false,
-    spring_kinds: &[],
-    spring_forces: &[],
+    spring_kinds: Cow::Borrowed(&[]),
+    spring_forces: Cow::Borrowed(&[]),
     allow_free_modes: false,
 };
-const NAMES_6: [&str; 6] = ["q0", "q1", "q2", "q3", "q4", "q5"];
+const NAMES_6: [Cow<str>; 6] = [
+    Cow::Borrowed("q0"),
+    Cow::Borrowed("q1"),
+    Cow::Borrowed("q2"),
+    Cow::Borrowed("q3"),
+    Cow::Borrowed("q4"),
+    Cow::Borrowed("q5"),
+];
 const LENGTHS_6: [CoordinateKind; 6] = [CoordinateKind::Length; 6];
 
 /// A random system: full `[q; u]` mass and stiffness matrices `A Aᵀ + d I`, so every block
@@ -441,7 +483,7 @@ fn random_system(seed: u64) -> LinearSystem {
     let yu = random_matrix(&mut rng, 3, 4);
     let (n, v) = (6, 4);
     LinearSystem {
-        info: RANDOM6,
+        info: Arc::new(RANDOM6),
         matrices: Matrices {
             mass: mass.view((0, 0), (n, n)).into_owned(),
             stiffness: stiffness.view((0, 0), (n, n)).into_owned(),
@@ -465,18 +507,18 @@ fn chain(n: usize) -> LinearSystem {
     let infos = INFOS.get_or_init(|| {
         (0..=8)
             .map(|n| ModelInfo {
-                name: "chain",
-                description: "a chain of masses between two supports",
-                coordinates: &NAMES[..n],
-                kinds: &LENGTHS[..n],
-                supports: &["floor", "backrest"],
-                springs: &[],
-                outputs: &NAMES[..n],
-                operating_point: &ZEROS[..n],
-                declared_point: &ZEROS[..n],
+                name: Cow::Borrowed("chain"),
+                description: Cow::Borrowed("a chain of masses between two supports"),
+                coordinates: Cow::Borrowed(&NAMES[..n]),
+                kinds: Cow::Borrowed(&LENGTHS[..n]),
+                supports: Cow::Borrowed(&[Cow::Borrowed("floor"), Cow::Borrowed("backrest")]),
+                springs: Cow::Borrowed(&[]),
+                outputs: Cow::Borrowed(&NAMES[..n]),
+                operating_point: Cow::Borrowed(&ZEROS[..n]),
+                declared_point: Cow::Borrowed(&ZEROS[..n]),
                 settle: false,
-                spring_kinds: &[],
-                spring_forces: &[],
+                spring_kinds: Cow::Borrowed(&[]),
+                spring_forces: Cow::Borrowed(&[]),
                 allow_free_modes: false,
             })
             .collect()
@@ -609,18 +651,18 @@ fn repeated_frequencies_with_classical_damping_are_handled() {
     // Two identical, uncoupled oscillators: one repeated eigenvalue, any basis of it is
     // a set of modes. C = 0.01 K is classical whatever basis the eigen-solver returns.
     const TWIN: ModelInfo = ModelInfo {
-        name: "twins",
-        description: "two identical oscillators",
-        coordinates: &["a", "b"],
-        kinds: &[CoordinateKind::Length; 2],
-        supports: &["base"],
-        springs: &[],
-        outputs: &["a", "b"],
-        operating_point: &[0.0; 2],
-        declared_point: &[0.0; 2],
+        name: Cow::Borrowed("twins"),
+        description: Cow::Borrowed("two identical oscillators"),
+        coordinates: Cow::Borrowed(&[Cow::Borrowed("a"), Cow::Borrowed("b")]),
+        kinds: Cow::Borrowed(&[CoordinateKind::Length; 2]),
+        supports: Cow::Borrowed(&[Cow::Borrowed("base")]),
+        springs: Cow::Borrowed(&[]),
+        outputs: Cow::Borrowed(&[Cow::Borrowed("a"), Cow::Borrowed("b")]),
+        operating_point: Cow::Borrowed(&[0.0; 2]),
+        declared_point: Cow::Borrowed(&[0.0; 2]),
         settle: false,
-        spring_kinds: &[],
-        spring_forces: &[],
+        spring_kinds: Cow::Borrowed(&[]),
+        spring_forces: Cow::Borrowed(&[]),
         allow_free_modes: false,
     };
     let mut b = Builder::new(2, 1);
@@ -796,7 +838,7 @@ fn unknown_names_and_wrong_combinations_are_errors() {
         ResponseError::Unknown {
             kind: ItemKind::Support,
             name: "`sofa`".to_string(),
-            known: vec!["seat", "floor"],
+            known: vec!["seat".to_string(), "floor".to_string()],
         }
     );
     assert_eq!(
@@ -823,7 +865,12 @@ fn unknown_names_and_wrong_combinations_are_errors() {
         Input::Support(Excitation::new(["seat", "seat"], Axis::Z)),
         Quantity::ApparentMass,
     );
-    assert_eq!(e, ResponseError::DuplicateSupport { name: "seat" });
+    assert_eq!(
+        e,
+        ResponseError::DuplicateSupport {
+            name: "seat".to_string()
+        }
+    );
     let e = run(
         Input::Force {
             coordinate: "zz".into(),

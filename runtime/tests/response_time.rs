@@ -5,6 +5,7 @@
 //! it was given.
 
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 use humanvib::response::{
     Axis, DampedSystem, Damping, Excitation, FrequencyGrid, Input, Method, Quantity, Record,
@@ -23,7 +24,7 @@ fn m(r: usize, c: usize, rows: &[f64]) -> DMatrix<f64> {
 /// `m q'' + c (q' - u') + k (q - u) = 0`: support columns base.x, base.z.
 fn one_dof(mass: f64, k: f64, cv: f64) -> LinearSystem {
     LinearSystem {
-        info: ONE_DOF,
+        info: Arc::new(ONE_DOF),
         matrices: Matrices {
             mass: m(1, 1, &[mass]),
             stiffness: m(1, 1, &[k]),
@@ -44,7 +45,7 @@ fn one_dof(mass: f64, k: f64, cv: f64) -> LinearSystem {
 fn chain2() -> LinearSystem {
     let (m1, m2, k1, k2, c1, c2) = (8.0, 3.0, 6.0e4, 2.0e4, 300.0, 80.0);
     LinearSystem {
-        info: CHAIN2,
+        info: Arc::new(CHAIN2),
         matrices: Matrices {
             mass: m(2, 2, &[m1, 0.0, 0.0, m2]),
             stiffness: m(2, 2, &[k1 + k2, -k2, -k2, k2]),

@@ -17,7 +17,7 @@ fn model() -> FileModel {
 fn linearized_refuses_too_few_values() {
     let e = Linearized::new(&model(), &[70.0], &[0]).unwrap_err();
     assert!(
-        matches!(e, SensitivityError::ValueCount { model: "b", given: 1, ref known } if known == &["m", "k"]),
+        matches!(&e, SensitivityError::ValueCount { model, given: 1, known } if model == "b" && known == &["m", "k"]),
         "{e:?}"
     );
     assert_eq!(
@@ -31,12 +31,12 @@ fn linearized_refuses_an_index_past_the_parameters() {
     let e = Linearized::new(&model(), &[70.0, 35e3], &[0, 2]).unwrap_err();
     assert!(
         matches!(
-            e,
+            &e,
             SensitivityError::ParameterIndex {
-                model: "b",
+                model,
                 index: 2,
                 ..
-            }
+            } if model == "b"
         ),
         "{e:?}"
     );

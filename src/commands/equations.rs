@@ -48,7 +48,7 @@ pub fn run(args: &EquationsArgs, out: &mut dyn Write) -> Result<(), CliError> {
     } else {
         Style::Text
     };
-    let name = model.info().name;
+    let name = &*model.info().name;
     let equations = of_text(&path, &text, name, form)
         .map_err(|e| CliError::Failed(format!("cannot print the equations of `{name}`: {e}")))?;
     out.write_all(equations.render(style).as_bytes())?;

@@ -95,8 +95,8 @@ pub struct FitArgs {
 /// One fitted parameter in the JSON.
 #[derive(Debug, Serialize)]
 struct ParamJson {
-    name: &'static str,
-    unit: &'static str,
+    name: String,
+    unit: String,
     start: f64,
     value: f64,
     standard_error: f64,
@@ -141,14 +141,14 @@ impl From<&humanvib::fit::Stage> for StageJson {
 #[derive(Debug, Serialize)]
 struct WarningJson {
     kind: &'static str,
-    parameters: Vec<&'static str>,
+    parameters: Vec<String>,
     message: String,
 }
 
 /// The JSON of `humanvib fit --json`. Keys are an interface: add, never rename.
 #[derive(Debug, Serialize)]
 struct FitJson {
-    model: &'static str,
+    model: String,
     params: Vec<ParamJson>,
     correlation: Vec<Vec<f64>>,
     data: Vec<SetJson>,
@@ -259,7 +259,7 @@ fn outputs<'a>(
 /// Reads the data, fits, prints, and writes what was asked for.
 pub fn run(args: &FitArgs, cli: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup_file_model(&args.model.name)?;
-    let name = model.info().name;
+    let name = &*model.info().name;
     if args.quantity.len() > 1 && args.quantity.len() != args.data.len() {
         return Err(CliError::Usage(format!(
             "{} --data but {} --quantity: give one --quantity for all, or one per --data",
@@ -417,14 +417,14 @@ fn point_files(dir: &Path, data: &[DataSet], r: &FitReport) -> Vec<(PathBuf, Vec
     files
 }
 
-fn to_json(model: &'static str, data: &[DataSet], r: &FitReport) -> FitJson {
+fn to_json(model: &str, data: &[DataSet], r: &FitReport) -> FitJson {
     let n = r.names.len();
     FitJson {
-        model,
+        model: model.to_string(),
         params: (0..n)
             .map(|i| ParamJson {
-                name: r.names[i],
-                unit: r.units[i],
+                name: r.names[i].clone(),
+                unit: r.units[i].clone(),
                 start: r.start[i],
                 value: r.fitted[i],
                 standard_error: r.standard_errors[i],

@@ -116,7 +116,7 @@ pub struct FrfArgs {
 /// The JSON of `humanvib frf --json`. Keys are an interface: add, never rename.
 #[derive(Debug, Serialize)]
 struct FrfJson<'a> {
-    model: &'static str,
+    model: String,
     input: &'a [String],
     axis: &'static str,
     output: Option<&'a str>,
@@ -135,7 +135,8 @@ struct FrfJson<'a> {
 /// Computes the response and prints it as a table, JSON or CSV.
 pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup(&args.driven.model.name)?;
-    let name = model.info().name;
+    let model: &dyn humanvib::Model = &*model;
+    let name = &*model.info().name;
     let quantity = args.quantity.quantity(model, args.output.as_deref())?;
     let err = response_error(name);
     let grid = if !args.at.is_empty() {
@@ -158,7 +159,7 @@ pub fn run(args: &FrfArgs, options: &Options, out: &mut dyn Write) -> Result<(),
         _ => None,
     };
     let json = FrfJson {
-        model: name,
+        model: name.to_string(),
         input: &args.driven.input,
         axis: args.axis_name(),
         output,

@@ -1,6 +1,7 @@
 //! `humanvib list [--json]`: the built-in models, one line each (and an indented line of
 //! their supports and outputs) or as a JSON array.
 
+use std::borrow::Cow;
 use std::io::{self, Write};
 
 use clap::Args;
@@ -30,15 +31,15 @@ pub struct ListArgs {
 #[derive(Debug, Serialize)]
 struct ListEntry {
     /// The model's name.
-    name: &'static str,
+    name: String,
     /// Number of coordinates.
     dof: usize,
     /// Coordinate names, in matrix order.
-    coordinates: &'static [&'static str],
+    coordinates: Vec<String>,
     /// Output names.
-    outputs: &'static [&'static str],
+    outputs: Vec<String>,
     /// Support names.
-    supports: &'static [&'static str],
+    supports: Vec<String>,
     /// What the model is (paragraphs separated by a blank line).
     description: String,
 }
@@ -47,12 +48,12 @@ impl ListEntry {
     /// The entry of a model.
     fn new(info: &ModelInfo) -> Self {
         ListEntry {
-            name: info.name,
+            name: info.name.to_string(),
             dof: info.dof(),
-            coordinates: info.coordinates,
-            outputs: info.outputs,
-            supports: info.supports,
-            description: reflowed(info.description),
+            coordinates: crate::json::strings(&info.coordinates),
+            outputs: crate::json::strings(&info.outputs),
+            supports: crate::json::strings(&info.supports),
+            description: reflowed(&info.description),
         }
     }
 }
@@ -86,21 +87,21 @@ fn write_list(out: &mut dyn Write, models: &[&ModelInfo]) -> io::Result<()> {
             "{:<name_width$}  {:>dof_width$} dof  {}",
             m.name,
             m.dof(),
-            one_line(m.description)
+            one_line(&m.description)
         )?;
         writeln!(
             out,
             "{:name_width$}  supports: {}; outputs: {}",
             "",
-            names(m.supports),
-            names(m.outputs)
+            names(&m.supports),
+            names(&m.outputs)
         )?;
     }
     Ok(())
 }
 
 /// `a, b, c`, or `none`.
-fn names(list: &[&str]) -> String {
+fn names(list: &[Cow<'_, str>]) -> String {
     if list.is_empty() {
         "none".into()
     } else {

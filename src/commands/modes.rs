@@ -75,11 +75,11 @@ pub struct ModesArgs {
 #[derive(Debug, Serialize)]
 struct ModesJson {
     /// The model's name.
-    model: &'static str,
+    model: String,
     /// What the model is (paragraphs separated by a blank line).
     description: String,
     /// Coordinate names, in matrix order.
-    coordinates: &'static [&'static str],
+    coordinates: Vec<String>,
     /// `length` or `angle`, per coordinate.
     coordinate_kinds: Vec<&'static str>,
     /// SI unit (`m` or `rad`), per coordinate.
@@ -105,9 +105,9 @@ struct ModesJson {
     /// slower first) for an overdamped one; `[0]` without dampers.
     decay_rates_per_s: Vec<Vec<f64>>,
     /// Output names.
-    outputs: &'static [&'static str],
+    outputs: Vec<String>,
     /// Support names.
-    supports: &'static [&'static str],
+    supports: Vec<String>,
     /// Mass matrix, row-major, SI.
     mass: Vec<Vec<f64>>,
     /// Stiffness matrix, row-major, SI.
@@ -126,9 +126,9 @@ impl ModesJson {
         let info = &system.info;
         let damped = damped(system, modes);
         ModesJson {
-            model: info.name,
-            description: reflowed(info.description),
-            coordinates: info.coordinates,
+            model: info.name.to_string(),
+            description: reflowed(&info.description),
+            coordinates: crate::json::strings(&info.coordinates),
             coordinate_kinds: info.kinds.iter().map(|k| k.as_str()).collect(),
             coordinate_units: info.kinds.iter().map(|k| k.unit()).collect(),
             equilibrium: equilibrium(info),
@@ -138,8 +138,8 @@ impl ModesJson {
             damping_ratios: damped.iter().map(|m| m.damping_ratio).collect(),
             damped_frequencies_hz: damped.iter().map(|m| m.damped_frequency_hz).collect(),
             decay_rates_per_s: damped.iter().map(|m| m.decay_rates_per_s.clone()).collect(),
-            outputs: info.outputs,
-            supports: info.supports,
+            outputs: crate::json::strings(&info.outputs),
+            supports: crate::json::strings(&info.supports),
             mass: row_major(&system.mass),
             stiffness: row_major(&system.stiffness),
             mode_shapes: modes
@@ -160,12 +160,13 @@ impl ModesJson {
 /// One model's text summary, or its JSON object.
 pub fn run(args: &ModesArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup(&args.model.name)?;
+    let model: &dyn humanvib::Model = &*model;
     if !args.format.json {
         return write_model(out, model);
     }
     let system = model.linear_system();
     let modes = system.modes().map_err(|source| CliError::Modal {
-        model: model.info().name,
+        model: model.info().name.to_string(),
         source,
     })?;
     write_json(out, &ModesJson::new(&system, &modes))

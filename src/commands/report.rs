@@ -98,7 +98,7 @@ pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<
         let mut models = Vec::with_capacity(args.names.len());
         for name in &args.names {
             let model = lookup(name)?;
-            let model_name = model.info().name;
+            let model_name = model.info().name.to_string();
             if models
                 .iter()
                 .any(|m: &ReportModel| m.model.info().name == model_name)
@@ -122,7 +122,7 @@ pub fn run(args: &ReportArgs, options: &Options, out: &mut dyn Write) -> Result<
     report.plot = plot;
     for (set, output) in &sets {
         if let Some(output) = output {
-            let models: Vec<&'static dyn Model> = report.models.iter().map(|m| m.model).collect();
+            let models: Vec<&dyn Model> = report.models.iter().map(|m| &*m.model).collect();
             check_output(set, output, &models)?;
         }
     }
@@ -159,11 +159,7 @@ fn plot_options(args: &PlotArgs) -> Result<PlotOptions, CliError> {
 /// Refuses `FILE.csv:OUTPUT` for a set that is not a transmissibility, and an OUTPUT no
 /// model of the report has (naming the outputs they have, and the one meant if one is
 /// close).
-fn check_output(
-    set: &MeasuredSet,
-    output: &str,
-    models: &[&'static dyn Model],
-) -> Result<(), CliError> {
+fn check_output(set: &MeasuredSet, output: &str, models: &[&dyn Model]) -> Result<(), CliError> {
     let file = set.path.display();
     if set.quantity != MeasuredQuantity::Transmissibility {
         return Err(CliError::Usage(format!(
@@ -173,12 +169,15 @@ fn check_output(
             set.quantity.unit()
         )));
     }
-    if models.iter().any(|m| m.info().outputs.contains(&output)) {
+    if models
+        .iter()
+        .any(|m| m.info().outputs.iter().any(|o| o == output))
+    {
         return Ok(());
     }
     let all: Vec<&str> = models
         .iter()
-        .flat_map(|m| m.info().outputs.iter().copied())
+        .flat_map(|m| m.info().outputs.iter().map(|o| o.as_ref()))
         .collect();
     let outputs: Vec<String> = models
         .iter()

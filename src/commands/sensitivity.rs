@@ -108,13 +108,13 @@ struct Row {
 /// The JSON of `humanvib sensitivity --json`. Keys are an interface: add, never rename.
 #[derive(Debug, Serialize)]
 struct SensitivityJson {
-    model: &'static str,
+    model: String,
     of: &'static str,
-    params: Vec<&'static str>,
+    params: Vec<String>,
     /// The parameters' values, SI.
     param_values: Vec<f64>,
     /// The parameters' SI units.
-    param_units: Vec<&'static str>,
+    param_units: Vec<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     frequency_hz: Option<Vec<f64>>,
     /// What each row is.
@@ -128,7 +128,7 @@ struct SensitivityJson {
 /// Computes the derivatives and prints them as a table or JSON.
 pub fn run(args: &SensitivityArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup_file_model(&args.model.name)?;
-    let name = model.info().name;
+    let name = &*model.info().name;
     let params = parameters(&model, &args.params)?;
     let values: Vec<f64> = model.parameters().iter().map(|p| p.value).collect();
     let err = sensitivity_error(name);
@@ -220,11 +220,14 @@ pub fn run(args: &SensitivityArgs, out: &mut dyn Write) -> Result<(), CliError> 
         }
     }
     let json = SensitivityJson {
-        model: name,
+        model: name.to_string(),
         of: args.of.name(),
         params: lin.names.clone(),
         param_values: params.iter().map(|&j| values[j]).collect(),
-        param_units: params.iter().map(|&j| model.parameters()[j].unit).collect(),
+        param_units: params
+            .iter()
+            .map(|&j| model.parameters()[j].unit.clone())
+            .collect(),
         frequency_hz,
         rows,
         values: table,

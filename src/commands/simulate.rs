@@ -2,6 +2,7 @@
 //! AMP,DURATION)] --duration T [--initial COORD=VALUE,...]`: the nonlinear equations of
 //! motion integrated in time.
 
+use std::borrow::Cow;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -175,7 +176,7 @@ impl From<MethodArg> for Integrator {
 
 /// Named series in the model's order, as a JSON object `name -> [values]`.
 struct Named<'a, T: Serialize> {
-    names: &'a [&'static str],
+    names: &'a [Cow<'static, str>],
     values: &'a [T],
 }
 
@@ -220,7 +221,7 @@ struct StatsJson {
 /// The JSON of `humanvib simulate --json`.
 #[derive(Serialize)]
 struct SimulateJson<'a> {
-    model: &'static str,
+    model: &'a str,
     time_s: &'a [f64],
     outputs: Named<'a, Vec<f64>>,
     coordinates: Named<'a, Vec<f64>>,
@@ -287,6 +288,7 @@ fn support_motion(args: &SimulateArgs) -> Result<(SupportMotion, SignalJson), Cl
 /// Simulates and prints the run.
 pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup(&args.model.name)?;
+    let model: &dyn humanvib::Model = &*model;
     let info = model.info();
     let (motion, signal) = support_motion(args)?;
     let axis = Axis::from(args.axis);
@@ -305,25 +307,25 @@ pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Resul
     let run = simulate(model, &input, &sim_options).map_err(CliError::Simulate)?;
     let units: Vec<&'static str> = info.kinds.iter().map(|k| k.unit()).collect();
     let json = SimulateJson {
-        model: info.name,
+        model: &info.name,
         time_s: &run.time,
         outputs: Named {
-            names: info.outputs,
+            names: &info.outputs,
             values: &run.outputs,
         },
         coordinates: Named {
-            names: info.coordinates,
+            names: &info.coordinates,
             values: &run.coordinates,
         },
         energy_j: &run.energy,
         work_in_j: &run.work_in,
         dissipated_j: &run.dissipated,
         coordinate_units: Named {
-            names: info.coordinates,
+            names: &info.coordinates,
             values: &units,
         },
         rates: Named {
-            names: info.coordinates,
+            names: &info.coordinates,
             values: &run.rates,
         },
         input: &args.input,

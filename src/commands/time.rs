@@ -134,7 +134,7 @@ struct EvaluationJson {
 /// The JSON of `humanvib time --json`.
 #[derive(Debug, Serialize)]
 struct TimeJson<'a> {
-    model: &'static str,
+    model: String,
     input: &'a [String],
     axis: &'static str,
     output: &'a str,
@@ -156,7 +156,8 @@ struct TimeJson<'a> {
 /// Integrates the response and prints it.
 pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup(&args.driven.model.name)?;
-    let name = model.info().name;
+    let model: &dyn humanvib::Model = &*model;
+    let name = &*model.info().name;
     let err = response_error(name);
     let (signal, signal_json) = match (&args.sine, &args.record) {
         (Some(sine), _) => (
@@ -233,10 +234,10 @@ pub fn run(args: &TimeArgs, options: &Options, out: &mut dyn Write) -> Result<()
     };
     let history = &response.outputs[0];
     let json = TimeJson {
-        model: name,
+        model: name.to_string(),
         input: &args.driven.input,
         axis: humanvib::response::Axis::from(args.axis).name(),
-        output: history.name,
+        output: &history.name,
         damping: &args.damping.text,
         damping_label: args.damping.label(model),
         signal: signal_json,

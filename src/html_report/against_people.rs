@@ -36,9 +36,9 @@ Standardization, Geneva. Its idealized apparent mass of the seated body.</li>\n\
 
 /// One compared model's figures.
 struct Row {
-    name: &'static str,
+    name: String,
     damping: String,
-    lowest_vertical: Option<(f64, &'static str)>,
+    lowest_vertical: Option<(f64, String)>,
     curve: Curve,
 }
 
@@ -77,7 +77,7 @@ pub fn section_html(
     };
     let failed = |message| {
         ReportError(ErrorKind::Plot {
-            model: "fairley-griffin-1989",
+            model: "fairley-griffin-1989".to_string(),
             message,
         })
     };
@@ -119,7 +119,7 @@ pub fn section_html(
 /// What the comparison shows, in words, with the computed figures.
 fn summary(rows: &[Row]) -> String {
     let find = |name: &str| rows.iter().find(|r| r.name == name);
-    let lowest = find("thesis-9dof").and_then(|r| r.lowest_vertical);
+    let lowest = find("thesis-9dof").and_then(|r| r.lowest_vertical.clone());
     let peak = |name: &str| find(name).map(|r| responses::peak(&r.curve).1);
     let (Some((f_low, coordinate)), Some(f_thesis), Some(f_people), Some(f_damped), Some(f_free)) = (
         lowest,
@@ -143,7 +143,7 @@ fn summary(rows: &[Row]) -> String {
          peak is at {f_damped:.1} Hz, and without a backrest (<code>seated-lumped-free</code>) \
          at {f_free:.1} Hz. The thesis's models reproduce the thesis's numbers; they are not \
          a validated model of a seated person's vertical whole-body response.</p>\n",
-        escape(coordinate)
+        escape(&coordinate)
     )
 }
 
@@ -156,15 +156,15 @@ fn table(rows: &[Row]) -> String {
     );
     for r in rows {
         let (m, f) = responses::peak(&r.curve);
-        let (low, coordinate) = match r.lowest_vertical {
-            Some((f, c)) => (format!("{f:.2}"), c),
+        let (low, coordinate) = match &r.lowest_vertical {
+            Some((f, c)) => (format!("{f:.2}"), c.as_str()),
             None => ("-".to_string(), "-"),
         };
         let _ = writeln!(
             s,
             "<tr><td><code>{}</code></td><td>{}</td><td class=\"num\">{low}</td><td>{}</td>\
              <td class=\"num\">{f:.2}</td><td class=\"num\">{m:.1}</td></tr>",
-            escape(r.name),
+            escape(&r.name),
             escape(&r.damping),
             escape(coordinate)
         );
@@ -181,11 +181,11 @@ fn table(rows: &[Row]) -> String {
 
 /// One model's row: its damping in the plot, its lowest vertical mode, its seat's apparent
 /// mass over the frequencies `range` (Hz).
-fn row(model: &'static dyn Model, index: usize, range: (f64, f64)) -> Result<Row, ReportError> {
+fn row(model: &dyn Model, index: usize, range: (f64, f64)) -> Result<Row, ReportError> {
     let info = model.info();
     let plot_error = |message: String| {
         ReportError(ErrorKind::Plot {
-            model: info.name,
+            model: info.name.to_string(),
             message,
         })
     };
@@ -195,7 +195,7 @@ fn row(model: &'static dyn Model, index: usize, range: (f64, f64)) -> Result<Row
         .map_err(|e| plot_error(e.to_string()))?;
     let drive = responses::drives(&system)
         .into_iter()
-        .rfind(|d| d.supports.contains(&"seat"))
+        .rfind(|d| d.supports.iter().any(|s| s == "seat"))
         .ok_or_else(|| plot_error("no seat".into()))?;
     let curve = responses::curve(
         &damped,
@@ -207,7 +207,7 @@ fn row(model: &'static dyn Model, index: usize, range: (f64, f64)) -> Result<Row
     )
     .map_err(plot_error)?;
     Ok(Row {
-        name: info.name,
+        name: info.name.to_string(),
         damping: damping.label,
         lowest_vertical: lowest_vertical_mode(&system).map_err(plot_error)?,
         curve,
@@ -216,12 +216,13 @@ fn row(model: &'static dyn Model, index: usize, range: (f64, f64)) -> Result<Row
 
 /// The lowest natural frequency whose unit-max mode shape has its largest entry on a
 /// coordinate named `z...`, and that coordinate.
-pub fn lowest_vertical_mode(system: &LinearSystem) -> Result<Option<(f64, &'static str)>, String> {
+pub fn lowest_vertical_mode(system: &LinearSystem) -> Result<Option<(f64, String)>, String> {
     let modes = system.modes().map_err(|e| e.to_string())?;
     Ok(modes.modes.iter().find_map(|mode| {
         let shape = mode.unit_shape.as_slice();
         let i = (0..shape.len()).find(|&i| shape[i].abs() == 1.0)?;
-        let c = system.info.coordinates[i];
-        c.starts_with('z').then_some((mode.frequency_hz, c))
+        let c = &system.info.coordinates[i];
+        c.starts_with('z')
+            .then(|| (mode.frequency_hz, c.to_string()))
     }))
 }

@@ -18,17 +18,11 @@ pub(super) enum ErrorKind {
     Io { path: PathBuf, source: io::Error },
     /// A model's modes could not be computed.
     #[error("the modes of `{model}` could not be computed: {source}")]
-    Modal {
-        model: &'static str,
-        source: ModalError,
-    },
+    Modal { model: String, source: ModalError },
     /// A figure file could not be made.
     #[error("the report's figures: {message}")]
     Figure { message: String },
     /// A model's frequency responses could not be computed or drawn.
     #[error("the frequency response of `{model}` could not be computed: {message}")]
-    Plot {
-        model: &'static str,
-        message: String,
-    },
+    Plot { model: String, message: String },
 }

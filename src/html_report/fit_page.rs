@@ -142,7 +142,7 @@ fn set_section(
         .path
         .file_stem()
         .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
-    let name = stem(&[model.info().name, &data, set.quantity.name()]);
+    let name = stem(&[&model.info().name, &data, set.quantity.name()]);
     figures.push(FigureFile {
         stem: name.clone(),
         svg: plot::figure_file(&chart)?,
@@ -180,10 +180,10 @@ pub fn page(
     let mut body = String::new();
     body += "<h2>Parameters</h2>\n<table>\n<tr><th>parameter</th><th>start</th><th>fitted</th><th>standard error</th><th>95 % interval</th></tr>\n";
     for i in 0..r.names.len() {
-        let value = |v: f64| escape(&engineering(v, r.units[i]));
+        let value = |v: f64| escape(&engineering(v, &r.units[i]));
         body += &format!(
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>[{}, {}]</td></tr>\n",
-            escape(r.names[i]),
+            escape(&r.names[i]),
             value(r.start[i]),
             value(r.fitted[i]),
             value(r.standard_errors[i]),
@@ -232,7 +232,7 @@ pub fn page(
     for (set, s) in data.iter().zip(&r.sets) {
         body += &set_section(model, &r.values, set, s, options, &mut figures).map_err(fail)?;
     }
-    let title = format!("Fit of {}", escape(model.info().name));
+    let title = format!("Fit of {}", escape(&model.info().name));
     let html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title}</title>\n<style>body {{ font-family: sans-serif; max-width: 980px; margin: 2em auto; }} table {{ border-collapse: collapse; }} td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }}</style>\n</head>\n<body>\n<h1>{title}</h1>\n{body}</body>\n</html>\n"
     );

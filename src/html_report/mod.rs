@@ -26,6 +26,8 @@ use std::path::{Path, PathBuf};
 use humanvib::Model;
 use humanvib::model_file::Parameter;
 
+use crate::lookup::NamedModel;
+
 use error::{ErrorKind, ReportError};
 use markup::{anchor, escape};
 use model_section::model_page;
@@ -46,7 +48,7 @@ pub struct ReportSummary {
 /// A model of the report, with its parameters as written.
 pub struct ReportModel {
     /// The model.
-    pub model: &'static dyn Model,
+    pub model: NamedModel,
     /// Its parameters as its model file writes them (`None`: not known, no table).
     pub parameters: Option<Vec<Parameter>>,
 }
@@ -58,7 +60,7 @@ impl ReportModel {
         models
             .into_iter()
             .map(|model| {
-                let name = model.info().name;
+                let name = &*model.info().name;
                 let parameters = humanvib_models::source(name).and_then(|(file, text)| {
                     if !loaded.iter().any(|(f, _)| *f == file) {
                         let models = humanvib::model_file::from_str(text, file).ok()?;
@@ -68,7 +70,10 @@ impl ReportModel {
                     let m = models.iter().find(|m| m.info().name == name)?;
                     Some(m.parameters().to_vec())
                 });
-                ReportModel { model, parameters }
+                ReportModel {
+                    model: NamedModel::Builtin(model),
+                    parameters,
+                }
             })
             .collect()
     }
@@ -163,7 +168,7 @@ fn render(report: &Report) -> Result<Rendered, ReportError> {
     if report.builtin {
         s.push_str(INTRODUCTION);
     } else {
-        let models: Vec<&'static dyn Model> = report.models.iter().map(|m| m.model).collect();
+        let models: Vec<&dyn Model> = report.models.iter().map(|m| &*m.model).collect();
         s.push_str(&page_text::chosen_introduction(&models));
     }
     s.push_str("</section>\n<nav id=\"contents\"><h2>Contents</h2><ol>\n");
@@ -172,8 +177,8 @@ fn render(report: &Report) -> Result<Rendered, ReportError> {
         let _ = writeln!(
             s,
             "<li><a href=\"#{}\">{}</a></li>",
-            anchor(p.name),
-            escape(p.name)
+            anchor(&p.name),
+            escape(&p.name)
         );
     }
     if report.builtin {

@@ -23,7 +23,7 @@ const SUMMARY_FREQUENCIES: usize = 4;
 /// One model's computed content.
 pub struct ModelPage {
     /// The model's name.
-    pub name: &'static str,
+    pub name: String,
     /// Its section of the page.
     pub html: String,
     /// Its summary line.
@@ -39,12 +39,12 @@ pub fn model_page(
     measured: &Measured,
     plot: &PlotOptions,
 ) -> Result<ModelPage, ReportError> {
-    let model = entry.model;
+    let model = &*entry.model;
     let info = model.info();
     let system = model.linear_system();
     let modes = system.modes().map_err(|source| {
         ReportError(ErrorKind::Modal {
-            model: info.name,
+            model: info.name.to_string(),
             source,
         })
     })?;
@@ -53,7 +53,7 @@ pub fn model_page(
     let responses =
         responses_html(model, &system, measured, plot, &mut figures).map_err(|message| {
             ReportError(ErrorKind::Plot {
-                model: info.name,
+                model: info.name.to_string(),
                 message,
             })
         })?;
@@ -62,14 +62,14 @@ pub fn model_page(
     let _ = writeln!(
         s,
         "<section class=\"model\" id=\"{}\" data-model=\"{}\"><h2>{}</h2>",
-        anchor(info.name),
-        escape(info.name),
-        escape(info.name)
+        anchor(&info.name),
+        escape(&info.name),
+        escape(&info.name)
     );
     let _ = writeln!(
         s,
         "<p class=\"description\">{}</p>",
-        escape(info.description)
+        escape(&info.description)
     );
     s.push_str(&overview(info, &system, &figure));
     // The parameters beside the natural frequencies.
@@ -84,7 +84,7 @@ pub fn model_page(
     s.push_str(&responses);
     s.push_str("</section>\n");
     Ok(ModelPage {
-        name: info.name,
+        name: info.name.to_string(),
         html: s,
         summary: summary_line(info, &modes.frequencies_hz()),
         figures,
@@ -172,13 +172,13 @@ fn facts(system: &LinearSystem) -> String {
     let coordinates: Vec<String> = info
         .coordinates
         .iter()
-        .zip(info.kinds)
+        .zip(info.kinds.iter())
         .map(|(c, k)| match k {
             CoordinateKind::Angle => format!("{c} (rad)"),
             _ => format!("{c} (m)"),
         })
         .collect();
-    let list = |items: &[&str]| {
+    let list = |items: &[std::borrow::Cow<'_, str>]| {
         if items.is_empty() {
             "none".to_string()
         } else {
@@ -192,9 +192,9 @@ fn facts(system: &LinearSystem) -> String {
     let mut s = String::from("<dl class=\"facts\">");
     for (term, value) in [
         ("coordinates", coordinates.join(", ")),
-        ("supports", list(info.supports)),
-        ("springs", list(info.springs)),
-        ("outputs", list(info.outputs)),
+        ("supports", list(&info.supports)),
+        ("springs", list(&info.springs)),
+        ("outputs", list(&info.outputs)),
         (
             "damping",
             if is_damped(system) {
@@ -224,7 +224,7 @@ fn is_builtin(info: &ModelInfo) -> bool {
 fn frequency_table(info: &ModelInfo, modes: &Modes) -> String {
     let builtin = is_builtin(info);
     let f = modes.frequencies_hz();
-    let printed = thesis::printed_frequencies(info.name).filter(|_| builtin);
+    let printed = thesis::printed_frequencies(&info.name).filter(|_| builtin);
     let mut s =
         String::from("<table class=\"frequencies\"><thead><tr><th>mode</th><th>computed (Hz)</th>");
     let columns: Vec<(&str, Vec<Option<f64>>)> = match &printed {

@@ -86,10 +86,10 @@ anthropometric chain's springs, masses and frequencies with the thesis's tables 
 where the thesis contradicts itself.</p>\n";
 
 /// The introduction of a page about the models named on the command line.
-pub fn chosen_introduction(models: &[&'static dyn humanvib::Model]) -> String {
+pub fn chosen_introduction(models: &[&dyn humanvib::Model]) -> String {
     let names: Vec<String> = models
         .iter()
-        .map(|m| format!("<code>{}</code>", super::markup::escape(m.info().name)))
+        .map(|m| format!("<code>{}</code>", super::markup::escape(&m.info().name)))
         .collect();
     format!(
         "<p>This page describes the models named on the command line: {}. For each model: \

@@ -24,8 +24,8 @@ pub fn table_html(parameters: &[Parameter]) -> String {
         let _ = writeln!(
             s,
             "<tr><td><code>{}</code></td><td class=\"num\">{}</td></tr>",
-            escape(p.name),
-            escape(&engineering(p.value, p.unit))
+            escape(&p.name),
+            escape(&engineering(p.value, &p.unit))
         );
     }
     s.push_str("</tbody></table>\n");

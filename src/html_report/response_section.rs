@@ -1,6 +1,7 @@
 //! A model's frequency-response figures: the transmissibility beside the apparent mass, each
 //! modulus and phase, captioned with what they show, where they peak and the damping used.
 
+use std::borrow::Cow;
 use std::fmt::Write as _;
 
 use humanvib::measured::{MeasuredQuantity, MeasuredSet};
@@ -42,7 +43,7 @@ pub fn responses_html(
                 s,
                 "<p class=\"note\">No transmissibility plot: the model has no vertical output \
                  (<code>head_z</code> or a name ending in <code>_z</code>; its outputs: {}).</p>",
-                escape(&list(info.outputs))
+                escape(&list(&info.outputs))
             );
         }
     }
@@ -79,13 +80,13 @@ fn named_outputs_html(
         if Some(name) == shown {
             continue;
         }
-        let Some(output) = info.outputs.iter().copied().find(|o| *o == name) else {
+        let Some(output) = info.outputs.iter().find(|o| *o == name) else {
             let _ = writeln!(
                 s,
                 "<p class=\"note\">Measured transmissibility of <code>{}</code> not drawn: \
                  this model has no output of that name (its outputs: {}).</p>",
                 escape(name),
-                escape(&list(info.outputs))
+                escape(&list(&info.outputs))
             );
             continue;
         };
@@ -209,7 +210,7 @@ fn transmissibility_figure(
         };
         s.push_str(&plot::svg(&chart, &SCREEN)?);
         figures.push(FigureFile {
-            stem: stem(&[info.name, output, "transmissibility"]),
+            stem: stem(&[&info.name, output, "transmissibility"]),
             svg: plot::figure_file(&chart)?,
         });
     }
@@ -229,14 +230,16 @@ fn transmissibility_figure(
             axis_words(plot.modulus_axis)
         )
     };
-    if labels.iter().any(|l| l.starts_with("seat to")) && info.supports.contains(&"backrest") {
+    if labels.iter().any(|l| l.starts_with("seat to"))
+        && info.supports.iter().any(|s| s == "backrest")
+    {
         caption.push_str(
             "Seat to head moves the seat alone, the backrest held still (so it stays \
              below 1 at low frequency); seat and backrest to head moves both together. ",
         );
     }
     for label in &r.zero {
-        let why = if info.springs.contains(&"k21") {
+        let why = if info.springs.iter().any(|s| s == "k21") {
             ": the legs join the pelvis only fore-and-aft (k21)"
         } else {
             ""
@@ -281,7 +284,7 @@ fn apparent_mass_figure(
     };
     s.push_str(&plot::svg(&chart, &SCREEN)?);
     figures.push(FigureFile {
-        stem: stem(&[info.name, "apparent-mass"]),
+        stem: stem(&[&info.name, "apparent-mass"]),
         svg: plot::figure_file(&chart)?,
     });
     let low: Vec<String> = r
@@ -313,7 +316,7 @@ fn apparent_mass_figure(
              plotted, its standard deviations with it; the peaks below are in kg. ",
         );
     }
-    if info.supports.contains(&"backrest") && info.supports.contains(&"seat") {
+    if info.supports.iter().any(|s| s == "backrest") && info.supports.iter().any(|s| s == "seat") {
         caption.push_str(
             "The seat alone (the backrest held still) is not shown: its force is mostly the \
              backrest springs' resisting the seat's motion, not the body's apparent mass. ",
@@ -381,7 +384,7 @@ fn peaks(curves: &[Curve], unit: &str) -> String {
 }
 
 /// Items joined by commas, or `none`.
-fn list(items: &[&str]) -> String {
+fn list(items: &[Cow<'_, str>]) -> String {
     if items.is_empty() {
         "none".to_string()
     } else {

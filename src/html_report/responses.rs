@@ -37,7 +37,7 @@ const DRIVES: [(&[&str], &str); 3] = [
 #[derive(Clone, Debug)]
 pub struct Drive {
     /// The supports.
-    pub supports: Vec<&'static str>,
+    pub supports: Vec<String>,
     /// What the curve is called: `seat`, `seat and backrest`, `foot (floor)` or the support.
     pub name: String,
 }
@@ -53,9 +53,9 @@ pub struct PlotDamping {
 }
 
 /// A model's responses: its transmissibilities (to `output`) and apparent masses.
-pub struct Responses {
+pub struct Responses<'a> {
     /// The output of the transmissibilities, if the model has a vertical one.
-    pub output: Option<&'static str>,
+    pub output: Option<&'a str>,
     /// One transmissibility curve per drive, except those zero at every frequency.
     pub transmissibility: Vec<Curve>,
     /// The drives whose transmissibility is zero at every frequency.
@@ -104,7 +104,7 @@ pub fn drives(system: &LinearSystem) -> Vec<Drive> {
         .iter()
         .filter(|(supports, _)| supports.iter().all(|s| system.support(s).is_some()))
         .map(|(supports, name)| Drive {
-            supports: supports.to_vec(),
+            supports: supports.iter().map(|s| s.to_string()).collect(),
             name: (*name).to_string(),
         })
         .collect();
@@ -116,21 +116,21 @@ pub fn drives(system: &LinearSystem) -> Vec<Drive> {
         .supports
         .iter()
         .map(|s| Drive {
-            supports: vec![*s],
-            name: (*s).to_string(),
+            supports: vec![s.to_string()],
+            name: s.to_string(),
         })
         .collect()
 }
 
 /// The output of the transmissibility: `head_z`, else the first output whose name ends in
 /// `_z` (a vertical position).
-pub fn vertical_output(system: &LinearSystem) -> Option<&'static str> {
-    let outputs = system.info.outputs;
+pub fn vertical_output(system: &LinearSystem) -> Option<&str> {
+    let outputs = &system.info.outputs;
     outputs
         .iter()
-        .find(|o| **o == OUTPUT)
+        .find(|o| *o == OUTPUT)
         .or_else(|| outputs.iter().find(|o| o.ends_with("_z")))
-        .copied()
+        .map(|o| o.as_ref())
 }
 
 /// What the output is called in a curve's label: `head` for `head_z`, else its name.
@@ -140,22 +140,22 @@ pub fn output_words(output: &str) -> &str {
 
 /// The model's responses over the frequencies `range` (Hz), the transmissibility to its
 /// [`vertical_output`]; `Ok(None)` for a model without supports.
-pub fn responses(
+pub fn responses<'a>(
     model: &dyn Model,
-    system: &LinearSystem,
+    system: &'a LinearSystem,
     range: (f64, f64),
-) -> Result<Option<Responses>, String> {
+) -> Result<Option<Responses<'a>>, String> {
     responses_for(model, system, vertical_output(system), range)
 }
 
 /// The model's responses over the frequencies `range` (Hz), the transmissibility to
 /// `output` (none without one); `Ok(None)` for a model without supports.
-pub fn responses_for(
+pub fn responses_for<'a>(
     model: &dyn Model,
     system: &LinearSystem,
-    output: Option<&'static str>,
+    output: Option<&'a str>,
     range: (f64, f64),
-) -> Result<Option<Responses>, String> {
+) -> Result<Option<Responses<'a>>, String> {
     let drives = drives(system);
     if drives.is_empty() {
         return Ok(None);
@@ -227,7 +227,7 @@ pub fn curve(
     let grid = FrequencyGrid::log(lo, hi, POINTS).map_err(|e| e.to_string())?;
     let response = damped
         .frequency_response(
-            &Input::Support(Excitation::new(drive.supports.iter().copied(), Axis::Z)),
+            &Input::Support(Excitation::new(drive.supports.iter(), Axis::Z)),
             quantity,
             &grid,
             Method::Auto,

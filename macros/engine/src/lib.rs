@@ -51,6 +51,8 @@ pub use linearize::{
 };
 pub use model::CoordinateKind;
 
+extern crate proc_macro;
+
 use diagnostics::{Diagnostics, Problem, VariantProblems};
 use motion_code::MotionCode;
 use proc_macro2::TokenStream;
@@ -263,8 +265,17 @@ pub fn compile_family(tokens: TokenStream) -> Result<Family, syn::Error> {
 
 /// Compiles a model (or family) written as text, as in a model file. Every error is returned
 /// once, in source order, with its line and column.
+///
+/// Outside a procedural macro, proc-macro2 keeps the text of every stream it parses, for
+/// its spans' positions, until the thread ends: once the errors hold their lines and
+/// columns, the current thread's are forgotten, so that reading models in a loop keeps no
+/// memory. Spans that proc-macro2 made earlier on this thread no longer give positions.
 pub fn compile_text(text: &str) -> Result<Family, Vec<TextError>> {
-    compile_text_for(text, Goal::Check)
+    let compiled = compile_text_for(text, Goal::Check);
+    if !proc_macro::is_available() {
+        proc_macro2::extra::invalidate_current_thread_spans();
+    }
+    compiled
 }
 
 fn compile_text_for(text: &str, goal: Goal) -> Result<Family, Vec<TextError>> {

@@ -683,7 +683,7 @@ impl ChainModel {
 
     /// The public name, e.g. `thesis-9dof`.
     pub fn name(self) -> &'static str {
-        self.model().info().name
+        self.model().info().name.as_ref()
     }
 
     /// The variant with that public name.

@@ -80,7 +80,7 @@ pub(super) fn prepare<S: AsRef<str>, T: AsRef<str>>(
     for (i, j) in free_idx.iter().enumerate() {
         if free_idx[..i].contains(j) {
             return Err(FitError::NamedTwice {
-                name: model.parameters()[*j].name,
+                name: model.parameters()[*j].name.clone(),
             });
         }
     }
@@ -193,15 +193,15 @@ pub(super) fn solve(
     result.continuation = continued;
     let judged: Vec<verdict::Judged> = (0..free_idx.len())
         .map(|i| verdict::Judged {
-            name: result.names[i],
-            unit: result.units[i],
+            name: &result.names[i],
+            unit: &result.units[i],
             map: maps[i],
             start: result.start[i],
             fitted: result.fitted[i],
         })
         .collect();
     result.warnings = verdict::warnings(result.stop, &judged, &result.correlation);
-    let name = |i: usize| result.names[i];
+    let name = |i: usize| result.names[i].clone();
     result.warnings.extend(verdict::unidentified(
         &unused.into_iter().map(name).collect::<Vec<_>>(),
         &groups
@@ -260,7 +260,7 @@ fn maps(
         &bounds.iter().map(|b| b.0.as_ref()).collect::<Vec<_>>(),
     )?;
     for (i, &j) in named.iter().enumerate() {
-        let name = model.parameters()[j].name;
+        let name = &model.parameters()[j].name;
         if named[..i].contains(&j) {
             return Err(FitError::Repeated {
                 name: name.to_string(),
@@ -296,8 +296,8 @@ fn maps(
             let map = Map::new(b, p.positive);
             map.inverse(start[j])
                 .map(|_| map)
-                .ok_or(FitError::OutsideBounds {
-                    name: p.name,
+                .ok_or_else(|| FitError::OutsideBounds {
+                    name: p.name.clone(),
                     value: start[j],
                     lo: b
                         .lo
@@ -319,7 +319,7 @@ fn identifiable(
     if unused.is_empty() && groups.is_empty() {
         return Ok(());
     }
-    let name = |i: usize| model.parameters()[free[i]].name;
+    let name = |i: usize| model.parameters()[free[i]].name.clone();
     Err(FitError::NotIdentifiable {
         unused: unused.into_iter().map(name).collect(),
         groups: groups

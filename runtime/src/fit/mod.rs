@@ -129,7 +129,7 @@ pub enum FitError {
     #[error("parameter `{name}` is named twice")]
     NamedTwice {
         /// The parameter.
-        name: &'static str,
+        name: String,
     },
     /// The covariance of the fitted parameters cannot be computed: `JᵀJ` at the optimum is
     /// singular even with the parameters the data no longer determine held.
@@ -151,7 +151,7 @@ pub enum FitError {
     )]
     OutsideBounds {
         /// The parameter.
-        name: &'static str,
+        name: String,
         /// Its starting value.
         value: f64,
         /// Its lower bound (or -inf, 0 for a positive parameter).
@@ -214,9 +214,9 @@ pub enum FitError {
     #[error("{}", not_identifiable(.unused, .groups))]
     NotIdentifiable {
         /// Parameters with no effect on the data.
-        unused: Vec<&'static str>,
+        unused: Vec<String>,
         /// Groups of parameters that act only together.
-        groups: Vec<Vec<&'static str>>,
+        groups: Vec<Vec<String>>,
     },
 }
 
@@ -225,7 +225,7 @@ fn side(bound: Option<f64>) -> String {
     bound.map_or_else(String::new, |v| v.to_string())
 }
 
-fn not_identifiable(unused: &[&str], groups: &[Vec<&str>]) -> String {
+fn not_identifiable(unused: &[String], groups: &[Vec<String>]) -> String {
     let mut parts = Vec::new();
     if !unused.is_empty() {
         parts.push(format!(

@@ -28,12 +28,12 @@ pub struct SetResidual {
 
 /// A fit's result.
 #[derive(Clone, Debug)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct FitReport {
     /// The free parameters' names.
-    pub names: Vec<&'static str>,
+    pub names: Vec<String>,
     /// Their SI units.
-    pub units: Vec<&'static str>,
+    pub units: Vec<String>,
     /// Their starting values.
     pub start: Vec<f64>,
     /// Their fitted values.
@@ -184,8 +184,14 @@ pub(super) fn report(
         });
     }
     Ok(FitReport {
-        names: free.iter().map(|&k| model.parameters()[k].name).collect(),
-        units: free.iter().map(|&k| model.parameters()[k].unit).collect(),
+        names: free
+            .iter()
+            .map(|&k| model.parameters()[k].name.clone())
+            .collect(),
+        units: free
+            .iter()
+            .map(|&k| model.parameters()[k].unit.clone())
+            .collect(),
         start: free.iter().map(|&k| start[k]).collect(),
         fitted,
         values,

@@ -281,7 +281,7 @@ fn unknown_parameters_mismatched_data_and_bad_starts_are_refused() {
     )
     .unwrap_err();
     assert!(
-        matches!(e, FitError::OutsideBounds { name: "k1", .. }),
+        matches!(&e, FitError::OutsideBounds { name, .. } if name == "k1"),
         "{e}"
     );
 }
@@ -307,7 +307,10 @@ fn each_mistake_in_the_parameters_or_the_data_has_its_own_error() {
     assert!(matches!(e, FitError::NoParameters), "{e:?}");
     assert_eq!(e.to_string(), "no parameter to fit");
     let e = fit(&m, &["k1", "c1", "k1"], &[], one, &options).unwrap_err();
-    assert!(matches!(e, FitError::NamedTwice { name: "k1" }), "{e:?}");
+    assert!(
+        matches!(&e, FitError::NamedTwice { name } if name == "k1"),
+        "{e:?}"
+    );
     assert_eq!(e.to_string(), "parameter `k1` is named twice");
     // One point with a phase: two residuals, not more than the two parameters.
     let mut few = set.clone();
@@ -361,7 +364,7 @@ fn a_parameter_that_runs_to_zero_is_reported_with_warnings_not_refused() {
     let kinds: Vec<(Finding, Vec<&str>)> = r
         .warnings
         .iter()
-        .map(|w| (w.finding, w.parameters.clone()))
+        .map(|w| (w.finding, w.parameters.iter().map(String::as_str).collect()))
         .collect();
     assert!(
         kinds.contains(&(Finding::RanOff, vec!["c2"])),

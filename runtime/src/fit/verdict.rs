@@ -74,19 +74,19 @@ impl Finding {
 
 /// One finding about a fit, in words, naming its parameters.
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Warning {
     /// What was found.
     pub finding: Finding,
     /// The parameters it concerns (none for the iteration limit).
-    pub parameters: Vec<&'static str>,
+    pub parameters: Vec<String>,
     /// In words, with the numbers.
     pub message: String,
 }
 
 /// One free parameter as the verdict sees it.
 pub(crate) struct Judged<'a> {
-    pub name: &'static str,
+    pub name: &'a str,
     pub unit: &'a str,
     pub map: Map,
     pub start: f64,
@@ -111,7 +111,7 @@ pub(crate) fn warnings(stop: Stop, params: &[Judged], correlation: &DMatrix<f64>
             if c.abs() > CORRELATED {
                 out.push(Warning {
                     finding: Finding::Correlated,
-                    parameters: vec![params[a].name, params[b].name],
+                    parameters: vec![params[a].name.to_string(), params[b].name.to_string()],
                     message: format!(
                         "`{}` and `{}` are correlated {c:.4}: the data determine a \
                          combination of them, not each",
@@ -126,8 +126,8 @@ pub(crate) fn warnings(stop: Stop, params: &[Judged], correlation: &DMatrix<f64>
 
 /// The warnings of parameters not identifiable at the optimum: `unused`, on which the data
 /// no longer depend, and `groups` that act only together there.
-pub(crate) fn unidentified(unused: &[&'static str], groups: &[Vec<&'static str>]) -> Vec<Warning> {
-    let names = |g: &[&str]| {
+pub(crate) fn unidentified(unused: &[String], groups: &[Vec<String>]) -> Vec<Warning> {
+    let names = |g: &[String]| {
         g.iter()
             .map(|n| format!("`{n}`"))
             .collect::<Vec<_>>()
@@ -137,9 +137,9 @@ pub(crate) fn unidentified(unused: &[&'static str], groups: &[Vec<&'static str>]
                 its fitted value";
     let mut out: Vec<Warning> = unused
         .iter()
-        .map(|&n| Warning {
+        .map(|n| Warning {
             finding: Finding::NotIdentifiable,
-            parameters: vec![n],
+            parameters: vec![n.clone()],
             message: format!("the data do not depend on `{n}` at the optimum: {tail}"),
         })
         .collect();
@@ -191,7 +191,7 @@ fn ran_off(p: &Judged) -> Option<Warning> {
     let (v, s, u) = (p.fitted, p.start, p.unit);
     let at = |bound: f64, side: &str| Warning {
         finding: Finding::AtBound,
-        parameters: vec![p.name],
+        parameters: vec![p.name.to_string()],
         message: format!(
             "`{}` ended at {v:.4e} {u}, at its {side} bound {bound:e} {u}",
             p.name
@@ -199,7 +199,7 @@ fn ran_off(p: &Judged) -> Option<Warning> {
     };
     let off = |how: String| Warning {
         finding: Finding::RanOff,
-        parameters: vec![p.name],
+        parameters: vec![p.name.to_string()],
         message: format!(
             "`{}` ran off to {v:.4e} {u}, {how} its start {s:e} {u}: the data do not hold it",
             p.name

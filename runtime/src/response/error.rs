@@ -15,19 +15,19 @@ pub enum ResponseError {
         /// The name (in backquotes) or index (`#i`) given.
         name: String,
         /// The model's names of that kind, in order.
-        known: Vec<&'static str>,
+        known: Vec<String>,
     },
     /// An excitation without any support.
     #[error("the excitation names no support; the model's supports are: {}", or_none(.known))]
     NoSupportSelected {
         /// The model's supports.
-        known: Vec<&'static str>,
+        known: Vec<String>,
     },
     /// The same support listed twice in one excitation.
     #[error("support `{name}` is listed twice in one excitation")]
     DuplicateSupport {
         /// The support.
-        name: &'static str,
+        name: String,
     },
     /// A frequency grid that cannot be built.
     #[error("invalid frequency grid: {reason}")]
@@ -169,7 +169,7 @@ pub enum ResponseError {
     #[error("no output was selected; the model's outputs are: {}", or_none(.known))]
     NoOutputSelected {
         /// The model's outputs.
-        known: Vec<&'static str>,
+        known: Vec<String>,
     },
     /// A state-space form without any input.
     #[error("no input was selected: give a support acceleration or a force at a coordinate")]
@@ -188,12 +188,15 @@ pub enum ResponseError {
 
 /// ` (did you mean `b`?)` when a known name is near the one given (in backquotes), else
 /// nothing.
-fn near(name: &str, known: &[&'static str]) -> String {
-    humanvib_core::names::did_you_mean_aside(name.trim_matches('`'), known.iter().copied())
+fn near(name: &str, known: &[String]) -> String {
+    humanvib_core::names::did_you_mean_aside(
+        name.trim_matches('`'),
+        known.iter().map(String::as_str),
+    )
 }
 
 /// `; its supports are: a, b`, or ` (it has no supports)`.
-fn known_list(kind: &ItemKind, known: &[&str]) -> String {
+fn known_list(kind: &ItemKind, known: &[String]) -> String {
     if known.is_empty() {
         format!(" (it has no {kind}s)")
     } else {
@@ -202,7 +205,7 @@ fn known_list(kind: &ItemKind, known: &[&str]) -> String {
 }
 
 /// The names joined by commas, or `(none)`.
-fn or_none(known: &[&str]) -> String {
+fn or_none(known: &[String]) -> String {
     if known.is_empty() {
         "(none)".to_string()
     } else {

@@ -277,7 +277,7 @@ impl DampedSystem {
         let n = s.dof();
         let zero = || DVector::zeros(n);
         let output_row = |output: &Selector| -> Result<(usize, DVector<f64>), ResponseError> {
-            let o = output.resolve(ItemKind::Output, s.info.outputs)?;
+            let o = output.resolve(ItemKind::Output, &s.info.outputs)?;
             Ok((o, s.output_coordinates.row(o).transpose()))
         };
         match (input, quantity) {
@@ -331,7 +331,7 @@ impl DampedSystem {
                 }
             }
             (Input::Force { coordinate }, q) => {
-                let j = coordinate.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                let j = coordinate.resolve(ItemKind::Coordinate, &s.info.coordinates)?;
                 let mut r0 = zero();
                 r0[j] = 1.0;
                 let source = format!("force at {}", s.info.coordinates[j]);

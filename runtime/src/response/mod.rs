@@ -94,6 +94,8 @@ pub(crate) use time::trapezoidal_rms;
 pub use time::{OutputHistory, Signal, Sine, TimeInput, TimeOptions, TimeResponse};
 
 use crate::LinearSystem;
+use crate::model_info::owned;
+use std::borrow::Cow;
 use std::fmt;
 use std::str::FromStr;
 
@@ -137,6 +139,20 @@ impl From<&String> for Selector {
     }
 }
 
+/// A name of a [`ModelInfo`](crate::ModelInfo), as its lists hold them.
+impl From<&Cow<'_, str>> for Selector {
+    fn from(name: &Cow<'_, str>) -> Self {
+        Selector::Name(name.to_string())
+    }
+}
+
+/// A name of a [`ModelInfo`](crate::ModelInfo), as its lists hold them.
+impl From<Cow<'_, str>> for Selector {
+    fn from(name: Cow<'_, str>) -> Self {
+        Selector::Name(name.into_owned())
+    }
+}
+
 impl fmt::Display for Selector {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -172,7 +188,7 @@ impl Selector {
     pub(crate) fn resolve(
         &self,
         kind: ItemKind,
-        names: &[&'static str],
+        names: &[Cow<'static, str>],
     ) -> Result<usize, ResponseError> {
         match self {
             Selector::Index(i) if *i < names.len() => Ok(*i),
@@ -183,13 +199,13 @@ impl Selector {
                     .ok_or_else(|| ResponseError::Unknown {
                         kind,
                         name: self.to_string(),
-                        known: names.to_vec(),
+                        known: owned(names),
                     })
             }
             Selector::Index(_) => Err(ResponseError::Unknown {
                 kind,
                 name: self.to_string(),
-                known: names.to_vec(),
+                known: owned(names),
             }),
         }
     }
@@ -287,16 +303,16 @@ impl Excitation {
     pub(crate) fn columns(&self, system: &LinearSystem) -> Result<Vec<usize>, ResponseError> {
         if self.supports.is_empty() {
             return Err(ResponseError::NoSupportSelected {
-                known: system.info.supports.to_vec(),
+                known: owned(&system.info.supports),
             });
         }
         let mut columns = Vec::with_capacity(self.supports.len());
         for selector in &self.supports {
-            let index = selector.resolve(ItemKind::Support, system.info.supports)?;
+            let index = selector.resolve(ItemKind::Support, &system.info.supports)?;
             let column = 2 * index + self.axis.offset();
             if columns.contains(&column) {
                 return Err(ResponseError::DuplicateSupport {
-                    name: system.info.supports[index],
+                    name: system.info.supports[index].to_string(),
                 });
             }
             columns.push(column);

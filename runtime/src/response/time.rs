@@ -233,10 +233,10 @@ impl TimeOptions {
 
 /// The time history of one output.
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct OutputHistory {
     /// The output's name.
-    pub name: &'static str,
+    pub name: String,
     /// Displacement `y = Yq q + Yu u` at each time, m (or rad).
     pub displacement: Vec<f64>,
     /// Acceleration `y'' = Yq q'' + Yu u''` at each time, m/s² (or rad/s²).
@@ -249,7 +249,7 @@ pub struct OutputHistory {
 
 /// A computed time response.
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TimeResponse {
     /// The times, s: `0, dt, 2 dt, ..., duration`.
     pub time: Vec<f64>,
@@ -317,12 +317,12 @@ impl DampedSystem {
         let s = &self.system;
         if outputs.is_empty() {
             return Err(ResponseError::NoOutputSelected {
-                known: s.info.outputs.to_vec(),
+                known: crate::model_info::owned(&s.info.outputs),
             });
         }
         let outputs: Vec<usize> = outputs
             .iter()
-            .map(|o| o.resolve(ItemKind::Output, s.info.outputs))
+            .map(|o| o.resolve(ItemKind::Output, &s.info.outputs))
             .collect::<Result<_, _>>()?;
         let drive = self.drive(input, &outputs)?;
         drive.signal.check()?;
@@ -337,7 +337,7 @@ impl DampedSystem {
                 let rms_displacement = trapezoidal_rms(&displacement[first..], dt);
                 let rms_acceleration = trapezoidal_rms(&acceleration[first..], dt);
                 OutputHistory {
-                    name: s.info.outputs[o],
+                    name: s.info.outputs[o].to_string(),
                     displacement,
                     acceleration,
                     rms_displacement,
@@ -393,7 +393,7 @@ impl DampedSystem {
                 }
             }
             TimeInput::Force { coordinate, force } => {
-                let j = coordinate.resolve(ItemKind::Coordinate, s.info.coordinates)?;
+                let j = coordinate.resolve(ItemKind::Coordinate, &s.info.coordinates)?;
                 let mut fe = DVector::zeros(n);
                 fe[j] = 1.0;
                 Drive {

@@ -8,7 +8,6 @@
 //! first asked for a sensitivity.
 
 use super::matrices::{Directional, Form, P, lane, seeds};
-use crate::Model;
 use crate::file_energies::{Code, FileEnergies};
 use crate::model_file::FileModel;
 use crate::model_info::ModelInfo;
@@ -21,6 +20,7 @@ use humanvib_engine::eval::eval_all;
 use humanvib_engine::sensitivity_code::{Entries, SensitivityCode, Upper};
 use nalgebra::{DMatrix, DVector};
 use std::cell::RefCell;
+use std::sync::Arc;
 
 /// [`FileModel::linear_system_with`] with the operating point, through the model's
 /// sensitivity code when it has one (the same system to rounding, for the many evaluations
@@ -31,8 +31,8 @@ pub(crate) fn model_system(
 ) -> Result<(LinearSystem, Vec<f64>, FileEnergies), ModelError> {
     let energies = model.energies_at(values)?;
     let (system, q0) = match energies.code() {
-        Some(code) => system(&energies, code, model.info())?,
-        None => linearize_checked_at(&energies, model.info())?,
+        Some(code) => system(&energies, code, model.shared_info())?,
+        None => linearize_checked_at(&energies, model.shared_info())?,
     };
     Ok((system, q0, energies))
 }
@@ -44,7 +44,7 @@ pub(crate) fn model_system(
 pub(crate) fn system(
     e: &FileEnergies,
     code: &Code,
-    info: &'static ModelInfo,
+    info: &Arc<ModelInfo>,
 ) -> Result<(LinearSystem, Vec<f64>), ModelError> {
     let n = info.dof();
     // The node values' storage, shared by Newton's potentials and the linearization.
@@ -53,7 +53,7 @@ pub(crate) fn system(
         info,
         || {
             let potential = |q: &[f64]| potential(e, code, q, n, &mut scratch.borrow_mut());
-            operating_point_with(potential, info.declared_point, info.settle)
+            operating_point_with(potential, &info.declared_point, info.settle)
         },
         |layout| {
             let mut scratch = scratch.borrow_mut();

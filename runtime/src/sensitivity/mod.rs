@@ -74,16 +74,16 @@ pub enum SensitivityError {
     /// A parameter the model does not have.
     #[error(
         "the model {model} has no parameter `{name}`{}; its parameters are: {}",
-        humanvib_core::names::did_you_mean_aside(.name, .known.iter().copied()),
+        humanvib_core::names::did_you_mean_aside(.name, .known.iter().map(String::as_str)),
         .known.join(", ")
     )]
     UnknownParameter {
         /// The model.
-        model: &'static str,
+        model: String,
         /// The name given.
         name: String,
         /// The model's parameters.
-        known: Vec<&'static str>,
+        known: Vec<String>,
     },
     /// Not one value per parameter of the model.
     #[error(
@@ -93,11 +93,11 @@ pub enum SensitivityError {
     )]
     ValueCount {
         /// The model.
-        model: &'static str,
+        model: String,
         /// How many values were given.
         given: usize,
         /// The model's parameters.
-        known: Vec<&'static str>,
+        known: Vec<String>,
     },
     /// A parameter index past the model's parameters.
     #[error(
@@ -108,11 +108,11 @@ pub enum SensitivityError {
     )]
     ParameterIndex {
         /// The model.
-        model: &'static str,
+        model: String,
         /// The index given.
         index: usize,
         /// The model's parameters.
-        known: Vec<&'static str>,
+        known: Vec<String>,
     },
     /// The operating point moves with the parameters but its stiffness is singular, so how
     /// it moves is not determined.
@@ -121,9 +121,9 @@ pub enum SensitivityError {
     )]
     SingularEquilibrium {
         /// The model.
-        model: &'static str,
+        model: String,
         /// The parameter.
-        parameter: &'static str,
+        parameter: String,
     },
     /// A generated model's declaration did not compile again at run time (the runtime's
     /// model compiler is not the one the macro ran).
@@ -170,9 +170,9 @@ pub fn parameter_indices<S: AsRef<str>>(
             model
                 .parameter_index(n.as_ref())
                 .ok_or_else(|| SensitivityError::UnknownParameter {
-                    model: model.info().name,
+                    model: model.info().name.to_string(),
                     name: n.as_ref().to_string(),
-                    known: model.parameters().iter().map(|p| p.name).collect(),
+                    known: model.parameters().iter().map(|p| p.name.clone()).collect(),
                 })
         })
         .collect()
@@ -186,18 +186,18 @@ pub(crate) fn check_request(
     params: &[usize],
 ) -> Result<(), SensitivityError> {
     use crate::Model;
-    let known = || model.parameters().iter().map(|p| p.name).collect();
+    let known = || model.parameters().iter().map(|p| p.name.clone()).collect();
     let count = model.parameters().len();
     if values.len() != count {
         return Err(SensitivityError::ValueCount {
-            model: model.info().name,
+            model: model.info().name.to_string(),
             given: values.len(),
             known: known(),
         });
     }
     match params.iter().find(|&&j| j >= count) {
         Some(&index) => Err(SensitivityError::ParameterIndex {
-            model: model.info().name,
+            model: model.info().name.to_string(),
             index,
             known: known(),
         }),
@@ -216,7 +216,7 @@ pub struct Linearized {
     /// The parameters differentiated, as indices into the model's parameters.
     pub params: Vec<usize>,
     /// Their names.
-    pub names: Vec<&'static str>,
+    pub names: Vec<String>,
     /// The operating point, SI.
     pub operating_point: Vec<f64>,
     /// How the operating point moves per unit of each parameter (one vector per parameter).
@@ -324,9 +324,9 @@ impl Linearized {
                         }
                         lu.solve(&-force)
                             .filter(|d| d.iter().all(|x| x.is_finite()))
-                            .ok_or(SensitivityError::SingularEquilibrium {
-                                model: info.name,
-                                parameter: model.parameters()[j].name,
+                            .ok_or_else(|| SensitivityError::SingularEquilibrium {
+                                model: info.name.to_string(),
+                                parameter: model.parameters()[j].name.clone(),
                             })
                     })
                     .collect::<Result<Vec<_>, _>>()?
@@ -350,7 +350,10 @@ impl Linearized {
             system,
             values: values.to_vec(),
             params: params.to_vec(),
-            names: params.iter().map(|&j| model.parameters()[j].name).collect(),
+            names: params
+                .iter()
+                .map(|&j| model.parameters()[j].name.clone())
+                .collect(),
             operating_point: q0,
             operating_point_derivatives: moves,
             derivatives,

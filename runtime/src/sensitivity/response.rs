@@ -595,7 +595,7 @@ pub(crate) fn response_into(
     let e = input.vector(s)?;
     let (target, per) = match quantity {
         Quantity::Transmissibility { output } => (
-            Target::Output(output.resolve(ItemKind::Output, s.info.outputs)?),
+            Target::Output(output.resolve(ItemKind::Output, &s.info.outputs)?),
             None,
         ),
         Quantity::ApparentMass => (Target::Support, Some(true)),

@@ -275,7 +275,7 @@ fn the_sensitivity_code_agrees_with_the_nested_dual_numbers() {
                 .code()
                 .unwrap_or_else(|| panic!("{file}: {} has no code", info.name));
             // The linear system from the code's values, settled and checked the same way.
-            let (coded, q_coded) = code::system(&e, code, info).unwrap();
+            let (coded, q_coded) = code::system(&e, code, m.shared_info()).unwrap();
             let (system, _) = m.linear_system_at(&values).unwrap();
             for (x, y) in q_coded.iter().zip(&q0) {
                 assert!(
@@ -363,7 +363,6 @@ fn the_sensitivity_code_agrees_with_the_nested_dual_numbers() {
 /// gravity's pull (`kt < m g l`) is unstable at its equilibrium.
 #[test]
 fn the_code_system_fails_where_the_model_does() {
-    use crate::Model;
     let m = model(
         "pub model Inverted { parameters { m = 2 kg; l = 0.5 m; kt = 50 N*m/rad; }
             gravity 9.81 m/s^2 along -z; coordinates { a: angle } supports { seat }
@@ -371,13 +370,13 @@ fn the_code_system_fails_where_the_model_does() {
     );
     let weak = [2.0, 0.5, 5.0];
     let e = m.energies().with_params(weak.to_vec());
-    let coded = code::system(&e, e.code().unwrap(), m.info()).unwrap_err();
+    let coded = code::system(&e, e.code().unwrap(), m.shared_info()).unwrap_err();
     let dual = m.linear_system_at(&weak).unwrap_err();
     assert_eq!(coded.to_string(), dual.to_string());
     assert!(dual.to_string().contains("unstable"), "{dual}");
     // And stable above m g l = 9.81 N*m/rad.
     let stiff = e.with_params(vec![2.0, 0.5, 12.0]);
-    assert!(code::system(&stiff, stiff.code().unwrap(), m.info()).is_ok());
+    assert!(code::system(&stiff, stiff.code().unwrap(), m.shared_info()).is_ok());
 }
 
 /// A chain of 40 links hanging from a pivot, torsional springs at its pins: past the
@@ -488,15 +487,17 @@ fn a_fits_entries_give_the_matrices_response_derivatives() {
             );
             let info = m.info();
             let mut quantities = vec![Quantity::ApparentMass];
-            quantities.extend(info.outputs.iter().map(|o| Quantity::Transmissibility {
-                output: (*o).into(),
-            }));
+            quantities.extend(
+                info.outputs
+                    .iter()
+                    .map(|o| Quantity::Transmissibility { output: o.into() }),
+            );
             // Each support alone, and all together (the supports' cross terms).
             let mut inputs: Vec<Excitation> = (info.supports.iter())
-                .map(|s| Excitation::new([*s], Axis::Z))
+                .map(|s| Excitation::new([s], Axis::Z))
                 .collect();
             if info.supports.len() > 1 {
-                inputs.push(Excitation::new(info.supports.iter().copied(), Axis::Z));
+                inputs.push(Excitation::new(info.supports.iter(), Axis::Z));
             }
             for input in &inputs {
                 let support = &input.supports;

@@ -48,16 +48,16 @@ pub enum SimulateError {
     /// An initial value for a coordinate the model does not have.
     #[error(
         "model `{model}` has no coordinate `{name}`{}; its coordinates are: {}",
-        humanvib_core::names::did_you_mean_aside(.name, .known.iter().copied()),
+        humanvib_core::names::did_you_mean_aside(.name, .known.iter().map(String::as_str)),
         .known.join(", ")
     )]
     UnknownCoordinate {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// The name given.
         name: String,
         /// The model's coordinates.
-        known: Vec<&'static str>,
+        known: Vec<String>,
     },
     /// The model refused the starting state.
     #[error("{0}")]
@@ -69,7 +69,7 @@ pub enum SimulateError {
     )]
     NotFinite {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// The time of the last finite state, s.
         time_s: f64,
         /// The coordinate, or its rate as `name'`.
@@ -82,11 +82,11 @@ pub enum SimulateError {
     )]
     SingularMass {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// The time, s.
         time_s: f64,
         /// The coordinate whose pivot failed.
-        coordinate: &'static str,
+        coordinate: String,
     },
     /// The step size collapsed: the motion blows up (or, with the explicit method, the
     /// model is too stiff for it).
@@ -97,7 +97,7 @@ pub enum SimulateError {
     )]
     StepTooSmall {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// The time, s.
         time_s: f64,
         /// The step size, s.
@@ -114,7 +114,7 @@ pub enum SimulateError {
     )]
     TooManySteps {
         /// The model's name.
-        model: &'static str,
+        model: String,
         /// The time reached, s.
         time_s: f64,
         /// The steps taken.

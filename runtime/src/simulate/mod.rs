@@ -122,9 +122,9 @@ pub fn simulate(
     let capacity = output_times(options)?.len();
     let series = || Vec::with_capacity(capacity);
     let mut run = Simulation {
-        model: info.name,
-        coordinate_names: info.coordinates,
-        output_names: info.outputs,
+        model: info.name.to_string(),
+        coordinate_names: crate::model_info::owned(&info.coordinates),
+        output_names: crate::model_info::owned(&info.outputs),
         time: series(),
         coordinates: vec![series(); n],
         rates: vec![series(); n],
@@ -362,7 +362,7 @@ fn initial_state(
     let info = model.info();
     let n = info.dof();
     let mut y = vec![0.0; 2 * n];
-    y[..n].copy_from_slice(info.operating_point);
+    y[..n].copy_from_slice(&info.operating_point);
     if input.motion != SupportMotion::Still {
         let system = DampedSystem::new(&model.linear_system(), Damping::Model)
             .map_err(SimulateError::Input)?;
@@ -382,9 +382,9 @@ fn initial_state(
             .position(|c| *c == initial.coordinate)
         else {
             return Err(SimulateError::UnknownCoordinate {
-                model: info.name,
+                model: info.name.to_string(),
                 name: initial.coordinate.clone(),
-                known: info.coordinates.to_vec(),
+                known: crate::model_info::owned(&info.coordinates),
             });
         };
         if !initial.value.is_finite() {
@@ -406,7 +406,10 @@ fn stopped(info: &crate::ModelInfo, method: Integrator, n: usize, stop: Stop) ->
             let what = ["the supports' work", "the dissipated energy"];
             return what[(i - 2 * n).min(1)].to_string();
         }
-        let name = info.coordinates.get(i % n.max(1)).copied().unwrap_or("?");
+        let name = info
+            .coordinates
+            .get(i % n.max(1))
+            .map_or("?", |c| c.as_ref());
         if i >= n {
             format!("{name}'")
         } else {
@@ -419,7 +422,7 @@ fn stopped(info: &crate::ModelInfo, method: Integrator, n: usize, stop: Stop) ->
             failure: Failure::NotFinite(i),
             ..
         } => SimulateError::NotFinite {
-            model: info.name,
+            model: info.name.to_string(),
             time_s: time,
             component: component(i),
         },
@@ -428,11 +431,11 @@ fn stopped(info: &crate::ModelInfo, method: Integrator, n: usize, stop: Stop) ->
             failure: Failure::Support(j),
             ..
         } => SimulateError::NotFinite {
-            model: info.name,
+            model: info.name.to_string(),
             time_s: time,
             component: format!(
                 "support {}.{}",
-                info.supports.get(j / 2).copied().unwrap_or("?"),
+                info.supports.get(j / 2).map_or("?", |s| s.as_ref()),
                 if j % 2 == 0 { "x" } else { "z" }
             ),
         },
@@ -441,23 +444,27 @@ fn stopped(info: &crate::ModelInfo, method: Integrator, n: usize, stop: Stop) ->
             failure: Failure::Singular(i),
             ..
         } => SimulateError::SingularMass {
-            model: info.name,
+            model: info.name.to_string(),
             time_s: time,
-            coordinate: info.coordinates.get(i).copied().unwrap_or("?"),
+            coordinate: info
+                .coordinates
+                .get(i)
+                .map_or("?", |c| c.as_ref())
+                .to_string(),
         },
         Stop::StepTooSmall {
             time,
             step,
             component: i,
         } => SimulateError::StepTooSmall {
-            model: info.name,
+            model: info.name.to_string(),
             time_s: time,
             step_s: step,
             component: component(i),
             method: method.name(),
         },
         Stop::TooManySteps { time, steps } => SimulateError::TooManySteps {
-            model: info.name,
+            model: info.name.to_string(),
             time_s: time,
             steps,
         },

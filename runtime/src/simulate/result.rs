@@ -6,14 +6,14 @@ use super::system::Stats;
 /// [`simulate`](super::simulate), read by name with [`Simulation::coordinate`] and
 /// [`Simulation::output`] or by index (`run.coordinates[i][k]`).
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Simulation {
     /// The model's name.
-    pub model: &'static str,
+    pub model: String,
     /// Its coordinates' names, in the order of `coordinates` and `rates`.
-    pub coordinate_names: &'static [&'static str],
+    pub coordinate_names: Vec<String>,
     /// Its outputs' names, in the order of `outputs`.
-    pub output_names: &'static [&'static str],
+    pub output_names: Vec<String>,
     /// The reported times, s.
     pub time: Vec<f64>,
     /// Each coordinate's value at each time (`coordinates[i][k]`: coordinate `i` at

@@ -166,7 +166,7 @@ impl Sample<'_> {
 
     fn not_finite(&self, component: String) -> SimulateError {
         SimulateError::NotFinite {
-            model: self.model.info().name,
+            model: self.model.info().name.to_string(),
             time_s: self.time,
             component,
         }

@@ -2,37 +2,38 @@
 //! assemble by hand.
 
 use humanvib::{CoordinateKind, ModelInfo};
+use std::borrow::Cow;
 
 /// One mass on a spring and a damper to a moving base.
 pub const ONE_DOF: ModelInfo = ModelInfo {
-    name: "one-dof",
-    description: "a mass on a spring and a damper to a moving base",
-    coordinates: &["z"],
-    kinds: &[CoordinateKind::Length],
-    supports: &["base"],
-    springs: &["k"],
-    outputs: &["mass_z"],
-    operating_point: &[0.0],
-    declared_point: &[0.0],
+    name: Cow::Borrowed("one-dof"),
+    description: Cow::Borrowed("a mass on a spring and a damper to a moving base"),
+    coordinates: Cow::Borrowed(&[Cow::Borrowed("z")]),
+    kinds: Cow::Borrowed(&[CoordinateKind::Length]),
+    supports: Cow::Borrowed(&[Cow::Borrowed("base")]),
+    springs: Cow::Borrowed(&[Cow::Borrowed("k")]),
+    outputs: Cow::Borrowed(&[Cow::Borrowed("mass_z")]),
+    operating_point: Cow::Borrowed(&[0.0]),
+    declared_point: Cow::Borrowed(&[0.0]),
     settle: false,
-    spring_kinds: &[CoordinateKind::Length],
-    spring_forces: &[0.0],
+    spring_kinds: Cow::Borrowed(&[CoordinateKind::Length]),
+    spring_forces: Cow::Borrowed(&[0.0]),
     allow_free_modes: false,
 };
 
 /// Two masses in a chain hanging from a moving base.
 pub const CHAIN2: ModelInfo = ModelInfo {
-    name: "chain-2",
-    description: "base - k1, c1 - m1 - k2, c2 - m2",
-    coordinates: &["z1", "z2"],
-    kinds: &[CoordinateKind::Length; 2],
-    supports: &["base"],
-    springs: &["k1", "k2"],
-    outputs: &["m1_z", "m2_z"],
-    operating_point: &[0.0; 2],
-    declared_point: &[0.0; 2],
+    name: Cow::Borrowed("chain-2"),
+    description: Cow::Borrowed("base - k1, c1 - m1 - k2, c2 - m2"),
+    coordinates: Cow::Borrowed(&[Cow::Borrowed("z1"), Cow::Borrowed("z2")]),
+    kinds: Cow::Borrowed(&[CoordinateKind::Length; 2]),
+    supports: Cow::Borrowed(&[Cow::Borrowed("base")]),
+    springs: Cow::Borrowed(&[Cow::Borrowed("k1"), Cow::Borrowed("k2")]),
+    outputs: Cow::Borrowed(&[Cow::Borrowed("m1_z"), Cow::Borrowed("m2_z")]),
+    operating_point: Cow::Borrowed(&[0.0; 2]),
+    declared_point: Cow::Borrowed(&[0.0; 2]),
     settle: false,
-    spring_kinds: &[CoordinateKind::Length, CoordinateKind::Length],
-    spring_forces: &[0.0, 0.0],
+    spring_kinds: Cow::Borrowed(&[CoordinateKind::Length, CoordinateKind::Length]),
+    spring_forces: Cow::Borrowed(&[0.0, 0.0]),
     allow_free_modes: false,
 };

@@ -12,9 +12,9 @@ use crate::json::{
 #[derive(Debug, Serialize)]
 pub struct MatricesJson {
     /// The model's name.
-    pub model: &'static str,
+    pub model: String,
     /// Coordinate names, in matrix order (the rows of every matrix).
-    pub coordinates: &'static [&'static str],
+    pub coordinates: Vec<String>,
     /// SI unit (`m` or `rad`), per coordinate.
     pub coordinate_units: Vec<&'static str>,
     /// The static equilibrium the matrices are taken at: coordinate -> value, in
@@ -55,8 +55,8 @@ impl MatricesJson {
     pub fn new(system: &LinearSystem) -> Self {
         let info = &system.info;
         MatricesJson {
-            model: info.name,
-            coordinates: info.coordinates,
+            model: info.name.to_string(),
+            coordinates: crate::json::strings(&info.coordinates),
             coordinate_units: info.kinds.iter().map(|k| k.unit()).collect(),
             equilibrium: equilibrium(info),
             spring_forces_n: spring_forces(info),

@@ -57,6 +57,7 @@ fn family_units(
 /// Exports the matrices of the model, or with `--state-space` its state-space form.
 pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup(&args.model.name)?;
+    let model: &dyn humanvib::Model = &*model;
     if args.state_space {
         return state_space::run(args, model, out);
     }
@@ -68,11 +69,11 @@ pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
         ));
     }
     let system = model.linear_system();
-    let info = system.info;
+    let info = &system.info;
     let coordinates: Vec<String> = info.coordinates.iter().map(|c| c.to_string()).collect();
-    let variables = support_variables(&info);
+    let variables = support_variables(info);
     let blocks = blocks(&system, &coordinates, &variables);
-    let kinds = info.kinds;
+    let kinds = &info.kinds;
     let units: Vec<String> = kinds.iter().map(|k| k.unit().to_string()).collect();
     let path = args.out.as_deref();
     match args.format {
@@ -80,7 +81,7 @@ pub fn run(args: &MatricesArgs, out: &mut dyn Write) -> Result<(), CliError> {
         MatrixFormat::Csv => emit(out, path, csv(&blocks).as_bytes()),
         MatrixFormat::Matlab => {
             let mut text = matlab_preamble(
-                info.name,
+                &info.name,
                 "matrices",
                 &[
                     "Rows are the coordinates; the columns of Mu, Ku, Cu are the support variables.",
@@ -116,7 +117,7 @@ fn blocks<'a>(
     coordinates: &'a [String],
     variables: &'a [String],
 ) -> [Block<'a>; 9] {
-    let kinds = system.info.kinds;
+    let kinds = &system.info.kinds[..];
     let lengths = vec![CoordinateKind::Length; variables.len()];
     let block = |key, matlab, what, matrix, family: MatrixFamily, uu: bool, support: bool| {
         let (rows, row_kinds) = if uu {

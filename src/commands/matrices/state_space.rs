@@ -21,7 +21,7 @@ use crate::output::{emit, json_text};
 /// The JSON of `matrices --state-space --format json`.
 #[derive(Debug, Serialize)]
 struct StateSpaceJson<'a> {
-    model: &'static str,
+    model: String,
     damping: &'a str,
     states: &'a [String],
     state_units: &'a [String],
@@ -45,7 +45,7 @@ struct Units {
 
 /// Exports the state-space form for `args.input` and `args.output`.
 pub fn run(args: &MatricesArgs, model: &dyn Model, out: &mut dyn Write) -> Result<(), CliError> {
-    let name = model.info().name;
+    let name = &*model.info().name;
     let system = model.linear_system();
     let damped =
         DampedSystem::new(&system, args.damping.damping.clone()).map_err(response_error(name))?;
@@ -60,7 +60,7 @@ pub fn run(args: &MatricesArgs, model: &dyn Model, out: &mut dyn Write) -> Resul
         })
         .collect();
     let output_names: Vec<&str> = if args.output.is_empty() {
-        system.info.outputs.to_vec()
+        system.info.outputs.iter().map(|o| o.as_ref()).collect()
     } else {
         args.output.iter().map(String::as_str).collect()
     };
@@ -80,7 +80,7 @@ pub fn run(args: &MatricesArgs, model: &dyn Model, out: &mut dyn Write) -> Resul
     match args.format {
         MatrixFormat::Json => {
             let json = StateSpaceJson {
-                model: name,
+                model: name.to_string(),
                 damping: &args.damping.text,
                 states: &ss.states,
                 state_units: &state_units,
@@ -250,7 +250,7 @@ impl std::fmt::Display for Dim {
 fn units(system: &LinearSystem, ss: &StateSpace) -> Units {
     let n = system.dof();
     let m = (ss.states.len() - 2 * n) / 2;
-    let kinds = system.info.kinds;
+    let kinds = &system.info.kinds;
     let length = CoordinateKind::Length;
     let states: Vec<Dim> = (kinds.iter().map(|&k| Dim::of(k, 0)))
         .chain(kinds.iter().map(|&k| Dim::of(k, 1)))
@@ -289,7 +289,7 @@ fn output_is_angle(system: &LinearSystem, o: usize) -> bool {
     let moves = |m: &DMatrix<f64>, j: usize| m[(o, j)] != 0.0;
     let on_supports =
         (0..system.output_supports.ncols()).any(|j| moves(&system.output_supports, j));
-    let kinds = system.info.kinds;
+    let kinds = &system.info.kinds;
     let on_angles = (0..kinds.len()).any(|j| moves(&system.output_coordinates, j));
     !on_supports
         && on_angles

@@ -364,7 +364,7 @@ mod tests {
         let figure = Figure::new(&d);
         let svg = figure.diagram_svg("test");
         let count = |pattern: &str| svg.matches(pattern).count();
-        for name in info.springs {
+        for name in info.springs.iter() {
             assert_eq!(
                 count(&format!(r#"data-spring="{name}""#)),
                 1,
@@ -383,7 +383,7 @@ mod tests {
         }
         assert_eq!(count(r#"class="damper""#), d.dampers.len(), "{}", info.name);
         assert_eq!(count("<g data-body="), d.bodies.len(), "{}", info.name);
-        for name in info.supports {
+        for name in info.supports.iter() {
             assert_eq!(count(&format!(r#"data-support="{name}""#)), 1);
         }
         assert!(!svg.contains("NaN"), "{}", info.name);

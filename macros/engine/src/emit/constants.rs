@@ -55,6 +55,7 @@ pub(super) fn items(c: &Compiled) -> TokenStream {
     let out_q = matrix(&lin.output_coordinates);
     let out_u = matrix(&lin.output_supports);
     let p = private();
+    let cow = quote!(::std::borrow::Cow);
 
     let type_doc = if description.is_empty() {
         format!("The model `{name}`.")
@@ -127,17 +128,17 @@ pub(super) fn items(c: &Compiled) -> TokenStream {
             pub const SPRING_FORCES: [f64; #nk] = [#(#forces),*];
             /// What the runtime needs to know of the model.
             pub const INFO: ::humanvib::ModelInfo = ::humanvib::ModelInfo {
-                name: #name,
-                description: #description,
-                coordinates: &Self::COORDINATES,
-                kinds: &Self::COORDINATE_KINDS,
-                supports: &Self::SUPPORTS,
-                springs: &Self::SPRINGS,
-                spring_kinds: &Self::SPRING_KINDS,
-                spring_forces: &Self::SPRING_FORCES,
-                outputs: &Self::OUTPUTS,
-                operating_point: &Self::OPERATING_POINT,
-                declared_point: &Self::DECLARED_POINT,
+                name: #cow::Borrowed(#name),
+                description: #cow::Borrowed(#description),
+                coordinates: #cow::Borrowed(&[#(#cow::Borrowed(#coord_names)),*]),
+                kinds: #cow::Borrowed(&Self::COORDINATE_KINDS),
+                supports: #cow::Borrowed(&[#(#cow::Borrowed(#supports)),*]),
+                springs: #cow::Borrowed(&[#(#cow::Borrowed(#springs)),*]),
+                spring_kinds: #cow::Borrowed(&Self::SPRING_KINDS),
+                spring_forces: #cow::Borrowed(&Self::SPRING_FORCES),
+                outputs: #cow::Borrowed(&[#(#cow::Borrowed(#output_names)),*]),
+                operating_point: #cow::Borrowed(&Self::OPERATING_POINT),
+                declared_point: #cow::Borrowed(&Self::DECLARED_POINT),
                 settle: #settle,
                 allow_free_modes: #allow_free,
             };

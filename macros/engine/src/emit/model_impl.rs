@@ -44,8 +44,9 @@ pub(super) fn items(names: &Names, home: &Ident, nonlinear: bool) -> TokenStream
         }
 
         impl ::humanvib::Model for #ty {
-            fn info(&self) -> &'static ::humanvib::ModelInfo {
-                &#ty::INFO
+            fn info(&self) -> &::humanvib::ModelInfo {
+                static INFO: ::humanvib::ModelInfo = #ty::INFO;
+                &INFO
             }
             fn source(&self) -> ::core::option::Option<&str> {
                 ::core::option::Option::Some(#home::SOURCE)
