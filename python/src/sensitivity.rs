@@ -66,13 +66,13 @@ pub struct Sensitivity {
     of: &'static str,
     /// The parameters differentiated by, one per column.
     #[pyo3(get)]
-    columns: Vec<&'static str>,
+    columns: Vec<String>,
     /// The parameters' values, SI.
     #[pyo3(get)]
     param_values: Vec<f64>,
     /// The parameters' SI units.
     #[pyo3(get)]
-    param_units: Vec<&'static str>,
+    param_units: Vec<String>,
     frequency_hz: Option<Vec<f64>>,
     table: Vec<Vec<f64>>,
     row_list: Vec<Row>,
@@ -115,7 +115,7 @@ impl Sensitivity {
 
     /// The parameters differentiated by (the JSON's name of `columns`).
     #[getter]
-    fn params(&self) -> Vec<&'static str> {
+    fn params(&self) -> Vec<String> {
         self.columns.clone()
     }
 
@@ -207,7 +207,7 @@ fn table(
     rows: &[Row],
     derivatives: &DMatrix<f64>,
     p: &[f64],
-    columns: &[&str],
+    columns: &[String],
     normalized: bool,
 ) -> PyResult<Vec<Vec<f64>>> {
     let mut out = Vec::with_capacity(rows.len());
@@ -350,7 +350,10 @@ impl Model {
         Ok(Sensitivity {
             model: name,
             of,
-            param_units: indices.iter().map(|&j| file.parameters()[j].unit).collect(),
+            param_units: indices
+                .iter()
+                .map(|&j| file.parameters()[j].unit.clone())
+                .collect(),
             param_values: p,
             columns,
             frequency_hz: request.map(|(_, _, at)| at),

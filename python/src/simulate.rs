@@ -54,7 +54,7 @@ pub struct Simulation {
 /// `names` -> a new array of each series.
 fn named<'py>(
     py: Python<'py>,
-    names: &[&str],
+    names: &[String],
     series: &[Vec<f64>],
 ) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
@@ -69,25 +69,25 @@ impl Simulation {
     /// The model's name.
     #[getter]
     fn model(&self) -> &str {
-        self.run.model
+        &self.run.model
     }
 
     /// Coordinate name -> its values at each time (absolute, SI).
     #[getter]
     fn coordinates<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        named(py, self.run.coordinate_names, &self.run.coordinates)
+        named(py, &self.run.coordinate_names, &self.run.coordinates)
     }
 
     /// Coordinate name -> its rate at each time (SI).
     #[getter]
     fn rates<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        named(py, self.run.coordinate_names, &self.run.rates)
+        named(py, &self.run.coordinate_names, &self.run.rates)
     }
 
     /// Output name -> its values y(q, u) at each time (nonlinear, SI).
     #[getter]
     fn outputs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        named(py, self.run.output_names, &self.run.outputs)
+        named(py, &self.run.output_names, &self.run.outputs)
     }
 
     /// Coordinate name -> its SI unit (`m` or `rad`).

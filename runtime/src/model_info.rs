@@ -8,8 +8,10 @@ use std::borrow::Cow;
 ///
 /// Its fields are [`Cow`]s: a model `human_model!` generated borrows them from its constants
 /// (its `INFO` is a `const`), and a model file read at run time owns them, so that they are
-/// freed with the model. The response functions and the models' results hold it shared
-/// (`Arc<ModelInfo>`, as [`LinearSystem::info`](crate::LinearSystem::info)).
+/// freed with the model. [`Model::info`](crate::Model::info) lends it; a linear system and a
+/// mass-and-stiffness share it (`Arc<ModelInfo>`, as
+/// [`LinearSystem::info`](crate::LinearSystem::info)); errors and results keep their own
+/// copies of the names they quote.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelInfo {
     /// Public name, e.g. `thesis-9dof`.
