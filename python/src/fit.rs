@@ -210,7 +210,7 @@ pub fn fit(
     let mut fitted = Vec::with_capacity(sets.len());
     for (((measured, _), q), output) in sets.into_iter().zip(&quantities).zip(outputs) {
         let quantity: Quantity =
-            crate::response::quantity(name, model.file.info().outputs, quantity_name(*q), output)?;
+            crate::response::quantity(name, &model.file.info().outputs, quantity_name(*q), output)?;
         fitted.push(DataSet {
             measured,
             input: input.clone(),

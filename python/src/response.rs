@@ -63,7 +63,7 @@ pub fn damping(text: Option<&str>) -> PyResult<Damping> {
 /// needs its `output`.
 pub fn quantity(
     name: &str,
-    outputs: &[&str],
+    outputs: &[std::borrow::Cow<'_, str>],
     text: &str,
     output: Option<String>,
 ) -> PyResult<Quantity> {
@@ -108,7 +108,7 @@ impl Request {
         damping_text: Option<&str>,
         axis_text: &str,
     ) -> PyResult<Request> {
-        let quantity = self::quantity(name, system.info.outputs, quantity, output)?;
+        let quantity = self::quantity(name, &system.info.outputs, quantity, output)?;
         let system = DampedSystem::new(system, damping(damping_text)?)
             .map_err(|e| response_error(name, &e))?;
         let input = Input::Support(Excitation::new(&input.0, axis(axis_text)?));

@@ -164,8 +164,8 @@ impl FitResult {
         let list = PyList::empty(py);
         for i in 0..r.names.len() {
             let d = PyDict::new(py);
-            d.set_item("name", r.names[i])?;
-            d.set_item("unit", r.units[i])?;
+            d.set_item("name", &r.names[i])?;
+            d.set_item("unit", &r.units[i])?;
             d.set_item("start", r.start[i])?;
             d.set_item("value", r.fitted[i])?;
             d.set_item("standard_error", finite(r.standard_errors[i]))?;

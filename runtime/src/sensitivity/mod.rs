@@ -130,7 +130,7 @@ pub enum SensitivityError {
     #[error("the declaration of {model} does not compile at run time: {message}")]
     Recompile {
         /// The model.
-        model: &'static str,
+        model: String,
         /// The compiler's message.
         message: String,
     },

@@ -76,7 +76,7 @@ impl<T: Generated> Parametric for T {
         self.recompiled()
             .get(self)
             .map_err(|message| SensitivityError::Recompile {
-                model: self.info().name,
+                model: self.info().name.to_string(),
                 message: message.to_string(),
             })
     }
