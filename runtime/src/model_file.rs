@@ -256,7 +256,7 @@ impl Model for FileModel {
         q: &[f64],
         u: &[f64],
     ) -> Result<Vec<(f64, humanvib_core::SpringLaw)>, StateError> {
-        crate::motion::springs_checked(&*self.energies, self.info, q, u)
+        crate::motion::springs_checked(&*self.energies, &self.info, q, u)
     }
     fn power(
         &self,

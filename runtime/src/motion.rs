@@ -228,7 +228,7 @@ pub fn outputs_checked<E: Energies>(
 #[doc(hidden)]
 pub fn springs_checked<E: Energies>(
     energies: &E,
-    info: &'static ModelInfo,
+    info: &ModelInfo,
     q: &[f64],
     u: &[f64],
 ) -> Result<Vec<(f64, humanvib_core::SpringLaw)>, StateError> {
@@ -239,7 +239,7 @@ pub fn springs_checked<E: Energies>(
         ud: u,
         udd: u,
     };
-    check_state(info.name, info.dof(), info.support_vars(), &state)?;
+    check_state(&info.name, info.dof(), info.support_vars(), &state)?;
     Ok(energies
         .stretches(q, u)
         .into_iter()

@@ -97,7 +97,7 @@ fn a_dropped_mass_leaves_the_contact_and_returns_to_its_height() {
     let events: Vec<_> = run
         .events
         .iter()
-        .map(|e| (e.spring, e.switch, e.time))
+        .map(|e| (e.spring.as_str(), e.switch, e.time))
         .collect();
     assert_eq!(events.len(), 2, "{events:?}");
     assert_eq!((events[0].0, events[0].1), ("k", Switch::Impact));

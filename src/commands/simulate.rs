@@ -247,7 +247,7 @@ struct SimulateJson<'a> {
 #[derive(Serialize)]
 struct EventJson {
     time_s: f64,
-    spring: &'static str,
+    spring: String,
     kind: &'static str,
 }
 
@@ -347,7 +347,7 @@ pub fn run(args: &SimulateArgs, options: &Options, out: &mut dyn Write) -> Resul
             .iter()
             .map(|e| EventJson {
                 time_s: e.time,
-                spring: e.spring,
+                spring: e.spring.clone(),
                 kind: e.switch.name(),
             })
             .collect(),

@@ -140,9 +140,9 @@ pub enum SensitivityError {
     )]
     NonlinearSpring {
         /// The model.
-        model: &'static str,
+        model: String,
         /// The first nonlinear spring.
-        spring: &'static str,
+        spring: String,
     },
     /// Two natural frequencies coincide: neither has a derivative.
     #[error(
@@ -283,8 +283,8 @@ impl Linearized {
         let info = model.info();
         if let Some(i) = e.nonlinear_spring() {
             return Err(SensitivityError::NonlinearSpring {
-                model: info.name,
-                spring: info.springs[i],
+                model: info.name.to_string(),
+                spring: info.springs[i].to_string(),
             });
         }
         let sizes = (info.dof(), info.support_vars());

@@ -8,7 +8,7 @@ use humanvib_core::SpringLaw;
 
 /// What a spring did at an event.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Switch {
     /// An idle spring engaged: a contact made, an end stop hit.
     Impact,
@@ -28,12 +28,12 @@ impl Switch {
 
 /// One switching of a spring's law.
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SpringEvent {
     /// When, s (to about 1e-12 of the step that crosses it).
     pub time: f64,
     /// The spring's name.
-    pub spring: &'static str,
+    pub spring: String,
     /// What it did.
     pub switch: Switch,
 }
@@ -93,7 +93,7 @@ impl Watch {
         let Some(end) = stretches(1.0) else {
             return;
         };
-        let names = model.info().springs;
+        let names = &model.info().springs;
         let mut found = Vec::new();
         for (w, &(i, law)) in self.springs.iter().enumerate() {
             let now = engaged(&law, end[i].0);
@@ -111,7 +111,7 @@ impl Watch {
             self.engaged[w] = now;
             found.push(SpringEvent {
                 time: t + hi * h,
-                spring: names[i],
+                spring: names[i].to_string(),
                 switch: if now {
                     Switch::Impact
                 } else {
