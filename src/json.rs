@@ -12,11 +12,11 @@ use nalgebra::DMatrix;
 use serde::Serialize;
 use serde::ser::SerializeMap;
 
-/// Values by name, serialized as a JSON object in the model's order.
+/// Values by name, serialized as a JSON object in the model's order (or the order given).
 #[derive(Debug)]
-pub struct ByName<T>(pub Vec<(String, T)>);
+pub struct ByName<T, K = String>(pub Vec<(K, T)>);
 
-impl<T: Serialize> Serialize for ByName<T> {
+impl<T: Serialize, K: Serialize> Serialize for ByName<T, K> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut map = s.serialize_map(Some(self.0.len()))?;
         for (k, v) in &self.0 {

@@ -1,6 +1,6 @@
 //! The documentation is true: every `humanvib ...` and `cargo run --release [-- ...]`
-//! command in a code block of the README and the tutorial runs, exactly as written, and
-//! succeeds; every link in the README and `docs/` points at a file of the repository.
+//! command in a code block of the README, the tutorial and the random-vibration page runs,
+//! exactly as written, and succeeds; every link in the README and `docs/` points at a file of the repository.
 
 mod common;
 
@@ -76,7 +76,7 @@ fn every_command_in_the_readme_and_the_tutorial_runs_as_written() {
         std::os::unix::fs::symlink(root().join(linked), dir.join(linked)).expect("symlink");
     }
     let mut ran = 0;
-    for doc in ["README.md", "docs/tutorial.md"] {
+    for doc in ["README.md", "docs/tutorial.md", "docs/random.md"] {
         let text = std::fs::read_to_string(root().join(doc)).expect("the document");
         let list = commands(&text);
         assert!(!list.is_empty(), "{doc} shows no command");

@@ -39,6 +39,30 @@ pub fn read_capped(path: impl AsRef<Path>, limit: u64, what: &str) -> io::Result
     String::from_utf8(bytes).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))
 }
 
+/// [`read_capped`], its error made by `error` from the path and the system's error.
+pub fn read_capped_or<E>(
+    path: &Path,
+    limit: u64,
+    what: &str,
+    error: impl FnOnce(std::path::PathBuf, io::Error) -> E,
+) -> Result<String, E> {
+    read_capped(path, limit, what).map_err(|source| error(path.to_path_buf(), source))
+}
+
+/// A mistake at a place in an input file: `file:line:column: problem`.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{}:{line}:{column}: {problem}", .path.display())]
+pub struct At<P: std::error::Error> {
+    /// The file.
+    pub path: std::path::PathBuf,
+    /// The line, from 1.
+    pub line: usize,
+    /// The column (character), from 1.
+    pub column: usize,
+    /// What is wrong.
+    pub problem: P,
+}
+
 /// `limit` in MiB when it is a whole number of them, else in bytes.
 fn size(limit: u64) -> String {
     if limit >= 1 << 20 && limit.is_multiple_of(1 << 20) {

@@ -60,6 +60,7 @@ pub mod model_write;
 pub mod motion;
 mod parameter_values;
 pub mod power;
+pub mod random;
 pub mod response;
 #[cfg(feature = "model-files")]
 pub mod sensitivity;

@@ -313,13 +313,8 @@ impl MeasuredError {
 pub fn from_path(path: impl AsRef<Path>) -> Result<MeasuredSet, MeasuredError> {
     let path = path.as_ref();
     let limit = crate::input::DATA_FILE_LIMIT;
-    let text =
-        crate::input::read_capped(path, limit, "a measured-data file").map_err(|source| {
-            MeasuredError::Read {
-                path: path.to_path_buf(),
-                source,
-            }
-        })?;
+    let read = |path, source| MeasuredError::Read { path, source };
+    let text = crate::input::read_capped_or(path, limit, "a measured-data file", read)?;
     from_str(&text, path)
 }
 
@@ -335,7 +330,7 @@ enum Column {
 }
 
 /// A line's fields with the column (character, from 1) each starts at, trimmed.
-fn fields(line: &str) -> Vec<(usize, &str)> {
+pub(crate) fn fields(line: &str) -> Vec<(usize, &str)> {
     let mut out = Vec::new();
     let mut start = 0;
     for piece in line.split(',') {

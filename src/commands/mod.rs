@@ -11,6 +11,7 @@ mod list;
 mod matrices;
 mod modes;
 mod population;
+mod random;
 mod report;
 mod sensitivity;
 mod simulate;
@@ -54,6 +55,9 @@ pub enum Command {
     /// Time simulation of the nonlinear equations of motion (large motions): released from
     /// initial values, or driven by a sine, a record or a pulse of support acceleration
     Simulate(simulate::SimulateArgs),
+    /// Response of a linear model to a random support acceleration given by its PSD: the
+    /// outputs' PSDs, r.m.s. and weighted r.m.s. values
+    Random(random::RandomArgs),
     /// ISO 2631-1 frequency weighting (Wk, Wd, Wc, We, Wj, Wf) at given frequencies
     Weighting(weighting::WeightingArgs),
     /// Export a model's matrices (M, K, C and the support couplings), or its state-space
@@ -99,6 +103,7 @@ pub fn run(command: Command, options: &Options, out: &mut dyn Write) -> Result<(
         Command::Frf(args) => frf::run(&args, options, out),
         Command::Time(args) => time::run(&args, options, out),
         Command::Simulate(args) => simulate::run(&args, options, out),
+        Command::Random(args) => random::run(&args, options, out),
         Command::Weighting(args) => weighting::run(&args, options, out),
         Command::Matrices(args) => matrices::run(&args, out),
         Command::Anthropometry(args) => anthropometry::run(&args, out),

@@ -231,15 +231,9 @@ impl Record {
     /// Reads a two-column CSV file (at most [`crate::input::RECORD_FILE_LIMIT`] bytes); see
     /// the [`FromStr`] impl.
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self, RecordError> {
-        let path = path.as_ref();
         let limit = crate::input::RECORD_FILE_LIMIT;
-        let text = crate::input::read_capped(path, limit, "a record file").map_err(|source| {
-            RecordError::Read {
-                path: path.to_path_buf(),
-                source,
-            }
-        })?;
-        text.parse()
+        let read = |path, source| RecordError::Read { path, source };
+        crate::input::read_capped_or(path.as_ref(), limit, "a record file", read)?.parse()
     }
 
     /// The times, s.
