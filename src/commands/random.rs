@@ -117,7 +117,7 @@ struct RandomJson<'a> {
 /// Computes the response and prints it as a table, JSON or CSV.
 pub fn run(args: &RandomArgs, options: &Options, out: &mut dyn Write) -> Result<(), CliError> {
     let model = lookup(&args.driven.model.name)?;
-    let name = model.info().name;
+    let name = &*model.info().name;
     let spectrum = args.spectrum.load()?;
     let system = DampedSystem::new(&model.linear_system(), args.damping.damping.clone())
         .map_err(response_error(name))?;
@@ -147,7 +147,7 @@ pub fn run(args: &RandomArgs, options: &Options, out: &mut dyn Write) -> Result<
         input: &args.driven.input,
         axis: humanvib::response::Axis::from(args.axis).name(),
         damping: &args.damping.text,
-        damping_label: args.damping.label(model),
+        damping_label: args.damping.label(&*model),
         source: SourceJson {
             kind: "psd",
             path: spectrum.path.display().to_string(),
