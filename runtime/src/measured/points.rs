@@ -165,11 +165,17 @@ mod tests {
             none.unwrap_err().to_string(),
             "no points: a measured set has at least one"
         );
-        let (i, e) = problem(vec![p(1.0, 1.0), p(0.0, 1.0)]);
+        let (i, e) = problem(vec![p(1.0, 1.0), p(0.5, 1.0)]);
         assert_eq!(i, 1);
         assert_eq!(
             e.to_string(),
-            "frequency 0 Hz does not exceed the previous 1 Hz; frequencies must be strictly increasing"
+            "frequency 0.5 Hz does not exceed the previous 1 Hz; frequencies must be strictly increasing"
+        );
+        // A file's line is checked field by field before the order: 0 Hz is not positive.
+        let (i, e) = problem(vec![p(1.0, 1.0), p(0.0, 1.0)]);
+        assert_eq!(
+            (i, e.to_string()),
+            (1, "frequency_hz 0 must be positive".into())
         );
         let (i, e) = problem(vec![p(-1.0, 1.0)]);
         assert_eq!(
