@@ -4,7 +4,7 @@
 
 use humanvib::fit::{DataSet, FitOptions, fit_from};
 use humanvib::measured::{MeasuredPoint, MeasuredQuantity, MeasuredSet};
-use humanvib::response::{Axis, Excitation, Quantity};
+use humanvib::response::{Axis, Excitation};
 use humanvib::{Model, human_model};
 use nalgebra::Complex;
 
@@ -34,26 +34,13 @@ fn a_generated_model_is_fitted_by_its_parameters_from_30_percent_off() {
         .map(|i| {
             let f = 0.5 * 40f64.powf(i as f64 / 119.0);
             let h = apparent_mass(truth, f);
-            MeasuredPoint {
-                frequency_hz: f,
-                modulus: h.norm(),
-                phase_deg: Some(h.arg().to_degrees()),
-                sd: None,
-                weight: None,
-                sd_phase_deg: None,
-            }
+            MeasuredPoint::new(f, h.norm()).with_phase(h.arg().to_degrees())
         })
         .collect();
-    let data = DataSet {
-        measured: MeasuredSet {
-            path: "am.csv".into(),
-            quantity: MeasuredQuantity::ApparentMass,
-            points,
-            comments: vec![],
-        },
-        input: Excitation::new(["seat"], Axis::Z),
-        quantity: Quantity::ApparentMass,
-    };
+    let measured = MeasuredSet::from_points(MeasuredQuantity::ApparentMass, points)
+        .expect("the points are increasing and finite");
+    let data = DataSet::new(measured, Excitation::new(["seat"], Axis::Z))
+        .expect("an apparent mass needs no output");
     let model = humanvib::model_file::of_model(&Sitter).expect("its source compiles");
     // The same model: its matrices are the generated constants.
     assert_eq!(model.linear_system().mass, Sitter.linear_system().mass);

@@ -4,7 +4,7 @@
 //! load. Two measures, each after a warm-up of 1,000 loads: the bytes the allocator handed
 //! out and took back over 10,000 loads of a text and of a file on disk, which must balance
 //! to the byte; and the resident memory the system reports, which must grow by less than
-//! 1 MB, 100 bytes a load, where the bouncer's names alone come to about 1 KB a load (and
+//! 1 MB, 100 bytes a load, where a small model's names alone come to about 1 KB a load (and
 //! its text to half as much again). 10,000 loads, not 100,000: a load takes about 0.6 ms in
 //! the test profile, so 100,000 of each would take two minutes; the balance is exact
 //! whatever the count. Alone in its test binary, and one test, since the counts are the
@@ -20,21 +20,12 @@ use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
-/// A mass on a spring and a damper: the smallest model with a name of each kind.
-const BOUNCER: &str = "pub model Bouncer {
-    parameters { m = 70 kg; k = 35 kN/m; c = 900 N*s/m; }
-    gravity 9.81 m/s^2 along -z;
-    coordinates { z }
-    supports { floor }
-    bodies { body: point(m) at (0 m, z); }
-    springs { k: body.z - floor.z; }
-    dampers { c: body.z - floor.z; }
-    outputs { body_z: body.z; }
-}";
+/// A mass on a spring and a damper (one name of each kind), as the tests' data file has it.
+const BOUNCER: &str = include_str!("data/one-oscillator.hvm");
 
 const WARM_UP: usize = 1_000;
 const LOADS: usize = 10_000;
-/// 1 MB: 100 bytes a load over 10,000 loads, where the bouncer's names are about 1 KB.
+/// 1 MB: 100 bytes a load over 10,000 loads, where a small model's names are about 1 KB.
 const RSS_BOUND_KB: u64 = 1024;
 
 /// The resident memory of this process, kB (`VmRSS` in `/proc/self/status`), where the
@@ -51,7 +42,7 @@ fn resident_kb() -> Option<u64> {
 fn loaded_again(load: &dyn Fn() -> Result<Vec<FileModel>, LoadError>) -> (isize, Option<i64>) {
     let once = || {
         let models = load().unwrap();
-        assert_eq!(models[0].info().name, "bouncer");
+        assert_eq!(models[0].info().name, "oscillator");
     };
     (0..WARM_UP).for_each(|_| once());
     let before = resident_kb();

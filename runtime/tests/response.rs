@@ -441,8 +441,8 @@ fn random_matrix(rng: &mut Xorshift, r: usize, c: usize) -> DMatrix<f64> {
 const RANDOM6: ModelInfo = ModelInfo {
     name: Cow::Borrowed("random-6"),
     description: Cow::Borrowed("a random symmetric positive definite system"),
-    coordinates: Cow::Borrowed(&NAMES_6),
-    kinds: Cow::Borrowed(&LENGTHS_6),
+    coordinates: Cow::Borrowed(NAMES.as_slice().split_at(6).0),
+    kinds: Cow::Borrowed(LENGTHS.as_slice().split_at(6).0),
     supports: Cow::Borrowed(&[Cow::Borrowed("s0"), Cow::Borrowed("s1")]),
     springs: Cow::Borrowed(&[]),
     outputs: Cow::Borrowed(&[
@@ -457,15 +457,6 @@ const RANDOM6: ModelInfo = ModelInfo {
     spring_forces: Cow::Borrowed(&[]),
     allow_free_modes: false,
 };
-const NAMES_6: [Cow<str>; 6] = [
-    Cow::Borrowed("q0"),
-    Cow::Borrowed("q1"),
-    Cow::Borrowed("q2"),
-    Cow::Borrowed("q3"),
-    Cow::Borrowed("q4"),
-    Cow::Borrowed("q5"),
-];
-const LENGTHS_6: [CoordinateKind; 6] = [CoordinateKind::Length; 6];
 
 /// A random system: full `[q; u]` mass and stiffness matrices `A Aᵀ + d I`, so every block
 /// is consistent with positive energies.

@@ -12,17 +12,8 @@ use humanvib::{Model, model_file};
 
 const G: f64 = 9.81;
 
-human_model! {
-    /// A mass on a progressive spring, standing on the floor.
-    pub model Progressive {
-        parameters { m = 80 kg; k = 40 kN/m; k2 = 100 kN/m^2; k3 = 50 MN/m^3; }
-        gravity 9.81 m/s^2 along -z;
-        coordinates { z }
-        supports { floor }
-        bodies { body: point(m) at (0 m, z); }
-        springs { k: body.z - floor.z, quadratic k2, cubic k3; }
-    }
-}
+// A mass on a progressive spring, standing on the floor.
+human_model!(file = "tests/data/progressive.hvm");
 
 human_model! {
     /// A mass resting on a contact spring (it only pushes): dropped, it bounces.
@@ -184,18 +175,7 @@ fn the_terms_are_checked_where_they_are_written() {
 
 #[test]
 fn generated_and_file_models_agree() {
-    let file = &model_file::from_str(
-        "model Progressive {
-        parameters { m = 80 kg; k = 40 kN/m; k2 = 100 kN/m^2; k3 = 50 MN/m^3; }
-        gravity 9.81 m/s^2 along -z;
-        coordinates { z }
-        supports { floor }
-        bodies { body: point(m) at (0 m, z); }
-        springs { k: body.z - floor.z, quadratic k2, cubic k3; }
-    }",
-        "p.hvm",
-    )
-    .unwrap()[0];
+    let file = &model_file::from_path("tests/data/progressive.hvm").unwrap()[0];
     let a = file.linear_system().stiffness[(0, 0)];
     assert_eq!(a, Progressive::STIFFNESS[(0, 0)]);
     let mut options = SimulateOptions::new(0.5);

@@ -71,6 +71,19 @@ fn model() -> FileModel {
 
 /// Every parameter at its true value except the free ones, 30 % off alternately up and
 /// down.
+/// The fit of `FREE` from 30 % off to `set`, by the default options.
+fn fit_free(m: &FileModel, set: DataSet) -> FitReport {
+    fit_from(
+        m,
+        &start(&FREE_IDX),
+        &FREE,
+        &[],
+        &[set],
+        &FitOptions::default(),
+    )
+    .unwrap()
+}
+
 fn start(free: &[usize]) -> Vec<f64> {
     let mut v = TRUE.to_vec();
     for (n, &j) in free.iter().enumerate() {
@@ -86,15 +99,7 @@ const FREE_IDX: [usize; 4] = [2, 5, 3, 6];
 fn exact_data_give_back_the_parameters_from_30_percent_off() {
     let m = model();
     let set = synthetic(&mut || (0.0, 0.0));
-    let r = fit_from(
-        &m,
-        &start(&FREE_IDX),
-        &FREE,
-        &[],
-        &[set],
-        &FitOptions::default(),
-    )
-    .unwrap();
+    let r = fit_free(&m, set);
     for (i, &j) in FREE_IDX.iter().enumerate() {
         let rel = (r.fitted[i] - TRUE[j]).abs() / TRUE[j];
         assert!(
@@ -151,15 +156,7 @@ fn the_95_percent_intervals_hold_the_true_values_about_950_times_in_1000() {
         let mut rng =
             Xorshift(0x9e37_79b9_7f4a_7c15 ^ (seed + 1).wrapping_mul(0xbf58_476d_1ce4_e5b9));
         let set = synthetic(&mut || (0.02 * rng.normal(), 0.02 * rng.normal()));
-        let r = fit_from(
-            &m,
-            &start(&FREE_IDX),
-            &FREE,
-            &[],
-            &[set],
-            &FitOptions::default(),
-        )
-        .unwrap();
+        let r = fit_free(&m, set);
         systematic += r.warnings.len();
         for (i, &j) in FREE_IDX.iter().enumerate() {
             let (lo, hi) = r.intervals[i];
