@@ -2,13 +2,11 @@
 //! with itself, and the parser's record of the text is forgotten once the positions are
 //! read, so a loop of loads (a Monte Carlo study, a notebook) runs in the memory of one
 //! load. Two measures, each after a warm-up of 1,000 loads: the bytes the allocator handed
-//! out and took back over 10,000 loads of a text and of a file on disk, which must balance
+//! out and took back over 100,000 loads of a text and of a file on disk, which must balance
 //! to the byte; and the resident memory the system reports, which must grow by less than
-//! 1 MB, 100 bytes a load, where a small model's names alone come to about 1 KB a load (and
-//! its text to half as much again). 10,000 loads, not 100,000: a load takes about 0.6 ms in
-//! the test profile, so 100,000 of each would take two minutes; the balance is exact
-//! whatever the count. Alone in its test binary, and one test, since the counts are the
-//! whole program's.
+//! 1 MB, 10 bytes a load, where a small model's names alone come to about 1 KB a load (and
+//! its text to half as much again). About 15 s each on a quiet machine. Alone in its test
+//! binary, and one test, since the counts are the whole program's.
 
 use std::alloc::System;
 use std::path::Path;
@@ -24,8 +22,8 @@ static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 const BOUNCER: &str = include_str!("data/one-oscillator.hvm");
 
 const WARM_UP: usize = 1_000;
-const LOADS: usize = 10_000;
-/// 1 MB: 100 bytes a load over 10,000 loads, where a small model's names are about 1 KB.
+const LOADS: usize = 100_000;
+/// 1 MB: 10 bytes a load over 100,000 loads, where a small model's names are about 1 KB.
 const RSS_BOUND_KB: u64 = 1024;
 
 /// The resident memory of this process, kB (`VmRSS` in `/proc/self/status`), where the
