@@ -402,17 +402,7 @@ fn with_a_phase_standard_deviation_every_residual_is_in_standard_deviations() {
         }
         set
     };
-    let run = |set: DataSet| {
-        fit_from(
-            &m,
-            &start(&FREE_IDX),
-            &FREE,
-            &[],
-            &[set],
-            &FitOptions::default(),
-        )
-        .unwrap()
-    };
+    let run = |set: DataSet| fit_free(&m, set);
     let (a, b, c) = (run(plain.clone()), run(with(true)), run(with(false)));
     assert_eq!(b.residual_variance, 1.0);
     let s = a.residual_variance.sqrt();
